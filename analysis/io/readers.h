@@ -1,0 +1,34 @@
+// Entry points of the capture readers. Each returns a Capture or a ReadError naming file, place
+// and reason; none throws and none returns a partial result.
+#pragma once
+
+#include <string>
+
+#include "analysis/io/capture.h"
+#include "analysis/io/read_error.h"
+
+namespace holostep::io {
+
+struct C3dReadOptions {
+  bool read_analog = true;  // analog channels and force plates
+};
+
+struct BvhReadOptions {
+  // Metres per BVH unit; 0 = guess from the skeleton's leg length (cm vs m vs CMU units) and warn.
+  double metres_per_unit = 0.0;
+};
+
+Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options = {});
+Result<Capture> read_trc(const std::string& path);
+Result<Capture> read_mot(const std::string& path);  // OpenSim .mot / .sto tables
+Result<Capture> read_bvh(const std::string& path, const BvhReadOptions& options = {});
+
+struct ReadOptions {
+  C3dReadOptions c3d;
+  BvhReadOptions bvh;
+};
+
+// Dispatches on the file's extension (case-insensitive): .c3d .trc .mot .sto .bvh.
+Result<Capture> read_capture(const std::string& path, const ReadOptions& options = {});
+
+}  // namespace holostep::io

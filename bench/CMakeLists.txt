@@ -1,0 +1,8 @@
+file(GLOB HOLOSTEP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${HOLOSTEP_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  get_filename_component(shared "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+  target_compile_definitions(${name} PRIVATE HOLOSTEP_SHARED_DATA="${shared}")
+  target_link_libraries(${name} PRIVATE holostep_analysis benchmark::benchmark)
+endforeach()

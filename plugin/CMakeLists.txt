@@ -1,0 +1,1 @@
+# plugin/: the C ABI over runtime/ (later issue). Nothing to build yet.

@@ -1,0 +1,11 @@
+// Each `holostep` subcommand lives in its own cmd_<name>.cpp and registers itself here.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace holostep::cli {
+
+// Each function adds one subcommand to `app`; its callback sets `exit_code`.
+void register_inspect(CLI::App& app, int& exit_code);
+
+}  // namespace holostep::cli

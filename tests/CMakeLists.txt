@@ -1,0 +1,23 @@
+include(GoogleTest)
+# Tests read ../shared/data beside the project root; HOLOSTEP_REQUIRE_SHARED_DATA=1 turns a missing
+# file into a failure instead of a skip.
+get_filename_component(HOLOSTEP_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(HOLOSTEP_TEST_DEFS HOLOSTEP_SHARED_DATA="${HOLOSTEP_SHARED_DATA}"
+    HOLOSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HOLOSTEP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+add_library(holostep_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/shared_data.cpp)
+target_include_directories(holostep_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(holostep_test_support PUBLIC ${HOLOSTEP_TEST_DEFS})
+target_link_libraries(holostep_test_support PUBLIC GTest::gtest)
+
+# One test binary per part, so a part's tests build without the others.
+foreach(part io stance synth cli runtime)
+  file(GLOB part_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*_test.cpp)
+  if(part_sources)
+    add_executable(${part}_tests ${part_sources})
+    target_link_libraries(${part}_tests PRIVATE holostep_analysis holostep_runtime
+                                                holostep_test_support GTest::gtest_main)
+    gtest_discover_tests(${part}_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "HOLOSTEP_BIN=${PROJECT_BINARY_DIR}/bin")
+  endif()
+endforeach()
