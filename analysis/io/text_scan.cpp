@@ -1,0 +1,139 @@
+#include "analysis/io/text_scan.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+namespace holostep::io::text {
+
+Result<std::string> load_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return ReadError{path, "", std::string("cannot open file: ") + std::strerror(errno)};
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) return ReadError{path, "", "read failed"};
+  return bytes;
+}
+
+bool LineCursor::next(Line& line) {
+  if (pos_ >= content_.size()) return false;
+  const std::size_t end = content_.find('\n', pos_);
+  std::string_view text;
+  if (end == std::string_view::npos) {
+    text = content_.substr(pos_);
+    pos_ = content_.size();
+    ended_without_newline_ = true;
+  } else {
+    text = content_.substr(pos_, end - pos_);
+    pos_ = end + 1;
+  }
+  if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+  line.text = text;
+  line.number = ++number_;
+  return true;
+}
+
+std::string_view trim(std::string_view s) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+bool is_blank(std::string_view s) { return trim(s).empty(); }
+
+std::vector<Field> split_on(std::string_view line, char separator) {
+  std::vector<Field> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = line.find(separator, start);
+    const std::size_t stop = end == std::string_view::npos ? line.size() : end;
+    fields.push_back({line.substr(start, stop - start), start + 1});
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  return fields;
+}
+
+std::vector<Field> split_whitespace(std::string_view line) {
+  std::vector<Field> fields;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    if (i >= line.size()) break;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    fields.push_back({line.substr(start, i - start), start + 1});
+  }
+  return fields;
+}
+
+Number parse_number(std::string_view token) {
+  token = trim(token);
+  if (token.empty()) return {NumberStatus::kEmpty, 0.0};
+  // from_chars rejects a leading '+', which some exporters write; "+-1" must still fail.
+  if (token.front() == '+') {
+    token.remove_prefix(1);
+    if (token.empty() || token.front() == '-' || token.front() == '+') {
+      return {NumberStatus::kNotANumber, 0.0};
+    }
+  }
+  double value = 0.0;
+  const char* first = token.data();
+  const char* last = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(first, last, value, std::chars_format::general);
+  // Out-of-range magnitudes (1e999) are not a coordinate anyone meant; report them as non-finite.
+  if (ec == std::errc::result_out_of_range && ptr == last) return {NumberStatus::kNotFinite, 0.0};
+  if (ec != std::errc() || ptr != last) return {NumberStatus::kNotANumber, 0.0};
+  if (!std::isfinite(value)) return {NumberStatus::kNotFinite, value};
+  return {NumberStatus::kOk, value};
+}
+
+std::optional<long> parse_integer(std::string_view token) {
+  token = trim(token);
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  if (token.empty()) return std::nullopt;
+  long value = 0;
+  const char* last = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(token.data(), last, value);
+  if (ec != std::errc() || ptr != last) return std::nullopt;
+  return value;
+}
+
+std::string at_line(std::size_t line) { return "line " + std::to_string(line); }
+
+std::string at_line_column(std::size_t line, std::size_t column) {
+  return at_line(line) + ", column " + std::to_string(column);
+}
+
+std::string quote(std::string_view token) {
+  constexpr std::size_t kMax = 40;
+  std::string out = "'";
+  for (std::size_t i = 0; i < token.size() && i < kMax; ++i) {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    out += (c < 0x20 || c >= 0x7f) ? '?' : static_cast<char>(c);
+  }
+  if (token.size() > kMax) out += "...";
+  return out + "'";
+}
+
+ReadError number_error(const std::string& path, std::size_t line, const Field& field,
+                       NumberStatus status, const std::string& what) {
+  std::string reason;
+  switch (status) {
+    case NumberStatus::kEmpty:
+      reason = what + " is empty";
+      break;
+    case NumberStatus::kNotFinite:
+      reason = what + " is not a finite number (" + quote(trim(field.text)) + ")";
+      break;
+    default:
+      reason =
+          "non-numeric text " + quote(trim(field.text)) + " where " + what + " should be a number";
+  }
+  return ReadError{path, at_line_column(line, field.column), reason};
+}
+
+}  // namespace holostep::io::text

@@ -1,0 +1,125 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "analysis/io/readers.h"
+#include "tests/support/shared_data.h"
+
+namespace holostep::io {
+namespace {
+
+std::string write_text(const std::string& name, const std::string& content) {
+  const std::string path = test::temp_dir("trc_reader") + "/" + name;
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+float min_y(const Trajectory& t) {
+  float lowest = std::numeric_limits<float>::infinity();
+  for (std::size_t f = 0; f < t.frames(); ++f) {
+    if (t.valid(f)) lowest = std::min(lowest, t.y(f));
+  }
+  return lowest;
+}
+
+TEST(TrcReader, OpenSimGaitMatchesSourceNotes) {
+  HOLOSTEP_SHARED_FILE(path, "opensim-core-gait/subject01_walk1.trc");
+  const auto r = read_trc(path);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  const Capture& c = r.value();
+  EXPECT_EQ(c.format, "trc");
+  EXPECT_DOUBLE_EQ(c.rate_hz, 60.0);
+  EXPECT_EQ(c.frames, 151u);
+  EXPECT_EQ(c.first_frame, 1);
+  EXPECT_NEAR(c.duration_s(), 2.5, 1e-12);
+  EXPECT_EQ(c.up, UpAxis::kY);
+  EXPECT_EQ(c.source_units, "mm");
+  ASSERT_EQ(c.markers.size(), 41u);
+  EXPECT_EQ(c.markers.front().label, "R.ASIS");
+  EXPECT_EQ(c.markers.back().label, "Top.Head");
+  EXPECT_TRUE(c.warnings.empty());
+  for (const char* name : {"R.Heel", "L.Heel", "R.Midfoot.Sup", "L.Midfoot.Lat", "R.Toe.Tip",
+                           "L.Toe.Tip", "R.Toe.Lat", "L.Toe.Med", "R.ASIS", "L.ASIS", "V.Sacral"}) {
+    const Trajectory* m = c.find_marker(name);
+    ASSERT_NE(m, nullptr) << name;
+    ASSERT_EQ(m->frames(), 151u) << name;
+    // The trailing tab on every row is not a missing marker: all samples are present.
+    for (std::size_t f = 0; f < m->frames(); ++f) ASSERT_TRUE(m->valid(f)) << name << " " << f;
+  }
+  // SOURCE.md: the lowest heel Y is 56-59 mm (the markers sit on the shoe), so mm became metres.
+  const float right = min_y(*c.find_marker("R.Heel"));
+  const float left = min_y(*c.find_marker("L.Heel"));
+  EXPECT_GT(right, 0.056f);
+  EXPECT_LT(right, 0.059f);
+  EXPECT_GT(left, 0.056f);
+  EXPECT_LT(left, 0.059f);
+  // Y is up: the head is far above the heels.
+  EXPECT_GT(min_y(*c.find_marker("Top.Head")), 1.5f);
+}
+
+TEST(TrcReader, ScalesUnitsAndTreatsEmptyFieldsAsMissing) {
+  const std::string body =
+      "Frame#\tTime\tA\t\t\tB\t\t\t\n"
+      "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\t\n"
+      "\n"
+      "7\t0.0\t1.5\t2\t-3\t\t\t\t\n"
+      "8\t0.5\t+4\t5e1\t6\t10\t\t30\t\n";
+  for (const auto& [units, scale] :
+       {std::pair<std::string, double>{"mm", 0.001}, {"cm", 0.01}, {"m", 1.0}}) {
+    const std::string path = write_text(
+        "units_" + units + ".trc",
+        "PathFileType\t4\t(X/Y/Z)\tx.trc\n"
+        "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\t"
+        "OrigNumFrames\n2\t2\t2\t2\t" +
+            units + "\t2\t7\t2\n" + body);
+    const auto r = read_trc(path);
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    const Capture& c = r.value();
+    EXPECT_EQ(c.source_units, units);
+    EXPECT_EQ(c.frames, 2u);
+    EXPECT_EQ(c.first_frame, 7);  // from the first Frame#, not assumed to be 1
+    EXPECT_DOUBLE_EQ(c.rate_hz, 2.0);
+    const Trajectory& a = c.markers[0];
+    const Trajectory& b = c.markers[1];
+    EXPECT_FLOAT_EQ(a.x(0), static_cast<float>(1.5 * scale));
+    EXPECT_FLOAT_EQ(a.z(0), static_cast<float>(-3 * scale));
+    EXPECT_FLOAT_EQ(a.x(1), static_cast<float>(4 * scale));
+    EXPECT_FLOAT_EQ(a.y(1), static_cast<float>(50 * scale));
+    EXPECT_FALSE(b.valid(0));  // all three empty
+    EXPECT_TRUE(std::isnan(b.y(0)) && std::isnan(b.z(0)));
+    EXPECT_FALSE(b.valid(1));  // one empty coordinate makes the whole sample missing
+    EXPECT_TRUE(std::isnan(b.z(1)));
+  }
+}
+
+TEST(TrcReader, MatchesHeaderFieldsByNameInAnyOrder) {
+  const std::string path =
+      write_text("v3.trc",
+                 "PathFileType\t3\t(X/Y/Z)\tv3.trc\n"
+                 "NumMarkers\tUnits\tNumFrames\tDataRate\n1\tmm\t1\t100\n"
+                 "Frame#\tTime\tHeel\n\t\tX1\tY1\tZ1\n1\t0\t1000\t2000\t3000\n");
+  const auto r = read_trc(path);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  EXPECT_DOUBLE_EQ(r->rate_hz, 100.0);
+  ASSERT_EQ(r->markers.size(), 1u);
+  EXPECT_FLOAT_EQ(r->markers[0].z(0), 3.0f);
+}
+
+TEST(TrcReader, WarnsWhenTimeColumnDisagreesWithRate) {
+  const std::string path = write_text(
+      "time.trc",
+      "PathFileType\t4\t(X/Y/Z)\tt.trc\n"
+      "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n10\t10\t3\t1\tm\n"
+      "Frame#\tTime\tP\n\t\tX1\tY1\tZ1\n1\t0\t0\t0\t0\n2\t0.1\t0\t0\t0\n3\t0.5\t0\t0\t0\n");
+  const auto r = read_trc(path);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  ASSERT_EQ(r->warnings.size(), 1u);
+  EXPECT_NE(r->warnings[0].find("line 8"), std::string::npos) << r->warnings[0];
+  EXPECT_NE(r->warnings[0].find("disagrees with DataRate"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace holostep::io
