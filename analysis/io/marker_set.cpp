@@ -1,0 +1,298 @@
+// Resolving a marker set against a capture's labels, and the automatic choice among presets.
+#include "analysis/io/marker_set.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace holostep::io {
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool ends_with_json(const std::string& s) {
+  return s.size() >= 5 && lower(s.substr(s.size() - 5)) == ".json";
+}
+
+std::size_t count_valid(const Trajectory& t) {
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < t.frames(); ++f) n += t.valid(f) ? 1 : 0;
+  return n;
+}
+
+// Everything up to and including the last ':' is a subject (Vicon "Matt:") or rig ("mixamorig:")
+// prefix.
+struct MarkerName {
+  std::string prefix;  // as written, e.g. "Matt:"
+  std::string key;     // lower-case label without the prefix
+  std::size_t valid_frames = 0;
+};
+
+std::vector<MarkerName> index_markers(const Capture& capture) {
+  std::vector<MarkerName> names;
+  names.reserve(capture.markers.size());
+  for (const auto& m : capture.markers) {
+    const auto colon = m.label.rfind(':');
+    MarkerName n;
+    n.prefix = colon == std::string::npos ? "" : m.label.substr(0, colon + 1);
+    n.key = lower(colon == std::string::npos ? m.label : m.label.substr(colon + 1));
+    n.valid_frames = count_valid(m);
+    names.push_back(std::move(n));
+  }
+  return names;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) {
+    if (!out.empty()) out += ", ";
+    out += s;
+  }
+  return out;
+}
+
+std::vector<std::string> all_labels(const std::vector<MarkerSlot>& slots) {
+  std::vector<std::string> out;
+  for (const auto& s : slots) out.insert(out.end(), s.labels.begin(), s.labels.end());
+  return out;
+}
+
+// One attempt: a set resolved with one prefix. `failure` is empty on success.
+struct Attempt {
+  MarkerMatch match;
+  std::string failure;
+  std::optional<ReadError> hard_error;  // require_all violations: not worth trying other prefixes
+};
+
+class Resolver {
+ public:
+  Resolver(const Capture& capture, const std::vector<MarkerName>& names, const MarkerSet& set,
+           std::string prefix)
+      : capture_(capture), names_(names), set_(set), prefix_(std::move(prefix)) {}
+
+  Attempt run() {
+    Attempt a;
+    a.match.preset = set_.name;
+    a.match.prefix = prefix_;
+    segment("left_foot", set_.left_foot, a.match.left_foot, a);
+    segment("right_foot", set_.right_foot, a.match.right_foot, a);
+    segment("pelvis", set_.pelvis, a.match.pelvis, a);
+    segment("head", set_.head, a.match.head, a);
+    if (a.hard_error) return a;
+    if (set_.include_end_sites) {
+      add_end_sites(a.match.left_foot);
+      add_end_sites(a.match.right_foot);
+      add_end_sites(a.match.head);
+    }
+    a.match.left_back = back_marker(a.match.left_foot, set_.left_back);
+    a.match.right_back = back_marker(a.match.right_foot, set_.right_back);
+    a.match.matched = a.match.left_foot.size() + a.match.right_foot.size() + a.match.pelvis.size() +
+                      a.match.head.size();
+    a.match.warnings = warnings_;
+
+    std::vector<std::string> problems;
+    check_count("left foot", a.match.left_foot, set_.left_foot, kMinFootMarkers, problems);
+    check_count("right foot", a.match.right_foot, set_.right_foot, kMinFootMarkers, problems);
+    check_count("pelvis", a.match.pelvis, set_.pelvis, kMinPelvisMarkers, problems);
+    if (!problems.empty()) a.failure = join(problems);
+    return a;
+  }
+
+ private:
+  // A label written with its own prefix ("Matt:LHEE") must match in full; a bare one matches
+  // the marker's label after this attempt's prefix.
+  bool matches(std::size_t i, const std::string& label) const {
+    const std::string l = lower(label);
+    if (l.find(':') != std::string::npos) return lower(names_[i].prefix) + names_[i].key == l;
+    return names_[i].prefix == prefix_ && names_[i].key == l;
+  }
+
+  // Index of the first marker matching `label`, preferring one with valid samples; -1 if none.
+  int find(const std::string& label) const {
+    int empty_one = -1;
+    for (std::size_t i = 0; i < names_.size(); ++i) {
+      if (!matches(i, label)) continue;
+      if (names_[i].valid_frames > 0) return static_cast<int>(i);
+      if (empty_one < 0) empty_one = static_cast<int>(i);
+    }
+    return empty_one;
+  }
+
+  bool used(int idx) const { return std::find(used_.begin(), used_.end(), idx) != used_.end(); }
+
+  void segment(const char* what, const std::vector<MarkerSlot>& slots, std::vector<int>& out,
+               Attempt& a) {
+    for (std::size_t s = 0; s < slots.size(); ++s) {
+      bool any_present = false;
+      for (const auto& label : slots[s].labels) {
+        const int idx = find(label);
+        if (idx < 0) continue;
+        any_present = true;
+        if (used(idx)) continue;
+        if (names_[idx].valid_frames == 0) {
+          warnings_.push_back("dropped " + capture_.markers[idx].label + ": valid in 0 of " +
+                              std::to_string(capture_.markers[idx].frames()) + " frames");
+          continue;
+        }
+        out.push_back(idx);
+        used_.push_back(idx);
+        break;
+      }
+      if (!any_present && set_.require_all && !a.hard_error) {
+        a.hard_error =
+            ReadError{set_.source, std::string(what) + "[" + std::to_string(s) + "]",
+                      "label '" + join(slots[s].labels) + "' is not in " + capture_.source_path};
+      }
+    }
+  }
+
+  // Skeleton captures: the end site under a foot or head joint is the toe tip or head top.
+  void add_end_sites(std::vector<int>& indices) {
+    if (!capture_.skeleton) return;
+    const Skeleton& sk = *capture_.skeleton;
+    const std::vector<int> joints = indices;
+    for (int idx : joints) {
+      const auto& name = capture_.markers[idx].label;
+      const auto j = std::find(sk.joint_names.begin(), sk.joint_names.end(), name);
+      if (j == sk.joint_names.end()) continue;
+      const int parent = static_cast<int>(j - sk.joint_names.begin());
+      for (std::size_t k = 0; k < sk.joints() && k < sk.parents.size(); ++k) {
+        if (sk.parents[k] != parent) continue;
+        const auto& child = sk.joint_names[k];
+        if (std::find(sk.end_sites.begin(), sk.end_sites.end(), child) == sk.end_sites.end()) {
+          continue;
+        }
+        for (std::size_t m = 0; m < capture_.markers.size(); ++m) {
+          const int mi = static_cast<int>(m);
+          if (capture_.markers[m].label == child && names_[m].valid_frames > 0 && !used(mi)) {
+            indices.push_back(mi);
+            used_.push_back(mi);
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  int back_marker(const std::vector<int>& foot, const std::vector<std::string>& back) const {
+    for (const auto& label : back) {
+      for (int idx : foot) {
+        if (matches(static_cast<std::size_t>(idx), label)) return idx;
+      }
+    }
+    return -1;
+  }
+
+  void check_count(const char* what, const std::vector<int>& got,
+                   const std::vector<MarkerSlot>& slots, std::size_t need,
+                   std::vector<std::string>& problems) const {
+    if (got.size() >= need) return;
+    std::string found = got.empty() ? "none" : join(marker_labels(capture_, got));
+    problems.push_back(std::string(what) + " has " + std::to_string(got.size()) +
+                       " usable marker(s) (" + found + "), needs " + std::to_string(need) +
+                       "; looked for " + prefix_ + "{" + join(all_labels(slots)) + "}");
+  }
+
+  const Capture& capture_;
+  const std::vector<MarkerName>& names_;
+  const MarkerSet& set_;
+  std::string prefix_;
+  std::vector<int> used_;
+  std::vector<std::string> warnings_;
+};
+
+std::vector<std::string> distinct_prefixes(const std::vector<MarkerName>& names) {
+  std::vector<std::string> out;
+  for (const auto& n : names) {
+    if (std::find(out.begin(), out.end(), n.prefix) == out.end()) out.push_back(n.prefix);
+  }
+  if (out.empty()) out.push_back("");
+  return out;
+}
+
+// The best prefix for one set: the successful attempt with the most markers, else the failed one
+// that came closest (its reason is the most useful to report).
+Attempt best_attempt(const Capture& capture, const std::vector<MarkerName>& names,
+                     const MarkerSet& set) {
+  std::optional<Attempt> best_ok, best_failed;
+  for (const auto& prefix : distinct_prefixes(names)) {
+    Attempt a = Resolver(capture, names, set, prefix).run();
+    if (a.hard_error) continue;
+    auto& slot = a.failure.empty() ? best_ok : best_failed;
+    if (!slot || a.match.matched > slot->match.matched) slot = std::move(a);
+  }
+  if (best_ok) return *best_ok;
+  if (best_failed) return *best_failed;
+  // Every prefix broke require_all: report it for the unprefixed labels (what the user wrote).
+  return Resolver(capture, names, set, "").run();
+}
+
+Result<MarkerMatch> finish(const Capture& capture, Attempt a) {
+  if (a.hard_error) return *a.hard_error;
+  if (!a.failure.empty()) {
+    return ReadError{capture.source_path, "", "marker set '" + a.match.preset + "': " + a.failure};
+  }
+  return std::move(a.match);
+}
+
+}  // namespace
+
+Result<MarkerMatch> apply_marker_set(const Capture& capture, const MarkerSet& set) {
+  const auto names = index_markers(capture);
+  return finish(capture, best_attempt(capture, names, set));
+}
+
+Result<MarkerMatch> match_marker_set(const Capture& capture,
+                                     const std::string& preset_or_json_path) {
+  if (preset_or_json_path.empty() || preset_or_json_path == "auto") {
+    const auto names = index_markers(capture);
+    std::optional<MarkerMatch> best;
+    std::vector<std::string> reasons;
+    for (const auto& preset : marker_presets()) {
+      Attempt a = best_attempt(capture, names, preset);
+      if (!a.failure.empty()) {
+        // Only presets that found something explain why they were not chosen.
+        if (a.match.matched > 0) reasons.push_back(preset.name + ": " + a.failure);
+        continue;
+      }
+      if (!best || a.match.matched > best->matched) best = std::move(a.match);
+    }
+    if (best) return *best;
+    std::string reason = "no marker-set preset fits the " + std::to_string(capture.markers.size()) +
+                         " marker labels";
+    if (!reasons.empty()) reason += " (" + join(reasons) + ")";
+    reason += "; pass --markers with a preset (" + marker_preset_names() + ") or a JSON file";
+    return ReadError{capture.source_path, "", reason};
+  }
+  if (ends_with_json(preset_or_json_path)) {
+    auto set = load_marker_set_json(preset_or_json_path);
+    if (!set) return set.error();
+    return apply_marker_set(capture, *set);
+  }
+  if (const MarkerSet* preset = find_marker_preset(preset_or_json_path)) {
+    return apply_marker_set(capture, *preset);
+  }
+  return ReadError{preset_or_json_path, "",
+                   "unknown marker set: expected auto, one of " + marker_preset_names() +
+                       ", or a path ending in .json"};
+}
+
+std::vector<std::string> marker_labels(const Capture& capture, const std::vector<int>& indices) {
+  std::vector<std::string> out;
+  out.reserve(indices.size());
+  for (int i : indices) {
+    if (i >= 0 && static_cast<std::size_t>(i) < capture.markers.size()) {
+      out.push_back(capture.markers[i].label);
+    }
+  }
+  return out;
+}
+
+}  // namespace holostep::io

@@ -1,0 +1,79 @@
+// Marker sets: which labels of a capture make up each foot, the pelvis and the head, so the stance
+// stages can work on any lab's layout. A preset names the labels of a known layout; matching finds
+// them in a capture (case-insensitive, after a subject prefix such as "Matt:").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/io/capture.h"
+#include "analysis/io/read_error.h"
+
+namespace holostep::io {
+
+// A foot needs two markers for a position and a heading on the ground (three give a rigid frame);
+// the pelvis is the mean of whichever of its markers are present, so one is enough.
+inline constexpr std::size_t kMinFootMarkers = 2;
+inline constexpr std::size_t kMinPelvisMarkers = 1;
+
+// One marker position in a set. Labels are alternatives in order of preference: the first one
+// present (and valid in at least one frame) fills the slot, so one preset covers naming variants
+// such as CMU's LeftAnkle and Mixamo's LeftFoot.
+struct MarkerSlot {
+  std::vector<std::string> labels;
+};
+
+struct MarkerSet {
+  std::string name;
+  std::vector<MarkerSlot> left_foot, right_foot, pelvis, head;
+  // Labels that sit at the back of each foot, in order of preference: heading runs from the back
+  // marker to the mean of the other foot markers.
+  std::vector<std::string> left_back, right_back;
+  // Skeleton presets: also take the end site below a matched foot or head joint (toe tip, head
+  // top).
+  bool include_end_sites = false;
+  // Sets the user wrote (JSON): every listed label must exist in the capture, since a missing one
+  // is more likely a typo than an absent marker.
+  bool require_all = false;
+  std::string source;  // file the set was loaded from; empty for presets
+};
+
+// A marker set resolved against one capture.
+struct MarkerMatch {
+  std::string preset;  // MarkerSet::name
+  // Indices into Capture::markers, in the set's slot order.
+  std::vector<int> left_foot, right_foot, pelvis, head;
+  int left_back = -1;  // index into Capture::markers of the back-of-foot marker, -1 if none
+  int right_back = -1;
+  std::string prefix;       // subject prefix that was stripped, e.g. "Matt:" (empty if none)
+  std::size_t matched = 0;  // markers found over all segments: the auto choice's score
+  std::vector<std::string> warnings;
+};
+
+// The built-in presets: phasespace-epfl, vicon-pig, opensim-gait2354, isb, bvh-skeleton.
+const std::vector<MarkerSet>& marker_presets();
+// nullptr when `name` is not a preset.
+const MarkerSet* find_marker_preset(const std::string& name);
+// "phasespace-epfl, vicon-pig, ..." for messages and --help.
+std::string marker_preset_names();
+
+// Marker-set JSON (schema holostep.markerset/1, see docs/formats.md). Errors name the file, the
+// place (line or key) and the reason.
+Result<MarkerSet> parse_marker_set_json(const std::string& text, const std::string& source_name);
+Result<MarkerSet> load_marker_set_json(const std::string& path);
+
+// Resolves one set against `capture`: fails when a foot has fewer than kMinFootMarkers markers or
+// the pelvis fewer than kMinPelvisMarkers, or (require_all) when a listed label is absent.
+// Markers valid in no frame are dropped with a warning.
+Result<MarkerMatch> apply_marker_set(const Capture& capture, const MarkerSet& set);
+
+// "auto": scores every preset and keeps the one that satisfies the minimum counts with the most
+// markers (ties go to the earlier preset). Otherwise a preset name, or a path to a marker-set JSON
+// file (recognised by a ".json" ending).
+Result<MarkerMatch> match_marker_set(const Capture& capture,
+                                     const std::string& preset_or_json_path = "auto");
+
+// Labels of `indices` in `capture.markers`, for reports.
+std::vector<std::string> marker_labels(const Capture& capture, const std::vector<int>& indices);
+
+}  // namespace holostep::io
