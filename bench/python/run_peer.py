@@ -1,0 +1,93 @@
+#!/usr/bin/python3
+"""Run the Python stance peer on C3D files: one DIR/<take>.peer.json per file.
+
+Usage: /usr/bin/python3 bench/python/run_peer.py FILE.c3d... --out DIR
+           [--body-height M] [--calibration A:B] [--repeat N] [--quiet]
+
+<take> is the file name without its extension. wall_time_s is the whole read -> stances of one
+run (the best of --repeat runs when N > 1; every run is kept in wall_times_s). A take that cannot
+be analysed gets a .peer.json with "error" and the exit code is 2 (after all files are done).
+"""
+
+import argparse
+import json
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import stance_peer  # noqa: E402
+
+SCHEMA = "holostep.peer/1"
+
+
+def take_name(path):
+    return os.path.splitext(os.path.basename(path))[0]
+
+
+def parse_calibration(text):
+    if text is None:
+        return None
+    a, _, b = text.partition(":")
+    try:
+        return int(a), int(b)
+    except ValueError:
+        raise SystemExit(f"--calibration: expected A:B (frames), got {text!r}")
+
+
+def run_one(path, body_height_m=None, calibration=None, repeat=1):
+    out = {"schema": SCHEMA, "source_path": os.path.abspath(path), "take": take_name(path)}
+    times = []
+    res = None
+    try:
+        for _ in range(max(1, repeat)):
+            t0 = time.perf_counter()
+            res = stance_peer.analyze_file(path, body_height_m, calibration)
+            times.append(time.perf_counter() - t0)
+    except (stance_peer.PeerError, OSError, ValueError) as e:
+        out["error"] = str(e)
+        out["wall_time_s"] = None
+        return out
+    res.pop("_signals", None)
+    out.update(res)
+    out["wall_time_s"] = min(times)
+    out["wall_times_s"] = times
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("files", nargs="+", metavar="FILE")
+    ap.add_argument("--out", required=True, metavar="DIR")
+    ap.add_argument("--body-height", type=float, default=None, metavar="M",
+                    help="body height in metres (default: 1.86 for the Phasespace layout, else the "
+                         "highest head marker at calibration, else pelvis height / 0.53)")
+    ap.add_argument("--calibration", default=None, metavar="A:B",
+                    help="calibration frames A..B inclusive instead of the first still window")
+    ap.add_argument("--repeat", type=int, default=1, metavar="N",
+                    help="analyse each file N times and report the best wall time")
+    ap.add_argument("--quiet", action="store_true")
+    args = ap.parse_args(argv)
+    os.makedirs(args.out, exist_ok=True)
+    calibration = parse_calibration(args.calibration)
+    failed = 0
+    for path in args.files:
+        out = run_one(path, args.body_height, calibration, args.repeat)
+        dest = os.path.join(args.out, out["take"] + ".peer.json")
+        tmp = dest + ".tmp"
+        with open(tmp, "w") as fh:
+            json.dump(out, fh, indent=1)
+            fh.write("\n")
+        os.replace(tmp, dest)
+        if "error" in out:
+            failed += 1
+            print(f"{path}: ERROR {out['error']}", file=sys.stderr)
+        elif not args.quiet:
+            print(f"{path}: {len(out['stances'])} stances, starting foot {out['starting_foot']}, "
+                  f"{out['step_count']} steps, body height {out['body_height_m']:.3f} m, "
+                  f"{1000 * out['wall_time_s']:.1f} ms")
+    return 2 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,640 @@
+#!/usr/bin/python3
+"""Independent numpy/SciPy reference implementation of HoloStep's stance analysis (docs/pipeline.md).
+
+It is a side-by-side correctness peer of the C++ `holostep analyze` (both must give the same stances)
+and the speed baseline. Written from docs/pipeline.md only, not from the C++ code. Debian's
+python3-numpy and python3-scipy, run with /usr/bin/python3. C3D files are read with the independent
+numpy reader tests/tools/c3d_numpy.py.
+
+Stages (one function each): match_marker_set -> fill_gaps -> find_calibration -> register_feet /
+register_pelvis -> lowpass -> criterion -> automaton -> micro_step_filter -> results.
+
+Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
+  R1  Frame counts from durations: n = floor(seconds * rate + 0.5) (round half up, like C++
+      std::round), at least 1. So at 120 Hz the stance confirmation 50/480 s is 13 frames, the swing
+      confirmation 6; at 100 Hz 10 and 5; at 60 Hz 6 and 3; at 480 Hz 50 and 25. The still window
+      0.25 s is 120 frames at 480 Hz, 25 at 100 Hz.
+  R2  Gap length = number of missing frames n; a gap is filled when n / rate <= max_gap_s (with a
+      1e-9 tolerance), i.e. n <= 120 frames at 480 Hz. The spline is one not-a-knot CubicSpline per
+      marker through ALL its valid samples (x = frame index), evaluated only in the fillable interior
+      gaps; leading / trailing gaps within the limit hold the first / last valid sample.
+  R3  Still window: per used foot and pelvis marker, speed[f] = |numpy.gradient(p, axis=0)| * rate
+      (3D, gap-filled markers; a frame where a marker is unusable is not still). The window is the
+      first run of W = R1(still_window_s) frames f..f+W-1 where every such marker has speed
+      < 0.05 m/s. Calibration frame = f; each foot's reference cloud = mean of its markers over the
+      W frames. Fallback (no window): per foot, the first frame where all its markers are valid in
+      the raw data; the cloud is that single frame. The take's calibration frame (pelvis, head) is
+      then the later of the two feet's frames. `--calibration A:B` = frames A..B inclusive.
+  R4  Back marker: Phasespace M003 (left) / M009 (right); Plug-in Gait xHEE, or xANK when xHEE was
+      dropped (valid in no frame, as in sub_labels.c3d). Back->front reference vector = back marker
+      -> mean of the other markers of the reference cloud. 2 usable markers: heading = direction
+      from the back marker to the other one; when the back marker is not one of the two, the one
+      lying further back along the reference back->front vector is taken as the back.
+      The "principal axis" case (a foot with no back marker) cannot occur with these two presets
+      and is not implemented.
+  R5  Kabsch as Eigen::umeyama without scaling: H = sum (ref_i - ref_mean)(cur_i - cur_mean)^T,
+      H = U S V^T, R = V diag(1, 1, d) U^T with d = -1 when det(U) det(V) < 0. The foot centre is
+      the centroid of the WHOLE reference cloud mapped by the fit; heading = yaw of R * v_ref.
+  R6  Heading 0 = circular mean of the two feet's reference back->front yaws (the reference clouds
+      themselves, i.e. the identity fit at calibration). Every heading is wrap(yaw - heading0) then
+      numpy.unwrap over time from frame 0.
+  R7  Pelvis: centre = mean of the usable pelvis markers; left->right vector = mean of the usable
+      left markers (M012 / LASI, LPSI) -> mean of the usable right ones (M013 / RASI, RPSI); SACR
+      counts in the centre only. front = up x (left->right), flipped for the whole take if at
+      calibration it points away from the feet's front. A frame without a usable left or right
+      marker uses the mean of the two foot headings. Pelvis frames with no usable marker hold the
+      nearest valid centre (warning). The pelvis does not enter the stances.
+  R8  Body height: --body-height; else 1.86 m for the Phasespace layout (the seed's normalisation
+      height); else the highest usable head marker (Phasespace M016..M018, Plug-in Gait LFHD, RFHD,
+      LBHD, RBHD) at the calibration frame; else pelvis centre height at calibration / 0.53
+      (= 1.86 x leg / (0.53 x 1.86)). The source is reported.
+  R9  Moving average: centred, width = nearest odd integer to smoothing_s * rate (5 at 480 Hz,
+      1 at <= 96 Hz... and at 100, 120 Hz), truncated at the ends (mean over the samples inside).
+  R10 Automaton: maximal runs of the candidate (C < 0.0002 = stance, else swing); a run at least as
+      long as its confirmation switches the state from its first frame; shorter runs extend the
+      previous state; frames before the first confirmed run are "unknown" (neither stance nor
+      swing). A stance = maximal run of stance state; end_frame is inclusive (the last stance
+      frame); start_s = start_frame / rate, end_s = end_frame / rate.
+  R11 Stance pose = mean over its frames of the low-passed foot centre (lab ground plane a, b, in
+      metres: x_m = a, y_m = b) and of the low-passed unwrapped heading (relative to heading 0).
+  R12 Micro-step filter, per foot in time order: compare each stance with the last kept one; if the
+      distance of their mean positions < 0.07 body heights and |heading difference| < 10 deg, the
+      kept one is extended to the new one's end (the swing in between becomes stance) and its mean
+      pose is recomputed over the whole extended frame range.
+  R13 Starting foot = foot of the first stance (after the filter) with the smallest end_frame among
+      the two feet's first stances (a foot without stances does not compete; equal ends -> none).
+      step_count = number of stances - 2 (as written, may be negative for a take with < 2 stances).
+  R14 A frame where a foot has fewer than 2 usable markers after gap filling makes the take fail
+      (PeerError naming the frame ranges); no partial result.
+  R15 Up axis from POINT:Y_SCREEN ("+Z"/"-Z" -> z, "+Y" -> y, "+X" -> x); absent -> z.
+"""
+
+import math
+import os
+import sys
+import time
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+from scipy.signal import butter, filtfilt
+
+_HERE = os.path.dirname(os.path.abspath(__file__))
+_TOOLS = os.path.normpath(os.path.join(_HERE, "..", "..", "tests", "tools"))
+if _TOOLS not in sys.path:
+    sys.path.insert(0, _TOOLS)
+
+# Every tunable once, with its unit in its name (mirrors analysis/stance/stance_settings.h).
+MAX_GAP_S = 0.25
+STILL_SPEED_MPS = 0.05
+STILL_WINDOW_S = 0.25
+LOWPASS_ORDER = 3
+LOWPASS_CUTOFF_HZ = 5.0
+ROTATION_WEIGHT_PER_RAD = 0.11
+CRITERION_REFERENCE_RATE_HZ = 480.0
+SMOOTHING_S = 5.0 / 480.0
+THRESHOLD_PER480 = 0.0002
+STANCE_CONFIRM_S = 50.0 / 480.0
+SWING_CONFIRM_S = 25.0 / 480.0
+MICRO_STEP_DIST_BH = 0.07
+MICRO_STEP_ANGLE_DEG = 10.0
+PHASESPACE_BODY_HEIGHT_M = 1.86
+LEG_FRACTION_OF_BODY = 0.53
+MIN_FOOT_MARKERS = 2
+FEET = ("left", "right")
+
+
+class PeerError(Exception):
+    """The take cannot be analysed (the message says why)."""
+
+
+def frames_for(seconds, rate_hz):
+    """R1: a duration in frames, round half up, at least 1."""
+    return max(1, int(math.floor(seconds * rate_hz + 0.5)))
+
+
+def ranges_text(frames):
+    """[3, 4, 5, 9] -> '3-5, 9'."""
+    frames = np.asarray(frames)
+    if frames.size == 0:
+        return ""
+    breaks = np.where(np.diff(frames) != 1)[0]
+    starts = np.r_[frames[0], frames[breaks + 1]]
+    ends = np.r_[frames[breaks], frames[-1]]
+    return ", ".join(f"{s}" if s == e else f"{s}-{e}" for s, e in zip(starts, ends))
+
+
+# ----------------------------------------------------------------------------------------------
+# Capture
+class Capture:
+    """What the pipeline needs from a capture: marker labels, positions in metres, rate, up axis."""
+
+    def __init__(self, labels, xyz_m, rate_hz, up="z", path=""):
+        self.labels = list(labels)
+        self.xyz = np.asarray(xyz_m, dtype=np.float64)  # frames x markers x 3, NaN = missing
+        self.rate_hz = float(rate_hz)
+        self.up = up
+        self.path = path
+
+    @property
+    def frames(self):
+        return self.xyz.shape[0]
+
+
+def load_c3d(path):
+    import c3d_numpy
+
+    c = c3d_numpy.read(path)
+    keep = [i for i, k in enumerate(c.point_kinds) if k == "marker"]
+    up = "z"
+    ys = c.params.get("POINT", {}).get("Y_SCREEN")
+    if ys is not None and ys.elem_type == -1:
+        s = ys.strings()[0].strip().upper()
+        if s[-1:] in ("X", "Y", "Z"):
+            up = s[-1].lower()
+    return Capture([c.point_labels[i] for i in keep], c.points_m[:, keep, :], c.rate_hz, up, path)
+
+
+# ----------------------------------------------------------------------------------------------
+# 1. Marker set
+class MarkerSet:
+    def __init__(self):
+        self.preset = ""
+        self.feet = {}  # foot -> {"idx": [capture marker indices], "back": position in idx or None}
+        self.pelvis = []  # capture marker indices
+        self.pelvis_left = []
+        self.pelvis_right = []
+        self.head = []
+        self.warnings = []
+
+
+PHASESPACE = {
+    "left": (["M000", "M001", "M002", "M003"], ["M003"]),
+    "right": (["M006", "M007", "M008", "M009"], ["M009"]),
+    "pelvis": ["M012", "M013"], "pelvis_left": ["M012"], "pelvis_right": ["M013"],
+    "head": ["M016", "M017", "M018"],
+}
+PLUG_IN_GAIT = {
+    "left": (["LHEE", "LTOE", "LANK"], ["LHEE", "LANK"]),
+    "right": (["RHEE", "RTOE", "RANK"], ["RHEE", "RANK"]),
+    "pelvis": ["LASI", "RASI", "LPSI", "RPSI", "SACR"],
+    "pelvis_left": ["LASI", "LPSI"], "pelvis_right": ["RASI", "RPSI"],
+    "head": ["LFHD", "RFHD", "LBHD", "RBHD"],
+}
+PRESETS = (("phasespace", PHASESPACE), ("plug-in-gait", PLUG_IN_GAIT))
+
+
+def match_marker_set(labels, valid_counts):
+    """Pick the preset whose feet match; 'Subject:' prefixes are stripped; dead markers dropped."""
+    plain = [lab.split(":")[-1].strip() for lab in labels]
+    where = {}
+    for i, lab in enumerate(plain):
+        where.setdefault(lab, i)
+    for name, preset in PRESETS:
+        if not all(any(m in where for m in preset[f][0]) for f in FEET):
+            continue
+        ms = MarkerSet()
+        ms.preset = name
+        dropped = []
+
+        def alive(names):
+            out = []
+            for m in names:
+                if m in where:
+                    if valid_counts[where[m]] > 0:
+                        out.append(where[m])
+                    else:
+                        dropped.append(labels[where[m]])
+            return out
+
+        for f in FEET:
+            names, back_pref = preset[f]
+            idx = alive(names)
+            back = None
+            for b in back_pref:
+                if b in where and where[b] in idx:
+                    back = idx.index(where[b])
+                    break
+            ms.feet[f] = {"idx": idx, "back": back}
+        ms.pelvis = alive(preset["pelvis"])
+        ms.pelvis_left = [i for i in ms.pelvis if plain[i] in preset["pelvis_left"]]
+        ms.pelvis_right = [i for i in ms.pelvis if plain[i] in preset["pelvis_right"]]
+        ms.head = alive(preset["head"])
+        if dropped:
+            ms.warnings.append("markers valid in no frame, dropped: " + ", ".join(sorted(set(dropped))))
+        for f in FEET:
+            if len(ms.feet[f]["idx"]) < MIN_FOOT_MARKERS:
+                raise PeerError(f"{name}: {f} foot has {len(ms.feet[f]['idx'])} live markers, needs 2")
+            if ms.feet[f]["back"] is None:
+                raise PeerError(f"{name}: {f} foot has no back marker (principal-axis case not implemented)")
+        if not ms.pelvis:
+            raise PeerError(f"{name}: no live pelvis marker")
+        return ms
+    raise PeerError("no marker-set preset matches the labels")
+
+
+# ----------------------------------------------------------------------------------------------
+# 2. Gap filling
+def fill_gaps(xyz, rate_hz, names=None, max_gap_s=MAX_GAP_S):
+    """xyz: frames x K x 3 (NaN = missing). Returns (filled copy, usable mask frames x K, warnings)."""
+    filled = xyz.copy()
+    valid = ~np.isnan(xyz[:, :, 0])
+    usable = valid.copy()
+    n_frames = xyz.shape[0]
+    limit = max_gap_s * rate_hz + 1e-9
+    warnings = []
+    for k in range(xyz.shape[1]):
+        v = valid[:, k]
+        if v.all() or not v.any():
+            continue
+        d = np.diff(np.r_[1, v.astype(np.int8), 1])
+        gap_starts = np.where(d == -1)[0]
+        gap_ends = np.where(d == 1)[0]  # exclusive
+        vi = np.flatnonzero(v)
+        spline = None
+        fills = []
+        for s, e in zip(gap_starts, gap_ends):
+            n = e - s
+            if n > limit:
+                continue
+            if s == 0:
+                filled[s:e, k] = xyz[e, k]
+            elif e == n_frames:
+                filled[s:e, k] = xyz[s - 1, k]
+            else:
+                if spline is None:
+                    spline = CubicSpline(vi.astype(np.float64), xyz[vi, k, :], axis=0,
+                                         bc_type="not-a-knot")
+                filled[s:e, k] = spline(np.arange(s, e, dtype=np.float64))
+            usable[s:e, k] = True
+            fills.append(f"{s}-{e - 1}")
+        if fills:
+            name = names[k] if names else f"#{k}"
+            warnings.append(f"{name}: gap filled in frames {', '.join(fills)}")
+    return filled, usable, warnings
+
+
+# ----------------------------------------------------------------------------------------------
+# 3. Calibration
+def find_still_window(points, usable, rate_hz):
+    """points: frames x K x 3 (feet and pelvis markers). First frame of the first still window."""
+    w = frames_for(STILL_WINDOW_S, rate_hz)
+    n = points.shape[0]
+    if n < 2 or n < w:
+        return None, w
+    speed = np.linalg.norm(np.gradient(points, axis=0), axis=2) * rate_hz
+    still = np.all(usable & (speed < STILL_SPEED_MPS), axis=1)
+    # first f with still[f : f + w] all true
+    c = np.r_[0, np.cumsum(still.astype(np.int64))]
+    ok = (c[w:] - c[:-w]) == w
+    hits = np.flatnonzero(ok)
+    return (int(hits[0]) if hits.size else None), w
+
+
+# ----------------------------------------------------------------------------------------------
+# 4. Registration
+def ground_axes(up):
+    """(a, b, up) right-handed: Z up -> (x, y); Y up -> (z, x); X up -> (y, z)."""
+    return {"z": (0, 1, 2), "y": (2, 0, 1), "x": (1, 2, 0)}[up]
+
+
+def wrap(angle):
+    return (angle + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def kabsch_batch(ref, cur):
+    """ref: K x 3, cur: F x K x 3 -> rotations F x 3 x 3, ref mean, cur means (F x 3)."""
+    ref_mean = ref.mean(axis=0)
+    cur_mean = cur.mean(axis=1)
+    p = ref - ref_mean
+    q = cur - cur_mean[:, None, :]
+    h = np.einsum("ki,fkj->fij", p, q)
+    u, _, vt = np.linalg.svd(h)
+    d = np.where(np.linalg.det(u) * np.linalg.det(vt) < 0, -1.0, 1.0)
+    v = np.swapaxes(vt, 1, 2)
+    v[:, :, 2] *= d[:, None]
+    rot = v @ np.swapaxes(u, 1, 2)
+    return rot, ref_mean, cur_mean
+
+
+def register_foot(points, usable, ref, back, axes):
+    """One foot. points: F x K x 3 (gap filled), usable: F x K, ref: K x 3 reference cloud.
+    Returns centre (F x 2, metres, ground a, b) and lab yaw (F,)."""
+    ia, ib, _ = axes
+    n_frames, k = usable.shape
+    others = [j for j in range(k) if j != back]
+    v_ref = ref[others].mean(axis=0) - ref[back]
+    c_ref = ref.mean(axis=0)
+    proj = (ref - ref[back]) @ v_ref  # position along the back->front axis
+    centre = np.full((n_frames, 3), np.nan)
+    vec = np.full((n_frames, 3), np.nan)
+    patterns, inverse = np.unique(usable, axis=0, return_inverse=True)
+    inverse = inverse.reshape(-1)
+    for p_i, pattern in enumerate(patterns):
+        rows = np.flatnonzero(inverse == p_i)
+        sel = np.flatnonzero(pattern)
+        if sel.size >= 3:
+            rot, ref_mean, cur_mean = kabsch_batch(ref[sel], points[np.ix_(rows, sel)])
+            centre[rows] = np.einsum("fij,j->fi", rot, c_ref - ref_mean) + cur_mean
+            vec[rows] = np.einsum("fij,j->fi", rot, v_ref)
+        elif sel.size == 2:
+            pts = points[np.ix_(rows, sel)]
+            centre[rows] = pts.mean(axis=1)
+            if back in sel:
+                b_pos = list(sel).index(back)
+            else:
+                b_pos = int(np.argmin(proj[sel]))
+            vec[rows] = pts[:, 1 - b_pos] - pts[:, b_pos]
+        # fewer than 2: rejected before registration (R14)
+    yaw = np.arctan2(vec[:, ib], vec[:, ia])
+    return centre[:, [ia, ib]], yaw
+
+
+def reference_yaw(ref, back, axes):
+    ia, ib, _ = axes
+    others = [j for j in range(ref.shape[0]) if j != back]
+    v = ref[others].mean(axis=0) - ref[back]
+    return float(np.arctan2(v[ib], v[ia]))
+
+
+def mean_of_usable(points, usable):
+    """points F x K x 3, usable F x K -> F x 3 mean over usable markers (NaN where none)."""
+    w = usable.astype(np.float64)
+    cnt = w.sum(axis=1)
+    s = np.einsum("fk,fkj->fj", w, np.where(usable[:, :, None], points, 0.0))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return s / cnt[:, None]
+
+
+# ----------------------------------------------------------------------------------------------
+# 5-8. Signals
+def lowpass(x, rate_hz):
+    b, a = butter(LOWPASS_ORDER, LOWPASS_CUTOFF_HZ / (rate_hz / 2.0))
+    return filtfilt(b, a, x, axis=0)  # padtype odd, padlen 3 * max(len(a), len(b)) = 12
+
+
+def moving_average(x, width):
+    """Centred, truncated at the ends (R9)."""
+    if width <= 1:
+        return x.copy()
+    half = width // 2
+    n = x.shape[0]
+    c = np.r_[0.0, np.cumsum(x)]
+    lo = np.clip(np.arange(n) - half, 0, n)
+    hi = np.clip(np.arange(n) + half + 1, 0, n)
+    return (c[hi] - c[lo]) / (hi - lo)
+
+
+def smoothing_width(rate_hz):
+    """Nearest odd integer to smoothing_s * rate, at least 1 (R9)."""
+    return max(1, 2 * int(math.floor((SMOOTHING_S * rate_hz - 1.0) / 2.0 + 0.5)) + 1)
+
+
+def criterion(centre_f, heading_f, rate_hz, body_height_m):
+    """Per foot filtered centre (F x 2, metres) and heading (F,) -> V (F,) before smoothing."""
+    v = np.gradient(centre_f, axis=0) * rate_hz / body_height_m
+    omega = np.gradient(heading_f) * rate_hz
+    return (np.abs(v[:, 0]) + np.abs(v[:, 1]) + ROTATION_WEIGHT_PER_RAD * np.abs(omega)) \
+        / CRITERION_REFERENCE_RATE_HZ
+
+
+UNKNOWN, STANCE, SWING = 0, 1, 2
+
+
+def automaton(c, rate_hz, threshold=THRESHOLD_PER480):
+    """c: criterion per frame -> state per frame (0 unknown, 1 stance, 2 swing) (R10)."""
+    n = c.shape[0]
+    cand = np.where(c < threshold, STANCE, SWING)
+    confirm = {STANCE: frames_for(STANCE_CONFIRM_S, rate_hz),
+               SWING: frames_for(SWING_CONFIRM_S, rate_hz)}
+    change = np.flatnonzero(np.diff(cand)) + 1
+    starts = np.r_[0, change]
+    ends = np.r_[change, n]
+    state = np.empty(n, dtype=np.int8)
+    current = UNKNOWN
+    for s, e in zip(starts, ends):
+        kind = int(cand[s])
+        if e - s >= confirm[kind]:
+            current = kind
+        state[s:e] = current
+    return state
+
+
+def stance_runs(state):
+    is_st = (state == STANCE).astype(np.int8)
+    d = np.diff(np.r_[0, is_st, 0])
+    return list(zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1) - 1))  # inclusive ends
+
+
+def stance_pose(centre_f, heading_f, s, e):
+    return centre_f[s:e + 1].mean(axis=0), float(heading_f[s:e + 1].mean())
+
+
+def micro_step_filter(runs, centre_f, heading_f, body_height_m):
+    """R12. runs: [(start, end_inclusive)] of one foot in time order."""
+    kept = []
+    for s, e in runs:
+        pos, head = stance_pose(centre_f, heading_f, s, e)
+        if kept:
+            ks, ke, kpos, khead = kept[-1]
+            if (np.hypot(*(pos - kpos)) < MICRO_STEP_DIST_BH * body_height_m
+                    and abs(head - khead) < math.radians(MICRO_STEP_ANGLE_DEG)):
+                npos, nhead = stance_pose(centre_f, heading_f, ks, e)
+                kept[-1] = (ks, e, npos, nhead)
+                continue
+        kept.append((s, e, pos, head))
+    return kept
+
+
+# ----------------------------------------------------------------------------------------------
+# The whole take
+def analyze(cap, body_height_m=None, calibration=None):
+    """Capture -> result dict (stances, starting_foot, step_count, body height, ...)."""
+    t0 = time.perf_counter()
+    rate = cap.rate_hz
+    n = cap.frames
+    if n <= 3 * (LOWPASS_ORDER + 1):
+        raise PeerError(f"{n} frames: too short for the low-pass filter")
+    warnings = []
+    valid_counts = (~np.isnan(cap.xyz[:, :, 0])).sum(axis=0)
+    ms = match_marker_set(cap.labels, valid_counts)
+    warnings += ms.warnings
+    axes = ground_axes(cap.up)
+    ia, ib, iu = axes
+
+    # 2. gap fill the used markers
+    used = sorted(set(ms.feet["left"]["idx"] + ms.feet["right"]["idx"] + ms.pelvis + ms.head))
+    col = {m: j for j, m in enumerate(used)}
+    raw = cap.xyz[:, used, :]
+    filled, usable, gap_warn = fill_gaps(raw, rate, [cap.labels[m] for m in used])
+    warnings += gap_warn
+    raw_valid = ~np.isnan(raw[:, :, 0])
+
+    def cols(idx):
+        return [col[m] for m in idx]
+
+    for f in FEET:
+        c = cols(ms.feet[f]["idx"])
+        bad = np.flatnonzero(usable[:, c].sum(axis=1) < MIN_FOOT_MARKERS)
+        if bad.size:
+            raise PeerError(f"{f} foot has fewer than {MIN_FOOT_MARKERS} usable markers in frames "
+                            f"{ranges_text(bad)}")
+
+    # 3. calibration
+    refs = {}
+    calib = {}
+    if calibration is not None:
+        a, b = calibration
+        if not (0 <= a <= b < n):
+            raise PeerError(f"calibration range {a}:{b} outside 0:{n - 1}")
+        for f in FEET:
+            c = cols(ms.feet[f]["idx"])
+            if not usable[a:b + 1, c].all():
+                raise PeerError(f"{f} foot markers not usable throughout calibration {a}:{b}")
+            refs[f] = filled[a:b + 1, c].mean(axis=0)
+        calib = {"source": "user", "frame": a, "frames": [a, b]}
+    else:
+        still_cols = cols(ms.feet["left"]["idx"] + ms.feet["right"]["idx"] + ms.pelvis)
+        f0, w = find_still_window(filled[:, still_cols], usable[:, still_cols], rate)
+        if f0 is not None:
+            for f in FEET:
+                refs[f] = filled[f0:f0 + w, cols(ms.feet[f]["idx"])].mean(axis=0)
+            calib = {"source": "still window", "frame": f0, "frames": [f0, f0 + w - 1]}
+        else:
+            per_foot = {}
+            for f in FEET:
+                c = cols(ms.feet[f]["idx"])
+                ok = np.flatnonzero(raw_valid[:, c].all(axis=1))
+                if not ok.size:
+                    raise PeerError(f"no still window and no frame with all {f} foot markers valid")
+                per_foot[f] = int(ok[0])
+                refs[f] = raw[per_foot[f], c]
+            frame = max(per_foot.values())
+            calib = {"source": "first valid frame per foot", "frame": frame,
+                     "per_foot": per_foot}
+            warnings.append(f"no still window of {STILL_WINDOW_S} s: calibration falls back to the "
+                            f"first frame with all markers of each foot valid (left {per_foot['left']},"
+                            f" right {per_foot['right']})")
+    cf = calib["frame"]
+
+    # body height (R8)
+    if body_height_m is not None:
+        bh, bh_src = float(body_height_m), "--body-height"
+    elif ms.preset == "phasespace":
+        bh, bh_src = PHASESPACE_BODY_HEIGHT_M, "phasespace layout default (seed normalisation height)"
+    else:
+        bh = None
+        hc = cols(ms.head)
+        if hc:
+            ok = [j for j in hc if usable[cf, j]]
+            if ok:
+                bh, bh_src = float(filled[cf, ok, iu].max()), "highest head marker at calibration"
+        if bh is None:
+            pc = cols(ms.pelvis)
+            ok = [j for j in pc if usable[cf, j]]
+            if not ok:
+                raise PeerError("body height: no head marker and no pelvis marker at calibration")
+            leg = float(filled[cf, ok, iu].mean())
+            bh = PHASESPACE_BODY_HEIGHT_M * (leg / (LEG_FRACTION_OF_BODY * PHASESPACE_BODY_HEIGHT_M))
+            bh_src = "pelvis height at calibration / 0.53"
+    if not bh > 0:
+        raise PeerError(f"body height {bh} m is not positive")
+
+    # 4. registration
+    yaw0 = {f: reference_yaw(refs[f], ms.feet[f]["back"], axes) for f in FEET}
+    heading0 = math.atan2(math.sin(yaw0["left"]) + math.sin(yaw0["right"]),
+                          math.cos(yaw0["left"]) + math.cos(yaw0["right"]))
+    centre, heading = {}, {}
+    for f in FEET:
+        c = cols(ms.feet[f]["idx"])
+        cen, yaw = register_foot(filled[:, c], usable[:, c], refs[f], ms.feet[f]["back"], axes)
+        centre[f] = cen
+        heading[f] = np.unwrap(wrap(yaw - heading0))
+    pc = cols(ms.pelvis)
+    p_centre = mean_of_usable(filled[:, pc], usable[:, pc])[:, [ia, ib]]
+    missing = np.isnan(p_centre[:, 0])
+    if missing.all():
+        raise PeerError("pelvis has no usable marker in any frame")
+    if missing.any():
+        warnings.append(f"pelvis: no usable marker in frames {ranges_text(np.flatnonzero(missing))},"
+                        " nearest centre held")
+        good = np.flatnonzero(~missing)
+        near = good[np.clip(np.searchsorted(good, np.arange(n)), 0, good.size - 1)]
+        prev = good[np.clip(np.searchsorted(good, np.arange(n)) - 1, 0, good.size - 1)]
+        pick = np.where(np.abs(prev - np.arange(n)) <= np.abs(near - np.arange(n)), prev, near)
+        p_centre = p_centre[pick]
+    foot_mean_heading = 0.5 * (heading["left"] + heading["right"])
+    lc, rc = cols(ms.pelvis_left), cols(ms.pelvis_right)
+    p_heading = foot_mean_heading.copy()
+    if lc and rc:
+        left = mean_of_usable(filled[:, lc], usable[:, lc])
+        right = mean_of_usable(filled[:, rc], usable[:, rc])
+        lr = right - left
+        fa, fb = -lr[:, ib], lr[:, ia]  # up x (left->right) in the (a, b) plane
+        ok = ~np.isnan(fa)
+        if ok.any():
+            yaw_p = wrap(np.arctan2(fb, fa) - heading0)
+            ref_f = cf if ok[cf] else int(np.flatnonzero(ok)[0])
+            if math.cos(yaw_p[ref_f] - foot_mean_heading[ref_f]) < 0:
+                yaw_p = wrap(yaw_p + np.pi)
+            yaw_p = np.where(ok, yaw_p, wrap(foot_mean_heading))
+            p_heading = np.unwrap(yaw_p)
+
+    # 5. low-pass
+    cen_f = {f: lowpass(centre[f], rate) for f in FEET}
+    head_f = {f: lowpass(heading[f], rate) for f in FEET}
+    p_centre_f = lowpass(p_centre, rate)
+    p_heading_f = lowpass(p_heading, rate)
+
+    # 6. criterion
+    width = smoothing_width(rate)
+    v = {f: moving_average(criterion(cen_f[f], head_f[f], rate, bh), width) for f in FEET}
+    crit = {"right": v["right"] - v["left"] / 2.0, "left": v["left"] - v["right"] / 2.0}
+
+    # 7-8. automaton, micro-step filter
+    kept = {}
+    raw_counts = {}
+    for f in FEET:
+        runs = stance_runs(automaton(crit[f], rate))
+        raw_counts[f] = len(runs)
+        kept[f] = micro_step_filter(runs, cen_f[f], head_f[f], bh)
+
+    # 9. results
+    stances = []
+    for f in FEET:
+        for s, e, pos, head in kept[f]:
+            stances.append({"foot": f, "start_s": s / rate, "end_s": e / rate,
+                            "start_frame": int(s), "end_frame": int(e),
+                            "x_m": float(pos[0]), "y_m": float(pos[1]), "heading_rad": head})
+    stances.sort(key=lambda st: (st["start_frame"], st["foot"]))
+    firsts = {f: kept[f][0][1] for f in FEET if kept[f]}
+    if not firsts:
+        starting = None
+    elif len(firsts) == 1:
+        starting = next(iter(firsts))
+    elif firsts["left"] == firsts["right"]:
+        starting = None
+    else:
+        starting = min(firsts, key=firsts.get)
+    elapsed = time.perf_counter() - t0
+    return {
+        "rate_hz": rate, "frames": n, "up": cap.up, "preset": ms.preset,
+        "body_height_m": bh, "body_height_source": bh_src,
+        "calibration": calib, "heading0_lab_rad": heading0,
+        "stances": stances, "starting_foot": starting, "step_count": len(stances) - 2,
+        "stances_before_micro_step_filter": raw_counts,
+        "pelvis_initial": {"x_m": float(p_centre_f[0, 0]), "y_m": float(p_centre_f[0, 1]),
+                           "heading_rad": float(p_heading_f[0])},
+        "warnings": warnings, "analysis_s": elapsed,
+        "_signals": {"centre": cen_f, "heading": head_f, "criterion": crit},
+    }
+
+
+def analyze_file(path, body_height_m=None, calibration=None):
+    """Read + analyze, timing the whole (read -> stances)."""
+    t0 = time.perf_counter()
+    cap = load_c3d(path)
+    t_read = time.perf_counter() - t0
+    res = analyze(cap, body_height_m, calibration)
+    res["read_s"] = t_read
+    res["wall_time_s"] = time.perf_counter() - t0
+    return res
