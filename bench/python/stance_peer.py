@@ -184,8 +184,9 @@ PRESETS = (("phasespace", PHASESPACE), ("plug-in-gait", PLUG_IN_GAIT))
 
 
 def match_marker_set(labels, valid_counts):
-    """Pick the preset whose feet match; 'Subject:' prefixes are stripped; dead markers dropped."""
-    plain = [lab.split(":")[-1].strip() for lab in labels]
+    """Pick the preset whose feet match; 'Subject:' prefixes are stripped and labels compared
+    case-insensitively; markers valid in no frame are dropped with a warning."""
+    plain = [lab.split(":")[-1].strip().upper() for lab in labels]
     where = {}
     for i, lab in enumerate(plain):
         where.setdefault(lab, i)

@@ -1,0 +1,199 @@
+#!/usr/bin/python3
+"""Side by side: the Python stance peer and `holostep analyze` on the same files.
+
+Usage: /usr/bin/python3 bench/python/compare_with_holostep.py FILE... [--out DIR]
+           [--holostep build/bin/holostep] [--holostep-arg ARG]... [--repeat N]
+           [--tolerance-frames 2] [--body-height M] [--json REPORT.json]
+
+For each file: the peer writes DIR/peer/<take>.peer.json (in-process, read -> stances, best of N
+runs); `holostep analyze FILE --out DIR/holostep` (one process per file and run, best of N) writes
+DIR/holostep/<take>.take.json (schema holostep.take/1). The stances of each foot are paired in time
+order and compared in frames (C++ seconds x rate_hz, rounded). Reported per file: stance counts,
+max |delta start| and |delta end| in frames (and the mean signed end delta, which shows an end
+convention offset), starting foot, step count, both timings and the speed ratio peer / HoloStep.
+
+Exit status: 0 when every file agrees (same stance count per foot, same starting foot and step
+count, every paired |delta| <= tolerance frames; or both sides refuse the take), 1 when any file
+disagrees, 3 when holostep cannot be run at all.
+"""
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import run_peer  # noqa: E402
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+
+
+def run_holostep(exe, path, out_dir, extra, repeat):
+    """Returns (take dict or None, best process wall time s, error text or None)."""
+    take = run_peer.take_name(path)
+    dest = os.path.join(out_dir, take + ".take.json")
+    best = None
+    err = None
+    for _ in range(max(1, repeat)):
+        if os.path.exists(dest):
+            os.remove(dest)
+        cmd = [exe, "analyze", path, "--out", out_dir] + list(extra)
+        t0 = time.perf_counter()
+        proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        dt = time.perf_counter() - t0
+        best = dt if best is None else min(best, dt)
+        if proc.returncode != 0 or not os.path.exists(dest):
+            err = (f"exit {proc.returncode}: " + (proc.stderr.strip() or proc.stdout.strip())[-400:])
+            break
+    data = None
+    if os.path.exists(dest):
+        with open(dest) as fh:
+            data = json.load(fh)
+        if data.get("error"):
+            err = err or str(data["error"])
+    return data, best, err
+
+
+def internal_time_s(take):
+    """A timing the C++ side may record in its take.json (seconds), if any."""
+    for key in ("wall_time_s", "analysis_s", "elapsed_s"):
+        if isinstance(take.get(key), (int, float)):
+            return float(take[key])
+    for key in ("timing", "timings"):
+        t = take.get(key)
+        if isinstance(t, dict):
+            for k in ("total_s", "wall_time_s", "analyze_s"):
+                if isinstance(t.get(k), (int, float)):
+                    return float(t[k])
+            for k in ("total_ms", "wall_time_ms", "analyze_ms"):
+                if isinstance(t.get(k), (int, float)):
+                    return float(t[k]) / 1000.0
+    return None
+
+
+def by_foot(stances, rate, from_seconds):
+    out = {"left": [], "right": []}
+    for st in stances:
+        foot = str(st.get("foot", "")).lower()
+        if foot not in out:
+            continue
+        if from_seconds:
+            s, e = round(st["start_s"] * rate), round(st["end_s"] * rate)
+        else:
+            s, e = st["start_frame"], st["end_frame"]
+        out[foot].append((int(s), int(e)))
+    for f in out:
+        out[f].sort()
+    return out
+
+
+def compare(peer, take, tol):
+    """-> dict with the per-file comparison; 'agree' bool."""
+    rate = float(take.get("rate_hz") or peer["rate_hz"])
+    p = by_foot(peer["stances"], rate, False)
+    c = by_foot(take.get("stances", []), rate, True)
+    res = {"rate_hz": rate, "frames_peer": peer["frames"], "frames_holostep": take.get("frames"),
+           "count_peer": {f: len(p[f]) for f in p}, "count_holostep": {f: len(c[f]) for f in c}}
+    ds, de, signed_end = [], [], []
+    for f in ("left", "right"):
+        for (ps, pe), (cs, ce) in zip(p[f], c[f]):
+            ds.append(abs(ps - cs))
+            de.append(abs(pe - ce))
+            signed_end.append(ce - pe)
+    res["max_dstart_frames"] = max(ds) if ds else None
+    res["max_dend_frames"] = max(de) if de else None
+    res["mean_signed_dend_frames"] = (sum(signed_end) / len(signed_end)) if signed_end else None
+    res["same_count"] = all(len(p[f]) == len(c[f]) for f in p)
+    res["starting_foot"] = [peer.get("starting_foot"), take.get("starting_foot")]
+    res["step_count"] = [peer.get("step_count"), take.get("step_count")]
+    res["body_height_m"] = [peer.get("body_height_m"), take.get("body_height_m")]
+    same_start = (str(peer.get("starting_foot")).lower() == str(take.get("starting_foot")).lower())
+    res["agree"] = bool(res["same_count"] and same_start
+                        and peer.get("step_count") == take.get("step_count")
+                        and all(d <= tol for d in ds + de))
+    return res
+
+
+def fmt_ms(s):
+    return "-" if s is None else f"{1000 * s:.2f}"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("files", nargs="+", metavar="FILE")
+    ap.add_argument("--out", default="/tmp/holostep-compare", metavar="DIR")
+    ap.add_argument("--holostep", default=os.path.join(ROOT, "build", "bin", "holostep"))
+    ap.add_argument("--holostep-arg", action="append", default=[], metavar="ARG",
+                    help="extra argument for `holostep analyze` (repeatable)")
+    ap.add_argument("--repeat", type=int, default=3, metavar="N")
+    ap.add_argument("--tolerance-frames", type=int, default=2)
+    ap.add_argument("--body-height", type=float, default=None,
+                    help="given to both sides (the C++ side as --body-height)")
+    ap.add_argument("--json", default=None, metavar="REPORT.json")
+    args = ap.parse_args(argv)
+
+    if not (os.path.isfile(args.holostep) and os.access(args.holostep, os.X_OK)):
+        print(f"holostep not found or not executable: {args.holostep}", file=sys.stderr)
+        return 3
+    peer_dir = os.path.join(args.out, "peer")
+    cpp_dir = os.path.join(args.out, "holostep")
+    os.makedirs(peer_dir, exist_ok=True)
+    os.makedirs(cpp_dir, exist_ok=True)
+    extra = list(args.holostep_arg)
+    if args.body_height is not None:
+        extra += ["--body-height", str(args.body_height)]
+
+    report = []
+    disagree = 0
+    head = (f"{'take':<28} {'n peer L/R':>10} {'n C++ L/R':>10} {'max|ds|':>7} {'max|de|':>7} "
+            f"{'de mean':>7} {'start':>11} {'steps':>6} {'peer ms':>8} {'C++ ms':>8} {'ratio':>7}  verdict")
+    print(head)
+    for path in args.files:
+        name = run_peer.take_name(path)
+        peer = run_peer.run_one(path, args.body_height, None, args.repeat)
+        with open(os.path.join(peer_dir, name + ".peer.json"), "w") as fh:
+            json.dump(peer, fh, indent=1)
+        take, cpp_s, cpp_err = run_holostep(args.holostep, path, cpp_dir, extra, args.repeat)
+        row = {"file": path, "take": name, "peer_s": peer.get("wall_time_s"),
+               "holostep_process_s": cpp_s,
+               "holostep_internal_s": internal_time_s(take) if take else None}
+        if "error" in peer or cpp_err:
+            row["peer_error"] = peer.get("error")
+            row["holostep_error"] = cpp_err
+            row["agree"] = bool(peer.get("error") and cpp_err)  # both refuse the take
+            verdict = "both refuse" if row["agree"] else "DISAGREE (one side failed)"
+            print(f"{name:<28} peer: {peer.get('error') or 'ok'} | holostep: {cpp_err or 'ok'}  {verdict}")
+        else:
+            row.update(compare(peer, take, args.tolerance_frames))
+            ref_s = row["holostep_internal_s"] or cpp_s
+            row["speed_ratio"] = (peer["wall_time_s"] / cpp_s) if cpp_s else None
+            row["speed_ratio_internal"] = (peer["wall_time_s"] / row["holostep_internal_s"]
+                                           if row["holostep_internal_s"] else None)
+            cp, cc = row["count_peer"], row["count_holostep"]
+            ratio = row["speed_ratio"]
+            print(f"{name:<28} {cp['left']:>4}/{cp['right']:<5} {cc['left']:>4}/{cc['right']:<5} "
+                  f"{str(row['max_dstart_frames']):>7} {str(row['max_dend_frames']):>7} "
+                  f"{(row['mean_signed_dend_frames'] or 0):>7.2f} "
+                  f"{str(row['starting_foot'][0])[:5]:>5}/{str(row['starting_foot'][1])[:5]:<5} "
+                  f"{row['step_count'][0]!s:>2}/{row['step_count'][1]!s:<3} "
+                  f"{fmt_ms(peer['wall_time_s']):>8} {fmt_ms(ref_s):>8} "
+                  f"{(ratio or 0):>6.1f}x  {'ok' if row['agree'] else 'DISAGREE'}")
+        if not row["agree"]:
+            disagree += 1
+        report.append(row)
+    ratios = sorted(r["speed_ratio"] for r in report if r.get("speed_ratio"))
+    if ratios:
+        print(f"speed ratio peer/HoloStep (process wall time): min {ratios[0]:.1f}x, "
+              f"median {ratios[len(ratios) // 2]:.1f}x, max {ratios[-1]:.1f}x")
+    print(f"{len(report) - disagree} of {len(report)} files agree within "
+          f"{args.tolerance_frames} frames")
+    if args.json:
+        with open(args.json, "w") as fh:
+            json.dump({"tolerance_frames": args.tolerance_frames, "files": report}, fh, indent=1)
+    return 1 if disagree else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
