@@ -1,0 +1,154 @@
+// read_c3d: header → parameters → layout → points, analog, events, plates, decoded straight from
+// a read-only mapping of the file.
+#include <algorithm>
+#include <cctype>
+#include <map>
+
+#include "analysis/io/c3d_analog.h"
+#include "analysis/io/c3d_byte_order.h"
+#include "analysis/io/c3d_events.h"
+#include "analysis/io/c3d_force_plates.h"
+#include "analysis/io/c3d_header.h"
+#include "analysis/io/c3d_layout.h"
+#include "analysis/io/c3d_parameters.h"
+#include "analysis/io/c3d_points.h"
+#include "analysis/io/mapped_file.h"
+#include "analysis/io/readers.h"
+
+namespace holostep::io {
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Metres per POINT:UNITS unit; unknown units are read as mm with a warning.
+float metres_per_unit(const std::string& units, std::vector<std::string>& warnings) {
+  const std::string u = lower(units);
+  if (u == "mm" || u.empty()) return 0.001f;
+  if (u == "cm") return 0.01f;
+  if (u == "dm") return 0.1f;
+  if (u == "m") return 1.0f;
+  warnings.push_back("unknown POINT:UNITS '" + units + "'; read as mm");
+  return 0.001f;
+}
+
+UpAxis up_axis(const c3d::Parameters& params) {
+  const auto y_screen = params.strings("POINT", "Y_SCREEN");
+  if (!y_screen.empty()) {
+    const std::string s = lower(y_screen.front());
+    if (s.find('x') != std::string::npos) return UpAxis::kX;
+    if (s.find('y') != std::string::npos) return UpAxis::kY;
+  }
+  return UpAxis::kZ;
+}
+
+// Kind of each label listed in POINT:ANGLES, FORCES, ...: those points are model outputs, not
+// positions. A prefixed label (`Matt:LHipAngles`) also matches its unprefixed entry.
+std::map<std::string, std::string> computed_kinds(const c3d::Parameters& params) {
+  static const std::pair<const char*, const char*> kLists[] = {
+      {"ANGLES", "angle"}, {"FORCES", "force"},   {"MOMENTS", "moment"},
+      {"POWERS", "power"}, {"SCALARS", "scalar"}, {"REACTIONS", "reaction"}};
+  std::map<std::string, std::string> kinds;
+  for (const auto& [param, kind] : kLists) {
+    for (const auto& label : params.string_series("POINT", param)) {
+      if (!label.empty()) kinds.emplace(label, kind);
+    }
+  }
+  return kinds;
+}
+
+const std::string* find_kind(const std::map<std::string, std::string>& kinds,
+                             const std::string& label) {
+  auto it = kinds.find(label);
+  if (it == kinds.end()) {
+    const auto colon = label.rfind(':');
+    if (colon != std::string::npos) it = kinds.find(label.substr(colon + 1));
+  }
+  return it == kinds.end() ? nullptr : &it->second;
+}
+
+// Files written after a block of zeros (seen in the wild) still read: skip whole leading zero
+// bytes when the header follows them.
+std::size_t leading_padding(const std::uint8_t* p, std::size_t size) {
+  if (size < 2 || p[0] != 0) return 0;
+  std::size_t z = 0;
+  while (z < size && z < 64 * c3d::kBlockBytes && p[z] == 0) ++z;
+  return (z + 1 < size && p[z + 1] == c3d::kMagic) ? z : 0;
+}
+
+}  // namespace
+
+Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options) {
+  auto mapped = MappedFile::open(path);
+  if (!mapped) return mapped.error();
+  const std::size_t pad = leading_padding(mapped->data(), mapped->size());
+  const std::uint8_t* file = mapped->data() + pad;
+  const std::size_t size = mapped->size() - pad;
+
+  Capture cap;
+  cap.source_path = path;
+  cap.format = "c3d";
+  if (pad > 0)
+    cap.warnings.push_back(std::to_string(pad) + " zero bytes before the header skipped");
+
+  auto pre = c3d::read_c3d_preamble(file, size, path);
+  if (!pre) return pre.error();
+  const C3dProcessor proc = pre->processor;
+  const c3d::Header header = c3d::decode_c3d_header(file, proc);
+  auto params =
+      c3d::parse_c3d_parameters(file, size, pre->parameter_offset, proc, path, cap.warnings);
+  if (!params) return params.error();
+  auto layout = c3d::resolve_c3d_layout(header, *params, size, path, cap.warnings);
+  if (!layout) return layout.error();
+  const c3d::DataLayout& L = *layout;
+
+  cap.processor = c3d::processor_name(proc);
+  cap.point_storage = L.is_float ? "float" : "integer";
+  cap.rate_hz = L.rate;
+  cap.frames = L.frames;
+  cap.first_frame = L.first_frame;
+  cap.up = up_axis(*params);
+  const auto units = params->strings("POINT", "UNITS");
+  cap.source_units = units.empty() ? "mm" : units.front();
+  if (units.empty() && L.points > 0) cap.warnings.push_back("no POINT:UNITS; read as mm");
+  const float unit = metres_per_unit(cap.source_units, cap.warnings);
+
+  // Labels and kinds, then one destination per point in file order.
+  auto labels = params->string_series("POINT", "LABELS");
+  if (labels.size() < L.points) {
+    cap.warnings.push_back("POINT:LABELS has " + std::to_string(labels.size()) + " of " +
+                           std::to_string(L.points) + " labels; the rest are named *<n>");
+  }
+  const auto kinds = computed_kinds(*params);
+  std::vector<const std::string*> point_kind(L.points);
+  std::size_t n_computed = 0;
+  for (std::size_t j = 0; j < L.points; ++j) {
+    if (j >= labels.size()) labels.push_back("*" + std::to_string(j + 1));
+    point_kind[j] = find_kind(kinds, labels[j]);
+    if (point_kind[j] != nullptr) ++n_computed;
+  }
+  cap.markers.resize(L.points - n_computed);
+  cap.computed.resize(n_computed);
+  std::vector<c3d::PointTarget> targets;
+  targets.reserve(L.points);
+  for (std::size_t j = 0, m = 0, c = 0; j < L.points; ++j) {
+    Trajectory* t = point_kind[j] ? &cap.computed[c++] : &cap.markers[m++];
+    t->label = labels[j];
+    if (point_kind[j]) t->kind = *point_kind[j];
+    targets.push_back({t, point_kind[j] ? 1.0f : unit});
+  }
+  auto points = c3d::decode_c3d_points(file, L, proc, targets, path);
+  if (!points) return points.error();
+
+  cap.events = c3d::read_c3d_events(*params, header, L, cap.warnings);
+  if (options.read_analog) {
+    cap.analog_rate_hz = L.analog_channels > 0 ? L.analog_rate : 0.0;
+    cap.analogs = c3d::decode_c3d_analog(file, L, *params, cap.warnings);
+    cap.force_plates = c3d::read_c3d_force_plates(*params, cap.analogs.size(), unit, cap.warnings);
+  }
+  return cap;
+}
+
+}  // namespace holostep::io
