@@ -2,7 +2,7 @@
 """Run the Python stance peer on C3D files: one DIR/<take>.peer.json per file.
 
 Usage: /usr/bin/python3 bench/python/run_peer.py FILE.c3d... --out DIR
-           [--body-height M] [--calibration A:B] [--repeat N] [--quiet]
+           [--body-height M] [--calibration A:B] [--repeat N] [--zero-as-missing] [--quiet]
 
 <take> is the file name without its extension. wall_time_s is the whole read -> stances of one
 run (the best of --repeat runs when N > 1; every run is kept in wall_times_s). A take that cannot
@@ -35,14 +35,14 @@ def parse_calibration(text):
         raise SystemExit(f"--calibration: expected A:B (frames), got {text!r}")
 
 
-def run_one(path, body_height_m=None, calibration=None, repeat=1):
+def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missing=False):
     out = {"schema": SCHEMA, "source_path": os.path.abspath(path), "take": take_name(path)}
     times = []
     res = None
     try:
         for _ in range(max(1, repeat)):
             t0 = time.perf_counter()
-            res = stance_peer.analyze_file(path, body_height_m, calibration)
+            res = stance_peer.analyze_file(path, body_height_m, calibration, zero_as_missing)
             times.append(time.perf_counter() - t0)
     except (stance_peer.PeerError, OSError, ValueError) as e:
         out["error"] = str(e)
@@ -66,13 +66,16 @@ def main(argv=None):
                     help="calibration frames A..B inclusive instead of the first still window")
     ap.add_argument("--repeat", type=int, default=1, metavar="N",
                     help="analyse each file N times and report the best wall time")
+    ap.add_argument("--zero-as-missing", action="store_true",
+                    help="treat a marker sample at exactly (0, 0, 0) as missing (Phasespace's "
+                         "lost-marker value); off by default, as in the spec")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     calibration = parse_calibration(args.calibration)
     failed = 0
     for path in args.files:
-        out = run_one(path, args.body_height, calibration, args.repeat)
+        out = run_one(path, args.body_height, calibration, args.repeat, args.zero_as_missing)
         dest = os.path.join(args.out, out["take"] + ".peer.json")
         tmp = dest + ".tmp"
         with open(tmp, "w") as fh:

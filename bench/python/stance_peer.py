@@ -67,6 +67,11 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
   R14 A frame where a foot has fewer than 2 usable markers after gap filling makes the take fail
       (PeerError naming the frame ranges); no partial result.
   R15 Up axis from POINT:Y_SCREEN ("+Z"/"-Z" -> z, "+Y" -> y, "+X" -> x); absent -> z.
+  R16 A sample is missing only when the C3D reader says so (negative residual word, or Cortex's
+      9999999). Phasespace writes a lost marker as exactly (0, 0, 0) with residual 0: such samples
+      are kept as valid by default, as the spec and both readers do (21 of the 195 EPFL trials have
+      foot or pelvis markers at the origin in some frames, frame 0 included, which then spoils the
+      calibration cloud). --zero-as-missing turns them into gaps, to measure what that changes.
 """
 
 import math
@@ -140,11 +145,15 @@ class Capture:
         return self.xyz.shape[0]
 
 
-def load_c3d(path):
+def load_c3d(path, zero_as_missing=False):
+    """C3D -> Capture with tests/tools/c3d_numpy.py. zero_as_missing (off by default, R16): treat a
+    sample at exactly (0, 0, 0) as missing."""
     import c3d_numpy
 
     c = c3d_numpy.read(path)
     keep = [i for i, k in enumerate(c.point_kinds) if k == "marker"]
+    if zero_as_missing:
+        c.points_m[np.all(c.points_m == 0.0, axis=2)] = np.nan
     up = "z"
     ys = c.params.get("POINT", {}).get("Y_SCREEN")
     if ys is not None and ys.elem_type == -1:
@@ -630,12 +639,126 @@ def analyze(cap, body_height_m=None, calibration=None):
     }
 
 
-def analyze_file(path, body_height_m=None, calibration=None):
+def analyze_file(path, body_height_m=None, calibration=None, zero_as_missing=False):
     """Read + analyze, timing the whole (read -> stances)."""
     t0 = time.perf_counter()
-    cap = load_c3d(path)
+    cap = load_c3d(path, zero_as_missing)
     t_read = time.perf_counter() - t0
     res = analyze(cap, body_height_m, calibration)
     res["read_s"] = t_read
     res["wall_time_s"] = time.perf_counter() - t0
     return res
+
+
+# ----------------------------------------------------------------------------------------------
+# Self-test on synthetic numpy signals: /usr/bin/python3 stance_peer.py --selftest
+def _min_jerk(t, t0, t1):
+    s = np.clip((t - t0) / (t1 - t0), 0.0, 1.0)
+    return s ** 3 * (10 - 15 * s + 6 * s * s)
+
+
+def synthetic_take(rate_hz=480.0, seconds=4.0, moves=None, turn_rad=0.0):
+    """A Phasespace-labelled take: rigid 4-marker feet on the floor, Z up, both feet at rest at
+    the start and end. moves: {foot: (t0, t1, dx_m, dy_m)} min-jerk displacements; turn_rad: yaw
+    each foot gains over its move (about its own centre)."""
+    moves = moves or {"left": (1.0, 1.5, 0.0, 0.30), "right": (1.7, 2.2, 0.0, 0.30)}
+    n = int(round(seconds * rate_hz))
+    t = np.arange(n) / rate_hz
+    labels = [f"M{i:03d}" for i in range(19)]
+    xyz = np.zeros((n, 19, 3))
+    local = np.array([[0.14, 0.03, 0.06], [0.16, 0.0, 0.05], [0.14, -0.03, 0.07], [-0.06, 0.0, 0.04]])
+    for foot, base, first in (("left", (-0.10, 0.0), 0), ("right", (0.10, 0.0), 6)):
+        t0, t1, dx, dy = moves[foot]
+        s = _min_jerk(t, t0, t1)
+        yaw = np.pi / 2 + turn_rad * s  # feet point to +Y
+        c, sn = np.cos(yaw), np.sin(yaw)
+        for j in range(4):
+            lx, ly, lz = local[j]
+            xyz[:, first + j, 0] = base[0] + dx * s + c * lx - sn * ly
+            xyz[:, first + j, 1] = base[1] + dy * s + sn * lx + c * ly
+            xyz[:, first + j, 2] = lz
+    for k, (x, z) in {4: (-0.1, 0.45), 5: (-0.1, 0.8), 10: (0.1, 0.45), 11: (0.1, 0.8),
+                      12: (-0.15, 0.95), 13: (0.15, 0.95), 14: (-0.15, 1.4), 15: (0.15, 1.4),
+                      16: (-0.08, 1.80), 17: (0.08, 1.80), 18: (0.0, 1.84)}.items():
+        xyz[:, k, 0] = x
+        xyz[:, k, 1] = 0.5 * (xyz[:, 0, 1] + xyz[:, 6, 1])
+        xyz[:, k, 2] = z
+    return Capture(labels, xyz, rate_hz, "z", "synthetic")
+
+
+def selftest():
+    ok = True
+
+    def check(cond, what):
+        nonlocal ok
+        print(("ok   " if cond else "FAIL ") + what)
+        ok = ok and bool(cond)
+
+    # Kabsch recovers a known rotation.
+    rng = np.random.default_rng(1)
+    ref = rng.normal(size=(4, 3))
+    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    q *= np.sign(np.linalg.det(q))
+    rot, rm, cm = kabsch_batch(ref, (ref @ q.T + [1, 2, 3])[None])
+    check(np.allclose(rot[0], q), "kabsch recovers a random rotation")
+    # Automaton: short runs extend the previous state, long ones switch retroactively.
+    rate = 480.0
+    c = np.full(400, 1.0)
+    c[0:60] = 0.0      # stance (60 >= 50)
+    c[100:140] = 0.0   # 40 < 50: stays swing
+    c[200:300] = 0.0   # stance from 200
+    c[250:270] = 1.0   # 20 < 25: stays stance
+    st = automaton(c, rate)
+    check(stance_runs(st) == [(0, 59), (200, 299)], f"automaton runs {stance_runs(st)}")
+    c2 = np.full(100, 0.0)
+    c2[:10] = 1.0      # 10 frames of swing, unconfirmed -> unknown
+    check(automaton(c2, rate)[0] == UNKNOWN and stance_runs(automaton(c2, rate)) == [(10, 99)],
+          "unconfirmed leading run stays unknown")
+    check((frames_for(STANCE_CONFIRM_S, 120.0), frames_for(SWING_CONFIRM_S, 120.0),
+           frames_for(STANCE_CONFIRM_S, 100.0), smoothing_width(480.0), smoothing_width(100.0))
+          == (13, 6, 10, 5, 1), "frame counts at 120, 100 and 480 Hz")
+    # A two-step synthetic take.
+    res = analyze(synthetic_take())
+    got = [(s["foot"], s["start_frame"], s["end_frame"]) for s in res["stances"]]
+    print("     stances", got)
+    check(len(got) == 4 and res["starting_foot"] == "left" and res["step_count"] == 2,
+          "two steps, starting foot left")
+    ls = [s for s in res["stances"] if s["foot"] == "left"]
+    check(abs(ls[0]["end_frame"] / rate - 1.0) < 0.06 and abs(ls[1]["start_frame"] / rate - 1.5) < 0.06,
+          "left swing found near 1.0-1.5 s")
+    check(abs(ls[1]["y_m"] - ls[0]["y_m"] - 0.30) < 0.005, "left step length 0.30 m")
+    # A gap within 0.25 s is filled and changes nothing; a 0.3 s gap in one of four markers too.
+    cap = synthetic_take()
+    cap.xyz[1000:1100, 1] = np.nan
+    cap.xyz[600:744, 7] = np.nan
+    res2 = analyze(cap)
+    got2 = [(s["foot"], s["start_frame"], s["end_frame"]) for s in res2["stances"]]
+    check(got2 == got, f"gaps filled / skipped, same stances {got2}")
+    check(res["calibration"]["source"] == "still window" and res["calibration"]["frame"] == 0,
+          "still window at frame 0")
+    # A micro-step (4 cm shuffle in 0.15 s) is merged into the previous stance.
+    res3 = analyze(synthetic_take(moves={"left": (1.0, 1.15, 0.0, 0.04), "right": (1.7, 2.2, 0.0, 0.3)}))
+    nl = [s for s in res3["stances"] if s["foot"] == "left"]
+    check(len(nl) == 1 and nl[0]["start_frame"] == 0 and nl[0]["end_frame"] == 1919
+          and res3["stances_before_micro_step_filter"]["left"] == 2,
+          f"micro-step merged: left {[(s['start_frame'], s['end_frame']) for s in nl]}, raw "
+          f"{res3['stances_before_micro_step_filter']}")
+    # A turn in place is a step through the rotation term; heading follows.
+    res4 = analyze(synthetic_take(moves={"left": (1.0, 1.5, 0.0, 0.0), "right": (1.7, 2.2, 0.0, 0.0)},
+                                  turn_rad=math.radians(45)))
+    check(len(res4["stances"]) == 4 and abs(res4["stances"][-1]["heading_rad"] - math.radians(45)) < 0.01,
+          f"turn in place: {len(res4['stances'])} stances, final heading "
+          f"{math.degrees(res4['stances'][-1]['heading_rad']):.1f} deg")
+    # 60 Hz capture of the same motion gives the same stances in seconds (within a few frames).
+    res5 = analyze(synthetic_take(rate_hz=60.0))
+    d = [abs(a["start_s"] - b["start_s"]) + abs(a["end_s"] - b["end_s"])
+         for a, b in zip(res5["stances"], res["stances"])]
+    check(len(res5["stances"]) == 4 and max(d) < 0.1, f"60 Hz vs 480 Hz: max |d| {max(d):.3f} s")
+    print("selftest", "passed" if ok else "FAILED")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    if "--selftest" in sys.argv[1:]:
+        sys.exit(selftest())
+    print(__doc__)
