@@ -39,15 +39,16 @@ def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missin
     out = {"schema": SCHEMA, "source_path": os.path.abspath(path), "take": take_name(path)}
     times = []
     res = None
-    try:
-        for _ in range(max(1, repeat)):
-            t0 = time.perf_counter()
+    for _ in range(max(1, repeat)):
+        t0 = time.perf_counter()
+        try:
             res = stance_peer.analyze_file(path, body_height_m, calibration, zero_as_missing)
-            times.append(time.perf_counter() - t0)
-    except (stance_peer.PeerError, OSError, ValueError) as e:
-        out["error"] = str(e)
-        out["wall_time_s"] = None
-        return out
+        except (stance_peer.PeerError, OSError, ValueError) as e:
+            out["error"] = str(e)
+        times.append(time.perf_counter() - t0)
+        if "error" in out:
+            out["wall_time_s"] = times[-1]  # time to the refusal
+            return out
     res.pop("_signals", None)
     out.update(res)
     out["wall_time_s"] = min(times)

@@ -337,8 +337,11 @@ def register_foot(points, usable, ref, back, axes):
     proj = (ref - ref[back]) @ v_ref  # position along the back->front axis
     centre = np.full((n_frames, 3), np.nan)
     vec = np.full((n_frames, 3), np.nan)
-    patterns, inverse = np.unique(usable, axis=0, return_inverse=True)
-    inverse = inverse.reshape(-1)
+    if usable.all():
+        patterns, inverse = usable[:1], np.zeros(n_frames, dtype=np.int64)
+    else:
+        patterns, inverse = np.unique(usable, axis=0, return_inverse=True)
+        inverse = inverse.reshape(-1)
     for p_i, pattern in enumerate(patterns):
         rows = np.flatnonzero(inverse == p_i)
         sel = np.flatnonzero(pattern)
@@ -377,8 +380,13 @@ def mean_of_usable(points, usable):
 
 # ----------------------------------------------------------------------------------------------
 # 5-8. Signals
+_BUTTER = {}
+
+
 def lowpass(x, rate_hz):
-    b, a = butter(LOWPASS_ORDER, LOWPASS_CUTOFF_HZ / (rate_hz / 2.0))
+    if rate_hz not in _BUTTER:
+        _BUTTER[rate_hz] = butter(LOWPASS_ORDER, LOWPASS_CUTOFF_HZ / (rate_hz / 2.0))
+    b, a = _BUTTER[rate_hz]
     return filtfilt(b, a, x, axis=0)  # padtype odd, padlen 3 * max(len(a), len(b)) = 12
 
 
