@@ -180,6 +180,10 @@ def main(argv=None):
                   f"{row['step_count'][0]!s:>2}/{row['step_count'][1]!s:<3} "
                   f"{fmt_ms(peer['wall_time_s']):>8} {fmt_ms(ref_s):>8} "
                   f"{(ratio or 0):>6.1f}x  {'ok' if row['agree'] else 'DISAGREE'}")
+            bh = row["body_height_m"]
+            if isinstance(bh[1], (int, float)) and abs(bh[0] - bh[1]) > 1e-3:
+                print(f"{'':<28} body height differs: peer {bh[0]:.3f} m, HoloStep {bh[1]:.3f} m "
+                      f"(try --body-height)")
         if not row["agree"]:
             disagree += 1
         report.append(row)

@@ -38,20 +38,20 @@ def parse_calibration(text):
 def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missing=False):
     out = {"schema": SCHEMA, "source_path": os.path.abspath(path), "take": take_name(path)}
     times = []
-    res = None
+    best = None
     for _ in range(max(1, repeat)):
         t0 = time.perf_counter()
         try:
             res = stance_peer.analyze_file(path, body_height_m, calibration, zero_as_missing)
         except (stance_peer.PeerError, OSError, ValueError) as e:
-            out["error"] = str(e)
+            res = {"error": str(e)}
         times.append(time.perf_counter() - t0)
-        if "error" in out:
-            out["wall_time_s"] = times[-1]  # time to the refusal
-            return out
+        if best is None or times[-1] < best[0]:
+            best = (times[-1], res)
+    res = best[1]
     res.pop("_signals", None)
     out.update(res)
-    out["wall_time_s"] = min(times)
+    out["wall_time_s"] = best[0]  # best run; for a refused take, the time to the refusal
     out["wall_times_s"] = times
     return out
 
