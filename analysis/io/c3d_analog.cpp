@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "analysis/io/c3d_byte_order.h"
 
@@ -68,8 +69,9 @@ std::vector<AnalogChannel> decode_c3d_analog(const std::uint8_t* file, const Dat
     if (c < labels.size()) {
       out[c].label = labels[c];
     } else {
-      out[c].label = "A";  // built in two steps: GCC 12 gives a false -Wrestrict on "A" + string
-      out[c].label += std::to_string(c + 1);
+      char name[24];  // snprintf: GCC 12 gives a false -Wrestrict on "A" + std::string
+      std::snprintf(name, sizeof name, "A%zu", c + 1);
+      out[c].label = name;
     }
     out[c].unit = c < units.size() ? units[c] : "";
     out[c].values.resize(L.frames * L.analog_per_frame);
