@@ -1,0 +1,119 @@
+#include "analysis/io/bvh_motion.h"
+
+#include <algorithm>
+#include <string_view>
+
+namespace holostep::io::bvh {
+namespace {
+
+bool next_nonblank(text::LineCursor& cursor, text::Line& line) {
+  while (cursor.next(line)) {
+    if (!text::is_blank(line.text)) return true;
+  }
+  return false;
+}
+
+// "Frames: 31", "Frames:\t31" and "Frame Time: .0083" all appear; the value is what follows the
+// first ':' on a line whose text before the ':' is `label`.
+std::optional<text::Field> value_after(std::string_view line, std::string_view label) {
+  const std::size_t colon = line.find(':');
+  if (colon == std::string_view::npos) return std::nullopt;
+  // Collapse internal whitespace so "Frame   Time" still matches.
+  std::string key;
+  for (const auto& f : text::split_whitespace(line.substr(0, colon))) {
+    if (!key.empty()) key += ' ';
+    key += f.text;
+  }
+  if (key != label) return std::nullopt;
+  return text::Field{line.substr(colon + 1), colon + 2};
+}
+
+}  // namespace
+
+Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor,
+                            std::size_t channels) {
+  Motion m;
+  m.channels = channels;
+  text::Line line;
+  if (!next_nonblank(cursor, line)) {
+    return ReadError{path, text::at_line(cursor.last_number()),
+                     "truncated: file ends after MOTION (no 'Frames:' line)"};
+  }
+  const auto frames_field = value_after(line.text, "Frames");
+  if (!frames_field) {
+    return ReadError{path, text::at_line(line.number),
+                     "expected 'Frames: <count>' after MOTION, found " + text::quote(line.text)};
+  }
+  const auto frames = text::parse_integer(frames_field->text);
+  if (!frames || *frames < 0) {
+    return ReadError{path, text::at_line(line.number),
+                     "Frames must be a non-negative integer, found " +
+                         text::quote(text::trim(frames_field->text))};
+  }
+  const std::size_t frames_line = line.number;
+  m.frames = static_cast<std::size_t>(*frames);
+
+  if (!next_nonblank(cursor, line)) {
+    return ReadError{path, text::at_line(cursor.last_number()),
+                     "truncated: file ends before the 'Frame Time:' line"};
+  }
+  const auto time_field = value_after(line.text, "Frame Time");
+  if (!time_field) {
+    return ReadError{
+        path, text::at_line(line.number),
+        "expected 'Frame Time: <seconds>' after Frames, found " + text::quote(line.text)};
+  }
+  const text::Number t = text::parse_number(time_field->text);
+  if (t.status != text::NumberStatus::kOk) {
+    return text::number_error(path, line.number, *time_field, t.status, "Frame Time");
+  }
+  if (t.value <= 0.0) {
+    return ReadError{
+        path, text::at_line(line.number),
+        "Frame Time must be positive, found " + text::quote(text::trim(time_field->text))};
+  }
+  m.frame_time_s = t.value;
+
+  // The declared count is only a hint for reserve(): a lying header must not allocate terabytes.
+  m.values.reserve(std::min<std::size_t>(m.frames, 1u << 20) * channels);
+  std::size_t rows = 0;
+  std::size_t last_row_line = line.number;
+  while (cursor.next(line)) {
+    if (text::is_blank(line.text)) continue;
+    const auto fields = text::split_whitespace(line.text);
+    if (rows >= m.frames) {
+      return ReadError{path, text::at_line(line.number),
+                       "more motion rows than 'Frames: " + std::to_string(m.frames) + "' (line " +
+                           std::to_string(frames_line) + ")"};
+    }
+    if (fields.size() != channels) {
+      const bool cut_off = fields.size() < channels && cursor.ended_without_newline();
+      std::string reason = cut_off ? "truncated: file ends inside motion row " : "motion row ";
+      reason += std::to_string(rows + 1) + " (frame " + std::to_string(rows) + ") has " +
+                std::to_string(fields.size()) + " values, expected " + std::to_string(channels) +
+                " (the CHANNELS of the HIERARCHY)";
+      if (!cut_off)
+        reason = (fields.size() < channels ? "too few values: " : "too many values: ") + reason;
+      return ReadError{path, text::at_line(line.number), reason};
+    }
+    for (const auto& f : fields) {
+      const text::Number n = text::parse_number(f.text);
+      if (n.status != text::NumberStatus::kOk) {
+        return text::number_error(path, line.number, f, n.status,
+                                  "a channel value of frame " + std::to_string(rows));
+      }
+      m.values.push_back(n.value);
+    }
+    ++rows;
+    last_row_line = line.number;
+  }
+  if (rows != m.frames) {
+    return ReadError{path, text::at_line(last_row_line),
+                     "Frames count mismatch: 'Frames: " + std::to_string(m.frames) +
+                         "' but the file has " + std::to_string(rows) +
+                         " motion rows (file ends after this line)"};
+  }
+  return m;
+}
+
+}  // namespace holostep::io::bvh

@@ -1,0 +1,29 @@
+// The MOTION section of a BVH file: frame count, frame time and one row of channel values per
+// frame.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "analysis/io/read_error.h"
+#include "analysis/io/text_scan.h"
+
+namespace holostep::io::bvh {
+
+struct Motion {
+  std::size_t frames = 0;
+  double frame_time_s = 0.0;
+  std::size_t channels = 0;
+  std::vector<double> values;  // frames * channels, row-major, file units and degrees
+  double at(std::size_t frame, std::size_t channel) const {
+    return values[frame * channels + channel];
+  }
+};
+
+// Reads from the line after "MOTION" to the end of the file. `channels` is the HIERARCHY's total;
+// every row must hold exactly that many numbers and the row count must equal "Frames:".
+Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor,
+                            std::size_t channels);
+
+}  // namespace holostep::io::bvh

@@ -1,0 +1,61 @@
+// BVH skeleton captures: parse HIERARCHY and MOTION, pick the length unit, run forward kinematics,
+// and expose every joint also as a marker trajectory so marker-based analysis runs on skeletons.
+#include <cmath>
+#include <string>
+
+#include "analysis/io/bvh_forward_kinematics.h"
+#include "analysis/io/bvh_hierarchy.h"
+#include "analysis/io/bvh_motion.h"
+#include "analysis/io/bvh_units.h"
+#include "analysis/io/readers.h"
+#include "analysis/io/text_scan.h"
+
+namespace holostep::io {
+
+Result<Capture> read_bvh(const std::string& path, const BvhReadOptions& options) {
+  if (!(options.metres_per_unit >= 0.0) || !std::isfinite(options.metres_per_unit)) {
+    return ReadError{path, "", "BvhReadOptions::metres_per_unit must be >= 0 (0 = guess)"};
+  }
+  auto bytes = text::load_file(path);
+  if (!bytes) return bytes.error();
+  text::LineCursor cursor(*bytes);
+  auto hierarchy = bvh::parse_hierarchy(path, cursor);
+  if (!hierarchy) return hierarchy.error();
+  auto motion = bvh::parse_motion(path, cursor, hierarchy->channel_count);
+  if (!motion) return motion.error();
+
+  Capture c;
+  c.source_path = path;
+  c.format = "bvh";
+  c.rate_hz = 1.0 / motion->frame_time_s;
+  c.frames = motion->frames;
+  c.first_frame = 0;  // BVH rows are unnumbered; index them from 0 as dataset notes do
+  c.up = UpAxis::kY;
+  double scale = options.metres_per_unit;
+  if (scale > 0.0) {
+    c.source_units = bvh::unit_name(scale);
+  } else {
+    const bvh::UnitGuess guess = bvh::guess_units(*hierarchy);
+    scale = guess.metres_per_unit;
+    c.source_units = guess.unit;
+    c.warnings.push_back(guess.warning);
+  }
+
+  Skeleton skeleton;
+  bvh::forward_kinematics(*hierarchy, *motion, scale, skeleton);
+  const std::size_t joints = skeleton.joints();
+  c.markers.resize(joints);
+  for (std::size_t j = 0; j < joints; ++j) {
+    Trajectory& t = c.markers[j];
+    t.label = skeleton.joint_names[j];
+    t.xyz.resize(c.frames * 3);
+    for (std::size_t f = 0; f < c.frames; ++f) {
+      for (int k = 0; k < 3; ++k)
+        t.xyz[3 * f + k] = skeleton.world_position[(f * joints + j) * 3 + k];
+    }
+  }
+  c.skeleton = std::move(skeleton);
+  return c;
+}
+
+}  // namespace holostep::io

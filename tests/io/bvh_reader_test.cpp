@@ -1,0 +1,202 @@
+// BVH reader against the facts stated in the SOURCE.md of each shared data folder.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "analysis/io/bvh_hierarchy.h"
+#include "analysis/io/bvh_units.h"
+#include "analysis/io/readers.h"
+#include "analysis/io/text_scan.h"
+#include "tests/support/shared_data.h"
+
+namespace holostep::io {
+namespace {
+
+struct Counts {
+  std::size_t joints = 0;     // ROOT + JOINT
+  std::size_t end_sites = 0;  // End Site pseudo joints
+  std::size_t channels = 0;
+};
+
+Counts hierarchy_counts(const std::string& path) {
+  auto bytes = text::load_file(path);
+  EXPECT_TRUE(bytes.ok());
+  text::LineCursor cursor(*bytes);
+  auto h = bvh::parse_hierarchy(path, cursor);
+  EXPECT_TRUE(h.ok()) << h.error().message();
+  Counts c;
+  for (const auto& j : h->joints) (j.end_site ? c.end_sites : c.joints)++;
+  c.channels = h->channel_count;
+  return c;
+}
+
+const Trajectory& marker(const Capture& c, const std::string& name) {
+  const Trajectory* t = c.find_marker(name);
+  EXPECT_NE(t, nullptr) << name;
+  static const Trajectory kEmpty;
+  return t != nullptr ? *t : kEmpty;
+}
+
+float min_y(const Trajectory& t) {
+  float lowest = std::numeric_limits<float>::infinity();
+  for (std::size_t f = 0; f < t.frames(); ++f) lowest = std::min(lowest, t.y(f));
+  return lowest;
+}
+
+double distance(const Trajectory& a, const Trajectory& b, std::size_t f) {
+  const double dx = a.x(f) - b.x(f), dy = a.y(f) - b.y(f), dz = a.z(f) - b.z(f);
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+double horizontal_displacement(const Trajectory& t) {
+  const std::size_t last = t.frames() - 1;
+  return std::hypot(t.x(last) - t.x(0), t.z(last) - t.z(0));
+}
+
+bool has_warning(const Capture& c, const std::string& text) {
+  return std::any_of(c.warnings.begin(), c.warnings.end(),
+                     [&](const std::string& w) { return w.find(text) != std::string::npos; });
+}
+
+// FK invariant: a rigid bone keeps its rest length in every frame.
+void expect_bone_lengths_constant(const Capture& c, const std::string& parent,
+                                  const std::string& child, double rest_m) {
+  const Trajectory& p = marker(c, parent);
+  const Trajectory& q = marker(c, child);
+  for (std::size_t f = 0; f < c.frames; f += 7) {
+    ASSERT_NEAR(distance(p, q, f), rest_m, 2e-5) << parent << "->" << child << " frame " << f;
+  }
+}
+
+TEST(BvhReader, Cmu13102ReadsWithCmuUnitsAndTouchesTheFloor) {
+  HOLOSTEP_SHARED_FILE(path, "cmu-stepping/131_02.bvh");
+  const Counts counts = hierarchy_counts(path);
+  EXPECT_EQ(counts.joints, 31u);
+  EXPECT_EQ(counts.channels, 96u);
+  const auto r = read_bvh(path);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  const Capture& c = r.value();
+  EXPECT_EQ(c.format, "bvh");
+  EXPECT_EQ(c.frames, 1247u);
+  EXPECT_NEAR(c.rate_hz, 120.0, 0.01);  // Frame Time .0083333
+  EXPECT_EQ(c.up, UpAxis::kY);
+  EXPECT_EQ(c.source_units, "cmu");
+  EXPECT_TRUE(has_warning(c, "CMU units")) << (c.warnings.empty() ? "" : c.warnings[0]);
+  ASSERT_TRUE(c.skeleton.has_value());
+  const Skeleton& s = *c.skeleton;
+  EXPECT_EQ(s.joints(), counts.joints + counts.end_sites);
+  EXPECT_EQ(s.end_sites.size(), counts.end_sites);
+  EXPECT_EQ(s.joint_names[0], "Hips");
+  EXPECT_EQ(s.parents[0], -1);
+  EXPECT_NE(std::find(s.end_sites.begin(), s.end_sites.end(), "LeftToe_End"), s.end_sites.end());
+  EXPECT_EQ(c.markers.size(), s.joints());
+  EXPECT_EQ(s.world_position.size(), c.frames * s.joints() * 3);
+  EXPECT_EQ(s.world_rotation.size(), c.frames * s.joints() * 4);
+
+  // SOURCE.md: hip-to-ankle chain = 14.21 units = 0.80 m with the 0.056444 factor.
+  const double leg = distance(marker(c, "LeftHip"), marker(c, "LeftKnee"), 0) +
+                     distance(marker(c, "LeftKnee"), marker(c, "LeftAnkle"), 0);
+  EXPECT_NEAR(leg, 0.80, 0.005);
+  expect_bone_lengths_constant(c, "LeftKnee", "LeftAnkle", 6.923 * bvh::kCmuMetresPerUnit);
+  // Lowest toe-joint height over the take is 0.3 cm: only right with the ZYX order and the unit.
+  const float toe = std::min(min_y(marker(c, "LeftToe")), min_y(marker(c, "RightToe")));
+  EXPECT_NEAR(toe, 0.003, 0.002);
+  // First->last root displacement 1.68 m along +Z.
+  const Trajectory& hips = marker(c, "Hips");
+  EXPECT_NEAR(horizontal_displacement(hips), 1.68, 0.02);
+  EXPECT_GT(hips.z(c.frames - 1) - hips.z(0), 1.6);
+}
+
+TEST(BvhReader, Cmu13103HopsAboveTheFloor) {
+  HOLOSTEP_SHARED_FILE(path, "cmu-stepping/131_03.bvh");
+  const auto r = read_bvh(path);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  const Capture& c = r.value();
+  EXPECT_EQ(c.frames, 1102u);
+  EXPECT_EQ(c.markers.size(), 38u);
+  const float toe = std::min(min_y(marker(c, "LeftToe")), min_y(marker(c, "RightToe")));
+  EXPECT_NEAR(toe, 0.056, 0.002);
+  EXPECT_NEAR(horizontal_displacement(marker(c, "Hips")), 3.27, 0.03);
+}
+
+TEST(BvhReader, Neutral100StyleIsCentimetresWithYxzOrder) {
+  HOLOSTEP_SHARED_FILE(path, "100style-transitions/Neutral_TR1.bvh");
+  const Counts counts = hierarchy_counts(path);
+  EXPECT_EQ(counts.joints, 23u);
+  EXPECT_EQ(counts.channels, 72u);
+  const auto r = read_bvh(path);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  const Capture& c = r.value();
+  EXPECT_EQ(c.frames, 1200u);
+  EXPECT_NEAR(c.rate_hz, 60.0, 0.01);
+  EXPECT_NEAR(c.duration_s(), 20.0, 0.02);
+  EXPECT_EQ(c.source_units, "cm");
+  EXPECT_TRUE(has_warning(c, "centimetres"));
+  // hip-to-ankle 86.96 cm; minimum toe-joint height -0.09 cm; net displacement 1.71 m.
+  const double leg = distance(marker(c, "LeftHip"), marker(c, "LeftKnee"), 500) +
+                     distance(marker(c, "LeftKnee"), marker(c, "LeftAnkle"), 500);
+  EXPECT_NEAR(leg, 0.8696, 0.0005);
+  const float toe = std::min(min_y(marker(c, "LeftToe")), min_y(marker(c, "RightToe")));
+  EXPECT_NEAR(toe, -0.0009, 0.0005);
+  EXPECT_NEAR(horizontal_displacement(marker(c, "Hips")), 1.71, 0.02);
+}
+
+struct BandaiTake {
+  const char* file;
+  std::size_t frames;
+  double hips_displacement_m;
+};
+
+TEST(BvhReader, BandaiSixChannelJointsMatchTheTable) {
+  const BandaiTake takes[] = {{"dataset-2_walk-turn-left_normal_001.bvh", 102, 2.66},
+                              {"dataset-2_walk-turn-right_normal_001.bvh", 100, 2.92},
+                              {"dataset-1_walk-left_normal_001.bvh", 135, 4.88},
+                              {"dataset-1_walk-right_normal_001.bvh", 135, 4.63},
+                              {"dataset-1_walk-back_normal_001.bvh", 31, 1.20},
+                              {"dataset-1_walk_normal_001.bvh", 195, 8.08}};
+  for (const BandaiTake& take : takes) {
+    HOLOSTEP_SHARED_FILE(path, std::string("bandai-namco-motion-nc/") + take.file);
+    SCOPED_TRACE(take.file);
+    const Counts counts = hierarchy_counts(path);
+    EXPECT_EQ(counts.joints, 22u);
+    EXPECT_EQ(counts.end_sites, 5u);
+    EXPECT_EQ(counts.channels, 132u);
+    const auto r = read_bvh(path);
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    const Capture& c = r.value();
+    EXPECT_EQ(c.frames, take.frames);
+    EXPECT_NEAR(c.rate_hz, 30.0, 0.001);
+    EXPECT_EQ(c.source_units, "cm");
+    // Head at about 140 cm: position channels replace OFFSET (adding would put it near 230 cm).
+    const Trajectory& head = marker(c, "Head");
+    double mean_head = 0.0;
+    for (std::size_t f = 0; f < c.frames; ++f) mean_head += head.y(f) / c.frames;
+    EXPECT_NEAR(mean_head, 1.40, 0.05);
+    // Minimum toe height about 4.1-4.3 cm in every file.
+    const float toe = std::min(min_y(marker(c, "Toes_L")), min_y(marker(c, "Toes_R")));
+    EXPECT_GT(toe, 0.040);
+    EXPECT_LT(toe, 0.044);
+    EXPECT_NEAR(horizontal_displacement(marker(c, "Hips")), take.hips_displacement_m, 0.03);
+  }
+}
+
+TEST(BvhReader, ExplicitUnitOverridesTheGuess) {
+  HOLOSTEP_SHARED_FILE(path, "100style-transitions/Neutral_TR1.bvh");
+  const auto guessed = read_bvh(path);
+  const auto metres = read_bvh(path, BvhReadOptions{1.0});
+  ASSERT_TRUE(guessed.ok() && metres.ok());
+  EXPECT_EQ(metres->source_units, "m");
+  EXPECT_TRUE(metres->warnings.empty());
+  const Trajectory& a = marker(guessed.value(), "LeftAnkle");
+  const Trajectory& b = marker(metres.value(), "LeftAnkle");
+  for (std::size_t f = 0; f < a.frames(); f += 100) {
+    EXPECT_NEAR(b.y(f), a.y(f) * 100.0, 1e-3);
+  }
+  EXPECT_FALSE(read_bvh(path, BvhReadOptions{-1.0}).ok());
+}
+
+}  // namespace
+}  // namespace holostep::io
