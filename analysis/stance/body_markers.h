@@ -1,0 +1,35 @@
+// The markers the stance analysis uses, grouped by segment, as gap-filled double tracks. Built
+// once per take from a Capture and a MarkerMatch; every later stage reads only this.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "analysis/stance/ground_frame.h"
+
+namespace holostep::stance {
+
+struct MarkerTrack {
+  std::string label;
+  std::vector<double> xyz;  // frames * 3, lab metres; NaN = unusable (missing, gap too long)
+
+  bool usable(std::size_t f) const { return !std::isnan(xyz[3 * f]); }
+  double at(std::size_t f, int axis) const { return xyz[3 * f + static_cast<std::size_t>(axis)]; }
+};
+
+struct Segment {
+  std::vector<MarkerTrack> markers;
+  int back = -1;  // index in `markers` of the back-of-foot marker (feet), -1 if none
+};
+
+struct BodyMarkers {
+  Segment left, right, pelvis, head;
+  std::size_t frames = 0;
+  double rate_hz = 0.0;
+  GroundAxes axes;
+  bool from_skeleton = false;  // joints, not skin markers (BVH)
+};
+
+}  // namespace holostep::stance

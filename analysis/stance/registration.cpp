@@ -1,0 +1,235 @@
+#include "analysis/stance/registration.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "analysis/stance/angles.h"
+
+namespace holostep::stance {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kMaxSegmentMarkers = 16;
+
+// A segment's shape at calibration: each marker's mean position, the cloud centroid and a
+// horizontal reference direction whose yaw is the segment's heading.
+struct ReferenceCloud {
+  std::vector<Eigen::Vector3d> points;  // NaN when the marker was never seen in the window
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // horizontal
+};
+
+Eigen::Vector3d marker_point(const MarkerTrack& m, std::size_t f) {
+  return {m.xyz[3 * f], m.xyz[3 * f + 1], m.xyz[3 * f + 2]};
+}
+
+double yaw_of(const Eigen::Vector3d& v, const GroundAxes& ax) {
+  return std::atan2(v[ax.b], v[ax.a]);
+}
+
+Eigen::Vector3d horizontal(Eigen::Vector3d v, const GroundAxes& ax) {
+  v[ax.up] = 0.0;
+  return v;
+}
+
+Eigen::Vector3d direction_of_yaw(double yaw, const GroundAxes& ax) {
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  v[ax.a] = std::cos(yaw);
+  v[ax.b] = std::sin(yaw);
+  return v;
+}
+
+ReferenceCloud build_reference(const Segment& seg, const CalibrationWindow& cal) {
+  ReferenceCloud ref;
+  int seen = 0;
+  for (const MarkerTrack& m : seg.markers) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (std::size_t f = cal.first; f <= cal.last; ++f) {
+      if (m.usable(f)) {
+        sum += marker_point(m, f);
+        ++n;
+      }
+    }
+    ref.points.push_back(n > 0 ? Eigen::Vector3d(sum / n) : Eigen::Vector3d::Constant(kNaN));
+    if (n > 0) {
+      ref.centroid += ref.points.back();
+      ++seen;
+    }
+  }
+  if (seen > 0) ref.centroid /= seen;
+  return ref;
+}
+
+// Back marker -> mean of the others: the foot's long axis pointing to the toes.
+bool foot_direction(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax,
+                    Eigen::Vector3d& dir) {
+  if (seg.back < 0 || std::isnan(ref.points[static_cast<std::size_t>(seg.back)][0])) return false;
+  Eigen::Vector3d front = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (std::size_t i = 0; i < ref.points.size(); ++i) {
+    if (static_cast<int>(i) == seg.back || std::isnan(ref.points[i][0])) continue;
+    front += ref.points[i];
+    ++n;
+  }
+  if (n == 0) return false;
+  dir = horizontal(front / n - ref.points[static_cast<std::size_t>(seg.back)], ax);
+  return dir.norm() > 1e-6;
+}
+
+// Pose of `seg` in frame f: rigid fit of the reference on the usable markers. Returns false when
+// fewer than two markers are usable.
+bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax,
+               std::size_t f, double& a, double& b, double& heading) {
+  std::size_t idx[kMaxSegmentMarkers];
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < seg.markers.size() && n < kMaxSegmentMarkers; ++i) {
+    if (seg.markers[i].usable(f) && !std::isnan(ref.points[i][0])) idx[n++] = i;
+  }
+  if (n == 1 && seg.markers.size() == 1) {  // a one-marker segment (pelvis): position only
+    const Eigen::Vector3d q = marker_point(seg.markers[idx[0]], f);
+    a = q[ax.a];
+    b = q[ax.b];
+    heading = kNaN;
+    return true;
+  }
+  if (n < 2) return false;
+  Eigen::Vector3d pm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d qm = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < n; ++k) {
+    pm += ref.points[idx[k]];
+    qm += marker_point(seg.markers[idx[k]], f);
+  }
+  pm /= static_cast<double>(n);
+  qm /= static_cast<double>(n);
+  Eigen::Matrix3d rot;
+  if (n >= 3) {
+    // Kabsch: the rotation that best maps the centred reference points onto the current ones.
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    for (std::size_t k = 0; k < n; ++k) {
+      h += (ref.points[idx[k]] - pm) * (marker_point(seg.markers[idx[k]], f) - qm).transpose();
+    }
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+    d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
+    rot = svd.matrixV() * d * svd.matrixU().transpose();
+  } else {
+    // Two markers fix only the rotation about the vertical: match their ground projections.
+    const Eigen::Vector3d p = horizontal(ref.points[idx[1]] - ref.points[idx[0]], ax);
+    const Eigen::Vector3d q =
+        horizontal(marker_point(seg.markers[idx[1]], f) - marker_point(seg.markers[idx[0]], f), ax);
+    const double delta = yaw_of(q, ax) - yaw_of(p, ax);
+    Eigen::Vector3d up = Eigen::Vector3d::Zero();
+    up[ax.up] = 1.0;
+    // Rotation about `up` by delta, counter-clockwise in the (a, b) plane.
+    rot = Eigen::AngleAxisd(delta, up).toRotationMatrix();
+  }
+  const Eigen::Vector3d centre = rot * (ref.centroid - pm) + qm;
+  a = centre[ax.a];
+  b = centre[ax.b];
+  heading = yaw_of(horizontal(rot * ref.direction, ax), ax);
+  return true;
+}
+
+void resize(PoseTrack& t, std::size_t n) {
+  t.a.assign(n, kNaN);
+  t.b.assign(n, kNaN);
+  t.heading.assign(n, kNaN);
+}
+
+std::string frame_ranges(const std::vector<std::size_t>& frames) {
+  std::string s;
+  for (std::size_t i = 0; i < frames.size();) {
+    std::size_t j = i;
+    while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
+    if (!s.empty()) s += ", ";
+    s += std::to_string(frames[i]);
+    if (j > i) s += "-" + std::to_string(frames[j]);
+    i = j + 1;
+    if (s.size() > 200) {
+      s += ", ...";
+      break;
+    }
+  }
+  return s;
+}
+
+bool register_foot(const char* name, const Segment& seg, const ReferenceCloud& ref,
+                   const GroundAxes& ax, std::size_t frames, PoseTrack& out, std::string& error) {
+  resize(out, frames);
+  std::vector<std::size_t> lost;
+  for (std::size_t f = 0; f < frames; ++f) {
+    if (!fit_frame(seg, ref, ax, f, out.a[f], out.b[f], out.heading[f])) lost.push_back(f);
+  }
+  if (!lost.empty()) {
+    error = std::string(name) + " foot has fewer than 2 usable markers in frames " +
+            frame_ranges(lost) + " (gaps longer than the fill limit?)";
+    return false;
+  }
+  out.heading = unwrap(out.heading);
+  return true;
+}
+
+}  // namespace
+
+bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration,
+                   RegisteredBody& out, std::vector<std::string>& warnings, std::string& error) {
+  const GroundAxes& ax = body.axes;
+  ReferenceCloud left = build_reference(body.left, calibration);
+  ReferenceCloud right = build_reference(body.right, calibration);
+  for (auto [seg, ref, name] : {std::tuple{&body.left, &left, "left"},
+                                std::tuple{&body.right, &right, "right"}}) {
+    if (!foot_direction(*seg, *ref, ax, ref->direction)) {
+      error = std::string(name) + " foot has no usable back marker at calibration, so its heading "
+                                  "is undefined";
+      return false;
+    }
+  }
+  const double yl = yaw_of(left.direction, ax);
+  const double yr = yaw_of(right.direction, ax);
+  out.front_yaw = std::atan2(std::sin(yl) + std::sin(yr), std::cos(yl) + std::cos(yr));
+
+  if (!register_foot("left", body.left, left, ax, body.frames, out.left, error)) return false;
+  if (!register_foot("right", body.right, right, ax, body.frames, out.right, error)) return false;
+
+  ReferenceCloud pelvis = build_reference(body.pelvis, calibration);
+  pelvis.direction = direction_of_yaw(out.front_yaw, ax);
+  resize(out.pelvis, body.frames);
+  std::size_t substituted = 0;
+  for (std::size_t f = 0; f < body.frames; ++f) {
+    double& a = out.pelvis.a[f];
+    double& b = out.pelvis.b[f];
+    double& h = out.pelvis.heading[f];
+    const bool seen = !body.pelvis.markers.empty() && fit_frame(body.pelvis, pelvis, ax, f, a, b, h);
+    const double mean_heading =
+        std::atan2(std::sin(out.left.heading[f]) + std::sin(out.right.heading[f]),
+                   std::cos(out.left.heading[f]) + std::cos(out.right.heading[f]));
+    if (!seen) {
+      a = 0.5 * (out.left.a[f] + out.right.a[f]);
+      b = 0.5 * (out.left.b[f] + out.right.b[f]);
+      ++substituted;
+    }
+    if (!seen || std::isnan(h)) h = mean_heading;
+  }
+  if (substituted > 0) {
+    warnings.push_back("pelvis unseen in " + std::to_string(substituted) +
+                       " frames: the feet's midpoint stands in for it there");
+  }
+  out.pelvis.heading = unwrap(out.pelvis.heading);
+
+  double sa = 0.0;
+  double sb = 0.0;
+  for (std::size_t f = calibration.first; f <= calibration.last; ++f) {
+    sa += out.pelvis.a[f];
+    sb += out.pelvis.b[f];
+  }
+  const double n = static_cast<double>(calibration.last - calibration.first + 1);
+  out.origin_a = sa / n;
+  out.origin_b = sb / n;
+  return true;
+}
+
+}  // namespace holostep::stance
