@@ -44,21 +44,31 @@ std::vector<double> sample_times(const Capture& capture, std::size_t samples) {
 
 // --- Which foot ------------------------------------------------------------------------------
 
-std::optional<std::string> foot_from_events(const Capture& capture, double start_s,
-                                            double window_s) {
+// The nearest event `label` of either side within window_s of `t`.
+std::optional<std::string> nearest_side(const Capture& capture, std::string_view label, double t,
+                                        double window_s) {
   std::optional<std::string> best;
   double best_gap = window_s;
   for (const auto& e : capture.events) {
-    if (lower(e.label) != "foot strike") continue;
+    if (lower(e.label) != label) continue;
     const std::string side = lower(e.context);
     if (side != kLeft && side != kRight) continue;
-    const double gap = std::abs(e.time_s - start_s);
+    const double gap = std::abs(e.time_s - t);
     if (gap <= best_gap) {
       best_gap = gap;
       best = side;
     }
   }
   return best;
+}
+
+// Labels bracket a contact when a Foot Strike is near its start; failing that, a Foot Off near its
+// end, since labelled strikes can trail the plate onset by a frame or more (sub_labels.c3d).
+std::optional<std::string> foot_from_events(const Capture& capture, const PlateContact& c,
+                                            double window_s) {
+  if (auto side = nearest_side(capture, "foot strike", c.start_s, window_s)) return side;
+  if (!c.complete) return std::nullopt;
+  return nearest_side(capture, "foot off", c.end_s, window_s);
 }
 
 // Labels tried per side, heel first: the heel is what lands on the plate. Ankle and toe markers
@@ -255,7 +265,7 @@ std::vector<PlateContact> plate_contacts(const Capture& capture,
     for (std::size_t i = before; i < out.size(); ++i) {
       PlateContact& c = out[i];
       if (settings.use_events) {
-        if (auto side = foot_from_events(capture, c.start_s, settings.event_window_s)) {
+        if (auto side = foot_from_events(capture, c, settings.event_window_s)) {
           c.foot = *side;
           c.foot_rule = "events";
           continue;

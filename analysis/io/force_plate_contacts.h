@@ -12,7 +12,8 @@ namespace holostep::io {
 struct PlateContactSettings {
   double threshold_n = 20.0;     // load = |Fz - baseline| above this
   double min_duration_s = 0.05;  // shorter loaded runs are knocks and spikes, not steps
-  // A Foot Strike event this close to a contact's start names its foot.
+  // A Foot Strike this close to a contact's start (else a Foot Off this close to its end) names
+  // the contact's foot.
   double event_window_s = 0.06;
   // false: feet from the markers only, so the two rules can be checked against each other.
   bool use_events = true;
