@@ -111,7 +111,8 @@ Result<DataLayout> resolve_c3d_layout(const Header& header, const Parameters& pa
                          " Hz is not a whole multiple of the point rate " + num(L.rate) +
                          " Hz; using " + std::to_string(L.analog_per_frame) + " samples per frame");
     }
-    L.analog_rate = *arate;
+    // The data holds whole samples per frame: that, not the stated rate, is the true rate.
+    L.analog_rate = L.rate * static_cast<double>(L.analog_per_frame);
   } else {
     L.analog_per_frame = header.analog_per_frame;
     L.analog_rate = L.rate * static_cast<double>(L.analog_per_frame);
@@ -202,7 +203,9 @@ Result<DataLayout> resolve_c3d_layout(const Header& header, const Parameters& pa
     return ReadError{path, at(file_size),
                      "truncated data section: " + std::to_string(frames) + " frames of " +
                          std::to_string(frame_bytes) + " bytes from byte " +
-                         std::to_string(data_offset) + " need " + need_text +
+                         std::to_string(data_offset) + " (" + std::to_string(L.points) +
+                         " points, " + std::to_string(L.analog_channels * L.analog_per_frame) +
+                         " analog samples per frame) need " + need_text +
                          " bytes, the file holds " + std::to_string(file_size - data_offset)};
   }
   L.frames = static_cast<std::size_t>(frames);

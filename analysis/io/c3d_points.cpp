@@ -51,7 +51,8 @@ std::size_t decode(const std::uint8_t* data, std::size_t frames, std::size_t fra
       }
       if constexpr (kFloat) {
         if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
-          return f * frame_bytes + j * 4 * W + 1;  // 1-based so 0 can mean success
+          const std::size_t k = !std::isfinite(x) ? 0 : !std::isfinite(y) ? 1 : 2;
+          return f * frame_bytes + j * 4 * W + k * W + 1;  // 1-based so 0 can mean success
         }
       }
       out[0] = x * c.coord_factor;
