@@ -147,7 +147,10 @@ std::string frame_ranges(const std::vector<std::size_t>& frames) {
     while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
     if (!s.empty()) s += ", ";
     s += std::to_string(frames[i]);
-    if (j > i) s += "-" + std::to_string(frames[j]);
+    if (j > i) {
+      s += "-";
+      s += std::to_string(frames[j]);
+    }
     i = j + 1;
     if (s.size() > 200) {
       s += ", ...";
@@ -165,8 +168,11 @@ bool register_foot(const char* name, const Segment& seg, const ReferenceCloud& r
     if (!fit_frame(seg, ref, ax, f, out.a[f], out.b[f], out.heading[f])) lost.push_back(f);
   }
   if (!lost.empty()) {
-    error = std::string(name) + " foot has fewer than 2 usable markers in frames " +
-            frame_ranges(lost) + " (gaps longer than the fill limit?)";
+    // Appending (not operator+ on a temporary) sidesteps GCC 12's false -Wrestrict (PR 105329).
+    error = name;
+    error += " foot has fewer than 2 usable markers in frames ";
+    error += frame_ranges(lost);
+    error += " (gaps longer than the fill limit?)";
     return false;
   }
   out.heading = unwrap(out.heading);
@@ -183,8 +189,8 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
   for (auto [seg, ref, name] : {std::tuple{&body.left, &left, "left"},
                                 std::tuple{&body.right, &right, "right"}}) {
     if (!foot_direction(*seg, *ref, ax, ref->direction)) {
-      error = std::string(name) + " foot has no usable back marker at calibration, so its heading "
-                                  "is undefined";
+      error = name;
+      error += " foot has no usable back marker at calibration, so its heading is undefined";
       return false;
     }
   }
