@@ -1,0 +1,180 @@
+#include "analysis/stance/filtfilt.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <string>
+#include <utility>
+
+namespace holostep::stance {
+
+namespace {
+
+io::ReadError filter_error(std::string reason) {
+  return io::ReadError{"", "filtfilt", std::move(reason)};
+}
+
+// b and a divided by a[0] and zero-padded to the same length, as lfilter and lfilter_zi do.
+struct Normalized {
+  std::vector<double> b;
+  std::vector<double> a;
+};
+
+io::Result<Normalized> normalize(std::span<const double> b, std::span<const double> a) {
+  if (b.empty() || a.empty()) return filter_error("filter coefficients b and a must not be empty");
+  if (a[0] == 0.0) return filter_error("filter coefficient a[0] must not be 0");
+  const std::size_t n = std::max(a.size(), b.size());
+  Normalized out{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+  for (std::size_t i = 0; i < b.size(); ++i) out.b[i] = b[i] / a[0];
+  for (std::size_t i = 0; i < a.size(); ++i) out.a[i] = a[i] / a[0];
+  return out;
+}
+
+// Solves m·x = rhs (m row-major, n×n) like LAPACK dgesv: LU with partial pivoting (first largest
+// pivot, column scaled by the pivot's reciprocal), then the two triangular solves, in the same
+// operation order as the reference routines numpy calls, so lfilter_zi matches bit for bit.
+bool solve_like_dgesv(std::vector<double>& m, std::vector<double>& rhs, std::size_t n) {
+  auto at = [&](std::size_t r, std::size_t c) -> double& { return m[r * n + c]; };
+  std::vector<std::size_t> pivot(n);
+  bool singular = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::size_t p = k;
+    for (std::size_t i = k + 1; i < n; ++i) {
+      if (std::abs(at(i, k)) > std::abs(at(p, k))) p = i;
+    }
+    pivot[k] = p;
+    if (at(p, k) != 0.0) {
+      if (p != k) {
+        for (std::size_t c = 0; c < n; ++c) std::swap(at(k, c), at(p, c));
+      }
+      if (std::abs(at(k, k)) >= DBL_MIN) {
+        const double r = 1.0 / at(k, k);
+        for (std::size_t i = k + 1; i < n; ++i) at(i, k) = at(i, k) * r;
+      } else {
+        for (std::size_t i = k + 1; i < n; ++i) at(i, k) = at(i, k) / at(k, k);
+      }
+    } else {
+      singular = true;
+    }
+    for (std::size_t j = k + 1; j < n; ++j) {
+      const double t = -at(k, j);
+      for (std::size_t i = k + 1; i < n; ++i) at(i, j) = at(i, j) + t * at(i, k);
+    }
+  }
+  if (singular) return false;
+  for (std::size_t k = 0; k < n; ++k) std::swap(rhs[k], rhs[pivot[k]]);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (rhs[k] == 0.0) continue;
+    for (std::size_t i = k + 1; i < n; ++i) rhs[i] = rhs[i] - rhs[k] * at(i, k);
+  }
+  for (std::size_t k = n; k-- > 0;) {
+    if (rhs[k] == 0.0) continue;
+    rhs[k] = rhs[k] / at(k, k);
+    for (std::size_t i = 0; i < k; ++i) rhs[i] = rhs[i] - rhs[k] * at(i, k);
+  }
+  return true;
+}
+
+// One Direct-Form-II-transposed pass over data[0..count) in place, forwards or (reverse) from
+// the last sample to the first, starting from state z. Same operation order as scipy's
+// DOUBLE_filt.
+void df2t_in_place(const Normalized& f, std::span<double> data, bool reverse,
+                   std::vector<double>& z) {
+  const std::size_t taps = f.b.size();
+  const double* b = f.b.data();
+  const double* a = f.a.data();
+  const std::size_t count = data.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    double& sample = data[reverse ? count - 1 - i : i];
+    const double x = sample;
+    if (taps == 1) {
+      sample = x * b[0];
+      continue;
+    }
+    const double y = z[0] + b[0] * x;
+    for (std::size_t k = 0; k + 2 < taps; ++k) z[k] = z[k + 1] + x * b[k + 1] - y * a[k + 1];
+    z[taps - 2] = x * b[taps - 1] - y * a[taps - 1];
+    sample = y;
+  }
+}
+
+}  // namespace
+
+io::Result<std::vector<double>> lfilter_zi(std::span<const double> b, std::span<const double> a) {
+  // lfilter_zi drops leading zeros of a before normalising.
+  while (a.size() > 1 && a[0] == 0.0) a = a.subspan(1);
+  auto norm = normalize(b, a);
+  if (!norm) return norm.error();
+  const Normalized& f = *norm;
+  const std::size_t n = f.b.size() - 1;
+  if (n == 0) return std::vector<double>{};
+  // zi = solve(I - companion(a).T, b[1:] - a[1:]·b[0]).
+  std::vector<double> m(n * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    m[i * n + 0] = (i == 0 ? 1.0 : 0.0) - -f.a[i + 1];
+    if (i > 0) m[i * n + i] = 1.0;
+    if (i + 1 < n) m[i * n + i + 1] = 0.0 - 1.0;
+  }
+  std::vector<double> zi(n);
+  for (std::size_t i = 0; i < n; ++i) zi[i] = f.b[i + 1] - f.a[i + 1] * f.b[0];
+  if (!solve_like_dgesv(m, zi, n)) {
+    return filter_error("the filter has no step-response steady state (singular system)");
+  }
+  return zi;
+}
+
+io::Result<std::vector<double>> lfilter(std::span<const double> b, std::span<const double> a,
+                                        std::span<const double> x, std::span<const double> zi) {
+  auto norm = normalize(b, a);
+  if (!norm) return norm.error();
+  if (zi.size() != norm->b.size() - 1) {
+    return filter_error("initial state has " + std::to_string(zi.size()) + " values, needs " +
+                        std::to_string(norm->b.size() - 1));
+  }
+  std::vector<double> y(x.begin(), x.end());
+  std::vector<double> z(zi.begin(), zi.end());
+  df2t_in_place(*norm, y, false, z);
+  return y;
+}
+
+std::size_t filtfilt_padlen(std::span<const double> b, std::span<const double> a) {
+  return 3 * std::max(a.size(), b.size());
+}
+
+io::Result<std::vector<double>> filtfilt(std::span<const double> b, std::span<const double> a,
+                                         std::span<const double> x) {
+  const std::size_t edge = filtfilt_padlen(b, a);
+  if (x.size() <= edge) {
+    return filter_error("signal of " + std::to_string(x.size()) +
+                        " samples is too short for filtfilt padding of " + std::to_string(edge) +
+                        "; need at least " + std::to_string(edge + 1));
+  }
+  auto norm = normalize(b, a);
+  if (!norm) return norm.error();
+  auto zi = lfilter_zi(b, a);
+  if (!zi) return zi.error();
+
+  // Odd extension: left = 2·x[0] − x[edge:0:-1], right = 2·x[-1] − x[-2:-(edge+2):-1].
+  const std::size_t n = x.size();
+  std::vector<double> ext(n + 2 * edge);
+  for (std::size_t i = 0; i < edge; ++i) ext[i] = 2.0 * x[0] - x[edge - i];
+  std::copy(x.begin(), x.end(), ext.begin() + static_cast<std::ptrdiff_t>(edge));
+  for (std::size_t i = 0; i < edge; ++i) ext[edge + n + i] = 2.0 * x[n - 1] - x[n - 2 - i];
+
+  std::vector<double> z(zi->size());
+  for (std::size_t k = 0; k < z.size(); ++k) z[k] = (*zi)[k] * ext[0];
+  df2t_in_place(*norm, ext, false, z);
+  // The backward pass runs over the forward output from its end; writing each result back in
+  // place leaves the twice-reversed signal in natural order.
+  const double y_last = ext.back();
+  for (std::size_t k = 0; k < z.size(); ++k) z[k] = (*zi)[k] * y_last;
+  df2t_in_place(*norm, ext, true, z);
+  return std::vector<double>(ext.begin() + static_cast<std::ptrdiff_t>(edge),
+                             ext.begin() + static_cast<std::ptrdiff_t>(edge + n));
+}
+
+io::Result<std::vector<double>> filtfilt(const TransferFunction& tf, std::span<const double> x) {
+  return filtfilt(tf.b, tf.a, x);
+}
+
+}  // namespace holostep::stance
