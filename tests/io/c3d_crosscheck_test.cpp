@@ -1,13 +1,12 @@
-// Cross-check of read_c3d against an independent reader:
-// tests/fixtures/c3d_reference.json holds values decoded by
-// tests/tools/c3d_numpy.py (pure numpy, written separately from the C++ code)
-// for every C3D file of the shared data. Regenerate with
-// tests/tools/make_c3d_reference.py.
+// Cross-check of read_c3d against an independent reader: tests/fixtures/c3d_reference.json holds
+// values decoded by tests/tools/c3d_numpy.py (pure numpy, written separately from the C++ code)
+// for every C3D file of the shared data. Regenerate with tests/tools/make_c3d_reference.py.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -26,7 +25,7 @@ constexpr double kMetreTolerance = 1e-6;
 constexpr double kAnalogTolerance = 1e-4;
 constexpr double kTimeTolerance = 1e-6;
 
-const json &reference() {
+const json& reference() {
   static const json doc = [] {
     std::ifstream in(test::source_path("tests/fixtures/c3d_reference.json"));
     return in ? json::parse(in) : json::object();
@@ -37,64 +36,62 @@ const json &reference() {
 std::vector<std::string> reference_paths() {
   std::vector<std::string> paths;
   if (reference().contains("files")) {
-    for (const auto &f : reference()["files"])
-      paths.push_back(f["path"].get<std::string>());
+    for (const auto& f : reference()["files"]) paths.push_back(f["path"].get<std::string>());
   }
   return paths;
 }
 
-const json &entry_for(const std::string &rel) {
-  for (const auto &f : reference()["files"]) {
-    if (f["path"] == rel)
-      return f;
+const json& entry_for(const std::string& rel) {
+  for (const auto& f : reference()["files"]) {
+    if (f["path"] == rel) return f;
   }
   static const json none;
   return none;
 }
 
-// Capture stores samples as float: allow its rounding on top of the absolute
-// tolerance.
+// Largest deviations seen in one file, printed so docs/validation.md can quote them.
+struct Deviation {
+  double xyz = 0.0, analog = 0.0, time = 0.0;
+  std::size_t samples = 0;
+};
+
+// Capture stores samples as float: allow its rounding on top of the absolute tolerance.
 double float_tolerance(double absolute, double value) {
   return absolute + std::abs(value) * 1.2e-7;
 }
 
-double metres_per_unit(const std::string &units) {
-  if (units == "mm")
-    return 1e-3;
-  if (units == "cm")
-    return 1e-2;
-  if (units == "dm")
-    return 1e-1;
-  if (units == "m")
-    return 1.0;
+double metres_per_unit(const std::string& units) {
+  if (units == "mm") return 1e-3;
+  if (units == "cm") return 1e-2;
+  if (units == "dm") return 1e-1;
+  if (units == "m") return 1.0;
   return 1e-3;
 }
 
-void expect_samples(const std::vector<Trajectory> &tracks, const json &samples,
-                    double tolerance, double residual_factor,
-                    const std::string &what) {
-  for (const auto &s : samples) {
+void expect_samples(const std::vector<Trajectory>& tracks, const json& samples, double tolerance,
+                    double residual_factor, const std::string& what, Deviation& dev) {
+  for (const auto& s : samples) {
     const std::size_t index = s["index"].get<std::size_t>();
     ASSERT_LT(index, tracks.size()) << what << " " << s["label"];
-    const Trajectory &t = tracks[index];
+    const Trajectory& t = tracks[index];
     EXPECT_EQ(t.label, s["label"].get<std::string>()) << what << " #" << index;
     if (s.contains("kind")) {
       EXPECT_EQ(t.kind, s["kind"].get<std::string>()) << t.label;
     }
-    const auto &frames = s["frames"];
+    const auto& frames = s["frames"];
     for (std::size_t i = 0; i < frames.size(); ++i) {
       const std::size_t f = frames[i].get<std::size_t>();
       ASSERT_LT(f, t.frames()) << t.label;
-      const json &xyz = s["xyz"][i];
+      const json& xyz = s["xyz"][i];
       if (xyz.is_null()) {
-        EXPECT_FALSE(t.valid(f))
-            << t.label << " frame " << f << " should be missing";
+        EXPECT_FALSE(t.valid(f)) << t.label << " frame " << f << " should be missing";
         continue;
       }
-      ASSERT_TRUE(t.valid(f))
-          << t.label << " frame " << f << " should be valid";
+      ASSERT_TRUE(t.valid(f)) << t.label << " frame " << f << " should be valid";
       for (int k = 0; k < 3; ++k) {
         const double want = xyz[k].get<double>();
+        dev.xyz = std::max(dev.xyz, std::abs(t.xyz[3 * f + k] - want));
+        ++dev.samples;
         EXPECT_NEAR(t.xyz[3 * f + k], want, float_tolerance(tolerance, want))
             << what << " " << t.label << " frame " << f << " axis " << k;
       }
@@ -112,7 +109,7 @@ class C3dCrossCheck : public ::testing::TestWithParam<std::string> {};
 TEST_P(C3dCrossCheck, MatchesIndependentNumpyReader) {
   const std::string rel = GetParam();
   HOLOSTEP_SHARED_FILE(path, rel);
-  const json &ref = entry_for(rel);
+  const json& ref = entry_for(rel);
   ASSERT_FALSE(ref.is_null());
   auto cap = read_c3d(path);
   ASSERT_TRUE(cap.ok()) << cap.error().message();
@@ -126,101 +123,88 @@ TEST_P(C3dCrossCheck, MatchesIndependentNumpyReader) {
   EXPECT_EQ(cap->first_frame, ref["first_frame"].get<long>());
 
   std::vector<std::string> labels;
-  for (const auto &m : cap->markers)
-    labels.push_back(m.label);
+  for (const auto& m : cap->markers) labels.push_back(m.label);
   EXPECT_EQ(labels, ref["marker_labels"].get<std::vector<std::string>>());
   ASSERT_EQ(cap->computed.size(), ref["computed"].size());
   for (std::size_t i = 0; i < cap->computed.size(); ++i) {
-    EXPECT_EQ(cap->computed[i].label,
-              ref["computed"][i]["label"].get<std::string>());
-    EXPECT_EQ(cap->computed[i].kind,
-              ref["computed"][i]["kind"].get<std::string>());
+    EXPECT_EQ(cap->computed[i].label, ref["computed"][i]["label"].get<std::string>());
+    EXPECT_EQ(cap->computed[i].kind, ref["computed"][i]["kind"].get<std::string>());
   }
-  for (const auto &m : cap->markers)
-    ASSERT_EQ(m.frames(), cap->frames) << m.label;
+  for (const auto& m : cap->markers) ASSERT_EQ(m.frames(), cap->frames) << m.label;
 
   const double unit = metres_per_unit(ref["units"].get<std::string>());
-  expect_samples(cap->markers, ref["marker_samples"], kMetreTolerance, unit,
-                 rel + " marker");
-  // Computed points keep the file's values (degrees, newtons...): no unit
-  // scaling.
-  expect_samples(cap->computed, ref["computed_samples"], kMetreTolerance, 1.0,
-                 rel + " computed");
+  Deviation dev;
+  expect_samples(cap->markers, ref["marker_samples"], kMetreTolerance, unit, rel + " marker", dev);
+  const double marker_dev = dev.xyz;
+  // Computed points keep the file's values (degrees, newtons...): no unit scaling.
+  expect_samples(cap->computed, ref["computed_samples"], kMetreTolerance, 1.0, rel + " computed",
+                 dev);
+  dev.xyz = marker_dev;  // computed points are not in metres; report the markers' deviation
 
   EXPECT_NEAR(cap->analog_rate_hz, ref["analog_rate_hz"].get<double>(), 1e-9);
   ASSERT_EQ(cap->analogs.size(), ref["analog_labels"].size());
   for (std::size_t c = 0; c < cap->analogs.size(); ++c) {
-    EXPECT_EQ(cap->analogs[c].label,
-              ref["analog_labels"][c].get<std::string>());
+    EXPECT_EQ(cap->analogs[c].label, ref["analog_labels"][c].get<std::string>());
   }
-  for (const auto &s : ref["analog_samples"]) {
+  for (const auto& s : ref["analog_samples"]) {
     const auto ch = s["channel"].get<std::size_t>();
     const auto k = s["sample"].get<std::size_t>();
     ASSERT_LT(ch, cap->analogs.size());
     ASSERT_LT(k, cap->analogs[ch].values.size());
     const double want = s["value"].get<double>();
-    EXPECT_NEAR(cap->analogs[ch].values[k], want,
-                float_tolerance(kAnalogTolerance, want))
+    dev.analog = std::max(dev.analog, std::abs(cap->analogs[ch].values[k] - want));
+    EXPECT_NEAR(cap->analogs[ch].values[k], want, float_tolerance(kAnalogTolerance, want))
         << rel << " analog " << cap->analogs[ch].label << " sample " << k;
   }
 
   ASSERT_EQ(cap->force_plates.size(), ref["plates"].size());
   for (std::size_t p = 0; p < cap->force_plates.size(); ++p) {
-    const auto &want = ref["plates"][p];
+    const auto& want = ref["plates"][p];
     EXPECT_EQ(cap->force_plates[p].type, want["type"].get<int>());
-    EXPECT_EQ(cap->force_plates[p].channels,
-              want["channels"].get<std::vector<int>>());
-    EXPECT_EQ(cap->force_plates[p].vertical_channel,
-              want["vertical_channel"].get<int>());
+    EXPECT_EQ(cap->force_plates[p].channels, want["channels"].get<std::vector<int>>());
+    EXPECT_EQ(cap->force_plates[p].vertical_channel, want["vertical_channel"].get<int>());
   }
 
-  // EVENT-group events are required; a reader may add header events only for
-  // files without them.
-  const json &events = !ref["events"].empty() || cap->events.empty()
-                           ? ref["events"]
-                           : ref["header_events"];
+  // EVENT-group events are required; a reader may add header events only for files without them.
+  const json& events =
+      !ref["events"].empty() || cap->events.empty() ? ref["events"] : ref["header_events"];
   ASSERT_EQ(cap->events.size(), events.size()) << rel;
   for (std::size_t i = 0; i < events.size(); ++i) {
     EXPECT_EQ(cap->events[i].label, events[i]["label"].get<std::string>());
     if (events[i].contains("context")) {
-      EXPECT_EQ(cap->events[i].context,
-                events[i]["context"].get<std::string>());
+      EXPECT_EQ(cap->events[i].context, events[i]["context"].get<std::string>());
     }
-    EXPECT_NEAR(cap->events[i].time_s, events[i]["time_s"].get<double>(),
-                kTimeTolerance)
+    EXPECT_NEAR(cap->events[i].time_s, events[i]["time_s"].get<double>(), kTimeTolerance)
         << rel << " event " << i;
+    dev.time =
+        std::max(dev.time, std::abs(cap->events[i].time_s - events[i]["time_s"].get<double>()));
   }
+  std::printf(
+      "crosscheck %s: %zu coordinates, max |dxyz| %.2g m; max |danalog| %.2g; max |dt| %.2g s\n",
+      rel.c_str(), dev.samples, dev.xyz, dev.analog, dev.time);
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedData, C3dCrossCheck,
-                         ::testing::ValuesIn(reference_paths()),
-                         [](const ::testing::TestParamInfo<std::string> &info) {
+INSTANTIATE_TEST_SUITE_P(SharedData, C3dCrossCheck, ::testing::ValuesIn(reference_paths()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string name;
                            for (char c : info.param) {
-                             name += std::isalnum(static_cast<unsigned char>(c))
-                                         ? c
-                                         : '_';
+                             name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                            }
                            return name;
                          });
 
 TEST(C3dCrossCheckFixture, CoversEveryReferenceFolder) {
-  // The fixture must exist and span every format variant, or the cross-check
-  // proves little.
+  // The fixture must exist and span every format variant, or the cross-check proves little.
   const auto paths = reference_paths();
-  ASSERT_GE(paths.size(), 20u)
-      << "tests/fixtures/c3d_reference.json missing or short";
+  ASSERT_GE(paths.size(), 20u) << "tests/fixtures/c3d_reference.json missing or short";
   std::vector<std::string> seen;
-  for (const auto &f : reference()["files"]) {
-    seen.push_back(f["processor"].get<std::string>() + "/" +
-                   f["point_storage"].get<std::string>());
+  for (const auto& f : reference()["files"]) {
+    seen.push_back(f["processor"].get<std::string>() + "/" + f["point_storage"].get<std::string>());
   }
-  for (const char *variant :
-       {"intel/float", "intel/integer", "dec/float", "dec/integer"}) {
-    EXPECT_NE(std::find(seen.begin(), seen.end(), variant), seen.end())
-        << variant;
+  for (const char* variant : {"intel/float", "intel/integer", "dec/float", "dec/integer"}) {
+    EXPECT_NE(std::find(seen.begin(), seen.end(), variant), seen.end()) << variant;
   }
 }
 
-} // namespace
-} // namespace holostep::io
+}  // namespace
+}  // namespace holostep::io
