@@ -47,9 +47,9 @@ StepScript pivot_turn_180() {
   // Right heel pivot to face right, left foot brought round, right ball pivot to face back,
   // left foot closes: a half turn to the right on the spot.
   s.steps = {pivot_on(F::kRight, PivotPoint::kHeel, 0.80, 0.45, -90.0),
-             step_to(F::kLeft, 1.40, 0.55, 0.20, 0.10, -90.0),
+             step_to(F::kLeft, 1.40, 0.55, 0.22, 0.16, -90.0),
              pivot_on(F::kRight, PivotPoint::kBall, 2.15, 0.45, -180.0),
-             step_to(F::kLeft, 2.75, 0.55, 0.46, -0.04, -180.0)};
+             step_to(F::kLeft, 2.75, 0.55, 0.48, -0.04, -180.0)};
   return s;
 }
 
