@@ -667,8 +667,8 @@ def _min_jerk(t, t0, t1):
 
 def synthetic_take(rate_hz=480.0, seconds=4.0, moves=None, turn_rad=0.0):
     """A Phasespace-labelled take: rigid 4-marker feet on the floor, Z up, both feet at rest at
-    the start and end. moves: {foot: (t0, t1, dx_m, dy_m)} min-jerk displacements; turn_rad: yaw
-    each foot gains over its move (about its own centre)."""
+    the start and end. moves: {foot: (t0, t1, dx_m, dy_m) or a list of them} min-jerk
+    displacements; turn_rad: yaw each foot gains over each move (about its own centre)."""
     moves = moves or {"left": (1.0, 1.5, 0.0, 0.30), "right": (1.7, 2.2, 0.0, 0.30)}
     n = int(round(seconds * rate_hz))
     t = np.arange(n) / rate_hz
@@ -676,14 +676,16 @@ def synthetic_take(rate_hz=480.0, seconds=4.0, moves=None, turn_rad=0.0):
     xyz = np.zeros((n, 19, 3))
     local = np.array([[0.14, 0.03, 0.06], [0.16, 0.0, 0.05], [0.14, -0.03, 0.07], [-0.06, 0.0, 0.04]])
     for foot, base, first in (("left", (-0.10, 0.0), 0), ("right", (0.10, 0.0), 6)):
-        t0, t1, dx, dy = moves[foot]
-        s = _min_jerk(t, t0, t1)
-        yaw = np.pi / 2 + turn_rad * s  # feet point to +Y
+        mv = moves[foot] if isinstance(moves[foot], list) else [moves[foot]]
+        px, py, yaw = np.full(n, base[0]), np.full(n, base[1]), np.full(n, np.pi / 2)  # +Y
+        for t0, t1, dx, dy in mv:
+            s = _min_jerk(t, t0, t1)
+            px, py, yaw = px + dx * s, py + dy * s, yaw + turn_rad * s
         c, sn = np.cos(yaw), np.sin(yaw)
         for j in range(4):
             lx, ly, lz = local[j]
-            xyz[:, first + j, 0] = base[0] + dx * s + c * lx - sn * ly
-            xyz[:, first + j, 1] = base[1] + dy * s + sn * lx + c * ly
+            xyz[:, first + j, 0] = px + c * lx - sn * ly
+            xyz[:, first + j, 1] = py + sn * lx + c * ly
             xyz[:, first + j, 2] = lz
     for k, (x, z) in {4: (-0.1, 0.45), 5: (-0.1, 0.8), 10: (0.1, 0.45), 11: (0.1, 0.8),
                       12: (-0.15, 0.95), 13: (0.15, 0.95), 14: (-0.15, 1.4), 15: (0.15, 1.4),
@@ -766,7 +768,26 @@ def selftest():
     return 0 if ok else 1
 
 
+def bench_synthetic(seconds=60.0, rate_hz=480.0, repeat=5):
+    """Analysis only (no file read) of an in-memory walking take: a 0.2 m step every 0.6 s."""
+    k = int((seconds - 3.0) / 1.2)
+    moves = {"left": [(1.0 + 1.2 * i, 1.5 + 1.2 * i, 0.0, 0.2) for i in range(k)],
+             "right": [(1.6 + 1.2 * i, 2.1 + 1.2 * i, 0.0, 0.2) for i in range(k)]}
+    cap = synthetic_take(rate_hz, seconds, moves)
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        res = analyze(cap)
+        times.append(time.perf_counter() - t0)
+    print(f"synthetic {seconds:g} s at {rate_hz:g} Hz ({cap.frames} frames): {len(res['stances'])} "
+          f"stances, {res['step_count']} steps; analysis best {1000 * min(times):.1f} ms, median "
+          f"{1000 * sorted(times)[len(times) // 2]:.1f} ms over {repeat} runs")
+    return 0
+
+
 if __name__ == "__main__":
     if "--selftest" in sys.argv[1:]:
         sys.exit(selftest())
+    if "--bench-synthetic" in sys.argv[1:]:
+        sys.exit(bench_synthetic())
     print(__doc__)
