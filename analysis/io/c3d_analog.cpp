@@ -16,16 +16,15 @@ std::string upper(std::string s) {
 }
 
 template <C3dProcessor P>
-void decode(const std::uint8_t* data, const DataLayout& L, bool unsigned_raw,
-            const std::vector<double>& offset, const std::vector<double>& factor,
-            std::vector<AnalogChannel>& out) {
+void decode(const std::uint8_t* data, const DataLayout& L, const AnalogScaling& k,
+            std::size_t first, std::size_t end, std::vector<AnalogChannel>& out) {
   using C = Codec<P>;
   const std::size_t n = out.size();
   const std::size_t spf = L.analog_per_frame;
   const std::size_t point_bytes = L.points * 4 * L.word_bytes;
   std::vector<float*> dst(n);
   for (std::size_t c = 0; c < n; ++c) dst[c] = out[c].values.data();
-  for (std::size_t f = 0; f < L.frames; ++f) {
+  for (std::size_t f = first; f < end; ++f) {
     const std::uint8_t* q = data + f * L.frame_bytes + point_bytes;
     for (std::size_t s = 0; s < spf; ++s) {
       const std::size_t i = f * spf + s;
@@ -33,12 +32,12 @@ void decode(const std::uint8_t* data, const DataLayout& L, bool unsigned_raw,
         double raw;
         if (L.is_float) {
           raw = C::f32(q);
-        } else if (unsigned_raw) {
+        } else if (k.unsigned_raw) {
           raw = C::u16(q);
         } else {
           raw = static_cast<std::int16_t>(C::u16(q));
         }
-        dst[c][i] = static_cast<float>((raw - offset[c]) * factor[c]);
+        dst[c][i] = static_cast<float>((raw - k.offset[c]) * k.factor[c]);
       }
     }
   }
@@ -46,9 +45,9 @@ void decode(const std::uint8_t* data, const DataLayout& L, bool unsigned_raw,
 
 }  // namespace
 
-std::vector<AnalogChannel> decode_c3d_analog(const std::uint8_t* file, const DataLayout& L,
-                                             const Parameters& params,
-                                             std::vector<std::string>& warnings) {
+std::vector<AnalogChannel> prepare_c3d_analog(const DataLayout& L, const Parameters& params,
+                                              AnalogScaling& scaling,
+                                              std::vector<std::string>& warnings) {
   const std::size_t n = L.analog_channels;
   std::vector<AnalogChannel> out(n);
   const auto labels = params.string_series("ANALOG", "LABELS");
@@ -81,19 +80,28 @@ std::vector<AnalogChannel> decode_c3d_analog(const std::uint8_t* file, const Dat
     warnings.push_back("ANALOG:LABELS has " + std::to_string(labels.size()) + " of " +
                        std::to_string(n) + " labels; the rest are named A<n>");
   }
+  scaling.unsigned_raw = unsigned_raw;
+  scaling.offset = std::move(offset);
+  scaling.factor = std::move(factor);
+  return out;
+}
+
+void decode_c3d_analog(const std::uint8_t* file, const DataLayout& L, C3dProcessor processor,
+                       const AnalogScaling& scaling, std::size_t first, std::size_t count,
+                       std::vector<AnalogChannel>& channels) {
   const std::uint8_t* data = file + L.data_offset;
-  switch (params.processor) {
+  const std::size_t end = first + count;
+  switch (processor) {
     case C3dProcessor::kIntel:
-      decode<C3dProcessor::kIntel>(data, L, unsigned_raw, offset, factor, out);
+      decode<C3dProcessor::kIntel>(data, L, scaling, first, end, channels);
       break;
     case C3dProcessor::kDec:
-      decode<C3dProcessor::kDec>(data, L, unsigned_raw, offset, factor, out);
+      decode<C3dProcessor::kDec>(data, L, scaling, first, end, channels);
       break;
     case C3dProcessor::kMips:
-      decode<C3dProcessor::kMips>(data, L, unsigned_raw, offset, factor, out);
+      decode<C3dProcessor::kMips>(data, L, scaling, first, end, channels);
       break;
   }
-  return out;
 }
 
 }  // namespace holostep::io::c3d

@@ -19,13 +19,14 @@ struct Column {
 };
 
 // One instantiation per processor and storage keeps the inner loop free of run-time dispatch.
+// Returns 0, or 1 + the byte offset (from `data`) of a non-finite coordinate.
 template <C3dProcessor P, bool kFloat>
-std::size_t decode(const std::uint8_t* data, std::size_t frames, std::size_t frame_bytes,
-                   std::vector<Column>& cols) {
+std::size_t decode(const std::uint8_t* data, std::size_t first, std::size_t end,
+                   std::size_t frame_bytes, std::vector<Column>& cols) {
   using C = Codec<P>;
   constexpr std::size_t W = kFloat ? 4 : 2;
   const std::size_t n = cols.size();
-  for (std::size_t f = 0; f < frames; ++f) {
+  for (std::size_t f = first; f < end; ++f) {
     const std::uint8_t* q = data + f * frame_bytes;
     for (std::size_t j = 0; j < n; ++j, q += 4 * W) {
       Column& c = cols[j];
@@ -65,37 +66,45 @@ std::size_t decode(const std::uint8_t* data, std::size_t frames, std::size_t fra
 }
 
 template <C3dProcessor P>
-std::size_t dispatch_storage(bool is_float, const std::uint8_t* data, std::size_t frames,
-                             std::size_t frame_bytes, std::vector<Column>& cols) {
-  return is_float ? decode<P, true>(data, frames, frame_bytes, cols)
-                  : decode<P, false>(data, frames, frame_bytes, cols);
+std::size_t dispatch_storage(bool is_float, const std::uint8_t* data, std::size_t first,
+                             std::size_t end, std::size_t frame_bytes, std::vector<Column>& cols) {
+  return is_float ? decode<P, true>(data, first, end, frame_bytes, cols)
+                  : decode<P, false>(data, first, end, frame_bytes, cols);
 }
 
 }  // namespace
 
+void size_c3d_points(const DataLayout& L, const std::vector<PointTarget>& targets) {
+  for (const auto& t : targets) {
+    t.trajectory->xyz.resize(3 * L.frames);
+    t.trajectory->residual.resize(L.frames);
+  }
+}
+
 Result<bool> decode_c3d_points(const std::uint8_t* file, const DataLayout& L,
                                C3dProcessor processor, const std::vector<PointTarget>& targets,
-                               const std::string& path) {
+                               std::size_t first, std::size_t count, const std::string& path) {
   const float abs_scale = static_cast<float>(std::abs(L.scale));
   std::vector<Column> cols;
   cols.reserve(targets.size());
   for (const auto& t : targets) {
-    t.trajectory->xyz.resize(3 * L.frames);
-    t.trajectory->residual.resize(L.frames);
     cols.push_back({t.trajectory->xyz.data(), t.trajectory->residual.data(),
                     L.is_float ? t.factor : t.factor * abs_scale, t.factor * abs_scale});
   }
+  const std::size_t end = first + count;
   const std::uint8_t* data = file + L.data_offset;
   std::size_t bad = 0;
   switch (processor) {
     case C3dProcessor::kIntel:
-      bad = dispatch_storage<C3dProcessor::kIntel>(L.is_float, data, L.frames, L.frame_bytes, cols);
+      bad =
+          dispatch_storage<C3dProcessor::kIntel>(L.is_float, data, first, end, L.frame_bytes, cols);
       break;
     case C3dProcessor::kDec:
-      bad = dispatch_storage<C3dProcessor::kDec>(L.is_float, data, L.frames, L.frame_bytes, cols);
+      bad = dispatch_storage<C3dProcessor::kDec>(L.is_float, data, first, end, L.frame_bytes, cols);
       break;
     case C3dProcessor::kMips:
-      bad = dispatch_storage<C3dProcessor::kMips>(L.is_float, data, L.frames, L.frame_bytes, cols);
+      bad =
+          dispatch_storage<C3dProcessor::kMips>(L.is_float, data, first, end, L.frame_bytes, cols);
       break;
   }
   if (bad != 0) {

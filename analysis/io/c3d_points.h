@@ -20,15 +20,19 @@ struct PointTarget {
   float factor = 1.0f;
 };
 
-// Fills xyz (NaN for invalid samples) and residual (factor * |scale| * residual byte; -1 when
-// invalid) of every target. The residual word is split per the C3D spec in both storages: a float
-// word is first converted to int16; negative = invalid, else high byte = camera mask, low byte =
-// residual / |scale|. Coordinates of 9999999 (Cortex's occlusion marker) are invalid too.
-// A finite residual word with a NaN/inf coordinate is an error: the file claims a valid sample it
-// does not hold, and dropping it silently would hide corruption.
+// Sizes every target for `layout.frames` frames (call once before decoding).
+void size_c3d_points(const DataLayout& layout, const std::vector<PointTarget>& targets);
+
+// Decodes frames [first, first + count) into xyz (NaN for invalid samples) and residual
+// (factor * |scale| * residual byte; -1 when invalid) of every target. The residual word is split
+// per the C3D spec in both storages: a float word is first converted to int16; negative =
+// invalid, else high byte = camera mask, low byte = residual / |scale|. Coordinates of 9999999
+// (Cortex's occlusion marker) are invalid too. A valid residual word with a NaN/inf coordinate is
+// an error naming its byte: the file claims a sample it does not hold, and dropping it silently
+// would hide corruption.
 Result<bool> decode_c3d_points(const std::uint8_t* file, const DataLayout& layout,
                                C3dProcessor processor, const std::vector<PointTarget>& targets,
-                               const std::string& path);
+                               std::size_t first, std::size_t count, const std::string& path);
 
 // The residual word of a float file as the spec's int16; NaN counts as invalid (-1) and values
 // beyond int16 saturate.

@@ -139,13 +139,25 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
     if (point_kind[j]) t->kind = *point_kind[j];
     targets.push_back({t, point_kind[j] ? 1.0f : unit});
   }
-  auto points = c3d::decode_c3d_points(file, L, proc, targets, path);
-  if (!points) return points.error();
+  c3d::size_c3d_points(L, targets);
+  c3d::AnalogScaling scaling;
+  if (options.read_analog) {
+    cap.analog_rate_hz = L.analog_channels > 0 ? L.analog_rate : 0.0;
+    cap.analogs = c3d::prepare_c3d_analog(L, *params, scaling, cap.warnings);
+  }
+  // Decode in stretches of ~8 MB and let go of each stretch's mapped pages once it is decoded.
+  const std::size_t chunk =
+      std::max<std::size_t>(1, (std::size_t{8} << 20) / std::max<std::size_t>(L.frame_bytes, 1));
+  for (std::size_t f0 = 0; f0 < L.frames; f0 += chunk) {
+    const std::size_t n = std::min(chunk, L.frames - f0);
+    auto points = c3d::decode_c3d_points(file, L, proc, targets, f0, n, path);
+    if (!points) return points.error();
+    if (options.read_analog) c3d::decode_c3d_analog(file, L, proc, scaling, f0, n, cap.analogs);
+    mapped->release(pad + L.data_offset + f0 * L.frame_bytes, n * L.frame_bytes);
+  }
 
   cap.events = c3d::read_c3d_events(*params, header, L, cap.warnings);
   if (options.read_analog) {
-    cap.analog_rate_hz = L.analog_channels > 0 ? L.analog_rate : 0.0;
-    cap.analogs = c3d::decode_c3d_analog(file, L, *params, cap.warnings);
     cap.force_plates = c3d::read_c3d_force_plates(*params, cap.analogs.size(), unit, cap.warnings);
   }
   return cap;

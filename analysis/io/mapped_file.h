@@ -25,6 +25,11 @@ class MappedFile {
   const std::uint8_t* data() const { return data_; }
   std::size_t size() const { return size_; }
 
+  // Drops the pages wholly inside [offset, offset + length) from this process (they stay in the
+  // page cache and fault back in if read again): a reader that is done with a stretch of a large
+  // file keeps its resident size near the decoded data alone.
+  void release(std::size_t offset, std::size_t length) const;
+
  private:
   void release();
   const std::uint8_t* data_ = nullptr;
