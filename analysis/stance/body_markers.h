@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/io/capture.h"
+#include "analysis/io/marker_set.h"
 #include "analysis/stance/ground_frame.h"
 
 namespace holostep::stance {
@@ -31,5 +33,12 @@ struct BodyMarkers {
   GroundAxes axes;
   bool from_skeleton = false;  // joints, not skin markers (BVH)
 };
+
+// Copies the matched markers out of `capture` and fills each coordinate's gaps (cubic spline up to
+// max_gap_samples, nearest value at the ends; longer gaps stay NaN). Every fill becomes a warning.
+// Fails (false + error) when a marker cannot be filled at all (e.g. fewer than two valid samples).
+bool build_body_markers(const io::Capture& capture, const io::MarkerMatch& match,
+                        std::size_t max_gap_samples, BodyMarkers& out,
+                        std::vector<std::string>& warnings, std::string& error);
 
 }  // namespace holostep::stance

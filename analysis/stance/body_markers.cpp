@@ -1,0 +1,85 @@
+#include "analysis/stance/body_markers.h"
+
+#include <cstdio>
+
+#include "analysis/stance/gap_fill.h"
+
+namespace holostep::stance {
+namespace {
+
+std::string describe(const std::string& label, const FilledGap& g, double rate_hz) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s: filled frames %zu-%zu (%.3f s) with %s", label.c_str(),
+                g.run.start, g.run.start + g.run.length - 1,
+                static_cast<double>(g.run.length) / rate_hz,
+                g.method == FillMethod::kSpline ? "a cubic spline" : "the nearest valid value");
+  return buf;
+}
+
+bool fill_track(const io::Capture& capture, int index, std::size_t max_gap, MarkerTrack& out,
+                std::vector<std::string>& warnings, std::string& error) {
+  const io::Trajectory& t = capture.markers[static_cast<std::size_t>(index)];
+  const std::size_t n = capture.frames;
+  out.label = t.label;
+  out.xyz.assign(3 * n, 0.0);
+  std::vector<double> coord(n);
+  bool any_missing = false;
+  for (std::size_t f = 0; f < n && !any_missing; ++f) any_missing = !t.valid(f);
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t f = 0; f < n; ++f) coord[f] = t.xyz[3 * f + static_cast<std::size_t>(k)];
+    if (any_missing) {
+      auto filled = gap_fill(coord, max_gap);
+      if (!filled.ok()) {
+        error = "marker " + t.label + ": " + filled.error().reason;
+        return false;
+      }
+      coord = std::move(filled.value().values);
+      if (k == 0) {
+        for (const FilledGap& g : filled.value().filled) {
+          warnings.push_back(describe(t.label, g, capture.rate_hz));
+        }
+        for (const SampleRun& r : filled.value().unfilled) {
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "%s: gap of frames %zu-%zu is longer than the fill limit; "
+                        "marker unusable there", t.label.c_str(), r.start, r.start + r.length - 1);
+          warnings.push_back(buf);
+        }
+      }
+    }
+    for (std::size_t f = 0; f < n; ++f) out.xyz[3 * f + static_cast<std::size_t>(k)] = coord[f];
+  }
+  return true;
+}
+
+bool fill_segment(const io::Capture& capture, const std::vector<int>& indices, int back,
+                  std::size_t max_gap, Segment& out, std::vector<std::string>& warnings,
+                  std::string& error) {
+  out.markers.clear();
+  out.back = -1;
+  for (int index : indices) {
+    if (index == back) out.back = static_cast<int>(out.markers.size());
+    MarkerTrack track;
+    if (!fill_track(capture, index, max_gap, track, warnings, error)) return false;
+    out.markers.push_back(std::move(track));
+  }
+  return true;
+}
+
+}  // namespace
+
+bool build_body_markers(const io::Capture& capture, const io::MarkerMatch& match,
+                        std::size_t max_gap_samples, BodyMarkers& out,
+                        std::vector<std::string>& warnings, std::string& error) {
+  out.frames = capture.frames;
+  out.rate_hz = capture.rate_hz;
+  out.axes = ground_axes(capture.up);
+  out.from_skeleton = capture.skeleton.has_value();
+  return fill_segment(capture, match.left_foot, match.left_back, max_gap_samples, out.left,
+                      warnings, error) &&
+         fill_segment(capture, match.right_foot, match.right_back, max_gap_samples, out.right,
+                      warnings, error) &&
+         fill_segment(capture, match.pelvis, -1, max_gap_samples, out.pelvis, warnings, error) &&
+         fill_segment(capture, match.head, -1, max_gap_samples, out.head, warnings, error);
+}
+
+}  // namespace holostep::stance
