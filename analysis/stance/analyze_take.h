@@ -1,0 +1,36 @@
+// The stance-analysis job: one capture in, one Take out. Inputs are explicit (the capture, the
+// marker set, the settings); outputs are the take and, on request, the per-frame criteria.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "analysis/io/capture.h"
+#include "analysis/io/read_error.h"
+#include "analysis/stance/take.h"
+#include "analysis/stance/take_settings.h"
+
+namespace holostep::stance {
+
+enum class FootState : std::uint8_t { kUnknown = 0, kStance = 1, kSwing = 2 };
+
+// Per-frame values behind the stances (--dump-criteria).
+struct FrameCriteria {
+  std::vector<double> v_left, v_right;  // V per 480 Hz frame, smoothed
+  std::vector<double> c_left, c_right;  // C = V - V_other / 2
+  std::vector<FootState> state_left, state_right;
+};
+
+struct AnalyzeTakeJob {
+  const io::Capture* capture = nullptr;
+  std::string markers = "auto";  // preset name or marker-set JSON path
+  AnalysisSettings settings;
+  FrameCriteria* criteria = nullptr;  // optional output
+
+  // Checks the inputs (absurd settings, empty capture) before Run; the message says what is wrong.
+  bool Validate(std::string& why) const;
+  io::Result<Take> Run() const;
+};
+
+}  // namespace holostep::stance
