@@ -42,11 +42,8 @@ Capture plate_capture(const std::vector<float>& fz) {
   c.analog_rate_hz = kAnalogHz;
   static const char* const kLabels[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   for (int ch = 0; ch < 6; ++ch) {
-    AnalogChannel a;
-    a.label = kLabels[ch];
-    a.unit = "N";
-    a.values = ch == 2 ? fz : std::vector<float>(fz.size(), 0.0f);
-    c.analogs.push_back(a);
+    c.analogs.push_back(
+        AnalogChannel{kLabels[ch], "N", ch == 2 ? fz : std::vector<float>(fz.size())});
   }
   ForcePlate p;
   p.type = 2;
