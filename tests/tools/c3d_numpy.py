@@ -15,7 +15,10 @@ Conventions (the same ones HoloStep's Capture promises, so the two can be compar
     ANALOG:FORMAT is "UNSIGNED";
   * event times in seconds from the file's first frame (frame index 0 = 0 s).
 
-Usage: /usr/bin/python3 c3d_numpy.py FILE.c3d   (prints a short summary)
+Usage: /usr/bin/python3 c3d_numpy.py FILE.c3d ...          (prints a short summary of each)
+       /usr/bin/python3 c3d_numpy.py --compare REF.c3d FILE.c3d ...
+                        (largest marker / analog / event-time differences of each FILE from REF,
+                         e.g. to check files written by write_c3d in every processor variant)
 """
 
 import sys
@@ -341,7 +344,29 @@ def read(path):
     return c
 
 
+def compare(ref_path, paths):
+    ref = read(ref_path)
+    ref_markers = ref.points_m[:, [k == "marker" for k in ref.point_kinds]]
+    for path in paths:
+        c = read(path)
+        markers = c.points_m[:, [k == "marker" for k in c.point_kinds]]
+        if markers.shape != ref_markers.shape or c.analogs.shape != ref.analogs.shape:
+            print(f"{path}: shape differs ({markers.shape} vs {ref_markers.shape})")
+            continue
+        same_gaps = np.array_equal(np.isnan(markers), np.isnan(ref_markers))
+        dxyz = np.nanmax(np.abs(markers - ref_markers)) if markers.size else 0.0
+        danalog = np.max(np.abs(c.analogs - ref.analogs)) if c.analogs.size else 0.0
+        dt = max((abs(a["time_s"] - b["time_s"]) for a, b in zip(c.events, ref.events)),
+                 default=0.0)
+        print(f"{path}: {c.processor} {c.point_storage}, same gaps {same_gaps}, "
+              f"max |dxyz| {dxyz:.3g} m, max |danalog| {danalog:.3g}, "
+              f"events {len(c.events)}/{len(ref.events)} max |dt| {dt:.3g} s")
+
+
 def main(argv):
+    if len(argv) > 2 and argv[1] == "--compare":
+        compare(argv[2], argv[3:])
+        return 0
     for path in argv[1:]:
         c = read(path)
         n_m = sum(k == "marker" for k in c.point_kinds)
