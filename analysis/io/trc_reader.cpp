@@ -143,11 +143,11 @@ Result<bool> parse_names_line(const std::string& path, const Line& line, TrcHead
 
 // Line 5: "<tab><tab>X1<tab>Y1<tab>Z1..." — only its presence matters; a data row here means the
 // writer skipped it and every later line would be off by one.
-Result<bool> check_axis_line(const std::string& path, const Line& line) {
+Result<bool> check_axis_line(const std::string& path, const Line& line, std::size_t markers) {
   const auto fields = text::split_whitespace(line.text);
   const bool looks_like_axes =
       !fields.empty() && std::isalpha(static_cast<unsigned char>(fields[0].text[0]));
-  if (!looks_like_axes && !(fields.empty() && text::is_blank(line.text))) {
+  if (!looks_like_axes && markers > 0) {
     return missing_line(path, line.number, "the coordinate label row (X1 Y1 Z1 ...)");
   }
   return true;
@@ -179,7 +179,7 @@ Result<Capture> read_trc(const std::string& path) {
   if (!parsed) return parsed.error();
   TrcHeader& h = *parsed;
   if (auto ok = parse_names_line(path, header[3], h); !ok) return ok.error();
-  if (auto ok = check_axis_line(path, header[4]); !ok) return ok.error();
+  if (auto ok = check_axis_line(path, header[4], h.names.size()); !ok) return ok.error();
 
   Capture c;
   c.source_path = path;
