@@ -5,7 +5,8 @@ Usage: /usr/bin/python3 bench/python/run_peer.py FILE.c3d... --out DIR
            [--body-height M] [--calibration A:B] [--repeat N] [--zero-as-missing] [--quiet]
 
 <take> is the file name without its extension. wall_time_s is the whole read -> stances of one
-run (the best of --repeat runs when N > 1; every run is kept in wall_times_s). A take that cannot
+run (the best of --repeat runs when N > 1; every run is kept in wall_times_s; cpu_time_s is the
+best CPU time of the process over the runs). A take that cannot
 be analysed gets a .peer.json with "error" and the exit code is 2 (after all files are done).
 """
 
@@ -38,13 +39,16 @@ def parse_calibration(text):
 def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missing=False):
     out = {"schema": SCHEMA, "source_path": os.path.abspath(path), "take": take_name(path)}
     times = []
+    cpu = []
     best = None
     for _ in range(max(1, repeat)):
         t0 = time.perf_counter()
+        c0 = time.process_time()
         try:
             res = stance_peer.analyze_file(path, body_height_m, calibration, zero_as_missing)
         except (stance_peer.PeerError, OSError, ValueError) as e:
             res = {"error": str(e)}
+        cpu.append(time.process_time() - c0)
         times.append(time.perf_counter() - t0)
         if best is None or times[-1] < best[0]:
             best = (times[-1], res)
@@ -53,6 +57,7 @@ def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missin
     out.update(res)
     out["wall_time_s"] = best[0]  # best run; for a refused take, the time to the refusal
     out["wall_times_s"] = times
+    out["cpu_time_s"] = min(cpu)  # best process CPU time (less sensitive to a busy machine)
     return out
 
 
