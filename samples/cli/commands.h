@@ -8,5 +8,7 @@ namespace holostep::cli {
 // Each function adds one subcommand to `app`; its callback sets `exit_code`.
 void register_inspect(CLI::App& app, int& exit_code);
 void register_convert(CLI::App& app, int& exit_code);
+void register_synth(CLI::App& app, int& exit_code);
+void register_analyze(CLI::App& app, int& exit_code);
 
 }  // namespace holostep::cli

@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   holostep::cli::register_inspect(app, exit_code);
   holostep::cli::register_convert(app, exit_code);
+  holostep::cli::register_analyze(app, exit_code);
+  holostep::cli::register_synth(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,147 @@
+// `holostep synth --out FILE.c3d [--scenario NAME] [--rate HZ] [--noise-mm X] [--seed N]
+// [--truth FILE.json] [--layout L] [--gap MARKER:START:DURATION]... [--list]`: writes a synthetic
+// stepping take with known ground truth, both files atomically.
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis/io/writers.h"
+#include "analysis/synth/scenarios.h"
+#include "analysis/synth/synthetic_take.h"
+#include "analysis/synth/truth_json.h"
+#include "samples/cli/commands.h"
+
+namespace holostep::cli {
+namespace {
+
+struct SynthArgs {
+  std::string out;
+  std::string scenario = synth::kDefaultScenario;
+  double rate_hz = 480.0;
+  double noise_mm = 0.0;
+  std::uint64_t seed = 1;
+  std::string truth;
+  std::string layout = "phasespace19";
+  std::vector<std::string> gaps;
+  bool list = false;
+};
+
+// "M003:1.2:0.25" -> gap of M003 from 1.2 s for 0.25 s.
+bool parse_gap(const std::string& text, synth::OcclusionGap& gap) {
+  const auto a = text.find(':');
+  const auto b = text.find(':', a == std::string::npos ? a : a + 1);
+  if (a == std::string::npos || b == std::string::npos || a == 0) return false;
+  gap.marker = text.substr(0, a);
+  try {
+    std::size_t used = 0;
+    const std::string start = text.substr(a + 1, b - a - 1);
+    const std::string duration = text.substr(b + 1);
+    gap.start_s = std::stod(start, &used);
+    if (used != start.size()) return false;
+    gap.duration_s = std::stod(duration, &used);
+    return used == duration.size();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string fixed(double v, int digits) {
+  if (std::abs(v) < 0.5 * std::pow(10.0, -digits)) v = 0.0;  // no "-0.00"
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+int run_synth(const SynthArgs& args) {
+  if (args.list) {
+    for (const auto& s : synth::scenario_list()) {
+      std::cout << s.name << "\t" << s.description << "\n";
+    }
+    return 0;
+  }
+  if (args.out.empty()) {
+    std::cerr << "holostep synth: --out FILE.c3d is required (or --list)\n";
+    return 2;
+  }
+  auto script = synth::make_scenario(args.scenario);
+  if (!script) {
+    std::cerr << "holostep synth: " << script.error().message() << "\n";
+    return 2;
+  }
+  synth::TakeOptions options;
+  options.rate_hz = args.rate_hz;
+  options.noise_mm = args.noise_mm;
+  options.seed = args.seed;
+  const auto layout = synth::parse_layout(args.layout);
+  if (!layout) {
+    std::cerr << "holostep synth: --layout: unknown layout '" << args.layout
+              << "'; known: phasespace19, plug-in-gait\n";
+    return 2;
+  }
+  options.layout = *layout;
+  for (const std::string& g : args.gaps) {
+    synth::OcclusionGap gap;
+    if (!parse_gap(g, gap)) {
+      std::cerr << "holostep synth: --gap: '" << g << "' is not MARKER:START_S:DURATION_S\n";
+      return 2;
+    }
+    options.gaps.push_back(gap);
+  }
+
+  auto take = synth::generate_take(script.value(), options);
+  if (!take) {
+    std::cerr << "holostep synth: " << take.error().message() << "\n";
+    return 2;
+  }
+  auto written = io::write_c3d(take->capture, args.out);
+  if (!written) {
+    std::cerr << "holostep synth: " << written.error().message() << "\n";
+    return 1;
+  }
+  if (!args.truth.empty()) {
+    auto truth = synth::write_truth_json(take->truth, options, args.truth);
+    if (!truth) {
+      std::cerr << "holostep synth: " << truth.error().message() << "\n";
+      return 1;
+    }
+  }
+  const synth::TakeTruth& t = take->truth;
+  std::cout << "synth " << t.scenario << ": " << t.frames << " frames @ " << fixed(t.rate_hz, 0)
+            << " Hz (" << fixed(t.duration_s, 2) << " s), " << take->capture.markers.size()
+            << " markers, " << t.step_count << " steps, starting foot "
+            << synth::to_string(t.starting_foot) << ", gamma " << fixed(t.gamma_deg, 1)
+            << " deg, displacement (" << fixed(t.displacement_m.x, 2) << ", "
+            << fixed(t.displacement_m.y, 2) << ") m, noise " << fixed(args.noise_mm, 2) << " mm -> "
+            << args.out << (args.truth.empty() ? "" : " + " + args.truth) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void register_synth(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<SynthArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "synth", "Write a synthetic stepping take (C3D) with its ground truth (JSON)");
+  cmd->add_option("--out", args->out, "Output C3D file");
+  cmd->add_option(
+      "--scenario", args->scenario,
+      std::string("Built-in scenario (default ") + synth::kDefaultScenario + "; see --list)");
+  cmd->add_option("--rate", args->rate_hz, "Sampling rate in Hz (default 480)")
+      ->check(CLI::Range(1.0, 10000.0));
+  cmd->add_option("--noise-mm", args->noise_mm, "Gaussian marker noise, standard deviation in mm")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--seed", args->seed, "Noise seed (default 1)");
+  cmd->add_option("--truth", args->truth,
+                  "Also write the ground truth JSON (holostep.synth-truth/1)");
+  cmd->add_option("--layout", args->layout, "Marker layout: phasespace19 (default), plug-in-gait");
+  cmd->add_option("--gap", args->gaps, "Occlusion MARKER:START_S:DURATION_S (repeatable)");
+  cmd->add_flag("--list", args->list, "List the built-in scenarios and exit");
+  cmd->callback([args, &exit_code] { exit_code = run_synth(*args); });
+}
+
+}  // namespace holostep::cli
