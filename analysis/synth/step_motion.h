@@ -3,6 +3,7 @@
 // naming the step, never a silently odd take.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "analysis/io/read_error.h"

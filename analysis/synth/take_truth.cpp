@@ -66,7 +66,6 @@ TakeTruth make_truth(const StepMotion& motion, double rate_hz, double head_top) 
     s.end_frame = last_frame_at_or_before(s.end_s, rate_hz, t.frames);
   }
 
-  bool have_start = false;
   for (const ResolvedStep& st : steps) {
     TruthSwing w;
     w.foot = st.foot;
@@ -79,9 +78,8 @@ TakeTruth make_truth(const StepMotion& motion, double rate_hz, double head_top) 
     t.swings.push_back(w);
     if (st.micro) {
       ++t.micro_adjustments;
-    } else if (!have_start) {
+    } else if (!t.starting_foot) {
       t.starting_foot = st.foot;
-      have_start = true;
     }
   }
   t.stance_count = static_cast<int>(t.stances.size()) - t.micro_adjustments;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,9 +46,10 @@ struct TakeTruth {
 
   std::vector<TruthStance> stances;  // every stance, ordered by start then left before right
   std::vector<TruthSwing> swings;    // in time order
-  Foot starting_foot = Foot::kLeft;  // foot of the first swing that is not a micro-adjustment
-  int stance_count = 0;              // after merging micro-adjustments
-  int step_count = 0;                // stance_count - 2
+  // Foot of the first swing that is not a micro-adjustment; none for a take without steps.
+  std::optional<Foot> starting_foot;
+  int stance_count = 0;  // after merging micro-adjustments
+  int step_count = 0;    // stance_count - 2
   int micro_adjustments = 0;
 
   PlanarPose pelvis_initial;  // world, at t = 0

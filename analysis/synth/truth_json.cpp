@@ -38,7 +38,8 @@ nlohmann::json truth_to_json(const TakeTruth& t, const TakeOptions& options) {
   j["generator"]["gaps"] = gaps;
   j["body_height_m"] = t.body_height_m;
   j["head_top_m"] = t.head_top_m;
-  j["starting_foot"] = to_string(t.starting_foot);
+  j["starting_foot"] =
+      t.starting_foot ? nlohmann::json(to_string(*t.starting_foot)) : nlohmann::json();
   j["stance_count"] = t.stance_count;
   j["step_count"] = t.step_count;
   j["micro_adjustments"] = t.micro_adjustments;

@@ -114,10 +114,10 @@ int run_synth(const SynthArgs& args) {
   std::cout << "synth " << t.scenario << ": " << t.frames << " frames @ " << fixed(t.rate_hz, 0)
             << " Hz (" << fixed(t.duration_s, 2) << " s), " << take->capture.markers.size()
             << " markers, " << t.step_count << " steps, starting foot "
-            << synth::to_string(t.starting_foot) << ", gamma " << fixed(t.gamma_deg, 1)
-            << " deg, displacement (" << fixed(t.displacement_m.x, 2) << ", "
-            << fixed(t.displacement_m.y, 2) << ") m, noise " << fixed(args.noise_mm, 2) << " mm -> "
-            << args.out << (args.truth.empty() ? "" : " + " + args.truth) << "\n";
+            << (t.starting_foot ? synth::to_string(*t.starting_foot) : "none") << ", gamma "
+            << fixed(t.gamma_deg, 1) << " deg, displacement (" << fixed(t.displacement_m.x, 2)
+            << ", " << fixed(t.displacement_m.y, 2) << ") m, noise " << fixed(args.noise_mm, 2)
+            << " mm -> " << args.out << (args.truth.empty() ? "" : " + " + args.truth) << "\n";
   return 0;
 }
 

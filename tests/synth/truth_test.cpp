@@ -185,5 +185,16 @@ TEST(Script, AmbiguousTooFastOrCollidingStepsAreErrorsNamingTheStep) {
   EXPECT_NE(r.error().reason.find("stands only"), std::string::npos);
 }
 
+TEST(Truth, StandingStillHasTwoStancesNoStepsAndNoStartingFoot) {
+  StepScript s;
+  s.name = "stand";
+  const SyntheticTake take = test::take_or_die(s);
+  EXPECT_EQ(take.truth.stances.size(), 2u);
+  EXPECT_EQ(take.truth.step_count, 0);
+  EXPECT_FALSE(take.truth.starting_foot.has_value());
+  EXPECT_GE(take.truth.duration_s, 1.2);
+  EXPECT_EQ(take.truth.gamma_deg, 0.0);
+}
+
 }  // namespace
 }  // namespace holostep::synth
