@@ -8,12 +8,11 @@
 
 #include "analysis/io/capture.h"
 #include "analysis/io/read_error.h"
+#include "analysis/stance/stance_automaton.h"
 #include "analysis/stance/take.h"
 #include "analysis/stance/take_settings.h"
 
 namespace holostep::stance {
-
-enum class FootState : std::uint8_t { kUnknown = 0, kStance = 1, kSwing = 2 };
 
 // Per-frame values behind the stances (--dump-criteria).
 struct FrameCriteria {

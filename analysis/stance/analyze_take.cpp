@@ -1,0 +1,272 @@
+#include "analysis/stance/analyze_take.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "analysis/io/marker_set.h"
+#include "analysis/stance/body_height.h"
+#include "analysis/stance/body_markers.h"
+#include "analysis/stance/butterworth.h"
+#include "analysis/stance/calibration_pose.h"
+#include "analysis/stance/contacts.h"
+#include "analysis/stance/criterion.h"
+#include "analysis/stance/filtfilt.h"
+#include "analysis/stance/gap_fill.h"
+#include "analysis/stance/micro_step_filter.h"
+#include "analysis/stance/registration.h"
+#include "analysis/stance/stance_automaton.h"
+#include "analysis/stance/strategy.h"
+#include "analysis/stance/take_frame.h"
+#include "analysis/stance/treadmill.h"
+
+namespace holostep::stance {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+io::ReadError fail(const io::Capture& c, const std::string& reason) {
+  return io::ReadError{c.source_path, "", reason};
+}
+
+bool filter_track(const TransferFunction& tf, PoseTrack& t, std::string& error) {
+  for (std::vector<double>* s : {&t.a, &t.b, &t.heading}) {
+    auto y = filtfilt(tf, *s);
+    if (!y.ok()) {
+      error = y.error().reason;
+      return false;
+    }
+    *s = std::move(y.value());
+  }
+  return true;
+}
+
+// Mean lab pose of a foot over frames [s, e]: position mean, heading mean of the unwrapped track.
+void mean_pose(const PoseTrack& t, std::size_t s, std::size_t e, double& a, double& b,
+               double& yaw) {
+  double sa = 0.0;
+  double sb = 0.0;
+  double sh = 0.0;
+  for (std::size_t f = s; f <= e; ++f) {
+    sa += t.a[f];
+    sb += t.b[f];
+    sh += t.heading[f];
+  }
+  const double n = static_cast<double>(e - s + 1);
+  a = sa / n;
+  b = sb / n;
+  yaw = sh / n;
+}
+
+std::vector<Stance> foot_stances(Foot foot, const std::vector<StanceInterval>& intervals,
+                                 const PoseTrack& track, const TakeFrame& frame, double rate_hz,
+                                 double body_height_m, const StanceSettings& settings,
+                                 std::vector<double>& yaw_unwrapped) {
+  // Micro-step filter first (lab poses; distances and heading changes are frame-independent).
+  std::vector<StancePose> poses;
+  for (const StanceInterval& iv : intervals) {
+    StancePose p;
+    p.start_frame = iv.start_frame;
+    p.end_frame = iv.end_frame;
+    mean_pose(track, iv.start_frame, iv.end_frame, p.x_m, p.y_m, p.heading_rad);
+    poses.push_back(p);
+  }
+  auto filtered = filter_micro_steps(poses, body_height_m, settings);
+  std::vector<Stance> out;
+  if (!filtered.ok()) return out;
+  for (const MergedStance& m : filtered.value().stances) {
+    Stance s;
+    s.foot = foot;
+    s.start_frame = m.start_frame;
+    s.end_frame = m.end_frame;
+    s.start_s = static_cast<double>(m.start_frame) / rate_hz;
+    s.end_s = static_cast<double>(m.end_frame) / rate_hz;
+    s.merged = m.merged_count;
+    double a = 0.0;
+    double b = 0.0;
+    double yaw = 0.0;
+    mean_pose(track, m.start_frame, m.end_frame, a, b, yaw);
+    s.pose = frame.from_lab(a, b, yaw);
+    yaw_unwrapped.push_back(yaw);
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+bool AnalyzeTakeJob::Validate(std::string& why) const {
+  const StanceSettings& s = settings.stance;
+  if (capture == nullptr) {
+    why = "no capture";
+  } else if (!(capture->rate_hz > 0.0) || !std::isfinite(capture->rate_hz)) {
+    why = "capture rate must be positive";
+  } else if (capture->frames == 0) {
+    why = "capture has no frames";
+  } else if (!(s.cutoff_hz > 0.0) || s.cutoff_hz >= 0.5 * capture->rate_hz) {
+    why = "cut-off " + std::to_string(s.cutoff_hz) + " Hz must lie in (0, " +
+          std::to_string(0.5 * capture->rate_hz) + ") Hz for a " +
+          std::to_string(capture->rate_hz) + " Hz capture";
+  } else if (s.filter_order < 1 || s.filter_order > 8) {
+    why = "filter order must be 1..8";
+  } else if (!(s.threshold_per480 > 0.0) || !std::isfinite(s.threshold_per480)) {
+    why = "threshold must be positive";
+  } else if (!(s.stance_confirm_s > 0.0) || !(s.swing_confirm_s > 0.0)) {
+    why = "confirmation durations must be positive";
+  } else if (!(s.max_gap_s >= 0.0)) {
+    why = "max gap must be >= 0";
+  } else if (settings.body.body_height_m < 0.0 || settings.body.body_height_m > 3.0 ||
+             std::isnan(settings.body.body_height_m)) {
+    why = "body height must be in (0, 3] m";
+  } else {
+    return true;
+  }
+  return false;
+}
+
+io::Result<Take> AnalyzeTakeJob::Run() const {
+  std::string why;
+  if (!Validate(why)) {
+    return io::ReadError{capture != nullptr ? capture->source_path : "", "", why};
+  }
+  const io::Capture& c = *capture;
+  const double rate = c.rate_hz;
+  Take take;
+  take.source_path = c.source_path;
+  take.name = std::filesystem::path(c.source_path).stem().string();
+  take.rate_hz = rate;
+  take.frames = c.frames;
+  take.warnings = c.warnings;
+
+  auto match = io::match_marker_set(c, markers);
+  if (!match.ok()) return fail(c, match.error().message());
+  take.preset = match->preset;
+  take.warnings.insert(take.warnings.end(), match->warnings.begin(), match->warnings.end());
+
+  BodyMarkers body;
+  std::string error;
+  if (!build_body_markers(c, *match, max_gap_samples(settings.stance, rate), body, take.warnings,
+                          error)) {
+    return fail(c, error);
+  }
+  CalibrationWindow cal;
+  if (!find_calibration_window(body, settings.calibration, cal, take.warnings, error)) {
+    return fail(c, error);
+  }
+  take.calibration_first = cal.first;
+  take.calibration_last = cal.last;
+  take.calibration_still = cal.still;
+
+  const BodyHeight height = estimate_body_height(body, cal, take.preset, settings.body);
+  if (height.metres <= 0.0) return fail(c, height.source);
+  take.body_height_m = height.metres;
+  take.body_height_source = height.source;
+
+  RegisteredBody reg;
+  if (!register_body(body, cal, reg, take.warnings, error)) return fail(c, error);
+
+  const auto tf = butterworth(settings.stance.filter_order, settings.stance.cutoff_hz, rate);
+  if (!tf.ok()) return fail(c, tf.error().reason);
+  for (PoseTrack* t : {&reg.left, &reg.right, &reg.pelvis}) {
+    if (!filter_track(tf.value(), *t, error)) return fail(c, error);
+  }
+
+  const FootTrack left_track{reg.left.a, reg.left.b, reg.left.heading};
+  const FootTrack right_track{reg.right.a, reg.right.b, reg.right.heading};
+  auto criteria_result =
+      compute_criteria(left_track, right_track, rate, take.body_height_m, settings.stance);
+  if (!criteria_result.ok()) return fail(c, criteria_result.error().reason);
+  const FootCriteria& crit = criteria_result.value();
+  auto left_run = run_automaton(crit.c_left, rate, settings.stance);
+  auto right_run = run_automaton(crit.c_right, rate, settings.stance);
+  if (!left_run.ok()) return fail(c, left_run.error().reason);
+  if (!right_run.ok()) return fail(c, right_run.error().reason);
+  const AutomatonResult& left_states = left_run.value();
+  const AutomatonResult& right_states = right_run.value();
+  if (criteria != nullptr) {
+    criteria->v_left = crit.v_left;
+    criteria->v_right = crit.v_right;
+    criteria->c_left = crit.c_left;
+    criteria->c_right = crit.c_right;
+    criteria->state_left = left_states.states;
+    criteria->state_right = right_states.states;
+  }
+
+  const TakeFrame frame(reg);
+  std::vector<double> yaw_l;
+  std::vector<double> yaw_r;
+  std::vector<Stance> left = foot_stances(Foot::kLeft, left_states.stances, reg.left, frame, rate,
+                                          take.body_height_m, settings.stance, yaw_l);
+  std::vector<Stance> right = foot_stances(Foot::kRight, right_states.stances, reg.right, frame,
+                                           rate, take.body_height_m, settings.stance, yaw_r);
+  if (left.empty() || right.empty()) {
+    take.warnings.push_back(std::string("no stance detected for the ") +
+                            (left.empty() ? "left" : "right") + " foot");
+  }
+  take.stances = left;
+  take.stances.insert(take.stances.end(), right.begin(), right.end());
+  std::sort(take.stances.begin(), take.stances.end(),
+            [](const Stance& a, const Stance& b) { return a.start_frame < b.start_frame; });
+  detect_contacts(body, settings.contact, take.stances, take.events);
+
+  const std::size_t last_frame = c.frames - 1;
+  take.starts_at_rest = cal.still && !left.empty() && !right.empty() &&
+                        left.front().start_frame == 0 && right.front().start_frame == 0;
+  take.ends_at_rest = !left.empty() && !right.empty() && left.back().end_frame == last_frame &&
+                      right.back().end_frame == last_frame;
+  take.step_count = static_cast<int>(take.stances.size()) - 2;
+  if (take.starts_at_rest) {
+    take.starting_foot =
+        left.front().end_frame <= right.front().end_frame ? Foot::kLeft : Foot::kRight;
+  } else {
+    take.warnings.push_back(
+        "take does not start at rest with both feet in stance: no starting foot");
+  }
+  if (!take.ends_at_rest) take.warnings.push_back("take does not end at rest with both feet down");
+
+  // Initial and final pelvis poses: means over the initial rest (calibration) and over the final
+  // common stance of both feet (or the last frame when the take does not end at rest).
+  PoseTrack pelvis = reg.pelvis;
+  double a = 0.0;
+  double b = 0.0;
+  double yaw0 = 0.0;
+  double yaw1 = 0.0;
+  mean_pose(pelvis, cal.first, cal.last, a, b, yaw0);
+  take.initial_pelvis = frame.from_lab(a, b, yaw0);
+  std::size_t final_first = last_frame;
+  if (take.ends_at_rest) final_first = std::max(left.back().start_frame, right.back().start_frame);
+  mean_pose(pelvis, final_first, last_frame, a, b, yaw1);
+  take.final_pelvis = frame.from_lab(a, b, yaw1);
+  {
+    const double dx = take.final_pelvis.x_m - take.initial_pelvis.x_m;
+    const double dy = take.final_pelvis.y_m - take.initial_pelvis.y_m;
+    const double h0 = take.initial_pelvis.heading_rad;
+    // Into the initial body frame (x right, y forward): rotate by -h0 (h0 counter-clockwise).
+    take.dx_m = std::cos(h0) * dx + std::sin(h0) * dy;
+    take.dy_m = -std::sin(h0) * dx + std::cos(h0) * dy;
+    take.dx_bh = take.dx_m / take.body_height_m;
+    take.dy_bh = take.dy_m / take.body_height_m;
+    take.gamma_deg = wrap_deg_open_180((yaw1 - yaw0) * 180.0 / kPi);
+  }
+
+  PelvisPath path;
+  path.x.resize(c.frames);
+  path.y.resize(c.frames);
+  path.heading.resize(c.frames);
+  for (std::size_t f = 0; f < c.frames; ++f) {
+    const GroundPose p = frame.from_lab(pelvis.a[f], pelvis.b[f], 0.0);
+    path.x[f] = p.x_m;
+    path.y[f] = p.y_m;
+    path.heading[f] = pelvis.heading[f] - reg.front_yaw;
+  }
+  const std::size_t move_first = take.starts_at_rest ? cal.last : 0;
+  take.strategy = classify_strategy(path, std::min(move_first, final_first), final_first,
+                                    take.body_height_m, settings.strategy, take.strategy_reason);
+
+  const TreadmillCheck belt = check_treadmill(body, reg, rate);
+  if (belt.suspected) take.warnings.push_back(belt.message);
+  return take;
+}
+
+}  // namespace holostep::stance

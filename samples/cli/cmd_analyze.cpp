@@ -1,0 +1,169 @@
+// `holostep analyze FILE...`: the stance analysis of each take, written as DIR/<take>.take.json.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis/io/atomic_file.h"
+#include "analysis/io/readers.h"
+#include "analysis/stance/analyze_take.h"
+#include "analysis/stance/take_json.h"
+#include "samples/cli/commands.h"
+#include "samples/cli/parallel_batch.h"
+
+namespace holostep::cli {
+namespace {
+
+struct AnalyzeArgs {
+  std::vector<std::string> files;
+  std::string markers = "auto";
+  std::string out = "holostep-out";
+  std::string calibration;  // "A:B" frames
+  double body_height = 0.0;
+  double threshold = 0.0;
+  double max_gap = -1.0;
+  unsigned jobs = 0;
+  bool dump_criteria = false;
+  bool quiet = false;
+};
+
+const char* state_name(stance::FootState s) {
+  return s == stance::FootState::kStance  ? "stance"
+         : s == stance::FootState::kSwing ? "swing"
+                                          : "unknown";
+}
+
+std::string criteria_csv(const stance::FrameCriteria& c, double rate_hz) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "frame,time_s,v_left,v_right,c_left,c_right,state_left,state_right\n";
+  for (std::size_t f = 0; f < c.v_left.size(); ++f) {
+    o << f << ',' << static_cast<double>(f) / rate_hz << ',' << c.v_left[f] << ',' << c.v_right[f]
+      << ',' << c.c_left[f] << ',' << c.c_right[f] << ',' << state_name(c.state_left[f]) << ','
+      << state_name(c.state_right[f]) << '\n';
+  }
+  return o.str();
+}
+
+std::string summary(const stance::Take& t) {
+  std::ostringstream o;
+  o.precision(3);
+  o << t.name << ": " << t.stances.size() << " stances, steps " << t.step_count
+    << ", starting foot " << (t.starting_foot ? stance::to_string(*t.starting_foot) : "none")
+    << ", target (" << t.dx_m << ", " << t.dy_m << ") m, gamma " << t.gamma_deg << " deg, "
+    << stance::to_string(t.strategy) << "\n";
+  for (const stance::Stance& s : t.stances) {
+    o << "  " << (s.foot == stance::Foot::kLeft ? "L" : "R") << " " << s.start_s << "-" << s.end_s
+      << " s  contact " << s.contact_start_s << "-" << s.contact_end_s << " s  at (" << s.pose.x_m
+      << ", " << s.pose.y_m << ") m, " << s.pose.heading_rad * 57.29577951308232 << " deg\n";
+  }
+  for (const std::string& w : t.warnings) o << "  warning: " << w << "\n";
+  return o.str();
+}
+
+bool parse_calibration(const std::string& text, stance::CalibrationSettings& cal,
+                       std::string& error) {
+  long a = -1;
+  long b = -1;
+  char colon = 0;
+  std::istringstream in(text);
+  if (!(in >> a >> colon >> b) || colon != ':' || a < 0 || b < a) {
+    error = "--calibration takes FIRST:LAST frames (0-based, FIRST <= LAST), got '" + text + "'";
+    return false;
+  }
+  cal.user_first_frame = a;
+  cal.user_last_frame = b;
+  return true;
+}
+
+int run(const AnalyzeArgs& args) {
+  stance::AnalysisSettings settings;
+  if (args.body_height != 0.0) settings.body.body_height_m = args.body_height;
+  if (args.threshold != 0.0) settings.stance.threshold_per480 = args.threshold;
+  if (args.max_gap >= 0.0) settings.stance.max_gap_s = args.max_gap;
+  std::string error;
+  if (!args.calibration.empty() &&
+      !parse_calibration(args.calibration, settings.calibration, error)) {
+    std::cerr << "holostep analyze: " << error << "\n";
+    return 2;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(args.out, ec);
+  if (ec) {
+    std::cerr << "holostep analyze: cannot create output folder " << args.out << ": "
+              << ec.message() << "\n";
+    return 2;
+  }
+  std::vector<std::string> summaries(args.files.size());
+  const BatchOutcome outcome =
+      run_batch(args.files.size(), args.jobs, !args.quiet, [&](std::size_t i, std::string& err) {
+        const std::string& file = args.files[i];
+        auto capture = io::read_capture(file);
+        if (!capture.ok()) {
+          err = capture.error().message();
+          return false;
+        }
+        stance::FrameCriteria criteria;
+        stance::AnalyzeTakeJob job;
+        job.capture = &capture.value();
+        job.markers = args.markers;
+        job.settings = settings;
+        job.criteria = args.dump_criteria ? &criteria : nullptr;
+        auto take = job.Run();
+        if (!take.ok()) {
+          err = take.error().message();
+          return false;
+        }
+        const std::string base =
+            (std::filesystem::path(args.out) / std::filesystem::path(file).stem()).string();
+        auto written = stance::write_take_json(take.value(), base + ".take.json");
+        if (written.ok() && args.dump_criteria) {
+          written =
+              io::write_atomically(base + ".criteria.csv", criteria_csv(criteria, take->rate_hz));
+        }
+        if (!written.ok()) {
+          err = written.error().message();
+          return false;
+        }
+        summaries[i] = summary(take.value());
+        return true;
+      });
+  for (const std::string& s : summaries) std::cout << s;
+  for (const std::string& e : outcome.errors) std::cerr << "holostep analyze: " << e << "\n";
+  if (outcome.failed > 0) {
+    std::cerr << "holostep analyze: " << outcome.failed << " of " << args.files.size()
+              << " takes failed\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_analyze(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<AnalyzeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "analyze", "Detect stances, contacts, starting foot, steps, target and strategy per take");
+  cmd->add_option("files", args->files, "Capture files (.c3d .trc .bvh)")->required();
+  cmd->add_option("--markers", args->markers, "Marker-set preset or JSON file (default: auto)");
+  cmd->add_option("--body-height", args->body_height, "Body height in metres (default: estimated)")
+      ->check(CLI::Range(0.5, 2.5));
+  cmd->add_option("--threshold", args->threshold,
+                  "Stance threshold per 480 Hz frame (default 0.0002)")
+      ->check(CLI::Range(1e-7, 1.0));
+  cmd->add_option("--max-gap", args->max_gap, "Longest gap filled, seconds (default 0.25)")
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--calibration", args->calibration,
+                  "Calibration frames FIRST:LAST (default: first still window)");
+  cmd->add_option("--out", args->out, "Output folder (default holostep-out)");
+  cmd->add_option("--jobs", args->jobs, "Parallel takes (default: all cores)");
+  cmd->add_flag("--dump-criteria", args->dump_criteria,
+                "Also write <take>.criteria.csv with per-frame V, C and state");
+  cmd->add_flag("--quiet", args->quiet, "No progress line");
+  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+}
+
+}  // namespace holostep::cli
