@@ -3,7 +3,9 @@
 // triples (*_vx, *_vy, *_vz) also become force plates so GRF files feed the contact code.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -33,10 +35,19 @@ struct HeaderValue {
 };
 
 // "key=value" header lines; other lines (the table name, comments) are kept out of the map.
+// Pre-OpenSim-2 SIMM files say "datarows 1501" / "datacolumns 19" instead of nRows / nColumns.
 void read_header_pair(const text::Line& line, std::map<std::string, HeaderValue>& out) {
   const std::string_view t = text::trim(line.text);
   const std::size_t eq = t.find('=');
-  if (eq == std::string_view::npos) return;
+  if (eq == std::string_view::npos) {
+    const auto words = text::split_whitespace(t);
+    if (words.size() != 2) return;
+    if (words[0].text == "datarows") out["nRows"] = {std::string(words[1].text), line.number};
+    if (words[0].text == "datacolumns") {
+      out["nColumns"] = {std::string(words[1].text), line.number};
+    }
+    return;
+  }
   out[std::string(text::trim(t.substr(0, eq)))] = {std::string(text::trim(t.substr(eq + 1))),
                                                    line.number};
 }
@@ -183,6 +194,12 @@ Result<Capture> read_mot(const std::string& path) {
     }
     for (std::size_t i = 0; i < columns; ++i) {
       const text::Number n = text::parse_number(fields[i].text);
+      // OpenSim writes NaN for samples it does not have (e.g. marker tables); keep those as
+      // missing, but an infinity or a NaN time is a broken file.
+      if (n.status == text::NumberStatus::kNotFinite && std::isnan(n.value) && i > 0) {
+        channels[i].values.push_back(std::numeric_limits<float>::quiet_NaN());
+        continue;
+      }
       if (n.status != text::NumberStatus::kOk) {
         return text::number_error(path, line.number, fields[i], n.status,
                                   "column '" + channels[i].label + "'");

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <string>
@@ -60,22 +61,27 @@ Result<TrcHeader> parse_rates_line(const std::string& path, const Line& keys, co
   drop_trailing_empty(key_fields, 0);
   drop_trailing_empty(value_fields, 0);
   std::map<std::string, Field> by_key;
+  const char* const required[] = {"DataRate", "NumFrames", "NumMarkers", "Units"};
   for (std::size_t i = 0; i < key_fields.size(); ++i) {
     const std::string key(text::trim(key_fields[i].text));
-    if (i >= value_fields.size()) {
+    if (i < value_fields.size()) {
+      by_key[key] = value_fields[i];
+      continue;
+    }
+    // Writers sometimes leave the Orig* values off; only a missing required value is fatal.
+    if (std::find(std::begin(required), std::end(required), key) != std::end(required)) {
       return ReadError{path, text::at_line(values.number),
                        "header value for '" + key + "' is missing (line " +
                            std::to_string(keys.number) + " names " +
                            std::to_string(key_fields.size()) + " fields, this line has " +
                            std::to_string(value_fields.size()) + ")"};
     }
-    by_key[key] = value_fields[i];
   }
   TrcHeader h;
-  for (const char* required : {"DataRate", "NumFrames", "NumMarkers", "Units"}) {
-    if (by_key.find(required) == by_key.end()) {
+  for (const char* key : required) {
+    if (by_key.find(key) == by_key.end()) {
       return ReadError{path, text::at_line(keys.number),
-                       std::string("missing header field '") + required +
+                       std::string("missing header field '") + key +
                            "' (expected DataRate CameraRate NumFrames NumMarkers Units ...)"};
     }
   }

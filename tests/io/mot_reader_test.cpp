@@ -105,5 +105,29 @@ TEST(MotReader, StoWithoutCountsAndWithSpacesReads) {
   EXPECT_TRUE(c.force_plates.empty());
 }
 
+TEST(MotReader, OldSimmHeaderAndNanSamples) {
+  const std::string dir = test::temp_dir("mot_reader");
+  const std::string path = dir + "/simm.mot";
+  std::ofstream(path) << "simm\ndatacolumns 3\ndatarows 3\nrange 0 1\nendheader\n"
+                         "time\tr_heel_x\tr_heel_y\n"
+                         "0\t1\t2\n0.5\tNaN\tnan\n1\t5\t6\n";
+  const auto r = read_mot(path);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  EXPECT_EQ(r->frames, 3u);
+  EXPECT_TRUE(std::isnan(r->analogs[0].values[1]));  // OpenSim's NaN = sample not available
+  EXPECT_FLOAT_EQ(r->analogs[1].values[2], 6.0f);
+  // The declared datarows is checked like nRows.
+  std::ofstream(dir + "/short.mot") << "simm\ndatarows 4\nendheader\ntime\ta\n0\t1\n1\t2\n";
+  const auto s = read_mot(dir + "/short.mot");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().reason.find("nRows=4 but the file has 2 data rows"), std::string::npos);
+  // A NaN time cannot be placed on the time axis.
+  std::ofstream(dir + "/nan_time.mot") << "endheader\ntime\ta\n0\t1\nnan\t2\n";
+  const auto t = read_mot(dir + "/nan_time.mot");
+  ASSERT_FALSE(t.ok());
+  EXPECT_EQ(t.error().where, "line 4, column 1");
+  EXPECT_NE(t.error().reason.find("column 'time' is not a finite number"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace holostep::io

@@ -108,6 +108,21 @@ TEST(TrcReader, MatchesHeaderFieldsByNameInAnyOrder) {
   EXPECT_FLOAT_EQ(r->markers[0].z(0), 3.0f);
 }
 
+TEST(TrcReader, OptionalHeaderValuesMayBeLeftOff) {
+  const std::string header =
+      "PathFileType\t4\t(X/Y/Z)\tx.trc\n"
+      "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\n";
+  const std::string body = "Frame#\tTime\tP\n\t\tX1\tY1\tZ1\n1\t0\t1\t2\t3\n";
+  const auto ok = read_trc(write_text("short_header.trc", header + "50\t50\t1\t1\tm\n" + body));
+  ASSERT_TRUE(ok.ok()) << ok.error().message();
+  EXPECT_DOUBLE_EQ(ok->rate_hz, 50.0);
+  // Units is required: its value missing is an error naming line 3.
+  const auto bad = read_trc(write_text("no_units.trc", header + "50\t50\t1\t1\n" + body));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().where, "line 3");
+  EXPECT_NE(bad.error().reason.find("header value for 'Units' is missing"), std::string::npos);
+}
+
 TEST(TrcReader, WarnsWhenTimeColumnDisagreesWithRate) {
   const std::string path = write_text(
       "time.trc",
