@@ -151,7 +151,7 @@ Result<DataLayout> resolve_c3d_layout(const Header& header, const Parameters& pa
     return ReadError{path, at(16), "data start is block 0 (blocks are numbered from 1)"};
   }
   const std::uint64_t data_offset = (start_block - 1) * kBlockBytes;
-  if (data_offset > file_size || (data_offset == file_size && frame_bytes > 0)) {
+  if (data_offset > file_size) {  // == is fine: a take of 0 frames has no data
     const Parameter* p = params.find("POINT", "DATA_START");
     return ReadError{path, at(p && pstart.value() && *pstart.value() ? p->offset : 16),
                      "DATA_START (block " + std::to_string(start_block) + ", byte " +

@@ -37,15 +37,16 @@ std::int16_t to_count(float v, float scale) {
   return static_cast<std::int16_t>(std::clamp(c, -32768.0f, 32767.0f));
 }
 
+// Encodes frames [first, end) into `out` (frame `first` at out[0]).
 template <C3dProcessor P, bool kFloat>
-void encode_frames(std::uint8_t* out, std::size_t frames, std::size_t frame_bytes,
+void encode_frames(std::uint8_t* out, std::size_t first, std::size_t end, std::size_t frame_bytes,
                    const std::vector<PointSource>& points, float scale, std::size_t spf,
                    const std::vector<AnalogSource>& analogs) {
   using C = Codec<P>;
   constexpr std::size_t W = kFloat ? 4 : 2;
   const float abs_scale = std::abs(scale);
-  for (std::size_t f = 0; f < frames; ++f) {
-    std::uint8_t* q = out + f * frame_bytes;
+  for (std::size_t f = first; f < end; ++f) {
+    std::uint8_t* q = out + (f - first) * frame_bytes;
     for (const auto& s : points) {
       const bool valid = valid_sample(s, f);
       float xyz[3] = {0, 0, 0};
@@ -84,13 +85,13 @@ void encode_frames(std::uint8_t* out, std::size_t frames, std::size_t frame_byte
 }
 
 template <C3dProcessor P>
-void encode_storage(bool is_float, std::uint8_t* out, std::size_t frames, std::size_t frame_bytes,
-                    const std::vector<PointSource>& points, float scale, std::size_t spf,
-                    const std::vector<AnalogSource>& analogs) {
+void encode_storage(bool is_float, std::uint8_t* out, std::size_t first, std::size_t end,
+                    std::size_t frame_bytes, const std::vector<PointSource>& points, float scale,
+                    std::size_t spf, const std::vector<AnalogSource>& analogs) {
   if (is_float) {
-    encode_frames<P, true>(out, frames, frame_bytes, points, scale, spf, analogs);
+    encode_frames<P, true>(out, first, end, frame_bytes, points, scale, spf, analogs);
   } else {
-    encode_frames<P, false>(out, frames, frame_bytes, points, scale, spf, analogs);
+    encode_frames<P, false>(out, first, end, frame_bytes, points, scale, spf, analogs);
   }
 }
 
@@ -330,29 +331,42 @@ Result<bool> write_c3d(const Capture& cap, const std::string& path,
   const std::size_t frame_bytes = points.size() * 4 * word + analogs.size() * spf * word;
   const std::size_t data_offset = (data_block - 1) * c3d::kBlockBytes;
   const std::size_t data_bytes = frames * frame_bytes;
-  // Pad the data to whole blocks, as the format expects.
-  const std::size_t total =
-      data_offset + (data_bytes + c3d::kBlockBytes - 1) / c3d::kBlockBytes * c3d::kBlockBytes;
-  std::string bytes(total, '\0');
-  auto* out = reinterpret_cast<std::uint8_t*>(bytes.data());
-  c3d::encode_c3d_header(h, options.processor, out);
-  std::memcpy(out + c3d::kBlockBytes, section.data(), section.size());
-  std::uint8_t* data = out + data_offset;
-  switch (options.processor) {
-    case C3dProcessor::kIntel:
-      encode_storage<C3dProcessor::kIntel>(is_float, data, frames, frame_bytes, points,
-                                           plan.stored_scale, spf, analogs);
-      break;
-    case C3dProcessor::kDec:
-      encode_storage<C3dProcessor::kDec>(is_float, data, frames, frame_bytes, points,
-                                         plan.stored_scale, spf, analogs);
-      break;
-    case C3dProcessor::kMips:
-      encode_storage<C3dProcessor::kMips>(is_float, data, frames, frame_bytes, points,
-                                          plan.stored_scale, spf, analogs);
-      break;
-  }
-  return write_atomically(path, bytes);
+  // Streamed in stretches of ~8 MB: a large take is never held twice in memory.
+  std::vector<std::uint8_t> head(data_offset, 0);
+  c3d::encode_c3d_header(h, options.processor, head.data());
+  std::memcpy(head.data() + c3d::kBlockBytes, section.data(), section.size());
+  const std::size_t chunk =
+      std::max<std::size_t>(1, (std::size_t{8} << 20) / std::max<std::size_t>(frame_bytes, 1));
+  auto fill = [&](std::ostream& out) {
+    out.write(reinterpret_cast<const char*>(head.data()),
+              static_cast<std::streamsize>(head.size()));
+    std::vector<std::uint8_t> buf(std::min(chunk, frames) * frame_bytes);
+    for (std::size_t f0 = 0; f0 < frames && out; f0 += chunk) {
+      const std::size_t end = std::min(frames, f0 + chunk);
+      switch (options.processor) {
+        case C3dProcessor::kIntel:
+          encode_storage<C3dProcessor::kIntel>(is_float, buf.data(), f0, end, frame_bytes, points,
+                                               plan.stored_scale, spf, analogs);
+          break;
+        case C3dProcessor::kDec:
+          encode_storage<C3dProcessor::kDec>(is_float, buf.data(), f0, end, frame_bytes, points,
+                                             plan.stored_scale, spf, analogs);
+          break;
+        case C3dProcessor::kMips:
+          encode_storage<C3dProcessor::kMips>(is_float, buf.data(), f0, end, frame_bytes, points,
+                                              plan.stored_scale, spf, analogs);
+          break;
+      }
+      out.write(reinterpret_cast<const char*>(buf.data()),
+                static_cast<std::streamsize>((end - f0) * frame_bytes));
+    }
+    // Pad the data to whole blocks, as the format expects.
+    const std::size_t tail = (c3d::kBlockBytes - data_bytes % c3d::kBlockBytes) % c3d::kBlockBytes;
+    const char zeros[c3d::kBlockBytes] = {};
+    out.write(zeros, static_cast<std::streamsize>(tail));
+    return static_cast<bool>(out);
+  };
+  return write_atomically(path, fill);
 }
 
 }  // namespace holostep::io

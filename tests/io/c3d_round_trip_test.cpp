@@ -296,6 +296,19 @@ TEST(C3dWriter, ManyLabelsSpillIntoLabels2AndComputedPointsStayApart) {
   EXPECT_NEAR(r->computed[0].z(2), 32.0, 1e-5);  // degrees: not scaled by POINT:UNITS
 }
 
+TEST(C3dRoundTripEmpty, ZeroFramesReadBackAsZeroFrames) {
+  Capture in = synthetic_capture(0, 2);
+  in.events.clear();
+  const std::string path = test::temp_dir("c3d_empty") + "/empty.c3d";
+  auto w = write_c3d(in, path);
+  ASSERT_TRUE(w.ok()) << w.error().message();
+  auto r = read_c3d(path);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  EXPECT_EQ(r->frames, 0u);
+  ASSERT_EQ(r->markers.size(), 2u);
+  EXPECT_TRUE(r->markers[0].xyz.empty());
+}
+
 TEST(C3dReader, AnalogCanBeSkipped) {
   const std::string path = test::temp_dir("c3d_noanalog") + "/take.c3d";
   ASSERT_TRUE(write_c3d(synthetic_capture(20, 2), path).ok());
