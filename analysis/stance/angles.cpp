@@ -11,7 +11,9 @@ namespace {
 double python_mod(double a, double b) {
   double m = std::fmod(a, b);
   if (m != 0.0) {
-    if ((b < 0.0) != (m < 0.0)) m += b;
+    if ((b < 0.0) != (m < 0.0)) {
+      m += b;
+    }
   } else {
     m = std::copysign(0.0, b);
   }
@@ -31,9 +33,13 @@ std::vector<double> unwrap(std::span<const double> p) {
   for (std::size_t i = 1; i < p.size(); ++i) {
     const double dd = p[i] - p[i - 1];
     double ddmod = python_mod(dd - low, period) + low;
-    if (ddmod == low && dd > 0.0) ddmod = high;  // a jump of exactly +π stays +π
+    if (ddmod == low && dd > 0.0) {
+      ddmod = high;  // a jump of exactly +π stays +π
+    }
     double correction = ddmod - dd;
-    if (std::abs(dd) < discont) correction = 0.0;
+    if (std::abs(dd) < discont) {
+      correction = 0.0;
+    }
     cumulative += correction;
     up[i] = p[i] + cumulative;
   }
@@ -42,9 +48,13 @@ std::vector<double> unwrap(std::span<const double> p) {
 
 double wrap_deg_180(double degrees) {
   double w = std::fmod(degrees + 180.0, 360.0);
-  if (w < 0.0) w += 360.0;
+  if (w < 0.0) {
+    w += 360.0;
+  }
   // fmod of a value just below a multiple of 360 can round up to 360 after the shift.
-  if (w >= 360.0) w -= 360.0;
+  if (w >= 360.0) {
+    w -= 360.0;
+  }
   return w - 180.0;
 }
 

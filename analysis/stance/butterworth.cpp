@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 namespace holostep::stance {
 
@@ -47,7 +48,9 @@ std::vector<Cx> poly(const std::vector<Cx>& roots) {
   return c;
 }
 
-io::ReadError design_error(std::string reason) { return io::ReadError{"", "butterworth", reason}; }
+io::ReadError design_error(std::string reason) {
+  return io::ReadError{"", "butterworth", std::move(reason)};
+}
 
 }  // namespace
 
@@ -70,7 +73,9 @@ io::Result<TransferFunction> butterworth_normalized(int order, double wn) {
   const double fs = 2.0;
   const double warped = 2.0 * fs * std::tan(std::numbers::pi * wn / fs);
   // lp2lp_zpk: scale poles; gain wo^degree (no zeros, so degree = N).
-  for (Cx& p : poles) p = {warped * p.re, warped * p.im};
+  for (Cx& p : poles) {
+    p = {warped * p.re, warped * p.im};
+  }
   const double k_lp = std::pow(warped, static_cast<double>(n));
   // bilinear_zpk(fs=2): p -> (2fs + p) / (2fs - p); N zeros at -1; gain k·real(1 / prod(2fs - p)).
   const double fs2 = 2.0 * fs;
@@ -88,7 +93,9 @@ io::Result<TransferFunction> butterworth_normalized(int order, double wn) {
     tf.b.push_back(k * binomial);
     binomial = binomial * (n - i) / (i + 1);
   }
-  for (const Cx& c : poly(poles)) tf.a.push_back(c.re);
+  for (const Cx& c : poly(poles)) {
+    tf.a.push_back(c.re);
+  }
   return tf;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace holostep::stance {
 
@@ -19,10 +20,14 @@ io::ReadError criterion_error(std::string reason) {
 
 std::vector<double> gradient(std::span<const double> f) {
   const std::size_t n = f.size();
-  if (n < 2) return {};
+  if (n < 2) {
+    return {};
+  }
   std::vector<double> g(n);
   g[0] = (f[1] - f[0]) / 1.0;
-  for (std::size_t i = 1; i + 1 < n; ++i) g[i] = (f[i + 1] - f[i - 1]) / 2.0;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    g[i] = (f[i + 1] - f[i - 1]) / 2.0;
+  }
   g[n - 1] = (f[n - 1] - f[n - 2]) / 1.0;
   return g;
 }
@@ -50,7 +55,9 @@ std::vector<double> centred_moving_average(std::span<const double> v, std::size_
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t h = std::min({half, i, n - 1 - i});
     double sum = 0.0;
-    for (std::size_t k = i - h; k <= i + h; ++k) sum += v[k];
+    for (std::size_t k = i - h; k <= i + h; ++k) {
+      sum += v[k];
+    }
     out[i] = sum / static_cast<double>(2 * h + 1);
   }
   return out;
@@ -58,7 +65,9 @@ std::vector<double> centred_moving_average(std::span<const double> v, std::size_
 
 std::size_t smoothing_window(const StanceSettings& settings, double rate_hz) {
   std::size_t w = duration_frames(settings.smoothing_s, rate_hz);
-  if (w % 2 == 0) ++w;
+  if (w % 2 == 0) {
+    ++w;
+  }
   return w;
 }
 

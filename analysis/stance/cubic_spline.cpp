@@ -21,10 +21,14 @@ io::ReadError spline_error(std::string where, std::string reason) {
 bool solve_tridiagonal_like_dgtsv(std::vector<double>& dl, std::vector<double>& d,
                                   std::vector<double>& du, std::vector<double>& b) {
   const std::size_t n = d.size();
-  if (n == 0) return true;
+  if (n == 0) {
+    return true;
+  }
   for (std::size_t i = 0; i + 1 < n; ++i) {
     if (std::abs(d[i]) >= std::abs(dl[i])) {
-      if (d[i] == 0.0) return false;
+      if (d[i] == 0.0) {
+        return false;
+      }
       const double fact = dl[i] / d[i];
       d[i + 1] = d[i + 1] - fact * du[i];
       b[i + 1] = b[i + 1] - fact * b[i];
@@ -45,9 +49,13 @@ bool solve_tridiagonal_like_dgtsv(std::vector<double>& dl, std::vector<double>& 
       b[i + 1] = temp - fact * b[i + 1];
     }
   }
-  if (d[n - 1] == 0.0) return false;
+  if (d[n - 1] == 0.0) {
+    return false;
+  }
   b[n - 1] = b[n - 1] / d[n - 1];
-  if (n == 1) return true;
+  if (n == 1) {
+    return true;
+  }
   b[n - 2] = (b[n - 2] - du[n - 2] * b[n - 1]) / d[n - 2];
   for (std::size_t i = n - 2; i-- > 0;) {
     b[i] = (b[i] - du[i] * b[i + 1] - dl[i] * b[i + 2]) / d[i];
@@ -62,31 +70,53 @@ bool solve3_like_dgesv(double m[3][3], double rhs[3]) {
   for (int k = 0; k < 3; ++k) {
     int p = k;
     for (int i = k + 1; i < 3; ++i) {
-      if (std::abs(m[i][k]) > std::abs(m[p][k])) p = i;
+      if (std::abs(m[i][k]) > std::abs(m[p][k])) {
+        p = i;
+      }
     }
     pivot[k] = p;
-    if (m[p][k] == 0.0) return false;
-    if (p != k) std::swap(m[k], m[p]);
+    if (m[p][k] == 0.0) {
+      return false;
+    }
+    if (p != k) {
+      std::swap(m[k], m[p]);
+    }
     if (std::abs(m[k][k]) >= DBL_MIN) {
       const double r = 1.0 / m[k][k];
-      for (int i = k + 1; i < 3; ++i) m[i][k] = m[i][k] * r;
+      for (int i = k + 1; i < 3; ++i) {
+        m[i][k] = m[i][k] * r;
+      }
     } else {
-      for (int i = k + 1; i < 3; ++i) m[i][k] = m[i][k] / m[k][k];
+      for (int i = k + 1; i < 3; ++i) {
+        m[i][k] = m[i][k] / m[k][k];
+      }
     }
     for (int j = k + 1; j < 3; ++j) {
       const double t = -m[k][j];
-      for (int i = k + 1; i < 3; ++i) m[i][j] = m[i][j] + t * m[i][k];
+      for (int i = k + 1; i < 3; ++i) {
+        m[i][j] = m[i][j] + t * m[i][k];
+      }
     }
   }
-  for (int k = 0; k < 3; ++k) std::swap(rhs[k], rhs[pivot[k]]);
   for (int k = 0; k < 3; ++k) {
-    if (rhs[k] == 0.0) continue;
-    for (int i = k + 1; i < 3; ++i) rhs[i] = rhs[i] - rhs[k] * m[i][k];
+    std::swap(rhs[k], rhs[pivot[k]]);
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (rhs[k] == 0.0) {
+      continue;
+    }
+    for (int i = k + 1; i < 3; ++i) {
+      rhs[i] = rhs[i] - rhs[k] * m[i][k];
+    }
   }
   for (int k = 2; k >= 0; --k) {
-    if (rhs[k] == 0.0) continue;
+    if (rhs[k] == 0.0) {
+      continue;
+    }
     rhs[k] = rhs[k] / m[k][k];
-    for (int i = 0; i < k; ++i) rhs[i] = rhs[i] - rhs[k] * m[i][k];
+    for (int i = 0; i < k; ++i) {
+      rhs[i] = rhs[i] - rhs[k] * m[i][k];
+    }
   }
   return true;
 }
@@ -99,8 +129,9 @@ io::Result<CubicSpline> CubicSpline::fit(std::span<const double> x, std::span<co
     return spline_error("",
                         std::to_string(n) + " knots but " + std::to_string(y.size()) + " values");
   }
-  if (n < 2)
+  if (n < 2) {
     return spline_error("", "a cubic spline needs at least 2 knots, got " + std::to_string(n));
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(y[i])) {
       return spline_error("knot " + std::to_string(i), "knot or value is not finite");
@@ -122,7 +153,9 @@ io::Result<CubicSpline> CubicSpline::fit(std::span<const double> x, std::span<co
     // scipy: not-a-knot at both ends of 3 knots is one condition twice; use the parabola.
     double m[3][3] = {{1.0, 1.0, 0.0}, {dx[1], 2 * (dx[0] + dx[1]), dx[0]}, {0.0, 1.0, 1.0}};
     double rhs[3] = {2 * slope[0], 3 * (dx[0] * slope[1] + dx[1] * slope[0]), 2 * slope[1]};
-    if (!solve3_like_dgesv(m, rhs)) return spline_error("", "singular 3-knot system");
+    if (!solve3_like_dgesv(m, rhs)) {
+      return spline_error("", "singular 3-knot system");
+    }
     s = {rhs[0], rhs[1], rhs[2]};
   } else {
     // Row i: dx[i]·s[i-1] + 2(dx[i-1] + dx[i])·s[i] + dx[i-1]·s[i+1] = 3(dx[i]·m[i-1] +
@@ -188,14 +221,18 @@ double CubicSpline::evaluate(std::size_t i, double t) const {
 }
 
 double CubicSpline::operator()(double t) const {
-  if (std::isnan(t)) return std::numeric_limits<double>::quiet_NaN();
+  if (std::isnan(t)) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   return evaluate(interval(t), t);
 }
 
 std::vector<double> CubicSpline::operator()(std::span<const double> t) const {
   std::vector<double> out;
   out.reserve(t.size());
-  for (double v : t) out.push_back((*this)(v));
+  for (double v : t) {
+    out.push_back((*this)(v));
+  }
   return out;
 }
 

@@ -21,12 +21,20 @@ struct Normalized {
 };
 
 io::Result<Normalized> normalize(std::span<const double> b, std::span<const double> a) {
-  if (b.empty() || a.empty()) return filter_error("filter coefficients b and a must not be empty");
-  if (a[0] == 0.0) return filter_error("filter coefficient a[0] must not be 0");
+  if (b.empty() || a.empty()) {
+    return filter_error("filter coefficients b and a must not be empty");
+  }
+  if (a[0] == 0.0) {
+    return filter_error("filter coefficient a[0] must not be 0");
+  }
   const std::size_t n = std::max(a.size(), b.size());
   Normalized out{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
-  for (std::size_t i = 0; i < b.size(); ++i) out.b[i] = b[i] / a[0];
-  for (std::size_t i = 0; i < a.size(); ++i) out.a[i] = a[i] / a[0];
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    out.b[i] = b[i] / a[0];
+  }
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    out.a[i] = a[i] / a[0];
+  }
   return out;
 }
 
@@ -40,37 +48,59 @@ bool solve_like_dgesv(std::vector<double>& m, std::vector<double>& rhs, std::siz
   for (std::size_t k = 0; k < n; ++k) {
     std::size_t p = k;
     for (std::size_t i = k + 1; i < n; ++i) {
-      if (std::abs(at(i, k)) > std::abs(at(p, k))) p = i;
+      if (std::abs(at(i, k)) > std::abs(at(p, k))) {
+        p = i;
+      }
     }
     pivot[k] = p;
     if (at(p, k) != 0.0) {
       if (p != k) {
-        for (std::size_t c = 0; c < n; ++c) std::swap(at(k, c), at(p, c));
+        for (std::size_t c = 0; c < n; ++c) {
+          std::swap(at(k, c), at(p, c));
+        }
       }
       if (std::abs(at(k, k)) >= DBL_MIN) {
         const double r = 1.0 / at(k, k);
-        for (std::size_t i = k + 1; i < n; ++i) at(i, k) = at(i, k) * r;
+        for (std::size_t i = k + 1; i < n; ++i) {
+          at(i, k) = at(i, k) * r;
+        }
       } else {
-        for (std::size_t i = k + 1; i < n; ++i) at(i, k) = at(i, k) / at(k, k);
+        for (std::size_t i = k + 1; i < n; ++i) {
+          at(i, k) = at(i, k) / at(k, k);
+        }
       }
     } else {
       singular = true;
     }
     for (std::size_t j = k + 1; j < n; ++j) {
       const double t = -at(k, j);
-      for (std::size_t i = k + 1; i < n; ++i) at(i, j) = at(i, j) + t * at(i, k);
+      for (std::size_t i = k + 1; i < n; ++i) {
+        at(i, j) = at(i, j) + t * at(i, k);
+      }
     }
   }
-  if (singular) return false;
-  for (std::size_t k = 0; k < n; ++k) std::swap(rhs[k], rhs[pivot[k]]);
+  if (singular) {
+    return false;
+  }
   for (std::size_t k = 0; k < n; ++k) {
-    if (rhs[k] == 0.0) continue;
-    for (std::size_t i = k + 1; i < n; ++i) rhs[i] = rhs[i] - rhs[k] * at(i, k);
+    std::swap(rhs[k], rhs[pivot[k]]);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (rhs[k] == 0.0) {
+      continue;
+    }
+    for (std::size_t i = k + 1; i < n; ++i) {
+      rhs[i] = rhs[i] - rhs[k] * at(i, k);
+    }
   }
   for (std::size_t k = n; k-- > 0;) {
-    if (rhs[k] == 0.0) continue;
+    if (rhs[k] == 0.0) {
+      continue;
+    }
     rhs[k] = rhs[k] / at(k, k);
-    for (std::size_t i = 0; i < k; ++i) rhs[i] = rhs[i] - rhs[k] * at(i, k);
+    for (std::size_t i = 0; i < k; ++i) {
+      rhs[i] = rhs[i] - rhs[k] * at(i, k);
+    }
   }
   return true;
 }
@@ -92,7 +122,9 @@ void df2t_in_place(const Normalized& f, std::span<double> data, bool reverse,
       continue;
     }
     const double y = z[0] + b[0] * x;
-    for (std::size_t k = 0; k + 2 < taps; ++k) z[k] = z[k + 1] + x * b[k + 1] - y * a[k + 1];
+    for (std::size_t k = 0; k + 2 < taps; ++k) {
+      z[k] = z[k + 1] + x * b[k + 1] - y * a[k + 1];
+    }
     z[taps - 2] = x * b[taps - 1] - y * a[taps - 1];
     sample = y;
   }
@@ -102,21 +134,33 @@ void df2t_in_place(const Normalized& f, std::span<double> data, bool reverse,
 
 io::Result<std::vector<double>> lfilter_zi(std::span<const double> b, std::span<const double> a) {
   // lfilter_zi drops leading zeros of a before normalising.
-  while (a.size() > 1 && a[0] == 0.0) a = a.subspan(1);
+  while (a.size() > 1 && a[0] == 0.0) {
+    a = a.subspan(1);
+  }
   auto norm = normalize(b, a);
-  if (!norm) return norm.error();
+  if (!norm) {
+    return norm.error();
+  }
   const Normalized& f = *norm;
   const std::size_t n = f.b.size() - 1;
-  if (n == 0) return std::vector<double>{};
+  if (n == 0) {
+    return std::vector<double>{};
+  }
   // zi = solve(I - companion(a).T, b[1:] - a[1:]·b[0]).
   std::vector<double> m(n * n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     m[i * n + 0] = (i == 0 ? 1.0 : 0.0) - -f.a[i + 1];
-    if (i > 0) m[i * n + i] = 1.0;
-    if (i + 1 < n) m[i * n + i + 1] = 0.0 - 1.0;
+    if (i > 0) {
+      m[i * n + i] = 1.0;
+    }
+    if (i + 1 < n) {
+      m[i * n + i + 1] = 0.0 - 1.0;
+    }
   }
   std::vector<double> zi(n);
-  for (std::size_t i = 0; i < n; ++i) zi[i] = f.b[i + 1] - f.a[i + 1] * f.b[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    zi[i] = f.b[i + 1] - f.a[i + 1] * f.b[0];
+  }
   if (!solve_like_dgesv(m, zi, n)) {
     return filter_error("the filter has no step-response steady state (singular system)");
   }
@@ -126,7 +170,9 @@ io::Result<std::vector<double>> lfilter_zi(std::span<const double> b, std::span<
 io::Result<std::vector<double>> lfilter(std::span<const double> b, std::span<const double> a,
                                         std::span<const double> x, std::span<const double> zi) {
   auto norm = normalize(b, a);
-  if (!norm) return norm.error();
+  if (!norm) {
+    return norm.error();
+  }
   if (zi.size() != norm->b.size() - 1) {
     return filter_error("initial state has " + std::to_string(zi.size()) + " values, needs " +
                         std::to_string(norm->b.size() - 1));
@@ -150,24 +196,36 @@ io::Result<std::vector<double>> filtfilt(std::span<const double> b, std::span<co
                         "; need at least " + std::to_string(edge + 1));
   }
   auto norm = normalize(b, a);
-  if (!norm) return norm.error();
+  if (!norm) {
+    return norm.error();
+  }
   auto zi = lfilter_zi(b, a);
-  if (!zi) return zi.error();
+  if (!zi) {
+    return zi.error();
+  }
 
   // Odd extension: left = 2·x[0] − x[edge:0:-1], right = 2·x[-1] − x[-2:-(edge+2):-1].
   const std::size_t n = x.size();
   std::vector<double> ext(n + 2 * edge);
-  for (std::size_t i = 0; i < edge; ++i) ext[i] = 2.0 * x[0] - x[edge - i];
+  for (std::size_t i = 0; i < edge; ++i) {
+    ext[i] = 2.0 * x[0] - x[edge - i];
+  }
   std::copy(x.begin(), x.end(), ext.begin() + static_cast<std::ptrdiff_t>(edge));
-  for (std::size_t i = 0; i < edge; ++i) ext[edge + n + i] = 2.0 * x[n - 1] - x[n - 2 - i];
+  for (std::size_t i = 0; i < edge; ++i) {
+    ext[edge + n + i] = 2.0 * x[n - 1] - x[n - 2 - i];
+  }
 
   std::vector<double> z(zi->size());
-  for (std::size_t k = 0; k < z.size(); ++k) z[k] = (*zi)[k] * ext[0];
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    z[k] = (*zi)[k] * ext[0];
+  }
   df2t_in_place(*norm, ext, false, z);
   // The backward pass runs over the forward output from its end; writing each result back in
   // place leaves the twice-reversed signal in natural order.
   const double y_last = ext.back();
-  for (std::size_t k = 0; k < z.size(); ++k) z[k] = (*zi)[k] * y_last;
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    z[k] = (*zi)[k] * y_last;
+  }
   df2t_in_place(*norm, ext, true, z);
   return std::vector<double>(ext.begin() + static_cast<std::ptrdiff_t>(edge),
                              ext.begin() + static_cast<std::ptrdiff_t>(edge + n));

@@ -19,12 +19,16 @@ io::Result<GapFillResult> fill(std::span<const double> times, std::span<const do
                                std::size_t max_gap) {
   const std::size_t n = values.size();
   for (std::size_t i = 0; i < n; ++i) {
-    if (std::isinf(values[i])) return gap_error("sample " + std::to_string(i), "value is infinite");
+    if (std::isinf(values[i])) {
+      return gap_error("sample " + std::to_string(i), "value is infinite");
+    }
   }
   GapFillResult out;
   out.values.assign(values.begin(), values.end());
   const std::vector<SampleRun> runs = missing_runs(values);
-  if (n == 0) return out;
+  if (n == 0) {
+    return out;
+  }
   if (runs.size() == 1 && runs[0].length == n) {
     return gap_error("", "all " + std::to_string(n) + " samples are missing");
   }
@@ -38,17 +42,23 @@ io::Result<GapFillResult> fill(std::span<const double> times, std::span<const do
   // The spline through all valid samples, built only if some interior gap needs it.
   std::optional<CubicSpline> spline;
   for (const SampleRun& r : runs) {
-    if (is_leading(r) || is_trailing(r) || r.length > max_gap || spline) continue;
+    if (is_leading(r) || is_trailing(r) || r.length > max_gap || spline) {
+      continue;
+    }
     std::vector<double> tv, yv;
     tv.reserve(n);
     yv.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
-      if (std::isnan(values[i])) continue;
+      if (std::isnan(values[i])) {
+        continue;
+      }
       tv.push_back(times.empty() ? static_cast<double>(i) : times[i]);
       yv.push_back(values[i]);
     }
     auto fitted = CubicSpline::fit(tv, yv);
-    if (!fitted) return fitted.error();
+    if (!fitted) {
+      return fitted.error();
+    }
     spline = std::move(*fitted);
   }
 
@@ -60,7 +70,9 @@ io::Result<GapFillResult> fill(std::span<const double> times, std::span<const do
     const bool leading = is_leading(r);
     if (leading || is_trailing(r)) {
       const double held = values[leading ? first_valid : last_valid];
-      for (std::size_t i = r.start; i < r.start + r.length; ++i) out.values[i] = held;
+      for (std::size_t i = r.start; i < r.start + r.length; ++i) {
+        out.values[i] = held;
+      }
       out.filled.push_back({r, FillMethod::kHoldNearest});
       continue;
     }
@@ -82,7 +94,9 @@ std::vector<SampleRun> missing_runs(std::span<const double> values) {
       continue;
     }
     std::size_t j = i;
-    while (j < values.size() && std::isnan(values[j])) ++j;
+    while (j < values.size() && std::isnan(values[j])) {
+      ++j;
+    }
     runs.push_back({i, j - i});
     i = j;
   }

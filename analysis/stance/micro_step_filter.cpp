@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "analysis/stance/angles.h"
 
@@ -29,7 +30,9 @@ io::Result<MicroStepResult> filter_micro_steps(std::span<const StancePose> stanc
   for (std::size_t i = 0; i < stances.size(); ++i) {
     const StancePose& s = stances[i];
     const std::string where = "stance " + std::to_string(i);
-    if (s.end_frame < s.start_frame) return filter_error(where, "ends before it starts");
+    if (s.end_frame < s.start_frame) {
+      return filter_error(where, "ends before it starts");
+    }
     if (i > 0 && s.start_frame <= stances[i - 1].end_frame) {
       return filter_error(where, "starts at frame " + std::to_string(s.start_frame) +
                                      ", not after the previous stance's end frame " +

@@ -11,7 +11,9 @@ AutomatonResult run_automaton_frames(std::span<const double> criterion, double t
                                      std::size_t swing_confirm_frames) {
   const std::size_t n = criterion.size();
   auto candidate = [&](std::size_t i) {
-    if (std::isnan(criterion[i])) return FootState::kUnknown;
+    if (std::isnan(criterion[i])) {
+      return FootState::kUnknown;
+    }
     return criterion[i] < threshold ? FootState::kStance : FootState::kSwing;
   };
   AutomatonResult out;
@@ -22,14 +24,18 @@ AutomatonResult run_automaton_frames(std::span<const double> criterion, double t
   for (std::size_t start = 0; start < n;) {
     const FootState label = candidate(start);
     std::size_t end = start + 1;
-    while (end < n && candidate(end) == label) ++end;
+    while (end < n && candidate(end) == label) {
+      ++end;
+    }
     const std::size_t length = end - start;
     if (label == FootState::kUnknown) {
       state = FootState::kUnknown;
     } else if (label != state) {
       const std::size_t needed =
           label == FootState::kStance ? stance_confirm_frames : swing_confirm_frames;
-      if (length >= std::max<std::size_t>(needed, 1)) state = label;
+      if (length >= std::max<std::size_t>(needed, 1)) {
+        state = label;
+      }
     }
     std::fill(out.states.begin() + static_cast<std::ptrdiff_t>(start),
               out.states.begin() + static_cast<std::ptrdiff_t>(end), state);
@@ -58,7 +64,9 @@ std::vector<StanceInterval> runs_of(std::span<const FootState> states, FootState
       continue;
     }
     std::size_t j = i;
-    while (j + 1 < states.size() && states[j + 1] == state) ++j;
+    while (j + 1 < states.size() && states[j + 1] == state) {
+      ++j;
+    }
     runs.push_back({i, j});
     i = j + 1;
   }

@@ -88,6 +88,7 @@ TEST(Filtfilt, MatchesScipyWithOwnDesign) {
       worst = std::max(worst, relative_error((*y)[i], expected[i], scale * 1e-6));
     }
     EXPECT_LE(worst, 1e-9) << c["name"];
+    RecordProperty(c["name"].get<std::string>() + "_max_rel_error", test::format_double(worst));
   }
 }
 

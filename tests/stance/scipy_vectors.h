@@ -2,7 +2,9 @@
 // with Debian's scipy 1.10.1 / numpy 1.24.2) for the stance parity tests.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -38,6 +40,13 @@ inline std::vector<double> doubles(const nlohmann::json& array) {
 // |a - b| / max(|b|, floor): relative error that stays meaningful near zero crossings.
 inline double relative_error(double a, double b, double floor = 1e-300) {
   return std::abs(a - b) / std::max(std::abs(b), floor);
+}
+
+// Scientific notation for RecordProperty (std::to_string prints tiny errors as 0.000000).
+inline std::string format_double(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
 }
 
 }  // namespace holostep::test
