@@ -64,7 +64,8 @@ TEST_P(SyntheticRoundTrip, RecoversStancesStartingFootAndSteps) {
   ASSERT_EQ(take.stances.size(), expected.size());
   EXPECT_EQ(take.step_count, truth.step_count);
   ASSERT_TRUE(take.starting_foot.has_value());
-  EXPECT_EQ(*take.starting_foot, foot_of(truth.starting_foot));
+  ASSERT_TRUE(truth.starting_foot.has_value());
+  EXPECT_EQ(*take.starting_foot, foot_of(*truth.starting_foot));
   EXPECT_TRUE(take.starts_at_rest);
   EXPECT_TRUE(take.ends_at_rest);
 
