@@ -172,11 +172,15 @@ Result<DataLayout> resolve_c3d_layout(const Header& header, const Parameters& pa
   if (!long_frames) return long_frames.error();
   auto point_frames = count_param(params, "POINT", "FRAMES", 4294967295.0, path);
   if (!point_frames) return point_frames.error();
+  const Parameter* frames_param = params.find("POINT", "FRAMES");
   std::uint64_t frames = 0;
   if (long_frames.value()) {
     frames = *long_frames.value();
-  } else if (point_frames.value() && *point_frames.value() < 65535 &&
-             available < *point_frames.value() + 65536) {
+  } else if (point_frames.value() && *point_frames.value() != 65535 &&
+             (frames_param->type == ParamType::kFloat ||
+              available < *point_frames.value() + 65536)) {
+    // A float POINT:FRAMES holds any count; an int16 one is believed unless the data holds
+    // 65536 more frames than it says (a count that wrapped).
     frames = *point_frames.value();
   } else if (point_frames.value() || trial_ok) {
     if (trial_ok) {

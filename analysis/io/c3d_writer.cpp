@@ -133,7 +133,7 @@ std::vector<std::uint8_t> encode_parameters(const Capture& cap, const Plan& plan
   c3d::ParameterWriter w(proc);
   const std::size_t frames = cap.frames;
   const bool long_frames = frames >= 65535;
-  const std::uint64_t first = static_cast<std::uint64_t>(std::max(cap.first_frame, 1L));
+  const std::uint64_t first = static_cast<std::uint64_t>(std::max(cap.first_frame, 0L));
   const std::uint64_t last = first + (frames > 0 ? frames - 1 : 0);
   std::vector<std::string> labels;
   for (const auto& s : plan.points) labels.push_back(s.t->label);
@@ -165,7 +165,7 @@ std::vector<std::uint8_t> encode_parameters(const Capture& cap, const Plan& plan
     w.add_float("TRIAL", "CAMERA_RATE", {static_cast<float>(cap.rate_hz)});
   }
   // Events: EVENT:TIMES counts from capture frame 1, as (minutes, seconds).
-  const double t0 = static_cast<double>(first - 1) / cap.rate_hz;
+  const double t0 = (static_cast<double>(first) - 1.0) / cap.rate_hz;  // first may be 0
   w.add_int16("EVENT", "USED", {static_cast<int>(cap.events.size())});
   if (!cap.events.empty()) {
     std::vector<std::string> ev_labels, ev_contexts;
@@ -314,7 +314,7 @@ Result<bool> write_c3d(const Capture& cap, const std::string& path,
   section = encode_parameters(cap, plan, options.processor, static_cast<int>(data_block));
 
   // Header: frame range capped at 65535 (the TRIAL fields carry the real one).
-  const std::uint64_t first = static_cast<std::uint64_t>(std::max(cap.first_frame, 1L));
+  const std::uint64_t first = static_cast<std::uint64_t>(std::max(cap.first_frame, 0L));
   const std::uint64_t last = first + (frames > 0 ? frames - 1 : 0);
   c3d::Header h;
   h.parameter_block = 2;

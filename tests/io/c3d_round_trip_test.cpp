@@ -223,6 +223,18 @@ TEST(C3dRoundTripLong, FirstFrameBeyond65535Survives) {
   EXPECT_NEAR(r->events[0].time_s, 0.125, 1e-4);  // float seconds after ~208 s of capture clock
 }
 
+TEST(C3dRoundTripLong, ZeroBasedFirstFrameSurvives) {
+  Capture in = synthetic_capture(50, 2);
+  in.first_frame = 0;  // some writers count from 0
+  const std::string path = test::temp_dir("c3d_first0") + "/zero.c3d";
+  ASSERT_TRUE(write_c3d(in, path).ok());
+  auto r = read_c3d(path);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  EXPECT_EQ(r->first_frame, 0);
+  ASSERT_EQ(r->events.size(), 3u);
+  EXPECT_NEAR(r->events[0].time_s, 0.125, 1e-5);
+}
+
 TEST(C3dWriter, ExplicitScaleSetsTheIntegerStep) {
   const Capture in = synthetic_capture(100, 3);
   const std::string path = test::temp_dir("c3d_scale") + "/scaled.c3d";
