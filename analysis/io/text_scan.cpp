@@ -5,15 +5,18 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 
 namespace holostep::io::text {
 
 Result<std::string> load_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return ReadError{path, "", std::string("cannot open file: ") + std::strerror(errno)};
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return ReadError{path, "", "read failed"};
+  const std::streamoff size = in.tellg();
+  if (size < 0) return ReadError{path, "", "cannot determine the file size"};
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.seekg(0);
+  // One bulk read: istreambuf_iterator copies byte by byte and is several times slower.
+  if (!in.read(bytes.data(), size)) return ReadError{path, "", "read failed"};
   return bytes;
 }
 
