@@ -1,5 +1,6 @@
 #include "analysis/stance/body_markers.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "analysis/stance/gap_fill.h"
@@ -23,10 +24,26 @@ bool fill_track(const io::Capture& capture, int index, std::size_t max_gap, Mark
   out.label = t.label;
   out.xyz.assign(3 * n, 0.0);
   std::vector<double> coord(n);
-  bool any_missing = false;
+  // Some systems (the seed's Phasespace captures) write an occluded marker as exactly (0, 0, 0)
+  // with a valid residual; a real marker never sits exactly on the lab origin, so it is missing.
+  std::vector<char> at_origin(n, 0);
+  std::size_t origin_frames = 0;
+  for (std::size_t f = 0; f < n; ++f) {
+    if (t.x(f) == 0.0f && t.y(f) == 0.0f && t.z(f) == 0.0f) {
+      at_origin[f] = 1;
+      ++origin_frames;
+    }
+  }
+  if (origin_frames > 0) {
+    warnings.push_back(t.label + ": " + std::to_string(origin_frames) +
+                       " frames at exactly (0, 0, 0) taken as missing");
+  }
+  bool any_missing = origin_frames > 0;
   for (std::size_t f = 0; f < n && !any_missing; ++f) any_missing = !t.valid(f);
   for (int k = 0; k < 3; ++k) {
-    for (std::size_t f = 0; f < n; ++f) coord[f] = t.xyz[3 * f + static_cast<std::size_t>(k)];
+    for (std::size_t f = 0; f < n; ++f) {
+      coord[f] = at_origin[f] ? std::nan("") : t.xyz[3 * f + static_cast<std::size_t>(k)];
+    }
     if (any_missing) {
       auto filled = gap_fill(coord, max_gap);
       if (!filled.ok()) {
@@ -40,8 +57,10 @@ bool fill_track(const io::Capture& capture, int index, std::size_t max_gap, Mark
         }
         for (const SampleRun& r : filled.value().unfilled) {
           char buf[160];
-          std::snprintf(buf, sizeof buf, "%s: gap of frames %zu-%zu is longer than the fill limit; "
-                        "marker unusable there", t.label.c_str(), r.start, r.start + r.length - 1);
+          std::snprintf(buf, sizeof buf,
+                        "%s: gap of frames %zu-%zu is longer than the fill limit; "
+                        "marker unusable there",
+                        t.label.c_str(), r.start, r.start + r.length - 1);
           warnings.push_back(buf);
         }
       }

@@ -37,8 +37,8 @@ bool find_calibration_window(const BodyMarkers& body, const CalibrationSettings&
                              std::string& error) {
   if (settings.user_first_frame >= 0) {
     const auto first = static_cast<std::size_t>(settings.user_first_frame);
-    const auto last = static_cast<std::size_t>(std::max(settings.user_last_frame,
-                                                        settings.user_first_frame));
+    const auto last =
+        static_cast<std::size_t>(std::max(settings.user_last_frame, settings.user_first_frame));
     if (last >= body.frames) {
       error = "calibration frames " + std::to_string(first) + ":" + std::to_string(last) +
               " lie outside the take's " + std::to_string(body.frames) + " frames";
@@ -47,13 +47,13 @@ bool find_calibration_window(const BodyMarkers& body, const CalibrationSettings&
     out = {first, last, false, true};
     return true;
   }
-  const auto w = static_cast<std::size_t>(
-      std::max(1.0, std::round(settings.still_window_s * body.rate_hz)));
+  const auto w =
+      static_cast<std::size_t>(std::max(1.0, std::round(settings.still_window_s * body.rate_hz)));
   if (body.frames >= w) {
     for (std::size_t f = 0; f + w <= body.frames; ++f) {
       if (segment_still(body.left, f, w, settings.still_range_m) &&
           segment_still(body.right, f, w, settings.still_range_m) &&
-          segment_still(body.pelvis, f, w, settings.still_range_m)) {
+          segment_still(body.pelvis, f, w, settings.pelvis_still_range_m)) {
         out = {f, f + w - 1, true, false};
         return true;
       }

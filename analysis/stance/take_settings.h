@@ -10,22 +10,25 @@ namespace holostep::stance {
 
 struct CalibrationSettings {
   double still_window_s = 0.25;  // length of the still window that defines the calibration pose
-  double still_range_m = 0.01;   // max extent of each marker coordinate inside that window
+  double still_range_m = 0.01;   // max extent of each foot marker coordinate inside that window
+  // The pelvis starts shifting weight before a foot lifts (1.5 cm in the first 0.25 s of some seed
+  // trials), so "nearly motionless" is looser for it.
+  double pelvis_still_range_m = 0.03;
   long user_first_frame = -1;    // >= 0: use frames [user_first_frame, user_last_frame] instead
   long user_last_frame = -1;
 };
 
 struct BodyHeightSettings {
-  double body_height_m = 0.0;         // > 0: given by the user (or the preset); skips estimation
-  double pelvis_height_ratio = 0.53;  // pelvis marker height / body height (anthropometry)
+  double body_height_m = 0.0;          // > 0: given by the user (or the preset); skips estimation
+  double pelvis_height_ratio = 0.53;   // pelvis marker height / body height (anthropometry)
   double seed_normalisation_m = 1.86;  // the seed's height for every subject (phasespace-epfl)
 };
 
 struct ContactSettings {
-  double rest_speed_mps = 0.25;     // a foot point slower than this is at rest
-  double low_height_m = 0.03;       // ... and this close to its lowest height in the take
-  double search_window_s = 0.4;     // how far before/after a stance a contact may extend
-  double smoothing_hz = 12.0;       // zero-phase low-pass of foot points before their speed
+  double rest_speed_mps = 0.25;  // a foot point slower than this is at rest
+  double low_height_m = 0.03;    // ... and this close to its lowest height in the take
+  double search_window_s = 0.4;  // how far before/after a stance a contact may extend
+  double smoothing_hz = 12.0;    // zero-phase low-pass of foot points before their speed
 };
 
 struct StrategySettings {
