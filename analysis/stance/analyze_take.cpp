@@ -94,6 +94,20 @@ std::vector<Stance> foot_stances(Foot foot, const std::vector<StanceInterval>& i
   return out;
 }
 
+// The record may stop before a final stance is confirmed: a stance candidate that runs to the last
+// frame was cut by the end of the recording, not refuted by a swing, so it is accepted once it
+// has lasted the (shorter) swing confirmation.
+void accept_trailing_stance(std::span<const double> c, double rate_hz,
+                            const StanceSettings& settings, AutomatonResult& run) {
+  const std::size_t n = c.size();
+  if (n == 0 || run.states.back() == FootState::kStance) return;
+  std::size_t k = 0;
+  while (k < n && c[n - 1 - k] < settings.threshold_per480) ++k;
+  if (k < duration_frames(settings.swing_confirm_s, rate_hz)) return;
+  for (std::size_t f = n - k; f < n; ++f) run.states[f] = FootState::kStance;
+  run.stances.push_back({n - k, n - 1});
+}
+
 }  // namespace
 
 bool AnalyzeTakeJob::Validate(std::string& why) const {
@@ -182,6 +196,8 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   auto right_run = run_automaton(crit.c_right, rate, settings.stance);
   if (!left_run.ok()) return fail(c, left_run.error().reason);
   if (!right_run.ok()) return fail(c, right_run.error().reason);
+  accept_trailing_stance(crit.c_left, rate, settings.stance, left_run.value());
+  accept_trailing_stance(crit.c_right, rate, settings.stance, right_run.value());
   const AutomatonResult& left_states = left_run.value();
   const AutomatonResult& right_states = right_run.value();
   if (criteria != nullptr) {
