@@ -94,6 +94,22 @@ TakeTruth make_truth(const StepMotion& motion, double rate_hz, double head_top) 
   // A half turn summed from per-step halves can land an ulp either side of -180; (-180, 180]
   // names it +180.
   if (t.gamma_deg <= -180.0 + 1e-9) t.gamma_deg = 180.0;
+
+  for (const TruthStance& s : merged_stances(t)) {
+    t.final_rest_start_s = std::max(t.final_rest_start_s, s.start_s);
+  }
+  const std::size_t first = first_frame_at_or_after(t.final_rest_start_s, rate_hz);
+  PlanarPose sum;
+  std::size_t n = 0;
+  for (std::size_t f = std::min(first, t.frames - 1); f < t.frames; ++f, ++n) {
+    const PlanarPose p = motion.pelvis(frame_time(f, rate_hz));
+    sum.x_m += p.x_m;
+    sum.y_m += p.y_m;
+    sum.heading_rad += p.heading_rad;
+  }
+  t.pelvis_final_rest_mean = {sum.x_m / n, sum.y_m / n, sum.heading_rad / n};
+  t.gamma_final_rest_mean_deg =
+      rad_to_deg(wrap_angle(relative(t.pelvis_initial, t.pelvis_final_rest_mean).heading_rad));
   return t;
 }
 

@@ -57,6 +57,13 @@ struct TakeTruth {
   Vec2 displacement_m;        // final pelvis in the initial body frame (x right, y forward)
   double gamma_deg = 0.0;     // re-orientation, wrapped to (-180, 180]
   double turn_deg = 0.0;      // the same, unwrapped (e.g. -180 for a half turn to the right)
+
+  // The pelvis keeps settling after the last landing (it lags the feet), so an analysis that
+  // averages the pelvis over the final common rest of both feet (from the later of their last
+  // merged stance starts to the end) measures this mean rather than pelvis_final.
+  double final_rest_start_s = 0.0;
+  PlanarPose pelvis_final_rest_mean;  // mean over the frames of that window, heading unwrapped
+  double gamma_final_rest_mean_deg = 0.0;
 };
 
 // Truth of `motion` sampled at `rate_hz` (frames and frame indices depend on the rate only).

@@ -51,6 +51,9 @@ nlohmann::json truth_to_json(const TakeTruth& t, const TakeOptions& options) {
                        {"y_bh", t.displacement_m.y / t.body_height_m}};
   j["gamma_deg"] = t.gamma_deg;
   j["turn_deg"] = t.turn_deg;
+  j["final_rest"] = {{"start_s", t.final_rest_start_s},
+                     {"pelvis_mean", pose_json(t.pelvis_final_rest_mean)},
+                     {"gamma_deg", t.gamma_final_rest_mean_deg}};
   nlohmann::json stances = nlohmann::json::array();
   for (const TruthStance& s : t.stances) {
     stances.push_back({{"foot", to_string(s.foot)},

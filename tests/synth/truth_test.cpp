@@ -185,6 +185,37 @@ TEST(Script, AmbiguousTooFastOrCollidingStepsAreErrorsNamingTheStep) {
   EXPECT_NE(r.error().reason.find("stands only"), std::string::npos);
 }
 
+TEST(Truth, FinalRestMeanIsThePelvisMarkersMeanOverTheLastCommonRest) {
+  for (const Expected& e : kExpected) {
+    const SyntheticTake take = test::take_or_die(e.name);
+    const TakeTruth& t = take.truth;
+    double x = 0.0, y = 0.0, h = 0.0;
+    std::size_t n = 0;
+    const double h0 = pelvis_from_markers(take.capture, 0).heading_rad;
+    for (std::size_t f = 0; f < take.capture.frames; ++f) {
+      if (f / t.rate_hz < t.final_rest_start_s) continue;
+      const PlanarPose p = pelvis_from_markers(take.capture, f);
+      x += p.x_m;
+      y += p.y_m;
+      h += h0 + wrap_angle(p.heading_rad - h0 - deg_to_rad(t.turn_deg)) + deg_to_rad(t.turn_deg);
+      ++n;
+    }
+    ASSERT_GT(n, 0.6 * t.rate_hz) << e.name;
+    EXPECT_NEAR(x / n, t.pelvis_final_rest_mean.x_m, 1e-5) << e.name;
+    EXPECT_NEAR(y / n, t.pelvis_final_rest_mean.y_m, 1e-5) << e.name;
+    // Marker headings live on atan2's branch; compare modulo a full turn.
+    EXPECT_NEAR(wrap_angle(h / n - t.pelvis_final_rest_mean.heading_rad), 0.0, 1e-4) << e.name;
+    // The window starts at the last landing that is not a micro-adjustment.
+    double last_landing = 0.0;
+    for (const TruthSwing& w : t.swings) {
+      if (!w.micro) last_landing = std::max(last_landing, w.end_s);
+    }
+    EXPECT_EQ(t.final_rest_start_s, last_landing) << e.name;
+    // Lagging pelvis: the mean re-orientation falls short of gamma, never overshoots it.
+    EXPECT_LE(std::abs(t.gamma_final_rest_mean_deg), std::abs(t.gamma_deg) + 1e-9) << e.name;
+  }
+}
+
 TEST(Truth, StandingStillHasTwoStancesNoStepsAndNoStartingFoot) {
   StepScript s;
   s.name = "stand";
