@@ -18,6 +18,13 @@ struct Cx {
 
 Cx mul(Cx a, Cx b) { return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re}; }
 
+// numpy's product *reduction* (np.prod) of complex values is compiled with fused multiply-add on
+// x86-64 (measured against numpy 1.24: every product matches this form, none the plain one).
+// std::fma is exact with or without hardware FMA, so this is deterministic everywhere.
+Cx mul_fused(Cx a, Cx b) {
+  return {std::fma(a.re, b.re, -(a.im * b.im)), std::fma(a.re, b.im, a.im * b.re)};
+}
+
 // numpy's complex divide: Smith's method with a reciprocal scale factor.
 Cx div(Cx a, Cx b) {
   if (std::abs(b.re) >= std::abs(b.im)) {
@@ -82,7 +89,7 @@ io::Result<TransferFunction> butterworth_normalized(int order, double wn) {
   Cx denominator{1.0, 0.0};
   for (std::size_t i = 0; i < poles.size(); ++i) {
     const Cx minus{fs2 - poles[i].re, 0.0 - poles[i].im};
-    denominator = i == 0 ? minus : mul(denominator, minus);
+    denominator = i == 0 ? minus : mul_fused(denominator, minus);
     poles[i] = div({fs2 + poles[i].re, 0.0 + poles[i].im}, minus);
   }
   const double k = k_lp * div({1.0, 0.0}, denominator).re;

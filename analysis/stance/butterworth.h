@@ -1,8 +1,9 @@
 // Butterworth low-pass design with scipy.signal.butter semantics. The foot trajectories are
 // smoothed with "order 3, 5 Hz" as scipy defines it (no zero-lag cut-off correction), so the
 // coefficients must be scipy's: the same analog prototype, tan pre-warp, lp2lp and bilinear
-// transform, and polynomial expansion in the same order. The result matches scipy to the last
-// bit or two (scipy's tan may come from a vectorised maths library); see butterworth_test.cpp.
+// transform, and polynomial expansion, each in numpy's operation order. The coefficients are
+// bit-identical to scipy's except where numpy's vectorised tan differs from the C library's in
+// the last bit (then within 1e-15 relative); see butterworth_test.cpp.
 #pragma once
 
 #include <vector>

@@ -29,12 +29,12 @@ TEST(Butterworth, MatchesReferenceTableForOrder3At480Hz) {
   }
 }
 
-// Every design in the vectors file (orders 1-6, rates 60-480 Hz) agrees with scipy to a few ulp.
-// scipy's tan comes from numpy's vectorised maths library on AVX-512 machines, which can differ
-// from glibc's by one ulp, so exact equality is not a portable claim for the design.
+// Every design in the vectors file (orders 1-6, rates 60-480 Hz) agrees with scipy within 1e-15
+// relative, and bit for bit whenever our tan of the pre-warp equals numpy's: numpy's tan comes
+// from a vectorised maths library on AVX-512 machines and can differ from glibc's in the last
+// bit, which is the only step that is not reproduced exactly (120 Hz here).
 TEST(Butterworth, MatchesScipyForEveryRateAndOrderInVectors) {
-  int exact = 0;
-  int total = 0;
+  int exact_designs = 0;
   for (const auto& c : test::scipy_vectors()["butter"]) {
     const int order = c["order"].get<int>();
     const double fc = c["cutoff_hz"].get<double>();
@@ -45,14 +45,21 @@ TEST(Butterworth, MatchesScipyForEveryRateAndOrderInVectors) {
     const auto a = doubles(c["a"]);
     ASSERT_EQ(tf->b.size(), b.size());
     ASSERT_EQ(tf->a.size(), a.size());
+    const double wn = fc / (fs / 2.0);
+    const bool same_tan =
+        2.0 * 2.0 * std::tan(std::numbers::pi * wn / 2.0) == c["warped"].get<double>();
     for (std::size_t i = 0; i < b.size(); ++i) {
-      EXPECT_LE(relative_error(tf->b[i], b[i]), 1e-13) << "N=" << order << " fs=" << fs;
-      EXPECT_LE(relative_error(tf->a[i], a[i]), 1e-13) << "N=" << order << " fs=" << fs;
-      exact += (tf->b[i] == b[i]) + (tf->a[i] == a[i]);
-      total += 2;
+      EXPECT_LE(relative_error(tf->b[i], b[i]), 1e-15) << "N=" << order << " fs=" << fs;
+      EXPECT_LE(relative_error(tf->a[i], a[i]), 1e-15) << "N=" << order << " fs=" << fs;
+      if (same_tan) {
+        EXPECT_EQ(tf->b[i], b[i]) << "N=" << order << " fs=" << fs << " b[" << i << "]";
+        EXPECT_EQ(tf->a[i], a[i]) << "N=" << order << " fs=" << fs << " a[" << i << "]";
+      }
     }
+    exact_designs += same_tan;
   }
-  RecordProperty("bit_exact_coefficients", std::to_string(exact) + "/" + std::to_string(total));
+  EXPECT_GE(exact_designs, 10);  // of 13; if libm and numpy disagree everywhere, say so
+  RecordProperty("designs_with_identical_tan", std::to_string(exact_designs));
 }
 
 // Independent of scipy: a Butterworth low-pass has unit gain at DC, -3 dB (|H|² = 1/2) at the

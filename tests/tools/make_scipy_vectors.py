@@ -36,8 +36,12 @@ def butter_cases():
     for order, fc, fs in designs:
         wn = fc / (fs / 2)
         b, a = signal.butter(order, wn)
+        # butter's pre-warped cut-off (internal fs = 2), as numpy's tan computes it here: numpy may
+        # use a vectorised tan that differs from the C library's in the last bit.
+        warped = 2 * 2.0 * np.tan(np.pi * np.asarray(wn) / 2.0)
         cases.append({"order": order, "cutoff_hz": fc, "rate_hz": fs, "wn": wn,
-                      "b": floats(b), "a": floats(a), "zi": floats(signal.lfilter_zi(b, a))})
+                      "warped": float(warped), "b": floats(b), "a": floats(a),
+                      "zi": floats(signal.lfilter_zi(b, a))})
     return cases
 
 
