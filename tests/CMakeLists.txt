@@ -21,3 +21,7 @@ foreach(part io stance synth cli runtime)
                          PROPERTIES ENVIRONMENT "HOLOSTEP_BIN=${PROJECT_BINARY_DIR}/bin")
   endif()
 endforeach()
+# The CLI tests run the built `holostep` binary.
+if(TARGET cli_tests)
+  add_dependencies(cli_tests holostep)
+endif()

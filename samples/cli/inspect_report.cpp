@@ -62,10 +62,11 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
-// Rates such as 120 or 59.94 without trailing zeros.
-std::string number(double v) {
+// Streams the parts: default formatting prints rates such as 120 or 59.94 without trailing zeros.
+template <typename... Parts>
+std::string cat(const Parts&... parts) {
   std::ostringstream s;
-  s << v;
+  (s << ... << parts);
   return s.str();
 }
 
@@ -78,7 +79,7 @@ std::string segment_line(const json& r, const json& labels, const json& back) {
     out += label;
     if (back.is_string() && back.get<std::string>() == label) out += " (back)";
     if (r["valid_percent"].contains(label)) {
-      out += " " + fixed(r["valid_percent"][label].get<double>(), 1) + "%";
+      out += cat(" ", fixed(r["valid_percent"][label].get<double>(), 1), "%");
     }
   }
   return out;
@@ -169,32 +170,28 @@ std::string inspect_text(const json& r) {
     std::snprintf(label, sizeof label, "  %-14s", name);
     out << label << value << "\n";
   };
-  out << r["file"].get<std::string>() << "\n";
-  std::string fmt = r["format"].get<std::string>();
-  std::vector<std::string> detail;
-  if (r["processor"].is_string()) detail.push_back(r["processor"].get<std::string>());
-  if (r["point_storage"].is_string()) detail.push_back(r["point_storage"].get<std::string>());
-  if (r["units"].is_string()) detail.push_back(r["units"].get<std::string>());
-  detail.push_back(r["up"].get<std::string>() + " up");
-  std::string d;
-  for (const auto& s : detail) d += (d.empty() ? "" : ", ") + s;
-  field("format", fmt + " (" + d + ")");
-  field("sampling", number(r["rate_hz"].get<double>()) + " Hz, " +
-                        std::to_string(r["frames"].get<std::size_t>()) + " frames from frame " +
-                        std::to_string(r["first_frame"].get<long>()) + ", " +
-                        fixed(r["duration_s"].get<double>(), 3) + " s");
-  std::string counts = std::to_string(r["markers"].size()) + " markers";
-  if (r["joints"].is_number()) counts += ", " + std::to_string(r["joints"].get<int>()) + " joints";
+  const auto str = [](const json& v) { return v.get<std::string>(); };
+  out << str(r["file"]) << "\n";
+
+  std::string detail;
+  for (const char* key : {"processor", "point_storage", "units"}) {
+    if (r[key].is_string()) detail += cat(str(r[key]), ", ");
+  }
+  field("format", cat(str(r["format"]), " (", detail, str(r["up"]), " up)"));
+  field("sampling", cat(r["rate_hz"].get<double>(), " Hz, ", r["frames"].get<std::size_t>(),
+                        " frames from frame ", r["first_frame"].get<long>(), ", ",
+                        fixed(r["duration_s"].get<double>(), 3), " s"));
+  std::string counts = cat(r["markers"].size(), " markers");
+  if (r["joints"].is_number()) counts += cat(", ", r["joints"].get<int>(), " joints");
   if (r["computed_points"].get<std::size_t>() > 0) {
-    counts += ", " + std::to_string(r["computed_points"].get<std::size_t>()) + " computed points";
+    counts += cat(", ", r["computed_points"].get<std::size_t>(), " computed points");
   }
   field("points", counts);
+
   if (r["preset"].is_string()) {
-    std::string p = r["preset"].get<std::string>();
-    if (!r["marker_prefix"].get<std::string>().empty()) {
-      p += " (prefix " + r["marker_prefix"].get<std::string>() + ")";
-    }
-    field("marker set", p);
+    const std::string prefix = str(r["marker_prefix"]);
+    field("marker set",
+          prefix.empty() ? str(r["preset"]) : cat(str(r["preset"]), " (prefix ", prefix, ")"));
     field("left foot", segment_line(r, r["feet"]["left"], r["feet_back"]["left"]));
     field("right foot", segment_line(r, r["feet"]["right"], r["feet_back"]["right"]));
     field("pelvis", segment_line(r, r["pelvis"], nullptr));
@@ -202,26 +199,25 @@ std::string inspect_text(const json& r) {
   } else {
     field("marker set", "none");
   }
+
   const auto& events = r["events"];
-  if (events.empty()) {
-    field("events", "none");
-  } else {
-    std::string e = std::to_string(events.size()) + ":";
-    for (const auto& ev : events) {
-      e += " " + fixed(ev["time_s"].get<double>(), 3) + " s " + ev["context"].get<std::string>() +
-           " " + ev["label"].get<std::string>() + ";";
-    }
-    e.pop_back();
-    field("events", e);
+  std::string ev_line = events.empty() ? "none" : cat(events.size(), ":");
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const auto& ev = events[i];
+    const std::string context = str(ev["context"]);
+    ev_line += cat(" ", fixed(ev["time_s"].get<double>(), 3), " s ", context,
+                   context.empty() ? "" : " ", str(ev["label"]), i + 1 < events.size() ? ";" : "");
   }
-  std::string plates = std::to_string(r["force_plates"].get<std::size_t>());
+  field("events", ev_line);
+
+  std::string plates = cat(r["force_plates"].get<std::size_t>());
   if (r["analog_channels"].get<std::size_t>() > 0) {
-    plates += " (" + std::to_string(r["analog_channels"].get<std::size_t>()) +
-              " analog channels at " + number(r["analog_rate_hz"].get<double>()) + " Hz)";
+    plates += cat(" (", r["analog_channels"].get<std::size_t>(), " analog channels at ",
+                  r["analog_rate_hz"].get<double>(), " Hz)");
   }
   field("force plates", plates);
-  for (const auto& w : r["warnings"]) field("warning", w.get<std::string>());
-  if (r.contains("error")) field("error", r["error"].get<std::string>());
+  for (const auto& w : r["warnings"]) field("warning", str(w));
+  if (r.contains("error")) field("error", str(r["error"]));
   return out.str();
 }
 
