@@ -2,7 +2,8 @@
 """Run the Python stance peer on C3D files: one DIR/<take>.peer.json per file.
 
 Usage: /usr/bin/python3 bench/python/run_peer.py FILE.c3d... --out DIR
-           [--body-height M] [--calibration A:B] [--repeat N] [--zero-as-missing] [--quiet]
+           [--body-height M] [--calibration A:B] [--repeat N] [--zero-as-missing]
+           [--heading-vector ground|mapped-3d] [--still-range M] [--quiet]
 
 <take> is the file name without its extension. wall_time_s is the whole read -> stances of one
 run (the best of --repeat runs when N > 1; every run is kept in wall_times_s; cpu_time_s is the
@@ -36,7 +37,8 @@ def parse_calibration(text):
         raise SystemExit(f"--calibration: expected A:B (frames), got {text!r}")
 
 
-def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missing=False):
+def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missing=False,
+            heading_vector="ground", still_range_m=None):
     out = {"schema": SCHEMA, "source_path": os.path.abspath(path), "take": take_name(path)}
     times = []
     cpu = []
@@ -45,7 +47,8 @@ def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missin
         t0 = time.perf_counter()
         c0 = time.process_time()
         try:
-            res = stance_peer.analyze_file(path, body_height_m, calibration, zero_as_missing)
+            res = stance_peer.analyze_file(path, body_height_m, calibration, zero_as_missing,
+                                           heading_vector, still_range_m)
         except (stance_peer.PeerError, OSError, ValueError) as e:
             res = {"error": str(e)}
         cpu.append(time.process_time() - c0)
@@ -75,13 +78,20 @@ def main(argv=None):
     ap.add_argument("--zero-as-missing", action="store_true",
                     help="treat a marker sample at exactly (0, 0, 0) as missing (Phasespace's "
                          "lost-marker value); off by default, as in the spec")
+    ap.add_argument("--heading-vector", choices=("ground", "mapped-3d"), default="ground",
+                    help="foot heading from the reference back->front vector projected on the "
+                         "ground before the fit maps it (default) or mapped in 3D")
+    ap.add_argument("--still-range", type=float, default=None, metavar="M",
+                    help="not the spec: a still window is one where every marker coordinate spans "
+                         "<= M metres (instead of speeds < 0.05 m/s); to attribute differences")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     calibration = parse_calibration(args.calibration)
     failed = 0
     for path in args.files:
-        out = run_one(path, args.body_height, calibration, args.repeat, args.zero_as_missing)
+        out = run_one(path, args.body_height, calibration, args.repeat, args.zero_as_missing,
+                      args.heading_vector, args.still_range)
         dest = os.path.join(args.out, out["take"] + ".peer.json")
         tmp = dest + ".tmp"
         with open(tmp, "w") as fh:

@@ -25,6 +25,9 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
       W frames. Fallback (no window): per foot, the first frame where all its markers are valid in
       the raw data; the cloud is that single frame. The take's calibration frame (pelvis, head) is
       then the later of the two feet's frames. `--calibration A:B` = frames A..B inclusive.
+      On EPFL this literal test never passes (480 Hz Phasespace jitter gives 0.1-0.3 m/s at rest),
+      so every trial calibrates on frame 0. --still-range M replaces it, for attribution only, by
+      "every coordinate of every marker spans <= M metres in the window" (the C++ side uses 0.01).
   R4  Back marker: Phasespace M003 (left) / M009 (right); Plug-in Gait xHEE, or xANK when xHEE was
       dropped (valid in no frame, as in sub_labels.c3d). Back->front reference vector = back marker
       -> mean of the other markers of the reference cloud. 2 usable markers: heading = direction
@@ -34,7 +37,14 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
       and is not implemented.
   R5  Kabsch as Eigen::umeyama without scaling: H = sum (ref_i - ref_mean)(cur_i - cur_mean)^T,
       H = U S V^T, R = V diag(1, 1, d) U^T with d = -1 when det(U) det(V) < 0. The foot centre is
-      the centroid of the WHOLE reference cloud mapped by the fit; heading = yaw of R * v_ref.
+      the centroid of the WHOLE reference cloud mapped by the fit; heading = yaw of R * v_ref,
+      where v_ref is the reference back->front vector PROJECTED ON THE GROUND (its up component
+      zeroed) before it is mapped. This is the second reading I took: the first (map the 3D
+      vector, then take its yaw; still available as heading_vector="mapped-3d") lets foot roll and
+      the fit's noise about the long axis leak into the yaw, because the Phasespace back marker sits
+      ~2 cm below the front ones (a ~6 deg pitch): on EPFL it changes C by ~3 % (median) and moves
+      stance boundaries by up to ~40 frames. The C++ side projects first; with the same
+      calibration the two then agree to ~1e-7 in C.
   R6  Heading 0 = circular mean of the two feet's reference back->front yaws (the reference clouds
       themselves, i.e. the identity fit at calibration). Every heading is wrap(yaw - heading0) then
       numpy.unwrap over time from frame 0.
@@ -61,9 +71,10 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
       distance of their mean positions < 0.07 body heights and |heading difference| < 10 deg, the
       kept one is extended to the new one's end (the swing in between becomes stance) and its mean
       pose is recomputed over the whole extended frame range.
-  R13 Starting foot = foot of the first stance (after the filter) with the smallest end_frame among
-      the two feet's first stances (a foot without stances does not compete; equal ends -> none).
-      step_count = number of stances - 2 (as written, may be negative for a take with < 2 stances).
+  R13 A foot's "initial stance" is its first stance (after the filter) if that starts at frame 0.
+      Starting foot = the foot whose initial stance ends first; none when either foot has no
+      initial stance (a take that starts in motion, like the btkdata gait trials) or both end on
+      the same frame. step_count = number of stances - 2 (as written; negative below 2 stances).
   R14 A frame where a foot has fewer than 2 usable markers after gap filling makes the take fail
       (PeerError naming the frame ranges); no partial result.
   R15 Up axis from POINT:Y_SCREEN ("+Z"/"-Z" -> z, "+Y" -> y, "+X" -> x); absent -> z.
@@ -285,12 +296,21 @@ def fill_gaps(xyz, rate_hz, names=None, max_gap_s=MAX_GAP_S):
 
 # ----------------------------------------------------------------------------------------------
 # 3. Calibration
-def find_still_window(points, usable, rate_hz):
-    """points: frames x K x 3 (feet and pelvis markers). First frame of the first still window."""
+def find_still_window(points, usable, rate_hz, still_range_m=None):
+    """points: frames x K x 3 (feet and pelvis markers). First frame of the first still window.
+    still_range_m (not the spec; for attributing differences): instead of the speed test, every
+    coordinate of every marker spans at most this many metres inside the window."""
     w = frames_for(STILL_WINDOW_S, rate_hz)
     n = points.shape[0]
     if n < 2 or n < w:
         return None, w
+    if still_range_m is not None:
+        win = np.lib.stride_tricks.sliding_window_view(points, w, axis=0)  # (n-w+1, K, 3, w)
+        span = win.max(axis=3) - win.min(axis=3)
+        ok_u = np.lib.stride_tricks.sliding_window_view(usable, w, axis=0).all(axis=2).all(axis=1)
+        ok = ok_u & np.all(span <= still_range_m, axis=(1, 2))
+        hits = np.flatnonzero(ok)
+        return (int(hits[0]) if hits.size else None), w
     speed = np.linalg.norm(np.gradient(points, axis=0), axis=2) * rate_hz
     still = np.all(usable & (speed < STILL_SPEED_MPS), axis=1)
     # first f with still[f : f + w] all true
@@ -326,13 +346,18 @@ def kabsch_batch(ref, cur):
     return rot, ref_mean, cur_mean
 
 
-def register_foot(points, usable, ref, back, axes):
+def register_foot(points, usable, ref, back, axes, heading_vector="ground"):
     """One foot. points: F x K x 3 (gap filled), usable: F x K, ref: K x 3 reference cloud.
-    Returns centre (F x 2, metres, ground a, b) and lab yaw (F,)."""
-    ia, ib, _ = axes
+    heading_vector: "ground" maps the reference back->front vector projected on the ground,
+    "mapped-3d" maps the 3D vector (R5). Returns centre (F x 2, metres, ground a, b), lab yaw (F,)."""
+    ia, ib, iu = axes
     n_frames, k = usable.shape
     others = [j for j in range(k) if j != back]
     v_ref = ref[others].mean(axis=0) - ref[back]
+    if heading_vector == "ground":
+        v_ref[iu] = 0.0
+    elif heading_vector != "mapped-3d":
+        raise ValueError(f"heading_vector {heading_vector!r}: expected ground or mapped-3d")
     c_ref = ref.mean(axis=0)
     proj = (ref - ref[back]) @ v_ref  # position along the back->front axis
     centre = np.full((n_frames, 3), np.nan)
@@ -465,7 +490,7 @@ def micro_step_filter(runs, centre_f, heading_f, body_height_m):
 
 # ----------------------------------------------------------------------------------------------
 # The whole take
-def analyze(cap, body_height_m=None, calibration=None):
+def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground", still_range_m=None):
     """Capture -> result dict (stances, starting_foot, step_count, body height, ...)."""
     t0 = time.perf_counter()
     rate = cap.rate_hz
@@ -512,7 +537,7 @@ def analyze(cap, body_height_m=None, calibration=None):
         calib = {"source": "user", "frame": a, "frames": [a, b]}
     else:
         still_cols = cols(ms.feet["left"]["idx"] + ms.feet["right"]["idx"] + ms.pelvis)
-        f0, w = find_still_window(filled[:, still_cols], usable[:, still_cols], rate)
+        f0, w = find_still_window(filled[:, still_cols], usable[:, still_cols], rate, still_range_m)
         if f0 is not None:
             for f in FEET:
                 refs[f] = filled[f0:f0 + w, cols(ms.feet[f]["idx"])].mean(axis=0)
@@ -564,7 +589,8 @@ def analyze(cap, body_height_m=None, calibration=None):
     centre, heading = {}, {}
     for f in FEET:
         c = cols(ms.feet[f]["idx"])
-        cen, yaw = register_foot(filled[:, c], usable[:, c], refs[f], ms.feet[f]["back"], axes)
+        cen, yaw = register_foot(filled[:, c], usable[:, c], refs[f], ms.feet[f]["back"], axes,
+                                 heading_vector)
         centre[f] = cen
         heading[f] = np.unwrap(wrap(yaw - heading0))
     pc = cols(ms.pelvis)
@@ -624,19 +650,16 @@ def analyze(cap, body_height_m=None, calibration=None):
                             "start_frame": int(s), "end_frame": int(e),
                             "x_m": float(pos[0]), "y_m": float(pos[1]), "heading_rad": head})
     stances.sort(key=lambda st: (st["start_frame"], st["foot"]))
-    firsts = {f: kept[f][0][1] for f in FEET if kept[f]}
-    if not firsts:
-        starting = None
-    elif len(firsts) == 1:
-        starting = next(iter(firsts))
-    elif firsts["left"] == firsts["right"]:
+    # R13: a foot's initial stance is its stance that starts at frame 0.
+    initial = {f: kept[f][0][1] for f in FEET if kept[f] and kept[f][0][0] == 0}
+    if len(initial) < 2 or initial["left"] == initial["right"]:
         starting = None
     else:
-        starting = min(firsts, key=firsts.get)
+        starting = min(initial, key=initial.get)
     elapsed = time.perf_counter() - t0
     return {
         "rate_hz": rate, "frames": n, "up": cap.up, "preset": ms.preset,
-        "body_height_m": bh, "body_height_source": bh_src,
+        "body_height_m": bh, "body_height_source": bh_src, "heading_vector": heading_vector,
         "calibration": calib, "heading0_lab_rad": heading0,
         "stances": stances, "starting_foot": starting, "step_count": len(stances) - 2,
         "stances_before_micro_step_filter": raw_counts,
@@ -647,12 +670,13 @@ def analyze(cap, body_height_m=None, calibration=None):
     }
 
 
-def analyze_file(path, body_height_m=None, calibration=None, zero_as_missing=False):
+def analyze_file(path, body_height_m=None, calibration=None, zero_as_missing=False,
+                 heading_vector="ground", still_range_m=None):
     """Read + analyze, timing the whole (read -> stances)."""
     t0 = time.perf_counter()
     cap = load_c3d(path, zero_as_missing)
     t_read = time.perf_counter() - t0
-    res = analyze(cap, body_height_m, calibration)
+    res = analyze(cap, body_height_m, calibration, heading_vector, still_range_m)
     res["read_s"] = t_read
     res["wall_time_s"] = time.perf_counter() - t0
     return res
