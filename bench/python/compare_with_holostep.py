@@ -10,7 +10,8 @@ runs); `holostep analyze FILE --out DIR/holostep` (one process per file and run,
 DIR/holostep/<take>.take.json (schema holostep.take/1). The stances of each foot are paired in time
 order and compared in frames (C++ seconds x rate_hz, rounded). Reported per file: stance counts,
 max |delta start| and |delta end| in frames (and the mean signed end delta, which shows an end
-convention offset), starting foot, step count, both timings and the speed ratio peer / HoloStep.
+convention offset), starting foot, step count, both timings and the speed ratio peer / HoloStep
+(wall time; the JSON report also has both CPU times, steadier on a busy machine).
 
 Exit status: 0 when every file agrees (same stance count per foot, same starting foot and step
 count, every paired |delta| <= tolerance frames; or both sides refuse the take), 1 when any file
@@ -20,6 +21,7 @@ disagrees, 3 when holostep cannot be run at all.
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import time
@@ -31,19 +33,24 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 
 
 def run_holostep(exe, path, out_dir, extra, repeat):
-    """Returns (take dict or None, best process wall time s, error text or None)."""
+    """Returns (take dict or None, best process wall time s, best process CPU time s, error)."""
     take = run_peer.take_name(path)
     dest = os.path.join(out_dir, take + ".take.json")
     best = None
+    best_cpu = None
     err = None
     for _ in range(max(1, repeat)):
         if os.path.exists(dest):
             os.remove(dest)
         cmd = [exe, "analyze", path, "--out", out_dir] + list(extra)
+        r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
         proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         dt = time.perf_counter() - t0
+        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
         best = dt if best is None else min(best, dt)
+        best_cpu = cpu if best_cpu is None else min(best_cpu, cpu)
         if proc.returncode != 0 or not os.path.exists(dest):
             err = (f"exit {proc.returncode}: " + (proc.stderr.strip() or proc.stdout.strip())[-400:])
             break
@@ -53,7 +60,7 @@ def run_holostep(exe, path, out_dir, extra, repeat):
             data = json.load(fh)
         if data.get("error"):
             err = err or str(data["error"])
-    return data, best, err
+    return data, best, best_cpu, err
 
 
 def internal_time_s(take):
@@ -160,9 +167,11 @@ def main(argv=None):
                                 args.peer_zero_as_missing, "ground", args.peer_still_range)
         with open(os.path.join(peer_dir, name + ".peer.json"), "w") as fh:
             json.dump(peer, fh, indent=1)
-        take, cpp_s, cpp_err = run_holostep(args.holostep, path, cpp_dir, extra, args.repeat)
+        take, cpp_s, cpp_cpu, cpp_err = run_holostep(args.holostep, path, cpp_dir, extra,
+                                                     args.repeat)
         row = {"file": path, "take": name, "peer_s": peer.get("wall_time_s"),
-               "holostep_process_s": cpp_s,
+               "peer_cpu_s": peer.get("cpu_time_s"), "holostep_process_s": cpp_s,
+               "holostep_process_cpu_s": cpp_cpu,
                "holostep_internal_s": internal_time_s(take) if take else None}
         if "error" in peer or cpp_err:
             row["peer_error"] = peer.get("error")
@@ -174,6 +183,7 @@ def main(argv=None):
             row.update(compare(peer, take, args.tolerance_frames))
             ref_s = row["holostep_internal_s"] or cpp_s
             row["speed_ratio"] = (peer["wall_time_s"] / cpp_s) if cpp_s else None
+            row["speed_ratio_cpu"] = (peer["cpu_time_s"] / cpp_cpu) if cpp_cpu else None
             row["speed_ratio_internal"] = (peer["wall_time_s"] / row["holostep_internal_s"]
                                            if row["holostep_internal_s"] else None)
             cp, cc = row["count_peer"], row["count_holostep"]
@@ -192,10 +202,15 @@ def main(argv=None):
         if not row["agree"]:
             disagree += 1
         report.append(row)
-    ratios = sorted(r["speed_ratio"] for r in report if r.get("speed_ratio"))
-    if ratios:
-        print(f"speed ratio peer/HoloStep (process wall time): min {ratios[0]:.1f}x, "
-              f"median {ratios[len(ratios) // 2]:.1f}x, max {ratios[-1]:.1f}x")
+    for key, what in (("speed_ratio", "process wall time"), ("speed_ratio_cpu", "CPU time"),
+                      ("speed_ratio_internal", "HoloStep's own timing")):
+        ratios = sorted(r[key] for r in report if r.get(key))
+        if ratios:
+            print(f"speed ratio peer/HoloStep ({what}): min {ratios[0]:.1f}x, "
+                  f"median {ratios[len(ratios) // 2]:.1f}x, max {ratios[-1]:.1f}x")
+    cpu0 = [r for r in report if r.get("holostep_process_cpu_s") == 0.0]
+    if cpu0:
+        print(f"({len(cpu0)} HoloStep runs used less CPU than the kernel's accounting resolution)")
     print(f"{len(report) - disagree} of {len(report)} files agree within "
           f"{args.tolerance_frames} frames")
     if args.json:
