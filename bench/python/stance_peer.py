@@ -798,14 +798,16 @@ def bench_synthetic(seconds=60.0, rate_hz=480.0, repeat=5):
     moves = {"left": [(1.0 + 1.2 * i, 1.5 + 1.2 * i, 0.0, 0.2) for i in range(k)],
              "right": [(1.6 + 1.2 * i, 2.1 + 1.2 * i, 0.0, 0.2) for i in range(k)]}
     cap = synthetic_take(rate_hz, seconds, moves)
-    times = []
+    times, cpu = [], []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         res = analyze(cap)
         times.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
     print(f"synthetic {seconds:g} s at {rate_hz:g} Hz ({cap.frames} frames): {len(res['stances'])} "
-          f"stances, {res['step_count']} steps; analysis best {1000 * min(times):.1f} ms, median "
-          f"{1000 * sorted(times)[len(times) // 2]:.1f} ms over {repeat} runs")
+          f"stances, {res['step_count']} steps; analysis best {1000 * min(times):.1f} ms wall, "
+          f"median {1000 * sorted(times)[len(times) // 2]:.1f} ms, best CPU "
+          f"{1000 * min(cpu):.1f} ms over {repeat} runs")
     return 0
 
 
