@@ -81,6 +81,7 @@ TEST(Automaton, ConfirmationScalesWithRateAt60Hz) {
             states({{kSw, 10}, {kSt, 6}, {kSw, 10}}));
   EXPECT_EQ(run(criterion({{kMoving, 10}, {kStill, 5}, {kMoving, 10}}), 60.0).states,
             states({{kSw, 25}}));
+  EXPECT_EQ(run(criterion({{kMoving, 2}, {kStill, 6}}), 60.0).states, states({{kU, 2}, {kSt, 6}}));
   const auto r = run(criterion({{kMoving, 10}, {kStill, 8}, {kMoving, 1}, {kStill, 8}}), 60.0);
   ASSERT_EQ(r.stances.size(), 1u);
   EXPECT_EQ(r.stances[0], (StanceInterval{10, 26}));
