@@ -2,12 +2,14 @@
 """Independent numpy/SciPy reference implementation of HoloStep's stance analysis (docs/pipeline.md).
 
 It is a side-by-side correctness peer of the C++ `holostep analyze` (both must give the same stances)
-and the speed baseline. Written from docs/pipeline.md only, not from the C++ code. Debian's
-python3-numpy and python3-scipy, run with /usr/bin/python3. C3D files are read with the independent
-numpy reader tests/tools/c3d_numpy.py.
+and the speed baseline. Written from docs/pipeline.md. The C++ code was read only afterwards, to
+explain the differences the comparison showed; R5 was changed then, for the reason given there.
+Debian's python3-numpy and python3-scipy, run with /usr/bin/python3. C3D files are read with the
+independent numpy reader tests/tools/c3d_numpy.py.
 
-Stages (one function each): match_marker_set -> fill_gaps -> find_calibration -> register_feet /
-register_pelvis -> lowpass -> criterion -> automaton -> micro_step_filter -> results.
+Stages: match_marker_set -> fill_gaps -> find_still_window (calibration) -> register_foot (and the
+pelvis, in analyze) -> lowpass -> criterion + moving_average -> automaton -> micro_step_filter ->
+results; analyze() chains them, analyze_file() adds the C3D read.
 
 Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
   R1  Frame counts from durations: n = floor(seconds * rate + 0.5) (round half up, like C++
@@ -58,8 +60,8 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
       height); else the highest usable head marker (Phasespace M016..M018, Plug-in Gait LFHD, RFHD,
       LBHD, RBHD) at the calibration frame; else pelvis centre height at calibration / 0.53
       (= 1.86 x leg / (0.53 x 1.86)). The source is reported.
-  R9  Moving average: centred, width = nearest odd integer to smoothing_s * rate (5 at 480 Hz,
-      1 at <= 96 Hz... and at 100, 120 Hz), truncated at the ends (mean over the samples inside).
+  R9  Moving average: centred, width = nearest odd integer to smoothing_s * rate, at least 1
+      (5 at 480 Hz; 1 at 60, 100 and 120 Hz), truncated at the ends (mean over the samples inside).
   R10 Automaton: maximal runs of the candidate (C < 0.0002 = stance, else swing); a run at least as
       long as its confirmation switches the state from its first frame; shorter runs extend the
       previous state; frames before the first confirmed run are "unknown" (neither stance nor
