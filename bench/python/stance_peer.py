@@ -785,6 +785,15 @@ def selftest():
     check(len(res4["stances"]) == 4 and abs(res4["stances"][-1]["heading_rad"] - math.radians(45)) < 0.01,
           f"turn in place: {len(res4['stances'])} stances, final heading "
           f"{math.degrees(res4['stances'][-1]['heading_rad']):.1f} deg")
+    # The same take with Y up ((a, b, up) = (z, x, y)) gives the same stances and poses.
+    cap_y = synthetic_take()
+    z_up = cap_y.xyz.copy()
+    cap_y.xyz = np.stack([z_up[:, :, 1], z_up[:, :, 2], z_up[:, :, 0]], axis=2)
+    cap_y.up = "y"
+    res_y = analyze(cap_y)
+    same = [(s["foot"], s["start_frame"], s["end_frame"]) for s in res_y["stances"]] == got
+    check(same and abs(res_y["stances"][2]["y_m"] - res["stances"][2]["y_m"]) < 1e-9,
+          "Y-up capture: same stances and positions")
     # 60 Hz capture of the same motion gives the same stances in seconds (within a few frames).
     res5 = analyze(synthetic_take(rate_hz=60.0))
     d = [abs(a["start_s"] - b["start_s"]) + abs(a["end_s"] - b["end_s"])
