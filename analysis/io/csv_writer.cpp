@@ -44,7 +44,10 @@ Result<bool> write_csv(const Capture& capture, const std::string& path) {
   return write_atomically(path, [&](std::ostream& out) {
     std::string line = "frame,time_s";
     for (const Trajectory& m : capture.markers) {
-      for (const char* axis : {"_x", "_y", "_z"}) line += "," + csv_cell(m.label + axis);
+      for (const char* axis : {"_x", "_y", "_z"}) {
+        line += ',';
+        line += csv_cell(m.label + axis);
+      }
     }
     out << line << '\n';
     for (std::size_t f = 0; f < capture.frames; ++f) {
