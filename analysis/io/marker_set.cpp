@@ -101,7 +101,7 @@ class Resolver {
     check_count("left foot", a.match.left_foot, set_.left_foot, kMinFootMarkers, problems);
     check_count("right foot", a.match.right_foot, set_.right_foot, kMinFootMarkers, problems);
     check_count("pelvis", a.match.pelvis, set_.pelvis, kMinPelvisMarkers, problems);
-    if (!problems.empty()) a.failure = join(problems);
+    for (const auto& p : problems) a.failure += (a.failure.empty() ? "" : "; ") + p;
     return a;
   }
 
@@ -195,9 +195,11 @@ class Resolver {
                    std::vector<std::string>& problems) const {
     if (got.size() >= need) return;
     std::string found = got.empty() ? "none" : join(marker_labels(capture_, got));
+    std::string looked = "looked for " + join(all_labels(slots));
+    if (!prefix_.empty()) looked += " after prefix " + prefix_;
     problems.push_back(std::string(what) + " has " + std::to_string(got.size()) +
-                       " usable marker(s) (" + found + "), needs " + std::to_string(need) +
-                       "; looked for " + prefix_ + "{" + join(all_labels(slots)) + "}");
+                       " usable marker(s) (" + found + "), needs " + std::to_string(need) + " (" +
+                       looked + ")");
   }
 
   const Capture& capture_;
@@ -267,7 +269,8 @@ Result<MarkerMatch> match_marker_set(const Capture& capture,
     if (best) return *best;
     std::string reason = "no marker-set preset fits the " + std::to_string(capture.markers.size()) +
                          " marker labels";
-    if (!reasons.empty()) reason += " (" + join(reasons) + ")";
+    for (std::size_t i = 0; i < reasons.size(); ++i) reason += (i == 0 ? " [" : " | ") + reasons[i];
+    if (!reasons.empty()) reason += "]";
     reason += "; pass --markers with a preset (" + marker_preset_names() + ") or a JSON file";
     return ReadError{capture.source_path, "", reason};
   }
