@@ -164,6 +164,31 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
                           error)) {
     return fail(c, error);
   }
+  // Work on the longest range where both feet are tracked; frames outside it are reported.
+  std::size_t range_first = 0;
+  std::size_t range_last = c.frames - 1;
+  if (!longest_tracked_range(body, range_first, range_last) ||
+      static_cast<double>(range_last - range_first + 1) / rate < settings.min_tracked_s) {
+    std::size_t lost_first = 0;
+    std::size_t lost_last = 0;
+    if (!longest_tracked_range(body, lost_first, lost_last)) {
+      return fail(c, "no frame has both feet tracked (each needs 2 usable markers)");
+    }
+    return fail(c, "both feet are tracked together for at most " +
+                       std::to_string(static_cast<double>(lost_last - lost_first + 1) / rate) +
+                       " s (frames " + std::to_string(lost_first) + "-" +
+                       std::to_string(lost_last) + "); at least " +
+                       std::to_string(settings.min_tracked_s) + " s are needed");
+  }
+  if (range_first > 0 || range_last + 1 < c.frames) {
+    take.warnings.push_back("a foot is untracked outside frames " + std::to_string(range_first) +
+                            "-" + std::to_string(range_last) +
+                            ": the analysis covers only that range");
+    crop(body, range_first, range_last);
+  }
+  take.analysed_first_frame = range_first;
+  take.analysed_last_frame = range_last;
+
   CalibrationWindow cal;
   if (!find_calibration_window(body, settings.calibration, cal, take.warnings, error)) {
     return fail(c, error);
@@ -226,7 +251,7 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
             [](const Stance& a, const Stance& b) { return a.start_frame < b.start_frame; });
   detect_contacts(body, settings.contact, take.stances, take.events);
 
-  const std::size_t last_frame = c.frames - 1;
+  const std::size_t last_frame = body.frames - 1;
   take.starts_at_rest = cal.still && !left.empty() && !right.empty() &&
                         left.front().start_frame == 0 && right.front().start_frame == 0;
   take.ends_at_rest = !left.empty() && !right.empty() && left.back().end_frame == last_frame &&
@@ -267,10 +292,10 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   }
 
   PelvisPath path;
-  path.x.resize(c.frames);
-  path.y.resize(c.frames);
-  path.heading.resize(c.frames);
-  for (std::size_t f = 0; f < c.frames; ++f) {
+  path.x.resize(body.frames);
+  path.y.resize(body.frames);
+  path.heading.resize(body.frames);
+  for (std::size_t f = 0; f < body.frames; ++f) {
     const GroundPose p = frame.from_lab(pelvis.a[f], pelvis.b[f], 0.0);
     path.x[f] = p.x_m;
     path.y[f] = p.y_m;
@@ -282,6 +307,20 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
 
   const TreadmillCheck belt = check_treadmill(body, reg, rate);
   if (belt.suspected) take.warnings.push_back(belt.message);
+
+  // Back from the analysed range to the file's frame numbering.
+  const double offset_s = static_cast<double>(range_first) / rate;
+  for (Stance& s : take.stances) {
+    s.start_frame += range_first;
+    s.end_frame += range_first;
+    s.start_s += offset_s;
+    s.end_s += offset_s;
+    s.contact_start_s += offset_s;
+    s.contact_end_s += offset_s;
+  }
+  for (TakeEvent& e : take.events) e.time_s += offset_s;
+  take.calibration_first += range_first;
+  take.calibration_last += range_first;
   return take;
 }
 

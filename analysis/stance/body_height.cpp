@@ -53,7 +53,8 @@ BodyHeight estimate_body_height(const BodyMarkers& body, const CalibrationWindow
   const int up = body.axes.up;
   const double head = highest(body.head, calibration, up);
   if (!std::isnan(head)) {
-    // A head joint sits near eye level (~0.93 body height); a head-top marker or end site at the top.
+    // A head joint sits near eye level (~0.93 body height); a head-top marker or end site at the
+    // top.
     const bool joint_only =
         body.from_skeleton &&
         std::none_of(body.head.markers.begin(), body.head.markers.end(), [](const MarkerTrack& m) {
@@ -67,8 +68,9 @@ BodyHeight estimate_body_height(const BodyMarkers& body, const CalibrationWindow
     const double h = pelvis / settings.pelvis_height_ratio;
     if (plausible(h)) return {h, "leg length (pelvis height / 0.53)"};
   }
-  return {0.0, "no head or pelvis marker gives a plausible body height (0.5-2.5 m); "
-               "pass --body-height"};
+  return {0.0,
+          "no head or pelvis marker gives a plausible body height (0.5-2.5 m); "
+          "pass --body-height"};
 }
 
 }  // namespace holostep::stance

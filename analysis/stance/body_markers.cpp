@@ -84,7 +84,42 @@ bool fill_segment(const io::Capture& capture, const std::vector<int>& indices, i
   return true;
 }
 
+std::size_t usable_count(const Segment& seg, std::size_t f) {
+  std::size_t n = 0;
+  for (const MarkerTrack& m : seg.markers) n += m.usable(f) ? 1 : 0;
+  return n;
+}
+
+void crop(Segment& seg, std::size_t first, std::size_t last) {
+  for (MarkerTrack& m : seg.markers) {
+    m.xyz = std::vector<double>(m.xyz.begin() + static_cast<std::ptrdiff_t>(3 * first),
+                                m.xyz.begin() + static_cast<std::ptrdiff_t>(3 * (last + 1)));
+  }
+}
+
 }  // namespace
+
+bool longest_tracked_range(const BodyMarkers& body, std::size_t& first, std::size_t& last) {
+  std::size_t best_len = 0;
+  std::size_t run_start = 0;
+  for (std::size_t f = 0; f <= body.frames; ++f) {
+    const bool ok =
+        f < body.frames && usable_count(body.left, f) >= 2 && usable_count(body.right, f) >= 2;
+    if (ok) continue;
+    if (f - run_start > best_len) {
+      best_len = f - run_start;
+      first = run_start;
+      last = f - 1;
+    }
+    run_start = f + 1;
+  }
+  return best_len > 0;
+}
+
+void crop(BodyMarkers& body, std::size_t first, std::size_t last) {
+  for (Segment* s : {&body.left, &body.right, &body.pelvis, &body.head}) crop(*s, first, last);
+  body.frames = last - first + 1;
+}
 
 bool build_body_markers(const io::Capture& capture, const io::MarkerMatch& match,
                         std::size_t max_gap_samples, BodyMarkers& out,

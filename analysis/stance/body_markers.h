@@ -41,4 +41,11 @@ bool build_body_markers(const io::Capture& capture, const io::MarkerMatch& match
                         std::size_t max_gap_samples, BodyMarkers& out,
                         std::vector<std::string>& warnings, std::string& error);
 
+// Frames [first, last] (inclusive) where both feet have at least two usable markers: the longest
+// such run. Gait-lab trials often lose a foot's markers near the ends of the volume; the analysis
+// then works on this range. Returns false when no frame qualifies.
+bool longest_tracked_range(const BodyMarkers& body, std::size_t& first, std::size_t& last);
+// Keeps frames [first, last] only.
+void crop(BodyMarkers& body, std::size_t first, std::size_t last);
+
 }  // namespace holostep::stance

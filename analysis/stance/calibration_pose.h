@@ -15,7 +15,7 @@ namespace holostep::stance {
 struct CalibrationWindow {
   std::size_t first = 0;  // frames [first, last] inclusive
   std::size_t last = 0;
-  bool still = false;     // a real still window (false = fallback)
+  bool still = false;  // a real still window (false = fallback)
   bool user_given = false;
 };
 

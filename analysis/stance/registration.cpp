@@ -82,8 +82,8 @@ bool foot_direction(const Segment& seg, const ReferenceCloud& ref, const GroundA
 
 // Pose of `seg` in frame f: rigid fit of the reference on the usable markers. Returns false when
 // fewer than two markers are usable.
-bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax,
-               std::size_t f, double& a, double& b, double& heading) {
+bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax, std::size_t f,
+               double& a, double& b, double& heading) {
   std::size_t idx[kMaxSegmentMarkers];
   std::size_t n = 0;
   for (std::size_t i = 0; i < seg.markers.size() && n < kMaxSegmentMarkers; ++i) {
@@ -186,8 +186,8 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
   const GroundAxes& ax = body.axes;
   ReferenceCloud left = build_reference(body.left, calibration);
   ReferenceCloud right = build_reference(body.right, calibration);
-  for (auto [seg, ref, name] : {std::tuple{&body.left, &left, "left"},
-                                std::tuple{&body.right, &right, "right"}}) {
+  for (auto [seg, ref, name] :
+       {std::tuple{&body.left, &left, "left"}, std::tuple{&body.right, &right, "right"}}) {
     if (!foot_direction(*seg, *ref, ax, ref->direction)) {
       error = name;
       error += " foot has no usable back marker at calibration, so its heading is undefined";
@@ -209,7 +209,8 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
     double& a = out.pelvis.a[f];
     double& b = out.pelvis.b[f];
     double& h = out.pelvis.heading[f];
-    const bool seen = !body.pelvis.markers.empty() && fit_frame(body.pelvis, pelvis, ax, f, a, b, h);
+    const bool seen =
+        !body.pelvis.markers.empty() && fit_frame(body.pelvis, pelvis, ax, f, a, b, h);
     const double mean_heading =
         std::atan2(std::sin(out.left.heading[f]) + std::sin(out.right.heading[f]),
                    std::cos(out.left.heading[f]) + std::cos(out.right.heading[f]));

@@ -20,8 +20,8 @@ struct PoseTrack {
 
 struct RegisteredBody {
   PoseTrack left, right, pelvis;
-  double front_yaw = 0.0;       // body front at calibration (lab yaw): heading 0 of the take
-  double origin_a = 0.0;        // pelvis ground position at calibration: origin of the take frame
+  double front_yaw = 0.0;  // body front at calibration (lab yaw): heading 0 of the take
+  double origin_a = 0.0;   // pelvis ground position at calibration: origin of the take frame
   double origin_b = 0.0;
 };
 

@@ -63,8 +63,8 @@ Strategy classify_strategy(const PelvisPath& path, std::size_t first, std::size_
   } else if (e_sp < tol && e_los < tol) {
     const std::size_t f_fifth = frame_at_progress(path, first, last, ux, uy, distance, 0.2);
     const double h_fifth = path.heading[f_fifth] - path.heading[first];
-    const bool faces_early = std::fabs(wrap_rad_pi(h_fifth - bearing)) < tol &&
-                             std::fabs(bearing) > tol;
+    const bool faces_early =
+        std::fabs(wrap_rad_pi(h_fifth - bearing)) < tol && std::fabs(bearing) > tol;
     s = faces_early ? Strategy::kLineOfSight : Strategy::kShortestPath;
   }
   std::snprintf(buf, sizeof buf,

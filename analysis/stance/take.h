@@ -26,8 +26,8 @@ struct Stance {
   std::size_t end_frame = 0;    // inclusive
   double start_s = 0.0;
   double end_s = 0.0;
-  GroundPose pose;              // mean over the stance
-  std::size_t merged = 0;       // micro-adjustment stances merged into this one
+  GroundPose pose;         // mean over the stance
+  std::size_t merged = 0;  // micro-adjustment stances merged into this one
   // Contact interval around the stance (foot strike .. foot off), see contacts.h.
   double contact_start_s = 0.0;
   double contact_end_s = 0.0;
@@ -35,7 +35,7 @@ struct Stance {
 
 enum class Strategy { kLineOfSight, kShortestPath, kOther };
 inline const char* to_string(Strategy s) {
-  return s == Strategy::kLineOfSight ? "line_of_sight"
+  return s == Strategy::kLineOfSight    ? "line_of_sight"
          : s == Strategy::kShortestPath ? "shortest_path"
                                         : "other";
 }
@@ -53,7 +53,9 @@ struct Take {
   std::size_t frames = 0;
   std::string preset;
   double body_height_m = 0.0;
-  std::string body_height_source;  // "user", "preset", "head marker", "leg length"
+  std::string body_height_source;        // "user", "preset", "head marker", "leg length"
+  std::size_t analysed_first_frame = 0;  // the range with both feet tracked (inclusive)
+  std::size_t analysed_last_frame = 0;
   std::size_t calibration_first = 0;
   std::size_t calibration_last = 0;
   bool calibration_still = false;

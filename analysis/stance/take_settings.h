@@ -14,7 +14,7 @@ struct CalibrationSettings {
   // The pelvis starts shifting weight before a foot lifts (1.5 cm in the first 0.25 s of some seed
   // trials), so "nearly motionless" is looser for it.
   double pelvis_still_range_m = 0.03;
-  long user_first_frame = -1;    // >= 0: use frames [user_first_frame, user_last_frame] instead
+  long user_first_frame = -1;  // >= 0: use frames [user_first_frame, user_last_frame] instead
   long user_last_frame = -1;
 };
 
@@ -42,6 +42,7 @@ struct AnalysisSettings {
   BodyHeightSettings body;
   ContactSettings contact;
   StrategySettings strategy;
+  double min_tracked_s = 1.0;  // shortest range with both feet tracked that is worth analysing
 };
 
 }  // namespace holostep::stance

@@ -8,9 +8,9 @@
 namespace holostep::stance {
 namespace {
 
-constexpr double kLowBand_m = 0.015;      // "at its lowest": within 1.5 cm of the lowest height
-constexpr double kBeltSpeed_mps = 0.4;    // slower than this, a low foot is just a foot at rest
-constexpr double kSteadiness = 0.7;       // |mean velocity| / mean speed for one belt direction
+constexpr double kLowBand_m = 0.015;    // "at its lowest": within 1.5 cm of the lowest height
+constexpr double kBeltSpeed_mps = 0.4;  // slower than this, a low foot is just a foot at rest
+constexpr double kSteadiness = 0.7;     // |mean velocity| / mean speed for one belt direction
 
 // Lowest marker height of the foot per frame.
 std::vector<double> foot_height(const Segment& foot, int up, std::size_t frames) {
@@ -26,8 +26,7 @@ std::vector<double> foot_height(const Segment& foot, int up, std::size_t frames)
 
 }  // namespace
 
-TreadmillCheck check_treadmill(const BodyMarkers& body, const RegisteredBody& reg,
-                               double rate_hz) {
+TreadmillCheck check_treadmill(const BodyMarkers& body, const RegisteredBody& reg, double rate_hz) {
   double sum_a = 0.0;
   double sum_b = 0.0;
   double sum_speed = 0.0;
@@ -36,8 +35,9 @@ TreadmillCheck check_treadmill(const BodyMarkers& body, const RegisteredBody& re
     const PoseTrack& t = pair == &body.left ? reg.left : reg.right;
     const std::vector<double> h = foot_height(*pair, body.axes.up, body.frames);
     std::vector<double> sorted(h);
-    sorted.erase(std::remove_if(sorted.begin(), sorted.end(), [](double v) { return std::isnan(v); }),
-                 sorted.end());
+    sorted.erase(
+        std::remove_if(sorted.begin(), sorted.end(), [](double v) { return std::isnan(v); }),
+        sorted.end());
     if (sorted.size() < 3) continue;
     std::sort(sorted.begin(), sorted.end());
     const double lowest = sorted[sorted.size() / 50];

@@ -10,5 +10,6 @@ void register_inspect(CLI::App& app, int& exit_code);
 void register_convert(CLI::App& app, int& exit_code);
 void register_synth(CLI::App& app, int& exit_code);
 void register_analyze(CLI::App& app, int& exit_code);
+void register_calibrate(CLI::App& app, int& exit_code);
 
 }  // namespace holostep::cli

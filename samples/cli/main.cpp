@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   holostep::cli::register_inspect(app, exit_code);
   holostep::cli::register_convert(app, exit_code);
   holostep::cli::register_analyze(app, exit_code);
+  holostep::cli::register_calibrate(app, exit_code);
   holostep::cli::register_synth(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -140,21 +140,41 @@ TEST(AnalyzeTakeJob, ValidateRejectsAbsurdSettings) {
   EXPECT_FALSE(job.Validate(why));
 }
 
-TEST(AnalyzeTakeJob, LongOcclusionOfAFootIsAnErrorNamingTheFrames) {
+// Occludes all three front markers of the left foot for `duration_s` from `start_s`.
+io::Result<Take> analyze_with_left_foot_lost(double start_s, double duration_s) {
   auto script = synth::make_scenario("forward-3-steps");
-  ASSERT_TRUE(script.ok());
+  EXPECT_TRUE(script.ok());
   synth::TakeOptions opt;
   opt.rate_hz = 120.0;
-  for (const char* m : {"M000", "M001", "M002"}) opt.gaps.push_back({m, 1.0, 0.6});
-  auto t = synth::generate_take(script.value(), opt);
-  ASSERT_TRUE(t.ok());
+  for (const char* m : {"M000", "M001", "M002"}) opt.gaps.push_back({m, start_s, duration_s});
+  static synth::SyntheticTake t;  // the job keeps a pointer to the capture
+  t = synth::generate_take(script.value(), opt).value();
   AnalyzeTakeJob job;
-  job.capture = &t->capture;
-  auto take = job.Run();
+  job.capture = &t.capture;
+  return job.Run();
+}
+
+TEST(AnalyzeTakeJob, LongOcclusionRestrictsTheAnalysisToTheTrackedRange) {
+  // Lost from 2.5 s to the end (gap longer than the 0.25 s fill limit): frames 0..~300 remain.
+  auto take = analyze_with_left_foot_lost(2.5, 10.0);
+  ASSERT_TRUE(take.ok()) << take.error().message();
+  EXPECT_EQ(take->analysed_first_frame, 0u);
+  EXPECT_NEAR(static_cast<double>(take->analysed_last_frame), 2.5 * 120.0, 2.0);
+  bool warned = false;
+  for (const std::string& w : take->warnings) {
+    warned = warned || w.find("untracked outside frames 0-") != std::string::npos;
+  }
+  EXPECT_TRUE(warned);
+  for (const Stance& s : take->stances) EXPECT_LE(s.end_frame, take->analysed_last_frame);
+}
+
+TEST(AnalyzeTakeJob, FeetTrackedTogetherTooBrieflyIsAnErrorNamingTheFrames) {
+  auto take = analyze_with_left_foot_lost(0.6, 10.0);  // only 0.6 s with both feet tracked
   ASSERT_FALSE(take.ok());
-  EXPECT_NE(take.error().reason.find("left foot has fewer than 2 usable markers in frames"),
+  EXPECT_NE(take.error().reason.find("both feet are tracked together for at most"),
             std::string::npos)
       << take.error().reason;
+  EXPECT_NE(take.error().reason.find("(frames 0-"), std::string::npos) << take.error().reason;
 }
 
 }  // namespace
