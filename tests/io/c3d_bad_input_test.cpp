@@ -321,6 +321,42 @@ TEST_F(C3dBadInput, ToleratedOddities) {
   }
 }
 
+// Parameters that change how values are read, patched in place in a good file.
+TEST_F(C3dBadInput, UnitsUpAxisAndOcclusionMarkers) {
+  const Record units = find_record(good_, "POINT", "UNITS");
+  ASSERT_EQ(good_[units.data], 'm');
+  {
+    Bytes b = good_;
+    b[units.data] = 'c';  // "mm" -> "cm": every coordinate 10x
+    const Capture c = expect_ok(b);
+    EXPECT_EQ(c.source_units, "cm");
+    EXPECT_NEAR(c.markers[1].x(4), 1.4, 1e-5);
+  }
+  {
+    Bytes b = good_;
+    b[units.data + 1] = ' ';  // "m " -> "m": 1000x
+    const Capture c = expect_ok(b);
+    EXPECT_EQ(c.source_units, "m");
+    EXPECT_NEAR(c.markers[1].x(4), 140.0, 1e-3);
+  }
+  {
+    Bytes b = good_;
+    const Record y_screen = find_record(b, "POINT", "Y_SCREEN");
+    ASSERT_EQ(b[y_screen.data + 1], 'Z');
+    b[y_screen.data + 1] = 'Y';
+    EXPECT_EQ(expect_ok(b).up, UpAxis::kY);
+  }
+  {  // Cortex writes occluded markers as 9999999 with a valid residual word
+    Bytes b = good_;
+    const std::size_t at = data_offset_ + 7 * frame_bytes_;  // frame 7, MKA
+    for (int k = 0; k < 3; ++k) put_f32(b, at + 4 * k, 9999999.0f);
+    const Capture c = expect_ok(b);
+    EXPECT_FALSE(c.markers[0].valid(7));
+    EXPECT_LT(c.markers[0].residual[7], 0);
+    EXPECT_TRUE(c.markers[0].valid(6));
+  }
+}
+
 // No crash, no partial result: every cut before the end of the data is an error naming the file.
 TEST_F(C3dBadInput, TruncationAtEvery37thByte) {
   const std::size_t data_end = data_offset_ + 20 * frame_bytes_;
