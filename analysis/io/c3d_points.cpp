@@ -22,7 +22,7 @@ struct Column {
 // Returns 0, or 1 + the byte offset (from `data`) of a non-finite coordinate.
 template <C3dProcessor P, bool kFloat>
 std::size_t decode(const std::uint8_t* data, std::size_t first, std::size_t end,
-                   std::size_t frame_bytes, std::vector<Column>& cols) {
+                   std::size_t frame_bytes, std::vector<Column>& cols, std::size_t& at_origin) {
   using C = Codec<P>;
   constexpr std::size_t W = kFloat ? 4 : 2;
   const std::size_t n = cols.size();
@@ -56,6 +56,7 @@ std::size_t decode(const std::uint8_t* data, std::size_t first, std::size_t end,
           return f * frame_bytes + j * 4 * W + k * W + 1;  // 1-based so 0 can mean success
         }
       }
+      at_origin += static_cast<std::size_t>((x == 0.0f) & (y == 0.0f) & (z == 0.0f));
       out[0] = x * c.coord_factor;
       out[1] = y * c.coord_factor;
       out[2] = z * c.coord_factor;
@@ -67,9 +68,10 @@ std::size_t decode(const std::uint8_t* data, std::size_t first, std::size_t end,
 
 template <C3dProcessor P>
 std::size_t dispatch_storage(bool is_float, const std::uint8_t* data, std::size_t first,
-                             std::size_t end, std::size_t frame_bytes, std::vector<Column>& cols) {
-  return is_float ? decode<P, true>(data, first, end, frame_bytes, cols)
-                  : decode<P, false>(data, first, end, frame_bytes, cols);
+                             std::size_t end, std::size_t frame_bytes, std::vector<Column>& cols,
+                             std::size_t& at_origin) {
+  return is_float ? decode<P, true>(data, first, end, frame_bytes, cols, at_origin)
+                  : decode<P, false>(data, first, end, frame_bytes, cols, at_origin);
 }
 
 }  // namespace
@@ -83,7 +85,8 @@ void size_c3d_points(const DataLayout& L, const std::vector<PointTarget>& target
 
 Result<bool> decode_c3d_points(const std::uint8_t* file, const DataLayout& L,
                                C3dProcessor processor, const std::vector<PointTarget>& targets,
-                               std::size_t first, std::size_t count, const std::string& path) {
+                               std::size_t first, std::size_t count, const std::string& path,
+                               std::size_t* at_origin) {
   const float abs_scale = static_cast<float>(std::abs(L.scale));
   std::vector<Column> cols;
   cols.reserve(targets.size());
@@ -96,15 +99,16 @@ Result<bool> decode_c3d_points(const std::uint8_t* file, const DataLayout& L,
   std::size_t bad = 0;
   switch (processor) {
     case C3dProcessor::kIntel:
-      bad =
-          dispatch_storage<C3dProcessor::kIntel>(L.is_float, data, first, end, L.frame_bytes, cols);
+      bad = dispatch_storage<C3dProcessor::kIntel>(L.is_float, data, first, end, L.frame_bytes,
+                                                   cols, *at_origin);
       break;
     case C3dProcessor::kDec:
-      bad = dispatch_storage<C3dProcessor::kDec>(L.is_float, data, first, end, L.frame_bytes, cols);
+      bad = dispatch_storage<C3dProcessor::kDec>(L.is_float, data, first, end, L.frame_bytes, cols,
+                                                 *at_origin);
       break;
     case C3dProcessor::kMips:
-      bad =
-          dispatch_storage<C3dProcessor::kMips>(L.is_float, data, first, end, L.frame_bytes, cols);
+      bad = dispatch_storage<C3dProcessor::kMips>(L.is_float, data, first, end, L.frame_bytes, cols,
+                                                  *at_origin);
       break;
   }
   if (bad != 0) {

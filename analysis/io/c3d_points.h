@@ -29,10 +29,12 @@ void size_c3d_points(const DataLayout& layout, const std::vector<PointTarget>& t
 // invalid, else high byte = camera mask, low byte = residual / |scale|. Coordinates of 9999999
 // (Cortex's occlusion marker) are invalid too. A valid residual word with a NaN/inf coordinate is
 // an error naming its byte: the file claims a sample it does not hold, and dropping it silently
-// would hide corruption.
+// would hide corruption. Valid samples exactly at (0, 0, 0) are kept but counted into
+// `*at_origin`: some systems (Phasespace) write lost markers so, with a valid residual word.
 Result<bool> decode_c3d_points(const std::uint8_t* file, const DataLayout& layout,
                                C3dProcessor processor, const std::vector<PointTarget>& targets,
-                               std::size_t first, std::size_t count, const std::string& path);
+                               std::size_t first, std::size_t count, const std::string& path,
+                               std::size_t* at_origin);
 
 // The residual word of a float file as the spec's int16; NaN counts as invalid (-1) and values
 // beyond int16 saturate.

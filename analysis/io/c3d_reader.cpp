@@ -148,12 +148,19 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
   // Decode in stretches of ~8 MB and let go of each stretch's mapped pages once it is decoded.
   const std::size_t chunk =
       std::max<std::size_t>(1, (std::size_t{8} << 20) / std::max<std::size_t>(L.frame_bytes, 1));
+  std::size_t at_origin = 0;
   for (std::size_t f0 = 0; f0 < L.frames; f0 += chunk) {
     const std::size_t n = std::min(chunk, L.frames - f0);
-    auto points = c3d::decode_c3d_points(file, L, proc, targets, f0, n, path);
+    auto points = c3d::decode_c3d_points(file, L, proc, targets, f0, n, path, &at_origin);
     if (!points) return points.error();
     if (options.read_analog) c3d::decode_c3d_analog(file, L, proc, scaling, f0, n, cap.analogs);
     mapped->release(pad + L.data_offset + f0 * L.frame_bytes, n * L.frame_bytes);
+  }
+
+  if (at_origin > 0) {
+    cap.warnings.push_back(std::to_string(at_origin) +
+                           " valid samples lie exactly at (0, 0, 0); kept as valid (some systems "
+                           "write lost markers so)");
   }
 
   cap.events = c3d::read_c3d_events(*params, header, L, cap.warnings);
