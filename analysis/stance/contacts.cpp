@@ -34,7 +34,8 @@ std::vector<double> smooth(const std::vector<double>& x, double rate_hz, double 
 }  // namespace
 
 std::vector<unsigned char> foot_contact_flags(const Segment& foot, const GroundAxes& axes,
-                                              double rate_hz, const ContactSettings& settings) {
+                                              double rate_hz, double rest_speed_mps,
+                                              const ContactSettings& settings) {
   std::size_t frames = foot.markers.empty() ? 0 : foot.markers[0].xyz.size() / 3;
   std::vector<unsigned char> flags(frames, 0);
   std::vector<double> coord[3];
@@ -55,7 +56,7 @@ std::vector<unsigned char> foot_contact_flags(const Segment& foot, const GroundA
         s2 += d * d;
       }
       const double h = coord[axes.up][f];
-      if (std::sqrt(s2) < settings.rest_speed_mps && h < lowest + settings.low_height_m) {
+      if (std::sqrt(s2) < rest_speed_mps && h < lowest + settings.low_height_m) {
         flags[f] = 1;
       }
     }
@@ -65,13 +66,16 @@ std::vector<unsigned char> foot_contact_flags(const Segment& foot, const GroundA
 
 void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
                      std::vector<Stance>& stances, std::vector<TakeEvent>& events) {
-  const std::vector<unsigned char> flags[2] = {
-      foot_contact_flags(body.left, body.axes, body.rate_hz, settings),
-      foot_contact_flags(body.right, body.axes, body.rate_hz, settings)};
+  const std::vector<unsigned char> strike[2] = {
+      foot_contact_flags(body.left, body.axes, body.rate_hz, settings.strike_speed_mps, settings),
+      foot_contact_flags(body.right, body.axes, body.rate_hz, settings.strike_speed_mps, settings)};
+  const std::vector<unsigned char> off[2] = {
+      foot_contact_flags(body.left, body.axes, body.rate_hz, settings.off_speed_mps, settings),
+      foot_contact_flags(body.right, body.axes, body.rate_hz, settings.off_speed_mps, settings)};
   const auto window = static_cast<std::size_t>(std::round(settings.search_window_s * body.rate_hz));
   for (std::size_t i = 0; i < stances.size(); ++i) {
     Stance& s = stances[i];
-    const auto& flag = flags[s.foot == Foot::kLeft ? 0 : 1];
+    const int side = s.foot == Foot::kLeft ? 0 : 1;
     // Neighbouring stances of the same foot bound the search: a contact never crosses a swing that
     // the seed's stance detection confirmed.
     std::size_t lo = s.start_frame > window ? s.start_frame - window : 0;
@@ -82,9 +86,9 @@ void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
       if (stances[j].start_frame > s.end_frame) hi = std::min(hi, stances[j].start_frame - 1);
     }
     std::size_t start = s.start_frame;
-    while (start > lo && flag[start - 1]) --start;
+    while (start > lo && strike[side][start - 1]) --start;
     std::size_t end = s.end_frame;
-    while (end < hi && flag[end + 1]) ++end;
+    while (end < hi && off[side][end + 1]) ++end;
     s.contact_start_s = static_cast<double>(start) / body.rate_hz;
     s.contact_end_s = static_cast<double>(end) / body.rate_hz;
     // A contact that reaches the record's edge has no observed strike or off there.

@@ -25,7 +25,12 @@ struct BodyHeightSettings {
 };
 
 struct ContactSettings {
-  double rest_speed_mps = 0.25;  // a foot point slower than this is at rest
+  // A foot point slower than this and low is in contact. The heel comes to rest abruptly at foot
+  // strike, while at push-off the toe marker on the shoe already rolls forward under load, so the
+  // off threshold is higher. Tuned on the dev gait files against their force plates
+  // (docs/validation.md): strike 0.25 m/s, off 0.8 m/s.
+  double strike_speed_mps = 0.25;
+  double off_speed_mps = 0.8;
   double low_height_m = 0.03;    // ... and this close to its lowest height in the take
   double search_window_s = 0.4;  // how far before/after a stance a contact may extend
   double smoothing_hz = 12.0;    // zero-phase low-pass of foot points before their speed

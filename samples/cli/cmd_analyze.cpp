@@ -25,6 +25,9 @@ struct AnalyzeArgs {
   double body_height = 0.0;
   double threshold = 0.0;
   double max_gap = -1.0;
+  double strike_speed = 0.0;
+  double off_speed = 0.0;
+  double contact_height = 0.0;
   unsigned jobs = 0;
   bool dump_criteria = false;
   bool quiet = false;
@@ -84,6 +87,9 @@ int run(const AnalyzeArgs& args) {
   if (args.body_height != 0.0) settings.body.body_height_m = args.body_height;
   if (args.threshold != 0.0) settings.stance.threshold_per480 = args.threshold;
   if (args.max_gap >= 0.0) settings.stance.max_gap_s = args.max_gap;
+  if (args.strike_speed > 0.0) settings.contact.strike_speed_mps = args.strike_speed;
+  if (args.off_speed > 0.0) settings.contact.off_speed_mps = args.off_speed;
+  if (args.contact_height > 0.0) settings.contact.low_height_m = args.contact_height;
   std::string error;
   if (!args.calibration.empty() &&
       !parse_calibration(args.calibration, settings.calibration, error)) {
@@ -156,6 +162,15 @@ void register_analyze(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1e-7, 1.0));
   cmd->add_option("--max-gap", args->max_gap, "Longest gap filled, seconds (default 0.25)")
       ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--strike-speed", args->strike_speed,
+                  "Foot strike: a low foot point slower than this, m/s (default 0.25)")
+      ->check(CLI::Range(0.01, 5.0));
+  cmd->add_option("--off-speed", args->off_speed,
+                  "Foot off: the last low foot point slower than this, m/s (default 0.8)")
+      ->check(CLI::Range(0.01, 5.0));
+  cmd->add_option("--contact-height", args->contact_height,
+                  "... and within this of its lowest height, m (default 0.03)")
+      ->check(CLI::Range(0.001, 0.5));
   cmd->add_option("--calibration", args->calibration,
                   "Calibration frames FIRST:LAST (default: first still window)");
   cmd->add_option("--out", args->out, "Output folder (default holostep-out)");
