@@ -355,6 +355,16 @@ TEST_F(C3dBadInput, UnitsUpAxisAndOcclusionMarkers) {
     EXPECT_LT(c.markers[0].residual[7], 0);
     EXPECT_TRUE(c.markers[0].valid(6));
   }
+  {  // a valid sample at exactly (0, 0, 0) stays valid, with a warning
+    Bytes b = good_;
+    const std::size_t at = data_offset_ + 9 * frame_bytes_ + 32;  // frame 9, MKC
+    for (int k = 0; k < 3; ++k) put_f32(b, at + 4 * k, 0.0f);
+    const Capture c = expect_ok(b);
+    EXPECT_TRUE(c.markers[2].valid(9));
+    EXPECT_EQ(c.markers[2].x(9), 0.0f);
+    ASSERT_EQ(c.warnings.size(), 1u);
+    EXPECT_NE(c.warnings[0].find("1 valid samples lie exactly at (0, 0, 0)"), std::string::npos);
+  }
 }
 
 // No crash, no partial result: every cut before the end of the data is an error naming the file.
