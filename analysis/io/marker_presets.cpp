@@ -11,7 +11,9 @@ namespace {
 // One slot per label: the common case for optical marker sets.
 std::vector<MarkerSlot> slots(std::initializer_list<const char*> labels) {
   std::vector<MarkerSlot> out;
-  for (const char* l : labels) out.push_back(MarkerSlot{{l}});
+  for (const char* l : labels) {
+    out.push_back(MarkerSlot{{l}});
+  }
   return out;
 }
 
@@ -101,7 +103,9 @@ const std::vector<MarkerSet>& marker_presets() {
 
 const MarkerSet* find_marker_preset(const std::string& name) {
   for (const auto& p : marker_presets()) {
-    if (p.name == name) return &p;
+    if (p.name == name) {
+      return &p;
+    }
   }
   return nullptr;
 }
@@ -109,7 +113,9 @@ const MarkerSet* find_marker_preset(const std::string& name) {
 std::string marker_preset_names() {
   std::string out;
   for (const auto& p : marker_presets()) {
-    if (!out.empty()) out += ", ";
+    if (!out.empty()) {
+      out += ", ";
+    }
     out += p.name;
   }
   return out;

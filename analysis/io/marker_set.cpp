@@ -23,7 +23,9 @@ bool ends_with_json(const std::string& s) {
 
 std::size_t count_valid(const Trajectory& t) {
   std::size_t n = 0;
-  for (std::size_t f = 0; f < t.frames(); ++f) n += t.valid(f) ? 1 : 0;
+  for (std::size_t f = 0; f < t.frames(); ++f) {
+    n += t.valid(f) ? 1 : 0;
+  }
   return n;
 }
 
@@ -52,7 +54,9 @@ std::vector<MarkerName> index_markers(const Capture& capture) {
 std::string join(const std::vector<std::string>& items) {
   std::string out;
   for (const auto& s : items) {
-    if (!out.empty()) out += ", ";
+    if (!out.empty()) {
+      out += ", ";
+    }
     out += s;
   }
   return out;
@@ -60,7 +64,9 @@ std::string join(const std::vector<std::string>& items) {
 
 std::vector<std::string> all_labels(const std::vector<MarkerSlot>& slots) {
   std::vector<std::string> out;
-  for (const auto& s : slots) out.insert(out.end(), s.labels.begin(), s.labels.end());
+  for (const auto& s : slots) {
+    out.insert(out.end(), s.labels.begin(), s.labels.end());
+  }
   return out;
 }
 
@@ -85,7 +91,9 @@ class Resolver {
     segment("right_foot", set_.right_foot, a.match.right_foot, a);
     segment("pelvis", set_.pelvis, a.match.pelvis, a);
     segment("head", set_.head, a.match.head, a);
-    if (a.hard_error) return a;
+    if (a.hard_error) {
+      return a;
+    }
     if (set_.include_end_sites) {
       add_end_sites(a.match.left_foot);
       add_end_sites(a.match.right_foot);
@@ -101,7 +109,9 @@ class Resolver {
     check_count("left foot", a.match.left_foot, set_.left_foot, kMinFootMarkers, problems);
     check_count("right foot", a.match.right_foot, set_.right_foot, kMinFootMarkers, problems);
     check_count("pelvis", a.match.pelvis, set_.pelvis, kMinPelvisMarkers, problems);
-    for (const auto& p : problems) a.failure += (a.failure.empty() ? "" : "; ") + p;
+    for (const auto& p : problems) {
+      a.failure += (a.failure.empty() ? "" : "; ") + p;
+    }
     return a;
   }
 
@@ -110,7 +120,9 @@ class Resolver {
   // the marker's label after this attempt's prefix.
   bool matches(std::size_t i, const std::string& label) const {
     const std::string l = lower(label);
-    if (l.find(':') != std::string::npos) return lower(names_[i].prefix) + names_[i].key == l;
+    if (l.find(':') != std::string::npos) {
+      return lower(names_[i].prefix) + names_[i].key == l;
+    }
     return names_[i].prefix == prefix_ && names_[i].key == l;
   }
 
@@ -118,9 +130,15 @@ class Resolver {
   int find(const std::string& label) const {
     int empty_one = -1;
     for (std::size_t i = 0; i < names_.size(); ++i) {
-      if (!matches(i, label)) continue;
-      if (names_[i].valid_frames > 0) return static_cast<int>(i);
-      if (empty_one < 0) empty_one = static_cast<int>(i);
+      if (!matches(i, label)) {
+        continue;
+      }
+      if (names_[i].valid_frames > 0) {
+        return static_cast<int>(i);
+      }
+      if (empty_one < 0) {
+        empty_one = static_cast<int>(i);
+      }
     }
     return empty_one;
   }
@@ -133,9 +151,13 @@ class Resolver {
       bool any_present = false;
       for (const auto& label : slots[s].labels) {
         const int idx = find(label);
-        if (idx < 0) continue;
+        if (idx < 0) {
+          continue;
+        }
         any_present = true;
-        if (used(idx)) continue;
+        if (used(idx)) {
+          continue;
+        }
         if (names_[idx].valid_frames == 0) {
           warnings_.push_back("dropped " + capture_.markers[idx].label + ": valid in 0 of " +
                               std::to_string(capture_.markers[idx].frames()) + " frames");
@@ -155,16 +177,22 @@ class Resolver {
 
   // Skeleton captures: the end site under a foot or head joint is the toe tip or head top.
   void add_end_sites(std::vector<int>& indices) {
-    if (!capture_.skeleton) return;
+    if (!capture_.skeleton) {
+      return;
+    }
     const Skeleton& sk = *capture_.skeleton;
     const std::vector<int> joints = indices;
     for (int idx : joints) {
       const auto& name = capture_.markers[idx].label;
       const auto j = std::find(sk.joint_names.begin(), sk.joint_names.end(), name);
-      if (j == sk.joint_names.end()) continue;
+      if (j == sk.joint_names.end()) {
+        continue;
+      }
       const int parent = static_cast<int>(j - sk.joint_names.begin());
       for (std::size_t k = 0; k < sk.joints() && k < sk.parents.size(); ++k) {
-        if (sk.parents[k] != parent) continue;
+        if (sk.parents[k] != parent) {
+          continue;
+        }
         const auto& child = sk.joint_names[k];
         if (std::find(sk.end_sites.begin(), sk.end_sites.end(), child) == sk.end_sites.end()) {
           continue;
@@ -184,7 +212,9 @@ class Resolver {
   int back_marker(const std::vector<int>& foot, const std::vector<std::string>& back) const {
     for (const auto& label : back) {
       for (int idx : foot) {
-        if (matches(static_cast<std::size_t>(idx), label)) return idx;
+        if (matches(static_cast<std::size_t>(idx), label)) {
+          return idx;
+        }
       }
     }
     return -1;
@@ -193,10 +223,14 @@ class Resolver {
   void check_count(const char* what, const std::vector<int>& got,
                    const std::vector<MarkerSlot>& slots, std::size_t need,
                    std::vector<std::string>& problems) const {
-    if (got.size() >= need) return;
+    if (got.size() >= need) {
+      return;
+    }
     std::string found = got.empty() ? "none" : join(marker_labels(capture_, got));
     std::string looked = "looked for " + join(all_labels(slots));
-    if (!prefix_.empty()) looked += " after prefix " + prefix_;
+    if (!prefix_.empty()) {
+      looked += " after prefix " + prefix_;
+    }
     problems.push_back(std::string(what) + " has " + std::to_string(got.size()) +
                        " usable marker(s) (" + found + "), needs " + std::to_string(need) + " (" +
                        looked + ")");
@@ -213,9 +247,13 @@ class Resolver {
 std::vector<std::string> distinct_prefixes(const std::vector<MarkerName>& names) {
   std::vector<std::string> out;
   for (const auto& n : names) {
-    if (std::find(out.begin(), out.end(), n.prefix) == out.end()) out.push_back(n.prefix);
+    if (std::find(out.begin(), out.end(), n.prefix) == out.end()) {
+      out.push_back(n.prefix);
+    }
   }
-  if (out.empty()) out.push_back("");
+  if (out.empty()) {
+    out.push_back("");
+  }
   return out;
 }
 
@@ -226,18 +264,28 @@ Attempt best_attempt(const Capture& capture, const std::vector<MarkerName>& name
   std::optional<Attempt> best_ok, best_failed;
   for (const auto& prefix : distinct_prefixes(names)) {
     Attempt a = Resolver(capture, names, set, prefix).run();
-    if (a.hard_error) continue;
+    if (a.hard_error) {
+      continue;
+    }
     auto& slot = a.failure.empty() ? best_ok : best_failed;
-    if (!slot || a.match.matched > slot->match.matched) slot = std::move(a);
+    if (!slot || a.match.matched > slot->match.matched) {
+      slot = std::move(a);
+    }
   }
-  if (best_ok) return *best_ok;
-  if (best_failed) return *best_failed;
+  if (best_ok) {
+    return *best_ok;
+  }
+  if (best_failed) {
+    return *best_failed;
+  }
   // Every prefix broke require_all: report it for the unprefixed labels (what the user wrote).
   return Resolver(capture, names, set, "").run();
 }
 
 Result<MarkerMatch> finish(const Capture& capture, Attempt a) {
-  if (a.hard_error) return *a.hard_error;
+  if (a.hard_error) {
+    return *a.hard_error;
+  }
   if (!a.failure.empty()) {
     return ReadError{capture.source_path, "", "marker set '" + a.match.preset + "': " + a.failure};
   }
@@ -261,22 +309,34 @@ Result<MarkerMatch> match_marker_set(const Capture& capture,
       Attempt a = best_attempt(capture, names, preset);
       if (!a.failure.empty()) {
         // Only presets that found something explain why they were not chosen.
-        if (a.match.matched > 0) reasons.push_back(preset.name + ": " + a.failure);
+        if (a.match.matched > 0) {
+          reasons.push_back(preset.name + ": " + a.failure);
+        }
         continue;
       }
-      if (!best || a.match.matched > best->matched) best = std::move(a.match);
+      if (!best || a.match.matched > best->matched) {
+        best = std::move(a.match);
+      }
     }
-    if (best) return *best;
+    if (best) {
+      return *best;
+    }
     std::string reason = "no marker-set preset fits the " + std::to_string(capture.markers.size()) +
                          " marker labels";
-    for (std::size_t i = 0; i < reasons.size(); ++i) reason += (i == 0 ? " [" : " | ") + reasons[i];
-    if (!reasons.empty()) reason += "]";
+    for (std::size_t i = 0; i < reasons.size(); ++i) {
+      reason += (i == 0 ? " [" : " | ") + reasons[i];
+    }
+    if (!reasons.empty()) {
+      reason += "]";
+    }
     reason += "; pass --markers with a preset (" + marker_preset_names() + ") or a JSON file";
     return ReadError{capture.source_path, "", reason};
   }
   if (ends_with_json(preset_or_json_path)) {
     auto set = load_marker_set_json(preset_or_json_path);
-    if (!set) return set.error();
+    if (!set) {
+      return set.error();
+    }
     return apply_marker_set(capture, *set);
   }
   if (const MarkerSet* preset = find_marker_preset(preset_or_json_path)) {

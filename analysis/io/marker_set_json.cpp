@@ -35,7 +35,9 @@ std::string line_and_column(const std::string& text, std::size_t byte) {
 std::optional<ReadError> read_segment(const nlohmann::json& doc, const char* key, bool required,
                                       const std::string& source, std::vector<MarkerSlot>& out) {
   if (!doc.contains(key)) {
-    if (!required) return std::nullopt;
+    if (!required) {
+      return std::nullopt;
+    }
     return ReadError{source, std::string("key \"") + key + "\"", "missing (an array of labels)"};
   }
   const auto& arr = doc.at(key);
@@ -59,7 +61,9 @@ std::optional<ReadError> read_segment(const nlohmann::json& doc, const char* key
                        "must be a label string or a non-empty array of alternative labels"};
     }
     for (const auto& l : slot.labels) {
-      if (l.empty()) return ReadError{source, where, "empty label"};
+      if (l.empty()) {
+        return ReadError{source, where, "empty label"};
+      }
     }
     out.push_back(std::move(slot));
   }
@@ -69,7 +73,9 @@ std::optional<ReadError> read_segment(const nlohmann::json& doc, const char* key
 std::optional<ReadError> read_back(const nlohmann::json& doc, const char* key,
                                    const std::vector<MarkerSlot>& foot, const char* foot_key,
                                    const std::string& source, std::vector<std::string>& out) {
-  if (!doc.contains(key) || doc.at(key).is_null()) return std::nullopt;
+  if (!doc.contains(key) || doc.at(key).is_null()) {
+    return std::nullopt;
+  }
   const auto& v = doc.at(key);
   if (!v.is_string()) {
     return ReadError{source, std::string("key \"") + key + "\"", "must be a label string"};
@@ -98,10 +104,14 @@ Result<MarkerSet> parse_marker_set_json(const std::string& text, const std::stri
     const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
     std::string what = e.what();
     const auto colon = what.rfind(": ");
-    if (colon != std::string::npos) what = what.substr(colon + 2);
+    if (colon != std::string::npos) {
+      what = what.substr(colon + 2);
+    }
     return ReadError{source_name, line_and_column(text, byte), "invalid JSON: " + what};
   }
-  if (!doc.is_object()) return ReadError{source_name, "", "top level must be a JSON object"};
+  if (!doc.is_object()) {
+    return ReadError{source_name, "", "top level must be a JSON object"};
+  }
 
   static const std::vector<std::string> known{"schema",    "name",       "description",
                                               "left_foot", "right_foot", "pelvis",
@@ -127,12 +137,22 @@ Result<MarkerSet> parse_marker_set_json(const std::string& text, const std::stri
     }
     set.name = doc.at("name").get<std::string>();
   }
-  if (set.name.empty()) set.name = std::filesystem::path(source_name).stem().string();
+  if (set.name.empty()) {
+    set.name = std::filesystem::path(source_name).stem().string();
+  }
 
-  if (auto e = read_segment(doc, "left_foot", true, source_name, set.left_foot)) return *e;
-  if (auto e = read_segment(doc, "right_foot", true, source_name, set.right_foot)) return *e;
-  if (auto e = read_segment(doc, "pelvis", true, source_name, set.pelvis)) return *e;
-  if (auto e = read_segment(doc, "head", false, source_name, set.head)) return *e;
+  if (auto e = read_segment(doc, "left_foot", true, source_name, set.left_foot)) {
+    return *e;
+  }
+  if (auto e = read_segment(doc, "right_foot", true, source_name, set.right_foot)) {
+    return *e;
+  }
+  if (auto e = read_segment(doc, "pelvis", true, source_name, set.pelvis)) {
+    return *e;
+  }
+  if (auto e = read_segment(doc, "head", false, source_name, set.head)) {
+    return *e;
+  }
   const auto too_few = [&](const char* key, std::size_t have, std::size_t need) {
     return ReadError{source_name, std::string("key \"") + key + "\"",
                      "lists " + std::to_string(have) + " marker(s); at least " +
@@ -160,10 +180,14 @@ Result<MarkerSet> parse_marker_set_json(const std::string& text, const std::stri
 
 Result<MarkerSet> load_marker_set_json(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return ReadError{path, "", std::string("cannot open: ") + std::strerror(errno)};
+  if (!in) {
+    return ReadError{path, "", std::string("cannot open: ") + std::strerror(errno)};
+  }
   std::ostringstream buf;
   buf << in.rdbuf();
-  if (in.bad()) return ReadError{path, "", "read failed"};
+  if (in.bad()) {
+    return ReadError{path, "", "read failed"};
+  }
   return parse_marker_set_json(buf.str(), path);
 }
 

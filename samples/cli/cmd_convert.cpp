@@ -30,7 +30,9 @@ int run_convert(const ConvertArgs& args) {
   std::string format = lower(args.format);
   if (format.empty()) {
     format = lower(std::filesystem::path(args.output).extension().string());
-    if (!format.empty()) format.erase(0, 1);
+    if (!format.empty()) {
+      format.erase(0, 1);
+    }
   }
   if (format != "csv" && format != "trc") {
     std::cerr << "holostep convert: " << args.output << ": cannot tell the output format from '"

@@ -31,17 +31,23 @@ int run_inspect(const InspectArgs& args) {
   for (const auto& file : args.files) {
     nlohmann::json report = inspect_file(file, *choice);
     const bool failed = report_failed(report);
-    if (failed) status = 1;
+    if (failed) {
+      status = 1;
+    }
     if (args.json) {
       all.push_back(std::move(report));
     } else if (failed && !report.contains("format")) {
       std::cerr << "holostep inspect: " << report["error"].get<std::string>() << "\n";
     } else {
-      if (failed) std::cerr << "holostep inspect: " << report["error"].get<std::string>() << "\n";
+      if (failed) {
+        std::cerr << "holostep inspect: " << report["error"].get<std::string>() << "\n";
+      }
       std::cout << inspect_text(report) << std::flush;
     }
   }
-  if (args.json) std::cout << all.dump(2) << "\n";
+  if (args.json) {
+    std::cout << all.dump(2) << "\n";
+  }
   return status;
 }
 

@@ -16,9 +16,13 @@ using nlohmann::json;
 json string_or_null(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 
 double valid_percent(const io::Trajectory& t) {
-  if (t.frames() == 0) return 0.0;
+  if (t.frames() == 0) {
+    return 0.0;
+  }
   std::size_t n = 0;
-  for (std::size_t f = 0; f < t.frames(); ++f) n += t.valid(f) ? 1 : 0;
+  for (std::size_t f = 0; f < t.frames(); ++f) {
+    n += t.valid(f) ? 1 : 0;
+  }
   // Two decimals keep the report readable; a single missing sample in 100 000 still shows.
   return std::round(10000.0 * static_cast<double>(n) / static_cast<double>(t.frames())) / 100.0;
 }
@@ -40,10 +44,14 @@ void add_match(json& r, const io::Capture& c, const io::MarkerMatch& m) {
   r["head"] = labels_json(c, m.head);
   json pct = json::object();
   for (const auto* group : {&m.left_foot, &m.right_foot, &m.pelvis, &m.head}) {
-    for (int i : *group) pct[c.markers[i].label] = valid_percent(c.markers[i]);
+    for (int i : *group) {
+      pct[c.markers[i].label] = valid_percent(c.markers[i]);
+    }
   }
   r["valid_percent"] = pct;
-  for (const auto& w : m.warnings) r["warnings"].push_back(w);
+  for (const auto& w : m.warnings) {
+    r["warnings"].push_back(w);
+  }
 }
 
 void add_no_match(json& r) {
@@ -71,13 +79,19 @@ std::string cat(const Parts&... parts) {
 }
 
 std::string segment_line(const json& r, const json& labels, const json& back) {
-  if (labels.empty()) return "-";
+  if (labels.empty()) {
+    return "-";
+  }
   std::string out;
   for (const auto& l : labels) {
     const std::string label = l.get<std::string>();
-    if (!out.empty()) out += ", ";
+    if (!out.empty()) {
+      out += ", ";
+    }
     out += label;
-    if (back.is_string() && back.get<std::string>() == label) out += " (back)";
+    if (back.is_string() && back.get<std::string>() == label) {
+      out += " (back)";
+    }
     if (r["valid_percent"].contains(label)) {
       out += cat(" ", fixed(r["valid_percent"][label].get<double>(), 1), "%");
     }
@@ -89,12 +103,16 @@ std::string segment_line(const json& r, const json& labels, const json& back) {
 
 io::Result<MarkerChoice> parse_marker_choice(const std::string& arg) {
   MarkerChoice choice;
-  if (arg.empty() || arg == "auto") return choice;
+  if (arg.empty() || arg == "auto") {
+    return choice;
+  }
   choice.automatic = false;
   if (arg.size() >= 5 &&
       (arg.substr(arg.size() - 5) == ".json" || arg.substr(arg.size() - 5) == ".JSON")) {
     auto set = io::load_marker_set_json(arg);
-    if (!set) return set.error();
+    if (!set) {
+      return set.error();
+    }
     choice.set = std::move(*set);
     return choice;
   }
@@ -120,12 +138,16 @@ json inspect_report(const io::Capture& c, const MarkerChoice& choice) {
   r["up"] = io::to_string(c.up);
   r["units"] = string_or_null(c.source_units);
   json labels = json::array();
-  for (const auto& m : c.markers) labels.push_back(m.label);
+  for (const auto& m : c.markers) {
+    labels.push_back(m.label);
+  }
   r["markers"] = labels;
   r["computed_points"] = c.computed.size();
   r["joints"] = c.skeleton ? json(c.skeleton->joints()) : json(nullptr);
   r["warnings"] = json::array();
-  for (const auto& w : c.warnings) r["warnings"].push_back(w);
+  for (const auto& w : c.warnings) {
+    r["warnings"].push_back(w);
+  }
 
   const auto match =
       choice.automatic ? io::match_marker_set(c) : io::apply_marker_set(c, choice.set);
@@ -157,7 +179,9 @@ json inspect_error(const std::string& file, const std::string& message) {
 
 json inspect_file(const std::string& path, const MarkerChoice& choice) {
   auto capture = io::read_capture(path);
-  if (!capture) return inspect_error(path, capture.error().message());
+  if (!capture) {
+    return inspect_error(path, capture.error().message());
+  }
   return inspect_report(*capture, choice);
 }
 
@@ -175,14 +199,18 @@ std::string inspect_text(const json& r) {
 
   std::string detail;
   for (const char* key : {"processor", "point_storage", "units"}) {
-    if (r[key].is_string()) detail += cat(str(r[key]), ", ");
+    if (r[key].is_string()) {
+      detail += cat(str(r[key]), ", ");
+    }
   }
   field("format", cat(str(r["format"]), " (", detail, str(r["up"]), " up)"));
   field("sampling", cat(r["rate_hz"].get<double>(), " Hz, ", r["frames"].get<std::size_t>(),
                         " frames from frame ", r["first_frame"].get<long>(), ", ",
                         fixed(r["duration_s"].get<double>(), 3), " s"));
   std::string counts = cat(r["markers"].size(), " markers");
-  if (r["joints"].is_number()) counts += cat(", ", r["joints"].get<int>(), " joints");
+  if (r["joints"].is_number()) {
+    counts += cat(", ", r["joints"].get<int>(), " joints");
+  }
   if (r["computed_points"].get<std::size_t>() > 0) {
     counts += cat(", ", r["computed_points"].get<std::size_t>(), " computed points");
   }
@@ -216,8 +244,12 @@ std::string inspect_text(const json& r) {
                   r["analog_rate_hz"].get<double>(), " Hz)");
   }
   field("force plates", plates);
-  for (const auto& w : r["warnings"]) field("warning", str(w));
-  if (r.contains("error")) field("error", str(r["error"]));
+  for (const auto& w : r["warnings"]) {
+    field("warning", str(w));
+  }
+  if (r.contains("error")) {
+    field("error", str(r["error"]));
+  }
   return out.str();
 }
 

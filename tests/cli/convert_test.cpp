@@ -47,7 +47,9 @@ std::vector<std::string> other_files(const std::string& dir, const std::vector<s
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
-    if (std::find(keep.begin(), keep.end(), name) == keep.end()) out.push_back(name);
+    if (std::find(keep.begin(), keep.end(), name) == keep.end()) {
+      out.push_back(name);
+    }
   }
   return out;
 }
@@ -124,7 +126,9 @@ TEST(ConvertCliTest, C3dToTrcReadsBackWithinAMicrometre) {
     ASSERT_EQ(b.label, a.label);
     for (std::size_t f = 0; f < original->frames; ++f) {
       ASSERT_EQ(b.valid(f), a.valid(f)) << a.label << " frame " << f;
-      if (!a.valid(f)) continue;
+      if (!a.valid(f)) {
+        continue;
+      }
       for (std::size_t k = 0; k < 3; ++k) {
         worst = std::max(worst, std::abs(static_cast<double>(b.xyz[3 * f + k]) - a.xyz[3 * f + k]));
       }
@@ -144,7 +148,9 @@ TEST(ConvertCliTest, FormatOptionOverridesTheExtension) {
   ASSERT_TRUE(std::getline(csv, header));
   EXPECT_EQ(header.rfind("frame,time_s,R.ASIS_x,R.ASIS_y,R.ASIS_z,", 0), 0u) << header;
   std::size_t rows = 0;
-  for (std::string line; std::getline(csv, line);) ++rows;
+  for (std::string line; std::getline(csv, line);) {
+    ++rows;
+  }
   EXPECT_EQ(rows, 151u);  // SOURCE.md: 151 frames
 }
 

@@ -31,7 +31,9 @@ bool is_capture(const fs::path& p) {
 std::vector<std::string> captures_under(const std::string& root) {
   std::vector<std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (e.is_regular_file() && is_capture(e.path())) files.push_back(e.path().string());
+    if (e.is_regular_file() && is_capture(e.path())) {
+      files.push_back(e.path().string());
+    }
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -307,7 +309,9 @@ TEST(InspectCliTest, SubLabelsDropsEmptyHeelsWithAWarning) {
   EXPECT_EQ(r["feet_back"]["left"], "Matt:LANK");
   EXPECT_EQ(r["marker_prefix"], "Matt:");
   std::string warnings;
-  for (const auto& w : r["warnings"]) warnings += w.get<std::string>() + "\n";
+  for (const auto& w : r["warnings"]) {
+    warnings += w.get<std::string>() + "\n";
+  }
   for (const char* m : {"Matt:LHEE", "Matt:RHEE", "Matt:LMAL", "Matt:RMAL"}) {
     EXPECT_NE(warnings.find(std::string(m) + ": valid in 0 of 333 frames"), std::string::npos)
         << warnings;

@@ -45,13 +45,17 @@ std::vector<std::string> split(const std::string& s) {
   std::string cur;
   for (char ch : s) {
     if (ch == ' ') {
-      if (!cur.empty()) out.push_back(cur);
+      if (!cur.empty()) {
+        out.push_back(cur);
+      }
       cur.clear();
     } else {
       cur += ch;
     }
   }
-  if (!cur.empty()) out.push_back(cur);
+  if (!cur.empty()) {
+    out.push_back(cur);
+  }
   return out;
 }
 
@@ -241,7 +245,9 @@ TEST(MarkerSetTest, StripsSubjectPrefixAndDropsMarkersValidInNoFrame) {
   EXPECT_EQ(label_at(c, m->right_back), "Matt:RANK");
   ASSERT_EQ(m->warnings.size(), 4u);
   std::string all;
-  for (const auto& w : m->warnings) all += w + "\n";
+  for (const auto& w : m->warnings) {
+    all += w + "\n";
+  }
   for (const char* dropped : {"Matt:LHEE", "Matt:RHEE", "Matt:LMAL", "Matt:RMAL"}) {
     EXPECT_NE(all.find(std::string(dropped) + ": valid in 0 of 10 frames"), std::string::npos)
         << all;
