@@ -79,9 +79,9 @@ def epfl_tables(binary, data, out):
     takes = analyze(binary, [os.path.join(folder, r["file"]) for r in rows], out)
     print("### Per trial\n")
     print("| file | entry | target x, y cm, θ° | attempt | starting foot | steps | dx_bh | dy_bh "
-          "| γ° | footprint turn − γ ° | strategy | rest-to-rest |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    failed, rest, within, strategies = 0, 0, 0, {}
+          "| γ° | γ − design ° | footprint turn − γ ° | strategy | rest-to-rest |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    failed, rest, within, design_ok, strategies = 0, 0, 0, 0, {}
     by_entry = {}
     for r in rows:
         name = os.path.splitext(r["file"])[0]
@@ -90,17 +90,20 @@ def epfl_tables(binary, data, out):
         if t is None:
             failed += 1
             print(f'| {r["file"]} | {r["target_index"]} | {design} | {r["attempt"]} | '
-                  "analysis failed | | | | | | | |")
+                  "analysis failed | | | | | | | | |")
             continue
         at_rest = t["starts_at_rest"] and t["ends_at_rest"]
         rest += at_rest
         err = wrap_deg(footprint_turn_deg(t) - t["gamma_deg"])
         within += abs(err) <= 15.0
+        # Trials start facing theta (lab heading, 0 = +X) and end facing +Y (SOURCE.md).
+        gerr = wrap_deg(t["gamma_deg"] - (90.0 - float(r["target_theta_deg"])))
+        design_ok += abs(gerr) <= 15.0
         strategies[t["strategy"]] = strategies.get(t["strategy"], 0) + 1
         by_entry.setdefault(r["target_index"], {})[r["attempt"]] = t
         print(f'| {r["file"]} | {r["target_index"]} | {design} | {r["attempt"]} | '
               f'{t["starting_foot"] or "-"} | {t["step_count"]} | {t["target"]["dx_bh"]:.3f} | '
-              f'{t["target"]["dy_bh"]:.3f} | {t["gamma_deg"]:.1f} | {err:.1f} | {t["strategy"]} | '
+              f'{t["target"]["dy_bh"]:.3f} | {t["gamma_deg"]:.1f} | {gerr:.1f} | {err:.1f} | {t["strategy"]} | '
               f'{"yes" if at_rest else "no"} |')
     pairs = [(e["1"], e["2"]) for e in by_entry.values() if "1" in e and "2" in e]
     same_foot = sum(a["starting_foot"] is not None and a["starting_foot"] == b["starting_foot"]
@@ -114,6 +117,7 @@ def epfl_tables(binary, data, out):
     print(f"| analysis failed | {failed} |")
     print(f"| starts and ends at rest (both feet in stance) | {rest} / {n - failed} |")
     print(f"| footprint heading changes within 15° of γ | {within} / {n - failed} |")
+    print(f"| γ within 15° of the design (90° − θ) | {design_ok} / {n - failed} |")
     for s in sorted(strategies):
         print(f"| strategy {s} | {strategies[s]} |")
     print(f"| repeated pairs (attempt 2 vs 1, same entry) | {len(pairs)} |")

@@ -143,7 +143,7 @@ TEST(ValidationGait, FunctionalWalk) {
   EXPECT_GE(g.start_within, 3);
   EXPECT_GE(g.end_within, 3);
   EXPECT_EQ(g.events, 11);
-  EXPECT_GE(g.events_matched, 6);
+  EXPECT_GE(g.events_matched, 11);
 }
 
 TEST(ValidationGait, PigFlatFoot) {
@@ -153,9 +153,9 @@ TEST(ValidationGait, PigFlatFoot) {
   EXPECT_EQ(g.spanning_stances, 0);
   EXPECT_GE(g.one_stance, 2);
   EXPECT_GE(g.start_within, 2);
-  EXPECT_GE(g.end_within, 0);
+  EXPECT_GE(g.end_within, 2);
   EXPECT_EQ(g.events, 12);
-  EXPECT_GE(g.events_matched, 6);
+  EXPECT_GE(g.events_matched, 9);
 }
 
 TEST(ValidationGait, SubLabels) {
@@ -165,9 +165,9 @@ TEST(ValidationGait, SubLabels) {
   EXPECT_EQ(g.spanning_stances, 0);
   EXPECT_GE(g.one_stance, 2);
   EXPECT_GE(g.start_within, 0);
-  EXPECT_GE(g.end_within, 1);
+  EXPECT_GE(g.end_within, 2);
   EXPECT_EQ(g.events, 8);
-  EXPECT_GE(g.events_matched, 1);
+  EXPECT_GE(g.events_matched, 2);
 }
 
 TEST(ValidationGait, Walking2) {
@@ -177,7 +177,7 @@ TEST(ValidationGait, Walking2) {
   EXPECT_EQ(g.spanning_stances, 0);
   EXPECT_GE(g.one_stance, 1);
   EXPECT_GE(g.start_within, 1);
-  EXPECT_GE(g.end_within, 0);
+  EXPECT_GE(g.end_within, 1);
   EXPECT_EQ(g.events, 0);
   EXPECT_GE(g.events_matched, 0);
 }
