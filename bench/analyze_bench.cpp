@@ -1,0 +1,89 @@
+// The whole stance analysis per take (read -> Take) on the developer files and on a 60 s, 480 Hz
+// synthetic stepping take, the same inputs as bench/python/run_peer.py measures for the SciPy peer.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+
+#include "analysis/io/readers.h"
+#include "analysis/io/writers.h"
+#include "analysis/stance/analyze_take.h"
+#include "analysis/synth/synthetic_take.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using holostep::stance::AnalyzeTakeJob;
+
+void analyze_file(benchmark::State& state, const std::string& path) {
+  for (auto _ : state) {
+    auto capture = holostep::io::read_capture(path);
+    if (!capture.ok()) {
+      state.SkipWithError(capture.error().message().c_str());
+      break;
+    }
+    AnalyzeTakeJob job;
+    job.capture = &capture.value();
+    auto take = job.Run();
+    if (!take.ok()) {
+      state.SkipWithError(take.error().message().c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(take->stances.data());
+  }
+}
+
+// Steps forward and back, alternating feet, for 60 s: 0.5 s swings, 0.45 s double support.
+std::string sixty_second_take() {
+  const std::string path = (fs::temp_directory_path() / "holostep_bench_60s_480hz.c3d").string();
+  if (fs::exists(path)) return path;
+  holostep::synth::StepScript script;
+  script.name = "bench-60s";
+  double t = 0.8;
+  int i = 0;
+  while (t < 58.0) {
+    const auto foot = i % 2 == 0 ? holostep::synth::Foot::kLeft : holostep::synth::Foot::kRight;
+    const double x = foot == holostep::synth::Foot::kLeft ? -0.1 : 0.1;
+    const double y = (i / 2) % 2 == 0 ? 0.3 : 0.0;
+    script.steps.push_back(holostep::synth::step_to(foot, t, 0.5, x, y, 0.0));
+    t += 0.95;
+    ++i;
+  }
+  holostep::synth::TakeOptions options;
+  options.rate_hz = 480.0;
+  options.noise_mm = 0.5;
+  auto take = holostep::synth::generate_take(script, options);
+  if (!take.ok() || !holostep::io::write_c3d(take->capture, path).ok()) return "";
+  return path;
+}
+
+void register_all() {
+  const fs::path data(HOLOSTEP_SHARED_DATA);
+  for (const char* rel :
+       {"btkdata-c3d/FunctionalWalk.c3d", "btkdata-c3d/PiG_Motion-FlatFoot-Full.c3d",
+        "opensim-core-gait/walking2.c3d", "epfl-stepping-subject12/101.c3d",
+        "epfl-stepping-subject12/171.c3d", "epfl-stepping-subject12/313.c3d",
+        "cmu-stepping/131_02.bvh"}) {
+    const fs::path p = data / rel;
+    if (fs::exists(p)) {
+      benchmark::RegisterBenchmark(("analyze/" + p.stem().string()).c_str(), analyze_file,
+                                   p.string())
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  const std::string synthetic = sixty_second_take();
+  if (!synthetic.empty()) {
+    benchmark::RegisterBenchmark("analyze/synthetic_60s_480hz", analyze_file, synthetic)
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
