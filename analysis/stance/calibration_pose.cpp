@@ -7,22 +7,28 @@
 namespace holostep::stance {
 namespace {
 
-// True when every usable marker of `seg` stays within `range` over [f, f + w).
-bool segment_still(const Segment& seg, std::size_t f, std::size_t w, double range) {
+// True when the segment's markers that are usable throughout [f, f + w) each stay within `range`,
+// and at least `min_markers` of them are (an occluded marker neither proves nor breaks stillness).
+bool segment_still(const Segment& seg, std::size_t f, std::size_t w, double range,
+                   std::size_t min_markers) {
+  std::size_t seen = 0;
   for (const MarkerTrack& m : seg.markers) {
+    bool usable = true;
+    for (std::size_t i = f; i < f + w && usable; ++i) usable = m.usable(i);
+    if (!usable) continue;
+    ++seen;
     for (int axis = 0; axis < 3; ++axis) {
       double lo = std::numeric_limits<double>::infinity();
       double hi = -lo;
       for (std::size_t i = f; i < f + w; ++i) {
         const double v = m.at(i, axis);
-        if (std::isnan(v)) return false;
         lo = std::min(lo, v);
         hi = std::max(hi, v);
       }
       if (hi - lo > range) return false;
     }
   }
-  return true;
+  return seen >= min_markers;
 }
 
 bool all_usable(const Segment& seg, std::size_t f) {
@@ -50,10 +56,15 @@ bool find_calibration_window(const BodyMarkers& body, const CalibrationSettings&
   const auto w =
       static_cast<std::size_t>(std::max(1.0, std::round(settings.still_window_s * body.rate_hz)));
   if (body.frames >= w) {
-    for (std::size_t f = 0; f + w <= body.frames; ++f) {
-      if (segment_still(body.left, f, w, settings.still_range_m) &&
-          segment_still(body.right, f, w, settings.still_range_m) &&
-          segment_still(body.pelvis, f, w, settings.pelvis_still_range_m)) {
+    // Only near the start: a take's initial rest is its calibration pose; a still window found
+    // later (the final rest) would make the initial pose equal the final one.
+    const std::size_t last_start = std::min(
+        body.frames - w, static_cast<std::size_t>(std::round(settings.search_s * body.rate_hz)));
+    const std::size_t pelvis_min = body.pelvis.markers.empty() ? 0 : 1;
+    for (std::size_t f = 0; f <= last_start; ++f) {
+      if (segment_still(body.left, f, w, settings.still_range_m, 2) &&
+          segment_still(body.right, f, w, settings.still_range_m, 2) &&
+          segment_still(body.pelvis, f, w, settings.pelvis_still_range_m, pelvis_min)) {
         out = {f, f + w - 1, true, false};
         return true;
       }

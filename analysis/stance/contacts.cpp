@@ -33,11 +33,10 @@ std::vector<double> smooth(const std::vector<double>& x, double rate_hz, double 
 
 }  // namespace
 
-std::vector<unsigned char> foot_contact_flags(const Segment& foot, const GroundAxes& axes,
-                                              double rate_hz, double rest_speed_mps,
-                                              const ContactSettings& settings) {
-  std::size_t frames = foot.markers.empty() ? 0 : foot.markers[0].xyz.size() / 3;
-  std::vector<unsigned char> flags(frames, 0);
+ContactFlags foot_contact_flags(const Segment& foot, const GroundAxes& axes, double rate_hz,
+                                const ContactSettings& settings) {
+  const std::size_t frames = foot.markers.empty() ? 0 : foot.markers[0].xyz.size() / 3;
+  ContactFlags flags{std::vector<unsigned char>(frames, 0), std::vector<unsigned char>(frames, 0)};
   std::vector<double> coord[3];
   for (const MarkerTrack& m : foot.markers) {
     for (int k = 0; k < 3; ++k) {
@@ -49,16 +48,15 @@ std::vector<unsigned char> foot_contact_flags(const Segment& foot, const GroundA
     for (std::size_t f = 0; f < frames; ++f) {
       const std::size_t f0 = f == 0 ? 0 : f - 1;
       const std::size_t f1 = f + 1 == frames ? f : f + 1;
-      if (f1 == f0) continue;
+      if (f1 == f0 || !(coord[axes.up][f] < lowest + settings.low_height_m)) continue;
       double s2 = 0.0;
       for (int k = 0; k < 3; ++k) {
         const double d = (coord[k][f1] - coord[k][f0]) * rate_hz / static_cast<double>(f1 - f0);
         s2 += d * d;
       }
-      const double h = coord[axes.up][f];
-      if (std::sqrt(s2) < rest_speed_mps && h < lowest + settings.low_height_m) {
-        flags[f] = 1;
-      }
+      const double speed = std::sqrt(s2);
+      if (speed < settings.strike_speed_mps) flags.strike[f] = 1;
+      if (speed < settings.off_speed_mps) flags.off[f] = 1;
     }
   }
   return flags;
@@ -66,12 +64,8 @@ std::vector<unsigned char> foot_contact_flags(const Segment& foot, const GroundA
 
 void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
                      std::vector<Stance>& stances, std::vector<TakeEvent>& events) {
-  const std::vector<unsigned char> strike[2] = {
-      foot_contact_flags(body.left, body.axes, body.rate_hz, settings.strike_speed_mps, settings),
-      foot_contact_flags(body.right, body.axes, body.rate_hz, settings.strike_speed_mps, settings)};
-  const std::vector<unsigned char> off[2] = {
-      foot_contact_flags(body.left, body.axes, body.rate_hz, settings.off_speed_mps, settings),
-      foot_contact_flags(body.right, body.axes, body.rate_hz, settings.off_speed_mps, settings)};
+  const ContactFlags flags[2] = {foot_contact_flags(body.left, body.axes, body.rate_hz, settings),
+                                 foot_contact_flags(body.right, body.axes, body.rate_hz, settings)};
   const auto window = static_cast<std::size_t>(std::round(settings.search_window_s * body.rate_hz));
   for (std::size_t i = 0; i < stances.size(); ++i) {
     Stance& s = stances[i];
@@ -86,9 +80,9 @@ void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
       if (stances[j].start_frame > s.end_frame) hi = std::min(hi, stances[j].start_frame - 1);
     }
     std::size_t start = s.start_frame;
-    while (start > lo && strike[side][start - 1]) --start;
+    while (start > lo && flags[side].strike[start - 1]) --start;
     std::size_t end = s.end_frame;
-    while (end < hi && off[side][end + 1]) ++end;
+    while (end < hi && flags[side].off[end + 1]) ++end;
     s.contact_start_s = static_cast<double>(start) / body.rate_hz;
     s.contact_end_s = static_cast<double>(end) / body.rate_hz;
     // A contact that reaches the record's edge has no observed strike or off there.

@@ -15,10 +15,12 @@
 
 namespace holostep::stance {
 
-// Per-frame "some point of this foot is slower than rest_speed_mps and low" flags.
-std::vector<unsigned char> foot_contact_flags(const Segment& foot, const GroundAxes& axes,
-                                              double rate_hz, double rest_speed_mps,
-                                              const ContactSettings& settings);
+// Per-frame "some point of this foot is low and slower than the strike (resp. off) speed" flags.
+struct ContactFlags {
+  std::vector<unsigned char> strike, off;
+};
+ContactFlags foot_contact_flags(const Segment& foot, const GroundAxes& axes, double rate_hz,
+                                const ContactSettings& settings);
 
 // Fills contact_start_s / contact_end_s of every stance (stances of one foot must not overlap),
 // and appends foot_strike / foot_off events.

@@ -64,6 +64,29 @@ ReferenceCloud build_reference(const Segment& seg, const CalibrationWindow& cal)
   return ref;
 }
 
+bool all_usable(const Segment& seg, std::size_t f) {
+  for (const MarkerTrack& m : seg.markers) {
+    if (!m.usable(f)) return false;
+  }
+  return true;
+}
+
+// A foot is rigid, so its shape may come from any frame: the calibration window when every marker
+// is seen there, else the nearest frame (after, then before it) where all of them are.
+ReferenceCloud build_foot_reference(const Segment& seg, const CalibrationWindow& cal,
+                                    std::size_t frames) {
+  bool complete = true;
+  for (std::size_t f = cal.first; f <= cal.last && complete; ++f) complete = all_usable(seg, f);
+  if (complete) return build_reference(seg, cal);
+  for (std::size_t f = cal.first; f < frames; ++f) {
+    if (all_usable(seg, f)) return build_reference(seg, {f, f, false, false});
+  }
+  for (std::size_t f = cal.first; f-- > 0;) {
+    if (all_usable(seg, f)) return build_reference(seg, {f, f, false, false});
+  }
+  return build_reference(seg, cal);
+}
+
 // Back marker -> mean of the others: the foot's long axis pointing to the toes.
 bool foot_direction(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax,
                     Eigen::Vector3d& dir) {
@@ -184,8 +207,8 @@ bool register_foot(const char* name, const Segment& seg, const ReferenceCloud& r
 bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration,
                    RegisteredBody& out, std::vector<std::string>& warnings, std::string& error) {
   const GroundAxes& ax = body.axes;
-  ReferenceCloud left = build_reference(body.left, calibration);
-  ReferenceCloud right = build_reference(body.right, calibration);
+  ReferenceCloud left = build_foot_reference(body.left, calibration, body.frames);
+  ReferenceCloud right = build_foot_reference(body.right, calibration, body.frames);
   for (auto [seg, ref, name] :
        {std::tuple{&body.left, &left, "left"}, std::tuple{&body.right, &right, "right"}}) {
     if (!foot_direction(*seg, *ref, ax, ref->direction)) {
@@ -194,12 +217,18 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
       return false;
     }
   }
-  const double yl = yaw_of(left.direction, ax);
-  const double yr = yaw_of(right.direction, ax);
-  out.front_yaw = std::atan2(std::sin(yl) + std::sin(yr), std::cos(yl) + std::cos(yr));
-
   if (!register_foot("left", body.left, left, ax, body.frames, out.left, error)) return false;
   if (!register_foot("right", body.right, right, ax, body.frames, out.right, error)) return false;
+  // Heading 0: the mean direction of both feet over the calibration window.
+  double sin_sum = 0.0;
+  double cos_sum = 0.0;
+  for (std::size_t f = calibration.first; f <= calibration.last; ++f) {
+    for (const PoseTrack* t : {&out.left, &out.right}) {
+      sin_sum += std::sin(t->heading[f]);
+      cos_sum += std::cos(t->heading[f]);
+    }
+  }
+  out.front_yaw = std::atan2(sin_sum, cos_sum);
 
   ReferenceCloud pelvis = build_reference(body.pelvis, calibration);
   pelvis.direction = direction_of_yaw(out.front_yaw, ax);

@@ -14,6 +14,7 @@ struct CalibrationSettings {
   // The pelvis starts shifting weight before a foot lifts (1.5 cm in the first 0.25 s of some seed
   // trials), so "nearly motionless" is looser for it.
   double pelvis_still_range_m = 0.03;
+  double search_s = 0.5;       // the still window must start within this much of the take's start
   long user_first_frame = -1;  // >= 0: use frames [user_first_frame, user_last_frame] instead
   long user_last_frame = -1;
 };

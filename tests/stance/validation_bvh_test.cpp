@@ -208,7 +208,7 @@ std::string bvh_case_name(const testing::TestParamInfo<BvhCase>& info) {
 
 INSTANTIATE_TEST_SUITE_P(
     Takes, ValidationBvh,
-    testing::Values(BvhCase{"cmu-stepping/131_02.bvh", "131_02", 8, 0, false},
+    testing::Values(BvhCase{"cmu-stepping/131_02.bvh", "131_02", 7, 0, true},
                     BvhCase{"100style-transitions/Neutral_TR1.bvh", "Neutral_TR1", 8, 12, true},
                     BvhCase{"bandai-namco-motion-nc/dataset-1_walk-back_normal_001.bvh",
                             "bandai_walk_back", 0, 2, true},

@@ -117,7 +117,7 @@ TEST(ValidationEpfl, EveryTrialAnalysesAndStartsAndEndsAtRest) {
     }
   }
   std::printf("rest-to-rest: %d / %zu\n", at_rest, all.size());
-  EXPECT_GE(at_rest, 186);  // measured 187 / 195
+  EXPECT_GE(at_rest, 187);  // measured 188 / 195
 }
 
 TEST(ValidationEpfl, FootprintHeadingChangesAddUpToGamma) {
@@ -138,7 +138,7 @@ TEST(ValidationEpfl, FootprintHeadingChangesAddUpToGamma) {
     }
   }
   std::printf("footprint turn within 15 deg of gamma: %d / %d\n", within, analysed);
-  EXPECT_GE(within, 183);  // measured 184 / 195
+  EXPECT_GE(within, 194);  // measured 195 / 195
 }
 
 // Independent of the analysis: every trial starts facing target_theta_deg (lab heading, 0 = +X)
@@ -166,7 +166,7 @@ TEST(ValidationEpfl, ReorientationMatchesTheDesign) {
   }
   std::printf("within 15 deg of the design: gamma %d / %d, footprints %d / %d\n", gamma_ok,
               analysed, feet_ok, analysed);
-  EXPECT_GE(gamma_ok, 181);  // measured 182 / 195: see docs/validation.md (calibration window)
+  EXPECT_GE(gamma_ok, 193);  // measured 194 / 195
   EXPECT_GE(feet_ok, 194);   // measured 195 / 195
 }
 
