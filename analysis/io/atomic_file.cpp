@@ -17,9 +17,14 @@ namespace {
 std::string temp_name_for(const std::string& path) {
   static thread_local std::mt19937_64 rng{std::random_device{}()};
   const std::filesystem::path p(path);
-  return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()) +
-                             "." + std::to_string(rng() % 1000000)))
-      .string();
+  // Appending, not operator+ chains: GCC 12 warns falsely (-Wrestrict, PR 105329) on those.
+  std::string name = ".";
+  name += p.filename().string();
+  name += ".tmp";
+  name += std::to_string(::getpid());
+  name += ".";
+  name += std::to_string(rng() % 1000000);
+  return (p.parent_path() / name).string();
 }
 
 // Makes the bytes durable before the rename publishes them.
