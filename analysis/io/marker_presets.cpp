@@ -85,7 +85,10 @@ MarkerSet bvh_skeleton() {
                  MarkerSlot{{"LeftToeBase", "LeftToe", "Toes_L", "Toe_L", "toe.L"}}};
   s.right_foot = {MarkerSlot{{"RightFoot", "RightAnkle", "Foot_R", "foot.R"}},
                   MarkerSlot{{"RightToeBase", "RightToe", "Toes_R", "Toe_R", "toe.R"}}};
-  s.pelvis = {MarkerSlot{{"Hips", "pelvis"}}};
+  // The hip joints give the pelvis a heading of its own (the root alone has only a position).
+  s.pelvis = {MarkerSlot{{"Hips", "pelvis"}},
+              MarkerSlot{{"LeftUpLeg", "LeftHip", "UpperLeg_L", "thigh.L"}},
+              MarkerSlot{{"RightUpLeg", "RightHip", "UpperLeg_R", "thigh.R"}}};
   s.head = {MarkerSlot{{"Head"}}};
   s.left_back = {"LeftFoot", "LeftAnkle", "Foot_L", "foot.L"};
   s.right_back = {"RightFoot", "RightAnkle", "Foot_R", "foot.R"};

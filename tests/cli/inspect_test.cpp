@@ -226,7 +226,8 @@ void check_known(const std::string& path, const std::string& rel, const json& r)
     EXPECT_EQ(r["preset"], "bvh-skeleton") << rel;
     expect_leading(r["feet"]["left"], {"Foot_L", "Toes_L"}, rel);
     expect_leading(r["feet"]["right"], {"Foot_R", "Toes_R"}, rel);
-    EXPECT_EQ(labels(r["pelvis"]), (std::vector<std::string>{"Hips"})) << rel;
+    EXPECT_EQ(labels(r["pelvis"]), (std::vector<std::string>{"Hips", "UpperLeg_L", "UpperLeg_R"}))
+        << rel;
     return;
   }
   if (rel.rfind("epfl-stepping-subject12/", 0) == 0) {

@@ -162,7 +162,7 @@ TEST(MarkerSetTest, DetectsBvhSkeletonNamingVariants) {
   struct Case {
     const char* labels;
     std::vector<std::string> left, right;
-    const char* pelvis;
+    std::vector<std::string> pelvis;  // root, then the hip joints that give it a heading
     const char* prefix;
   };
   const std::vector<Case> cases{
@@ -171,7 +171,7 @@ TEST(MarkerSetTest, DetectsBvhSkeletonNamingVariants) {
        "RightToe Chest Neck Head",
        {"LeftAnkle", "LeftToe"},
        {"RightAnkle", "RightToe"},
-       "Hips",
+       {"Hips", "LeftHip", "RightHip"},
        ""},
       // Mixamo: rig prefix stripped
       {"mixamorig:Hips mixamorig:Spine mixamorig:Head mixamorig:LeftUpLeg mixamorig:LeftLeg "
@@ -179,20 +179,20 @@ TEST(MarkerSetTest, DetectsBvhSkeletonNamingVariants) {
        "mixamorig:RightFoot mixamorig:RightToeBase",
        {"mixamorig:LeftFoot", "mixamorig:LeftToeBase"},
        {"mixamorig:RightFoot", "mixamorig:RightToeBase"},
-       "mixamorig:Hips",
+       {"mixamorig:Hips", "mixamorig:LeftUpLeg", "mixamorig:RightUpLeg"},
        "mixamorig:"},
       // Bandai Namco
       {"joint_Root Hips Spine Chest Neck Head UpperLeg_L LowerLeg_L Foot_L Toes_L UpperLeg_R "
        "LowerLeg_R Foot_R Toes_R",
        {"Foot_L", "Toes_L"},
        {"Foot_R", "Toes_R"},
-       "Hips",
+       {"Hips", "UpperLeg_L", "UpperLeg_R"},
        ""},
       // Blender, lower case
       {"pelvis spine head thigh.L shin.L foot.L toe.L thigh.R shin.R foot.R toe.R",
        {"foot.L", "toe.L"},
        {"foot.R", "toe.R"},
-       "pelvis",
+       {"pelvis", "thigh.L", "thigh.R"},
        ""},
   };
   for (const auto& tc : cases) {
@@ -202,7 +202,7 @@ TEST(MarkerSetTest, DetectsBvhSkeletonNamingVariants) {
     EXPECT_EQ(m->preset, "bvh-skeleton") << tc.labels;
     EXPECT_EQ(marker_labels(c, m->left_foot), tc.left) << tc.labels;
     EXPECT_EQ(marker_labels(c, m->right_foot), tc.right) << tc.labels;
-    EXPECT_EQ(marker_labels(c, m->pelvis), (std::vector<std::string>{tc.pelvis})) << tc.labels;
+    EXPECT_EQ(marker_labels(c, m->pelvis), tc.pelvis) << tc.labels;
     EXPECT_EQ(label_at(c, m->left_back), tc.left[0]) << tc.labels;
     EXPECT_EQ(m->prefix, tc.prefix) << tc.labels;
     EXPECT_EQ(m->head.size(), 1u) << tc.labels;

@@ -213,7 +213,7 @@ INSTANTIATE_TEST_SUITE_P(
                     BvhCase{"bandai-namco-motion-nc/dataset-1_walk-back_normal_001.bvh",
                             "bandai_walk_back", 0, 2, true},
                     BvhCase{"bandai-namco-motion-nc/dataset-1_walk-left_normal_001.bvh",
-                            "bandai_walk_left", 6, 9, true},
+                            "bandai_walk_left", 6, 9, false},
                     BvhCase{"bandai-namco-motion-nc/dataset-1_walk-right_normal_001.bvh",
                             "bandai_walk_right", 6, 8, false},
                     BvhCase{"bandai-namco-motion-nc/dataset-1_walk_normal_001.bvh", "bandai_walk",
@@ -266,6 +266,41 @@ TEST(ValidationBvhCmu, RestPeriodsAreStanceAndStartingFootLeavesFirst) {
               g.take.starting_foot ? to_string(*g.take.starting_foot) : "-");
   ASSERT_TRUE(g.take.starting_foot.has_value());
   EXPECT_EQ(*g.take.starting_foot, fl < fr ? Foot::kLeft : Foot::kRight);
+}
+
+}  // namespace
+}  // namespace holostep::stance
+
+namespace holostep::stance {
+namespace {
+
+// γ against the hip-line heading change that each folder's SOURCE.md measured independently
+// (its own parser and forward kinematics): the pelvis heading comes from the hip joints.
+TEST(ValidationBvhGamma, MatchesTheHeadingChangeInSourceMd) {
+  struct Expected {
+    const char* rel;
+    double gamma_deg;
+  };
+  const Expected cases[] = {
+      {"cmu-stepping/131_02.bvh", 17.0},
+      {"bandai-namco-motion-nc/dataset-2_walk-turn-left_normal_001.bvh", 103.6},
+      {"bandai-namco-motion-nc/dataset-2_walk-turn-right_normal_001.bvh", -95.1},
+      {"bandai-namco-motion-nc/dataset-1_walk-left_normal_001.bvh", 2.0},
+      {"bandai-namco-motion-nc/dataset-1_walk-right_normal_001.bvh", -2.4},
+      {"bandai-namco-motion-nc/dataset-1_walk_normal_001.bvh", 2.1},
+      {"bandai-namco-motion-nc/dataset-1_walk-back_normal_001.bvh", 0.0},
+  };
+  for (const Expected& e : cases) {
+    HOLOSTEP_SHARED_FILE(path, e.rel);
+    auto capture = io::read_capture(path);
+    ASSERT_TRUE(capture.ok()) << capture.error().message();
+    AnalyzeTakeJob job;
+    job.capture = &capture.value();
+    auto take = job.Run();
+    ASSERT_TRUE(take.ok()) << take.error().message();
+    // SOURCE.md takes first and last frame; the take averages over its rest windows: a few degrees.
+    EXPECT_NEAR(take->gamma_deg, e.gamma_deg, 3.0) << e.rel;
+  }
 }
 
 }  // namespace
