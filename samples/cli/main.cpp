@@ -6,7 +6,9 @@
 
 #include "samples/cli/commands.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"HoloStep: stepping analysis and animation"};
   app.require_subcommand(1);
   int exit_code = 0;
@@ -19,9 +21,21 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "holostep: " << e.what() << "\n";
-    return 2;
   }
   return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Libraries report errors as values; anything thrown here (allocation, CLI11 setup) still ends
+  // in a message and a status, never in std::terminate.
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "holostep: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "holostep: unknown error\n";
+  }
+  return 2;
 }
