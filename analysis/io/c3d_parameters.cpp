@@ -131,9 +131,11 @@ Result<Parameters> parse_c3d_parameters(const std::uint8_t* file, std::size_t si
       return ReadError{path, at(pos),
                        "truncated parameter section: file ends before the next parameter record"};
     }
-    const int name_len = std::abs(static_cast<std::int8_t>(file[pos]));
-    const int id = static_cast<std::int8_t>(file[pos + 1]);
-    if (name_len == 0) break;  // terminator
+    // Signed bytes by the C3D spec (a negative length marks a locked record).
+    const int name_len =
+        std::abs(static_cast<std::int8_t>(file[pos]));       // NOLINT(bugprone-signed-char-misuse)
+    const int id = static_cast<std::int8_t>(file[pos + 1]);  // NOLINT(bugprone-signed-char-misuse)
+    if (name_len == 0) break;                                // terminator
     const std::size_t offset_pos = pos + 2 + static_cast<std::size_t>(name_len);
     if (offset_pos + 2 > size) {
       return ReadError{path, at(pos),
@@ -152,7 +154,7 @@ Result<Parameters> parse_c3d_parameters(const std::uint8_t* file, std::size_t si
             path, at(p),
             "truncated parameter section: parameter " + name + " has no type and dimension bytes"};
       }
-      const int type = static_cast<std::int8_t>(file[p]);
+      const int type = static_cast<std::int8_t>(file[p]);  // NOLINT(bugprone-signed-char-misuse)
       if (type != -1 && type != 1 && type != 2 && type != 4) {
         return ReadError{path, at(p),
                          "parameter " + name + " has unknown element type " + std::to_string(type) +

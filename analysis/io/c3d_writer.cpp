@@ -56,7 +56,7 @@ void encode_frames(std::uint8_t* out, std::size_t first, std::size_t end, std::s
         const float r = s.t->residual.empty() ? 0.0f : s.t->residual[f] * s.factor / abs_scale;
         word = static_cast<int>(std::clamp(std::nearbyint(r), 0.0f, 255.0f));
       }
-      for (int k = 0; k < 3; ++k) {
+      for (std::size_t k = 0; k < 3; ++k) {
         if constexpr (kFloat) {
           C::put_f32(q + 4 * k, xyz[k]);
         } else {

@@ -54,7 +54,10 @@ Result<bool> write_trc(const Capture& capture, const std::string& path) {
     line = "\t";
     for (std::size_t i = 1; i <= n; ++i) {
       const std::string k = std::to_string(i);
-      line += "\tX" + k + "\tY" + k + "\tZ" + k;
+      for (const char* axis : {"\tX", "\tY", "\tZ"}) {
+        line += axis;
+        line += k;
+      }
     }
     out << line << "\n\n";
     for (std::size_t f = 0; f < capture.frames; ++f) {
