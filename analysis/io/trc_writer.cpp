@@ -49,7 +49,11 @@ Result<bool> write_trc(const Capture& capture, const std::string& path) {
         << rate << '\t' << rate << '\t' << frames << '\t' << n << "\tmm\t" << rate << '\t'
         << capture.first_frame << '\t' << frames << '\n';
     std::string line = "Frame#\tTime";
-    for (const Trajectory& m : capture.markers) line += "\t" + m.label + "\t\t";
+    for (const Trajectory& m : capture.markers) {
+      line += '\t';
+      line += m.label;
+      line += "\t\t";
+    }
     out << line << '\n';
     line = "\t";
     for (std::size_t i = 1; i <= n; ++i) {
