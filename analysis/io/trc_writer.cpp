@@ -55,7 +55,7 @@ Result<bool> write_trc(const Capture& capture, const std::string& path) {
       line += "\t\t";
     }
     out << line << '\n';
-    line = "\t";
+    line.assign(1, '\t');
     for (std::size_t i = 1; i <= n; ++i) {
       const std::string k = std::to_string(i);
       for (const char* axis : {"\tX", "\tY", "\tZ"}) {
