@@ -139,10 +139,12 @@ def main(argv=None):
     ap.add_argument("--body-height", type=float, default=None,
                     help="given to both sides (the C++ side as --body-height)")
     ap.add_argument("--json", default=None, metavar="REPORT.json")
-    ap.add_argument("--peer-still-range", type=float, default=None, metavar="M",
-                    help="peer only: run_peer.py --still-range M (not the spec; for attribution)")
-    ap.add_argument("--peer-zero-as-missing", action="store_true",
-                    help="peer only: run_peer.py --zero-as-missing")
+    ap.add_argument("--peer-still-range", type=float, default=run_peer.stance_peer.STILL_RANGE_M,
+                    metavar="M", help="peer only: run_peer.py --still-range M")
+    ap.add_argument("--peer-zero-kept", action="store_true",
+                    help="peer only: run_peer.py --zero-kept (not the spec)")
+    ap.add_argument("--peer-two-marker", choices=("spec", "fit"), default="spec",
+                    help="peer only: run_peer.py --two-marker (fit = the C++ reading)")
     args = ap.parse_args(argv)
 
     if not (os.path.isfile(args.holostep) and os.access(args.holostep, os.X_OK)):
@@ -164,7 +166,8 @@ def main(argv=None):
     for path in args.files:
         name = run_peer.take_name(path)
         peer = run_peer.run_one(path, args.body_height, None, args.repeat,
-                                args.peer_zero_as_missing, "ground", args.peer_still_range)
+                                not args.peer_zero_kept, "ground", args.peer_still_range,
+                                False, args.peer_two_marker)
         with open(os.path.join(peer_dir, name + ".peer.json"), "w") as fh:
             json.dump(peer, fh, indent=1)
         take, cpp_s, cpp_cpu, cpp_err = run_holostep(args.holostep, path, cpp_dir, extra,

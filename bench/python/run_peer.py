@@ -2,8 +2,9 @@
 """Run the Python stance peer on C3D files: one DIR/<take>.peer.json per file.
 
 Usage: /usr/bin/python3 bench/python/run_peer.py FILE.c3d... --out DIR
-           [--body-height M] [--calibration A:B] [--repeat N] [--zero-as-missing]
-           [--heading-vector ground|mapped-3d] [--still-range M] [--quiet]
+           [--body-height M] [--calibration A:B] [--repeat N] [--zero-kept]
+           [--heading-vector ground|mapped-3d] [--still-range M] [--rest-needs-still]
+           [--two-marker spec|fit] [--quiet]
 
 <take> is the file name without its extension. wall_time_s is the whole read -> stances of one
 run (the best of --repeat runs when N > 1; every run is kept in wall_times_s; cpu_time_s is the
@@ -37,8 +38,9 @@ def parse_calibration(text):
         raise SystemExit(f"--calibration: expected A:B (frames), got {text!r}")
 
 
-def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missing=False,
-            heading_vector="ground", still_range_m=None):
+def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missing=True,
+            heading_vector="ground", still_range_m=stance_peer.STILL_RANGE_M,
+            rest_needs_still=False, two_marker="spec"):
     out = {"schema": SCHEMA, "source_path": os.path.abspath(path), "take": take_name(path)}
     times = []
     cpu = []
@@ -48,7 +50,8 @@ def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missin
         c0 = time.process_time()
         try:
             res = stance_peer.analyze_file(path, body_height_m, calibration, zero_as_missing,
-                                           heading_vector, still_range_m)
+                                           heading_vector, still_range_m, rest_needs_still,
+                                           two_marker)
         except (stance_peer.PeerError, OSError, ValueError) as e:
             res = {"error": str(e)}
         cpu.append(time.process_time() - c0)
@@ -75,23 +78,29 @@ def main(argv=None):
                     help="calibration frames A..B inclusive instead of the first still window")
     ap.add_argument("--repeat", type=int, default=1, metavar="N",
                     help="analyse each file N times and report the best wall time")
-    ap.add_argument("--zero-as-missing", action="store_true",
-                    help="treat a marker sample at exactly (0, 0, 0) as missing (Phasespace's "
-                         "lost-marker value); off by default, as in the spec")
+    ap.add_argument("--zero-kept", action="store_true",
+                    help="not the spec: keep marker samples at exactly (0, 0, 0) as valid (the "
+                         "spec takes them as missing: Phasespace's lost-marker value)")
     ap.add_argument("--heading-vector", choices=("ground", "mapped-3d"), default="ground",
                     help="foot heading from the reference back->front vector projected on the "
                          "ground before the fit maps it (default) or mapped in 3D")
-    ap.add_argument("--still-range", type=float, default=None, metavar="M",
-                    help="not the spec: a still window is one where every marker coordinate spans "
-                         "<= M metres (instead of speeds < 0.05 m/s); to attribute differences")
+    ap.add_argument("--still-range", type=float, default=stance_peer.STILL_RANGE_M, metavar="M",
+                    help="range a foot marker coordinate may span in a still window (spec: 0.01)")
+    ap.add_argument("--rest-needs-still", action="store_true",
+                    help="a take starts at rest only with a still calibration window (pipeline.md "
+                         "section 10's wording; the C++ does not require it)")
+    ap.add_argument("--two-marker", choices=("spec", "fit"), default="spec",
+                    help="registration with 2 usable markers: their mean and heel->toe direction "
+                         "(spec) or the C++'s yaw-only fit of the reference (attribution)")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     calibration = parse_calibration(args.calibration)
     failed = 0
     for path in args.files:
-        out = run_one(path, args.body_height, calibration, args.repeat, args.zero_as_missing,
-                      args.heading_vector, args.still_range)
+        out = run_one(path, args.body_height, calibration, args.repeat, not args.zero_kept,
+                      args.heading_vector, args.still_range, args.rest_needs_still,
+                      args.two_marker)
         dest = os.path.join(args.out, out["take"] + ".peer.json")
         tmp = dest + ".tmp"
         with open(tmp, "w") as fh:

@@ -103,8 +103,11 @@ if _TOOLS not in sys.path:
 
 # Every tunable once, with its unit in its name (mirrors analysis/stance/stance_settings.h).
 MAX_GAP_S = 0.25
-STILL_SPEED_MPS = 0.05
+MIN_TRACKED_S = 1.0
+STILL_RANGE_M = 0.01
+PELVIS_STILL_RANGE_M = 0.03
 STILL_WINDOW_S = 0.25
+STILL_SEARCH_S = 0.5
 LOWPASS_ORDER = 3
 LOWPASS_CUTOFF_HZ = 5.0
 ROTATION_WEIGHT_PER_RAD = 0.11
@@ -158,22 +161,27 @@ class Capture:
         return self.xyz.shape[0]
 
 
-def load_c3d(path, zero_as_missing=False):
-    """C3D -> Capture with tests/tools/c3d_numpy.py. zero_as_missing (off by default, R16): treat a
-    sample at exactly (0, 0, 0) as missing."""
+def load_c3d(path, zero_as_missing=True):
+    """C3D -> Capture with tests/tools/c3d_numpy.py. zero_as_missing (default, R16): a sample at
+    exactly (0, 0, 0) is missing. The reader's own valid counts (origin samples included) are kept
+    for the marker-set stage, which drops markers the reader never saw."""
     import c3d_numpy
 
     c = c3d_numpy.read(path)
     keep = [i for i, k in enumerate(c.point_kinds) if k == "marker"]
+    pts = c.points_m[:, keep, :]
+    reader_valid = (~np.isnan(pts[:, :, 0])).sum(axis=0)
     if zero_as_missing:
-        c.points_m[np.all(c.points_m == 0.0, axis=2)] = np.nan
+        pts[np.all(pts == 0.0, axis=2)] = np.nan
     up = "z"
     ys = c.params.get("POINT", {}).get("Y_SCREEN")
     if ys is not None and ys.elem_type == -1:
         s = ys.strings()[0].strip().upper()
         if s[-1:] in ("X", "Y", "Z"):
             up = s[-1].lower()
-    return Capture([c.point_labels[i] for i in keep], c.points_m[:, keep, :], c.rate_hz, up, path)
+    cap = Capture([c.point_labels[i] for i in keep], pts, c.rate_hz, up, path)
+    cap.reader_valid_counts = reader_valid
+    return cap
 
 
 # ----------------------------------------------------------------------------------------------
@@ -196,22 +204,34 @@ PHASESPACE = {
     "head": ["M016", "M017", "M018"],
 }
 PLUG_IN_GAIT = {
-    "left": (["LHEE", "LTOE", "LANK"], ["LHEE", "LANK"]),
-    "right": (["RHEE", "RTOE", "RANK"], ["RHEE", "RANK"]),
+    "left": (["LHEE", "LTOE", "LANK", "LMAL", "LMT5", "LMT1"], ["LHEE", "LANK", "LMAL"]),
+    "right": (["RHEE", "RTOE", "RANK", "RMAL", "RMT5", "RMT1"], ["RHEE", "RANK", "RMAL"]),
     "pelvis": ["LASI", "RASI", "LPSI", "RPSI", "SACR"],
     "pelvis_left": ["LASI", "LPSI"], "pelvis_right": ["RASI", "RPSI"],
     "head": ["LFHD", "RFHD", "LBHD", "RBHD"],
 }
-PRESETS = (("phasespace", PHASESPACE), ("plug-in-gait", PLUG_IN_GAIT))
+# ISB-style labels (calcaneus, metatarsal heads, malleoli), as in OpenSim's walking2.c3d.
+ISB = {
+    "left": (["LCAL", "LMT1", "LMT5", "LMT2", "LMMAL", "LLMAL"], ["LCAL", "LLMAL", "LMMAL"]),
+    "right": (["RCAL", "RMT1", "RMT5", "RMT2", "RMMAL", "RLMAL"], ["RCAL", "RLMAL", "RMMAL"]),
+    "pelvis": ["LASI", "RASI", "LPSI", "RPSI", "SACR", "LASIS", "RASIS", "LPSIS", "RPSIS", "SACRUM"],
+    "pelvis_left": ["LASI", "LPSI", "LASIS", "LPSIS"],
+    "pelvis_right": ["RASI", "RPSI", "RASIS", "RPSIS"],
+    "head": ["LFHD", "RFHD", "LBHD", "RBHD"],
+}
+PRESETS = (("phasespace", PHASESPACE), ("plug-in-gait", PLUG_IN_GAIT), ("isb", ISB))
 
 
 def match_marker_set(labels, valid_counts):
-    """Pick the preset whose feet match; 'Subject:' prefixes are stripped and labels compared
-    case-insensitively; markers valid in no frame are dropped with a warning."""
+    """Of the presets whose feet have >= 2 live markers (one of them a back marker) and whose pelvis
+    has >= 1, the one matching the most live markers (the first on a tie). 'Subject:' prefixes are
+    stripped and labels compared case-insensitively; markers valid in no frame are dropped with a
+    warning."""
     plain = [lab.split(":")[-1].strip().upper() for lab in labels]
     where = {}
     for i, lab in enumerate(plain):
         where.setdefault(lab, i)
+    best, best_n, reasons = None, -1, []
     for name, preset in PRESETS:
         if not all(any(m in where for m in preset[f][0]) for f in FEET):
             continue
@@ -244,15 +264,24 @@ def match_marker_set(labels, valid_counts):
         ms.head = alive(preset["head"])
         if dropped:
             ms.warnings.append("markers valid in no frame, dropped: " + ", ".join(sorted(set(dropped))))
+        why = None
         for f in FEET:
             if len(ms.feet[f]["idx"]) < MIN_FOOT_MARKERS:
-                raise PeerError(f"{name}: {f} foot has {len(ms.feet[f]['idx'])} live markers, needs 2")
-            if ms.feet[f]["back"] is None:
-                raise PeerError(f"{name}: {f} foot has no back marker (principal-axis case not implemented)")
-        if not ms.pelvis:
-            raise PeerError(f"{name}: no live pelvis marker")
-        return ms
-    raise PeerError("no marker-set preset matches the labels")
+                why = f"{name}: {f} foot has {len(ms.feet[f]['idx'])} live markers, needs 2"
+            elif ms.feet[f]["back"] is None:
+                why = f"{name}: {f} foot has no back marker (principal-axis case not implemented)"
+        if why is None and not ms.pelvis:
+            why = f"{name}: no live pelvis marker"
+        if why is not None:
+            reasons.append(why)
+            continue
+        matched = len(ms.feet["left"]["idx"]) + len(ms.feet["right"]["idx"]) + len(ms.pelvis) \
+            + len(ms.head)
+        if matched > best_n:
+            best, best_n = ms, matched
+    if best is not None:
+        return best
+    raise PeerError("; ".join(reasons) if reasons else "no marker-set preset matches the labels")
 
 
 # ----------------------------------------------------------------------------------------------
@@ -298,26 +327,34 @@ def fill_gaps(xyz, rate_hz, names=None, max_gap_s=MAX_GAP_S):
 
 # ----------------------------------------------------------------------------------------------
 # 3. Calibration
-def find_still_window(points, usable, rate_hz, still_range_m=None):
-    """points: frames x K x 3 (feet and pelvis markers). First frame of the first still window.
-    still_range_m (not the spec; for attributing differences): instead of the speed test, every
-    coordinate of every marker spans at most this many metres inside the window."""
+def segment_still(points, usable, w, last_start, range_m, min_markers):
+    """points: frames x K x 3, usable: frames x K. For each start f in 0..last_start: True when every
+    marker usable throughout [f, f + w) keeps each coordinate within range_m (max - min) and at
+    least min_markers markers are usable throughout (R3)."""
+    pts = points[:last_start + w]
+    us = usable[:last_start + w]
+    thru = np.lib.stride_tricks.sliding_window_view(us, w, axis=0).all(axis=2)  # (S, K)
+    win = np.lib.stride_tricks.sliding_window_view(pts, w, axis=0)  # (S, K, 3, w)
+    with np.errstate(invalid="ignore"):
+        span_ok = np.all(win.max(axis=3) - win.min(axis=3) <= range_m, axis=2)  # (S, K)
+    return np.all(~thru | span_ok, axis=1) & (thru.sum(axis=1) >= min_markers)
+
+
+def find_still_window(feet, pelvis, rate_hz, still_range_m=STILL_RANGE_M,
+                      pelvis_range_m=PELVIS_STILL_RANGE_M):
+    """feet: [(points, usable)] per foot, pelvis: (points, usable) (K may be 0). First start f of a
+    still window of W = R1(still_window_s) frames, f <= round(still_search_s * rate) (R3), or None."""
     w = frames_for(STILL_WINDOW_S, rate_hz)
-    n = points.shape[0]
-    if n < 2 or n < w:
+    n = feet[0][0].shape[0]
+    if n < w:
         return None, w
-    if still_range_m is not None:
-        win = np.lib.stride_tricks.sliding_window_view(points, w, axis=0)  # (n-w+1, K, 3, w)
-        span = win.max(axis=3) - win.min(axis=3)
-        ok_u = np.lib.stride_tricks.sliding_window_view(usable, w, axis=0).all(axis=2).all(axis=1)
-        ok = ok_u & np.all(span <= still_range_m, axis=(1, 2))
-        hits = np.flatnonzero(ok)
-        return (int(hits[0]) if hits.size else None), w
-    speed = np.linalg.norm(np.gradient(points, axis=0), axis=2) * rate_hz
-    still = np.all(usable & (speed < STILL_SPEED_MPS), axis=1)
-    # first f with still[f : f + w] all true
-    c = np.r_[0, np.cumsum(still.astype(np.int64))]
-    ok = (c[w:] - c[:-w]) == w
+    last_start = min(n - w, int(math.floor(STILL_SEARCH_S * rate_hz + 0.5)))
+    ok = np.ones(last_start + 1, dtype=bool)
+    for pts, us in feet:
+        ok &= segment_still(pts, us, w, last_start, still_range_m, MIN_FOOT_MARKERS)
+    pp, pu = pelvis
+    if pp.shape[1]:
+        ok &= segment_still(pp, pu, w, last_start, pelvis_range_m, 1)
     hits = np.flatnonzero(ok)
     return (int(hits[0]) if hits.size else None), w
 
@@ -348,19 +385,23 @@ def kabsch_batch(ref, cur):
     return rot, ref_mean, cur_mean
 
 
-def register_foot(points, usable, ref, back, axes, heading_vector="ground"):
+def register_foot(points, usable, ref, back, axes, heading_vector="ground", two_marker="spec"):
     """One foot. points: F x K x 3 (gap filled), usable: F x K, ref: K x 3 reference cloud.
     heading_vector: "ground" maps the reference back->front vector projected on the ground,
-    "mapped-3d" maps the 3D vector (R5). Returns centre (F x 2, metres, ground a, b), lab yaw (F,)."""
+    "mapped-3d" maps the 3D vector (R5). two_marker: "spec" (R4) or "fit" (attribution only).
+    Reference markers that are NaN (never seen, R17) are left out of every fit.
+    Returns centre (F x 2, metres, ground a, b), lab yaw (F,)."""
     ia, ib, iu = axes
     n_frames, k = usable.shape
-    others = [j for j in range(k) if j != back]
+    seen = ~np.isnan(ref[:, 0])
+    usable = usable & seen[None, :]
+    others = [j for j in range(k) if j != back and seen[j]]
     v_ref = ref[others].mean(axis=0) - ref[back]
     if heading_vector == "ground":
         v_ref[iu] = 0.0
     elif heading_vector != "mapped-3d":
         raise ValueError(f"heading_vector {heading_vector!r}: expected ground or mapped-3d")
-    c_ref = ref.mean(axis=0)
+    c_ref = ref[seen].mean(axis=0)
     proj = (ref - ref[back]) @ v_ref  # position along the back->front axis
     centre = np.full((n_frames, 3), np.nan)
     vec = np.full((n_frames, 3), np.nan)
@@ -376,6 +417,24 @@ def register_foot(points, usable, ref, back, axes, heading_vector="ground"):
             rot, ref_mean, cur_mean = kabsch_batch(ref[sel], points[np.ix_(rows, sel)])
             centre[rows] = np.einsum("fij,j->fi", rot, c_ref - ref_mean) + cur_mean
             vec[rows] = np.einsum("fij,j->fi", rot, v_ref)
+        elif sel.size == 2 and two_marker == "fit":
+            # Not the spec (attribution only): the C++ reading, a yaw-only fit of the two
+            # markers' ground projections that maps the whole reference centroid and vector.
+            pts = points[np.ix_(rows, sel)]
+            pr = ref[sel[1]] - ref[sel[0]]
+            q = pts[:, 1] - pts[:, 0]
+            delta = np.arctan2(q[:, ib], q[:, ia]) - math.atan2(pr[ib], pr[ia])
+            cd, sd = np.cos(delta), np.sin(delta)
+            d = c_ref - ref[sel].mean(axis=0)
+            qm = pts.mean(axis=1)
+            cen = qm.copy()
+            cen[:, ia] += cd * d[ia] - sd * d[ib]
+            cen[:, ib] += sd * d[ia] + cd * d[ib]
+            cen[:, iu] += d[iu]
+            centre[rows] = cen
+            vec[rows, ia] = cd * v_ref[ia] - sd * v_ref[ib]
+            vec[rows, ib] = sd * v_ref[ia] + cd * v_ref[ib]
+            vec[rows, iu] = 0.0
         elif sel.size == 2:
             pts = points[np.ix_(rows, sel)]
             centre[rows] = pts.mean(axis=1)
@@ -461,6 +520,12 @@ def automaton(c, rate_hz, threshold=THRESHOLD_PER480):
         if e - s >= confirm[kind]:
             current = kind
         state[s:e] = current
+    # End rule: a stance candidate that runs to the last frame was cut by the end of the
+    # recording; it is a stance once it lasts the swing confirmation.
+    if n and state[-1] != STANCE:
+        k = n - int(starts[-1]) if cand[-1] == STANCE else 0
+        if k >= confirm[SWING]:
+            state[n - k:] = STANCE
     return state
 
 
@@ -492,15 +557,54 @@ def micro_step_filter(runs, centre_f, heading_f, body_height_m):
 
 # ----------------------------------------------------------------------------------------------
 # The whole take
-def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground", still_range_m=None):
-    """Capture -> result dict (stances, starting_foot, step_count, body height, ...)."""
+def reference_cloud(points, usable, c0, c1):
+    """R17: one foot's reference cloud (K x 3). The mean over the calibration window [c0, c1] when
+    every marker is usable throughout it; else the cloud at the first frame >= c0 where all markers
+    are usable, else at the last such frame before c0; else per-marker means over the window
+    (NaN for a marker never usable there). Returns (cloud, description)."""
+    all_u = usable.all(axis=1)
+    if all_u[c0:c1 + 1].all():
+        return points[c0:c1 + 1].mean(axis=0), f"window {c0}-{c1}"
+    after = np.flatnonzero(all_u[c0:])
+    if after.size:
+        f = c0 + int(after[0])
+        return points[f].copy(), f"frame {f}"
+    before = np.flatnonzero(all_u[:c0])
+    if before.size:
+        f = int(before[-1])
+        return points[f].copy(), f"frame {f}"
+    w = usable[c0:c1 + 1].astype(np.float64)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ref = np.einsum("fk,fkj->kj", w, np.where(usable[c0:c1 + 1, :, None], points[c0:c1 + 1],
+                                                  0.0)) / w.sum(axis=0)[:, None]
+    return ref, f"window {c0}-{c1}, partial"
+
+
+def longest_run(ok):
+    """First longest run of True in ok -> (first, last) inclusive, or None."""
+    d = np.diff(np.r_[0, ok.astype(np.int8), 0])
+    starts = np.flatnonzero(d == 1)
+    ends = np.flatnonzero(d == -1)
+    if not starts.size:
+        return None
+    i = int(np.argmax(ends - starts))  # argmax: the first of equal lengths
+    return int(starts[i]), int(ends[i]) - 1
+
+
+def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
+            still_range_m=STILL_RANGE_M, rest_needs_still=False, two_marker="spec"):
+    """Capture -> result dict (stances, starting_foot, step_count, body height, ...). Frame numbers
+    and times in the result count from the file's first frame; internally from the tracked range's.
+    rest_needs_still (not the default): a take starts at rest only with a still calibration window,
+    as pipeline.md section 10 words it. two_marker="fit": the C++'s two-marker registration
+    (attribution only)."""
     t0 = time.perf_counter()
     rate = cap.rate_hz
-    n = cap.frames
-    if n <= 3 * (LOWPASS_ORDER + 1):
-        raise PeerError(f"{n} frames: too short for the low-pass filter")
+    n_file = cap.frames
     warnings = []
-    valid_counts = (~np.isnan(cap.xyz[:, :, 0])).sum(axis=0)
+    valid_counts = getattr(cap, "reader_valid_counts", None)
+    if valid_counts is None:
+        valid_counts = (~np.isnan(cap.xyz[:, :, 0])).sum(axis=0)
     ms = match_marker_set(cap.labels, valid_counts)
     warnings += ms.warnings
     axes = ground_axes(cap.up)
@@ -512,54 +616,61 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground", 
     raw = cap.xyz[:, used, :]
     filled, usable, gap_warn = fill_gaps(raw, rate, [cap.labels[m] for m in used])
     warnings += gap_warn
-    raw_valid = ~np.isnan(raw[:, :, 0])
 
     def cols(idx):
         return [col[m] for m in idx]
 
+    # Tracked range (R14): the longest run where both feet have >= 2 usable markers.
+    tracked = np.ones(n_file, dtype=bool)
+    for f in FEET:
+        tracked &= usable[:, cols(ms.feet[f]["idx"])].sum(axis=1) >= MIN_FOOT_MARKERS
+    run = longest_run(tracked)
+    if run is None:
+        raise PeerError("no frame has both feet tracked (each needs 2 usable markers)")
+    r0, r1 = run
+    if (r1 - r0 + 1) / rate < MIN_TRACKED_S - 1e-12:
+        raise PeerError(f"both feet are tracked together for at most {(r1 - r0 + 1) / rate:.3f} s "
+                        f"(frames {r0}-{r1}); at least {MIN_TRACKED_S} s are needed")
+    if r0 > 0 or r1 < n_file - 1:
+        warnings.append(f"a foot is untracked outside frames {r0}-{r1}: the analysis covers only "
+                        "that range")
+        filled = filled[r0:r1 + 1]
+        usable = usable[r0:r1 + 1]
+    n = r1 - r0 + 1
+    if n <= 3 * (LOWPASS_ORDER + 1):
+        raise PeerError(f"{n} frames: too short for the low-pass filter")
+
+    # 3. calibration (R3), frames of the tracked range
+    if calibration is not None:
+        c0, c1 = calibration
+        if not (0 <= c0 <= c1 < n):
+            raise PeerError(f"calibration range {c0}:{c1} outside 0:{n - 1}")
+        still = False
+        cal_source = "user"
+    else:
+        f0, w = find_still_window(
+            [(filled[:, cols(ms.feet[f]["idx"])], usable[:, cols(ms.feet[f]["idx"])]) for f in FEET],
+            (filled[:, cols(ms.pelvis)], usable[:, cols(ms.pelvis)]), rate, still_range_m)
+        if f0 is not None:
+            c0, c1, still, cal_source = f0, f0 + w - 1, True, "still window"
+        else:
+            all_feet = usable[:, cols(ms.feet["left"]["idx"] + ms.feet["right"]["idx"])].all(axis=1)
+            ok = np.flatnonzero(all_feet)
+            if not ok.size:
+                raise PeerError("no frame has every foot marker visible, so no calibration pose exists")
+            c0 = c1 = int(ok[0])
+            still, cal_source = False, "first frame with every foot marker usable"
+            warnings.append(f"no still window of {STILL_WINDOW_S} s (take starts in motion?): "
+                            f"calibration falls back to frame {c0 + r0}, the first with every foot "
+                            "marker visible")
+    refs, ref_src = {}, {}
     for f in FEET:
         c = cols(ms.feet[f]["idx"])
-        bad = np.flatnonzero(usable[:, c].sum(axis=1) < MIN_FOOT_MARKERS)
-        if bad.size:
-            raise PeerError(f"{f} foot has fewer than {MIN_FOOT_MARKERS} usable markers in frames "
-                            f"{ranges_text(bad)}")
-
-    # 3. calibration
-    refs = {}
-    calib = {}
-    if calibration is not None:
-        a, b = calibration
-        if not (0 <= a <= b < n):
-            raise PeerError(f"calibration range {a}:{b} outside 0:{n - 1}")
-        for f in FEET:
-            c = cols(ms.feet[f]["idx"])
-            if not usable[a:b + 1, c].all():
-                raise PeerError(f"{f} foot markers not usable throughout calibration {a}:{b}")
-            refs[f] = filled[a:b + 1, c].mean(axis=0)
-        calib = {"source": "user", "frame": a, "frames": [a, b]}
-    else:
-        still_cols = cols(ms.feet["left"]["idx"] + ms.feet["right"]["idx"] + ms.pelvis)
-        f0, w = find_still_window(filled[:, still_cols], usable[:, still_cols], rate, still_range_m)
-        if f0 is not None:
-            for f in FEET:
-                refs[f] = filled[f0:f0 + w, cols(ms.feet[f]["idx"])].mean(axis=0)
-            calib = {"source": "still window", "frame": f0, "frames": [f0, f0 + w - 1]}
-        else:
-            per_foot = {}
-            for f in FEET:
-                c = cols(ms.feet[f]["idx"])
-                ok = np.flatnonzero(raw_valid[:, c].all(axis=1))
-                if not ok.size:
-                    raise PeerError(f"no still window and no frame with all {f} foot markers valid")
-                per_foot[f] = int(ok[0])
-                refs[f] = raw[per_foot[f], c]
-            frame = max(per_foot.values())
-            calib = {"source": "first valid frame per foot", "frame": frame,
-                     "per_foot": per_foot}
-            warnings.append(f"no still window of {STILL_WINDOW_S} s: calibration falls back to the "
-                            f"first frame with all markers of each foot valid (left {per_foot['left']},"
-                            f" right {per_foot['right']})")
-    cf = calib["frame"]
+        refs[f], ref_src[f] = reference_cloud(filled[:, c], usable[:, c], c0, c1)
+        if np.isnan(refs[f][ms.feet[f]["back"], 0]):
+            raise PeerError(f"{f} foot has no usable back marker at calibration")
+    calib = {"source": cal_source, "still": still, "frames": [c0 + r0, c1 + r0],
+             "reference_cloud": ref_src}
 
     # body height (R8)
     if body_height_m is not None:
@@ -568,46 +679,40 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground", 
         bh, bh_src = PHASESPACE_BODY_HEIGHT_M, "phasespace layout default (seed normalisation height)"
     else:
         bh = None
-        hc = cols(ms.head)
+        win_u = usable[c0:c1 + 1]
+        win_p = filled[c0:c1 + 1]
+        hc = [j for j in cols(ms.head) if win_u[:, j].any()]
         if hc:
-            ok = [j for j in hc if usable[cf, j]]
-            if ok:
-                bh, bh_src = float(filled[cf, ok, iu].max()), "highest head marker at calibration"
-        if bh is None:
+            bh = max(float(win_p[win_u[:, j], j, iu].mean()) for j in hc)
+            bh_src = "highest head marker at calibration (mean over the window)"
+        else:
             pc = cols(ms.pelvis)
-            ok = [j for j in pc if usable[cf, j]]
-            if not ok:
+            sel = win_u[:, pc]
+            if not sel.any():
                 raise PeerError("body height: no head marker and no pelvis marker at calibration")
-            leg = float(filled[cf, ok, iu].mean())
+            leg = float(win_p[:, pc, iu][sel].mean())
             bh = PHASESPACE_BODY_HEIGHT_M * (leg / (LEG_FRACTION_OF_BODY * PHASESPACE_BODY_HEIGHT_M))
             bh_src = "pelvis height at calibration / 0.53"
     if not bh > 0:
         raise PeerError(f"body height {bh} m is not positive")
 
     # 4. registration
-    yaw0 = {f: reference_yaw(refs[f], ms.feet[f]["back"], axes) for f in FEET}
-    heading0 = math.atan2(math.sin(yaw0["left"]) + math.sin(yaw0["right"]),
-                          math.cos(yaw0["left"]) + math.cos(yaw0["right"]))
-    centre, heading = {}, {}
+    centre, lab_yaw = {}, {}
     for f in FEET:
         c = cols(ms.feet[f]["idx"])
-        cen, yaw = register_foot(filled[:, c], usable[:, c], refs[f], ms.feet[f]["back"], axes,
-                                 heading_vector)
-        centre[f] = cen
-        heading[f] = np.unwrap(wrap(yaw - heading0))
+        centre[f], lab_yaw[f] = register_foot(filled[:, c], usable[:, c], refs[f],
+                                              ms.feet[f]["back"], axes, heading_vector, two_marker)
+    # Heading 0 (R6): circular mean of both fitted foot headings over the calibration frames.
+    win_yaw = np.r_[lab_yaw["left"][c0:c1 + 1], lab_yaw["right"][c0:c1 + 1]]
+    heading0 = math.atan2(float(np.sin(win_yaw).sum()), float(np.cos(win_yaw).sum()))
+    heading = {f: np.unwrap(wrap(lab_yaw[f] - heading0)) for f in FEET}
     pc = cols(ms.pelvis)
     p_centre = mean_of_usable(filled[:, pc], usable[:, pc])[:, [ia, ib]]
     missing = np.isnan(p_centre[:, 0])
-    if missing.all():
-        raise PeerError("pelvis has no usable marker in any frame")
     if missing.any():
-        warnings.append(f"pelvis: no usable marker in frames {ranges_text(np.flatnonzero(missing))},"
-                        " nearest centre held")
-        good = np.flatnonzero(~missing)
-        near = good[np.clip(np.searchsorted(good, np.arange(n)), 0, good.size - 1)]
-        prev = good[np.clip(np.searchsorted(good, np.arange(n)) - 1, 0, good.size - 1)]
-        pick = np.where(np.abs(prev - np.arange(n)) <= np.abs(near - np.arange(n)), prev, near)
-        p_centre = p_centre[pick]
+        warnings.append(f"pelvis: no usable marker in frames "
+                        f"{ranges_text(np.flatnonzero(missing) + r0)}, the feet's midpoint stands in")
+        p_centre[missing] = 0.5 * (centre["left"][missing] + centre["right"][missing])
     foot_mean_heading = 0.5 * (heading["left"] + heading["right"])
     lc, rc = cols(ms.pelvis_left), cols(ms.pelvis_right)
     p_heading = foot_mean_heading.copy()
@@ -619,7 +724,7 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground", 
         ok = ~np.isnan(fa)
         if ok.any():
             yaw_p = wrap(np.arctan2(fb, fa) - heading0)
-            ref_f = cf if ok[cf] else int(np.flatnonzero(ok)[0])
+            ref_f = c0 if ok[c0] else int(np.flatnonzero(ok)[0])
             if math.cos(yaw_p[ref_f] - foot_mean_heading[ref_f]) < 0:
                 yaw_p = wrap(yaw_p + np.pi)
             yaw_p = np.where(ok, yaw_p, wrap(foot_mean_heading))
@@ -636,7 +741,7 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground", 
     v = {f: moving_average(criterion(cen_f[f], head_f[f], rate, bh), width) for f in FEET}
     crit = {"right": v["right"] - v["left"] / 2.0, "left": v["left"] - v["right"] / 2.0}
 
-    # 7-8. automaton, micro-step filter
+    # 7-8. automaton (with the end rule, R10), micro-step filter
     kept = {}
     raw_counts = {}
     for f in FEET:
@@ -644,41 +749,49 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground", 
         raw_counts[f] = len(runs)
         kept[f] = micro_step_filter(runs, cen_f[f], head_f[f], bh)
 
-    # 9. results
+    # 9. results (file frame numbering)
     stances = []
     for f in FEET:
         for s, e, pos, head in kept[f]:
-            stances.append({"foot": f, "start_s": s / rate, "end_s": e / rate,
-                            "start_frame": int(s), "end_frame": int(e),
+            stances.append({"foot": f, "start_s": (s + r0) / rate, "end_s": (e + r0) / rate,
+                            "start_frame": int(s + r0), "end_frame": int(e + r0),
                             "x_m": float(pos[0]), "y_m": float(pos[1]), "heading_rad": head})
     stances.sort(key=lambda st: (st["start_frame"], st["foot"]))
-    # R13: a foot's initial stance is its stance that starts at frame 0.
-    initial = {f: kept[f][0][1] for f in FEET if kept[f] and kept[f][0][0] == 0}
-    if len(initial) < 2 or initial["left"] == initial["right"]:
-        starting = None
+    # R13: starts at rest = both feet's first stance starts at frame 0 of the analysed range.
+    starts_at_rest = all(kept[f] and kept[f][0][0] == 0 for f in FEET)
+    if rest_needs_still:
+        starts_at_rest = starts_at_rest and still
+    starting = None
+    if starts_at_rest:
+        starting = "left" if kept["left"][0][1] <= kept["right"][0][1] else "right"
     else:
-        starting = min(initial, key=initial.get)
+        warnings.append("take does not start at rest with both feet in stance: no starting foot")
+    mc = slice(c0, c1 + 1)
     elapsed = time.perf_counter() - t0
     return {
-        "rate_hz": rate, "frames": n, "up": cap.up, "preset": ms.preset,
-        "body_height_m": bh, "body_height_source": bh_src, "heading_vector": heading_vector,
+        "rate_hz": rate, "frames": n_file, "analysed_frames": [r0, r1], "up": cap.up,
+        "preset": ms.preset, "body_height_m": bh, "body_height_source": bh_src,
+        "heading_vector": heading_vector, "two_marker": two_marker,
         "calibration": calib, "heading0_lab_rad": heading0,
-        "stances": stances, "starting_foot": starting, "step_count": len(stances) - 2,
+        "stances": stances, "starts_at_rest": bool(starts_at_rest), "starting_foot": starting,
+        "step_count": len(stances) - 2,
         "stances_before_micro_step_filter": raw_counts,
-        "pelvis_initial": {"x_m": float(p_centre_f[0, 0]), "y_m": float(p_centre_f[0, 1]),
-                           "heading_rad": float(p_heading_f[0])},
+        "pelvis_initial": {"x_m": float(p_centre_f[mc, 0].mean()), "y_m": float(p_centre_f[mc, 1].mean()),
+                           "heading_rad": float(p_heading_f[mc].mean())},
         "warnings": warnings, "analysis_s": elapsed,
         "_signals": {"centre": cen_f, "heading": head_f, "criterion": crit},
     }
 
 
-def analyze_file(path, body_height_m=None, calibration=None, zero_as_missing=False,
-                 heading_vector="ground", still_range_m=None):
+def analyze_file(path, body_height_m=None, calibration=None, zero_as_missing=True,
+                 heading_vector="ground", still_range_m=STILL_RANGE_M, rest_needs_still=False,
+                 two_marker="spec"):
     """Read + analyze, timing the whole (read -> stances)."""
     t0 = time.perf_counter()
     cap = load_c3d(path, zero_as_missing)
     t_read = time.perf_counter() - t0
-    res = analyze(cap, body_height_m, calibration, heading_vector, still_range_m)
+    res = analyze(cap, body_height_m, calibration, heading_vector, still_range_m, rest_needs_still,
+                  two_marker)
     res["read_s"] = t_read
     res["wall_time_s"] = time.perf_counter() - t0
     return res
@@ -770,7 +883,7 @@ def selftest():
     res2 = analyze(cap)
     got2 = [(s["foot"], s["start_frame"], s["end_frame"]) for s in res2["stances"]]
     check(got2 == got, f"gaps filled / skipped, same stances {got2}")
-    check(res["calibration"]["source"] == "still window" and res["calibration"]["frame"] == 0,
+    check(res["calibration"]["source"] == "still window" and res["calibration"]["frames"][0] == 0,
           "still window at frame 0")
     # A micro-step (4 cm shuffle in 0.15 s) is merged into the previous stance.
     res3 = analyze(synthetic_take(moves={"left": (1.0, 1.15, 0.0, 0.04), "right": (1.7, 2.2, 0.0, 0.3)}))
