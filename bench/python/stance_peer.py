@@ -916,7 +916,7 @@ def selftest():
     return 0 if ok else 1
 
 
-def bench_synthetic(seconds=60.0, rate_hz=480.0, repeat=5):
+def bench_synthetic(seconds=60.0, rate_hz=480.0, repeat=10):
     """Analysis only (no file read) of an in-memory walking take: a 0.2 m step every 0.6 s."""
     k = int((seconds - 3.0) / 1.2)
     moves = {"left": [(1.0 + 1.2 * i, 1.5 + 1.2 * i, 0.0, 0.2) for i in range(k)],
@@ -939,5 +939,7 @@ if __name__ == "__main__":
     if "--selftest" in sys.argv[1:]:
         sys.exit(selftest())
     if "--bench-synthetic" in sys.argv[1:]:
-        sys.exit(bench_synthetic())
+        args = sys.argv[1:]
+        n_rep = int(args[args.index("--repeat") + 1]) if "--repeat" in args else 10
+        sys.exit(bench_synthetic(repeat=n_rep))
     print(__doc__)
