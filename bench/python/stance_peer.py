@@ -4,6 +4,9 @@
 It is a side-by-side correctness peer of the C++ `holostep analyze` (both must give the same stances)
 and the speed baseline. Written from docs/pipeline.md. The C++ code was read only afterwards, to
 explain the differences the comparison showed; R5 was changed then, for the reason given there.
+Brought in line with the revised pipeline.md (tracked range, range-test calibration, origin samples
+missing, end-of-take stance rule) on 2026-12-12, with analysis/stance/*.cpp read where the text
+leaves room (R3, R13, R17).
 Debian's python3-numpy and python3-scipy, run with /usr/bin/python3. C3D files are read with the
 independent numpy reader tests/tools/c3d_numpy.py.
 
@@ -20,17 +23,16 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
       1e-9 tolerance), i.e. n <= 120 frames at 480 Hz. The spline is one not-a-knot CubicSpline per
       marker through ALL its valid samples (x = frame index), evaluated only in the fillable interior
       gaps; leading / trailing gaps within the limit hold the first / last valid sample.
-  R3  Still window: per used foot and pelvis marker, speed[f] = |numpy.gradient(p, axis=0)| * rate
-      (3D, gap-filled markers; a frame where a marker is unusable is not still). The window is the
-      first run of W = R1(still_window_s) frames f..f+W-1 where every such marker has speed
-      < 0.05 m/s. Calibration frame = f; each foot's reference cloud = mean of its markers over the
-      W frames. Fallback (no window): per foot, the first frame where all its markers are valid in
-      the raw data; the cloud is that single frame. The take's calibration frame (pelvis, head) is
-      then the later of the two feet's frames. `--calibration A:B` = frames A..B inclusive.
-      On EPFL this literal test never passes (480 Hz Phasespace jitter gives 0.1-0.3 m/s at rest),
-      so every trial calibrates on frame 0. --still-range M replaces it, for attribution only, by
-      "every coordinate of every marker spans <= M metres in the window" (the C++ side uses 0.01).
-  R4  Back marker: Phasespace M003 (left) / M009 (right); Plug-in Gait xHEE, or xANK when xHEE was
+  R3  Still window (pipeline.md section 3 and the C++ calibration_pose.cpp): W = R1(still_window_s)
+      frames; a start f qualifies when every foot marker usable throughout f..f+W-1 spans at most
+      0.01 m (max - min) in each coordinate, each such pelvis marker at most 0.03 m, each foot has
+      >= 2 and the pelvis (if it has markers) >= 1 marker usable throughout; markers not usable
+      throughout are skipped. f must be <= min(n - W, R1(0.5 s)); the first such f wins
+      (still = true). Fallback: the first frame where every marker of both feet is usable (after
+      gap filling), a one-frame window, still = false. `--calibration A:B` = frames A..B inclusive
+      of the analysed range.
+  R4  Back marker: Phasespace M003 (left) / M009 (right); ISB xCAL, else xLMAL, xMMAL; Plug-in Gait
+      xHEE, or xANK (then xMAL) when xHEE was
       dropped (valid in no frame, as in sub_labels.c3d). Back->front reference vector = back marker
       -> mean of the other markers of the reference cloud. 2 usable markers: heading = direction
       from the back marker to the other one; when the back marker is not one of the two, the one
@@ -47,9 +49,9 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
       ~2 cm below the front ones (a ~6 deg pitch): on EPFL it changes C by ~3 % (median) and moves
       stance boundaries by up to ~40 frames. The C++ side projects first; with the same
       calibration the two then agree to ~1e-7 in C.
-  R6  Heading 0 = circular mean of the two feet's reference back->front yaws (the reference clouds
-      themselves, i.e. the identity fit at calibration). Every heading is wrap(yaw - heading0) then
-      numpy.unwrap over time from frame 0.
+  R6  Heading 0 = circular mean of the fitted lab yaws of both feet over the calibration frames
+      (atan2 of the summed sines, summed cosines). Every heading is wrap(yaw - heading0), then
+      numpy.unwrap over time.
   R7  Pelvis: centre = mean of the usable pelvis markers; left->right vector = mean of the usable
       left markers (M012 / LASI, LPSI) -> mean of the usable right ones (M013 / RASI, RPSI); SACR
       counts in the centre only. front = up x (left->right), flipped for the whole take if at
@@ -65,26 +67,37 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
   R10 Automaton: maximal runs of the candidate (C < 0.0002 = stance, else swing); a run at least as
       long as its confirmation switches the state from its first frame; shorter runs extend the
       previous state; frames before the first confirmed run are "unknown" (neither stance nor
-      swing). A stance = maximal run of stance state; end_frame is inclusive (the last stance
-      frame); start_s = start_frame / rate, end_s = end_frame / rate.
+      swing). End rule: when the last state is not stance and the trailing run of C < threshold
+      reaching the last frame lasts >= R1(swing_confirm_s) frames, that run is a stance. A stance =
+      maximal run of stance state; end_frame is inclusive (the last stance frame). Frames and times
+      are reported from the file's first frame: start_s = (start_frame_in_range + r0) / rate.
   R11 Stance pose = mean over its frames of the low-passed foot centre (lab ground plane a, b, in
       metres: x_m = a, y_m = b) and of the low-passed unwrapped heading (relative to heading 0).
   R12 Micro-step filter, per foot in time order: compare each stance with the last kept one; if the
       distance of their mean positions < 0.07 body heights and |heading difference| < 10 deg, the
       kept one is extended to the new one's end (the swing in between becomes stance) and its mean
       pose is recomputed over the whole extended frame range.
-  R13 A foot's "initial stance" is its first stance (after the filter) if that starts at frame 0.
-      Starting foot = the foot whose initial stance ends first; none when either foot has no
-      initial stance (a take that starts in motion, like the btkdata gait trials) or both end on
-      the same frame. step_count = number of stances - 2 (as written; negative below 2 stances).
-  R14 A frame where a foot has fewer than 2 usable markers after gap filling makes the take fail
-      (PeerError naming the frame ranges); no partial result.
+  R13 starts_at_rest = both feet's first stance (after the filter) starts at frame 0 of the analysed
+      range (no still-window condition, as in the C++; --rest-needs-still adds pipeline.md section
+      10's "a still calibration window"). Starting foot only then: left if its first stance ends no
+      later than the right one's (a tie gives left, as the C++ does), else right.
+      step_count = number of stances - 2 (as written; negative below 2 stances).
+  R14 Tracked range: the first longest run of frames where both feet have >= 2 usable markers after
+      gap filling; the analysis covers only it (warning); shorter than 1 s, or none, is a
+      PeerError naming the frames.
   R15 Up axis from POINT:Y_SCREEN ("+Z"/"-Z" -> z, "+Y" -> y, "+X" -> x); absent -> z.
-  R16 A sample is missing only when the C3D reader says so (negative residual word, or Cortex's
-      9999999). Phasespace writes a lost marker as exactly (0, 0, 0) with residual 0: such samples
-      are kept as valid by default, as the spec and both readers do (21 of the 195 EPFL trials have
-      foot or pelvis markers at the origin in some frames, frame 0 included, which then spoils the
-      calibration cloud). --zero-as-missing turns them into gaps, to measure what that changes.
+  R16 A sample at exactly (0, 0, 0) is missing (pipeline.md section 2; Phasespace writes a lost
+      marker that way with a valid residual), as is one the C3D reader flags. --zero-kept restores
+      the earlier reading (kept as valid), for attribution. Markers are dropped as "valid in no
+      frame" by the reader's own flags, origin samples counted, as the C++ does.
+  R17 Foot reference cloud: the mean over the calibration window when every marker of the foot is
+      usable throughout it; else the cloud at the first frame at or after the window start where
+      all of them are, else at the last such frame before it. Pelvis reference = mean over the
+      window. Body height outside Phasespace: per head marker the mean height over the window,
+      the highest of these; else mean pelvis height over the window / 0.53.
+  Two usable markers (R4) follow the spec: their mean and the heel->toe direction. The C++ instead
+  maps the reference centroid and direction by a yaw-only fit of the two markers (--two-marker fit
+  reproduces it); that is the one difference left on the data (walking2.c3d).
 """
 
 import math
