@@ -25,3 +25,10 @@ endforeach()
 if(TARGET cli_tests)
   add_dependencies(cli_tests holostep)
 endif()
+
+# The independent SciPy peer (bench/python) and holostep analyze must find the same stances.
+add_test(NAME PythonPeer.FindsTheSameStancesAsHolostep
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/python/peer_agreement_check.py
+                 --holostep $<TARGET_FILE:holostep> --data ${HOLOSTEP_SHARED_DATA})
+set_tests_properties(PythonPeer.FindsTheSameStancesAsHolostep PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 300)

@@ -143,8 +143,8 @@ def main(argv=None):
                     metavar="M", help="peer only: run_peer.py --still-range M")
     ap.add_argument("--peer-zero-kept", action="store_true",
                     help="peer only: run_peer.py --zero-kept (not the spec)")
-    ap.add_argument("--peer-two-marker", choices=("spec", "fit"), default="spec",
-                    help="peer only: run_peer.py --two-marker (fit = the C++ reading)")
+    ap.add_argument("--peer-two-marker", choices=("fit", "mean"), default="fit",
+                    help="peer only: run_peer.py --two-marker (fit = pipeline.md section 4, the default; mean = two markers' mean and direction)")
     args = ap.parse_args(argv)
 
     if not (os.path.isfile(args.holostep) and os.access(args.holostep, os.X_OK)):

@@ -4,7 +4,7 @@
 Usage: /usr/bin/python3 bench/python/run_peer.py FILE.c3d... --out DIR
            [--body-height M] [--calibration A:B] [--repeat N] [--zero-kept]
            [--heading-vector ground|mapped-3d] [--still-range M] [--rest-needs-still]
-           [--two-marker spec|fit] [--quiet]
+           [--two-marker fit|mean] [--quiet]
 
 <take> is the file name without its extension. wall_time_s is the whole read -> stances of one
 run (the best of --repeat runs when N > 1; every run is kept in wall_times_s; cpu_time_s is the
@@ -40,7 +40,7 @@ def parse_calibration(text):
 
 def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missing=True,
             heading_vector="ground", still_range_m=stance_peer.STILL_RANGE_M,
-            rest_needs_still=False, two_marker="spec"):
+            rest_needs_still=False, two_marker="fit"):
     out = {"schema": SCHEMA, "source_path": os.path.abspath(path), "take": take_name(path)}
     times = []
     cpu = []
@@ -89,9 +89,9 @@ def main(argv=None):
     ap.add_argument("--rest-needs-still", action="store_true",
                     help="a take starts at rest only with a still calibration window (pipeline.md "
                          "section 10's wording; the C++ does not require it)")
-    ap.add_argument("--two-marker", choices=("spec", "fit"), default="spec",
-                    help="registration with 2 usable markers: their mean and heel->toe direction "
-                         "(spec) or the C++'s yaw-only fit of the reference (attribution)")
+    ap.add_argument("--two-marker", choices=("fit", "mean"), default="fit",
+                    help="registration with 2 usable markers: yaw-only fit of the reference cloud "
+                         "(fit, pipeline.md section 4, default) or their mean and direction (mean)")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)

@@ -95,9 +95,9 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
       all of them are, else at the last such frame before it. Pelvis reference = mean over the
       window. Body height outside Phasespace: per head marker the mean height over the window,
       the highest of these; else mean pelvis height over the window / 0.53.
-  Two usable markers (R4) follow the spec: their mean and the heel->toe direction. The C++ instead
-  maps the reference centroid and direction by a yaw-only fit of the two markers (--two-marker fit
-  reproduces it); that is the one difference left on the data (walking2.c3d).
+  Two usable markers (R4): a yaw-only fit of the reference cloud, as pipeline.md section 4 now
+  states (--two-marker mean keeps the earlier reading, their mean and heel->toe direction, which
+  loses a stance on walking2.c3d where a foot shows only its two forefoot markers).
 """
 
 import math
@@ -398,7 +398,7 @@ def kabsch_batch(ref, cur):
     return rot, ref_mean, cur_mean
 
 
-def register_foot(points, usable, ref, back, axes, heading_vector="ground", two_marker="spec"):
+def register_foot(points, usable, ref, back, axes, heading_vector="ground", two_marker="fit"):
     """One foot. points: F x K x 3 (gap filled), usable: F x K, ref: K x 3 reference cloud.
     heading_vector: "ground" maps the reference back->front vector projected on the ground,
     "mapped-3d" maps the 3D vector (R5). two_marker: "spec" (R4) or "fit" (attribution only).
@@ -605,7 +605,7 @@ def longest_run(ok):
 
 
 def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
-            still_range_m=STILL_RANGE_M, rest_needs_still=False, two_marker="spec"):
+            still_range_m=STILL_RANGE_M, rest_needs_still=False, two_marker="fit"):
     """Capture -> result dict (stances, starting_foot, step_count, body height, ...). Frame numbers
     and times in the result count from the file's first frame; internally from the tracked range's.
     rest_needs_still (not the default): a take starts at rest only with a still calibration window,
@@ -798,7 +798,7 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
 
 def analyze_file(path, body_height_m=None, calibration=None, zero_as_missing=True,
                  heading_vector="ground", still_range_m=STILL_RANGE_M, rest_needs_still=False,
-                 two_marker="spec"):
+                 two_marker="fit"):
     """Read + analyze, timing the whole (read -> stances)."""
     t0 = time.perf_counter()
     cap = load_c3d(path, zero_as_missing)
