@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/io/readers.h"
+#include "tests/io/text_lines.h"
 #include "tests/support/shared_data.h"
 
 namespace holostep::io {
@@ -23,30 +24,15 @@ const std::vector<std::string> kGood = {
     "0.0017\t1.6\t710\t-3.1",                                   // 9
     "0.0033\t1.7\t720\t-3.2"};                                  // 10
 
-struct BadCase {
-  const char* name;
-  std::vector<std::string> lines;
-  const char* where;
-  const char* reason;
-};
+using BadCase = test::BadTextCase;
 
 std::vector<std::string> with(std::size_t line, const std::string& text) {
-  auto lines = kGood;
-  lines[line - 1] = text;
-  return lines;
+  return test::with_line(kGood, line, text);
 }
 
-std::vector<std::string> without(std::size_t line) {
-  auto lines = kGood;
-  lines.erase(lines.begin() + static_cast<long>(line) - 1);
-  return lines;
-}
+std::vector<std::string> without(std::size_t line) { return test::without_line(kGood, line); }
 
-std::string join(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const auto& l : lines) out += l + "\n";
-  return out;
-}
+std::string join(const std::vector<std::string>& lines) { return test::join_lines(lines); }
 
 TEST(MotBadInput, TheGoodBaseFileReads) {
   const std::string path = test::temp_dir("mot_bad") + "/good.mot";

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/io/readers.h"
+#include "tests/io/text_lines.h"
 #include "tests/support/shared_data.h"
 
 namespace holostep::io {
@@ -24,30 +25,15 @@ const std::vector<std::string> kGood = {
     "2\t0.01\t1.5\t2.5\t3.5\t4.5\t5.5\t6.5\t",
     "3\t0.02\t1\t2\t3\t\t\t\t"};
 
-struct BadCase {
-  const char* name;
-  std::vector<std::string> lines;
-  const char* where;   // exact ReadError::where
-  const char* reason;  // must appear in ReadError::reason
-};
+using BadCase = test::BadTextCase;
 
 std::vector<std::string> with(std::size_t line, const std::string& text) {
-  auto lines = kGood;
-  lines[line - 1] = text;
-  return lines;
+  return test::with_line(kGood, line, text);
 }
 
-std::vector<std::string> without(std::size_t line) {
-  auto lines = kGood;
-  lines.erase(lines.begin() + static_cast<long>(line) - 1);
-  return lines;
-}
+std::vector<std::string> without(std::size_t line) { return test::without_line(kGood, line); }
 
-std::string join(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const auto& l : lines) out += l + "\n";
-  return out;
-}
+std::string join(const std::vector<std::string>& lines) { return test::join_lines(lines); }
 
 TEST(TrcBadInput, TheGoodBaseFileReads) {
   const std::string path = test::temp_dir("trc_bad") + "/good.trc";
