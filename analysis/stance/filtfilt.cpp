@@ -108,11 +108,41 @@ bool solve_like_dgesv(std::vector<double>& m, std::vector<double>& rhs, std::siz
 // One Direct-Form-II-transposed pass over data[0..count) in place, forwards or (reverse) from
 // the last sample to the first, starting from state z. Same operation order as scipy's
 // DOUBLE_filt.
+// Third-order sections (4 taps: the default Butterworth) keep the state in registers. Same
+// operations in the same order as the general loop below, so results stay bit-identical to it.
+template <bool kReverse>
+void df2t_order3(const double* b, const double* a, std::span<double> data, std::vector<double>& z) {
+  const double b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+  const double a1 = a[1], a2 = a[2], a3 = a[3];
+  double z0 = z[0], z1 = z[1], z2 = z[2];
+  const std::size_t count = data.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    double& sample = data[kReverse ? count - 1 - i : i];
+    const double x = sample;
+    const double y = z0 + b0 * x;
+    z0 = z1 + x * b1 - y * a1;
+    z1 = z2 + x * b2 - y * a2;
+    z2 = x * b3 - y * a3;
+    sample = y;
+  }
+  z[0] = z0;
+  z[1] = z1;
+  z[2] = z2;
+}
+
 void df2t_in_place(const Normalized& f, std::span<double> data, bool reverse,
                    std::vector<double>& z) {
   const std::size_t taps = f.b.size();
   const double* b = f.b.data();
   const double* a = f.a.data();
+  if (taps == 4) {
+    if (reverse) {
+      df2t_order3<true>(b, a, data, z);
+    } else {
+      df2t_order3<false>(b, a, data, z);
+    }
+    return;
+  }
   const std::size_t count = data.size();
   for (std::size_t i = 0; i < count; ++i) {
     double& sample = data[reverse ? count - 1 - i : i];
