@@ -44,8 +44,8 @@ Result<bool> write_atomically(const std::string& path,
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) {
-      return ReadError{path, "", std::string("cannot create temporary file: ") +
-                                     std::strerror(errno)};
+      return ReadError{path, "",
+                       std::string("cannot create temporary file: ") + std::strerror(errno)};
     }
     const bool filled = fill(out);
     out.flush();

@@ -12,7 +12,9 @@ namespace holostep::io {
 
 enum class UpAxis { kX, kY, kZ };
 
-inline const char* to_string(UpAxis a) { return a == UpAxis::kX ? "x" : a == UpAxis::kY ? "y" : "z"; }
+inline const char* to_string(UpAxis a) {
+  return a == UpAxis::kX ? "x" : a == UpAxis::kY ? "y" : "z";
+}
 
 // One named 3D trajectory. Samples are frame-major: xyz[3*f + k]. A missing sample is NaN in all
 // three coordinates. float keeps a 1 GB capture under ~1.5 GB in memory; metres at float precision
@@ -46,8 +48,8 @@ struct AnalogChannel {
 // A force platform as described by FORCE_PLATFORM; channels index Capture::analogs (0-based).
 struct ForcePlate {
   int type = 0;
-  std::vector<int> channels;  // 0-based indices into Capture::analogs, in the plate type's order
-  int vertical_channel = -1;  // 0-based index of Fz (type 1-4: third channel), -1 if unknown
+  std::vector<int> channels;   // 0-based indices into Capture::analogs, in the plate type's order
+  int vertical_channel = -1;   // 0-based index of Fz (type 1-4: third channel), -1 if unknown
   std::vector<float> corners;  // 4 corners * 3, metres, lab frame (empty when absent)
   std::vector<float> origin;   // 3 values as stored (plate frame), empty when absent
 };
@@ -55,24 +57,24 @@ struct ForcePlate {
 // Skeleton captures (BVH): world transforms per frame after forward kinematics.
 struct Skeleton {
   std::vector<std::string> joint_names;
-  std::vector<int> parents;               // -1 for the root
-  std::vector<float> world_position;      // frames * joints * 3, metres
-  std::vector<float> world_rotation;      // frames * joints * 4, quaternion x, y, z, w
-  std::vector<float> offsets;             // joints * 3, rest offsets from parent, metres
-  std::vector<std::string> end_sites;     // names of end-site pseudo joints (also in joint_names)
+  std::vector<int> parents;            // -1 for the root
+  std::vector<float> world_position;   // frames * joints * 3, metres
+  std::vector<float> world_rotation;   // frames * joints * 4, quaternion x, y, z, w
+  std::vector<float> offsets;          // joints * 3, rest offsets from parent, metres
+  std::vector<std::string> end_sites;  // names of end-site pseudo joints (also in joint_names)
   std::size_t joints() const { return joint_names.size(); }
 };
 
 struct Capture {
   std::string source_path;
-  std::string format;     // "c3d", "trc", "mot", "sto", "bvh", "synthetic"
-  std::string processor;  // C3D: "intel", "dec", "mips"; empty otherwise
+  std::string format;         // "c3d", "trc", "mot", "sto", "bvh", "synthetic"
+  std::string processor;      // C3D: "intel", "dec", "mips"; empty otherwise
   std::string point_storage;  // C3D: "float" or "integer"
   double rate_hz = 0.0;
   std::size_t frames = 0;
-  long first_frame = 1;       // frame number of sample 0 as stored in the file
-  UpAxis up = UpAxis::kZ;     // declared (C3D: POINT:Y_SCREEN/ Z guess; TRC/BVH: Y)
-  std::string source_units;   // units as found in the file ("mm", "cm", "m", ...)
+  long first_frame = 1;      // frame number of sample 0 as stored in the file
+  UpAxis up = UpAxis::kZ;    // declared (C3D: POINT:Y_SCREEN/ Z guess; TRC/BVH: Y)
+  std::string source_units;  // units as found in the file ("mm", "cm", "m", ...)
 
   std::vector<Trajectory> markers;   // metres, right-handed lab frame
   std::vector<Trajectory> computed;  // non-marker points (angles, forces...), not unit-scaled

@@ -15,8 +15,10 @@ Result<Capture> read_capture(const std::string& path, const ReadOptions& options
   if (ext == ".trc") return read_trc(path);
   if (ext == ".mot" || ext == ".sto") return read_mot(path);
   if (ext == ".bvh") return read_bvh(path, options.bvh);
-  return ReadError{path, "", "unknown capture format '" + ext + "' (expected .c3d, .trc, .mot, "
-                                                                ".sto or .bvh)"};
+  return ReadError{path, "",
+                   "unknown capture format '" + ext +
+                       "' (expected .c3d, .trc, .mot, "
+                       ".sto or .bvh)"};
 }
 
 }  // namespace holostep::io

@@ -24,7 +24,8 @@ Result<bool> write_c3d(const Capture& capture, const std::string& path,
                        const C3dWriteOptions& options = {});
 // OpenSim TRC v4 (mm), tab separated.
 Result<bool> write_trc(const Capture& capture, const std::string& path);
-// CSV: frame,time_s, then LABEL_x,LABEL_y,LABEL_z per marker in file order, metres, empty = missing.
+// CSV: frame,time_s, then LABEL_x,LABEL_y,LABEL_z per marker in file order, metres, empty =
+// missing.
 Result<bool> write_csv(const Capture& capture, const std::string& path);
 
 }  // namespace holostep::io

@@ -252,8 +252,8 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   detect_contacts(body, settings.contact, take.stances, take.events);
 
   const std::size_t last_frame = body.frames - 1;
-  take.starts_at_rest = !left.empty() && !right.empty() &&
-                        left.front().start_frame == 0 && right.front().start_frame == 0;
+  take.starts_at_rest = !left.empty() && !right.empty() && left.front().start_frame == 0 &&
+                        right.front().start_frame == 0;
   take.ends_at_rest = !left.empty() && !right.empty() && left.back().end_frame == last_frame &&
                       right.back().end_frame == last_frame;
   take.step_count = static_cast<int>(take.stances.size()) - 2;

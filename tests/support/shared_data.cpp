@@ -28,9 +28,9 @@ std::string temp_dir(const std::string& tag) {
   for (char& c : name) {
     if (c == '/') c = '_';
   }
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("holostep_" + name + "_" + std::to_string(::getpid()) + "_" +
-                                     std::to_string(counter++));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("holostep_" + name + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

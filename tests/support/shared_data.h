@@ -18,13 +18,13 @@ std::string source_path(const std::string& relative);  // file in the project tr
 }  // namespace holostep::test
 
 // Declares `var` as the path of shared data file `rel`, or skips / fails the test.
-#define HOLOSTEP_SHARED_FILE(var, rel)                                                      \
-  const std::string var = ::holostep::test::shared_path(rel);                               \
-  if (var.empty()) {                                                                        \
-    if (::holostep::test::shared_data_required()) {                                         \
+#define HOLOSTEP_SHARED_FILE(var, rel)                                                       \
+  const std::string var = ::holostep::test::shared_path(rel);                                \
+  if (var.empty()) {                                                                         \
+    if (::holostep::test::shared_data_required()) {                                          \
       FAIL() << "missing shared data file " << (rel) << " (HOLOSTEP_REQUIRE_SHARED_DATA=1)"; \
-    } else {                                                                                \
-      GTEST_SKIP() << "shared data not present: " << (rel)                                  \
-                   << " (place ../shared/data beside the project to run this test)";        \
-    }                                                                                       \
+    } else {                                                                                 \
+      GTEST_SKIP() << "shared data not present: " << (rel)                                   \
+                   << " (place ../shared/data beside the project to run this test)";         \
+    }                                                                                        \
   }
