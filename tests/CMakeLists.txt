@@ -32,3 +32,6 @@ add_test(NAME PythonPeer.FindsTheSameStancesAsHolostep
                  --holostep $<TARGET_FILE:holostep> --data ${HOLOSTEP_SHARED_DATA})
 set_tests_properties(PythonPeer.FindsTheSameStancesAsHolostep PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 300)
+
+# Every C++ source follows .clang-format.
+add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
