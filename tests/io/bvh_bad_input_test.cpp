@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/io/readers.h"
+#include "tests/io/text_lines.h"
 #include "tests/support/shared_data.h"
 
 namespace holostep::io {
@@ -118,13 +119,7 @@ TEST(BvhBadInput, EachMalformationHasItsOwnMessage) {
     SCOPED_TRACE(c.name);
     const std::string path = dir + "/" + c.name + ".bvh";
     std::ofstream(path, std::ios::binary) << c.content;
-    const auto r = read_bvh(path);
-    ASSERT_FALSE(r.ok());
-    const ReadError& e = r.error();
-    EXPECT_EQ(e.file, path);
-    EXPECT_EQ(e.where, c.where) << e.message();
-    EXPECT_NE(e.reason.find(c.reason), std::string::npos) << e.message();
-    EXPECT_EQ(e.message().rfind(path + ": line ", 0), 0u) << e.message();
+    test::expect_line_error(read_bvh(path), path, c.where, c.reason);
   }
 }
 

@@ -69,13 +69,7 @@ TEST(MotBadInput, EachMalformationHasItsOwnMessage) {
     SCOPED_TRACE(c.name);
     const std::string path = dir + "/" + c.name + ".mot";
     std::ofstream(path, std::ios::binary) << join(c.lines);
-    const auto r = read_mot(path);
-    ASSERT_FALSE(r.ok());
-    const ReadError& e = r.error();
-    EXPECT_EQ(e.file, path);
-    EXPECT_EQ(e.where, c.where) << e.message();
-    EXPECT_NE(e.reason.find(c.reason), std::string::npos) << e.message();
-    EXPECT_EQ(e.message().rfind(path + ": line ", 0), 0u) << e.message();
+    test::expect_line_error(read_mot(path), path, c.where, c.reason);
   }
 }
 

@@ -2,9 +2,14 @@
 // from one good file and break one line at a time.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cstddef>
 #include <string>
 #include <vector>
+
+#include "analysis/io/capture.h"
+#include "analysis/io/read_error.h"
 
 namespace holostep::test {
 
@@ -36,6 +41,18 @@ inline std::string join_lines(const std::vector<std::string>& lines) {
     out += '\n';
   }
   return out;
+}
+
+// A text reader's failure on `path`: names the file, the exact place, and the reason, and the
+// message starts "<path>: line ".
+inline void expect_line_error(const io::Result<io::Capture>& r, const std::string& path,
+                              const char* where, const char* reason) {
+  ASSERT_FALSE(r.ok());
+  const io::ReadError& e = r.error();
+  EXPECT_EQ(e.file, path);
+  EXPECT_EQ(e.where, where) << e.message();
+  EXPECT_NE(e.reason.find(reason), std::string::npos) << e.message();
+  EXPECT_EQ(e.message().rfind(path + ": line ", 0), 0u) << e.message();
 }
 
 }  // namespace holostep::test

@@ -89,14 +89,7 @@ TEST(TrcBadInput, EachMalformationHasItsOwnMessage) {
     SCOPED_TRACE(c.name);
     const std::string path = dir + "/" + c.name + ".trc";
     std::ofstream(path, std::ios::binary) << join(c.lines);
-    const auto r = read_trc(path);
-    ASSERT_FALSE(r.ok());
-    const ReadError& e = r.error();
-    EXPECT_EQ(e.file, path);
-    EXPECT_EQ(e.where, c.where) << e.message();
-    EXPECT_NE(e.reason.find(c.reason), std::string::npos) << e.message();
-    const std::string message = e.message();
-    EXPECT_EQ(message.rfind(path + ": line ", 0), 0u) << message;
+    test::expect_line_error(read_trc(path), path, c.where, c.reason);
   }
 }
 
