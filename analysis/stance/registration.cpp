@@ -1,12 +1,12 @@
 #include "analysis/stance/registration.h"
 
 #include <Eigen/Dense>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "analysis/stance/angles.h"
+#include "analysis/stance/rigid_fit.h"
 
 namespace holostep::stance {
 namespace {
@@ -132,13 +132,14 @@ bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& 
   if (n >= 3) {
     // Kabsch: the rotation that best maps the centred reference points onto the current ones.
     Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    double spread2 = 0.0;  // sum of both clouds' squared norms: 2x an upper bound of the fit score
     for (std::size_t k = 0; k < n; ++k) {
-      h += (ref.points[idx[k]] - pm) * (marker_point(seg.markers[idx[k]], f) - qm).transpose();
+      const Eigen::Vector3d p = ref.points[idx[k]] - pm;
+      const Eigen::Vector3d q = marker_point(seg.markers[idx[k]], f) - qm;
+      h += p * q.transpose();
+      spread2 += p.squaredNorm() + q.squaredNorm();
     }
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-    d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
-    rot = svd.matrixV() * d * svd.matrixU().transpose();
+    rot = best_rotation(h, 0.5 * spread2);
   } else {
     // Two markers fix only the rotation about the vertical: match their ground projections.
     const Eigen::Vector3d p = horizontal(ref.points[idx[1]] - ref.points[idx[0]], ax);
