@@ -131,14 +131,22 @@ bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& 
   Eigen::Matrix3d rot;
   if (n >= 3) {
     // Kabsch: the rotation that best maps the centred reference points onto the current ones.
-    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    // Plain scalars: an Eigen outer-product sum here spilled to the stack in overlapping pieces
+    // and stalled on store forwarding (a quarter of this function's time).
+    double hs[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     double spread2 = 0.0;  // sum of both clouds' squared norms: 2x an upper bound of the fit score
     for (std::size_t k = 0; k < n; ++k) {
-      const Eigen::Vector3d p = ref.points[idx[k]] - pm;
-      const Eigen::Vector3d q = marker_point(seg.markers[idx[k]], f) - qm;
-      h += p * q.transpose();
-      spread2 += p.squaredNorm() + q.squaredNorm();
+      const Eigen::Vector3d& r = ref.points[idx[k]];
+      const double* c = &seg.markers[idx[k]].xyz[3 * f];
+      const double p[3] = {r[0] - pm[0], r[1] - pm[1], r[2] - pm[2]};
+      const double q[3] = {c[0] - qm[0], c[1] - qm[1], c[2] - qm[2]};
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) hs[i][j] += p[i] * q[j];
+      }
+      spread2 += p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
     }
+    Eigen::Matrix3d h;
+    h << hs[0][0], hs[0][1], hs[0][2], hs[1][0], hs[1][1], hs[1][2], hs[2][0], hs[2][1], hs[2][2];
     rot = best_rotation(h, 0.5 * spread2);
   } else {
     // Two markers fix only the rotation about the vertical: match their ground projections.
@@ -241,15 +249,15 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
     double& h = out.pelvis.heading[f];
     const bool seen =
         !body.pelvis.markers.empty() && fit_frame(body.pelvis, pelvis, ax, f, a, b, h);
-    const double mean_heading =
-        std::atan2(std::sin(out.left.heading[f]) + std::sin(out.right.heading[f]),
-                   std::cos(out.left.heading[f]) + std::cos(out.right.heading[f]));
     if (!seen) {
       a = 0.5 * (out.left.a[f] + out.right.a[f]);
       b = 0.5 * (out.left.b[f] + out.right.b[f]);
       ++substituted;
     }
-    if (!seen || std::isnan(h)) h = mean_heading;
+    if (!seen || std::isnan(h)) {
+      h = std::atan2(std::sin(out.left.heading[f]) + std::sin(out.right.heading[f]),
+                     std::cos(out.left.heading[f]) + std::cos(out.right.heading[f]));
+    }
   }
   if (substituted > 0) {
     warnings.push_back("pelvis unseen in " + std::to_string(substituted) +

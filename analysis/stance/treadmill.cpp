@@ -39,8 +39,9 @@ TreadmillCheck check_treadmill(const BodyMarkers& body, const RegisteredBody& re
         std::remove_if(sorted.begin(), sorted.end(), [](double v) { return std::isnan(v); }),
         sorted.end());
     if (sorted.size() < 3) continue;
-    std::sort(sorted.begin(), sorted.end());
-    const double lowest = sorted[sorted.size() / 50];
+    const auto k = static_cast<std::ptrdiff_t>(sorted.size() / 50);
+    std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
+    const double lowest = sorted[static_cast<std::size_t>(k)];
     for (std::size_t f = 1; f + 1 < body.frames; ++f) {
       if (!(h[f] < lowest + kLowBand_m)) continue;
       const double va = (t.a[f + 1] - t.a[f - 1]) * 0.5 * rate_hz;
