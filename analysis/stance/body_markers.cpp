@@ -22,15 +22,15 @@ bool fill_track(const io::Capture& capture, int index, std::size_t max_gap, Mark
   const io::Trajectory& t = capture.markers[static_cast<std::size_t>(index)];
   const std::size_t n = capture.frames;
   out.label = t.label;
-  out.xyz.assign(3 * n, 0.0);
-  std::vector<double> coord(n);
+  // Straight float -> double copy; only a track with missing samples goes through the fill.
+  out.xyz.assign(t.xyz.begin(), t.xyz.begin() + static_cast<std::ptrdiff_t>(3 * n));
   // Some systems (the seed's Phasespace captures) write an occluded marker as exactly (0, 0, 0)
   // with a valid residual; a real marker never sits exactly on the lab origin, so it is missing.
-  std::vector<char> at_origin(n, 0);
   std::size_t origin_frames = 0;
   for (std::size_t f = 0; f < n; ++f) {
-    if (t.x(f) == 0.0f && t.y(f) == 0.0f && t.z(f) == 0.0f) {
-      at_origin[f] = 1;
+    double* p = &out.xyz[3 * f];
+    if (p[0] == 0.0 && p[1] == 0.0 && p[2] == 0.0) {
+      p[0] = p[1] = p[2] = std::nan("");
       ++origin_frames;
     }
   }
@@ -40,32 +40,31 @@ bool fill_track(const io::Capture& capture, int index, std::size_t max_gap, Mark
   }
   bool any_missing = origin_frames > 0;
   for (std::size_t f = 0; f < n && !any_missing; ++f) any_missing = !t.valid(f);
+  if (!any_missing) return true;
+  std::vector<double> coord(n);
   for (int k = 0; k < 3; ++k) {
-    for (std::size_t f = 0; f < n; ++f) {
-      coord[f] = at_origin[f] ? std::nan("") : t.xyz[3 * f + static_cast<std::size_t>(k)];
+    // Missing and origin samples are NaN in out.xyz already.
+    for (std::size_t f = 0; f < n; ++f) coord[f] = out.xyz[3 * f + static_cast<std::size_t>(k)];
+    auto filled = gap_fill(coord, max_gap);
+    if (!filled.ok()) {
+      error = "marker " + t.label + ": " + filled.error().reason;
+      return false;
     }
-    if (any_missing) {
-      auto filled = gap_fill(coord, max_gap);
-      if (!filled.ok()) {
-        error = "marker " + t.label + ": " + filled.error().reason;
-        return false;
+    const std::vector<double>& values = filled.value().values;
+    if (k == 0) {
+      for (const FilledGap& g : filled.value().filled) {
+        warnings.push_back(describe(t.label, g, capture.rate_hz));
       }
-      coord = std::move(filled.value().values);
-      if (k == 0) {
-        for (const FilledGap& g : filled.value().filled) {
-          warnings.push_back(describe(t.label, g, capture.rate_hz));
-        }
-        for (const SampleRun& r : filled.value().unfilled) {
-          char buf[160];
-          std::snprintf(buf, sizeof buf,
-                        "%s: gap of frames %zu-%zu is longer than the fill limit; "
-                        "marker unusable there",
-                        t.label.c_str(), r.start, r.start + r.length - 1);
-          warnings.push_back(buf);
-        }
+      for (const SampleRun& r : filled.value().unfilled) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf,
+                      "%s: gap of frames %zu-%zu is longer than the fill limit; "
+                      "marker unusable there",
+                      t.label.c_str(), r.start, r.start + r.length - 1);
+        warnings.push_back(buf);
       }
     }
-    for (std::size_t f = 0; f < n; ++f) out.xyz[3 * f + static_cast<std::size_t>(k)] = coord[f];
+    for (std::size_t f = 0; f < n; ++f) out.xyz[3 * f + static_cast<std::size_t>(k)] = values[f];
   }
   return true;
 }
