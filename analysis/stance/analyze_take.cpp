@@ -30,16 +30,13 @@ io::ReadError fail(const io::Capture& c, const std::string& reason) {
   return io::ReadError{c.source_path, "", reason};
 }
 
-bool filter_track(const TransferFunction& tf, PoseTrack& t, std::string& error) {
-  for (std::vector<double>* s : {&t.a, &t.b, &t.heading}) {
-    auto y = filtfilt(tf, *s);
-    if (!y.ok()) {
-      error = y.error().reason;
-      return false;
-    }
-    *s = std::move(y.value());
-  }
-  return true;
+// The nine pose signals of both feet and the pelvis, filtered together (interleaved).
+bool filter_tracks(const TransferFunction& tf, RegisteredBody& reg, std::string& error) {
+  const std::span<double> signals[] = {reg.left.a,   reg.left.b,   reg.left.heading,
+                                       reg.right.a,  reg.right.b,  reg.right.heading,
+                                       reg.pelvis.a, reg.pelvis.b, reg.pelvis.heading};
+  error = filtfilt_in_place(tf, signals);
+  return error.empty();
 }
 
 // Mean lab pose of a foot over frames [s, e]: position mean, heading mean of the unwrapped track.
@@ -207,9 +204,7 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
 
   const auto tf = butterworth(settings.stance.filter_order, settings.stance.cutoff_hz, rate);
   if (!tf.ok()) return fail(c, tf.error().reason);
-  for (PoseTrack* t : {&reg.left, &reg.right, &reg.pelvis}) {
-    if (!filter_track(tf.value(), *t, error)) return fail(c, error);
-  }
+  if (!filter_tracks(tf.value(), reg, error)) return fail(c, error);
 
   const FootTrack left_track{reg.left.a, reg.left.b, reg.left.heading};
   const FootTrack right_track{reg.right.a, reg.right.b, reg.right.heading};

@@ -265,4 +265,100 @@ io::Result<std::vector<double>> filtfilt(const TransferFunction& tf, std::span<c
   return filtfilt(tf.b, tf.a, x);
 }
 
+namespace {
+
+// The order-3 recursion of df2t_order3 on kLanes interleaved signals (sample i of lane l at
+// data[i * kLanes + l]); per lane the same operations in the same order.
+template <int kLanes, bool kReverse>
+void df2t_order3_lanes(const double* b, const double* a, double* data, std::size_t count,
+                       double (&z)[3][4]) {
+  const double b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+  const double a1 = a[1], a2 = a[2], a3 = a[3];
+  double z0[kLanes], z1[kLanes], z2[kLanes];
+  for (int l = 0; l < kLanes; ++l) {
+    z0[l] = z[0][l];
+    z1[l] = z[1][l];
+    z2[l] = z[2][l];
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    double* sample = data + (kReverse ? count - 1 - i : i) * kLanes;
+    for (int l = 0; l < kLanes; ++l) {
+      const double x = sample[l];
+      const double y = z0[l] + b0 * x;
+      z0[l] = z1[l] + x * b1 - y * a1;
+      z1[l] = z2[l] + x * b2 - y * a2;
+      z2[l] = x * b3 - y * a3;
+      sample[l] = y;
+    }
+  }
+}
+
+template <int kLanes>
+void filtfilt_lanes(const Normalized& f, const std::vector<double>& zi, std::size_t edge,
+                    std::span<const std::span<double>> group, std::vector<double>& ext) {
+  const std::size_t n = group[0].size();
+  const std::size_t m = n + 2 * edge;
+  ext.resize(m * kLanes);
+  for (int l = 0; l < kLanes; ++l) {
+    const std::span<double> x = group[static_cast<std::size_t>(l)];
+    for (std::size_t i = 0; i < edge; ++i) ext[i * kLanes + l] = 2.0 * x[0] - x[edge - i];
+    for (std::size_t i = 0; i < n; ++i) ext[(edge + i) * kLanes + l] = x[i];
+    for (std::size_t i = 0; i < edge; ++i) {
+      ext[(edge + n + i) * kLanes + l] = 2.0 * x[n - 1] - x[n - 2 - i];
+    }
+  }
+  double z[3][4];
+  for (int k = 0; k < 3; ++k) {
+    for (int l = 0; l < kLanes; ++l) z[k][l] = zi[static_cast<std::size_t>(k)] * ext[l];
+  }
+  df2t_order3_lanes<kLanes, false>(f.b.data(), f.a.data(), ext.data(), m, z);
+  for (int k = 0; k < 3; ++k) {
+    for (int l = 0; l < kLanes; ++l) {
+      z[k][l] = zi[static_cast<std::size_t>(k)] * ext[(m - 1) * kLanes + l];
+    }
+  }
+  df2t_order3_lanes<kLanes, true>(f.b.data(), f.a.data(), ext.data(), m, z);
+  for (int l = 0; l < kLanes; ++l) {
+    const std::span<double> x = group[static_cast<std::size_t>(l)];
+    for (std::size_t i = 0; i < n; ++i) x[i] = ext[(edge + i) * kLanes + l];
+  }
+}
+
+}  // namespace
+
+std::string filtfilt_in_place(const TransferFunction& tf,
+                              std::span<const std::span<double>> signals) {
+  std::size_t i = 0;
+  const std::size_t edge = filtfilt_padlen(tf.b, tf.a);
+  auto norm = normalize(tf.b, tf.a);
+  auto zi = lfilter_zi(tf.b, tf.a);
+  const bool lanes_apply = norm.ok() && zi.ok() && norm->b.size() == 4;
+  std::vector<double> ext;
+  while (i < signals.size()) {
+    // A run of up to four signals of the same length, long enough for the padding.
+    std::size_t group = 1;
+    while (lanes_apply && group < 4 && i + group < signals.size() &&
+           signals[i + group].size() == signals[i].size()) {
+      ++group;
+    }
+    if (!lanes_apply || signals[i].size() <= edge || group == 1) {
+      auto y = filtfilt(tf, signals[i]);
+      if (!y.ok()) return y.error().reason;
+      std::copy(y->begin(), y->end(), signals[i].begin());
+      ++i;
+      continue;
+    }
+    const auto part = signals.subspan(i, group);
+    if (group == 4) {
+      filtfilt_lanes<4>(*norm, *zi, edge, part, ext);
+    } else if (group == 3) {
+      filtfilt_lanes<3>(*norm, *zi, edge, part, ext);
+    } else {
+      filtfilt_lanes<2>(*norm, *zi, edge, part, ext);
+    }
+    i += group;
+  }
+  return {};
+}
+
 }  // namespace holostep::stance

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "analysis/io/read_error.h"
@@ -31,5 +32,12 @@ std::size_t filtfilt_padlen(std::span<const double> b, std::span<const double> a
 io::Result<std::vector<double>> filtfilt(std::span<const double> b, std::span<const double> a,
                                          std::span<const double> x);
 io::Result<std::vector<double>> filtfilt(const TransferFunction& tf, std::span<const double> x);
+
+// filtfilt(tf, x) of several signals of one length, each replaced in place by its result, bit for
+// bit the same as one at a time. Up to four third-order filters run interleaved: each sample of
+// the recursion waits on the one before, so a single signal leaves the FPU mostly idle.
+// Returns an empty string, or the reason (as filtfilt's error) when the signals cannot be filtered.
+std::string filtfilt_in_place(const TransferFunction& tf,
+                              std::span<const std::span<double>> signals);
 
 }  // namespace holostep::stance

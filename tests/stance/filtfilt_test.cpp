@@ -140,5 +140,36 @@ TEST(Filtfilt, RejectsBadCoefficients) {
           .ok());
 }
 
+TEST(FiltfiltInPlace, InterleavedSignalsAreBitIdenticalToOneAtATime) {
+  // Nine signals: runs of equal length (grouped in fours, threes, twos) and odd lengths between.
+  const std::size_t lengths[] = {1966, 1966, 1966, 1966, 1966, 500, 500, 500, 37, 1966, 12};
+  for (double fs : {60.0, 120.0, 480.0}) {
+    auto tf = butterworth(3, 5.0, fs);
+    ASSERT_TRUE(tf.ok());
+    std::vector<std::vector<double>> data;
+    for (std::size_t s = 0; s < std::size(lengths); ++s) {
+      std::vector<double> x(lengths[s]);
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        x[i] = std::sin(0.013 * static_cast<double>(i * (s + 1))) + 0.1 * static_cast<double>(s);
+      }
+      data.push_back(x);
+    }
+    std::vector<std::vector<double>> expected;
+    for (std::size_t s = 0; s + 1 < data.size(); ++s) {
+      auto y = filtfilt(*tf, data[s]);
+      ASSERT_TRUE(y.ok());
+      expected.push_back(*y);
+    }
+    std::vector<std::span<double>> spans(data.begin(), data.end() - 1);
+    EXPECT_EQ(filtfilt_in_place(*tf, spans), "");
+    for (std::size_t s = 0; s < expected.size(); ++s) {
+      EXPECT_EQ(data[s], expected[s]) << "signal " << s << " at " << fs << " Hz";
+    }
+    // The last one (12 samples) is shorter than the padding: filtfilt's own error.
+    std::vector<std::span<double>> short_one = {data.back()};
+    EXPECT_NE(filtfilt_in_place(*tf, short_one).find("too short"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace holostep::stance
