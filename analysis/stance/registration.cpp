@@ -149,15 +149,24 @@ bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& 
     h << hs[0][0], hs[0][1], hs[0][2], hs[1][0], hs[1][1], hs[1][2], hs[2][0], hs[2][1], hs[2][2];
     rot = best_rotation(h, 0.5 * spread2);
   } else {
-    // Two markers fix only the rotation about the vertical: match their ground projections.
+    // Two markers fix only the rotation about the vertical: match their ground projections. The
+    // angle's cosine and sine come straight from the two vectors (no atan2, sin, cos).
     const Eigen::Vector3d p = horizontal(ref.points[idx[1]] - ref.points[idx[0]], ax);
     const Eigen::Vector3d q =
         horizontal(marker_point(seg.markers[idx[1]], f) - marker_point(seg.markers[idx[0]], f), ax);
-    const double delta = yaw_of(q, ax) - yaw_of(p, ax);
-    Eigen::Vector3d up = Eigen::Vector3d::Zero();
-    up[ax.up] = 1.0;
-    // Rotation about `up` by delta, counter-clockwise in the (a, b) plane.
-    rot = Eigen::AngleAxisd(delta, up).toRotationMatrix();
+    const double dot = p[ax.a] * q[ax.a] + p[ax.b] * q[ax.b];
+    const double cross = p[ax.a] * q[ax.b] - p[ax.b] * q[ax.a];
+    const double norm = std::hypot(dot, cross);
+    if (!(norm > 0.0)) return false;  // a marker pair stacked vertically gives no direction
+    const double cd = dot / norm;
+    const double sd = cross / norm;
+    // Rotation about `up`, counter-clockwise in the (a, b) plane.
+    rot = Eigen::Matrix3d::Zero();
+    rot(ax.a, ax.a) = cd;
+    rot(ax.a, ax.b) = -sd;
+    rot(ax.b, ax.a) = sd;
+    rot(ax.b, ax.b) = cd;
+    rot(ax.up, ax.up) = 1.0;
   }
   const Eigen::Vector3d centre = rot * (ref.centroid - pm) + qm;
   a = centre[ax.a];

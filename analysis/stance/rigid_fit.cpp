@@ -46,6 +46,23 @@ double adjugate4(const double a[4][4], double adj[4][4]) {
   return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
 }
 
+// det(a) alone, from the same twelve minors.
+double det4(const double a[4][4]) {
+  const double s0 = a[0][0] * a[1][1] - a[1][0] * a[0][1];
+  const double s1 = a[0][0] * a[1][2] - a[1][0] * a[0][2];
+  const double s2 = a[0][0] * a[1][3] - a[1][0] * a[0][3];
+  const double s3 = a[0][1] * a[1][2] - a[1][1] * a[0][2];
+  const double s4 = a[0][1] * a[1][3] - a[1][1] * a[0][3];
+  const double s5 = a[0][2] * a[1][3] - a[1][2] * a[0][3];
+  const double c5 = a[2][2] * a[3][3] - a[3][2] * a[2][3];
+  const double c4 = a[2][1] * a[3][3] - a[3][1] * a[2][3];
+  const double c3 = a[2][1] * a[3][2] - a[3][1] * a[2][2];
+  const double c2 = a[2][0] * a[3][3] - a[3][0] * a[2][3];
+  const double c1 = a[2][0] * a[3][2] - a[3][0] * a[2][2];
+  const double c0 = a[2][0] * a[3][1] - a[3][0] * a[2][1];
+  return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
+}
+
 }  // namespace
 
 Eigen::Matrix3d best_rotation_svd(const Eigen::Matrix3d& h) {
@@ -64,12 +81,11 @@ Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h, double lambda_upper) {
                     {syz - szy, sxx - syy - szz, sxy + syx, szx + sxz},
                     {szx - sxz, sxy + syx, -sxx + syy - szz, syz + szy},
                     {sxy - syx, szx + sxz, syz + szy, -sxx - syy + szz}};
-  double adj[4][4];
   // Characteristic polynomial l^4 + c2 l^2 + c1 l + c0.
   const double frob2 = h.squaredNorm();
   const double c2 = -2.0 * frob2;
   const double c1 = -8.0 * h.determinant();
-  const double c0 = adjugate4(n, adj);
+  const double c0 = det4(n);
   // The largest eigenvalue is at most the sum of singular values <= sqrt(3) |H|_F, and at most the
   // caller's bound; from above, Newton converges monotonically because the quartic is convex there.
   double lambda = std::min(std::sqrt(3.0 * frob2), lambda_upper);
@@ -89,6 +105,7 @@ Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h, double lambda_upper) {
   for (int i = 0; i < 4; ++i) n[i][i] -= lambda;
   // The eigenvector is any nonzero row of adj(N - lambda I) (symmetric); the largest is the most
   // accurate.
+  double adj[4][4];
   adjugate4(n, adj);
   int best = 0;
   double best_norm2 = -1.0;
