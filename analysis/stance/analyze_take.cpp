@@ -16,6 +16,8 @@
 #include "analysis/stance/gap_fill.h"
 #include "analysis/stance/micro_step_filter.h"
 #include "analysis/stance/registration.h"
+#include "analysis/stance/skeleton_body_height.h"
+#include "analysis/stance/skeleton_registration.h"
 #include "analysis/stance/stance_automaton.h"
 #include "analysis/stance/strategy.h"
 #include "analysis/stance/take_frame.h"
@@ -194,13 +196,19 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   take.calibration_last = cal.last;
   take.calibration_still = cal.still;
 
-  const BodyHeight height = estimate_body_height(body, cal, take.preset, settings.body);
+  // Skeletons (BVH): leg bones and joint vectors, not marker-cloud fits (skeleton_*.h say why).
+  const BodyHeight height = c.skeleton
+                                ? skeleton_body_height(body, *c.skeleton, settings.body)
+                                : estimate_body_height(body, cal, take.preset, settings.body);
   if (height.metres <= 0.0) return fail(c, height.source);
   take.body_height_m = height.metres;
   take.body_height_source = height.source;
 
   RegisteredBody reg;
-  if (!register_body(body, cal, reg, take.warnings, error)) return fail(c, error);
+  if (!(c.skeleton ? register_skeleton(body, *c.skeleton, cal, reg, error)
+                   : register_body(body, cal, reg, take.warnings, error))) {
+    return fail(c, error);
+  }
 
   const auto tf = butterworth(settings.stance.filter_order, settings.stance.cutoff_hz, rate);
   if (!tf.ok()) return fail(c, tf.error().reason);

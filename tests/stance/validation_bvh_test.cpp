@@ -1,8 +1,9 @@
 // Real-data validation on skeleton captures (BVH): joints have no skin-marker noise, so a detected
-// stance can be checked directly against the foot joints it was found from. During a stance the
-// foot must hold its pose (1 cm, 3 deg) and be on the ground (within 3 cm of its lowest height in
-// the take); the footprints must turn by the pelvis re-orientation; on CMU 131_02 the rest periods
-// given in its SOURCE.md must be stance for both feet. Measured figures: docs/validation.md.
+// stance can be checked directly against the foot joints. During a stance the foot must hold its
+// pose (1 cm, 3 deg) and be on the ground (within 3 cm of its lowest height in the take); the
+// footprints must turn as the pelvis turns over the same span; on CMU 131_02 the rest periods
+// given in its SOURCE.md must be stance for both feet. Checked for the seed's stance and for its
+// pinned part (pinned_interval.h). Measured figures and the diagnosis: docs/validation.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,7 +16,11 @@
 #include "analysis/io/marker_set.h"
 #include "analysis/io/readers.h"
 #include "analysis/stance/analyze_take.h"
+#include "analysis/stance/body_markers.h"
+#include "analysis/stance/calibration_pose.h"
 #include "analysis/stance/ground_frame.h"
+#include "analysis/stance/pinned_interval.h"
+#include "analysis/stance/skeleton_registration.h"
 #include "tests/support/shared_data.h"
 
 namespace holostep::stance {
@@ -33,39 +38,59 @@ double wrap_deg(double d) {
   return d - 180.0;
 }
 
-// Per-frame ground pose and lowest point of one foot, from the same joints the analysis uses:
-// position = mean of the foot markers on the ground plane, heading = back marker to the mean of
-// the others (unwrapped), height = the lowest of the foot markers.
+bool is_end(const io::Capture& c, int index) {
+  return c.skeleton && is_end_site(*c.skeleton, c.markers[static_cast<std::size_t>(index)].label);
+}
+
+// Per-frame ground pose and height of one foot from its joints, measured here from the capture:
+// position = mean of the foot's joints on the ground plane, heading = back (ankle) joint to the
+// mean of the others, unwrapped. End sites are left out: they are rig stubs, not measured points
+// (Bandai's Toes_L_End coincides with Toes_L; 131_02's LeftToe_End dips 5.9 cm below the floor).
+// Height: each joint's height above its own lowest in the take; the foot is on the ground when
+// some joint is at its lowest (the contact rule of point 8), `elevation` = the least of them.
 struct FootPath {
-  std::vector<double> a, b, heading_deg, low;
+  std::vector<double> a, b, heading_deg, elevation, ankle_elevation;
 };
 
-FootPath foot_path(const io::Capture& c, const std::vector<int>& idx, int back) {
+FootPath foot_path(const io::Capture& c, const std::vector<int>& all, int back) {
   const GroundAxes ax = ground_axes(c.up);
+  std::vector<int> idx;
+  for (int i : all) {
+    if (!is_end(c, i)) idx.push_back(i);
+  }
+  auto at = [&](int i, std::size_t f, int axis) {
+    return static_cast<double>(c.markers[static_cast<std::size_t>(i)].xyz[3 * f + axis]);
+  };
+  std::vector<double> lowest(idx.size(), 1e9);
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    for (std::size_t f = 0; f < c.frames; ++f)
+      lowest[k] = std::min(lowest[k], at(idx[k], f, ax.up));
+  }
   FootPath p;
   double prev = 0.0;
   for (std::size_t f = 0; f < c.frames; ++f) {
-    double sa = 0.0, sb = 0.0, fa = 0.0, fb = 0.0, low = 1e9;
-    int n = 0, nf = 0;
-    for (int i : idx) {
-      const io::Trajectory& m = c.markers[static_cast<std::size_t>(i)];
-      const double v[3] = {m.x(f), m.y(f), m.z(f)};
-      sa += v[ax.a];
-      sb += v[ax.b];
-      ++n;
-      low = std::min(low, v[ax.up]);
-      if (i != back) {
-        fa += v[ax.a];
-        fb += v[ax.b];
+    double sa = 0.0, sb = 0.0, fa = 0.0, fb = 0.0, elev = 1e9, ankle = 0.0;
+    int nf = 0;
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      const int i = idx[k];
+      sa += at(i, f, ax.a);
+      sb += at(i, f, ax.b);
+      const double e = at(i, f, ax.up) - lowest[k];
+      elev = std::min(elev, e);
+      if (i == back) {
+        ankle = e;
+      } else {
+        fa += at(i, f, ax.a);
+        fb += at(i, f, ax.b);
         ++nf;
       }
     }
+    const double n = static_cast<double>(idx.size());
     p.a.push_back(sa / n);
     p.b.push_back(sb / n);
-    p.low.push_back(low);
-    const io::Trajectory& bm = c.markers[static_cast<std::size_t>(back >= 0 ? back : idx[0])];
-    const double ba[3] = {bm.x(f), bm.y(f), bm.z(f)};
-    double h = std::atan2(fb / nf - ba[ax.b], fa / nf - ba[ax.a]) * 180.0 / kPi;
+    p.elevation.push_back(elev);
+    p.ankle_elevation.push_back(ankle);
+    double h = std::atan2(fb / nf - at(back, f, ax.b), fa / nf - at(back, f, ax.a)) * 180.0 / kPi;
     if (f > 0) h = prev + wrap_deg(h - prev);
     prev = h;
     p.heading_deg.push_back(h);
@@ -73,16 +98,98 @@ FootPath foot_path(const io::Capture& c, const std::vector<int>& idx, int back) 
   return p;
 }
 
-struct BvhFigures {
-  int stances = 0;
-  int pose_ok = 0;  // within 1 cm and 3 deg of the stance's mean pose
-  int low_ok = 0;   // within 3 cm of the foot's lowest height
+// Pelvis heading from the hip joints (the hip line, as each folder's SOURCE.md measured it):
+// direction of left hip -> right hip, unwrapped; its changes are the pelvis turns.
+std::vector<double> hip_line_deg(const io::Capture& c) {
+  const char* left[] = {"LeftUpLeg", "LeftHip", "UpperLeg_L"};
+  const char* right[] = {"RightUpLeg", "RightHip", "UpperLeg_R"};
+  const io::Trajectory* l = nullptr;
+  const io::Trajectory* r = nullptr;
+  for (const char* n : left) l = l ? l : c.find_marker(n);
+  for (const char* n : right) r = r ? r : c.find_marker(n);
+  std::vector<double> h;
+  if (l == nullptr || r == nullptr) return h;
+  const GroundAxes ax = ground_axes(c.up);
+  for (std::size_t f = 0; f < c.frames; ++f) {
+    const double da = r->xyz[3 * f + ax.a] - l->xyz[3 * f + ax.a];
+    const double db = r->xyz[3 * f + ax.b] - l->xyz[3 * f + ax.b];
+    double d = std::atan2(db, da) * 180.0 / kPi;
+    if (!h.empty()) d = h.back() + wrap_deg(d - h.back());
+    h.push_back(d);
+  }
+  return h;
+}
+
+struct Hold {
+  double pos_m = 0.0, deg = 0.0, elevation_m = 0.0;
+};
+
+// Largest distance from the mean pose over frames [f0, f1], and largest elevation.
+Hold hold(const FootPath& p, std::size_t f0, std::size_t f1) {
+  double ma = 0.0, mb = 0.0, mh = 0.0;
+  for (std::size_t f = f0; f <= f1; ++f) {
+    ma += p.a[f];
+    mb += p.b[f];
+    mh += p.heading_deg[f];
+  }
+  const double n = static_cast<double>(f1 - f0 + 1);
+  ma /= n;
+  mb /= n;
+  mh /= n;
+  Hold h;
+  for (std::size_t f = f0; f <= f1; ++f) {
+    h.pos_m = std::max(h.pos_m, std::hypot(p.a[f] - ma, p.b[f] - mb));
+    h.deg = std::max(h.deg, std::abs(p.heading_deg[f] - mh));
+    h.elevation_m = std::max(h.elevation_m, p.elevation[f]);
+  }
+  return h;
+}
+
+double mean_over(const std::vector<double>& v, std::size_t f0, std::size_t f1) {
+  double s = 0.0;
+  for (std::size_t f = f0; f <= f1; ++f) s += v[f];
+  return s / static_cast<double>(f1 - f0 + 1);
+}
+
+struct Tally {
+  int n = 0, pose_ok = 0, low_ok = 0;
   double worst_pos_m = 0.0, worst_deg = 0.0, worst_low_m = 0.0;
-  double turn_error_deg = 0.0;
+  void add(const Hold& h) {
+    ++n;
+    pose_ok += h.pos_m <= kPoseTolM && h.deg <= kPoseTolDeg ? 1 : 0;
+    low_ok += h.elevation_m <= kLowTolM ? 1 : 0;
+    worst_pos_m = std::max(worst_pos_m, h.pos_m);
+    worst_deg = std::max(worst_deg, h.deg);
+    worst_low_m = std::max(worst_low_m, h.elevation_m);
+  }
+};
+
+struct BvhFigures {
+  Tally seed, pinned;
+  int pinned_missing = 0;                 // stances with no pinned frame
+  double pinned_share = 0.0;              // pinned frames / stance frames
+  double turn_error_deg[2] = {0.0, 0.0};  // footprint turn - pelvis turn, per foot
+  bool turn_measured[2] = {false, false};
+  double turn_error_mean_deg = 0.0;  // the same, feet averaged (the figure the check uses)
   Take take;
   io::Capture capture;
   FootPath left, right;
 };
+
+// The analysis's own unfiltered foot tracks (what pinned_interval.h works on).
+bool unfiltered_feet(const io::Capture& c, const io::MarkerMatch& match, RegisteredBody& reg) {
+  BodyMarkers body;
+  std::vector<std::string> warnings;
+  std::string error;
+  CalibrationWindow cal;
+  if (!build_body_markers(c, match, 0, body, warnings, error) ||
+      !find_calibration_window(body, CalibrationSettings{}, cal, warnings, error) ||
+      !register_skeleton(body, *c.skeleton, cal, reg, error)) {
+    ADD_FAILURE() << error;
+    return false;
+  }
+  return true;
+}
 
 BvhFigures measure(const std::string& path, const std::string& name) {
   BvhFigures g;
@@ -90,99 +197,136 @@ BvhFigures measure(const std::string& path, const std::string& name) {
   EXPECT_TRUE(cap.ok()) << (cap.ok() ? "" : cap.error().message());
   if (!cap.ok()) return g;
   g.capture = std::move(cap.value());
+  EXPECT_TRUE(g.capture.skeleton.has_value());
+  if (!g.capture.skeleton) return g;
   AnalyzeTakeJob job;
   job.capture = &g.capture;
   auto run = job.Run();
   EXPECT_TRUE(run.ok()) << (run.ok() ? "" : run.error().message());
   if (!run.ok()) return g;
   g.take = std::move(run.value());
+  EXPECT_EQ(g.take.analysed_first_frame, 0u);  // BVH joints are never lost
   auto match = io::match_marker_set(g.capture);
   EXPECT_TRUE(match.ok());
   if (!match.ok()) return g;
   g.left = foot_path(g.capture, match->left_foot, match->left_back);
   g.right = foot_path(g.capture, match->right_foot, match->right_back);
-  const double low_l = *std::min_element(g.left.low.begin(), g.left.low.end());
-  const double low_r = *std::min_element(g.right.low.begin(), g.right.low.end());
-  std::printf(
-      "  lowest foot point over the take: left %.1f mm, right %.1f mm; frame 0: %.1f, %.1f mm\n",
-      1e3 * low_l, 1e3 * low_r, 1e3 * g.left.low[0], 1e3 * g.right.low[0]);
+  RegisteredBody reg;
+  if (!unfiltered_feet(g.capture, *match, reg)) return g;
 
-  std::printf("%s: %zu frames at %.0f Hz, %zu stances, %d steps, starting foot %s, gamma %.1f\n",
-              name.c_str(), g.capture.frames, g.capture.rate_hz, g.take.stances.size(),
-              g.take.step_count, g.take.starting_foot ? to_string(*g.take.starting_foot) : "-",
-              g.take.gamma_deg);
-  double turn[2] = {0.0, 0.0};
-  std::optional<double> prev[2];
+  std::printf(
+      "%s: %zu frames at %.0f Hz, body height %.3f m (%s), %zu stances, %d steps, "
+      "starting foot %s, gamma %.1f\n",
+      name.c_str(), g.capture.frames, g.capture.rate_hz, g.take.body_height_m,
+      g.take.body_height_source.c_str(), g.take.stances.size(), g.take.step_count,
+      g.take.starting_foot ? to_string(*g.take.starting_foot) : "-", g.take.gamma_deg);
+  std::size_t stance_frames = 0;
+  std::size_t pinned_frames = 0;
   for (const Stance& s : g.take.stances) {
     const bool left = s.foot == Foot::kLeft;
     const FootPath& p = left ? g.left : g.right;
-    const double lowest = left ? low_l : low_r;
+    const PoseTrack& t = left ? reg.left : reg.right;
     const std::size_t f0 = s.start_frame;
     const std::size_t f1 = std::min(s.end_frame, g.capture.frames - 1);
-    double ma = 0.0, mb = 0.0, mh = 0.0;
-    for (std::size_t f = f0; f <= f1; ++f) {
-      ma += p.a[f];
-      mb += p.b[f];
-      mh += p.heading_deg[f];
+    const Hold seed = hold(p, f0, f1);
+    g.seed.add(seed);
+    const StanceInterval iv{f0, f1};
+    const PinnedInterval pin =
+        pinned_intervals(FootTrack{t.a, t.b, t.heading}, {&iv, 1}, g.capture.rate_hz,
+                         g.take.body_height_m, StanceSettings{})[0];
+    stance_frames += f1 - f0 + 1;
+    std::string pin_text = "no pinned frame";
+    if (pin.found) {
+      const Hold ph = hold(p, pin.start_frame, pin.end_frame);
+      g.pinned.add(ph);
+      pinned_frames += pin.end_frame - pin.start_frame + 1;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "pinned %zu-%zu: %.1f mm / %.1f deg / %.1f mm%s",
+                    pin.start_frame, pin.end_frame, 1e3 * ph.pos_m, ph.deg, 1e3 * ph.elevation_m,
+                    ph.pos_m <= kPoseTolM && ph.deg <= kPoseTolDeg && ph.elevation_m <= kLowTolM
+                        ? ""
+                        : " [!]");
+      pin_text = buf;
+    } else {
+      ++g.pinned_missing;
     }
-    const double n = static_cast<double>(f1 - f0 + 1);
-    ma /= n;
-    mb /= n;
-    mh /= n;
-    double dpos = 0.0, ddeg = 0.0, dlow = 0.0;
-    for (std::size_t f = f0; f <= f1; ++f) {
-      dpos = std::max(dpos, std::hypot(p.a[f] - ma, p.b[f] - mb));
-      ddeg = std::max(ddeg, std::abs(p.heading_deg[f] - mh));
-      dlow = std::max(dlow, p.low[f] - lowest);
-    }
-    ++g.stances;
-    const bool pose = dpos <= kPoseTolM && ddeg <= kPoseTolDeg;
-    const bool low = dlow <= kLowTolM;
-    g.pose_ok += pose ? 1 : 0;
-    g.low_ok += low ? 1 : 0;
-    g.worst_pos_m = std::max(g.worst_pos_m, dpos);
-    g.worst_deg = std::max(g.worst_deg, ddeg);
-    g.worst_low_m = std::max(g.worst_low_m, dlow);
-    if (!pose || !low) {
-      std::printf(
-          "  stance %-5s frames %zu-%zu: moves %.1f mm / %.1f deg, up to %.1f mm above "
-          "its lowest%s%s\n",
-          to_string(s.foot), s.start_frame, s.end_frame, 1e3 * dpos, ddeg, 1e3 * dlow,
-          pose ? "" : "  [pose]", low ? "" : "  [height]");
-    }
-    const int k = left ? 0 : 1;
-    if (prev[k]) turn[k] += wrap_deg(mh - *prev[k]);
-    prev[k] = mh;
+    std::printf(
+        "  %-5s %4zu-%4zu: moves %5.1f mm / %4.1f deg, elevation %5.1f mm (ankle %5.1f)%s%s;"
+        " %s\n",
+        to_string(s.foot), f0, f1, 1e3 * seed.pos_m, seed.deg, 1e3 * seed.elevation_m,
+        1e3 * hold(FootPath{p.a, p.b, p.heading_deg, p.ankle_elevation, {}}, f0, f1).elevation_m,
+        seed.pos_m <= kPoseTolM && seed.deg <= kPoseTolDeg ? "" : " [pose]",
+        seed.elevation_m <= kLowTolM ? "" : " [height]", pin_text.c_str());
   }
-  // Footprint headings from the joints above are lab headings with an unknown sign convention
-  // relative to the take frame; the take's own stance headings carry the take's convention.
-  double take_turn[2] = {0.0, 0.0};
-  std::optional<double> tprev[2];
-  for (const Stance& s : g.take.stances) {
-    const int k = s.foot == Foot::kLeft ? 0 : 1;
-    const double h = s.pose.heading_rad * 180.0 / kPi;
-    if (tprev[k]) take_turn[k] += wrap_deg(h - *tprev[k]);
-    tprev[k] = h;
+  g.pinned_share = stance_frames > 0 ? static_cast<double>(pinned_frames) / stance_frames : 0.0;
+
+  // Footprint turn per foot (the take's stance headings, consecutive changes wrapped) against the
+  // hip-line turn over the same span: mean over that foot's first stance to mean over its last.
+  // A take that starts or ends mid-walk has its first and last footprints away from the take's
+  // ends, so gamma (first to last frame) is not what the footprints can add up to.
+  const std::vector<double> hips = hip_line_deg(g.capture);
+  EXPECT_FALSE(hips.empty());
+  double foot_turn[2] = {0.0, 0.0};
+  for (int k = 0; k < 2 && !hips.empty(); ++k) {
+    const Stance* first = nullptr;
+    const Stance* prev = nullptr;
+    for (const Stance& s : g.take.stances) {
+      if ((s.foot == Foot::kLeft) != (k == 0)) continue;
+      if (prev) foot_turn[k] += wrap_deg((s.pose.heading_rad - prev->pose.heading_rad) * 180 / kPi);
+      if (!first) first = &s;
+      prev = &s;
+    }
+    if (first == nullptr || first == prev) continue;
+    const double pelvis = mean_over(hips, prev->start_frame, prev->end_frame) -
+                          mean_over(hips, first->start_frame, first->end_frame);
+    g.turn_measured[k] = true;
+    g.turn_error_deg[k] = foot_turn[k] - pelvis;
+    std::printf("  %s footprints turn %.1f deg, pelvis over the same span %.1f: error %.1f\n",
+                k == 0 ? "left" : "right", foot_turn[k], pelvis, g.turn_error_deg[k]);
   }
-  const double feet = 0.5 * (take_turn[0] + take_turn[1]);
-  g.turn_error_deg = wrap_deg(feet - g.take.gamma_deg);
+  // Feet averaged, as the seed-trial check (docs/validation.md): at rest the body faces the mean of
+  // its feet, and a foot's toe-out may differ between the first and last rest (131_02: 30 deg).
+  const int measured = (g.turn_measured[0] ? 1 : 0) + (g.turn_measured[1] ? 1 : 0);
+  if (measured > 0) {
+    g.turn_error_mean_deg = ((g.turn_measured[0] ? g.turn_error_deg[0] : 0.0) +
+                             (g.turn_measured[1] ? g.turn_error_deg[1] : 0.0)) /
+                            measured;
+  }
+  std::printf("  footprint turn - pelvis turn over the same spans, feet averaged: %.1f deg\n",
+              g.turn_error_mean_deg);
   std::printf(
-      "  pose ok %d / %d (worst %.1f mm, %.1f deg), on ground %d / %d (worst %.1f mm); "
-      "footprint turn %.1f (joints %.1f / %.1f) vs gamma %.1f: error %.1f deg\n",
-      g.pose_ok, g.stances, 1e3 * g.worst_pos_m, g.worst_deg, g.low_ok, g.stances,
-      1e3 * g.worst_low_m, feet, turn[0], turn[1], g.take.gamma_deg, g.turn_error_deg);
+      "  seed stance: pose ok %d / %d (worst %.1f mm, %.1f deg), on ground %d / %d "
+      "(worst %.1f mm); pinned: pose ok %d / %d (worst %.1f mm, %.1f deg), on ground "
+      "%d / %d (worst %.1f mm), %d stances without, %.0f%% of stance frames; footprints "
+      "(feet averaged) - gamma %.1f deg\n",
+      g.seed.pose_ok, g.seed.n, 1e3 * g.seed.worst_pos_m, g.seed.worst_deg, g.seed.low_ok, g.seed.n,
+      1e3 * g.seed.worst_low_m, g.pinned.pose_ok, g.pinned.n, 1e3 * g.pinned.worst_pos_m,
+      g.pinned.worst_deg, g.pinned.low_ok, g.pinned.n, 1e3 * g.pinned.worst_low_m, g.pinned_missing,
+      100.0 * g.pinned_share, wrap_deg(0.5 * (foot_turn[0] + foot_turn[1]) - g.take.gamma_deg));
   return g;
 }
 
-// Measured floors (docs/validation.md): most BVH stances do NOT yet hold the foot within 1 cm /
-// 3 deg or 3 cm of the floor; the counts pin today's figures so that a regression fails.
+// Per take, each count is either kAll (the tolerance holds for every stance: met) or a measured
+// floor where it is NOT MET (docs/validation.md says why), so that a regression fails.
+constexpr int kAll = -1;
+
 struct BvhCase {
   const char* rel;
   const char* name;
-  int min_pose_ok;
-  int min_low_ok;
-  bool turn_holds;  // footprint turn within kTurnTolDeg of gamma (measured true)
+  int seed_pose_ok;  // seed stances within 1 cm / 3 deg of their mean pose
+  int seed_low_ok;   // seed stances within 3 cm of the lowest height
+  int pinned_pose_ok;
+  int pinned_low_ok;
+  bool turn_met;  // footprint turn within 15 deg of the pelvis turn (false: NOT MET, printed)
 };
+
+void expect_count(const char* what, int ok, int n, int expected) {
+  if (expected == kAll) {
+    EXPECT_EQ(ok, n) << what;
+  } else {
+    EXPECT_GE(ok, expected) << what << " (measured floor)";
+  }
+}
 
 class ValidationBvh : public testing::TestWithParam<BvhCase> {};
 
@@ -190,11 +334,24 @@ TEST_P(ValidationBvh, StancesHoldTheFootOnTheGround) {
   HOLOSTEP_SHARED_FILE(path, GetParam().rel);
   const BvhCase& c = GetParam();
   const BvhFigures g = measure(path, c.name);
-  EXPECT_GT(g.stances, 0);
-  EXPECT_GE(g.pose_ok, c.min_pose_ok);
-  EXPECT_GE(g.low_ok, c.min_low_ok);
-  if (c.turn_holds) {
-    EXPECT_LE(std::abs(g.turn_error_deg), kTurnTolDeg);
+  ASSERT_GT(g.seed.n, 0);
+  expect_count("seed stance pose", g.seed.pose_ok, g.seed.n, c.seed_pose_ok);
+  expect_count("seed stance height", g.seed.low_ok, g.seed.n, c.seed_low_ok);
+  expect_count("pinned pose", g.pinned.pose_ok, g.pinned.n, c.pinned_pose_ok);
+  expect_count("pinned height", g.pinned.low_ok, g.pinned.n, c.pinned_low_ok);
+  // Most stances have a pinned part, and it is most of the stance on normal walks.
+  EXPECT_LE(g.pinned_missing, 1);
+  EXPECT_GT(g.pinned_share, 0.4);
+}
+
+TEST_P(ValidationBvh, FootprintsTurnWithThePelvis) {
+  HOLOSTEP_SHARED_FILE(path, GetParam().rel);
+  const BvhFigures g = measure(path, GetParam().name);
+  ASSERT_TRUE(g.turn_measured[0] || g.turn_measured[1]);
+  if (GetParam().turn_met) {
+    EXPECT_LE(std::abs(g.turn_error_mean_deg), kTurnTolDeg);
+  } else {
+    EXPECT_GT(std::abs(g.turn_error_mean_deg), kTurnTolDeg) << "now met: update the docs";
   }
 }
 
@@ -208,27 +365,28 @@ std::string bvh_case_name(const testing::TestParamInfo<BvhCase>& info) {
 
 INSTANTIATE_TEST_SUITE_P(
     Takes, ValidationBvh,
-    testing::Values(BvhCase{"cmu-stepping/131_02.bvh", "131_02", 7, 0, true},
-                    BvhCase{"100style-transitions/Neutral_TR1.bvh", "Neutral_TR1", 8, 12, true},
+    testing::Values(BvhCase{"cmu-stepping/131_02.bvh", "131_02", 4, 8, kAll, 19, true},
+                    BvhCase{"100style-transitions/Neutral_TR1.bvh", "Neutral_TR1", 8, 29, 34, kAll,
+                            false},
                     BvhCase{"bandai-namco-motion-nc/dataset-1_walk-back_normal_001.bvh",
-                            "bandai_walk_back", 0, 2, true},
+                            "bandai_walk_back", 0, kAll, kAll, kAll, true},
                     BvhCase{"bandai-namco-motion-nc/dataset-1_walk-left_normal_001.bvh",
-                            "bandai_walk_left", 6, 9, false},
+                            "bandai_walk_left", 2, kAll, kAll, kAll, true},
                     BvhCase{"bandai-namco-motion-nc/dataset-1_walk-right_normal_001.bvh",
-                            "bandai_walk_right", 6, 8, false},
+                            "bandai_walk_right", 1, kAll, kAll, kAll, true},
                     BvhCase{"bandai-namco-motion-nc/dataset-1_walk_normal_001.bvh", "bandai_walk",
-                            5, 10, false},
+                            0, kAll, kAll, kAll, true},
                     BvhCase{"bandai-namco-motion-nc/dataset-2_walk-turn-left_normal_001.bvh",
-                            "bandai_turn_left", 5, 7, false},
+                            "bandai_turn_left", 3, kAll, kAll, kAll, true},
                     BvhCase{"bandai-namco-motion-nc/dataset-2_walk-turn-right_normal_001.bvh",
-                            "bandai_turn_right", 4, 6, false}),
+                            "bandai_turn_right", 0, kAll, kAll, kAll, true}),
     bvh_case_name);
 
 // 131_02 (SOURCE.md): rest at frames 0-38 and 1191-1246 (120 Hz).
 TEST(ValidationBvhCmu, RestPeriodsAreStanceAndStartingFootLeavesFirst) {
   HOLOSTEP_SHARED_FILE(path, "cmu-stepping/131_02.bvh");
   const BvhFigures g = measure(path, "131_02");
-  ASSERT_GT(g.stances, 0);
+  ASSERT_GT(g.seed.n, 0);
   const std::size_t last = g.capture.frames - 1;
   for (Foot foot : {Foot::kLeft, Foot::kRight}) {
     const Stance* first = nullptr;
@@ -267,12 +425,6 @@ TEST(ValidationBvhCmu, RestPeriodsAreStanceAndStartingFootLeavesFirst) {
   ASSERT_TRUE(g.take.starting_foot.has_value());
   EXPECT_EQ(*g.take.starting_foot, fl < fr ? Foot::kLeft : Foot::kRight);
 }
-
-}  // namespace
-}  // namespace holostep::stance
-
-namespace holostep::stance {
-namespace {
 
 // γ against the hip-line heading change that each folder's SOURCE.md measured independently
 // (its own parser and forward kinematics): the pelvis heading comes from the hip joints.
