@@ -7,6 +7,7 @@
 
 #include "analysis/io/readers.h"
 #include "analysis/io/writers.h"
+#include "analysis/stance/analysis_input.h"
 #include "analysis/stance/analyze_take.h"
 #include "analysis/synth/synthetic_take.h"
 
@@ -15,9 +16,13 @@ namespace {
 namespace fs = std::filesystem;
 using holostep::stance::AnalyzeTakeJob;
 
-void analyze_file(benchmark::State& state, const std::string& path) {
+// `full_read`: every point and the analog data, as a general reader would; otherwise what
+// `holostep analyze` reads (analysis_read_options).
+void analyze_file(benchmark::State& state, const std::string& path, bool full_read) {
+  const holostep::io::ReadOptions options =
+      full_read ? holostep::io::ReadOptions{} : holostep::stance::analysis_read_options();
   for (auto _ : state) {
-    auto capture = holostep::io::read_capture(path);
+    auto capture = holostep::io::read_capture(path, options);
     if (!capture.ok()) {
       state.SkipWithError(capture.error().message().c_str());
       break;
@@ -65,16 +70,22 @@ void register_all() {
         "epfl-stepping-subject12/171.c3d", "epfl-stepping-subject12/313.c3d",
         "cmu-stepping/131_02.bvh"}) {
     const fs::path p = data / rel;
-    if (fs::exists(p)) {
-      benchmark::RegisterBenchmark(("analyze/" + p.stem().string()).c_str(), analyze_file,
-                                   p.string())
+    if (!fs::exists(p)) continue;
+    for (bool full : {false, true}) {
+      benchmark::RegisterBenchmark(
+          ((full ? "analyze_full_read/" : "analyze/") + p.stem().string()).c_str(), analyze_file,
+          p.string(), full)
           ->Unit(benchmark::kMillisecond);
     }
   }
   const std::string synthetic = sixty_second_take();
   if (!synthetic.empty()) {
-    benchmark::RegisterBenchmark("analyze/synthetic_60s_480hz", analyze_file, synthetic)
-        ->Unit(benchmark::kMillisecond);
+    for (bool full : {false, true}) {
+      benchmark::RegisterBenchmark(
+          full ? "analyze_full_read/synthetic_60s_480hz" : "analyze/synthetic_60s_480hz",
+          analyze_file, synthetic, full)
+          ->Unit(benchmark::kMillisecond);
+    }
   }
 }
 

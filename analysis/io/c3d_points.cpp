@@ -30,6 +30,7 @@ std::size_t decode(const std::uint8_t* data, std::size_t first, std::size_t end,
     const std::uint8_t* q = data + f * frame_bytes;
     for (std::size_t j = 0; j < n; ++j, q += 4 * W) {
       Column& c = cols[j];
+      if (c.xyz == nullptr) continue;  // a point the caller did not ask for
       float x, y, z;
       int word;
       if constexpr (kFloat) {
@@ -78,6 +79,7 @@ std::size_t dispatch_storage(bool is_float, const std::uint8_t* data, std::size_
 
 void size_c3d_points(const DataLayout& L, const std::vector<PointTarget>& targets) {
   for (const auto& t : targets) {
+    if (t.trajectory == nullptr) continue;
     t.trajectory->xyz.resize(3 * L.frames);
     t.trajectory->residual.resize(L.frames);
   }
@@ -91,6 +93,10 @@ Result<bool> decode_c3d_points(const std::uint8_t* file, const DataLayout& L,
   std::vector<Column> cols;
   cols.reserve(targets.size());
   for (const auto& t : targets) {
+    if (t.trajectory == nullptr) {
+      cols.push_back({nullptr, nullptr, 0.0f, 0.0f});
+      continue;
+    }
     cols.push_back({t.trajectory->xyz.data(), t.trajectory->residual.data(),
                     L.is_float ? t.factor : t.factor * abs_scale, t.factor * abs_scale});
   }

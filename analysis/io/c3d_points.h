@@ -13,8 +13,9 @@
 
 namespace holostep::io::c3d {
 
-// Where point j of the file goes: its trajectory (label already set) and the factor from file
-// units to the stored unit (metres per unit for markers, 1 for computed points).
+// Where point j of the file goes: its trajectory (label already set; nullptr = skip the point)
+// and the factor from file units to the stored unit (metres per unit for markers, 1 for computed
+// points).
 struct PointTarget {
   Trajectory* trajectory = nullptr;
   float factor = 1.0f;

@@ -123,17 +123,29 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
   }
   const auto kinds = computed_kinds(*params);
   std::vector<const std::string*> point_kind(L.points);
+  std::vector<char> keep(L.points, 1);
   std::size_t n_computed = 0;
+  std::size_t n_markers = 0;
   for (std::size_t j = 0; j < L.points; ++j) {
     if (j >= labels.size()) labels.push_back("*" + std::to_string(j + 1));
     point_kind[j] = find_kind(kinds, labels[j]);
-    if (point_kind[j] != nullptr) ++n_computed;
+    if (options.keep_point && !options.keep_point(labels[j])) keep[j] = 0;
+    if (!keep[j]) continue;
+    if (point_kind[j] != nullptr) {
+      ++n_computed;
+    } else {
+      ++n_markers;
+    }
   }
-  cap.markers.resize(L.points - n_computed);
+  cap.markers.resize(n_markers);
   cap.computed.resize(n_computed);
   std::vector<c3d::PointTarget> targets;
   targets.reserve(L.points);
   for (std::size_t j = 0, m = 0, c = 0; j < L.points; ++j) {
+    if (!keep[j]) {
+      targets.push_back({nullptr, 0.0f});
+      continue;
+    }
     Trajectory* t = point_kind[j] ? &cap.computed[c++] : &cap.markers[m++];
     t->label = labels[j];
     if (point_kind[j]) t->kind = *point_kind[j];

@@ -358,4 +358,37 @@ std::vector<std::string> marker_labels(const Capture& capture, const std::vector
   return out;
 }
 
+std::function<bool(const std::string& label)> marker_set_label_filter(
+    const std::string& preset_or_json_path) {
+  std::vector<const MarkerSet*> sets;
+  std::optional<MarkerSet> loaded;
+  if (preset_or_json_path.empty() || preset_or_json_path == "auto") {
+    for (const auto& preset : marker_presets()) sets.push_back(&preset);
+  } else if (const MarkerSet* preset = find_marker_preset(preset_or_json_path)) {
+    sets.push_back(preset);
+  } else if (auto json = load_marker_set_json(preset_or_json_path); json.ok()) {
+    loaded = std::move(json.value());
+    sets.push_back(&*loaded);
+  } else {
+    return {};
+  }
+  std::vector<std::string> wanted;
+  for (const MarkerSet* set : sets) {
+    for (const auto* group : {&set->left_foot, &set->right_foot, &set->pelvis, &set->head}) {
+      for (const MarkerSlot& slot : *group) {
+        for (const std::string& label : slot.labels) wanted.push_back(lower(label));
+      }
+    }
+  }
+  std::sort(wanted.begin(), wanted.end());
+  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+  return [wanted = std::move(wanted)](const std::string& label) {
+    const auto known = [&](const std::string& key) {
+      return std::binary_search(wanted.begin(), wanted.end(), lower(key));
+    };
+    const std::size_t colon = label.rfind(':');
+    return known(label) || (colon != std::string::npos && known(label.substr(colon + 1)));
+  };
+}
+
 }  // namespace holostep::io

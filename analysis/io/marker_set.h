@@ -3,6 +3,7 @@
 // them in a capture (case-insensitive, after a subject prefix such as "Matt:").
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,12 @@ Result<MarkerMatch> apply_marker_set(const Capture& capture, const MarkerSet& se
 // file (recognised by a ".json" ending).
 Result<MarkerMatch> match_marker_set(const Capture& capture,
                                      const std::string& preset_or_json_path = "auto");
+
+// Whether a capture label (with or without a subject prefix) is one that `preset_or_json_path`
+// could match: any preset's label for "auto". Readers use it to skip the points an analysis never
+// reads. A JSON set that cannot be loaded keeps every label (matching then reports its error).
+std::function<bool(const std::string& label)> marker_set_label_filter(
+    const std::string& preset_or_json_path = "auto");
 
 // Labels of `indices` in `capture.markers`, for reports.
 std::vector<std::string> marker_labels(const Capture& capture, const std::vector<int>& indices);

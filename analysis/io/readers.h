@@ -2,6 +2,7 @@
 // and reason; none throws and none returns a partial result.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "analysis/io/capture.h"
@@ -11,6 +12,10 @@ namespace holostep::io {
 
 struct C3dReadOptions {
   bool read_analog = true;  // analog channels and force plates
+  // Points whose label this returns false for are neither decoded nor put in the Capture (nor
+  // checked for corrupt samples): a gait-lab file holds 100+ points of which an analysis uses a
+  // dozen. Empty: every point.
+  std::function<bool(const std::string& label)> keep_point;
 };
 
 struct BvhReadOptions {

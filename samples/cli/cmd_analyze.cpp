@@ -9,6 +9,7 @@
 
 #include "analysis/io/atomic_file.h"
 #include "analysis/io/readers.h"
+#include "analysis/stance/analysis_input.h"
 #include "analysis/stance/analyze_take.h"
 #include "analysis/stance/take_json.h"
 #include "samples/cli/commands.h"
@@ -107,7 +108,7 @@ int run(const AnalyzeArgs& args) {
   const BatchOutcome outcome =
       run_batch(args.files.size(), args.jobs, !args.quiet, [&](std::size_t i, std::string& err) {
         const std::string& file = args.files[i];
-        auto capture = io::read_capture(file);
+        auto capture = io::read_capture(file, stance::analysis_read_options(args.markers));
         if (!capture.ok()) {
           err = capture.error().message();
           return false;
