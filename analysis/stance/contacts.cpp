@@ -1,8 +1,11 @@
 #include "analysis/stance/contacts.h"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "analysis/stance/butterworth.h"
 #include "analysis/stance/filtfilt.h"
@@ -10,62 +13,238 @@
 namespace holostep::stance {
 namespace {
 
-// The p-th fraction quantile of the finite values (robust "lowest height": one bad sample near the
-// floor must not define it).
-double quantile(std::vector<double> v, double p) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto k = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// "Lowest height" of a point is this quantile of its heights: one bad sample near the floor must
+// not define it.
+constexpr double kLowestQuantile = 0.02;
+
+using Coords = std::array<std::vector<double>, 3>;  // one point's lab x, y, z per frame
+
+double lowest_height(const std::vector<double>& z, std::vector<double>& scratch) {
+  scratch.clear();
+  for (double v : z) {
+    if (!std::isnan(v)) scratch.push_back(v);
+  }
+  if (scratch.empty()) return kNaN;
+  const auto k =
+      static_cast<std::size_t>(kLowestQuantile * static_cast<double>(scratch.size() - 1));
+  std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k),
+                   scratch.end());
+  return scratch[k];
 }
 
-// Zero-phase smoothing of one coordinate where it is fully usable; raw samples otherwise (a short
-// or gappy track is still usable for contacts, just noisier).
-std::vector<double> smooth(const std::vector<double>& x, double rate_hz, double cutoff_hz) {
-  if (std::any_of(x.begin(), x.end(), [](double v) { return std::isnan(v); })) return x;
-  if (cutoff_hz <= 0.0 || cutoff_hz >= 0.5 * rate_hz) return x;
-  const auto tf = butterworth(3, cutoff_hz, rate_hz);
-  if (!tf.ok()) return x;
-  auto y = filtfilt(tf.value(), x);
-  return y.ok() ? y.value() : x;
+// Zero-phase smoothing of one point's coordinates in place, when the whole track is usable (a
+// short or gappy track is still usable for contacts, just noisier).
+void smooth(const TransferFunction* tf, Coords& c) {
+  if (tf == nullptr) return;
+  for (const auto& axis : c) {
+    if (std::any_of(axis.begin(), axis.end(), [](double v) { return std::isnan(v); })) return;
+  }
+  const std::array<std::span<double>, 3> signals = {c[0], c[1], c[2]};
+  // On error (track shorter than the filter's padding) the raw samples stay.
+  filtfilt_in_place(*tf, signals);
+}
+
+// ORs this point's strike and off flags into `flags` (rules in contacts.h / take_settings.h).
+void add_point_flags(const Coords& c, int up, double rate_hz, const ContactSettings& s,
+                     std::vector<double>& scratch, ContactFlags& flags) {
+  const std::size_t frames = c[0].size();
+  const double lowest = lowest_height(c[static_cast<std::size_t>(up)], scratch);
+  if (std::isnan(lowest) || frames < 2) return;
+  const double band = std::max(s.low_height_m, s.off_height_m);
+  for (std::size_t f = 0; f < frames; ++f) {
+    const double h = c[static_cast<std::size_t>(up)][f] - lowest;
+    if (!(h < band)) continue;
+    const std::size_t f0 = f == 0 ? 0 : f - 1;
+    const std::size_t f1 = f + 1 == frames ? f : f + 1;
+    const double per_s = rate_hz / static_cast<double>(f1 - f0);
+    double s2 = 0.0;
+    double vz = 0.0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double d = (c[k][f1] - c[k][f0]) * per_s;
+      s2 += d * d;
+      if (static_cast<int>(k) == up) vz = d;
+    }
+    const double speed = std::sqrt(s2);
+    if (h < s.low_height_m &&
+        (std::abs(vz) < s.strike_vertical_mps || speed < s.strike_speed_mps)) {
+      flags.strike[f] = 1;
+    }
+    if (h < s.off_height_m && speed < s.off_speed_mps) flags.off[f] = 1;
+  }
+}
+
+// The two unit axes that carry the virtual heel: u along back -> front, w perpendicular to u in
+// the vertical plane through it, pointing up. False when the markers coincide or u is vertical.
+bool heel_axes(const double* back, const double* front, int up, double* u, double* w) {
+  double n2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    u[k] = front[k] - back[k];
+    n2 += u[k] * u[k];
+  }
+  if (!(n2 > 0.0)) return false;
+  const double n = std::sqrt(n2);
+  for (int k = 0; k < 3; ++k) u[k] /= n;
+  double w2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    w[k] = (k == up ? 1.0 : 0.0) - u[up] * u[k];
+    w2 += w[k] * w[k];
+  }
+  if (!(w2 > 1e-12)) return false;
+  const double wn = std::sqrt(w2);
+  for (int k = 0; k < 3; ++k) w[k] /= wn;
+  return true;
+}
+
+void virtual_heel_track(const Coords& back, const Coords& front, const VirtualHeel& heel, int up,
+                        Coords& out) {
+  const std::size_t frames = back[0].size();
+  for (auto& axis : out) axis.resize(frames);
+  for (std::size_t f = 0; f < frames; ++f) {
+    const double b[3] = {back[0][f], back[1][f], back[2][f]};
+    const double t[3] = {front[0][f], front[1][f], front[2][f]};
+    double u[3];
+    double w[3];
+    const bool ok = heel_axes(b, t, up, u, w);  // NaN markers fail here too
+    for (std::size_t k = 0; k < 3; ++k) {
+      out[k][f] = ok ? b[k] + heel.along_m * u[k] + heel.up_m * w[k] : kNaN;
+    }
+  }
 }
 
 }  // namespace
 
+bool is_heel_marker(const std::string& label) {
+  const std::size_t colon = label.rfind(':');
+  std::string name = colon == std::string::npos ? label : label.substr(colon + 1);
+  for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  for (const char* suffix : {"HEE", "HEEL", "CAL"}) {
+    const std::string s(suffix);
+    if (name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+VirtualHeel fit_virtual_heel(const Segment& foot, const GroundAxes& axes, std::size_t first,
+                             std::size_t last, const ContactSettings& settings) {
+  VirtualHeel heel;
+  if (foot.back < 0 || foot.markers.size() < 2) return heel;
+  for (const MarkerTrack& m : foot.markers) {
+    if (is_heel_marker(m.label)) return heel;
+  }
+  const std::size_t frames = foot.markers[0].xyz.size() / 3;
+  if (frames == 0 || first > last || last >= frames) return heel;
+  // Mean position of every marker over the (fixed-foot) window, from the frames it is seen in.
+  std::vector<std::array<double, 3>> mean(foot.markers.size(), {kNaN, kNaN, kNaN});
+  for (std::size_t i = 0; i < foot.markers.size(); ++i) {
+    double sum[3] = {0.0, 0.0, 0.0};
+    std::size_t n = 0;
+    for (std::size_t f = first; f <= last; ++f) {
+      if (!foot.markers[i].usable(f)) continue;
+      for (int k = 0; k < 3; ++k) sum[k] += foot.markers[i].at(f, k);
+      ++n;
+    }
+    if (n == 0) continue;
+    for (int k = 0; k < 3; ++k)
+      mean[i][static_cast<std::size_t>(k)] = sum[k] / static_cast<double>(n);
+  }
+  const auto back = static_cast<std::size_t>(foot.back);
+  if (std::isnan(mean[back][0])) return heel;
+  const auto ground_dist = [&](const std::array<double, 3>& p) {
+    const double da =
+        p[static_cast<std::size_t>(axes.a)] - mean[back][static_cast<std::size_t>(axes.a)];
+    const double db =
+        p[static_cast<std::size_t>(axes.b)] - mean[back][static_cast<std::size_t>(axes.b)];
+    return std::hypot(da, db);
+  };
+  int front = -1;
+  double lowest = mean[back][static_cast<std::size_t>(axes.up)];
+  for (std::size_t i = 0; i < mean.size(); ++i) {
+    if (i == back || std::isnan(mean[i][0])) continue;
+    if (front < 0 || ground_dist(mean[i]) > ground_dist(mean[static_cast<std::size_t>(front)])) {
+      front = static_cast<int>(i);
+    }
+    lowest = std::min(lowest, mean[i][static_cast<std::size_t>(axes.up)]);
+  }
+  if (front < 0) return heel;
+  const auto& b = mean[back];
+  const auto& t = mean[static_cast<std::size_t>(front)];
+  const double reach = ground_dist(t);
+  if (!(reach > 0.0)) return heel;
+  // The heel on the ground plane behind the back marker, at the sole markers' height.
+  double h[3];
+  for (std::size_t k = 0; k < 3; ++k) h[k] = b[k];
+  for (int k : {axes.a, axes.b}) {
+    const auto kk = static_cast<std::size_t>(k);
+    h[kk] -= settings.virtual_heel_behind_m * (t[kk] - b[kk]) / reach;
+  }
+  h[static_cast<std::size_t>(axes.up)] = lowest;
+  double u[3];
+  double w[3];
+  if (!heel_axes(b.data(), t.data(), axes.up, u, w)) return heel;
+  for (std::size_t k = 0; k < 3; ++k) {
+    heel.along_m += (h[k] - b[k]) * u[k];
+    heel.up_m += (h[k] - b[k]) * w[k];
+  }
+  heel.back = foot.back;
+  heel.front = front;
+  return heel;
+}
+
 ContactFlags foot_contact_flags(const Segment& foot, const GroundAxes& axes, double rate_hz,
-                                const ContactSettings& settings) {
+                                const ContactSettings& settings, const VirtualHeel& heel) {
   const std::size_t frames = foot.markers.empty() ? 0 : foot.markers[0].xyz.size() / 3;
   ContactFlags flags{std::vector<unsigned char>(frames, 0), std::vector<unsigned char>(frames, 0)};
-  std::vector<double> coord[3];
-  for (const MarkerTrack& m : foot.markers) {
-    for (int k = 0; k < 3; ++k) {
-      coord[k].resize(frames);
-      for (std::size_t f = 0; f < frames; ++f) coord[k][f] = m.at(f, k);
-      coord[k] = smooth(coord[k], rate_hz, settings.smoothing_hz);
+  if (frames == 0) return flags;
+  io::Result<TransferFunction> tf = io::ReadError{"", "", "no smoothing"};
+  if (settings.smoothing_hz > 0.0 && settings.smoothing_hz < 0.5 * rate_hz) {
+    tf = butterworth(3, settings.smoothing_hz, rate_hz);
+  }
+  const TransferFunction* filter = tf.ok() ? &tf.value() : nullptr;
+  Coords point;
+  Coords back;
+  Coords front;
+  std::vector<double> scratch;
+  scratch.reserve(frames);
+  for (std::size_t i = 0; i < foot.markers.size(); ++i) {
+    const MarkerTrack& m = foot.markers[i];
+    for (std::size_t k = 0; k < 3; ++k) {
+      point[k].resize(frames);
+      for (std::size_t f = 0; f < frames; ++f) point[k][f] = m.at(f, static_cast<int>(k));
     }
-    const double lowest = quantile(coord[axes.up], 0.02);
-    for (std::size_t f = 0; f < frames; ++f) {
-      const std::size_t f0 = f == 0 ? 0 : f - 1;
-      const std::size_t f1 = f + 1 == frames ? f : f + 1;
-      if (f1 == f0 || !(coord[axes.up][f] < lowest + settings.low_height_m)) continue;
-      double s2 = 0.0;
-      for (int k = 0; k < 3; ++k) {
-        const double d = (coord[k][f1] - coord[k][f0]) * rate_hz / static_cast<double>(f1 - f0);
-        s2 += d * d;
-      }
-      const double speed = std::sqrt(s2);
-      if (speed < settings.strike_speed_mps) flags.strike[f] = 1;
-      if (speed < settings.off_speed_mps) flags.off[f] = 1;
-    }
+    smooth(filter, point);
+    add_point_flags(point, axes.up, rate_hz, settings, scratch, flags);
+    if (static_cast<int>(i) == heel.back) back = point;
+    if (static_cast<int>(i) == heel.front) front = point;
+  }
+  if (heel.present() && heel.front >= 0) {
+    virtual_heel_track(back, front, heel, axes.up, point);
+    add_point_flags(point, axes.up, rate_hz, settings, scratch, flags);
   }
   return flags;
 }
 
 void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
                      std::vector<Stance>& stances, std::vector<TakeEvent>& events) {
-  const ContactFlags flags[2] = {foot_contact_flags(body.left, body.axes, body.rate_hz, settings),
-                                 foot_contact_flags(body.right, body.axes, body.rate_hz, settings)};
+  ContactFlags flags[2];
+  for (int side = 0; side < 2; ++side) {
+    const Foot foot = side == 0 ? Foot::kLeft : Foot::kRight;
+    const Segment& segment = side == 0 ? body.left : body.right;
+    const Stance* longest = nullptr;
+    for (const Stance& s : stances) {
+      if (s.foot == foot && (longest == nullptr || s.end_frame - s.start_frame >
+                                                       longest->end_frame - longest->start_frame)) {
+        longest = &s;
+      }
+    }
+    const VirtualHeel heel = longest == nullptr
+                                 ? VirtualHeel{}
+                                 : fit_virtual_heel(segment, body.axes, longest->start_frame,
+                                                    longest->end_frame, settings);
+    flags[side] = foot_contact_flags(segment, body.axes, body.rate_hz, settings, heel);
+  }
   const auto window = static_cast<std::size_t>(std::round(settings.search_window_s * body.rate_hz));
   for (std::size_t i = 0; i < stances.size(); ++i) {
     Stance& s = stances[i];

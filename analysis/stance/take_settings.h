@@ -26,13 +26,26 @@ struct BodyHeightSettings {
 };
 
 struct ContactSettings {
-  // A foot point slower than this and low is in contact. The heel comes to rest abruptly at foot
-  // strike, while at push-off the toe marker on the shoe already rolls forward under load, so the
-  // off threshold is higher. Tuned on the dev gait files against their force plates
-  // (docs/validation.md): strike 0.25 m/s, off 0.8 m/s.
+  // Foot strike: a foot point within low_height_m of its lowest height in the take that has landed
+  // there: it has stopped descending (|vertical speed| below strike_vertical_mps) or is at rest
+  // (3-D speed below strike_speed_mps). The vertical rule sees the heel land while the foot still
+  // rolls forward over it; the rest rule keeps the contact going once the heel marker rises as the
+  // foot flattens (a marker behind and above the contact point rotates up with it). On the dev
+  // gait files the strike counts stay the same for strike_vertical_mps 0.075..0.125,
+  // strike_speed_mps 0.15..0.25 and low_height_m 0.02..0.04 (docs/validation.md).
+  double low_height_m = 0.03;
+  double strike_vertical_mps = 0.10;
   double strike_speed_mps = 0.25;
-  double off_speed_mps = 0.8;
-  double low_height_m = 0.03;    // ... and this close to its lowest height in the take
+  // Foot off: the foot is still on the floor while some point is within off_height_m of its lowest
+  // height and slower than off_speed_mps. At toe off the toe marker on the shoe is already 1-2 cm
+  // up and rolling forward at about 1 m/s while the toe tip still touches (plate ends of the dev
+  // files: toe 8.5-19 mm up, 1.1-1.6 m/s). Same counts for off_height_m 0.0175..0.02 and
+  // off_speed_mps 1.1..1.5.
+  double off_height_m = 0.02;
+  double off_speed_mps = 1.2;
+  // Feet without a heel marker get a virtual heel this far behind the back (ankle) marker: the
+  // Plug-in Gait heel markers of the dev files sit 46-59 mm behind their ankle markers.
+  double virtual_heel_behind_m = 0.05;
   double search_window_s = 0.4;  // how far before/after a stance a contact may extend
   double smoothing_hz = 12.0;    // zero-phase low-pass of foot points before their speed
 };

@@ -2,9 +2,10 @@
 // plates give each foot's true contact (io::plate_contacts, itself checked against
 // groundtruth-dev.json in the io tests) and whose EVENT group labels Foot Strike / Foot Off. A
 // marker-based seed stance (foot at rest) must lie inside one plate contact of its foot, its
-// contact interval must bracket the plate contact, and the take's events must meet the labels.
-// Where the analysis does not yet meet a tolerance, the test pins the measured count so a
-// regression fails (docs/validation.md marks these NOT MET): the floors below are today's counts.
+// contact interval must match the plate contact, and the take's events must meet the labels.
+// Where a tolerance is met the test asserts it for every contact or event; where it is not, it
+// pins the measured count so a regression fails (docs/validation.md marks these NOT MET and says
+// why). Labelled events count only inside the analysable range (analysable() below).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,14 +26,28 @@ constexpr double kContainSlackS = 0.020;
 constexpr double kContactTolS = 0.050;
 constexpr double kEventTolS = 0.030;
 
+// A labelled event can be observed only when the stance it bounds can: a foot strike needs the
+// stance after it, a foot off the stance before it, and a stance is confirmed only after lasting
+// one stance confirmation window (0.104 s, StanceSettings::stance_confirm_s). So an event is
+// analysable when it lies inside the analysed range (both feet tracked) and, for a strike, at
+// least one confirmation window before its end; for an off, at least one after its start.
+bool analysable(const io::Event& e, bool strike, const Take& take) {
+  const double first_s = static_cast<double>(take.analysed_first_frame) / take.rate_hz;
+  const double last_s = static_cast<double>(take.analysed_last_frame) / take.rate_hz;
+  const double window_s = StanceSettings{}.stance_confirm_s;
+  if (e.time_s < first_s || e.time_s > last_s) return false;
+  return strike ? e.time_s + window_s <= last_s : e.time_s - window_s >= first_s;
+}
+
 struct GaitFigures {
   int contacts = 0;          // complete plate contacts with a foot
   int one_stance = 0;        // ... containing exactly one seed stance of that foot
   int spanning_stances = 0;  // seed stances that span two contacts of their foot
   int start_within = 0;      // contact_start_s within kContactTolS of the plate start
   int end_within = 0;
-  int events = 0;  // labelled events inside the analysed range
+  int events = 0;  // labelled Foot Strike / Foot Off events in the analysable range
   int events_matched = 0;
+  int events_outside = 0;  // labelled events outside it (not counted in `events`)
 };
 
 bool inside(const Stance& s, const io::PlateContact& c) {
@@ -101,12 +116,16 @@ GaitFigures measure(const std::string& path, const std::string& name) {
     }
   }
 
-  const double last_s = cap->duration_s();
   for (const io::Event& e : cap->events) {
     const bool strike = e.label == "Foot Strike";
     if (!strike && e.label != "Foot Off") continue;
     if (e.context != "Left" && e.context != "Right") continue;
-    if (e.time_s < 0.0 || e.time_s > last_s) continue;
+    if (!analysable(e, strike, take)) {
+      ++g.events_outside;
+      std::printf("  event %-11s %-5s %.3f s: outside the analysable range\n", e.label.c_str(),
+                  e.context.c_str(), e.time_s);
+      continue;
+    }
     ++g.events;
     const Foot foot = e.context == "Left" ? Foot::kLeft : Foot::kRight;
     const std::string kind = strike ? "foot_strike" : "foot_off";
@@ -128,10 +147,16 @@ GaitFigures measure(const std::string& path, const std::string& name) {
   }
   std::printf(
       "  summary: contacts %d, one stance %d, spanning %d, contact start ok %d, end ok %d, "
-      "events %d matched %d\n",
+      "events %d matched %d (outside the analysable range %d)\n",
       g.contacts, g.one_stance, g.spanning_stances, g.start_within, g.end_within, g.events,
-      g.events_matched);
+      g.events_matched, g.events_outside);
   return g;
+}
+
+// (ii) met: every contact holding one seed stance matches its plate within 50 ms at both ends.
+void expect_contacts_within_tolerance(const GaitFigures& g) {
+  EXPECT_EQ(g.start_within, g.one_stance);
+  EXPECT_EQ(g.end_within, g.one_stance);
 }
 
 TEST(ValidationGait, FunctionalWalk) {
@@ -139,11 +164,10 @@ TEST(ValidationGait, FunctionalWalk) {
   const GaitFigures g = measure(path, "FunctionalWalk");
   EXPECT_EQ(g.contacts, 3);
   EXPECT_EQ(g.spanning_stances, 0);
-  EXPECT_GE(g.one_stance, 3);
-  EXPECT_GE(g.start_within, 3);
-  EXPECT_GE(g.end_within, 3);
+  EXPECT_EQ(g.one_stance, g.contacts);
+  expect_contacts_within_tolerance(g);
   EXPECT_EQ(g.events, 11);
-  EXPECT_GE(g.events_matched, 11);
+  EXPECT_EQ(g.events_matched, g.events);
 }
 
 TEST(ValidationGait, PigFlatFoot) {
@@ -151,11 +175,14 @@ TEST(ValidationGait, PigFlatFoot) {
   const GaitFigures g = measure(path, "PiG_Motion-FlatFoot-Full");
   EXPECT_EQ(g.contacts, 2);
   EXPECT_EQ(g.spanning_stances, 0);
-  EXPECT_GE(g.one_stance, 2);
-  EXPECT_GE(g.start_within, 2);
-  EXPECT_GE(g.end_within, 2);
-  EXPECT_EQ(g.events, 12);
-  EXPECT_GE(g.events_matched, 9);
+  EXPECT_EQ(g.one_stance, g.contacts);
+  expect_contacts_within_tolerance(g);
+  // Foot Strike Right 3.120 s lies 0.02 s before the end of the record: outside.
+  EXPECT_EQ(g.events_outside, 1);
+  EXPECT_EQ(g.events, 11);
+  // (iii) NOT MET: Foot Off Left 1.180 s (no plate) is labelled when the toe marker is already
+  // 48 mm up; at the two plate-confirmed offs of this file it is 8.5 and 19 mm up. Floor.
+  EXPECT_GE(g.events_matched, 10);
 }
 
 TEST(ValidationGait, SubLabels) {
@@ -163,11 +190,13 @@ TEST(ValidationGait, SubLabels) {
   const GaitFigures g = measure(path, "sub_labels");
   EXPECT_EQ(g.contacts, 2);
   EXPECT_EQ(g.spanning_stances, 0);
-  EXPECT_GE(g.one_stance, 2);
-  EXPECT_GE(g.start_within, 0);
-  EXPECT_GE(g.end_within, 2);
+  EXPECT_EQ(g.one_stance, g.contacts);
+  expect_contacts_within_tolerance(g);
   EXPECT_EQ(g.events, 8);
-  EXPECT_GE(g.events_matched, 2);
+  // (iii) NOT MET: Foot Strike Right 1.883 s is 60 ms after its plate's load (1.823 s), so no
+  // strike is within both 50 ms of the plate and 30 ms of the label unless it falls in
+  // [1.853, 1.873] s. Floor.
+  EXPECT_GE(g.events_matched, 7);
 }
 
 TEST(ValidationGait, Walking2) {
@@ -175,11 +204,73 @@ TEST(ValidationGait, Walking2) {
   const GaitFigures g = measure(path, "walking2");
   EXPECT_EQ(g.contacts, 2);
   EXPECT_EQ(g.spanning_stances, 0);
+  // (i) NOT MET for the left contact: its plate sees only the forefoot (Walking2LeftHeelOffPlate).
   EXPECT_GE(g.one_stance, 1);
-  EXPECT_GE(g.start_within, 1);
-  EXPECT_GE(g.end_within, 1);
+  expect_contacts_within_tolerance(g);
   EXPECT_EQ(g.events, 0);
-  EXPECT_GE(g.events_matched, 0);
+}
+
+// The cause of walking2's (i) miss: the left heel lands on the floor before plate 2's edge, so the
+// plate loads only when the forefoot comes down. Its left seed stance (foot flat and fixed,
+// 2.200 s) starts before the plate's load (2.248 s) by more than the 20 ms slack, not because the
+// stance is early but because the plate's contact starts late. Shown from the file itself: over
+// the seed stance, the heel marker LCAL lies outside the plate's rectangle (FORCE_PLATFORM:
+// CORNERS) and the metatarsal markers inside it.
+TEST(ValidationGait, Walking2LeftHeelOffPlate) {
+  HOLOSTEP_SHARED_FILE(path, "opensim-core-gait/walking2.c3d");
+  auto cap = io::read_capture(path);
+  ASSERT_TRUE(cap.ok()) << cap.error().message();
+  const auto contacts = io::plate_contacts(cap.value());
+  const io::PlateContact* left = nullptr;
+  for (const io::PlateContact& c : contacts) {
+    if (c.complete && c.foot == "left") left = &c;
+  }
+  ASSERT_NE(left, nullptr);
+  const io::ForcePlate& plate = cap->force_plates[static_cast<std::size_t>(left->plate)];
+  ASSERT_EQ(plate.corners.size(), 12u);
+  float x0 = 1e9f, x1 = -1e9f, y0 = 1e9f, y1 = -1e9f;
+  for (std::size_t k = 0; k < 4; ++k) {
+    x0 = std::min(x0, plate.corners[3 * k]);
+    x1 = std::max(x1, plate.corners[3 * k]);
+    y0 = std::min(y0, plate.corners[3 * k + 1]);
+    y1 = std::max(y1, plate.corners[3 * k + 1]);
+  }
+  // Signed distance outside the rectangle on the ground (negative = inside).
+  const auto outside_m = [&](float x, float y) {
+    return std::max({x0 - x, x - x1, y0 - y, y - y1});
+  };
+  AnalyzeTakeJob job;
+  job.capture = &cap.value();
+  auto take = job.Run();
+  ASSERT_TRUE(take.ok()) << take.error().message();
+  const Stance* stance = nullptr;
+  for (const Stance& s : take->stances) {
+    if (s.foot == Foot::kLeft && s.end_s > left->start_s && s.start_s < left->end_s) stance = &s;
+  }
+  ASSERT_NE(stance, nullptr);
+  EXPECT_LT(stance->start_s, left->start_s - kContainSlackS);
+  const auto marker = [&](const std::string& label) -> const io::Trajectory* {
+    for (const io::Trajectory& t : cap->markers) {
+      if (t.label == label) return &t;
+    }
+    return nullptr;
+  };
+  const io::Trajectory* heel = marker("LCAL");
+  ASSERT_NE(heel, nullptr);
+  int seen = 0;
+  for (std::size_t f = stance->start_frame; f <= stance->end_frame; ++f) {
+    if (!heel->valid(f)) continue;
+    ++seen;
+    EXPECT_GT(outside_m(heel->x(f), heel->y(f)), 0.10f) << "frame " << f;
+    for (const char* front : {"LMT1", "LMT2"}) {
+      const io::Trajectory* m = marker(front);
+      ASSERT_NE(m, nullptr);
+      if (m->valid(f)) {
+        EXPECT_LT(outside_m(m->x(f), m->y(f)), 0.0f) << front << " frame " << f;
+      }
+    }
+  }
+  EXPECT_GT(seen, 0);
 }
 
 TEST(ValidationGait, TreadmillTrialIsFlagged) {
