@@ -33,16 +33,11 @@ double lowest_height(const std::vector<double>& z, std::vector<double>& scratch)
   return scratch[k];
 }
 
-// Zero-phase smoothing of one point's coordinates in place, when the whole track is usable (a
-// short or gappy track is still usable for contacts, just noisier).
-void smooth(const TransferFunction* tf, Coords& c) {
-  if (tf == nullptr) return;
+bool fully_usable(const Coords& c) {
   for (const auto& axis : c) {
-    if (std::any_of(axis.begin(), axis.end(), [](double v) { return std::isnan(v); })) return;
+    if (std::any_of(axis.begin(), axis.end(), [](double v) { return std::isnan(v); })) return false;
   }
-  const std::array<std::span<double>, 3> signals = {c[0], c[1], c[2]};
-  // On error (track shorter than the filter's padding) the raw samples stay.
-  filtfilt_in_place(*tf, signals);
+  return true;
 }
 
 // ORs this point's strike and off flags into `flags` (rules in contacts.h / take_settings.h).
@@ -52,25 +47,25 @@ void add_point_flags(const Coords& c, int up, double rate_hz, const ContactSetti
   const double lowest = lowest_height(c[static_cast<std::size_t>(up)], scratch);
   if (std::isnan(lowest) || frames < 2) return;
   const double band = std::max(s.low_height_m, s.off_height_m);
+  const double strike2 = s.strike_speed_mps * s.strike_speed_mps;
+  const double off2 = s.off_speed_mps * s.off_speed_mps;
+  const std::vector<double>& z = c[static_cast<std::size_t>(up)];
+  const double half_rate = 0.5 * rate_hz;
   for (std::size_t f = 0; f < frames; ++f) {
-    const double h = c[static_cast<std::size_t>(up)][f] - lowest;
+    const double h = z[f] - lowest;
     if (!(h < band)) continue;
     const std::size_t f0 = f == 0 ? 0 : f - 1;
     const std::size_t f1 = f + 1 == frames ? f : f + 1;
-    const double per_s = rate_hz / static_cast<double>(f1 - f0);
-    double s2 = 0.0;
-    double vz = 0.0;
-    for (std::size_t k = 0; k < 3; ++k) {
-      const double d = (c[k][f1] - c[k][f0]) * per_s;
-      s2 += d * d;
-      if (static_cast<int>(k) == up) vz = d;
-    }
-    const double speed = std::sqrt(s2);
-    if (h < s.low_height_m &&
-        (std::abs(vz) < s.strike_vertical_mps || speed < s.strike_speed_mps)) {
+    const double per_s = f1 - f0 == 2 ? half_rate : rate_hz;
+    const double dx = (c[0][f1] - c[0][f0]) * per_s;
+    const double dy = (c[1][f1] - c[1][f0]) * per_s;
+    const double dz = (c[2][f1] - c[2][f0]) * per_s;
+    const double speed2 = dx * dx + dy * dy + dz * dz;
+    const double vz = (z[f1] - z[f0]) * per_s;
+    if (h < s.low_height_m && (std::abs(vz) < s.strike_vertical_mps || speed2 < strike2)) {
       flags.strike[f] = 1;
     }
-    if (h < s.off_height_m && speed < s.off_speed_mps) flags.off[f] = 1;
+    if (h < s.off_height_m && speed2 < off2) flags.off[f] = 1;
   }
 }
 
@@ -83,16 +78,16 @@ bool heel_axes(const double* back, const double* front, int up, double* u, doubl
     n2 += u[k] * u[k];
   }
   if (!(n2 > 0.0)) return false;
-  const double n = std::sqrt(n2);
-  for (int k = 0; k < 3; ++k) u[k] /= n;
+  const double inv_n = 1.0 / std::sqrt(n2);
+  for (int k = 0; k < 3; ++k) u[k] *= inv_n;
   double w2 = 0.0;
   for (int k = 0; k < 3; ++k) {
     w[k] = (k == up ? 1.0 : 0.0) - u[up] * u[k];
     w2 += w[k] * w[k];
   }
   if (!(w2 > 1e-12)) return false;
-  const double wn = std::sqrt(w2);
-  for (int k = 0; k < 3; ++k) w[k] /= wn;
+  const double inv_w = 1.0 / std::sqrt(w2);
+  for (int k = 0; k < 3; ++k) w[k] *= inv_w;
   return true;
 }
 
@@ -202,24 +197,31 @@ ContactFlags foot_contact_flags(const Segment& foot, const GroundAxes& axes, dou
   if (settings.smoothing_hz > 0.0 && settings.smoothing_hz < 0.5 * rate_hz) {
     tf = butterworth(3, settings.smoothing_hz, rate_hz);
   }
-  const TransferFunction* filter = tf.ok() ? &tf.value() : nullptr;
+  // One marker at a time through the same buffers (its three coordinates filtered together); a
+  // short or gappy track stays raw (still usable for contacts, just noisier), and so does every
+  // track when the take is too short for the filter's padding. Only the virtual heel's two
+  // markers are kept.
   Coords point;
   Coords back;
   Coords front;
   std::vector<double> scratch;
   scratch.reserve(frames);
   for (std::size_t i = 0; i < foot.markers.size(); ++i) {
-    const MarkerTrack& m = foot.markers[i];
     for (std::size_t k = 0; k < 3; ++k) {
       point[k].resize(frames);
-      for (std::size_t f = 0; f < frames; ++f) point[k][f] = m.at(f, static_cast<int>(k));
+      for (std::size_t f = 0; f < frames; ++f) {
+        point[k][f] = foot.markers[i].at(f, static_cast<int>(k));
+      }
     }
-    smooth(filter, point);
+    if (tf.ok() && fully_usable(point)) {
+      const std::array<std::span<double>, 3> signals = {point[0], point[1], point[2]};
+      filtfilt_in_place(tf.value(), signals);
+    }
     add_point_flags(point, axes.up, rate_hz, settings, scratch, flags);
     if (static_cast<int>(i) == heel.back) back = point;
     if (static_cast<int>(i) == heel.front) front = point;
   }
-  if (heel.present() && heel.front >= 0) {
+  if (heel.present() && !back[0].empty() && !front[0].empty()) {
     virtual_heel_track(back, front, heel, axes.up, point);
     add_point_flags(point, axes.up, rate_hz, settings, scratch, flags);
   }
