@@ -15,6 +15,7 @@
 #include "analysis/stance/filtfilt.h"
 #include "analysis/stance/gap_fill.h"
 #include "analysis/stance/micro_step_filter.h"
+#include "analysis/stance/pinned_interval.h"
 #include "analysis/stance/registration.h"
 #include "analysis/stance/skeleton_body_height.h"
 #include "analysis/stance/skeleton_registration.h"
@@ -39,6 +40,20 @@ bool filter_tracks(const TransferFunction& tf, RegisteredBody& reg, std::string&
                                        reg.pelvis.a, reg.pelvis.b, reg.pelvis.heading};
   error = filtfilt_in_place(tf, signals);
   return error.empty();
+}
+
+// The pinned part of each (merged) stance, in seconds of the analysed range.
+void set_pinned(const PoseTrack& pose, double rate_hz, double body_height_m,
+                const StanceSettings& settings, std::vector<Stance>& stances) {
+  std::vector<StanceInterval> intervals;
+  for (const Stance& s : stances) intervals.push_back({s.start_frame, s.end_frame});
+  const FootTrack track{pose.a, pose.b, pose.heading};
+  const auto pinned = pinned_intervals(track, intervals, rate_hz, body_height_m, settings);
+  for (std::size_t i = 0; i < stances.size(); ++i) {
+    stances[i].pinned = pinned[i].found;
+    stances[i].pinned_start_s = static_cast<double>(pinned[i].start_frame) / rate_hz;
+    stances[i].pinned_end_s = static_cast<double>(pinned[i].end_frame) / rate_hz;
+  }
 }
 
 // Mean lab pose of a foot over frames [s, e]: position mean, heading mean of the unwrapped track.
@@ -212,6 +227,21 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
 
   const auto tf = butterworth(settings.stance.filter_order, settings.stance.cutoff_hz, rate);
   if (!tf.ok()) return fail(c, tf.error().reason);
+  // Pinned parts are measured on the raw pose of noise-free skeleton joints. Marker noise
+  // differentiated at 480 Hz would swamp the threshold, and the stance's 5 Hz low-pass spreads a
+  // landing over ~30 ms, so marker takes use the contact layer's lighter smoothing (12 Hz).
+  PoseTrack pin_left = reg.left;
+  PoseTrack pin_right = reg.right;
+  if (!c.skeleton) {
+    const auto light =
+        butterworth(settings.stance.filter_order, settings.contact.smoothing_hz, rate);
+    if (light.ok() && settings.contact.smoothing_hz < 0.5 * rate) {
+      const std::span<double> signals[] = {pin_left.a,  pin_left.b,  pin_left.heading,
+                                           pin_right.a, pin_right.b, pin_right.heading};
+      error = filtfilt_in_place(light.value(), signals);
+      if (!error.empty()) return fail(c, error);
+    }
+  }
   if (!filter_tracks(tf.value(), reg, error)) return fail(c, error);
 
   const FootTrack left_track{reg.left.a, reg.left.b, reg.left.heading};
@@ -248,6 +278,8 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
     take.warnings.push_back(std::string("no stance detected for the ") +
                             (left.empty() ? "left" : "right") + " foot");
   }
+  set_pinned(pin_left, rate, take.body_height_m, settings.stance, left);
+  set_pinned(pin_right, rate, take.body_height_m, settings.stance, right);
   take.stances = left;
   take.stances.insert(take.stances.end(), right.begin(), right.end());
   std::sort(take.stances.begin(), take.stances.end(),
@@ -320,6 +352,8 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
     s.end_s += offset_s;
     s.contact_start_s += offset_s;
     s.contact_end_s += offset_s;
+    s.pinned_start_s += offset_s;
+    s.pinned_end_s += offset_s;
   }
   for (TakeEvent& e : take.events) e.time_s += offset_s;
   take.calibration_first += range_first;

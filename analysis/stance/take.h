@@ -31,6 +31,11 @@ struct Stance {
   // Contact interval around the stance (foot strike .. foot off), see contacts.h.
   double contact_start_s = 0.0;
   double contact_end_s = 0.0;
+  // Pinned part (pinned_interval.h): the longest run inside the stance where the foot itself is
+  // below the stance threshold; what a runtime pins to the ground. Absent when `pinned` is false.
+  bool pinned = false;
+  double pinned_start_s = 0.0;
+  double pinned_end_s = 0.0;
 };
 
 enum class Strategy { kLineOfSight, kShortestPath, kOther };

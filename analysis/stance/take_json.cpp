@@ -31,6 +31,8 @@ json take_to_json(const Take& t) {
               {"contact_start_s", s.contact_start_s},
               {"contact_end_s", s.contact_end_s},
               {"merged_micro_steps", s.merged}};
+    j["pinned_start_s"] = s.pinned ? json(s.pinned_start_s) : json(nullptr);
+    j["pinned_end_s"] = s.pinned ? json(s.pinned_end_s) : json(nullptr);
     j.update(pose_json(s.pose));
     stances.push_back(std::move(j));
   }

@@ -2,10 +2,13 @@
 // micro-adjustments, noise, occlusion gaps, 480 and 60 Hz) are recovered by the whole analysis.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "analysis/io/marker_set.h"
 #include "analysis/stance/analyze_take.h"
 #include "analysis/stance/take_frame.h"
 #include "analysis/synth/scenarios.h"
@@ -53,6 +56,36 @@ Take analyze(const io::Capture& capture) {
 
 Foot foot_of(synth::Foot f) { return f == synth::Foot::kLeft ? Foot::kLeft : Foot::kRight; }
 
+// Largest horizontal distance of any marker of `foot` from its mean position over the stance's
+// pinned part (the BVH validation's "within 1 cm of its mean pose"; gaps skipped).
+double pinned_slide_m(const io::Capture& capture, Foot foot, const Stance& s) {
+  auto match = io::match_marker_set(capture);
+  EXPECT_TRUE(match.ok());
+  if (!match.ok()) return 1e9;
+  const auto first = static_cast<std::size_t>(std::lround(s.pinned_start_s * capture.rate_hz));
+  const auto last = static_cast<std::size_t>(std::lround(s.pinned_end_s * capture.rate_hz));
+  double worst = 0.0;
+  for (int index : foot == Foot::kLeft ? match->left_foot : match->right_foot) {
+    const io::Trajectory& t = capture.markers[static_cast<std::size_t>(index)];
+    double mx = 0.0;
+    double my = 0.0;
+    int n = 0;
+    for (std::size_t f = first; f <= last && f < t.frames(); ++f) {
+      if (!t.valid(f)) continue;
+      mx += t.x(f);
+      my += t.y(f);
+      ++n;
+    }
+    if (n == 0) continue;
+    mx /= n;
+    my /= n;
+    for (std::size_t f = first; f <= last && f < t.frames(); ++f) {
+      if (t.valid(f)) worst = std::max(worst, std::hypot(t.x(f) - mx, t.y(f) - my));
+    }
+  }
+  return worst;
+}
+
 class SyntheticRoundTrip : public testing::TestWithParam<Case> {};
 
 TEST_P(SyntheticRoundTrip, RecoversStancesStartingFootAndSteps) {
@@ -69,6 +102,7 @@ TEST_P(SyntheticRoundTrip, RecoversStancesStartingFootAndSteps) {
   EXPECT_TRUE(take.starts_at_rest);
   EXPECT_TRUE(take.ends_at_rest);
 
+  double worst_slide_m = 0.0;
   // Stance times within one confirmation window of the truth, foot by foot in time order.
   const double tolerance_s = AnalysisSettings{}.stance.stance_confirm_s;
   for (Foot foot : {Foot::kLeft, Foot::kRight}) {
@@ -84,8 +118,19 @@ TEST_P(SyntheticRoundTrip, RecoversStancesStartingFootAndSteps) {
     for (std::size_t i = 0; i < got.size(); ++i) {
       EXPECT_NEAR(got[i]->start_s, want[i]->start_s, tolerance_s) << to_string(foot) << " " << i;
       EXPECT_NEAR(got[i]->end_s, want[i]->end_s, tolerance_s) << to_string(foot) << " " << i;
+      // The pinned part lies inside the stance, and the foot's markers hardly move during it. A
+      // generated swing starts and ends at rest, so its first and last tens of ms run below the
+      // threshold speed (0.096 bh/s, 0.17 m/s): pinned may overlap them by some millimetres.
+      ASSERT_TRUE(got[i]->pinned) << to_string(foot) << " " << i;
+      EXPECT_GE(got[i]->pinned_start_s, got[i]->start_s);
+      EXPECT_LE(got[i]->pinned_end_s, got[i]->end_s);
+      EXPECT_LE(got[i]->pinned_start_s, got[i]->pinned_end_s);
+      worst_slide_m = std::max(worst_slide_m, pinned_slide_m(synthetic.capture, foot, *got[i]));
     }
   }
+  std::printf("%s: pinned feet move at most %.1f mm from their mean\n", GetParam().scenario.c_str(),
+              1000.0 * worst_slide_m);
+  EXPECT_LT(worst_slide_m, 0.01) << "a pinned foot's markers move on the ground";
   // γ lives on a circle: a half turn may come out as -178 or +180.
   EXPECT_NEAR(wrap_deg_open_180(take.gamma_deg - truth.gamma_deg), 0.0, 3.0);
   EXPECT_NEAR(take.dx_m, truth.displacement_m.x, 0.03);
