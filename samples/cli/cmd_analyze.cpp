@@ -167,7 +167,7 @@ void register_analyze(CLI::App& app, int& exit_code) {
                   "Foot strike: a low foot point slower than this, m/s (default 0.25)")
       ->check(CLI::Range(0.01, 5.0));
   cmd->add_option("--off-speed", args->off_speed,
-                  "Foot off: the last low foot point slower than this, m/s (default 0.8)")
+                  "Foot off: the last low foot point slower than this, m/s (default 1.2)")
       ->check(CLI::Range(0.01, 5.0));
   cmd->add_option("--contact-height", args->contact_height,
                   "... and within this of its lowest height, m (default 0.03)")
