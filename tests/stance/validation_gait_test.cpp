@@ -15,8 +15,10 @@
 #include <vector>
 
 #include "analysis/io/force_plate_contacts.h"
+#include "analysis/io/marker_set.h"
 #include "analysis/io/readers.h"
 #include "analysis/stance/analyze_take.h"
+#include "analysis/stance/ground_frame.h"
 #include "tests/support/shared_data.h"
 
 namespace holostep::stance {
@@ -25,6 +27,10 @@ namespace {
 constexpr double kContainSlackS = 0.020;
 constexpr double kContactTolS = 0.050;
 constexpr double kEventTolS = 0.030;
+// A skin or shoe marker's centre sits about 2 cm outside the surface it is stuck to (7 mm radius
+// plus base and soft tissue), so a foot marker more than 25 mm outside the plate means that part
+// of the foot stands off it.
+constexpr double kMarkerOffPlateM = 0.025;
 
 // A labelled event can be observed only when the stance it bounds can: a foot strike needs the
 // stance after it, a foot off the stance before it, and a stance is confirmed only after lasting
@@ -41,6 +47,8 @@ bool analysable(const io::Event& e, bool strike, const Take& take) {
 
 struct GaitFigures {
   int contacts = 0;          // complete plate contacts with a foot
+  int partial = 0;           // ... whose plate holds only part of the foot (marker_off_plate)
+  int clean_misses = 0;      // contacts with the whole foot on the plate that fail (i)
   int one_stance = 0;        // ... containing exactly one seed stance of that foot
   int spanning_stances = 0;  // seed stances that span two contacts of their foot
   int start_within = 0;      // contact_start_s within kContactTolS of the plate start
@@ -49,6 +57,53 @@ struct GaitFigures {
   int events_matched = 0;
   int events_outside = 0;  // labelled events outside it (not counted in `events`)
 };
+
+// A plate measures a foot's whole contact only when the whole foot stands on it (gait labs keep
+// only such "clean" strikes): the first foot marker found outside the plate's rectangle on the
+// ground during the foot's seed stances over the contact, or empty when every marker is on it
+// (or the plate has no corners).
+std::string marker_off_plate(const io::Capture& cap, const Take& take, const io::PlateContact& c) {
+  const io::ForcePlate& plate = cap.force_plates[static_cast<std::size_t>(c.plate)];
+  if (plate.corners.size() != 12) return {};
+  const GroundAxes ax = ground_axes(cap.up);
+  double lo[2] = {1e9, 1e9};
+  double hi[2] = {-1e9, -1e9};
+  for (std::size_t k = 0; k < 4; ++k) {
+    for (int d = 0; d < 2; ++d) {
+      const double v = plate.corners[3 * k + static_cast<std::size_t>(d == 0 ? ax.a : ax.b)];
+      lo[d] = std::min(lo[d], v);
+      hi[d] = std::max(hi[d], v);
+    }
+  }
+  auto match = io::match_marker_set(cap);
+  if (!match.ok()) return {};
+  const auto& foot = c.foot == "left" ? match->left_foot : match->right_foot;
+  double worst = 0.0;
+  std::string worst_label;
+  for (const Stance& s : take.stances) {
+    if (to_string(s.foot) != c.foot || s.end_s < c.start_s || s.start_s > c.end_s) continue;
+    const double t0 = std::max(s.start_s, c.start_s);
+    const double t1 = std::min(s.end_s, c.end_s);
+    const auto f0 = static_cast<std::size_t>(std::lround(t0 * cap.rate_hz));
+    const auto f1 = static_cast<std::size_t>(std::lround(t1 * cap.rate_hz));
+    for (int index : foot) {
+      const io::Trajectory& t = cap.markers[static_cast<std::size_t>(index)];
+      for (std::size_t f = f0; f <= f1 && f < t.frames(); ++f) {
+        if (!t.valid(f)) continue;
+        const double p[2] = {t.xyz[3 * f + static_cast<std::size_t>(ax.a)],
+                             t.xyz[3 * f + static_cast<std::size_t>(ax.b)]};
+        const double out = std::max({lo[0] - p[0], p[0] - hi[0], lo[1] - p[1], p[1] - hi[1]});
+        if (out > worst) {
+          worst = out;
+          worst_label = t.label;
+        }
+      }
+    }
+  }
+  std::printf("    plate %d: foot markers up to %.1f mm off the plate (%s)\n", c.plate, 1e3 * worst,
+              worst_label.c_str());
+  return worst > kMarkerOffPlateM ? worst_label : std::string();
+}
 
 bool inside(const Stance& s, const io::PlateContact& c) {
   return s.start_s >= c.start_s - kContainSlackS && s.end_s <= c.end_s + kContainSlackS;
@@ -78,6 +133,12 @@ GaitFigures measure(const std::string& path, const std::string& name) {
     if (c.complete && !c.foot.empty()) usable.push_back(&c);
   }
   for (const io::PlateContact* c : usable) {
+    const std::string off = marker_off_plate(cap.value(), take, *c);
+    if (!off.empty()) {
+      ++g.partial;
+      std::printf("  plate %d %-5s: partial contact, %s stands off the plate during the stance\n",
+                  c->plate, c->foot.c_str(), off.c_str());
+    }
     ++g.contacts;
     std::vector<const Stance*> in;
     for (const Stance& s : take.stances) {
@@ -96,6 +157,7 @@ GaitFigures measure(const std::string& path, const std::string& name) {
                   s.start_s, s.end_s, s.contact_start_s, s.contact_end_s, 1e3 * ds, 1e3 * de);
     }
     std::printf("\n");
+    if (in.size() != 1 && off.empty()) ++g.clean_misses;
     if (in.size() != 1) {
       for (const Stance& s : take.stances) {
         if (to_string(s.foot) == c->foot && overlaps(s, *c)) {
@@ -146,10 +208,10 @@ GaitFigures measure(const std::string& path, const std::string& name) {
     }
   }
   std::printf(
-      "  summary: contacts %d, one stance %d, spanning %d, contact start ok %d, end ok %d, "
-      "events %d matched %d (outside the analysable range %d)\n",
-      g.contacts, g.one_stance, g.spanning_stances, g.start_within, g.end_within, g.events,
-      g.events_matched, g.events_outside);
+      "  summary: contacts %d (partial %d, clean misses %d), one stance %d, spanning %d, contact "
+      "start ok %d, end ok %d, events %d matched %d (outside the analysable range %d)\n",
+      g.contacts, g.partial, g.clean_misses, g.one_stance, g.spanning_stances, g.start_within,
+      g.end_within, g.events, g.events_matched, g.events_outside);
   return g;
 }
 
@@ -162,6 +224,8 @@ void expect_contacts_within_tolerance(const GaitFigures& g) {
 TEST(ValidationGait, FunctionalWalk) {
   HOLOSTEP_SHARED_FILE(path, "btkdata-c3d/FunctionalWalk.c3d");
   const GaitFigures g = measure(path, "FunctionalWalk");
+  EXPECT_EQ(g.partial, 0);
+  EXPECT_EQ(g.clean_misses, 0);
   EXPECT_EQ(g.contacts, 3);
   EXPECT_EQ(g.spanning_stances, 0);
   EXPECT_EQ(g.one_stance, g.contacts);
@@ -173,6 +237,8 @@ TEST(ValidationGait, FunctionalWalk) {
 TEST(ValidationGait, PigFlatFoot) {
   HOLOSTEP_SHARED_FILE(path, "btkdata-c3d/PiG_Motion-FlatFoot-Full.c3d");
   const GaitFigures g = measure(path, "PiG_Motion-FlatFoot-Full");
+  EXPECT_EQ(g.partial, 1);  // RHEE 50 mm off plate 0, yet (i) and (ii) hold there
+  EXPECT_EQ(g.clean_misses, 0);
   EXPECT_EQ(g.contacts, 2);
   EXPECT_EQ(g.spanning_stances, 0);
   EXPECT_EQ(g.one_stance, g.contacts);
@@ -188,6 +254,8 @@ TEST(ValidationGait, PigFlatFoot) {
 TEST(ValidationGait, SubLabels) {
   HOLOSTEP_SHARED_FILE(path, "btkdata-c3d/sub_labels.c3d");
   const GaitFigures g = measure(path, "sub_labels");
+  EXPECT_EQ(g.partial, 0);
+  EXPECT_EQ(g.clean_misses, 0);
   EXPECT_EQ(g.contacts, 2);
   EXPECT_EQ(g.spanning_stances, 0);
   EXPECT_EQ(g.one_stance, g.contacts);
@@ -202,9 +270,13 @@ TEST(ValidationGait, SubLabels) {
 TEST(ValidationGait, Walking2) {
   HOLOSTEP_SHARED_FILE(path, "opensim-core-gait/walking2.c3d");
   const GaitFigures g = measure(path, "walking2");
+  // Both contacts are partial: LCAL stands 166 mm off plate 1 (its plate sees only the forefoot,
+  // Walking2LeftHeelOffPlate), RCAL 29 mm off plate 0. (i) fails only on the left one, so no
+  // contact with the whole foot on its plate misses.
   EXPECT_EQ(g.contacts, 2);
+  EXPECT_EQ(g.partial, 2);
+  EXPECT_EQ(g.clean_misses, 0);
   EXPECT_EQ(g.spanning_stances, 0);
-  // (i) NOT MET for the left contact: its plate sees only the forefoot (Walking2LeftHeelOffPlate).
   EXPECT_GE(g.one_stance, 1);
   expect_contacts_within_tolerance(g);
   EXPECT_EQ(g.events, 0);
