@@ -2,9 +2,11 @@
 // synthetic stepping take, the same inputs as bench/python/run_peer.py measures for the SciPy peer.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
+#include "analysis/io/batch_heap.h"
 #include "analysis/io/readers.h"
 #include "analysis/io/writers.h"
 #include "analysis/stance/analysis_input.h"
@@ -92,6 +94,11 @@ void register_all() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As `holostep analyze` does (batch_heap.h); --benchmark_filter=... with
+  // HOLOSTEP_BENCH_DEFAULT_HEAP=1 measures glibc's default policy instead.
+  if (std::getenv("HOLOSTEP_BENCH_DEFAULT_HEAP") == nullptr) {
+    holostep::io::keep_freed_memory_for_reuse();
+  }
   register_all();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

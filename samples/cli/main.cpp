@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 
+#include "analysis/io/batch_heap.h"
 #include "samples/cli/commands.h"
 
 namespace {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   // Libraries report errors as values; anything thrown here (allocation, CLI11 setup) still ends
   // in a message and a status, never in std::terminate.
   try {
+    holostep::io::keep_freed_memory_for_reuse();
     return run(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "holostep: " << e.what() << "\n";
