@@ -102,24 +102,39 @@ Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h, double lambda_upper) {
   }
   // Slow convergence means a (nearly) double root: the rotation is not unique, the SVD decides.
   if (!converged) return best_rotation_svd(h);
+  // P'(lambda) is the product of the gaps to the other eigenvalues, and every column of
+  // adj(N - lambda I) is P'(lambda) v v_i: a tiny slope means a (nearly) double root, a rotation
+  // that is not unique, and the SVD decides.
+  const double l2 = lambda * lambda;
+  const double slope = (4.0 * l2 + 2.0 * c2) * lambda + c1;
+  if (!(slope > kMinRelativeAdjugate * l2 * lambda)) return best_rotation_svd(h);
   for (int i = 0; i < 4; ++i) n[i][i] -= lambda;
-  // The eigenvector is any nonzero row of adj(N - lambda I) (symmetric); the largest is the most
-  // accurate.
-  double adj[4][4];
-  adjugate4(n, adj);
-  int best = 0;
-  double best_norm2 = -1.0;
-  for (int row = 0; row < 4; ++row) {
-    const double norm2 = adj[row][0] * adj[row][0] + adj[row][1] * adj[row][1] +
-                         adj[row][2] * adj[row][2] + adj[row][3] * adj[row][3];
-    if (norm2 > best_norm2) {
-      best_norm2 = norm2;
-      best = row;
+  // Column 0 of the adjugate needs only the 2x2 minors of rows 2-3; it is |w| * P'(lambda) long,
+  // so it is accurate unless the rotation is near a half turn (w ~ 0), where all columns are used.
+  const double m5 = n[2][2] * n[3][3] - n[3][2] * n[2][3];
+  const double m4 = n[2][1] * n[3][3] - n[3][1] * n[2][3];
+  const double m3 = n[2][1] * n[3][2] - n[3][1] * n[2][2];
+  const double m2 = n[2][0] * n[3][3] - n[3][0] * n[2][3];
+  const double m1 = n[2][0] * n[3][2] - n[3][0] * n[2][2];
+  const double m0 = n[2][0] * n[3][1] - n[3][0] * n[2][1];
+  double v[4] = {
+      n[1][1] * m5 - n[1][2] * m4 + n[1][3] * m3, -n[1][0] * m5 + n[1][2] * m2 - n[1][3] * m1,
+      n[1][0] * m4 - n[1][1] * m2 + n[1][3] * m0, -n[1][0] * m3 + n[1][1] * m1 - n[1][2] * m0};
+  const double col0 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3];
+  if (!(col0 >= 0.25 * slope * slope)) {
+    double adj[4][4];
+    adjugate4(n, adj);
+    double best_norm2 = -1.0;
+    for (int row = 0; row < 4; ++row) {
+      const double norm2 = adj[row][0] * adj[row][0] + adj[row][1] * adj[row][1] +
+                           adj[row][2] * adj[row][2] + adj[row][3] * adj[row][3];
+      if (norm2 > best_norm2) {
+        best_norm2 = norm2;
+        std::copy(adj[row], adj[row] + 4, v);
+      }
     }
   }
-  const double scale3 = lambda * lambda * lambda;
-  if (!(std::sqrt(best_norm2) > kMinRelativeAdjugate * scale3)) return best_rotation_svd(h);
-  Eigen::Quaterniond q(adj[best][0], adj[best][1], adj[best][2], adj[best][3]);
+  Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
   q.normalize();
   return q.toRotationMatrix();
 }
