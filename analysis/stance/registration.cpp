@@ -20,7 +20,59 @@ struct ReferenceCloud {
   std::vector<Eigen::Vector3d> points;  // NaN when the marker was never seen in the window
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // horizontal
+  // Every point known: the points about the centroid and their squared spread, for frames that
+  // see every marker (most frames), which then skip the per-frame centring of the reference.
+  bool complete = false;
+  std::vector<Eigen::Vector3d> centred;
+  double spread2 = 0.0;
 };
+
+void prepare_complete_fit(ReferenceCloud& ref) {
+  ref.complete =
+      !ref.points.empty() && std::none_of(ref.points.begin(), ref.points.end(),
+                                          [](const auto& p) { return std::isnan(p[0]); });
+  if (!ref.complete) return;
+  ref.centred.clear();
+  ref.spread2 = 0.0;
+  for (const Eigen::Vector3d& p : ref.points) {
+    ref.centred.push_back(p - ref.centroid);
+    ref.spread2 += ref.centred.back().squaredNorm();
+  }
+}
+
+// fit_frame when every marker is seen and the reference is complete (>= 3 markers): the same
+// sums in the same order, with the reference centroid and spread precomputed.
+void fit_complete_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax,
+                        std::size_t f, double& a, double& b, double& heading) {
+  const std::size_t n = seg.markers.size();
+  double qm[3] = {0.0, 0.0, 0.0};
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* c = &seg.markers[k].xyz[3 * f];
+    qm[0] += c[0];
+    qm[1] += c[1];
+    qm[2] += c[2];
+  }
+  for (double& v : qm) v /= static_cast<double>(n);
+  double hs[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  double spread2 = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d& p = ref.centred[k];
+    const double* c = &seg.markers[k].xyz[3 * f];
+    const double q[3] = {c[0] - qm[0], c[1] - qm[1], c[2] - qm[2]};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) hs[i][j] += p[i] * q[j];
+    }
+    spread2 += p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+  }
+  Eigen::Matrix3d h;
+  h << hs[0][0], hs[0][1], hs[0][2], hs[1][0], hs[1][1], hs[1][2], hs[2][0], hs[2][1], hs[2][2];
+  const Eigen::Matrix3d rot = best_rotation(h, 0.5 * spread2);
+  // The reference centroid maps onto the current one: the centre is their mean.
+  a = qm[ax.a];
+  b = qm[ax.b];
+  const Eigen::Vector3d d = rot * ref.direction;
+  heading = std::atan2(d[ax.b], d[ax.a]);
+}
 
 Eigen::Vector3d marker_point(const MarkerTrack& m, std::size_t f) {
   return {m.xyz[3 * f], m.xyz[3 * f + 1], m.xyz[3 * f + 2]};
@@ -111,6 +163,10 @@ bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& 
   std::size_t n = 0;
   for (std::size_t i = 0; i < seg.markers.size() && n < kMaxSegmentMarkers; ++i) {
     if (seg.markers[i].usable(f) && !std::isnan(ref.points[i][0])) idx[n++] = i;
+  }
+  if (ref.complete && n >= 3 && n == seg.markers.size()) {
+    fit_complete_frame(seg, ref, ax, f, a, b, heading);
+    return true;
   }
   if (n == 1 && seg.markers.size() == 1) {  // a one-marker segment (pelvis): position only
     const Eigen::Vector3d q = marker_point(seg.markers[idx[0]], f);
@@ -227,6 +283,8 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
   const GroundAxes& ax = body.axes;
   ReferenceCloud left = build_foot_reference(body.left, calibration, body.frames);
   ReferenceCloud right = build_foot_reference(body.right, calibration, body.frames);
+  prepare_complete_fit(left);
+  prepare_complete_fit(right);
   for (auto [seg, ref, name] :
        {std::tuple{&body.left, &left, "left"}, std::tuple{&body.right, &right, "right"}}) {
     if (!foot_direction(*seg, *ref, ax, ref->direction)) {
@@ -250,6 +308,7 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
 
   ReferenceCloud pelvis = build_reference(body.pelvis, calibration);
   pelvis.direction = direction_of_yaw(out.front_yaw, ax);
+  prepare_complete_fit(pelvis);
   resize(out.pelvis, body.frames);
   std::size_t substituted = 0;
   for (std::size_t f = 0; f < body.frames; ++f) {
