@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "analysis/io/marker_set.h"
+#include "analysis/stance/belt_compensation.h"
 #include "analysis/stance/body_height.h"
 #include "analysis/stance/body_markers.h"
 #include "analysis/stance/butterworth.h"
@@ -202,6 +203,8 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   }
   take.analysed_first_frame = range_first;
   take.analysed_last_frame = range_last;
+  // A treadmill trial is analysed in the belt's frame (belt_compensation.h).
+  compensate_treadmill(static_cast<double>(range_first) / rate, body, take.warnings);
 
   CalibrationWindow cal;
   if (!find_calibration_window(body, settings.calibration, cal, take.warnings, error)) {

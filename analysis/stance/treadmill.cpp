@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <vector>
 
 namespace holostep::stance {
 namespace {
@@ -12,7 +11,8 @@ constexpr double kLowBand_m = 0.015;    // "at its lowest": within 1.5 cm of the
 constexpr double kBeltSpeed_mps = 0.4;  // slower than this, a low foot is just a foot at rest
 constexpr double kSteadiness = 0.7;     // |mean velocity| / mean speed for one belt direction
 
-// Lowest marker height of the foot per frame.
+}  // namespace
+
 std::vector<double> foot_height(const Segment& foot, int up, std::size_t frames) {
   std::vector<double> h(frames, std::nan(""));
   for (std::size_t f = 0; f < frames; ++f) {
@@ -24,57 +24,72 @@ std::vector<double> foot_height(const Segment& foot, int up, std::size_t frames)
   return h;
 }
 
-}  // namespace
+double low_foot_limit(const std::vector<double>& height) {
+  std::vector<double> sorted(height);
+  sorted.erase(std::remove_if(sorted.begin(), sorted.end(), [](double v) { return std::isnan(v); }),
+               sorted.end());
+  if (sorted.size() < 3) return std::nan("");
+  const auto k = static_cast<std::ptrdiff_t>(sorted.size() / 50);
+  std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
+  return sorted[static_cast<std::size_t>(k)] + kLowBand_m;
+}
 
-TreadmillCheck check_treadmill(const BodyMarkers& body, const RegisteredBody& reg, double rate_hz) {
+bool LowFootMotion::looks_like_belt(double& median_speed_mps, double& steadiness) const {
+  median_speed_mps = 0.0;
+  steadiness = 0.0;
+  if (va.empty()) return false;
+  std::vector<double> speeds(va.size());
   double sum_a = 0.0;
   double sum_b = 0.0;
   double sum_speed = 0.0;
-  std::vector<double> speeds;
+  for (std::size_t i = 0; i < va.size(); ++i) {
+    speeds[i] = std::hypot(va[i], vb[i]);
+    sum_a += va[i];
+    sum_b += vb[i];
+    sum_speed += speeds[i];
+  }
+  std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2),
+                   speeds.end());
+  median_speed_mps = speeds[speeds.size() / 2];
+  steadiness = std::hypot(sum_a, sum_b) / sum_speed;
+  return median_speed_mps > kBeltSpeed_mps && steadiness > kSteadiness;
+}
+
+TreadmillCheck check_treadmill(const BodyMarkers& body, const RegisteredBody& reg, double rate_hz) {
+  LowFootMotion motion;
   for (const auto* pair : {&body.left, &body.right}) {
     const PoseTrack& t = pair == &body.left ? reg.left : reg.right;
     const std::vector<double> h = foot_height(*pair, body.axes.up, body.frames);
-    std::vector<double> sorted(h);
-    sorted.erase(
-        std::remove_if(sorted.begin(), sorted.end(), [](double v) { return std::isnan(v); }),
-        sorted.end());
-    if (sorted.size() < 3) continue;
-    const auto k = static_cast<std::ptrdiff_t>(sorted.size() / 50);
-    std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
-    const double lowest = sorted[static_cast<std::size_t>(k)];
+    const double limit = low_foot_limit(h);
+    if (std::isnan(limit)) continue;
     for (std::size_t f = 1; f + 1 < body.frames; ++f) {
-      if (!(h[f] < lowest + kLowBand_m)) continue;
-      const double va = (t.a[f + 1] - t.a[f - 1]) * 0.5 * rate_hz;
-      const double vb = (t.b[f + 1] - t.b[f - 1]) * 0.5 * rate_hz;
-      const double s = std::hypot(va, vb);
-      sum_a += va;
-      sum_b += vb;
-      sum_speed += s;
-      speeds.push_back(s);
+      if (!(h[f] < limit)) continue;
+      motion.va.push_back((t.a[f + 1] - t.a[f - 1]) * 0.5 * rate_hz);
+      motion.vb.push_back((t.b[f + 1] - t.b[f - 1]) * 0.5 * rate_hz);
     }
   }
   TreadmillCheck out;
-  if (speeds.empty()) return out;
-  std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2),
-                   speeds.end());
-  const double median = speeds[speeds.size() / 2];
-  const double n = static_cast<double>(speeds.size());
-  const double mean_a = sum_a / n;
-  const double mean_b = sum_b / n;
-  const double steadiness = std::hypot(mean_a, mean_b) / (sum_speed / n);
-  if (median > kBeltSpeed_mps && steadiness > kSteadiness) {
-    out.suspected = true;
-    out.belt_a_mps = mean_a;
-    out.belt_b_mps = mean_b;
-    char buf[300];
-    std::snprintf(buf, sizeof buf,
-                  "treadmill suspected: while at their lowest the feet move at %.2f m/s in one "
-                  "direction (lab ground velocity %.2f, %.2f m/s); a lab-frame speed criterion "
-                  "cannot see stances on a moving belt, so the stances of this take are not "
-                  "trustworthy",
-                  std::hypot(mean_a, mean_b), mean_a, mean_b);
-    out.message = buf;
+  double median = 0.0;
+  double steadiness = 0.0;
+  if (!motion.looks_like_belt(median, steadiness)) return out;
+  double sum_a = 0.0;
+  double sum_b = 0.0;
+  for (std::size_t i = 0; i < motion.va.size(); ++i) {
+    sum_a += motion.va[i];
+    sum_b += motion.vb[i];
   }
+  const double n = static_cast<double>(motion.va.size());
+  out.suspected = true;
+  out.belt_a_mps = sum_a / n;
+  out.belt_b_mps = sum_b / n;
+  char buf[300];
+  std::snprintf(buf, sizeof buf,
+                "treadmill suspected: while at their lowest the feet move at %.2f m/s in one "
+                "direction (lab ground velocity %.2f, %.2f m/s); a lab-frame speed criterion "
+                "cannot see stances on a moving belt, so the stances of this take are not "
+                "trustworthy",
+                std::hypot(out.belt_a_mps, out.belt_b_mps), out.belt_a_mps, out.belt_b_mps);
+  out.message = buf;
   return out;
 }
 
