@@ -48,6 +48,7 @@ void add_point_flags(const Coords& c, int up, double rate_hz, const ContactSetti
   if (std::isnan(lowest) || frames < 2) return;
   const double band = std::max(s.low_height_m, s.off_height_m);
   const double strike2 = s.strike_speed_mps * s.strike_speed_mps;
+  const double skim2 = s.strike_skim_speed_mps * s.strike_skim_speed_mps;
   const double off2 = s.off_speed_mps * s.off_speed_mps;
   const std::vector<double>& z = c[static_cast<std::size_t>(up)];
   const double half_rate = 0.5 * rate_hz;
@@ -62,7 +63,8 @@ void add_point_flags(const Coords& c, int up, double rate_hz, const ContactSetti
     const double dz = (c[2][f1] - c[2][f0]) * per_s;
     const double speed2 = dx * dx + dy * dy + dz * dz;
     const double vz = (z[f1] - z[f0]) * per_s;
-    if (h < s.low_height_m && (std::abs(vz) < s.strike_vertical_mps || speed2 < strike2)) {
+    if (h < s.low_height_m &&
+        ((std::abs(vz) < s.strike_vertical_mps && speed2 < skim2) || speed2 < strike2)) {
       flags.strike[f] = 1;
     }
     if (h < s.off_height_m && speed2 < off2) flags.off[f] = 1;

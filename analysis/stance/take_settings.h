@@ -36,6 +36,10 @@ struct ContactSettings {
   double low_height_m = 0.03;
   double strike_vertical_mps = 0.10;
   double strike_speed_mps = 0.25;
+  // ... but a point that stopped descending while still moving faster than this skims the floor
+  // in late swing (on a treadmill, seen in the belt's frame, the heel glides 2-11 mm above the
+  // belt at ~2 m/s for 50-65 ms before it loads: subject01_walk1).
+  double strike_skim_speed_mps = 1.5;
   // Foot off: the foot is still on the floor while some point is within off_height_m of its lowest
   // height and slower than off_speed_mps. At toe off the toe marker on the shoe is already 1-2 cm
   // up and rolling forward at about 1 m/s while the toe tip still touches (plate ends of the dev

@@ -261,10 +261,10 @@ TEST(ValidationGait, SubLabels) {
   EXPECT_EQ(g.one_stance, g.contacts);
   expect_contacts_within_tolerance(g);
   EXPECT_EQ(g.events, 8);
-  // (iii) NOT MET: Foot Strike Right 1.883 s is 60 ms after its plate's load (1.823 s), so no
-  // strike is within both 50 ms of the plate and 30 ms of the label unless it falls in
-  // [1.853, 1.873] s. Floor.
-  EXPECT_GE(g.events_matched, 7);
+  // (iii) met, narrowly: Foot Strike Right 1.883 s is 60 ms after its plate's load (1.823 s), so
+  // a strike meets both (ii) and (iii) only inside [1.853, 1.873] s; the take's is at 1.867 s
+  // (docs/validation.md gives the settings range where this holds).
+  EXPECT_EQ(g.events_matched, g.events);
 }
 
 TEST(ValidationGait, Walking2) {

@@ -2,8 +2,7 @@
 // treadmill trial whose stance foot travels with the belt at about 1.1 m/s (SOURCE.md of
 // opensim-core-gait). The force contacts come straight from the GRF table's vertical columns with
 // this file's own thresholding (not io::plate_contacts), so the check does not share code with
-// the analysis or its other validation. Where a tolerance is not met the test pins the measured
-// figure as a floor (docs/validation.md marks it NOT MET and says why).
+// the analysis or its other validation.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -168,14 +167,13 @@ TEST(ValidationTreadmill, Subject01Walk1) {
   // (i) met: one seed stance inside each complete force contact, none spanning two.
   EXPECT_EQ(one_stance, 2);
   EXPECT_EQ(spanning, 0);
-  // (ii) ends met. Starts NOT MET (-52 and -64 ms): in the belt's frame the heel skims the belt,
-  // within 3 mm of its lowest height and descending slower than 0.10 m/s 50-65 ms before the force
-  // rises, while it still slides forward at about 2 m/s; the contact layer's "stopped descending"
-  // strike rule takes that as the strike. Floor: no start further than 70 ms off.
+  // (ii) met at both ends. In the belt's frame the heel skims the belt, within 3 mm of its lowest
+  // height and descending slower than 0.10 m/s 50-65 ms before the force rises while it still
+  // slides forward at about 2 m/s; ContactSettings::strike_skim_speed_mps keeps that glide from
+  // counting as the strike (without it the starts were -52 and -63 ms).
   EXPECT_EQ(end_within, 2);
-  std::printf("  contact starts within %.0f ms: %d of %d\n", 1e3 * kContactTolS, start_within,
-              one_stance);
-  EXPECT_LE(worst_start_s, 0.070);
+  EXPECT_EQ(start_within, 2);
+  std::printf("  worst contact start error %.1f ms\n", 1e3 * worst_start_s);
 }
 
 // The belt estimate against the heel markers' own travel during foot-flat. Tolerance 0.05 m/s on
