@@ -27,6 +27,29 @@ struct ReferenceCloud {
   double spread2 = 0.0;
 };
 
+// H = sum (ref_k - ref_mean)(cur_k - cur_mean)^T and both clouds' squared spread, in plain
+// scalars: an Eigen outer-product sum spilled to the stack in overlapping pieces and stalled on
+// store forwarding (a quarter of the fit's time).
+struct KabschSums {
+  double h[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  double spread2 = 0.0;  // 2x an upper bound of the fit score
+
+  // p: a reference point about its centroid; c: the current point, qm: the current centroid.
+  void add(const double* p, const double* c, const double* qm) {
+    const double q[3] = {c[0] - qm[0], c[1] - qm[1], c[2] - qm[2]};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) h[i][j] += p[i] * q[j];
+    }
+    spread2 += p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+  }
+
+  Eigen::Matrix3d rotation() const {
+    Eigen::Matrix3d m;
+    m << h[0][0], h[0][1], h[0][2], h[1][0], h[1][1], h[1][2], h[2][0], h[2][1], h[2][2];
+    return best_rotation(m, 0.5 * spread2);
+  }
+};
+
 void prepare_complete_fit(ReferenceCloud& ref) {
   ref.complete =
       !ref.points.empty() && std::none_of(ref.points.begin(), ref.points.end(),
@@ -53,20 +76,13 @@ void fit_complete_frame(const Segment& seg, const ReferenceCloud& ref, const Gro
     qm[2] += c[2];
   }
   for (double& v : qm) v /= static_cast<double>(n);
-  double hs[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  double spread2 = 0.0;
+  KabschSums sums;
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d& p = ref.centred[k];
     const double* c = &seg.markers[k].xyz[3 * f];
-    const double q[3] = {c[0] - qm[0], c[1] - qm[1], c[2] - qm[2]};
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) hs[i][j] += p[i] * q[j];
-    }
-    spread2 += p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+    sums.add(p.data(), c, qm);
   }
-  Eigen::Matrix3d h;
-  h << hs[0][0], hs[0][1], hs[0][2], hs[1][0], hs[1][1], hs[1][2], hs[2][0], hs[2][1], hs[2][2];
-  const Eigen::Matrix3d rot = best_rotation(h, 0.5 * spread2);
+  const Eigen::Matrix3d rot = sums.rotation();
   // The reference centroid maps onto the current one: the centre is their mean.
   a = qm[ax.a];
   b = qm[ax.b];
@@ -187,23 +203,13 @@ bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& 
   Eigen::Matrix3d rot;
   if (n >= 3) {
     // Kabsch: the rotation that best maps the centred reference points onto the current ones.
-    // Plain scalars: an Eigen outer-product sum here spilled to the stack in overlapping pieces
-    // and stalled on store forwarding (a quarter of this function's time).
-    double hs[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    double spread2 = 0.0;  // sum of both clouds' squared norms: 2x an upper bound of the fit score
+    KabschSums sums;
+    const double qmv[3] = {qm[0], qm[1], qm[2]};
     for (std::size_t k = 0; k < n; ++k) {
-      const Eigen::Vector3d& r = ref.points[idx[k]];
-      const double* c = &seg.markers[idx[k]].xyz[3 * f];
-      const double p[3] = {r[0] - pm[0], r[1] - pm[1], r[2] - pm[2]};
-      const double q[3] = {c[0] - qm[0], c[1] - qm[1], c[2] - qm[2]};
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) hs[i][j] += p[i] * q[j];
-      }
-      spread2 += p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+      const Eigen::Vector3d p = ref.points[idx[k]] - pm;
+      sums.add(p.data(), &seg.markers[idx[k]].xyz[3 * f], qmv);
     }
-    Eigen::Matrix3d h;
-    h << hs[0][0], hs[0][1], hs[0][2], hs[1][0], hs[1][1], hs[1][2], hs[2][0], hs[2][1], hs[2][2];
-    rot = best_rotation(h, 0.5 * spread2);
+    rot = sums.rotation();
   } else {
     // Two markers fix only the rotation about the vertical: match their ground projections. The
     // angle's cosine and sine come straight from the two vectors (no atan2, sin, cos).
@@ -333,16 +339,20 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
   }
   out.pelvis.heading = unwrap(out.pelvis.heading);
 
+  set_take_origin(calibration, out);
+  return true;
+}
+
+void set_take_origin(const CalibrationWindow& calibration, RegisteredBody& body) {
   double sa = 0.0;
   double sb = 0.0;
   for (std::size_t f = calibration.first; f <= calibration.last; ++f) {
-    sa += out.pelvis.a[f];
-    sb += out.pelvis.b[f];
+    sa += body.pelvis.a[f];
+    sb += body.pelvis.b[f];
   }
   const double n = static_cast<double>(calibration.last - calibration.first + 1);
-  out.origin_a = sa / n;
-  out.origin_b = sb / n;
-  return true;
+  body.origin_a = sa / n;
+  body.origin_b = sb / n;
 }
 
 }  // namespace holostep::stance

@@ -30,4 +30,7 @@ struct RegisteredBody {
 bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration,
                    RegisteredBody& out, std::vector<std::string>& warnings, std::string& error);
 
+// The take's ground origin: the pelvis's mean position over the calibration window.
+void set_take_origin(const CalibrationWindow& calibration, RegisteredBody& body);
+
 }  // namespace holostep::stance

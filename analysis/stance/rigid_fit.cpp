@@ -13,55 +13,56 @@ namespace {
 constexpr double kMinRelativeAdjugate = 1e-6;
 constexpr int kMaxNewtonSteps = 60;
 
-// adj(a) (= det(a) a^-1) from the twelve 2x2 minors of rows 0-1 and rows 2-3; returns det(a).
-double adjugate4(const double a[4][4], double adj[4][4]) {
-  const double s0 = a[0][0] * a[1][1] - a[1][0] * a[0][1];
-  const double s1 = a[0][0] * a[1][2] - a[1][0] * a[0][2];
-  const double s2 = a[0][0] * a[1][3] - a[1][0] * a[0][3];
-  const double s3 = a[0][1] * a[1][2] - a[1][1] * a[0][2];
-  const double s4 = a[0][1] * a[1][3] - a[1][1] * a[0][3];
-  const double s5 = a[0][2] * a[1][3] - a[1][2] * a[0][3];
-  const double c5 = a[2][2] * a[3][3] - a[3][2] * a[2][3];
-  const double c4 = a[2][1] * a[3][3] - a[3][1] * a[2][3];
-  const double c3 = a[2][1] * a[3][2] - a[3][1] * a[2][2];
-  const double c2 = a[2][0] * a[3][3] - a[3][0] * a[2][3];
-  const double c1 = a[2][0] * a[3][2] - a[3][0] * a[2][2];
-  const double c0 = a[2][0] * a[3][1] - a[3][0] * a[2][1];
-  adj[0][0] = a[1][1] * c5 - a[1][2] * c4 + a[1][3] * c3;
-  adj[0][1] = -a[0][1] * c5 + a[0][2] * c4 - a[0][3] * c3;
-  adj[0][2] = a[3][1] * s5 - a[3][2] * s4 + a[3][3] * s3;
-  adj[0][3] = -a[2][1] * s5 + a[2][2] * s4 - a[2][3] * s3;
-  adj[1][0] = -a[1][0] * c5 + a[1][2] * c2 - a[1][3] * c1;
-  adj[1][1] = a[0][0] * c5 - a[0][2] * c2 + a[0][3] * c1;
-  adj[1][2] = -a[3][0] * s5 + a[3][2] * s2 - a[3][3] * s1;
-  adj[1][3] = a[2][0] * s5 - a[2][2] * s2 + a[2][3] * s1;
-  adj[2][0] = a[1][0] * c4 - a[1][1] * c2 + a[1][3] * c0;
-  adj[2][1] = -a[0][0] * c4 + a[0][1] * c2 - a[0][3] * c0;
-  adj[2][2] = a[3][0] * s4 - a[3][1] * s2 + a[3][3] * s0;
-  adj[2][3] = -a[2][0] * s4 + a[2][1] * s2 - a[2][3] * s0;
-  adj[3][0] = -a[1][0] * c3 + a[1][1] * c1 - a[1][2] * c0;
-  adj[3][1] = a[0][0] * c3 - a[0][1] * c1 + a[0][2] * c0;
-  adj[3][2] = -a[3][0] * s3 + a[3][1] * s1 - a[3][2] * s0;
-  adj[3][3] = a[2][0] * s3 - a[2][1] * s1 + a[2][2] * s0;
-  return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
-}
+// The twelve 2x2 minors of a 4x4 matrix a that its determinant and adjugate are built from:
+// s from rows 0-1, c from rows 2-3 (Laplace expansion along the first two rows).
+struct Minors {
+  double s0, s1, s2, s3, s4, s5;
+  double c0, c1, c2, c3, c4, c5;
 
-// det(a) alone, from the same twelve minors.
-double det4(const double a[4][4]) {
-  const double s0 = a[0][0] * a[1][1] - a[1][0] * a[0][1];
-  const double s1 = a[0][0] * a[1][2] - a[1][0] * a[0][2];
-  const double s2 = a[0][0] * a[1][3] - a[1][0] * a[0][3];
-  const double s3 = a[0][1] * a[1][2] - a[1][1] * a[0][2];
-  const double s4 = a[0][1] * a[1][3] - a[1][1] * a[0][3];
-  const double s5 = a[0][2] * a[1][3] - a[1][2] * a[0][3];
-  const double c5 = a[2][2] * a[3][3] - a[3][2] * a[2][3];
-  const double c4 = a[2][1] * a[3][3] - a[3][1] * a[2][3];
-  const double c3 = a[2][1] * a[3][2] - a[3][1] * a[2][2];
-  const double c2 = a[2][0] * a[3][3] - a[3][0] * a[2][3];
-  const double c1 = a[2][0] * a[3][2] - a[3][0] * a[2][2];
-  const double c0 = a[2][0] * a[3][1] - a[3][0] * a[2][1];
-  return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
-}
+  explicit Minors(const double a[4][4])
+      : s0(a[0][0] * a[1][1] - a[1][0] * a[0][1]),
+        s1(a[0][0] * a[1][2] - a[1][0] * a[0][2]),
+        s2(a[0][0] * a[1][3] - a[1][0] * a[0][3]),
+        s3(a[0][1] * a[1][2] - a[1][1] * a[0][2]),
+        s4(a[0][1] * a[1][3] - a[1][1] * a[0][3]),
+        s5(a[0][2] * a[1][3] - a[1][2] * a[0][3]),
+        c0(a[2][0] * a[3][1] - a[3][0] * a[2][1]),
+        c1(a[2][0] * a[3][2] - a[3][0] * a[2][2]),
+        c2(a[2][0] * a[3][3] - a[3][0] * a[2][3]),
+        c3(a[2][1] * a[3][2] - a[3][1] * a[2][2]),
+        c4(a[2][1] * a[3][3] - a[3][1] * a[2][3]),
+        c5(a[2][2] * a[3][3] - a[3][2] * a[2][3]) {}
+
+  double det() const { return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0; }
+
+  // Column 0 of adj(a) (= row 0 for a symmetric a): needs only the c minors.
+  void adjugate_column0(const double a[4][4], double v[4]) const {
+    v[0] = a[1][1] * c5 - a[1][2] * c4 + a[1][3] * c3;
+    v[1] = -a[1][0] * c5 + a[1][2] * c2 - a[1][3] * c1;
+    v[2] = a[1][0] * c4 - a[1][1] * c2 + a[1][3] * c0;
+    v[3] = -a[1][0] * c3 + a[1][1] * c1 - a[1][2] * c0;
+  }
+
+  // adj(a) = det(a) a^-1; adj[0] is adjugate_column0 read as a row.
+  void adjugate(const double a[4][4], double adj[4][4]) const {
+    adj[0][0] = a[1][1] * c5 - a[1][2] * c4 + a[1][3] * c3;
+    adj[0][1] = -a[0][1] * c5 + a[0][2] * c4 - a[0][3] * c3;
+    adj[0][2] = a[3][1] * s5 - a[3][2] * s4 + a[3][3] * s3;
+    adj[0][3] = -a[2][1] * s5 + a[2][2] * s4 - a[2][3] * s3;
+    adj[1][0] = -a[1][0] * c5 + a[1][2] * c2 - a[1][3] * c1;
+    adj[1][1] = a[0][0] * c5 - a[0][2] * c2 + a[0][3] * c1;
+    adj[1][2] = -a[3][0] * s5 + a[3][2] * s2 - a[3][3] * s1;
+    adj[1][3] = a[2][0] * s5 - a[2][2] * s2 + a[2][3] * s1;
+    adj[2][0] = a[1][0] * c4 - a[1][1] * c2 + a[1][3] * c0;
+    adj[2][1] = -a[0][0] * c4 + a[0][1] * c2 - a[0][3] * c0;
+    adj[2][2] = a[3][0] * s4 - a[3][1] * s2 + a[3][3] * s0;
+    adj[2][3] = -a[2][0] * s4 + a[2][1] * s2 - a[2][3] * s0;
+    adj[3][0] = -a[1][0] * c3 + a[1][1] * c1 - a[1][2] * c0;
+    adj[3][1] = a[0][0] * c3 - a[0][1] * c1 + a[0][2] * c0;
+    adj[3][2] = -a[3][0] * s3 + a[3][1] * s1 - a[3][2] * s0;
+    adj[3][3] = a[2][0] * s3 - a[2][1] * s1 + a[2][2] * s0;
+  }
+};
 
 }  // namespace
 
@@ -85,7 +86,7 @@ Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h, double lambda_upper) {
   const double frob2 = h.squaredNorm();
   const double c2 = -2.0 * frob2;
   const double c1 = -8.0 * h.determinant();
-  const double c0 = det4(n);
+  const double c0 = Minors(n).det();
   // The largest eigenvalue is at most the sum of singular values <= sqrt(3) |H|_F, and at most the
   // caller's bound; from above, Newton converges monotonically because the quartic is convex there.
   double lambda = std::min(std::sqrt(3.0 * frob2), lambda_upper);
@@ -111,19 +112,13 @@ Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h, double lambda_upper) {
   for (int i = 0; i < 4; ++i) n[i][i] -= lambda;
   // Column 0 of the adjugate needs only the 2x2 minors of rows 2-3; it is |w| * P'(lambda) long,
   // so it is accurate unless the rotation is near a half turn (w ~ 0), where all columns are used.
-  const double m5 = n[2][2] * n[3][3] - n[3][2] * n[2][3];
-  const double m4 = n[2][1] * n[3][3] - n[3][1] * n[2][3];
-  const double m3 = n[2][1] * n[3][2] - n[3][1] * n[2][2];
-  const double m2 = n[2][0] * n[3][3] - n[3][0] * n[2][3];
-  const double m1 = n[2][0] * n[3][2] - n[3][0] * n[2][2];
-  const double m0 = n[2][0] * n[3][1] - n[3][0] * n[2][1];
-  double v[4] = {
-      n[1][1] * m5 - n[1][2] * m4 + n[1][3] * m3, -n[1][0] * m5 + n[1][2] * m2 - n[1][3] * m1,
-      n[1][0] * m4 - n[1][1] * m2 + n[1][3] * m0, -n[1][0] * m3 + n[1][1] * m1 - n[1][2] * m0};
+  const Minors m(n);
+  double v[4];
+  m.adjugate_column0(n, v);
   const double col0 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3];
   if (!(col0 >= 0.25 * slope * slope)) {
     double adj[4][4];
-    adjugate4(n, adj);
+    m.adjugate(n, adj);
     double best_norm2 = -1.0;
     for (int row = 0; row < 4; ++row) {
       const double norm2 = adj[row][0] * adj[row][0] + adj[row][1] * adj[row][1] +

@@ -174,15 +174,7 @@ bool register_skeleton(const BodyMarkers& body, const io::Skeleton& skeleton,
       out.pelvis.heading[f] = 0.5 * (out.left.heading[f] + out.right.heading[f]);
     }
   }
-  double sa = 0.0;
-  double sb = 0.0;
-  for (std::size_t f = calibration.first; f <= calibration.last; ++f) {
-    sa += out.pelvis.a[f];
-    sb += out.pelvis.b[f];
-  }
-  const double n = static_cast<double>(calibration.last - calibration.first + 1);
-  out.origin_a = sa / n;
-  out.origin_b = sb / n;
+  set_take_origin(calibration, out);
   return true;
 }
 
