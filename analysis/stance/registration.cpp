@@ -301,16 +301,7 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
   }
   if (!register_foot("left", body.left, left, ax, body.frames, out.left, error)) return false;
   if (!register_foot("right", body.right, right, ax, body.frames, out.right, error)) return false;
-  // Heading 0: the mean direction of both feet over the calibration window.
-  double sin_sum = 0.0;
-  double cos_sum = 0.0;
-  for (std::size_t f = calibration.first; f <= calibration.last; ++f) {
-    for (const PoseTrack* t : {&out.left, &out.right}) {
-      sin_sum += std::sin(t->heading[f]);
-      cos_sum += std::cos(t->heading[f]);
-    }
-  }
-  out.front_yaw = std::atan2(sin_sum, cos_sum);
+  set_front_yaw(calibration, out);
 
   ReferenceCloud pelvis = build_reference(body.pelvis, calibration);
   pelvis.direction = direction_of_yaw(out.front_yaw, ax);
@@ -341,6 +332,18 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
 
   set_take_origin(calibration, out);
   return true;
+}
+
+void set_front_yaw(const CalibrationWindow& calibration, RegisteredBody& body) {
+  double sin_sum = 0.0;
+  double cos_sum = 0.0;
+  for (std::size_t f = calibration.first; f <= calibration.last; ++f) {
+    for (const PoseTrack* t : {&body.left, &body.right}) {
+      sin_sum += std::sin(t->heading[f]);
+      cos_sum += std::cos(t->heading[f]);
+    }
+  }
+  body.front_yaw = std::atan2(sin_sum, cos_sum);
 }
 
 void set_take_origin(const CalibrationWindow& calibration, RegisteredBody& body) {

@@ -30,6 +30,9 @@ struct RegisteredBody {
 bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration,
                    RegisteredBody& out, std::vector<std::string>& warnings, std::string& error);
 
+// Heading 0 of the take: the circular mean of both feet's headings over the calibration window.
+void set_front_yaw(const CalibrationWindow& calibration, RegisteredBody& body);
+
 // The take's ground origin: the pelvis's mean position over the calibration window.
 void set_take_origin(const CalibrationWindow& calibration, RegisteredBody& body);
 

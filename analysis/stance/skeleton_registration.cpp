@@ -157,15 +157,7 @@ bool register_skeleton(const BodyMarkers& body, const io::Skeleton& skeleton,
   if (!register_foot("right", body.right, skeleton, ax, body.frames, out.right, error)) {
     return false;
   }
-  double sin_sum = 0.0;
-  double cos_sum = 0.0;
-  for (std::size_t f = calibration.first; f <= calibration.last; ++f) {
-    for (const PoseTrack* t : {&out.left, &out.right}) {
-      sin_sum += std::sin(t->heading[f]);
-      cos_sum += std::cos(t->heading[f]);
-    }
-  }
-  out.front_yaw = std::atan2(sin_sum, cos_sum);
+  set_front_yaw(calibration, out);
   if (!register_pelvis(body, calibration, out)) {
     // No usable pelvis joints: the feet stand in, as in the marker registration.
     for (std::size_t f = 0; f < body.frames; ++f) {

@@ -176,6 +176,19 @@ TEST(ValidationTreadmill, Subject01Walk1) {
   std::printf("  worst contact start error %.1f ms\n", 1e3 * worst_start_s);
 }
 
+// The take's matched, gap-filled markers, as the analysis builds them before registration.
+bool gap_filled_body(const io::Capture& cap, BodyMarkers& body) {
+  auto match = io::match_marker_set(cap);
+  EXPECT_TRUE(match.ok()) << (match.ok() ? "" : match.error().message());
+  if (!match.ok()) return false;
+  std::vector<std::string> warnings;
+  std::string error;
+  const bool ok = build_body_markers(
+      cap, match.value(), max_gap_samples(StanceSettings{}, cap.rate_hz), body, warnings, error);
+  EXPECT_TRUE(ok) << error;
+  return ok;
+}
+
 // The belt estimate against the heel markers' own travel during foot-flat. Tolerance 0.05 m/s on
 // the velocity vector: the six foot markers give mid-stance belt speeds within 0.02 m/s of each
 // other (1.118-1.139 m/s), and the estimate's low-foot frames include strike and push-off where
@@ -186,15 +199,8 @@ TEST(ValidationTreadmill, BeltSpeedFromTheFeet) {
   HOLOSTEP_SHARED_FILE(mot, "opensim-core-gait/subject01_walk1_grf.mot");
   auto cap = io::read_capture(trc);
   ASSERT_TRUE(cap.ok()) << cap.error().message();
-  auto match = io::match_marker_set(cap.value());
-  ASSERT_TRUE(match.ok()) << match.error().message();
   BodyMarkers body;
-  std::vector<std::string> warnings;
-  std::string error;
-  ASSERT_TRUE(build_body_markers(cap.value(), match.value(),
-                                 max_gap_samples(StanceSettings{}, cap->rate_hz), body, warnings,
-                                 error))
-      << error;
+  ASSERT_TRUE(gap_filled_body(cap.value(), body));
   const BeltEstimate belt = estimate_belt(body);
   double ref_x = 0.0;
   double ref_z = 0.0;
@@ -217,15 +223,8 @@ TEST(ValidationTreadmill, OvergroundGaitHasNoBelt) {
     HOLOSTEP_SHARED_FILE(path, rel);
     auto cap = io::read_capture(path);
     ASSERT_TRUE(cap.ok()) << cap.error().message();
-    auto match = io::match_marker_set(cap.value());
-    ASSERT_TRUE(match.ok()) << match.error().message();
     BodyMarkers body;
-    std::vector<std::string> warnings;
-    std::string error;
-    ASSERT_TRUE(build_body_markers(cap.value(), match.value(),
-                                   max_gap_samples(StanceSettings{}, cap->rate_hz), body, warnings,
-                                   error))
-        << error;
+    ASSERT_TRUE(gap_filled_body(cap.value(), body)) << rel;
     const BeltEstimate belt = estimate_belt(body);
     std::printf("  %s: median low-foot speed %.3f m/s, steadiness %.2f over %zu frames\n", rel,
                 belt.median_speed_mps, belt.steadiness, belt.samples);
