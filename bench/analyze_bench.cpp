@@ -42,7 +42,7 @@ void analyze_file(benchmark::State& state, const std::string& path, bool full_re
 
 // Steps forward and back, alternating feet, for 60 s: 0.5 s swings, 0.45 s double support.
 std::string sixty_second_take() {
-  const std::string path = (fs::temp_directory_path() / "holostep_bench_60s_480hz.c3d").string();
+  std::string path = (fs::temp_directory_path() / "holostep_bench_60s_480hz.c3d").string();
   if (fs::exists(path)) return path;
   holostep::synth::StepScript script;
   script.name = "bench-60s";

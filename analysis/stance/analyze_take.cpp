@@ -47,6 +47,7 @@ bool filter_tracks(const TransferFunction& tf, RegisteredBody& reg, std::string&
 void set_pinned(const PoseTrack& pose, double rate_hz, double body_height_m,
                 const StanceSettings& settings, std::vector<Stance>& stances) {
   std::vector<StanceInterval> intervals;
+  intervals.reserve(stances.size());
   for (const Stance& s : stances) intervals.push_back({s.start_frame, s.end_frame});
   const FootTrack track{pose.a, pose.b, pose.heading};
   const auto pinned = pinned_intervals(track, intervals, rate_hz, body_height_m, settings);

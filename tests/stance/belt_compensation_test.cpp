@@ -109,7 +109,7 @@ TEST(BeltCompensation, MissingMarkersStayMissingAndAreSkipped) {
   ASSERT_TRUE(belt.detected);
   EXPECT_NEAR(belt.b_mps, kBeltB, 1e-9);
   compensate_belt(belt, 0.0, body);
-  EXPECT_TRUE(std::isnan(body.left.markers[1].xyz[3 * 15]));
+  EXPECT_TRUE(std::isnan(body.left.markers[1].xyz[std::size_t{3} * 15]));
 }
 
 }  // namespace

@@ -54,6 +54,7 @@ std::vector<Eigen::Vector3d> foot_cloud(std::mt19937& rng, int n) {
                                    {-0.02, 0.0, 0.08},
                                    {0.05, 0.05, 0.04}};
   std::vector<Eigen::Vector3d> ref;
+  ref.reserve(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) ref.push_back(base[k] + Eigen::Vector3d(u(rng), u(rng), u(rng)));
   return ref;
 }
