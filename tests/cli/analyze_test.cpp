@@ -85,6 +85,32 @@ TEST(AnalyzeCli, AbsurdParametersAreRefusedBeforeAnyWork) {
   EXPECT_FALSE(fs::exists(dir + "/back-step.take.json"));
 }
 
+// analyze reads only the points its marker set can use: with a user's JSON set those are the
+// JSON's labels, so the take still finds every marker the set names.
+TEST(AnalyzeCli, JsonMarkerSetDecidesWhichPointsAreRead) {
+  const std::string dir = temp_dir("analyze_cli_json_set");
+  const std::string take = make_take(dir, "side-step-right", "120");
+  const std::string set = dir + "/seed-feet.json";
+  std::ofstream(set) << R"({"schema": "holostep.markerset/1", "name": "seed-feet",
+    "left_foot": ["M000", "M001", "M002", "M003"], "right_foot": ["M006", "M007", "M008", "M009"],
+    "pelvis": ["M012", "M013"], "left_back": "M003", "right_back": "M009"})";
+  const std::string out = dir + "/out";
+  const CliRun r = run_holostep({"analyze", take, "--markers", set, "--out", out}, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out + "/side-step-right.take.json"));
+  EXPECT_EQ(j["preset"], "seed-feet");
+  EXPECT_EQ(j["stances"].size(), 4u);
+  // The same take with the built-in preset gives the same stances.
+  const std::string out2 = dir + "/out2";
+  ASSERT_EQ(run_holostep({"analyze", take, "--out", out2}, dir).status, 0);
+  const auto k = nlohmann::json::parse(slurp(out2 + "/side-step-right.take.json"));
+  ASSERT_EQ(k["stances"].size(), j["stances"].size());
+  for (std::size_t i = 0; i < j["stances"].size(); ++i) {
+    EXPECT_EQ(j["stances"][i]["start_frame"], k["stances"][i]["start_frame"]);
+    EXPECT_EQ(j["stances"][i]["end_frame"], k["stances"][i]["end_frame"]);
+  }
+}
+
 }  // namespace
 }  // namespace holostep::test
 
