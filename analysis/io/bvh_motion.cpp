@@ -92,8 +92,9 @@ Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor,
       reason += std::to_string(rows + 1) + " (frame " + std::to_string(rows) + ") has " +
                 std::to_string(fields.size()) + " values, expected " + std::to_string(channels) +
                 " (the CHANNELS of the HIERARCHY)";
-      if (!cut_off)
-        reason = (fields.size() < channels ? "too few values: " : "too many values: ") + reason;
+      if (!cut_off) {
+        reason.insert(0, fields.size() < channels ? "too few values: " : "too many values: ");
+      }
       return ReadError{path, text::at_line(line.number), reason};
     }
     for (const auto& f : fields) {
