@@ -218,7 +218,7 @@ bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& 
         horizontal(marker_point(seg.markers[idx[1]], f) - marker_point(seg.markers[idx[0]], f), ax);
     const double dot = p[ax.a] * q[ax.a] + p[ax.b] * q[ax.b];
     const double cross = p[ax.a] * q[ax.b] - p[ax.b] * q[ax.a];
-    const double norm = std::hypot(dot, cross);
+    const double norm = std::sqrt(dot * dot + cross * cross);  // no overflow at marker scales
     if (!(norm > 0.0)) return false;  // a marker pair stacked vertically gives no direction
     const double cd = dot / norm;
     const double sd = cross / norm;

@@ -43,7 +43,7 @@ bool LowFootMotion::looks_like_belt(double& median_speed_mps, double& steadiness
   double sum_b = 0.0;
   double sum_speed = 0.0;
   for (std::size_t i = 0; i < va.size(); ++i) {
-    speeds[i] = std::hypot(va[i], vb[i]);
+    speeds[i] = std::sqrt(va[i] * va[i] + vb[i] * vb[i]);  // hypot's overflow care costs 3x
     sum_a += va[i];
     sum_b += vb[i];
     sum_speed += speeds[i];
