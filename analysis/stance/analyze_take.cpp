@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <utility>
 
 #include "analysis/io/marker_set.h"
 #include "analysis/stance/belt_compensation.h"
@@ -126,6 +128,35 @@ void accept_trailing_stance(std::span<const double> c, double rate_hz,
 
 }  // namespace
 
+namespace {
+
+// Speeds, heights and durations of the contact layer: positive and finite (a NaN or negative one
+// would silently empty or fill every contact).
+bool contact_settings_valid(const ContactSettings& c, std::string& why) {
+  const std::pair<const char*, double> positive[] = {
+      {"strike speed", c.strike_speed_mps},
+      {"strike vertical speed", c.strike_vertical_mps},
+      {"strike skim speed", c.strike_skim_speed_mps},
+      {"off speed", c.off_speed_mps},
+      {"contact height", c.low_height_m},
+      {"off height", c.off_height_m},
+      {"contact smoothing", c.smoothing_hz}};
+  for (const auto& [name, v] : positive) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      why = std::string(name) + " must be positive (got " + std::to_string(v) + ")";
+      return false;
+    }
+  }
+  if (!(c.search_window_s >= 0.0) || !std::isfinite(c.search_window_s) ||
+      !(c.virtual_heel_behind_m >= 0.0) || !std::isfinite(c.virtual_heel_behind_m)) {
+    why = "contact search window and virtual heel offset must be >= 0";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool AnalyzeTakeJob::Validate(std::string& why) const {
   const StanceSettings& s = settings.stance;
   if (capture == nullptr) {
@@ -149,6 +180,8 @@ bool AnalyzeTakeJob::Validate(std::string& why) const {
   } else if (settings.body.body_height_m < 0.0 || settings.body.body_height_m > 3.0 ||
              std::isnan(settings.body.body_height_m)) {
     why = "body height must be in (0, 3] m";
+  } else if (!contact_settings_valid(settings.contact, why)) {
+    // why names the setting
   } else {
     return true;
   }

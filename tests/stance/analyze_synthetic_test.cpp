@@ -183,6 +183,16 @@ TEST(AnalyzeTakeJob, ValidateRejectsAbsurdSettings) {
   job.settings.stance.threshold_per480 = 0.0002;
   job.settings.body.body_height_m = std::nan("");
   EXPECT_FALSE(job.Validate(why));
+  job.settings.body.body_height_m = 0.0;
+  job.settings.contact.off_speed_mps = -1.2;
+  EXPECT_FALSE(job.Validate(why));
+  EXPECT_NE(why.find("off speed"), std::string::npos) << why;
+  job.settings.contact.off_speed_mps = 1.2;
+  job.settings.contact.smoothing_hz = std::nan("");
+  EXPECT_FALSE(job.Validate(why));
+  EXPECT_NE(why.find("contact smoothing"), std::string::npos) << why;
+  job.settings.contact.smoothing_hz = 12.0;
+  EXPECT_TRUE(job.Validate(why)) << why;
 }
 
 // Occludes all three front markers of the left foot for `duration_s` from `start_s`.
