@@ -43,11 +43,13 @@ struct KabschSums {
     spread2 += p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
   }
 
-  Eigen::Matrix3d rotation() const {
+  Eigen::Matrix3d matrix() const {
     Eigen::Matrix3d m;
     m << h[0][0], h[0][1], h[0][2], h[1][0], h[1][1], h[1][2], h[2][0], h[2][1], h[2][2];
-    return best_rotation(m, 0.5 * spread2);
+    return m;
   }
+
+  Eigen::Matrix3d rotation() const { return best_rotation(matrix(), 0.5 * spread2); }
 };
 
 void prepare_complete_fit(ReferenceCloud& ref) {
@@ -63,27 +65,37 @@ void prepare_complete_fit(ReferenceCloud& ref) {
   }
 }
 
-// fit_frame when every marker is seen and the reference is complete (>= 3 markers): the same
-// sums in the same order, with the reference centroid and spread precomputed.
-void fit_complete_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax,
-                        std::size_t f, double& a, double& b, double& heading) {
+// The Kabsch sums of a frame that sees every marker of a complete reference (>= 3 markers), with
+// the reference centroid and spread precomputed; qm receives the current centroid.
+KabschSums complete_frame_sums(const Segment& seg, const ReferenceCloud& ref, std::size_t f,
+                               double* qm) {
   const std::size_t n = seg.markers.size();
-  double qm[3] = {0.0, 0.0, 0.0};
+  qm[0] = qm[1] = qm[2] = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double* c = &seg.markers[k].xyz[3 * f];
     qm[0] += c[0];
     qm[1] += c[1];
     qm[2] += c[2];
   }
-  for (double& v : qm) v /= static_cast<double>(n);
+  for (int k = 0; k < 3; ++k) qm[k] /= static_cast<double>(n);
   KabschSums sums;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector3d& p = ref.centred[k];
-    const double* c = &seg.markers[k].xyz[3 * f];
-    sums.add(p.data(), c, qm);
+  for (std::size_t k = 0; k < n; ++k)
+    sums.add(ref.centred[k].data(), &seg.markers[k].xyz[3 * f], qm);
+  return sums;
+}
+
+bool sees_every_marker(const Segment& seg, std::size_t f) {
+  for (const MarkerTrack& m : seg.markers) {
+    if (!m.usable(f)) return false;
   }
-  const Eigen::Matrix3d rot = sums.rotation();
-  // The reference centroid maps onto the current one: the centre is their mean.
+  return true;
+}
+
+// fit_frame's answer for such a frame, one at a time (the pelvis; feet go through the batch).
+void fit_complete_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax,
+                        std::size_t f, double& a, double& b, double& heading) {
+  double qm[3];
+  const Eigen::Matrix3d rot = complete_frame_sums(seg, ref, f, qm).rotation();
   a = qm[ax.a];
   b = qm[ax.b];
   const Eigen::Vector3d d = rot * ref.direction;
@@ -263,13 +275,43 @@ std::string frame_ranges(const std::vector<std::size_t>& frames) {
   return s;
 }
 
+// Frames that see every marker of a complete reference: their sums first, then all their
+// rotations in one batch (best_rotations overlaps independent fits), then their headings.
+void fit_complete_frames(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax,
+                         const std::vector<std::size_t>& frames, PoseTrack& out) {
+  std::vector<Eigen::Matrix3d> h(frames.size());
+  std::vector<double> bound(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const std::size_t f = frames[i];
+    double qm[3];
+    const KabschSums sums = complete_frame_sums(seg, ref, f, qm);
+    h[i] = sums.matrix();
+    bound[i] = 0.5 * sums.spread2;
+    // The reference centroid maps onto the current one: the centre is their mean.
+    out.a[f] = qm[ax.a];
+    out.b[f] = qm[ax.b];
+  }
+  std::vector<Eigen::Matrix3d> rot(frames.size());
+  best_rotations(h, bound, rot);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Eigen::Vector3d d = rot[i] * ref.direction;
+    out.heading[frames[i]] = std::atan2(d[ax.b], d[ax.a]);
+  }
+}
+
 bool register_foot(const char* name, const Segment& seg, const ReferenceCloud& ref,
                    const GroundAxes& ax, std::size_t frames, PoseTrack& out, std::string& error) {
   resize(out, frames);
   std::vector<std::size_t> lost;
+  std::vector<std::size_t> complete;
   for (std::size_t f = 0; f < frames; ++f) {
-    if (!fit_frame(seg, ref, ax, f, out.a[f], out.b[f], out.heading[f])) lost.push_back(f);
+    if (ref.complete && seg.markers.size() >= 3 && sees_every_marker(seg, f)) {
+      complete.push_back(f);
+    } else if (!fit_frame(seg, ref, ax, f, out.a[f], out.b[f], out.heading[f])) {
+      lost.push_back(f);
+    }
   }
+  fit_complete_frames(seg, ref, ax, complete, out);
   if (!lost.empty()) {
     // Appending (not operator+ on a temporary) sidesteps GCC 12's false -Wrestrict (PR 105329).
     error = name;

@@ -73,42 +73,55 @@ Eigen::Matrix3d best_rotation_svd(const Eigen::Matrix3d& h) {
   return svd.matrixV() * d * svd.matrixU().transpose();
 }
 
-Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h, double lambda_upper) {
-  const double sxx = h(0, 0), sxy = h(0, 1), sxz = h(0, 2);
-  const double syx = h(1, 0), syy = h(1, 1), syz = h(1, 2);
-  const double szx = h(2, 0), szy = h(2, 1), szz = h(2, 2);
-  // Horn (1987): q^T N q = sum cur . (R(q) ref); N is symmetric and traceless.
-  double n[4][4] = {{sxx + syy + szz, syz - szy, szx - sxz, sxy - syx},
-                    {syz - szy, sxx - syy - szz, sxy + syx, szx + sxz},
-                    {szx - sxz, sxy + syx, -sxx + syy - szz, syz + szy},
-                    {sxy - syx, szx + sxz, syz + szy, -sxx - syy + szz}};
-  // Characteristic polynomial l^4 + c2 l^2 + c1 l + c0.
-  const double frob2 = h.squaredNorm();
-  const double c2 = -2.0 * frob2;
-  const double c1 = -8.0 * h.determinant();
-  const double c0 = Minors(n).det();
-  // The largest eigenvalue is at most the sum of singular values <= sqrt(3) |H|_F, and at most the
-  // caller's bound; from above, Newton converges monotonically because the quartic is convex there.
-  double lambda = std::min(std::sqrt(3.0 * frob2), lambda_upper);
-  if (!(lambda > 0.0)) return Eigen::Matrix3d::Identity();
-  bool converged = false;
-  for (int step = 0; step < kMaxNewtonSteps && !converged; ++step) {
+namespace {
+
+// Horn (1987): q^T N q = sum cur . (R(q) ref); N is symmetric and traceless. Its characteristic
+// polynomial is l^4 + c2 l^2 + c1 l + c0, and `lambda` starts at an upper bound of the largest
+// root: the sum of singular values <= sqrt(3) |H|_F, or the caller's bound if lower. From above,
+// Newton converges monotonically because the quartic is convex there.
+struct Quartic {
+  double n[4][4];
+  double c2, c1, c0;
+  double lambda;
+
+  Quartic(const Eigen::Matrix3d& h, double lambda_upper) {
+    const double sxx = h(0, 0), sxy = h(0, 1), sxz = h(0, 2);
+    const double syx = h(1, 0), syy = h(1, 1), syz = h(1, 2);
+    const double szx = h(2, 0), szy = h(2, 1), szz = h(2, 2);
+    const double rows[4][4] = {{sxx + syy + szz, syz - szy, szx - sxz, sxy - syx},
+                               {syz - szy, sxx - syy - szz, sxy + syx, szx + sxz},
+                               {szx - sxz, sxy + syx, -sxx + syy - szz, syz + szy},
+                               {sxy - syx, szx + sxz, syz + szy, -sxx - syy + szz}};
+    std::copy(&rows[0][0], &rows[0][0] + 16, &n[0][0]);
+    const double frob2 = h.squaredNorm();
+    c2 = -2.0 * frob2;
+    c1 = -8.0 * h.determinant();
+    c0 = Minors(n).det();
+    lambda = std::min(std::sqrt(3.0 * frob2), lambda_upper);
+  }
+
+  // One Newton step; false when the slope is not positive (no root above: degenerate input).
+  bool step(bool& converged) {
     const double l2 = lambda * lambda;
     const double p = (l2 + c2) * l2 + c1 * lambda + c0;
     const double dp = (4.0 * l2 + 2.0 * c2) * lambda + c1;
-    if (!(dp > 0.0)) break;
+    if (!(dp > 0.0)) return false;
     const double next = lambda - p / dp;
     converged = !(std::abs(next - lambda) > 1e-14 * lambda);
     lambda = next;
+    return true;
   }
-  // Slow convergence means a (nearly) double root: the rotation is not unique, the SVD decides.
-  if (!converged) return best_rotation_svd(h);
-  // P'(lambda) is the product of the gaps to the other eigenvalues, and every column of
-  // adj(N - lambda I) is P'(lambda) v v_i: a tiny slope means a (nearly) double root, a rotation
-  // that is not unique, and the SVD decides.
+};
+
+// The rotation of the eigenvector at the converged root, or the SVD's when the root is (nearly)
+// double. P'(lambda) is the product of the gaps to the other eigenvalues, and every column of
+// adj(N - lambda I) is P'(lambda) v v_i: a tiny slope means a rotation that is not unique.
+Eigen::Matrix3d rotation_at_root(Quartic& k, const Eigen::Matrix3d& h) {
+  const double lambda = k.lambda;
   const double l2 = lambda * lambda;
-  const double slope = (4.0 * l2 + 2.0 * c2) * lambda + c1;
+  const double slope = (4.0 * l2 + 2.0 * k.c2) * lambda + k.c1;
   if (!(slope > kMinRelativeAdjugate * l2 * lambda)) return best_rotation_svd(h);
+  double(&n)[4][4] = k.n;
   for (int i = 0; i < 4; ++i) n[i][i] -= lambda;
   // Column 0 of the adjugate needs only the 2x2 minors of rows 2-3; it is |w| * P'(lambda) long,
   // so it is accurate unless the rotation is near a half turn (w ~ 0), where all columns are used.
@@ -132,6 +145,48 @@ Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h, double lambda_upper) {
   Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
   q.normalize();
   return q.toRotationMatrix();
+}
+
+// Newton steps every lane of a batch takes before any test: enough for clouds with a few mm of
+// noise (1 step noise-free, 3-4 at 0.5-3 mm); a lane still moving then goes the scalar way.
+constexpr int kBatchNewtonSteps = 5;
+
+}  // namespace
+
+Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h, double lambda_upper) {
+  Quartic k(h, lambda_upper);
+  if (!(k.lambda > 0.0)) return Eigen::Matrix3d::Identity();
+  bool converged = false;
+  for (int step = 0; step < kMaxNewtonSteps && !converged; ++step) {
+    if (!k.step(converged)) break;
+  }
+  // Slow convergence means a (nearly) double root: the rotation is not unique, the SVD decides.
+  if (!converged) return best_rotation_svd(h);
+  return rotation_at_root(k, h);
+}
+
+void best_rotations(std::span<const Eigen::Matrix3d> h, std::span<const double> lambda_upper,
+                    std::span<Eigen::Matrix3d> out) {
+  constexpr std::size_t kLanes = 4;
+  std::size_t i = 0;
+  for (; i + kLanes <= h.size(); i += kLanes) {
+    // Fixed steps in lockstep: no data-dependent branch, so the four fits overlap.
+    Quartic k[kLanes] = {{h[i], lambda_upper[i]},
+                         {h[i + 1], lambda_upper[i + 1]},
+                         {h[i + 2], lambda_upper[i + 2]},
+                         {h[i + 3], lambda_upper[i + 3]}};
+    bool converged[kLanes] = {false, false, false, false};
+    bool ok[kLanes] = {true, true, true, true};
+    for (int step = 0; step < kBatchNewtonSteps; ++step) {
+      for (std::size_t l = 0; l < kLanes; ++l) ok[l] = k[l].step(converged[l]) && ok[l];
+    }
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      out[i + l] = ok[l] && converged[l] && k[l].lambda > 0.0
+                       ? rotation_at_root(k[l], h[i + l])
+                       : best_rotation(h[i + l], lambda_upper[i + l]);
+    }
+  }
+  for (; i < h.size(); ++i) out[i] = best_rotation(h[i], lambda_upper[i]);
 }
 
 }  // namespace holostep::stance

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <limits>
+#include <span>
 
 namespace holostep::stance {
 
@@ -18,6 +19,12 @@ namespace holostep::stance {
 // both clouds' squared norms is such a bound, tight when the clouds match.
 Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h,
                               double lambda_upper = std::numeric_limits<double>::infinity());
+
+// best_rotation of many clouds (h[i], lambda_upper[i] -> out[i]; equal lengths), four at a time
+// with their Newton iterations in lockstep so independent fits overlap in the CPU. Agrees with
+// best_rotation to rounding (a converged root may take an extra Newton step).
+void best_rotations(std::span<const Eigen::Matrix3d> h, std::span<const double> lambda_upper,
+                    std::span<Eigen::Matrix3d> out);
 
 // Kabsch by SVD: R = V diag(1, 1, sign det(V U^T)) U^T. The reference and the fallback.
 Eigen::Matrix3d best_rotation_svd(const Eigen::Matrix3d& h);

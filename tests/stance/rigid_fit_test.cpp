@@ -121,5 +121,26 @@ TEST(RigidFit, ZeroCloudGivesIdentity) {
   EXPECT_EQ(best_rotation(Eigen::Matrix3d::Zero()), Eigen::Matrix3d::Identity());
 }
 
+TEST(RigidFit, BatchMatchesOneAtATime) {
+  // Noise-free, noisy, collinear (SVD fallback) and zero clouds mixed, and a tail that is not a
+  // multiple of the batch width.
+  std::mt19937 rng(21);
+  std::vector<Eigen::Matrix3d> h;
+  std::vector<double> bound;
+  const std::vector<Eigen::Vector3d> line = {{-0.1, 0, 0.02}, {0.05, 0, 0.02}, {0.15, 0, 0.02}};
+  for (int trial = 0; trial < 1003; ++trial) {
+    const Clouds c = trial % 17 == 0 ? make_clouds(line, random_rotation(rng), 0.0, rng)
+                                     : make_clouds(foot_cloud(rng, 3 + trial % 3),
+                                                   random_rotation(rng), (trial % 5) * 0.002, rng);
+    h.push_back(trial % 101 == 0 ? Eigen::Matrix3d::Zero() : c.h);
+    bound.push_back(c.bound);
+  }
+  std::vector<Eigen::Matrix3d> batch(h.size());
+  best_rotations(h, bound, batch);
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    EXPECT_LT((batch[i] - best_rotation(h[i], bound[i])).cwiseAbs().maxCoeff(), 1e-12) << i;
+  }
+}
+
 }  // namespace
 }  // namespace holostep::stance
