@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "analysis/stance/butterworth.h"
@@ -82,6 +83,23 @@ void BM_FiltfiltOneSignal(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
 }
 BENCHMARK(BM_FiltfiltOneSignal)->Arg(1966)->Arg(28800);
+
+// N signals of a 4 s, 480 Hz take through filtfilt_in_place (interleaved); items = samples.
+void BM_FiltfiltInPlace(benchmark::State& state) {
+  const auto count = static_cast<std::size_t>(state.range(0));
+  constexpr std::size_t kSamples = 1966;
+  std::vector<std::vector<double>> x(count, std::vector<double>(kSamples));
+  for (std::size_t s = 0; s < count; ++s) {
+    for (std::size_t f = 0; f < kSamples; ++f) {
+      x[s][f] = std::sin(0.01 * static_cast<double>(f * (s + 1)));
+    }
+  }
+  const auto tf = holostep::stance::butterworth(3, 5.0, 480.0).value();
+  std::vector<std::span<double>> spans(x.begin(), x.end());
+  for (auto _ : state) benchmark::DoNotOptimize(holostep::stance::filtfilt_in_place(tf, spans));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * count * kSamples));
+}
+BENCHMARK(BM_FiltfiltInPlace)->Arg(1)->Arg(3)->Arg(4)->Arg(8)->Arg(12);
 
 }  // namespace
 

@@ -199,16 +199,13 @@ ContactFlags foot_contact_flags(const Segment& foot, const GroundAxes& axes, dou
   if (settings.smoothing_hz > 0.0 && settings.smoothing_hz < 0.5 * rate_hz) {
     tf = butterworth(3, settings.smoothing_hz, rate_hz);
   }
-  // One marker at a time through the same buffers (its three coordinates filtered together); a
-  // short or gappy track stays raw (still usable for contacts, just noisier), and so does every
-  // track when the take is too short for the filter's padding. Only the virtual heel's two
-  // markers are kept.
-  Coords point;
-  Coords back;
-  Coords front;
-  std::vector<double> scratch;
-  scratch.reserve(frames);
+  // Every fully usable marker's three coordinates are filtered in one call (side by side: see
+  // filtfilt_in_place); a short or gappy track stays raw (still usable for contacts, just
+  // noisier), and so does every track when the take is too short for the filter's padding.
+  std::vector<Coords> points(foot.markers.size());
+  std::vector<std::span<double>> signals;
   for (std::size_t i = 0; i < foot.markers.size(); ++i) {
+    Coords& point = points[i];
     for (std::size_t k = 0; k < 3; ++k) {
       point[k].resize(frames);
       for (std::size_t f = 0; f < frames; ++f) {
@@ -216,16 +213,20 @@ ContactFlags foot_contact_flags(const Segment& foot, const GroundAxes& axes, dou
       }
     }
     if (tf.ok() && fully_usable(point)) {
-      const std::array<std::span<double>, 3> signals = {point[0], point[1], point[2]};
-      filtfilt_in_place(tf.value(), signals);
+      for (auto& coordinate : point) signals.emplace_back(coordinate);
     }
-    add_point_flags(point, axes.up, rate_hz, settings, scratch, flags);
-    if (static_cast<int>(i) == heel.back) back = point;
-    if (static_cast<int>(i) == heel.front) front = point;
   }
-  if (heel.present() && !back[0].empty() && !front[0].empty()) {
-    virtual_heel_track(back, front, heel, axes.up, point);
+  if (tf.ok()) filtfilt_in_place(tf.value(), signals);
+  std::vector<double> scratch;
+  scratch.reserve(frames);
+  for (const Coords& point : points)
     add_point_flags(point, axes.up, rate_hz, settings, scratch, flags);
+  if (heel.present() && heel.back >= 0 && heel.front >= 0 &&
+      static_cast<std::size_t>(std::max(heel.back, heel.front)) < points.size()) {
+    Coords track;
+    virtual_heel_track(points[static_cast<std::size_t>(heel.back)],
+                       points[static_cast<std::size_t>(heel.front)], heel, axes.up, track);
+    add_point_flags(track, axes.up, rate_hz, settings, scratch, flags);
   }
   return flags;
 }

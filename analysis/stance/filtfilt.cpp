@@ -267,11 +267,16 @@ io::Result<std::vector<double>> filtfilt(const TransferFunction& tf, std::span<c
 
 namespace {
 
+// Signals filtered side by side at most. Measured (bench/stages_bench, BM_FiltfiltInPlace): four
+// lanes run 1.6x the samples per second of one; eight are slower than four (the interleaved
+// copies in and out cost more than the latency they hide).
+constexpr int kMaxLanes = 4;
+
 // The order-3 recursion of df2t_order3 on kLanes interleaved signals (sample i of lane l at
 // data[i * kLanes + l]); per lane the same operations in the same order.
 template <int kLanes, bool kReverse>
 void df2t_order3_lanes(const double* b, const double* a, double* data, std::size_t count,
-                       double (&z)[3][4]) {
+                       double (&z)[3][kMaxLanes]) {
   const double b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
   const double a1 = a[1], a2 = a[2], a3 = a[3];
   double z0[kLanes], z1[kLanes], z2[kLanes];
@@ -307,7 +312,7 @@ void filtfilt_lanes(const Normalized& f, const std::vector<double>& zi, std::siz
       ext[(edge + n + i) * kLanes + l] = 2.0 * x[n - 1] - x[n - 2 - i];
     }
   }
-  double z[3][4];
+  double z[3][kMaxLanes];
   for (int k = 0; k < 3; ++k) {
     for (int l = 0; l < kLanes; ++l) z[k][l] = zi[static_cast<std::size_t>(k)] * ext[l];
   }
@@ -335,12 +340,15 @@ std::string filtfilt_in_place(const TransferFunction& tf,
   const bool lanes_apply = norm.ok() && zi.ok() && norm->b.size() == 4;
   std::vector<double> ext;
   while (i < signals.size()) {
-    // A run of up to four signals of the same length, long enough for the padding.
-    std::size_t group = 1;
-    while (lanes_apply && group < 4 && i + group < signals.size() &&
-           signals[i + group].size() == signals[i].size()) {
-      ++group;
+    // A run of signals of the same length, cut into even groups of at most kMaxLanes (9 -> 3 x 3,
+    // not 4 + 4 + 1: a group of one runs the plain recursion).
+    std::size_t run = 1;
+    while (lanes_apply && i + run < signals.size() &&
+           signals[i + run].size() == signals[i].size()) {
+      ++run;
     }
+    const std::size_t groups = (run + kMaxLanes - 1) / kMaxLanes;
+    const std::size_t group = (run + groups - 1) / groups;
     if (!lanes_apply || signals[i].size() <= edge || group == 1) {
       auto y = filtfilt(tf, signals[i]);
       if (!y.ok()) return y.error().reason;

@@ -141,13 +141,21 @@ TEST(Filtfilt, RejectsBadCoefficients) {
 }
 
 TEST(FiltfiltInPlace, InterleavedSignalsAreBitIdenticalToOneAtATime) {
-  // Nine signals: runs of equal length (grouped in fours, threes, twos) and odd lengths between.
-  const std::size_t lengths[] = {1966, 1966, 1966, 1966, 1966, 500, 500, 500, 37, 1966, 12};
+  // Runs of equal length (cut into groups of 2 to 4 lanes: 5 -> 3 + 2; 3; 9 -> 3 x 3; 8 -> 4 + 4;
+  // 17 -> 4 x 3 + 5... as even as four lanes allow) and odd lengths between; the last one is too
+  // short for the padding.
+  std::vector<std::size_t> lengths = {1966, 1966, 1966, 1966, 1966, 500, 500, 500, 37};
+  lengths.insert(lengths.end(), 9, 800);
+  lengths.push_back(41);
+  lengths.insert(lengths.end(), 8, 300);
+  lengths.push_back(1966);
+  lengths.insert(lengths.end(), 17, 120);
+  lengths.push_back(12);
   for (double fs : {60.0, 120.0, 480.0}) {
     auto tf = butterworth(3, 5.0, fs);
     ASSERT_TRUE(tf.ok());
     std::vector<std::vector<double>> data;
-    for (std::size_t s = 0; s < std::size(lengths); ++s) {
+    for (std::size_t s = 0; s < lengths.size(); ++s) {
       std::vector<double> x(lengths[s]);
       for (std::size_t i = 0; i < x.size(); ++i) {
         x[i] = std::sin(0.013 * static_cast<double>(i * (s + 1))) + 0.1 * static_cast<double>(s);
