@@ -267,66 +267,81 @@ io::Result<std::vector<double>> filtfilt(const TransferFunction& tf, std::span<c
 
 namespace {
 
-// Signals filtered side by side at most. Measured (bench/stages_bench, BM_FiltfiltInPlace): four
-// lanes run 1.6x the samples per second of one; eight are slower than four (the interleaved
-// copies in and out cost more than the latency they hide).
-constexpr int kMaxLanes = 4;
+// Signals filtered side by side at most. Measured (bench/stages_bench, BM_FiltfiltInPlace, 1,966
+// samples): 1 lane 195 M samples/s, 4 lanes 332-356, 8 lanes 391, 12 signals (6 + 6) 414-421.
+constexpr int kMaxLanes = 8;
 
-// The order-3 recursion of df2t_order3 on kLanes interleaved signals (sample i of lane l at
-// data[i * kLanes + l]); per lane the same operations in the same order.
-template <int kLanes, bool kReverse>
-void df2t_order3_lanes(const double* b, const double* a, double* data, std::size_t count,
-                       double (&z)[3][kMaxLanes]) {
-  const double b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
-  const double a1 = a[1], a2 = a[2], a3 = a[3];
+// The order-3 recursion of df2t_order3 on kLanes signals at once, each lane's state kept across
+// calls; per lane the same operations in the same order.
+template <int kLanes>
+struct Order3Lanes {
+  double b0, b1, b2, b3, a1, a2, a3;
   double z0[kLanes], z1[kLanes], z2[kLanes];
-  for (int l = 0; l < kLanes; ++l) {
-    z0[l] = z[0][l];
-    z1[l] = z[1][l];
-    z2[l] = z[2][l];
-  }
-  for (std::size_t i = 0; i < count; ++i) {
-    double* sample = data + (kReverse ? count - 1 - i : i) * kLanes;
+
+  Order3Lanes(const Normalized& f)
+      : b0(f.b[0]), b1(f.b[1]), b2(f.b[2]), b3(f.b[3]), a1(f.a[1]), a2(f.a[2]), a3(f.a[3]) {}
+
+  // The steady state of a step input of size x0[l] (lfilter_zi scaled, as filtfilt starts).
+  void start(const std::vector<double>& zi, const double* x0) {
     for (int l = 0; l < kLanes; ++l) {
-      const double x = sample[l];
-      const double y = z0[l] + b0 * x;
-      z0[l] = z1[l] + x * b1 - y * a1;
-      z1[l] = z2[l] + x * b2 - y * a2;
-      z2[l] = x * b3 - y * a3;
-      sample[l] = y;
+      z0[l] = zi[0] * x0[l];
+      z1[l] = zi[1] * x0[l];
+      z2[l] = zi[2] * x0[l];
     }
   }
-}
 
+  // Sample i of every lane: in[l][i * stride] in, out[l][i * stride] out (out may be in, or null
+  // for padding whose output is not needed); i runs backwards when kReverse.
+  template <bool kReverse>
+  void run(double* const* in, double* const* out, std::size_t count, std::size_t stride) {
+    for (std::size_t j = 0; j < count; ++j) {
+      const std::size_t i = (kReverse ? count - 1 - j : j) * stride;
+      for (int l = 0; l < kLanes; ++l) {
+        const double x = in[l][i];
+        const double y = z0[l] + b0 * x;
+        z0[l] = z1[l] + x * b1 - y * a1;
+        z1[l] = z2[l] + x * b2 - y * a2;
+        z2[l] = x * b3 - y * a3;
+        if (out[l] != nullptr) out[l][i] = y;
+      }
+    }
+  }
+};
+
+// filtfilt of each signal of the group, in place, without building the padded signal: the left
+// padding only sets the forward state up (the backward pass's outputs there are dropped), the
+// right padding's forward outputs are the only ones kept aside, for the backward pass to start on.
 template <int kLanes>
 void filtfilt_lanes(const Normalized& f, const std::vector<double>& zi, std::size_t edge,
-                    std::span<const std::span<double>> group, std::vector<double>& ext) {
+                    std::span<const std::span<double>> group) {
   const std::size_t n = group[0].size();
-  const std::size_t m = n + 2 * edge;
-  ext.resize(m * kLanes);
+  std::vector<double> pad(2 * edge * kLanes);  // [lane][left | right]
+  double* sig[kLanes];
+  double* left[kLanes];
+  double* right[kLanes];
+  double* none[kLanes];
+  double first[kLanes];
   for (int l = 0; l < kLanes; ++l) {
     const std::span<double> x = group[static_cast<std::size_t>(l)];
-    for (std::size_t i = 0; i < edge; ++i) ext[i * kLanes + l] = 2.0 * x[0] - x[edge - i];
-    for (std::size_t i = 0; i < n; ++i) ext[(edge + i) * kLanes + l] = x[i];
-    for (std::size_t i = 0; i < edge; ++i) {
-      ext[(edge + n + i) * kLanes + l] = 2.0 * x[n - 1] - x[n - 2 - i];
-    }
+    sig[l] = x.data();
+    left[l] = pad.data() + 2 * edge * static_cast<std::size_t>(l);
+    right[l] = left[l] + edge;
+    none[l] = nullptr;
+    // Odd extension: left = 2 x[0] - x[edge..1], right = 2 x[n-1] - x[n-2..n-1-edge].
+    for (std::size_t i = 0; i < edge; ++i) left[l][i] = 2.0 * x[0] - x[edge - i];
+    for (std::size_t i = 0; i < edge; ++i) right[l][i] = 2.0 * x[n - 1] - x[n - 2 - i];
+    first[l] = left[l][0];
   }
-  double z[3][kMaxLanes];
-  for (int k = 0; k < 3; ++k) {
-    for (int l = 0; l < kLanes; ++l) z[k][l] = zi[static_cast<std::size_t>(k)] * ext[l];
-  }
-  df2t_order3_lanes<kLanes, false>(f.b.data(), f.a.data(), ext.data(), m, z);
-  for (int k = 0; k < 3; ++k) {
-    for (int l = 0; l < kLanes; ++l) {
-      z[k][l] = zi[static_cast<std::size_t>(k)] * ext[(m - 1) * kLanes + l];
-    }
-  }
-  df2t_order3_lanes<kLanes, true>(f.b.data(), f.a.data(), ext.data(), m, z);
-  for (int l = 0; l < kLanes; ++l) {
-    const std::span<double> x = group[static_cast<std::size_t>(l)];
-    for (std::size_t i = 0; i < n; ++i) x[i] = ext[(edge + i) * kLanes + l];
-  }
+  Order3Lanes<kLanes> filter(f);
+  filter.start(zi, first);
+  filter.template run<false>(left, none, edge, 1);
+  filter.template run<false>(sig, sig, n, 1);
+  filter.template run<false>(right, right, edge, 1);
+  double last[kLanes];
+  for (int l = 0; l < kLanes; ++l) last[l] = right[l][edge - 1];
+  filter.start(zi, last);
+  filter.template run<true>(right, none, edge, 1);
+  filter.template run<true>(sig, sig, n, 1);
 }
 
 }  // namespace
@@ -338,10 +353,9 @@ std::string filtfilt_in_place(const TransferFunction& tf,
   auto norm = normalize(tf.b, tf.a);
   auto zi = lfilter_zi(tf.b, tf.a);
   const bool lanes_apply = norm.ok() && zi.ok() && norm->b.size() == 4;
-  std::vector<double> ext;
   while (i < signals.size()) {
-    // A run of signals of the same length, cut into even groups of at most kMaxLanes (9 -> 3 x 3,
-    // not 4 + 4 + 1: a group of one runs the plain recursion).
+    // A run of signals of the same length, cut into even groups of at most kMaxLanes (9 -> 5 + 4,
+    // not 8 + 1: lanes run side by side, so a lone signal waits on its own recursion).
     std::size_t run = 1;
     while (lanes_apply && i + run < signals.size() &&
            signals[i + run].size() == signals[i].size()) {
@@ -349,7 +363,7 @@ std::string filtfilt_in_place(const TransferFunction& tf,
     }
     const std::size_t groups = (run + kMaxLanes - 1) / kMaxLanes;
     const std::size_t group = (run + groups - 1) / groups;
-    if (!lanes_apply || signals[i].size() <= edge || group == 1) {
+    if (!lanes_apply || signals[i].size() <= edge) {
       auto y = filtfilt(tf, signals[i]);
       if (!y.ok()) return y.error().reason;
       std::copy(y->begin(), y->end(), signals[i].begin());
@@ -357,12 +371,22 @@ std::string filtfilt_in_place(const TransferFunction& tf,
       continue;
     }
     const auto part = signals.subspan(i, group);
-    if (group == 4) {
-      filtfilt_lanes<4>(*norm, *zi, edge, part, ext);
+    if (group == 8) {
+      filtfilt_lanes<8>(*norm, *zi, edge, part);
+    } else if (group == 7) {
+      filtfilt_lanes<7>(*norm, *zi, edge, part);
+    } else if (group == 6) {
+      filtfilt_lanes<6>(*norm, *zi, edge, part);
+    } else if (group == 5) {
+      filtfilt_lanes<5>(*norm, *zi, edge, part);
+    } else if (group == 4) {
+      filtfilt_lanes<4>(*norm, *zi, edge, part);
     } else if (group == 3) {
-      filtfilt_lanes<3>(*norm, *zi, edge, part, ext);
+      filtfilt_lanes<3>(*norm, *zi, edge, part);
+    } else if (group == 2) {
+      filtfilt_lanes<2>(*norm, *zi, edge, part);
     } else {
-      filtfilt_lanes<2>(*norm, *zi, edge, part, ext);
+      filtfilt_lanes<1>(*norm, *zi, edge, part);
     }
     i += group;
   }
