@@ -24,8 +24,9 @@ struct PinnedInterval {
 
 // For each stance (frames of `unfiltered`): the longest run of frames inside it where the foot's
 // own V < settings.threshold_per480, if it lasts at least settings.swing_confirm_s (the seed's
-// shortest confirmation; a shorter still moment is none: found = false). `unfiltered` is the registered foot track before the
-// low-pass (tracks of equal length >= 2, stances inside the track).
+// shortest confirmation; a shorter still moment is none: found = false). `unfiltered` is the
+// registered foot track before the low-pass (tracks of equal length >= 2, stances inside the
+// track).
 std::vector<PinnedInterval> pinned_intervals(const FootTrack& unfiltered,
                                              std::span<const StanceInterval> stances,
                                              double rate_hz, double body_height_m,
