@@ -84,11 +84,16 @@ KabschSums complete_frame_sums(const Segment& seg, const ReferenceCloud& ref, st
   return sums;
 }
 
-bool sees_every_marker(const Segment& seg, std::size_t f) {
+bool all_usable(const Segment& seg, std::size_t f) {
   for (const MarkerTrack& m : seg.markers) {
     if (!m.usable(f)) return false;
   }
   return true;
+}
+
+// Frames that see every marker of a complete reference (>= 3 markers) take the precomputed path.
+bool complete_fit_applies(const Segment& seg, const ReferenceCloud& ref, std::size_t f) {
+  return ref.complete && seg.markers.size() >= 3 && all_usable(seg, f);
 }
 
 // fit_frame's answer for such a frame, one at a time (the pelvis; feet go through the batch).
@@ -144,13 +149,6 @@ ReferenceCloud build_reference(const Segment& seg, const CalibrationWindow& cal)
   return ref;
 }
 
-bool all_usable(const Segment& seg, std::size_t f) {
-  for (const MarkerTrack& m : seg.markers) {
-    if (!m.usable(f)) return false;
-  }
-  return true;
-}
-
 // A foot is rigid, so its shape may come from any frame: the calibration window when every marker
 // is seen there, else the nearest frame (after, then before it) where all of them are.
 ReferenceCloud build_foot_reference(const Segment& seg, const CalibrationWindow& cal,
@@ -187,14 +185,14 @@ bool foot_direction(const Segment& seg, const ReferenceCloud& ref, const GroundA
 // fewer than two markers are usable.
 bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax, std::size_t f,
                double& a, double& b, double& heading) {
+  if (complete_fit_applies(seg, ref, f)) {
+    fit_complete_frame(seg, ref, ax, f, a, b, heading);
+    return true;
+  }
   std::size_t idx[kMaxSegmentMarkers];
   std::size_t n = 0;
   for (std::size_t i = 0; i < seg.markers.size() && n < kMaxSegmentMarkers; ++i) {
     if (seg.markers[i].usable(f) && !std::isnan(ref.points[i][0])) idx[n++] = i;
-  }
-  if (ref.complete && n >= 3 && n == seg.markers.size()) {
-    fit_complete_frame(seg, ref, ax, f, a, b, heading);
-    return true;
   }
   if (n == 1 && seg.markers.size() == 1) {  // a one-marker segment (pelvis): position only
     const Eigen::Vector3d q = marker_point(seg.markers[idx[0]], f);
@@ -305,7 +303,7 @@ bool register_foot(const char* name, const Segment& seg, const ReferenceCloud& r
   std::vector<std::size_t> lost;
   std::vector<std::size_t> complete;
   for (std::size_t f = 0; f < frames; ++f) {
-    if (ref.complete && seg.markers.size() >= 3 && sees_every_marker(seg, f)) {
+    if (complete_fit_applies(seg, ref, f)) {
       complete.push_back(f);
     } else if (!fit_frame(seg, ref, ax, f, out.a[f], out.b[f], out.heading[f])) {
       lost.push_back(f);
