@@ -238,7 +238,8 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   take.analysed_first_frame = range_first;
   take.analysed_last_frame = range_last;
   // A treadmill trial is analysed in the belt's frame (belt_compensation.h).
-  compensate_treadmill(static_cast<double>(range_first) / rate, body, take.warnings);
+  const LowFeet low = low_feet(body);
+  compensate_treadmill(static_cast<double>(range_first) / rate, body, low, take.warnings);
 
   CalibrationWindow cal;
   if (!find_calibration_window(body, settings.calibration, cal, take.warnings, error)) {
@@ -377,7 +378,7 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   take.strategy = classify_strategy(path, std::min(move_first, final_first), final_first,
                                     take.body_height_m, settings.strategy, take.strategy_reason);
 
-  const TreadmillCheck belt = check_treadmill(body, reg, rate);
+  const TreadmillCheck belt = check_treadmill(body, reg, rate, low);
   if (belt.suspected) take.warnings.push_back(belt.message);
 
   // Back from the analysed range to the file's frame numbering.

@@ -39,11 +39,14 @@ bool foot_velocity(const Segment& foot, const GroundAxes& axes, std::size_t f, d
 
 double BeltEstimate::speed_mps() const { return std::hypot(a_mps, b_mps); }
 
-BeltEstimate estimate_belt(const BodyMarkers& body) {
+BeltEstimate estimate_belt(const BodyMarkers& body) { return estimate_belt(body, low_feet(body)); }
+
+BeltEstimate estimate_belt(const BodyMarkers& body, const LowFeet& low) {
   LowFootMotion motion;
-  for (const Segment* foot : {&body.left, &body.right}) {
-    const std::vector<double> h = foot_height(*foot, body.axes.up, body.frames);
-    const double limit = low_foot_limit(h);
+  for (int side = 0; side < 2; ++side) {
+    const Segment* foot = side == 0 ? &body.left : &body.right;
+    const std::vector<double>& h = low.height[side];
+    const double limit = low.limit[side];
     if (std::isnan(limit)) continue;
     for (std::size_t f = 1; f + 1 < body.frames; ++f) {
       double va = 0.0;
@@ -79,7 +82,12 @@ void compensate_belt(const BeltEstimate& belt, double t0_s, BodyMarkers& body) {
 
 BeltEstimate compensate_treadmill(double t0_s, BodyMarkers& body,
                                   std::vector<std::string>& warnings) {
-  const BeltEstimate belt = estimate_belt(body);
+  return compensate_treadmill(t0_s, body, low_feet(body), warnings);
+}
+
+BeltEstimate compensate_treadmill(double t0_s, BodyMarkers& body, const LowFeet& low,
+                                  std::vector<std::string>& warnings) {
+  const BeltEstimate belt = estimate_belt(body, low);
   if (!belt.detected) return belt;
   compensate_belt(belt, t0_s, body);
   char buf[400];

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analysis/stance/body_markers.h"
+#include "analysis/stance/treadmill.h"
 
 namespace holostep::stance {
 
@@ -28,6 +29,7 @@ struct BeltEstimate {
 // strike and push-off transitions, where the foot still moves against the belt. The foot centre's
 // velocity is the mean of its markers' central differences, each marker used only where it is
 // usable on both sides, so a marker dropping out does not jump the centre.
+BeltEstimate estimate_belt(const BodyMarkers& body, const LowFeet& low);
 BeltEstimate estimate_belt(const BodyMarkers& body);
 
 // Adds -v_belt * (t0_s + f / rate) to the ground coordinates of every marker of every segment
@@ -37,6 +39,8 @@ void compensate_belt(const BeltEstimate& belt, double t0_s, BodyMarkers& body);
 
 // Estimate, and compensate when a belt is detected, with a warning that names the take a
 // treadmill trial and gives the belt velocity. Takes without a belt are left untouched.
+BeltEstimate compensate_treadmill(double t0_s, BodyMarkers& body, const LowFeet& low,
+                                  std::vector<std::string>& warnings);
 BeltEstimate compensate_treadmill(double t0_s, BodyMarkers& body,
                                   std::vector<std::string>& warnings);
 

@@ -40,36 +40,52 @@ bool fully_usable(const Coords& c) {
   return true;
 }
 
-// ORs this point's strike and off flags into `flags` (rules in contacts.h / take_settings.h).
-void add_point_flags(const Coords& c, int up, double rate_hz, const ContactSettings& s,
-                     std::vector<double>& scratch, ContactFlags& flags) {
-  const std::size_t frames = c[0].size();
-  const double lowest = lowest_height(c[static_cast<std::size_t>(up)], scratch);
-  if (std::isnan(lowest) || frames < 2) return;
-  const double band = std::max(s.low_height_m, s.off_height_m);
-  const double strike2 = s.strike_speed_mps * s.strike_speed_mps;
-  const double skim2 = s.strike_skim_speed_mps * s.strike_skim_speed_mps;
-  const double off2 = s.off_speed_mps * s.off_speed_mps;
-  const std::vector<double>& z = c[static_cast<std::size_t>(up)];
-  const double half_rate = 0.5 * rate_hz;
-  for (std::size_t f = 0; f < frames; ++f) {
-    const double h = z[f] - lowest;
-    if (!(h < band)) continue;
+// One point's coordinates and lowest height, and its strike and off rules at a frame (contacts.h,
+// take_settings.h). Evaluated per frame on demand: the contact search reads only the few frames
+// around each stance, not the whole take.
+struct ContactPoint {
+  Coords c;
+  double lowest = kNaN;
+};
+
+struct PointRules {
+  int up;
+  double rate_hz;
+  double band, low_height, off_height, strike_vertical;
+  double strike2, skim2, off2;
+
+  PointRules(int up_axis, double rate, const ContactSettings& s)
+      : up(up_axis),
+        rate_hz(rate),
+        band(std::max(s.low_height_m, s.off_height_m)),
+        low_height(s.low_height_m),
+        off_height(s.off_height_m),
+        strike_vertical(s.strike_vertical_mps),
+        strike2(s.strike_speed_mps * s.strike_speed_mps),
+        skim2(s.strike_skim_speed_mps * s.strike_skim_speed_mps),
+        off2(s.off_speed_mps * s.off_speed_mps) {}
+
+  // Bit 1: strike, bit 2: off.
+  unsigned flags(const ContactPoint& p, std::size_t f) const {
+    const std::vector<double>& z = p.c[static_cast<std::size_t>(up)];
+    const std::size_t frames = z.size();
+    const double h = z[f] - p.lowest;
+    if (!(h < band) || frames < 2) return 0;
     const std::size_t f0 = f == 0 ? 0 : f - 1;
     const std::size_t f1 = f + 1 == frames ? f : f + 1;
-    const double per_s = f1 - f0 == 2 ? half_rate : rate_hz;
-    const double dx = (c[0][f1] - c[0][f0]) * per_s;
-    const double dy = (c[1][f1] - c[1][f0]) * per_s;
-    const double dz = (c[2][f1] - c[2][f0]) * per_s;
+    const double per_s = f1 - f0 == 2 ? 0.5 * rate_hz : rate_hz;
+    const double dx = (p.c[0][f1] - p.c[0][f0]) * per_s;
+    const double dy = (p.c[1][f1] - p.c[1][f0]) * per_s;
+    const double dz = (p.c[2][f1] - p.c[2][f0]) * per_s;
     const double speed2 = dx * dx + dy * dy + dz * dz;
     const double vz = (z[f1] - z[f0]) * per_s;
-    if (h < s.low_height_m &&
-        ((std::abs(vz) < s.strike_vertical_mps && speed2 < skim2) || speed2 < strike2)) {
-      flags.strike[f] = 1;
-    }
-    if (h < s.off_height_m && speed2 < off2) flags.off[f] = 1;
+    unsigned out = 0;
+    if (h < low_height && ((std::abs(vz) < strike_vertical && speed2 < skim2) || speed2 < strike2))
+      out |= 1U;
+    if (h < off_height && speed2 < off2) out |= 2U;
+    return out;
   }
-}
+};
 
 // The two unit axes that carry the virtual heel: u along back -> front, w perpendicular to u in
 // the vertical plane through it, pointing up. False when the markers coincide or u is vertical.
@@ -190,50 +206,96 @@ VirtualHeel fit_virtual_heel(const Segment& foot, const GroundAxes& axes, std::s
   return heel;
 }
 
+namespace {
+
+// A foot's contact points (its markers, smoothed where fully usable, and the virtual heel) with the
+// rules that flag them.
+class FootContact {
+ public:
+  FootContact(const Segment& foot, const GroundAxes& axes, double rate_hz,
+              const ContactSettings& settings, const VirtualHeel& heel)
+      : rules_(axes.up, rate_hz, settings) {
+    const std::size_t frames = foot.markers.empty() ? 0 : foot.markers[0].xyz.size() / 3;
+    if (frames == 0) return;
+    io::Result<TransferFunction> tf = io::ReadError{"", "", "no smoothing"};
+    if (settings.smoothing_hz > 0.0 && settings.smoothing_hz < 0.5 * rate_hz) {
+      tf = butterworth(3, settings.smoothing_hz, rate_hz);
+    }
+    // Every fully usable marker's three coordinates are filtered in one call (side by side: see
+    // filtfilt_in_place); a short or gappy track stays raw (still usable for contacts, just
+    // noisier), and so does every track when the take is too short for the filter's padding.
+    points_.resize(foot.markers.size());
+    std::vector<std::span<double>> signals;
+    for (std::size_t i = 0; i < foot.markers.size(); ++i) {
+      Coords& point = points_[i].c;
+      const std::vector<double>& xyz = foot.markers[i].xyz;
+      for (std::size_t k = 0; k < 3; ++k) {
+        point[k].resize(frames);
+        for (std::size_t f = 0; f < frames; ++f) point[k][f] = xyz[3 * f + k];
+      }
+      if (tf.ok() && fully_usable(point)) {
+        for (auto& coordinate : point) signals.emplace_back(coordinate);
+      }
+    }
+    if (tf.ok()) filtfilt_in_place(tf.value(), signals);
+    if (heel.present() && heel.back >= 0 && heel.front >= 0 &&
+        static_cast<std::size_t>(std::max(heel.back, heel.front)) < points_.size()) {
+      ContactPoint track;
+      virtual_heel_track(points_[static_cast<std::size_t>(heel.back)].c,
+                         points_[static_cast<std::size_t>(heel.front)].c, heel, axes.up, track.c);
+      points_.push_back(std::move(track));
+    }
+    std::vector<double> scratch;
+    scratch.reserve(frames);
+    for (ContactPoint& p : points_)
+      p.lowest = lowest_height(p.c[static_cast<std::size_t>(axes.up)], scratch);
+  }
+
+  // Bit 1: some point strikes at f, bit 2: some point is off-ready (still in contact) at f.
+  unsigned flags(std::size_t f) const {
+    unsigned out = 0;
+    for (const ContactPoint& p : points_) {
+      if (!std::isnan(p.lowest)) out |= rules_.flags(p, f);
+    }
+    return out;
+  }
+  bool strike(std::size_t f) const {
+    for (const ContactPoint& p : points_) {
+      if (!std::isnan(p.lowest) && (rules_.flags(p, f) & 1U) != 0) return true;
+    }
+    return false;
+  }
+  bool off(std::size_t f) const {
+    for (const ContactPoint& p : points_) {
+      if (!std::isnan(p.lowest) && (rules_.flags(p, f) & 2U) != 0) return true;
+    }
+    return false;
+  }
+
+ private:
+  PointRules rules_;
+  std::vector<ContactPoint> points_;
+};
+
+}  // namespace
+
 ContactFlags foot_contact_flags(const Segment& foot, const GroundAxes& axes, double rate_hz,
                                 const ContactSettings& settings, const VirtualHeel& heel) {
   const std::size_t frames = foot.markers.empty() ? 0 : foot.markers[0].xyz.size() / 3;
   ContactFlags flags{std::vector<unsigned char>(frames, 0), std::vector<unsigned char>(frames, 0)};
-  if (frames == 0) return flags;
-  io::Result<TransferFunction> tf = io::ReadError{"", "", "no smoothing"};
-  if (settings.smoothing_hz > 0.0 && settings.smoothing_hz < 0.5 * rate_hz) {
-    tf = butterworth(3, settings.smoothing_hz, rate_hz);
-  }
-  // Every fully usable marker's three coordinates are filtered in one call (side by side: see
-  // filtfilt_in_place); a short or gappy track stays raw (still usable for contacts, just
-  // noisier), and so does every track when the take is too short for the filter's padding.
-  std::vector<Coords> points(foot.markers.size());
-  std::vector<std::span<double>> signals;
-  for (std::size_t i = 0; i < foot.markers.size(); ++i) {
-    Coords& point = points[i];
-    for (std::size_t k = 0; k < 3; ++k) {
-      point[k].resize(frames);
-      for (std::size_t f = 0; f < frames; ++f) {
-        point[k][f] = foot.markers[i].at(f, static_cast<int>(k));
-      }
-    }
-    if (tf.ok() && fully_usable(point)) {
-      for (auto& coordinate : point) signals.emplace_back(coordinate);
-    }
-  }
-  if (tf.ok()) filtfilt_in_place(tf.value(), signals);
-  std::vector<double> scratch;
-  scratch.reserve(frames);
-  for (const Coords& point : points)
-    add_point_flags(point, axes.up, rate_hz, settings, scratch, flags);
-  if (heel.present() && heel.back >= 0 && heel.front >= 0 &&
-      static_cast<std::size_t>(std::max(heel.back, heel.front)) < points.size()) {
-    Coords track;
-    virtual_heel_track(points[static_cast<std::size_t>(heel.back)],
-                       points[static_cast<std::size_t>(heel.front)], heel, axes.up, track);
-    add_point_flags(track, axes.up, rate_hz, settings, scratch, flags);
+  const FootContact contact(foot, axes, rate_hz, settings, heel);
+  for (std::size_t f = 0; f < frames; ++f) {
+    const unsigned bits = contact.flags(f);
+    flags.strike[f] = (bits & 1U) != 0 ? 1 : 0;
+    flags.off[f] = (bits & 2U) != 0 ? 1 : 0;
   }
   return flags;
 }
 
 void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
                      std::vector<Stance>& stances, std::vector<TakeEvent>& events) {
-  ContactFlags flags[2];
+  std::vector<FootContact> feet;
+  feet.reserve(2);
   for (int side = 0; side < 2; ++side) {
     const Foot foot = side == 0 ? Foot::kLeft : Foot::kRight;
     const Segment& segment = side == 0 ? body.left : body.right;
@@ -248,7 +310,7 @@ void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
                                  ? VirtualHeel{}
                                  : fit_virtual_heel(segment, body.axes, longest->start_frame,
                                                     longest->end_frame, settings);
-    flags[side] = foot_contact_flags(segment, body.axes, body.rate_hz, settings, heel);
+    feet.emplace_back(segment, body.axes, body.rate_hz, settings, heel);
   }
   const auto window = static_cast<std::size_t>(std::round(settings.search_window_s * body.rate_hz));
   for (std::size_t i = 0; i < stances.size(); ++i) {
@@ -264,9 +326,10 @@ void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
       if (stances[j].start_frame > s.end_frame) hi = std::min(hi, stances[j].start_frame - 1);
     }
     std::size_t start = s.start_frame;
-    while (start > lo && flags[side].strike[start - 1]) --start;
+    const FootContact& contact = feet[static_cast<std::size_t>(side)];
+    while (start > lo && contact.strike(start - 1)) --start;
     std::size_t end = s.end_frame;
-    while (end < hi && flags[side].off[end + 1]) ++end;
+    while (end < hi && contact.off(end + 1)) ++end;
     s.contact_start_s = static_cast<double>(start) / body.rate_hz;
     s.contact_end_s = static_cast<double>(end) / body.rate_hz;
     // A contact that reaches the record's edge has no observed strike or off there.

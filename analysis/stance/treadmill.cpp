@@ -34,6 +34,15 @@ double low_foot_limit(const std::vector<double>& height) {
   return sorted[static_cast<std::size_t>(k)] + kLowBand_m;
 }
 
+LowFeet low_feet(const BodyMarkers& body) {
+  LowFeet low;
+  for (int side = 0; side < 2; ++side) {
+    low.height[side] = foot_height(side == 0 ? body.left : body.right, body.axes.up, body.frames);
+    low.limit[side] = low_foot_limit(low.height[side]);
+  }
+  return low;
+}
+
 bool LowFootMotion::looks_like_belt(double& median_speed_mps, double& steadiness) const {
   median_speed_mps = 0.0;
   steadiness = 0.0;
@@ -55,12 +64,13 @@ bool LowFootMotion::looks_like_belt(double& median_speed_mps, double& steadiness
   return median_speed_mps > kBeltSpeed_mps && steadiness > kSteadiness;
 }
 
-TreadmillCheck check_treadmill(const BodyMarkers& body, const RegisteredBody& reg, double rate_hz) {
+TreadmillCheck check_treadmill(const BodyMarkers& body, const RegisteredBody& reg, double rate_hz,
+                               const LowFeet& low) {
   LowFootMotion motion;
-  for (const auto* pair : {&body.left, &body.right}) {
-    const PoseTrack& t = pair == &body.left ? reg.left : reg.right;
-    const std::vector<double> h = foot_height(*pair, body.axes.up, body.frames);
-    const double limit = low_foot_limit(h);
+  for (int side = 0; side < 2; ++side) {
+    const PoseTrack& t = side == 0 ? reg.left : reg.right;
+    const std::vector<double>& h = low.height[side];
+    const double limit = low.limit[side];
     if (std::isnan(limit)) continue;
     for (std::size_t f = 1; f + 1 < body.frames; ++f) {
       if (!(h[f] < limit)) continue;

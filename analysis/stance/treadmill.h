@@ -22,6 +22,14 @@ std::vector<double> foot_height(const Segment& foot, int up, std::size_t frames)
 // heights are known.
 double low_foot_limit(const std::vector<double>& height);
 
+// Both feet's heights and low limits (left, right). The belt compensation moves markers only on
+// the ground axes, so one computation serves the estimate before it and the check after it.
+struct LowFeet {
+  std::vector<double> height[2];
+  double limit[2] = {0.0, 0.0};
+};
+LowFeet low_feet(const BodyMarkers& body);
+
 // Velocity samples (m/s on the ground axes) of the feet while low, and the belt rule on them:
 // the median speed is above a foot at rest and the mean velocity keeps one direction.
 struct LowFootMotion {
@@ -36,6 +44,7 @@ struct TreadmillCheck {
   std::string message;
 };
 
-TreadmillCheck check_treadmill(const BodyMarkers& body, const RegisteredBody& reg, double rate_hz);
+TreadmillCheck check_treadmill(const BodyMarkers& body, const RegisteredBody& reg, double rate_hz,
+                               const LowFeet& low);
 
 }  // namespace holostep::stance
