@@ -9,6 +9,7 @@
 
 #include "analysis/stance/butterworth.h"
 #include "analysis/stance/filtfilt.h"
+#include "analysis/stance/order_statistic.h"
 
 namespace holostep::stance {
 namespace {
@@ -21,16 +22,12 @@ constexpr double kLowestQuantile = 0.02;
 using Coords = std::array<std::vector<double>, 3>;  // one point's lab x, y, z per frame
 
 double lowest_height(const std::vector<double>& z, std::vector<double>& scratch) {
-  scratch.clear();
-  for (double v : z) {
-    if (!std::isnan(v)) scratch.push_back(v);
-  }
-  if (scratch.empty()) return kNaN;
-  const auto k =
-      static_cast<std::size_t>(kLowestQuantile * static_cast<double>(scratch.size() - 1));
-  std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k),
-                   scratch.end());
-  return scratch[k];
+  return kth_smallest_of_finite(
+      z,
+      [](std::size_t n) {
+        return static_cast<std::size_t>(kLowestQuantile * static_cast<double>(n - 1));
+      },
+      scratch);
 }
 
 bool fully_usable(const Coords& c) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "analysis/stance/order_statistic.h"
+
 namespace holostep::stance {
 namespace {
 
@@ -25,13 +27,11 @@ std::vector<double> foot_height(const Segment& foot, int up, std::size_t frames)
 }
 
 double low_foot_limit(const std::vector<double>& height) {
-  std::vector<double> sorted(height);
-  sorted.erase(std::remove_if(sorted.begin(), sorted.end(), [](double v) { return std::isnan(v); }),
-               sorted.end());
-  if (sorted.size() < 3) return std::nan("");
-  const auto k = static_cast<std::ptrdiff_t>(sorted.size() / 50);
-  std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
-  return sorted[static_cast<std::size_t>(k)] + kLowBand_m;
+  std::vector<double> scratch;
+  if (count_not_nan(height) < 3) return std::nan("");
+  return kth_smallest_of_finite(
+             height, [](std::size_t n) { return n / 50; }, scratch) +
+         kLowBand_m;
 }
 
 LowFeet low_feet(const BodyMarkers& body) {
@@ -57,9 +57,8 @@ bool LowFootMotion::looks_like_belt(double& median_speed_mps, double& steadiness
     sum_b += vb[i];
     sum_speed += speeds[i];
   }
-  std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2),
-                   speeds.end());
-  median_speed_mps = speeds[speeds.size() / 2];
+  std::vector<double> scratch;
+  median_speed_mps = kth_smallest(speeds, speeds.size() / 2, scratch);
   steadiness = std::hypot(sum_a, sum_b) / sum_speed;
   return median_speed_mps > kBeltSpeed_mps && steadiness > kSteadiness;
 }
