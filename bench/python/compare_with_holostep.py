@@ -96,7 +96,83 @@ def by_foot(stances, rate, from_seconds):
     return out
 
 
-def compare(peer, take, tol):
+def to_frame(t, rate):
+    return None if t is None else int(round(t * rate))
+
+
+def paired_stances(stances, rate):
+    """{foot: [stance dict]} in time order."""
+    out = {"left": [], "right": []}
+    for st in stances:
+        foot = str(st.get("foot", "")).lower()
+        if foot in out:
+            out[foot].append(st)
+    for f in out:
+        out[f].sort(key=lambda st: st["start_s"])
+    return out
+
+
+def compare_contacts(peer, take, rate, tol):
+    """Per paired stance: contact and pinned bounds in frames; the events of each foot and kind in
+    time order. -> dict (max deltas, mismatch notes)."""
+    p = paired_stances(peer["stances"], rate)
+    c = paired_stances(take.get("stances", []), rate)
+    dc, dp, notes = [], [], []
+    for f in ("left", "right"):
+        for i, (ps, cs) in enumerate(zip(p[f], c[f])):
+            for key in ("contact_start_s", "contact_end_s"):
+                d = abs(to_frame(ps[key], rate) - to_frame(cs[key], rate))
+                dc.append(d)
+                if d > tol:
+                    notes.append(f"{f} stance {i} ({cs['start_frame']}-{cs['end_frame']}): {key} "
+                                 f"peer {to_frame(ps[key], rate)} C++ {to_frame(cs[key], rate)}")
+            for key in ("pinned_start_s", "pinned_end_s"):
+                a, b = to_frame(ps.get(key), rate), to_frame(cs.get(key), rate)
+                if (a is None) != (b is None):
+                    dp.append(10 ** 9)
+                    notes.append(f"{f} stance {i} ({cs['start_frame']}-{cs['end_frame']}): {key} "
+                                 f"peer {a} C++ {b}")
+                elif a is not None:
+                    dp.append(abs(a - b))
+                    if abs(a - b) > tol:
+                        notes.append(f"{f} stance {i} ({cs['start_frame']}-{cs['end_frame']}): "
+                                     f"{key} peer {a} C++ {b}")
+    de = []
+    for f in ("left", "right"):
+        for kind in ("foot_strike", "foot_off"):
+            pe = sorted(to_frame(e["time_s"], rate) for e in peer.get("events", [])
+                        if e["foot"] == f and e["kind"] == kind)
+            ce = sorted(to_frame(e["time_s"], rate) for e in take.get("events", [])
+                        if e["foot"] == f and e["kind"] == kind)
+            if len(pe) != len(ce):
+                de.append(10 ** 9)
+                notes.append(f"{f} {kind}: {len(pe)} events peer, {len(ce)} C++ (peer {pe}, "
+                             f"C++ {ce})")
+            de += [abs(a - b) for a, b in zip(pe, ce)]
+    return {"max_dcontact_frames": max(dc) if dc else None,
+            "max_dpinned_frames": max(dp) if dp else None,
+            "max_devent_frames": max(de) if de else None, "contact_notes": notes,
+            "contacts_agree": all(d <= tol for d in dc + dp + de)}
+
+
+def compare_results(peer, take, tol_bh, tol_deg):
+    """Strategy, target (body heights), gamma (deg), and the treadmill warnings."""
+    tgt = take.get("target", {})
+    res = {"strategy": [peer.get("strategy"), take.get("strategy")],
+           "d_dx_bh": abs(peer["dx_bh"] - tgt.get("dx_bh", float("nan"))),
+           "d_dy_bh": abs(peer["dy_bh"] - tgt.get("dy_bh", float("nan"))),
+           "d_gamma_deg": abs(peer["gamma_deg"] - take.get("gamma_deg", float("nan")))}
+    res["d_gamma_deg"] = min(res["d_gamma_deg"], 360.0 - res["d_gamma_deg"])  # across +-180
+    belt = [any(w.startswith(word) for w in side.get("warnings", []))
+            for side in (peer, take) for word in ("treadmill trial", "treadmill suspected")]
+    res["treadmill_warnings"] = {"peer": belt[:2], "holostep": belt[2:]}
+    res["results_agree"] = bool(res["strategy"][0] == res["strategy"][1]
+                                and res["d_dx_bh"] <= tol_bh and res["d_dy_bh"] <= tol_bh
+                                and res["d_gamma_deg"] <= tol_deg and belt[:2] == belt[2:])
+    return res
+
+
+def compare(peer, take, tol, tol_bh=1e-3, tol_deg=0.1):
     """-> dict with the per-file comparison; 'agree' bool."""
     rate = float(take.get("rate_hz") or peer["rate_hz"])
     p = by_foot(peer["stances"], rate, False)
@@ -117,9 +193,12 @@ def compare(peer, take, tol):
     res["step_count"] = [peer.get("step_count"), take.get("step_count")]
     res["body_height_m"] = [peer.get("body_height_m"), take.get("body_height_m")]
     same_start = (str(peer.get("starting_foot")).lower() == str(take.get("starting_foot")).lower())
-    res["agree"] = bool(res["same_count"] and same_start
-                        and peer.get("step_count") == take.get("step_count")
-                        and all(d <= tol for d in ds + de))
+    res["stances_agree"] = bool(res["same_count"] and same_start
+                                and peer.get("step_count") == take.get("step_count")
+                                and all(d <= tol for d in ds + de))
+    res.update(compare_contacts(peer, take, rate, tol))
+    res.update(compare_results(peer, take, tol_bh, tol_deg))
+    res["agree"] = bool(res["stances_agree"] and res["contacts_agree"] and res["results_agree"])
     return res
 
 
@@ -135,7 +214,11 @@ def main(argv=None):
     ap.add_argument("--holostep-arg", action="append", default=[], metavar="ARG",
                     help="extra argument for `holostep analyze` (repeatable)")
     ap.add_argument("--repeat", type=int, default=3, metavar="N")
-    ap.add_argument("--tolerance-frames", type=int, default=2)
+    ap.add_argument("--tolerance-frames", type=int, default=2,
+                    help="stance, contact, pinned and event bounds (frames)")
+    ap.add_argument("--tolerance-bh", type=float, default=1e-3,
+                    help="target dx_bh, dy_bh (body heights)")
+    ap.add_argument("--tolerance-deg", type=float, default=0.1, help="gamma_deg (degrees)")
     ap.add_argument("--body-height", type=float, default=None,
                     help="given to both sides (the C++ side as --body-height)")
     ap.add_argument("--json", default=None, metavar="REPORT.json")
@@ -183,7 +266,8 @@ def main(argv=None):
             verdict = "both refuse" if row["agree"] else "DISAGREE (one side failed)"
             print(f"{name:<28} peer: {peer.get('error') or 'ok'} | holostep: {cpp_err or 'ok'}  {verdict}")
         else:
-            row.update(compare(peer, take, args.tolerance_frames))
+            row.update(compare(peer, take, args.tolerance_frames, args.tolerance_bh,
+                               args.tolerance_deg))
             ref_s = row["holostep_internal_s"] or cpp_s
             row["speed_ratio"] = (peer["wall_time_s"] / cpp_s) if cpp_s else None
             row["speed_ratio_cpu"] = (peer["cpu_time_s"] / cpp_cpu) if cpp_cpu else None
@@ -198,6 +282,15 @@ def main(argv=None):
                   f"{row['step_count'][0]!s:>2}/{row['step_count'][1]!s:<3} "
                   f"{fmt_ms(peer['wall_time_s']):>8} {fmt_ms(ref_s):>8} "
                   f"{(ratio or 0):>6.1f}x  {'ok' if row['agree'] else 'DISAGREE'}")
+            st = row["strategy"]
+            print(f"{'':<28} contact/pinned/event max|d| {row['max_dcontact_frames']}/"
+                  f"{row['max_dpinned_frames'] if (row['max_dpinned_frames'] or 0) < 10 ** 9 else 'null'}/"
+                  f"{row['max_devent_frames'] if (row['max_devent_frames'] or 0) < 10 ** 9 else 'count'}"
+                  f" fr, strategy {st[0]}/{st[1]}, |d dx_bh| {row['d_dx_bh']:.1e} |d dy_bh| "
+                  f"{row['d_dy_bh']:.1e} |d gamma| {row['d_gamma_deg']:.1e} deg"
+                  + ("" if row["results_agree"] else f", treadmill warnings {row['treadmill_warnings']}"))
+            for note in row["contact_notes"][:6]:
+                print(f"{'':<28}   {note}")
             bh = row["body_height_m"]
             if isinstance(bh[1], (int, float)) and abs(bh[0] - bh[1]) > 1e-3:
                 print(f"{'':<28} body height differs: peer {bh[0]:.3f} m, HoloStep {bh[1]:.3f} m "
@@ -214,11 +307,16 @@ def main(argv=None):
     cpu0 = [r for r in report if r.get("holostep_process_cpu_s") == 0.0]
     if cpu0:
         print(f"({len(cpu0)} HoloStep runs used less CPU than the kernel's accounting resolution)")
+    for key, what in (("stances_agree", "stances"), ("contacts_agree", "contacts, pins, events"),
+                      ("results_agree", "strategy, target, gamma, treadmill")):
+        bad = [r["take"] for r in report if key in r and not r[key]]
+        print(f"{what}: {len(bad)} files disagree" + (f" ({', '.join(bad[:12])})" if bad else ""))
     print(f"{len(report) - disagree} of {len(report)} files agree within "
-          f"{args.tolerance_frames} frames")
+          f"{args.tolerance_frames} frames, {args.tolerance_bh:g} bh, {args.tolerance_deg:g} deg")
     if args.json:
         with open(args.json, "w") as fh:
-            json.dump({"tolerance_frames": args.tolerance_frames, "files": report}, fh, indent=1)
+            json.dump({"tolerance_frames": args.tolerance_frames, "tolerance_bh": args.tolerance_bh,
+                       "tolerance_deg": args.tolerance_deg, "files": report}, fh, indent=1)
     return 1 if disagree else 0
 
 

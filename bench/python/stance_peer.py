@@ -110,6 +110,15 @@ from scipy.interpolate import CubicSpline
 from scipy.signal import butter, filtfilt
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
+if _HERE not in sys.path:
+    sys.path.insert(0, _HERE)
+import contact_peer  # noqa: E402  (the stages after the micro-step filter, one file each)
+import pelvis_peer  # noqa: E402
+import pinned_peer  # noqa: E402
+import results_peer  # noqa: E402
+import treadmill_peer  # noqa: E402
+
+_HERE = os.path.dirname(os.path.abspath(__file__))
 _TOOLS = os.path.normpath(os.path.join(_HERE, "..", "..", "tests", "tools"))
 if _TOOLS not in sys.path:
     sys.path.insert(0, _TOOLS)
@@ -197,6 +206,26 @@ def load_c3d(path, zero_as_missing=True):
     return cap
 
 
+def load_trc(path, zero_as_missing=True):
+    """TRC -> Capture with bench/python/trc_numpy.py (Y up, as OpenSim writes them)."""
+    import trc_numpy
+
+    labels, pts, rate, up = trc_numpy.read(path)
+    reader_valid = (~np.isnan(pts[:, :, 0])).sum(axis=0)
+    if zero_as_missing:
+        pts[np.all(pts == 0.0, axis=2)] = np.nan
+    cap = Capture(labels, pts, rate, up, path)
+    cap.reader_valid_counts = reader_valid
+    return cap
+
+
+def load_capture(path, zero_as_missing=True):
+    """By extension: .trc with trc_numpy, anything else as C3D."""
+    if path.lower().endswith(".trc"):
+        return load_trc(path, zero_as_missing)
+    return load_c3d(path, zero_as_missing)
+
+
 # ----------------------------------------------------------------------------------------------
 # 1. Marker set
 class MarkerSet:
@@ -232,7 +261,18 @@ ISB = {
     "pelvis_right": ["RASI", "RPSI", "RASIS", "RPSIS"],
     "head": ["LFHD", "RFHD", "LBHD", "RBHD"],
 }
-PRESETS = (("phasespace", PHASESPACE), ("plug-in-gait", PLUG_IN_GAIT), ("isb", ISB))
+# OpenSim's Gait2354 example labels (subject01_walk1.trc), as the C++ preset opensim-gait2354.
+OPENSIM_GAIT2354 = {
+    "left": (["L.HEEL", "L.TOE.TIP", "L.TOE.LAT", "L.TOE.MED", "L.MIDFOOT.SUP", "L.MIDFOOT.LAT"],
+             ["L.HEEL"]),
+    "right": (["R.HEEL", "R.TOE.TIP", "R.TOE.LAT", "R.TOE.MED", "R.MIDFOOT.SUP", "R.MIDFOOT.LAT"],
+              ["R.HEEL"]),
+    "pelvis": ["R.ASIS", "L.ASIS", "V.SACRAL"], "pelvis_left": ["L.ASIS"],
+    "pelvis_right": ["R.ASIS"],
+    "head": ["TOP.HEAD", "R.TEMPLE", "L.TEMPLE"],
+}
+PRESETS = (("phasespace", PHASESPACE), ("plug-in-gait", PLUG_IN_GAIT),
+           ("opensim-gait2354", OPENSIM_GAIT2354), ("isb", ISB))
 
 
 def match_marker_set(labels, valid_counts):
@@ -605,7 +645,8 @@ def longest_run(ok):
 
 
 def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
-            still_range_m=STILL_RANGE_M, rest_needs_still=False, two_marker="fit"):
+            still_range_m=STILL_RANGE_M, rest_needs_still=False, two_marker="fit",
+            pelvis_heading="fit"):
     """Capture -> result dict (stances, starting_foot, step_count, body height, ...). Frame numbers
     and times in the result count from the file's first frame; internally from the tracked range's.
     rest_needs_still (not the default): a take starts at rest only with a still calibration window,
@@ -650,6 +691,15 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
         filled = filled[r0:r1 + 1]
         usable = usable[r0:r1 + 1]
     n = r1 - r0 + 1
+    foot_cols = {f: cols(ms.feet[f]["idx"]) for f in FEET}
+    # Treadmill (T1-T4): estimate the belt on the low feet; when detected, every used marker is
+    # expressed in the belt's frame before calibration.
+    belt = treadmill_peer.estimate_belt([filled[:, foot_cols[f]] for f in FEET], rate, axes)
+    if belt["detected"]:
+        if r0 > 0 or r1 < n_file - 1:
+            filled = filled.copy()  # a cropped view: do not shift the caller's full-range arrays
+        treadmill_peer.compensate_belt(belt, filled, rate, r0 / rate, axes)
+        warnings.append(treadmill_peer.belt_warning(belt))
     if n <= 3 * (LOWPASS_ORDER + 1):
         raise PeerError(f"{n} frames: too short for the low-pass filter")
 
@@ -720,34 +770,48 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
     heading0 = math.atan2(float(np.sin(win_yaw).sum()), float(np.cos(win_yaw).sum()))
     heading = {f: np.unwrap(wrap(lab_yaw[f] - heading0)) for f in FEET}
     pc = cols(ms.pelvis)
-    p_centre = mean_of_usable(filled[:, pc], usable[:, pc])[:, [ia, ib]]
-    missing = np.isnan(p_centre[:, 0])
-    if missing.any():
-        warnings.append(f"pelvis: no usable marker in frames "
-                        f"{ranges_text(np.flatnonzero(missing) + r0)}, the feet's midpoint stands in")
-        p_centre[missing] = 0.5 * (centre["left"][missing] + centre["right"][missing])
-    foot_mean_heading = 0.5 * (heading["left"] + heading["right"])
-    lc, rc = cols(ms.pelvis_left), cols(ms.pelvis_right)
-    p_heading = foot_mean_heading.copy()
-    if lc and rc:
-        left = mean_of_usable(filled[:, lc], usable[:, lc])
-        right = mean_of_usable(filled[:, rc], usable[:, rc])
-        lr = right - left
-        fa, fb = -lr[:, ib], lr[:, ia]  # up x (left->right) in the (a, b) plane
-        ok = ~np.isnan(fa)
-        if ok.any():
-            yaw_p = wrap(np.arctan2(fb, fa) - heading0)
-            ref_f = c0 if ok[c0] else int(np.flatnonzero(ok)[0])
-            if math.cos(yaw_p[ref_f] - foot_mean_heading[ref_f]) < 0:
-                yaw_p = wrap(yaw_p + np.pi)
-            yaw_p = np.where(ok, yaw_p, wrap(foot_mean_heading))
-            p_heading = np.unwrap(yaw_p)
+    if pelvis_heading == "fit":
+        # R7b: the C++'s rigid fit of the pelvis calibration cloud (pelvis_peer.py).
+        p_centre, p_lab_heading, unseen = pelvis_peer.register_pelvis(
+            filled[:, pc], usable[:, pc], c0, c1, heading0, axes,
+            (centre["left"], centre["right"]), (heading["left"] + heading0, heading["right"] + heading0),
+            kabsch_batch)
+        if unseen:
+            warnings.append(f"pelvis unseen in {unseen} frames: the feet's midpoint stands in for it "
+                            "there")
+    elif pelvis_heading == "left-right":
+        p_centre = mean_of_usable(filled[:, pc], usable[:, pc])[:, [ia, ib]]
+        missing = np.isnan(p_centre[:, 0])
+        if missing.any():
+            warnings.append(f"pelvis: no usable marker in frames "
+                            f"{ranges_text(np.flatnonzero(missing) + r0)}, the feet's midpoint stands in")
+            p_centre[missing] = 0.5 * (centre["left"][missing] + centre["right"][missing])
+        foot_mean_heading = 0.5 * (heading["left"] + heading["right"])
+        lc, rc = cols(ms.pelvis_left), cols(ms.pelvis_right)
+        p_heading = foot_mean_heading.copy()
+        if lc and rc:
+            left = mean_of_usable(filled[:, lc], usable[:, lc])
+            right = mean_of_usable(filled[:, rc], usable[:, rc])
+            lr = right - left
+            fa, fb = -lr[:, ib], lr[:, ia]  # up x (left->right) in the (a, b) plane
+            ok = ~np.isnan(fa)
+            if ok.any():
+                yaw_p = wrap(np.arctan2(fb, fa) - heading0)
+                ref_f = c0 if ok[c0] else int(np.flatnonzero(ok)[0])
+                if math.cos(yaw_p[ref_f] - foot_mean_heading[ref_f]) < 0:
+                    yaw_p = wrap(yaw_p + np.pi)
+                yaw_p = np.where(ok, yaw_p, wrap(foot_mean_heading))
+                p_heading = np.unwrap(yaw_p)
+        p_lab_heading = p_heading + heading0
+    else:
+        raise ValueError(f"pelvis_heading {pelvis_heading!r}: expected fit or left-right")
+    origin = p_centre[c0:c1 + 1].mean(axis=0)
 
     # 5. low-pass
     cen_f = {f: lowpass(centre[f], rate) for f in FEET}
     head_f = {f: lowpass(heading[f], rate) for f in FEET}
     p_centre_f = lowpass(p_centre, rate)
-    p_heading_f = lowpass(p_heading, rate)
+    p_heading_f = lowpass(p_lab_heading, rate)
 
     # 6. criterion
     width = smoothing_width(rate)
@@ -762,14 +826,42 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
         raw_counts[f] = len(runs)
         kept[f] = micro_step_filter(runs, cen_f[f], head_f[f], bh)
 
-    # 9. results (file frame numbering)
+    # 8b. pinned part (P1-P3): the foot's own V on the pose low-passed at 12 Hz
+    pinned = {}
+    for f in FEET:
+        pin_c, pin_h = pinned_peer.smooth_pose(centre[f], heading[f], rate)
+        pinned[f] = pinned_peer.pinned_intervals(criterion(pin_c, pin_h, rate, bh),
+                                                 [(s, e) for s, e, _, _ in kept[f]],
+                                                 frames_for(SWING_CONFIRM_S, rate), THRESHOLD_PER480)
+    # 9. contacts (K1-K7) on the gap-filled (belt-compensated) foot markers
+    contacts, contact_events = contact_peer.detect_contacts(
+        {f: (filled[:, foot_cols[f]], [cap.labels[used[j]] for j in foot_cols[f]],
+             ms.feet[f]["back"]) for f in FEET},
+        rate, axes, {f: [(s, e) for s, e, _, _ in kept[f]] for f in FEET})
+
+    # 10. results (file frame numbering; times as the C++: range seconds + the range's offset)
+    offset_s = r0 / rate
+    frame = results_peer.TakeFrame(heading0, float(origin[0]), float(origin[1]))
     stances = []
     for f in FEET:
-        for s, e, pos, head in kept[f]:
+        for (s, e, pos, head), pin, (cs, ce) in zip(kept[f], pinned[f], contacts[f]):
+            tp = frame.pose(pos[0], pos[1], head + heading0)
             stances.append({"foot": f, "start_s": (s + r0) / rate, "end_s": (e + r0) / rate,
                             "start_frame": int(s + r0), "end_frame": int(e + r0),
-                            "x_m": float(pos[0]), "y_m": float(pos[1]), "heading_rad": head})
+                            "x_m": float(pos[0]), "y_m": float(pos[1]), "heading_rad": head,
+                            "take_frame_pose": tp,
+                            "contact_start_s": cs / rate + offset_s,
+                            "contact_end_s": ce / rate + offset_s,
+                            "pinned_start_s": None if pin is None else pin[0] / rate + offset_s,
+                            "pinned_end_s": None if pin is None else pin[1] / rate + offset_s})
     stances.sort(key=lambda st: (st["start_frame"], st["foot"]))
+    events = [{"kind": k, "foot": f, "time_s": fr / rate + offset_s} for k, f, fr in contact_events]
+    results = results_peer.take_results(frame, p_centre_f, p_heading_f, (c0, c1), kept, n, bh)
+    results.pop("starts_at_rest")  # R13 below (the same rule, plus --rest-needs-still)
+    suspected = treadmill_peer.check_treadmill([filled[:, foot_cols[f]] for f in FEET],
+                                               [cen_f[f] for f in FEET], rate, axes)
+    if suspected:
+        warnings.append(suspected)
     # R13: starts at rest = both feet's first stance starts at frame 0 of the analysed range.
     starts_at_rest = all(kept[f] and kept[f][0][0] == 0 for f in FEET)
     if rest_needs_still:
@@ -779,7 +871,6 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
         starting = "left" if kept["left"][0][1] <= kept["right"][0][1] else "right"
     else:
         warnings.append("take does not start at rest with both feet in stance: no starting foot")
-    mc = slice(c0, c1 + 1)
     elapsed = time.perf_counter() - t0
     return {
         "rate_hz": rate, "frames": n_file, "analysed_frames": [r0, r1], "up": cap.up,
@@ -789,8 +880,10 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
         "stances": stances, "starts_at_rest": bool(starts_at_rest), "starting_foot": starting,
         "step_count": len(stances) - 2,
         "stances_before_micro_step_filter": raw_counts,
-        "pelvis_initial": {"x_m": float(p_centre_f[mc, 0].mean()), "y_m": float(p_centre_f[mc, 1].mean()),
-                           "heading_rad": float(p_heading_f[mc].mean())},
+        "events": events, "pelvis_heading": pelvis_heading,
+        "treadmill": {k: belt[k] for k in ("detected", "a_mps", "b_mps", "median_speed_mps",
+                                           "steadiness", "samples")},
+        **results,
         "warnings": warnings, "analysis_s": elapsed,
         "_signals": {"centre": cen_f, "heading": head_f, "criterion": crit},
     }
@@ -801,7 +894,7 @@ def analyze_file(path, body_height_m=None, calibration=None, zero_as_missing=Tru
                  two_marker="fit"):
     """Read + analyze, timing the whole (read -> stances)."""
     t0 = time.perf_counter()
-    cap = load_c3d(path, zero_as_missing)
+    cap = load_capture(path, zero_as_missing)
     t_read = time.perf_counter() - t0
     res = analyze(cap, body_height_m, calibration, heading_vector, still_range_m, rest_needs_still,
                   two_marker)
