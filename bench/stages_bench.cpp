@@ -73,6 +73,19 @@ void BM_RigidFitJacobiSvd(benchmark::State& state) {
 }
 BENCHMARK(BM_RigidFitJacobiSvd);
 
+// What registration runs: the heading direction of four fits at a time.
+void BM_RigidFitDirectionsBatch(benchmark::State& state) {
+  const FitInputs in = make_fit_inputs();
+  const Eigen::Vector3d d(0.8, -0.6, 0.0);
+  std::vector<Eigen::Vector3d> out(in.h.size());
+  for (auto _ : state) {
+    holostep::stance::best_rotated_directions(in.h, in.bound, d, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(in.h.size()));
+}
+BENCHMARK(BM_RigidFitDirectionsBatch);
+
 // One foot coordinate of a 4 s, 480 Hz take through the order-3, 5 Hz zero-phase low-pass.
 void BM_FiltfiltOneSignal(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));

@@ -226,9 +226,14 @@ class FootContact {
     for (std::size_t i = 0; i < foot.markers.size(); ++i) {
       Coords& point = points_[i].c;
       const std::vector<double>& xyz = foot.markers[i].xyz;
-      for (std::size_t k = 0; k < 3; ++k) {
-        point[k].resize(frames);
-        for (std::size_t f = 0; f < frames; ++f) point[k][f] = xyz[3 * f + k];
+      for (auto& coordinate : point) coordinate.resize(frames);
+      double* x = point[0].data();
+      double* y = point[1].data();
+      double* z = point[2].data();
+      for (std::size_t f = 0; f < frames; ++f) {
+        x[f] = xyz[3 * f];
+        y[f] = xyz[3 * f + 1];
+        z[f] = xyz[3 * f + 2];
       }
       if (tf.ok() && fully_usable(point)) {
         for (auto& coordinate : point) signals.emplace_back(coordinate);

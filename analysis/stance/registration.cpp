@@ -96,17 +96,6 @@ bool complete_fit_applies(const Segment& seg, const ReferenceCloud& ref, std::si
   return ref.complete && seg.markers.size() >= 3 && all_usable(seg, f);
 }
 
-// fit_frame's answer for such a frame, one at a time (the pelvis; feet go through the batch).
-void fit_complete_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax,
-                        std::size_t f, double& a, double& b, double& heading) {
-  double qm[3];
-  const Eigen::Matrix3d rot = complete_frame_sums(seg, ref, f, qm).rotation();
-  a = qm[ax.a];
-  b = qm[ax.b];
-  const Eigen::Vector3d d = rot * ref.direction;
-  heading = std::atan2(d[ax.b], d[ax.a]);
-}
-
 Eigen::Vector3d marker_point(const MarkerTrack& m, std::size_t f) {
   return {m.xyz[3 * f], m.xyz[3 * f + 1], m.xyz[3 * f + 2]};
 }
@@ -182,13 +171,10 @@ bool foot_direction(const Segment& seg, const ReferenceCloud& ref, const GroundA
 }
 
 // Pose of `seg` in frame f: rigid fit of the reference on the usable markers. Returns false when
-// fewer than two markers are usable.
+// fewer than two markers are usable. Frames that see every marker of a complete reference go
+// through fit_complete_frames instead (same answer, batched).
 bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax, std::size_t f,
                double& a, double& b, double& heading) {
-  if (complete_fit_applies(seg, ref, f)) {
-    fit_complete_frame(seg, ref, ax, f, a, b, heading);
-    return true;
-  }
   std::size_t idx[kMaxSegmentMarkers];
   std::size_t n = 0;
   for (std::size_t i = 0; i < seg.markers.size() && n < kMaxSegmentMarkers; ++i) {
@@ -274,7 +260,7 @@ std::string frame_ranges(const std::vector<std::size_t>& frames) {
 }
 
 // Frames that see every marker of a complete reference: their sums first, then all their
-// rotations in one batch (best_rotations overlaps independent fits), then their headings.
+// rotations in one batch (best_rotated_directions overlaps independent fits), then their headings.
 void fit_complete_frames(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& ax,
                          const std::vector<std::size_t>& frames, PoseTrack& out) {
   std::vector<Eigen::Matrix3d> h(frames.size());
@@ -289,11 +275,10 @@ void fit_complete_frames(const Segment& seg, const ReferenceCloud& ref, const Gr
     out.a[f] = qm[ax.a];
     out.b[f] = qm[ax.b];
   }
-  std::vector<Eigen::Matrix3d> rot(frames.size());
-  best_rotations(h, bound, rot);
+  std::vector<Eigen::Vector3d> dir(frames.size());
+  best_rotated_directions(h, bound, ref.direction, dir);
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    const Eigen::Vector3d d = rot[i] * ref.direction;
-    out.heading[frames[i]] = std::atan2(d[ax.b], d[ax.a]);
+    out.heading[frames[i]] = std::atan2(dir[i][ax.b], dir[i][ax.a]);
   }
 }
 
@@ -347,8 +332,21 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
   pelvis.direction = direction_of_yaw(out.front_yaw, ax);
   prepare_complete_fit(pelvis);
   resize(out.pelvis, body.frames);
+  // Frames that see every pelvis marker go through the batch, the others one at a time.
+  std::vector<std::size_t> complete;
+  if (!body.pelvis.markers.empty()) {
+    for (std::size_t f = 0; f < body.frames; ++f) {
+      if (complete_fit_applies(body.pelvis, pelvis, f)) complete.push_back(f);
+    }
+  }
+  fit_complete_frames(body.pelvis, pelvis, ax, complete, out.pelvis);
   std::size_t substituted = 0;
+  std::size_t next_complete = 0;
   for (std::size_t f = 0; f < body.frames; ++f) {
+    if (next_complete < complete.size() && complete[next_complete] == f) {
+      ++next_complete;
+      continue;
+    }
     double& a = out.pelvis.a[f];
     double& b = out.pelvis.b[f];
     double& h = out.pelvis.heading[f];

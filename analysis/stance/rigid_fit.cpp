@@ -113,20 +113,20 @@ struct Quartic {
   }
 };
 
-// The rotation of the eigenvector at the converged root, or the SVD's when the root is (nearly)
-// double. P'(lambda) is the product of the gaps to the other eigenvalues, and every column of
-// adj(N - lambda I) is P'(lambda) v v_i: a tiny slope means a rotation that is not unique.
-Eigen::Matrix3d rotation_at_root(Quartic& k, const Eigen::Matrix3d& h) {
+// The eigenvector at the converged root as an unnormalised quaternion (w, x, y, z); false when the
+// root is (nearly) double and the SVD must decide. P'(lambda) is the product of the gaps to the
+// other eigenvalues, and every column of adj(N - lambda I) is P'(lambda) v v_i: a tiny slope
+// means a rotation that is not unique.
+bool quaternion_at_root(Quartic& k, double v[4]) {
   const double lambda = k.lambda;
   const double l2 = lambda * lambda;
   const double slope = (4.0 * l2 + 2.0 * k.c2) * lambda + k.c1;
-  if (!(slope > kMinRelativeAdjugate * l2 * lambda)) return best_rotation_svd(h);
+  if (!(slope > kMinRelativeAdjugate * l2 * lambda)) return false;
   double(&n)[4][4] = k.n;
   for (int i = 0; i < 4; ++i) n[i][i] -= lambda;
   // Column 0 of the adjugate needs only the 2x2 minors of rows 2-3; it is |w| * P'(lambda) long,
   // so it is accurate unless the rotation is near a half turn (w ~ 0), where all columns are used.
   const Minors m(n);
-  double v[4];
   m.adjugate_column0(n, v);
   const double col0 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3];
   if (!(col0 >= 0.25 * slope * slope)) {
@@ -142,9 +142,22 @@ Eigen::Matrix3d rotation_at_root(Quartic& k, const Eigen::Matrix3d& h) {
       }
     }
   }
+  return true;
+}
+
+Eigen::Matrix3d rotation_at_root(Quartic& k, const Eigen::Matrix3d& h) {
+  double v[4];
+  if (!quaternion_at_root(k, v)) return best_rotation_svd(h);
   Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
   q.normalize();
   return q.toRotationMatrix();
+}
+
+// |q|^2 R(q) d for an unnormalised quaternion q: the direction of R d without a square root.
+Eigen::Vector3d rotate_scaled(const double q[4], const Eigen::Vector3d& d) {
+  const double w = q[0];
+  const Eigen::Vector3d u(q[1], q[2], q[3]);
+  return (w * w - u.squaredNorm()) * d + (2.0 * u.dot(d)) * u + (2.0 * w) * u.cross(d);
 }
 
 // Newton steps every lane of a batch takes before any test: enough for clouds with a few mm of
@@ -165,8 +178,9 @@ Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h, double lambda_upper) {
   return rotation_at_root(k, h);
 }
 
-void best_rotations(std::span<const Eigen::Matrix3d> h, std::span<const double> lambda_upper,
-                    std::span<Eigen::Matrix3d> out) {
+void best_rotated_directions(std::span<const Eigen::Matrix3d> h,
+                             std::span<const double> lambda_upper, const Eigen::Vector3d& d,
+                             std::span<Eigen::Vector3d> out) {
   constexpr std::size_t kLanes = 4;
   std::size_t i = 0;
   for (; i + kLanes <= h.size(); i += kLanes) {
@@ -181,12 +195,15 @@ void best_rotations(std::span<const Eigen::Matrix3d> h, std::span<const double> 
       for (std::size_t l = 0; l < kLanes; ++l) ok[l] = k[l].step(converged[l]) && ok[l];
     }
     for (std::size_t l = 0; l < kLanes; ++l) {
-      out[i + l] = ok[l] && converged[l] && k[l].lambda > 0.0
-                       ? rotation_at_root(k[l], h[i + l])
-                       : best_rotation(h[i + l], lambda_upper[i + l]);
+      double q[4];
+      if (ok[l] && converged[l] && k[l].lambda > 0.0 && quaternion_at_root(k[l], q)) {
+        out[i + l] = rotate_scaled(q, d);
+      } else {
+        out[i + l] = best_rotation(h[i + l], lambda_upper[i + l]) * d;
+      }
     }
   }
-  for (; i < h.size(); ++i) out[i] = best_rotation(h[i], lambda_upper[i]);
+  for (; i < h.size(); ++i) out[i] = best_rotation(h[i], lambda_upper[i]) * d;
 }
 
 }  // namespace holostep::stance

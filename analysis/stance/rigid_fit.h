@@ -20,11 +20,13 @@ namespace holostep::stance {
 Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h,
                               double lambda_upper = std::numeric_limits<double>::infinity());
 
-// best_rotation of many clouds (h[i], lambda_upper[i] -> out[i]; equal lengths), four at a time
-// with their Newton iterations in lockstep so independent fits overlap in the CPU. Agrees with
-// best_rotation to rounding (a converged root may take an extra Newton step).
-void best_rotations(std::span<const Eigen::Matrix3d> h, std::span<const double> lambda_upper,
-                    std::span<Eigen::Matrix3d> out);
+// The direction of R_i d for each cloud's best rotation R_i (out[i] = s_i R_i d with s_i > 0):
+// what a heading needs, without normalising the quaternion or building the matrix. Four clouds
+// at a time, with their Newton iterations in lockstep so independent fits overlap in the CPU; a
+// converged root may take an extra Newton step, so it agrees with best_rotation to rounding.
+void best_rotated_directions(std::span<const Eigen::Matrix3d> h,
+                             std::span<const double> lambda_upper, const Eigen::Vector3d& d,
+                             std::span<Eigen::Vector3d> out);
 
 // Kabsch by SVD: R = V diag(1, 1, sign det(V U^T)) U^T. The reference and the fallback.
 Eigen::Matrix3d best_rotation_svd(const Eigen::Matrix3d& h);

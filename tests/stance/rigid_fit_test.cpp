@@ -121,7 +121,7 @@ TEST(RigidFit, ZeroCloudGivesIdentity) {
   EXPECT_EQ(best_rotation(Eigen::Matrix3d::Zero()), Eigen::Matrix3d::Identity());
 }
 
-TEST(RigidFit, BatchMatchesOneAtATime) {
+TEST(RigidFit, BatchDirectionsMatchOneRotationAtATime) {
   // Noise-free, noisy, collinear (SVD fallback) and zero clouds mixed, and a tail that is not a
   // multiple of the batch width.
   std::mt19937 rng(21);
@@ -135,10 +135,14 @@ TEST(RigidFit, BatchMatchesOneAtATime) {
     h.push_back(trial % 101 == 0 ? Eigen::Matrix3d::Zero() : c.h);
     bound.push_back(c.bound);
   }
-  std::vector<Eigen::Matrix3d> batch(h.size());
-  best_rotations(h, bound, batch);
+  const Eigen::Vector3d d(0.8, -0.6, 0.0);  // a horizontal foot direction
+  std::vector<Eigen::Vector3d> batch(h.size());
+  best_rotated_directions(h, bound, d, batch);
   for (std::size_t i = 0; i < h.size(); ++i) {
-    EXPECT_LT((batch[i] - best_rotation(h[i], bound[i])).cwiseAbs().maxCoeff(), 1e-12) << i;
+    // Same direction (the batch's length is not normalised, but never reversed).
+    const Eigen::Vector3d one = best_rotation(h[i], bound[i]) * d;
+    ASSERT_GT(batch[i].norm(), 0.0) << i;
+    EXPECT_LT((batch[i].normalized() - one).cwiseAbs().maxCoeff(), 1e-12) << i;
   }
 }
 
