@@ -22,7 +22,7 @@ constexpr double kLowestQuantile = 0.02;
 using Coords = std::array<std::vector<double>, 3>;  // one point's lab x, y, z per frame
 
 double lowest_height(const std::vector<double>& z, std::vector<double>& scratch) {
-  return kth_smallest_of_finite(
+  return kth_smallest_of(
       z,
       [](std::size_t n) {
         return static_cast<std::size_t>(kLowestQuantile * static_cast<double>(n - 1));

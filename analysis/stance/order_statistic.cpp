@@ -13,42 +13,38 @@ constexpr std::size_t kDirectBelow = 256;
 
 }  // namespace
 
-std::size_t count_not_nan(std::span<const double> values) {
-  std::size_t n = 0;
-  for (double v : values) n += std::isnan(v) ? 0 : 1;
-  return n;
-}
-
-double kth_smallest_not_nan(std::span<const double> values, std::size_t count, std::size_t k,
-                            std::vector<double>& scratch) {
-  scratch.clear();
-  if (count < kDirectBelow) {
-    for (double v : values) {
-      if (!std::isnan(v)) scratch.push_back(v);
-    }
-    std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k),
-                     scratch.end());
-    return scratch[k];
-  }
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -lo;
+Extent extent_not_nan(std::span<const double> values) {
+  Extent e;
+  e.lo = std::numeric_limits<double>::infinity();
+  e.hi = -e.lo;
   for (double v : values) {
     if (std::isnan(v)) continue;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
+    ++e.count;
+    e.lo = std::min(e.lo, v);
+    e.hi = std::max(e.hi, v);
   }
-  if (!(hi > lo) || !std::isfinite(hi - lo)) {
-    // All equal, or a range too wide to bin (infinities): partition directly.
+  return e;
+}
+
+double kth_smallest_in(std::span<const double> values, const Extent& e, std::size_t k,
+                       std::vector<double>& scratch) {
+  scratch.clear();
+  const auto select = [&](std::size_t kk) {
+    std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(kk),
+                     scratch.end());
+    return scratch[kk];
+  };
+  if (e.count < kDirectBelow || !(e.hi > e.lo) || !std::isfinite(e.hi - e.lo)) {
+    // Few values, all equal, or a range too wide to bin (infinities): partition directly.
     for (double v : values) {
       if (!std::isnan(v)) scratch.push_back(v);
     }
-    std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k),
-                     scratch.end());
-    return scratch[k];
+    return select(k);
   }
   // bin(v) = floor((v - lo) * scale) is non-decreasing in v under IEEE rounding, clamped to the
   // last bin, so every value of a lower bin is <= every value of a higher one.
-  const double scale = static_cast<double>(kBins) / (hi - lo);
+  const double lo = e.lo;
+  const double scale = static_cast<double>(kBins) / (e.hi - e.lo);
   const auto bin = [&](double v) {
     const auto b = static_cast<std::size_t>((v - lo) * scale);
     return b < kBins ? b : kBins - 1;
@@ -63,14 +59,11 @@ double kth_smallest_not_nan(std::span<const double> values, std::size_t count, s
   for (double v : values) {
     if (!std::isnan(v) && bin(v) == target) scratch.push_back(v);
   }
-  const std::size_t kk = k - before;
-  std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(kk),
-                   scratch.end());
-  return scratch[kk];
+  return select(k - before);
 }
 
 double kth_smallest(std::span<const double> values, std::size_t k, std::vector<double>& scratch) {
-  return kth_smallest_of_finite(
+  return kth_smallest_of(
       values, [k](std::size_t) { return k; }, scratch);
 }
 

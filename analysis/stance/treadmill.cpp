@@ -27,11 +27,10 @@ std::vector<double> foot_height(const Segment& foot, int up, std::size_t frames)
 }
 
 double low_foot_limit(const std::vector<double>& height) {
+  const Extent e = extent_not_nan(height);
+  if (e.count < 3) return std::nan("");
   std::vector<double> scratch;
-  if (count_not_nan(height) < 3) return std::nan("");
-  return kth_smallest_of_finite(
-             height, [](std::size_t n) { return n / 50; }, scratch) +
-         kLowBand_m;
+  return kth_smallest_in(height, e, e.count / 50, scratch) + kLowBand_m;
 }
 
 LowFeet low_feet(const BodyMarkers& body) {

@@ -30,7 +30,7 @@ TEST(OrderStatistic, MatchesSortingOnHeightsWithTiesGapsAndOutliers) {
     for (std::size_t i = 0; i < n; i += 7) v[i] = 0.05;   // ties
     for (std::size_t i = 3; i < n; i += 11) v[i] = kNaN;  // gaps
     if (n > 10) v[5] = -40.0;                             // one glitch far below the rest
-    const std::size_t finite = count_not_nan(v);
+    const std::size_t finite = extent_not_nan(v).count;
     if (finite == 0) continue;
     for (std::size_t k : {std::size_t{0}, finite / 50, finite / 2, finite - 1, finite + 5}) {
       EXPECT_EQ(kth_smallest(v, k, scratch), sorted_kth(v, k)) << "n " << n << " k " << k;
