@@ -228,6 +228,9 @@ def main(argv=None):
                     help="peer only: run_peer.py --zero-kept (not the spec)")
     ap.add_argument("--peer-two-marker", choices=("fit", "mean"), default="fit",
                     help="peer only: run_peer.py --two-marker (fit = pipeline.md section 4, the default; mean = two markers' mean and direction)")
+    ap.add_argument("--peer-pelvis-heading", choices=("fit", "left-right"), default="fit",
+                    help="peer only: run_peer.py --pelvis-heading (fit = the C++'s pelvis fit, "
+                         "the default; left-right = pipeline.md section 4's wording)")
     args = ap.parse_args(argv)
 
     if not (os.path.isfile(args.holostep) and os.access(args.holostep, os.X_OK)):
@@ -250,7 +253,7 @@ def main(argv=None):
         name = run_peer.take_name(path)
         peer = run_peer.run_one(path, args.body_height, None, args.repeat,
                                 not args.peer_zero_kept, "ground", args.peer_still_range,
-                                False, args.peer_two_marker)
+                                False, args.peer_two_marker, args.peer_pelvis_heading)
         with open(os.path.join(peer_dir, name + ".peer.json"), "w") as fh:
             json.dump(peer, fh, indent=1)
         take, cpp_s, cpp_cpu, cpp_err = run_holostep(args.holostep, path, cpp_dir, extra,

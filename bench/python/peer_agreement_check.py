@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """CTest entry: the SciPy peer and `holostep analyze` must find the same stances on real takes.
 
-Runs compare_with_holostep.py (tolerance 2 frames, same stance count, starting foot and step count)
-on the dev gait files and a spread of the seed's stepping trials. Exit 77 (skip) when
+Runs compare_with_holostep.py (tolerance 2 frames for stance, contact, pinned and event bounds;
+same stance count, starting foot, step count, event counts and strategy; target within 1e-3 body
+heights and gamma within 0.1 deg) on the dev gait files and a spread of the seed's stepping trials. Exit 77 (skip) when
 ../shared/data is absent, unless HOLOSTEP_REQUIRE_SHARED_DATA=1, then exit 1.
 """
 import argparse

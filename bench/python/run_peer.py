@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """Run the Python stance peer on C3D files: one DIR/<take>.peer.json per file.
 
-Usage: /usr/bin/python3 bench/python/run_peer.py FILE.c3d... --out DIR
+Usage: /usr/bin/python3 bench/python/run_peer.py FILE.c3d|FILE.trc... --out DIR
            [--body-height M] [--calibration A:B] [--repeat N] [--zero-kept]
            [--heading-vector ground|mapped-3d] [--still-range M] [--rest-needs-still]
-           [--two-marker fit|mean] [--quiet]
+           [--two-marker fit|mean] [--pelvis-heading fit|left-right] [--quiet]
 
-<take> is the file name without its extension. wall_time_s is the whole read -> stances of one
+<take> is the file name without its extension. wall_time_s is the whole read -> stances,
+contacts, pinned parts, events, treadmill and take results (target, gamma, strategy) of one
 run (the best of --repeat runs when N > 1; every run is kept in wall_times_s; cpu_time_s is the
 best CPU time of the process over the runs). A take that cannot
 be analysed gets a .peer.json with "error" and the exit code is 2 (after all files are done).
@@ -40,7 +41,7 @@ def parse_calibration(text):
 
 def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missing=True,
             heading_vector="ground", still_range_m=stance_peer.STILL_RANGE_M,
-            rest_needs_still=False, two_marker="fit"):
+            rest_needs_still=False, two_marker="fit", pelvis_heading="fit"):
     out = {"schema": SCHEMA, "source_path": os.path.abspath(path), "take": take_name(path)}
     times = []
     cpu = []
@@ -51,7 +52,7 @@ def run_one(path, body_height_m=None, calibration=None, repeat=1, zero_as_missin
         try:
             res = stance_peer.analyze_file(path, body_height_m, calibration, zero_as_missing,
                                            heading_vector, still_range_m, rest_needs_still,
-                                           two_marker)
+                                           two_marker, pelvis_heading)
         except (stance_peer.PeerError, OSError, ValueError) as e:
             res = {"error": str(e)}
         cpu.append(time.process_time() - c0)
@@ -92,6 +93,11 @@ def main(argv=None):
     ap.add_argument("--two-marker", choices=("fit", "mean"), default="fit",
                     help="registration with 2 usable markers: yaw-only fit of the reference cloud "
                          "(fit, pipeline.md section 4, default) or their mean and direction (mean)")
+    ap.add_argument("--pelvis-heading", choices=("fit", "left-right"), default="fit",
+                    help="pelvis pose for the take results: rigid fit of the calibration cloud "
+                         "with heading 0 as its direction (fit, the C++'s, default) or the mean "
+                         "of the markers and the left->right marker vector's normal (left-right, "
+                         "pipeline.md section 4's wording)")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
@@ -100,7 +106,7 @@ def main(argv=None):
     for path in args.files:
         out = run_one(path, args.body_height, calibration, args.repeat, not args.zero_kept,
                       args.heading_vector, args.still_range, args.rest_needs_still,
-                      args.two_marker)
+                      args.two_marker, args.pelvis_heading)
         dest = os.path.join(args.out, out["take"] + ".peer.json")
         tmp = dest + ".tmp"
         with open(tmp, "w") as fh:

@@ -10,9 +10,16 @@ leaves room (R3, R13, R17).
 Debian's python3-numpy and python3-scipy, run with /usr/bin/python3. C3D files are read with the
 independent numpy reader tests/tools/c3d_numpy.py.
 
-Stages: match_marker_set -> fill_gaps -> find_still_window (calibration) -> register_foot (and the
-pelvis, in analyze) -> lowpass -> criterion + moving_average -> automaton -> micro_step_filter ->
-results; analyze() chains them, analyze_file() adds the C3D read.
+Stages: match_marker_set -> fill_gaps -> tracked range -> treadmill (treadmill_peer.py: belt
+estimate and compensation) -> find_still_window (calibration) -> register_foot, register_pelvis
+(pelvis_peer.py) -> lowpass -> criterion + moving_average -> automaton -> micro_step_filter ->
+pinned part (pinned_peer.py) -> contacts and events (contact_peer.py) -> take results
+(results_peer.py: pelvis poses, target, gamma, strategy) -> treadmill check; analyze() chains
+them, analyze_file() adds the read (C3D with tests/tools/c3d_numpy.py, TRC with trc_numpy.py).
+The stages after the micro-step filter and the treadmill (added 2026-12-13) follow pipeline.md
+sections 8b, 9 and 10, with analysis/stance/{pinned_interval,contacts,treadmill,
+belt_compensation,strategy,take_frame,analyze_take}.cpp read where the text leaves room
+(readings P, K, T, S and R7b below).
 
 Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
   R1  Frame counts from durations: n = floor(seconds * rate + 0.5) (round half up, like C++
@@ -95,6 +102,68 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
       all of them are, else at the last such frame before it. Pelvis reference = mean over the
       window. Body height outside Phasespace: per head marker the mean height over the window,
       the highest of these; else mean pelvis height over the window / 0.53.
+  R7b Pelvis for the take results (default; R7 stays as pelvis_heading="left-right"): as the C++
+      (registration.cpp), a rigid fit of the pelvis calibration cloud (each marker's mean over the
+      window) onto the usable pelvis markers of each frame (>= 3 Kabsch, 2 yaw-only, 1 position
+      only for a one-marker pelvis, else the feet's midpoint and circular-mean heading); the
+      fitted direction is heading 0, so the initial pelvis heading is ~0 and dx, dy are in the
+      frame the feet face at calibration. pipeline.md section 4 says "centre = mean of the usable
+      pelvis markers; heading from the left->right vector"; with that reading the initial pelvis
+      heading is the pelvis's own yaw offset from the feet, which rotates dx, dy.
+  P1  Pinned part (section 8b): the foot's own V (criterion() without the moving average and the
+      other-foot term) on the REGISTERED foot centre and unwrapped heading before the 5 Hz
+      low-pass, low-passed with Butterworth order 3 at 12 Hz (filtfilt); not low-passed when
+      12 Hz is not below Nyquist (the C++ check).
+  P2  The longest run of V < 0.0002 inside the merged stance (the first of equal ones); none
+      (pinned_start_s = pinned_end_s = null) when it is shorter than R1(25/480 s) frames.
+  P3  Pinned and contact times are range frame / rate + range start / rate (the C++'s sum).
+  K1  Contacts (section 9) on the gap-filled markers of the analysed range (belt-compensated on a
+      treadmill); a marker usable in every frame of the range is low-passed (order 3, 12 Hz,
+      filtfilt, all three coordinates); any other stays raw (NaN where unusable).
+  K2  Lowest height of a point = the k-th smallest of its known heights, k = int(0.02 (n - 1))
+      (the C++'s nth_element index), not an interpolated percentile.
+  K3  Velocity = numpy.gradient x rate (central, one-sided at the ends), speeds compared squared;
+      a frame is considered only when height above lowest < max(3, 2) cm; strike = h < 3 cm and
+      ((|v_up| < 0.1 and |v| < 1.5) or |v| < 0.25); off = h < 2 cm and |v| < 1.2; OR over points.
+  K4  Virtual heel only for a foot with no heel label (…HEE, …HEEL, …CAL after any prefix),
+      fitted on the foot's longest merged stance (the first of equal lengths) from each marker's
+      mean of its usable raw (unsmoothed) samples there: front = the marker farthest from the back
+      one on the ground (the first of equals); height = the lowest of those means, back marker
+      included; carried per frame by the SMOOTHED back and front markers (u along them, w the
+      upward normal in the vertical plane).
+  K5  Search window = round(0.4 s x rate) frames either side, bounded by the previous stance's
+      end + 1 and the next stance's start - 1 of the same foot; the contact grows while the flag
+      of the next frame outward holds.
+  K6  foot_strike at the contact start unless it is the range's first frame; foot_off at its end
+      unless it is the range's last frame; events sorted by time.
+  K7  The stances entering contacts, pins and results are the merged ones (after R12).
+  T1  Treadmill (section 10): a foot is low in frame f when its lowest usable marker height is
+      below the (n // 50)-th smallest of its known per-frame lowest heights + 1.5 cm; frames 1 ..
+      n - 2 only.
+  T2  Medians are the (n // 2)-th smallest (upper median for even n, as nth_element at n / 2).
+  T3  Belt estimate samples: per low frame, mean over the markers usable at f - 1 and f + 1 of
+      their central differences; left foot's samples then right's; belt = component-wise median;
+      rule: median speed > 0.4 m/s and |sum v| / sum |v| > 0.7.
+  T4  Compensation right after the tracked range is cut: every used marker (feet, pelvis, head)
+      minus v_belt (t0 + f / rate) on the ground axes, t0 = range start / rate. The check after
+      registration uses the 5 Hz low-passed foot centres' central differences (the C++ passes the
+      tracks after filter_tracks filtered them in place) and only warns.
+  S1  Take frame: origin = mean over the calibration window of the UNFILTERED pelvis centre (the
+      C++ sets it before the low-pass), +y = heading 0; x = right, y = front; headings wrapped to
+      (-pi, pi] with fmod as take_frame.cpp.
+  S2  Initial pelvis = mean of the low-passed pelvis over the calibration window; final = mean
+      from max(last left start, last right start) to the last frame when the take ends at rest
+      (both feet's last stance reaching the range's last frame), else the last frame alone.
+  S3  dx, dy = (final - initial) in the take frame rotated by minus the initial pelvis heading;
+      dx_bh = dx_m / body height; gamma = wrap_(-180, 180] of the difference of the unwrapped mean
+      yaws (not of the wrapped headings).
+  S4  Strategy movement: frames min(calibration end if the take starts at rest else 0, final
+      first) .. final first; pelvis path = take-frame positions of the low-passed pelvis, heading
+      = low-passed unwrapped yaw - heading 0.
+  S5  Strategy rule as strategy.cpp: progress = projection on the unit displacement from the
+      movement's first frame; the first frame reaching 1/2 (and 1/5) of it, else the last;
+      bearing = atan2(-dx, dy); distance to the 0..gamma arc on unwrapped angles.
+  S6  starts_at_rest for the results is R13's rule; ends_at_rest is reported.
   Two usable markers (R4): a yaw-only fit of the reference cloud, as pipeline.md section 4 now
   states (--two-marker mean keeps the earlier reading, their mean and heel->toe direction, which
   loses a stance on walking2.c3d where a foot shows only its two forefoot markers).
@@ -891,13 +960,13 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
 
 def analyze_file(path, body_height_m=None, calibration=None, zero_as_missing=True,
                  heading_vector="ground", still_range_m=STILL_RANGE_M, rest_needs_still=False,
-                 two_marker="fit"):
-    """Read + analyze, timing the whole (read -> stances)."""
+                 two_marker="fit", pelvis_heading="fit"):
+    """Read + analyze, timing the whole (read -> stances, contacts, take results)."""
     t0 = time.perf_counter()
     cap = load_capture(path, zero_as_missing)
     t_read = time.perf_counter() - t0
     res = analyze(cap, body_height_m, calibration, heading_vector, still_range_m, rest_needs_still,
-                  two_marker)
+                  two_marker, pelvis_heading)
     res["read_s"] = t_read
     res["wall_time_s"] = time.perf_counter() - t0
     return res
@@ -910,10 +979,13 @@ def _min_jerk(t, t0, t1):
     return s ** 3 * (10 - 15 * s + 6 * s * s)
 
 
-def synthetic_take(rate_hz=480.0, seconds=4.0, moves=None, turn_rad=0.0):
+def synthetic_take(rate_hz=480.0, seconds=4.0, moves=None, turn_rad=0.0, lift_m=0.0,
+                   belt_mps=0.0):
     """A Phasespace-labelled take: rigid 4-marker feet on the floor, Z up, both feet at rest at
     the start and end. moves: {foot: (t0, t1, dx_m, dy_m) or a list of them} min-jerk
-    displacements; turn_rad: yaw each foot gains over each move (about its own centre)."""
+    displacements; turn_rad: yaw each foot gains over each move (about its own centre); lift_m:
+    the foot rises by lift_m sin(pi s)^2 during each move (s its progress); belt_mps: every marker
+    is carried along +Y at this speed (a treadmill: the moves are then relative to the belt)."""
     moves = moves or {"left": (1.0, 1.5, 0.0, 0.30), "right": (1.7, 2.2, 0.0, 0.30)}
     n = int(round(seconds * rate_hz))
     t = np.arange(n) / rate_hz
@@ -923,21 +995,24 @@ def synthetic_take(rate_hz=480.0, seconds=4.0, moves=None, turn_rad=0.0):
     for foot, base, first in (("left", (-0.10, 0.0), 0), ("right", (0.10, 0.0), 6)):
         mv = moves[foot] if isinstance(moves[foot], list) else [moves[foot]]
         px, py, yaw = np.full(n, base[0]), np.full(n, base[1]), np.full(n, np.pi / 2)  # +Y
+        lift = np.zeros(n)
         for t0, t1, dx, dy in mv:
             s = _min_jerk(t, t0, t1)
             px, py, yaw = px + dx * s, py + dy * s, yaw + turn_rad * s
+            lift = lift + lift_m * np.sin(np.pi * s) ** 2
         c, sn = np.cos(yaw), np.sin(yaw)
         for j in range(4):
             lx, ly, lz = local[j]
             xyz[:, first + j, 0] = px + c * lx - sn * ly
             xyz[:, first + j, 1] = py + sn * lx + c * ly
-            xyz[:, first + j, 2] = lz
+            xyz[:, first + j, 2] = lz + lift
     for k, (x, z) in {4: (-0.1, 0.45), 5: (-0.1, 0.8), 10: (0.1, 0.45), 11: (0.1, 0.8),
                       12: (-0.15, 0.95), 13: (0.15, 0.95), 14: (-0.15, 1.4), 15: (0.15, 1.4),
                       16: (-0.08, 1.80), 17: (0.08, 1.80), 18: (0.0, 1.84)}.items():
         xyz[:, k, 0] = x
         xyz[:, k, 1] = 0.5 * (xyz[:, 0, 1] + xyz[:, 6, 1])
         xyz[:, k, 2] = z
+    xyz[:, :, 1] += belt_mps * t[:, None]
     return Capture(labels, xyz, rate_hz, "z", "synthetic")
 
 
@@ -1018,8 +1093,97 @@ def selftest():
     d = [abs(a["start_s"] - b["start_s"]) + abs(a["end_s"] - b["end_s"])
          for a, b in zip(res5["stances"], res["stances"])]
     check(len(res5["stances"]) == 4 and max(d) < 0.1, f"60 Hz vs 480 Hz: max |d| {max(d):.3f} s")
+    _selftest_later_stages(check)
     print("selftest", "passed" if ok else "FAILED")
     return 0 if ok else 1
+
+
+OFF_BAND_TEST_M = 0.02  # contact_peer.OFF_HEIGHT_M, restated so the test cannot follow a change
+STRIKE_BAND_TEST_M = 0.03
+
+
+def _selftest_later_stages(check):
+    """Checks of the stages after the micro-step filter (pinned part, contacts, treadmill, take
+    results) on synthetic takes and signals."""
+    rate = 480.0
+    # Pinned part: the longest still run inside each stance, none when shorter than 25 frames.
+    v = np.full(300, 1.0)
+    v[10:40] = 0.0      # 30 frames
+    v[50:120] = 0.0     # 70 frames: the longest of stance 0
+    v[200:220] = 0.0    # 20 < 25 frames: no pin in stance 1
+    pins = pinned_peer.pinned_intervals(v, [(0, 150), (180, 299)], 25, THRESHOLD_PER480)
+    check(pins == [(50, 119), None], f"pinned runs {pins}")
+    # A two-step take whose swing foot lifts 8 cm: every stance is pinned inside itself, each
+    # contact contains its stance and ends/starts in the swing; the events are the swings' ends.
+    res = analyze(synthetic_take(lift_m=0.08))
+    by = {f: [s for s in res["stances"] if s["foot"] == f] for f in FEET}
+    check(len(res["stances"]) == 4 and all(
+        s["pinned_start_s"] is not None and s["start_s"] <= s["pinned_start_s"] <= s["pinned_end_s"]
+        <= s["end_s"] for s in res["stances"]), "lifted steps: every stance pinned inside itself")
+    check(all(s["contact_start_s"] <= s["start_s"] and s["contact_end_s"] >= s["end_s"]
+              for s in res["stances"]), "each contact contains its stance")
+    lo, ls = by["left"][0], by["left"][1]
+    ev = [(e["kind"], e["foot"], round(e["time_s"], 3)) for e in res["events"]]
+    print("     events", ev)
+    t = np.arange(1920) / rate
+    lift = 0.08 * np.sin(np.pi * _min_jerk(t, 1.0, 1.5)) ** 2
+    t_up2 = t[np.flatnonzero(lift >= OFF_BAND_TEST_M)[0]]  # the off band (2 cm) is left here
+    t_down3 = t[np.flatnonzero(lift >= STRIKE_BAND_TEST_M)[-1]]  # the strike band (3 cm) entered
+    check([k for k, f, _ in ev if f == "left"] == ["foot_off", "foot_strike"]
+          and abs(lo["contact_end_s"] - (t_up2 - 1 / rate)) <= 2 / rate
+          and t_down3 < ls["contact_start_s"] <= ls["start_s"],
+          f"left contact ends {lo['contact_end_s']:.4f} s (foot 2 cm up at {t_up2:.4f} s), "
+          f"restarts {ls['contact_start_s']:.4f} s (below 3 cm from {t_down3:.4f} s)")
+    # Virtual heel: 5 cm behind the back marker, at the lowest marker's height, carried rigidly.
+    pts = np.zeros((10, 2, 3))
+    pts[:, 0] = [0.0, 0.0, 0.05]    # back (ankle)
+    pts[:, 1] = [0.15, 0.0, 0.03]   # front (toe)
+    heel = contact_peer.fit_virtual_heel(pts, ["LANK", "LTOE"], 0, 0, 9, (0, 1, 2))
+    track = contact_peer.virtual_heel_track(pts, heel, 2)
+    check(np.allclose(track[0], [-0.05, 0.0, 0.03]), f"virtual heel at {track[0]}")
+    check(contact_peer.fit_virtual_heel(pts, ["LHEE", "LTOE"], 0, 0, 9, (0, 1, 2)) is None,
+          "no virtual heel when the foot has a heel marker")
+    # Take results: 0.3 m forward, no turn: dy = 0.3 m, dx = 0, gamma = 0; a straight walk is
+    # shortest_path (bearing 0 lies on the empty arc, the early heading does not face away).
+    r = res
+    check(abs(r["dy_m"] - 0.30) < 0.005 and abs(r["dx_m"]) < 0.005 and abs(r["gamma_deg"]) < 0.1
+          and abs(r["dy_bh"] - r["dy_m"] / r["body_height_m"]) < 1e-12
+          and r["strategy"] == "shortest_path",
+          f"target ({r['dx_m']:.3f}, {r['dy_m']:.3f}) m, gamma {r['gamma_deg']:.2f} deg, "
+          f"{r['strategy']}")
+    # Strategy rule on pelvis paths: 1 m to the front-left (bearing 45 deg), final heading 0.
+    n = 1000
+    s = np.linspace(0.0, 1.0, n)
+    x, y = -np.sqrt(0.5) * s, np.sqrt(0.5) * s
+    face = np.where(s < 0.1, math.radians(45) * s / 0.1,
+                    np.where(s > 0.9, math.radians(45) * (1.0 - s) / 0.1, math.radians(45)))
+    got = results_peer.classify_strategy(x, y, face, 0, n - 1, 1.8)[0]
+    check(got == "line_of_sight", f"turn to the target, walk, turn back: {got}")
+    got = results_peer.classify_strategy(x, y, math.radians(-90) * s, 0, n - 1, 1.8)[0]
+    check(got == "shortest_path", f"turn steadily to -90 deg while translating: {got}")
+    got = results_peer.classify_strategy(0.01 * s, 0.01 * s, s, 0, n - 1, 1.8)[0]
+    check(got == "other", f"a turn in place: {got}")
+    check(results_peer.wrap_deg_open_180(-180.0) == 180.0 and results_peer.wrap_deg_open_180(540.0)
+          == 180.0, "gamma wraps to (-180, 180]")
+    # Treadmill: the same steps on a 1 m/s belt are found in the belt's frame; the belt is
+    # estimated from the low feet; without compensation the check would flag the take.
+    belt_take = synthetic_take(lift_m=0.08, belt_mps=1.0)
+    rb = analyze(belt_take)
+    got_b = [(s["foot"], s["start_frame"], s["end_frame"]) for s in rb["stances"]]
+    want = [(s["foot"], s["start_frame"], s["end_frame"]) for s in res["stances"]]
+    check(rb["treadmill"]["detected"] and abs(rb["treadmill"]["b_mps"] - 1.0) < 0.01
+          and len(got_b) == len(want)
+          and all(a[0] == b[0] and abs(a[1] - b[1]) <= 2 and abs(a[2] - b[2]) <= 2
+                  for a, b in zip(got_b, want))
+          and not any(w.startswith("treadmill suspected") for w in rb["warnings"]),
+          f"belt {rb['treadmill']['b_mps']:.3f} m/s, stances {got_b}")
+    feet = [belt_take.xyz[:, 0:4], belt_take.xyz[:, 6:10]]
+    cent = [f.mean(axis=1)[:, :2] for f in feet]
+    check(treadmill_peer.check_treadmill(feet, cent, rate, (0, 1, 2)) is not None
+          and treadmill_peer.check_treadmill([synthetic_take(lift_m=0.08).xyz[:, 0:4]],
+                                             [synthetic_take(lift_m=0.08).xyz[:, 0:4].mean(axis=1)[:, :2]],
+                                             rate, (0, 1, 2)) is None,
+          "uncompensated belt is suspected, a floor take is not")
 
 
 def bench_synthetic(seconds=60.0, rate_hz=480.0, repeat=10):
