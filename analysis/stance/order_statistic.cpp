@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace holostep::stance {
 namespace {
@@ -49,9 +50,23 @@ double kth_smallest_in(std::span<const double> values, const Extent& e, std::siz
     const auto b = static_cast<std::size_t>((v - lo) * scale);
     return b < kBins ? b : kBins - 1;
   };
+  // Neighbouring samples of a smooth signal fall in the same bin; four partial histograms keep
+  // their increments from waiting on each other.
+  std::array<std::array<std::uint32_t, kBins>, 4> partial{};
+  const std::size_t n = values.size();
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    for (std::size_t l = 0; l < 4; ++l) {
+      const double v = values[i + l];
+      if (!std::isnan(v)) ++partial[l][bin(v)];
+    }
+  }
+  for (; i < n; ++i) {
+    if (!std::isnan(values[i])) ++partial[0][bin(values[i])];
+  }
   std::array<std::size_t, kBins> counts{};
-  for (double v : values) {
-    if (!std::isnan(v)) ++counts[bin(v)];
+  for (std::size_t b = 0; b < kBins; ++b) {
+    counts[b] = std::size_t{partial[0][b]} + partial[1][b] + partial[2][b] + partial[3][b];
   }
   std::size_t target = 0;
   std::size_t before = 0;
