@@ -14,7 +14,8 @@ import sys
 FILES = ["btkdata-c3d/FunctionalWalk.c3d", "btkdata-c3d/PiG_Motion-FlatFoot-Full.c3d",
          "btkdata-c3d/sub_labels.c3d", "opensim-core-gait/walking2.c3d"] + [
     "epfl-stepping-subject12/%s.c3d" % n
-    for n in (101, 104, 110, 117, 171, 188, 203, 232, 277, 313, 328, 386)]
+    for n in (101, 104, 110, 117, 171, 188, 203, 232, 277, 313, 328, 386)] + [
+    "opensim-core-gait/subject01_walk1.trc"]  # the treadmill trial: belt compensation
 
 
 def main():
