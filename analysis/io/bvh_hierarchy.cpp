@@ -1,9 +1,10 @@
 #include "analysis/io/bvh_hierarchy.h"
 
 #include <algorithm>
-#include <cctype>
 #include <optional>
 #include <string_view>
+
+#include "analysis/io/ascii_case.h"
 
 namespace holostep::io::bvh {
 namespace {
@@ -49,12 +50,7 @@ class TokenStream {
   std::size_t line_ = 0;
 };
 
-bool iequals(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) ==
-                  std::tolower(static_cast<unsigned char>(y));
-         });
-}
+bool iequals(std::string_view a, std::string_view b) { return ascii_iequal(a, b); }
 
 std::optional<Channel> channel_from(std::string_view name) {
   static constexpr std::pair<std::string_view, Channel> kNames[] = {

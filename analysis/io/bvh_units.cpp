@@ -1,9 +1,10 @@
 #include "analysis/io/bvh_units.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
+
+#include "analysis/io/ascii_case.h"
 
 namespace holostep::io::bvh {
 namespace {
@@ -22,12 +23,7 @@ constexpr KnownUnit kUnits[] = {{1.0, "m", "metres"},
 constexpr double kShortestLegM = 0.5;
 constexpr double kLongestLegM = 1.2;
 
-std::string lower(const std::string& s) {
-  std::string out = s;
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
+std::string lower(const std::string& s) { return ascii_lower(s); }
 
 // Ankle names across the skeletons we meet: CMU/100STYLE "LeftAnkle", Mixamo "LeftFoot", Bandai
 // "Foot_L", Blender "foot.L". Toe and end joints are excluded: "LeftFootToe", "Foot_L_End".

@@ -1,19 +1,16 @@
 #include "analysis/io/c3d_analog.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 
+#include "analysis/io/ascii_case.h"
 #include "analysis/io/c3d_byte_order.h"
 
 namespace holostep::io::c3d {
 namespace {
 
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
+std::string upper(const std::string& s) { return ascii_upper(s); }
 
 template <C3dProcessor P>
 void decode(const std::uint8_t* data, const DataLayout& L, const AnalogScaling& k,

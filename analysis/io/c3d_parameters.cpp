@@ -2,31 +2,18 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cstdlib>
 
+#include "analysis/io/ascii_case.h"
 #include "analysis/io/c3d_byte_order.h"
 #include "analysis/io/c3d_header.h"
 
 namespace holostep::io::c3d {
 namespace {
 
-std::string upper(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
+std::string upper(std::string_view s) { return ascii_upper(s); }
 
-bool iequal(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::toupper(static_cast<unsigned char>(a[i])) !=
-        std::toupper(static_cast<unsigned char>(b[i]))) {
-      return false;
-    }
-  }
-  return true;
-}
+bool iequal(std::string_view a, std::string_view b) { return ascii_iequal(a, b); }
 
 std::string trim_right(const char* s, std::size_t n) {
   while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\0')) --n;

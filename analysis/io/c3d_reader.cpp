@@ -1,9 +1,9 @@
 // read_c3d: header → parameters → layout → points, analog, events, plates, decoded straight from
 // a read-only mapping of the file.
 #include <algorithm>
-#include <cctype>
 #include <map>
 
+#include "analysis/io/ascii_case.h"
 #include "analysis/io/c3d_analog.h"
 #include "analysis/io/c3d_byte_order.h"
 #include "analysis/io/c3d_events.h"
@@ -18,10 +18,7 @@
 namespace holostep::io {
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+std::string lower(const std::string& s) { return ascii_lower(s); }
 
 // Metres per POINT:UNITS unit; unknown units are read as mm with a warning.
 float metres_per_unit(const std::string& units, std::vector<std::string>& warnings) {

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <optional>
 #include <string_view>
+
+#include "analysis/io/ascii_case.h"
 
 namespace holostep::io {
 namespace {
@@ -20,11 +21,7 @@ double median_of_sorted(const std::vector<float>& v, std::size_t begin, std::siz
   return n % 2 == 1 ? v[mid] : 0.5 * (static_cast<double>(v[mid - 1]) + v[mid]);
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
+std::string lower(std::string_view s) { return ascii_lower(s); }
 
 // Seconds of each analog sample. OpenSim tables print time rounded to 4 decimals, so their own
 // column is the honest time base; everywhere else the samples are evenly spaced from frame 0.

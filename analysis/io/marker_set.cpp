@@ -2,20 +2,17 @@
 #include "analysis/io/marker_set.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "analysis/io/ascii_case.h"
+
 namespace holostep::io {
 namespace {
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
+std::string lower(std::string_view s) { return ascii_lower(s); }
 
 bool ends_with_json(const std::string& s) {
   return s.size() >= 5 && lower(s.substr(s.size() - 5)) == ".json";
@@ -118,8 +115,8 @@ class Resolver {
  private:
   // A label written with its own prefix ("Matt:LHEE") must match in full; a bare one matches
   // the marker's label after this attempt's prefix.
-  bool matches(std::size_t i, const std::string& label) const {
-    const std::string l = lower(label);
+  // `l` is the label lower-cased (by the caller, once for all markers).
+  bool matches_lower(std::size_t i, const std::string& l) const {
     if (l.find(':') != std::string::npos) {
       return lower(names_[i].prefix) + names_[i].key == l;
     }
@@ -128,9 +125,10 @@ class Resolver {
 
   // Index of the first marker matching `label`, preferring one with valid samples; -1 if none.
   int find(const std::string& label) const {
+    const std::string l = lower(label);
     int empty_one = -1;
     for (std::size_t i = 0; i < names_.size(); ++i) {
-      if (!matches(i, label)) {
+      if (!matches_lower(i, l)) {
         continue;
       }
       if (names_[i].valid_frames > 0) {
@@ -211,8 +209,9 @@ class Resolver {
 
   int back_marker(const std::vector<int>& foot, const std::vector<std::string>& back) const {
     for (const auto& label : back) {
+      const std::string l = lower(label);
       for (int idx : foot) {
-        if (matches(static_cast<std::size_t>(idx), label)) {
+        if (matches_lower(static_cast<std::size_t>(idx), l)) {
           return idx;
         }
       }

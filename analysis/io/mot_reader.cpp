@@ -12,18 +12,14 @@
 #include <string_view>
 #include <vector>
 
+#include "analysis/io/ascii_case.h"
 #include "analysis/io/readers.h"
 #include "analysis/io/text_scan.h"
 
 namespace holostep::io {
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
+std::string lower(std::string_view s) { return ascii_lower(s); }
 
 bool ends_with(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;

@@ -1,16 +1,14 @@
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <string>
 
+#include "analysis/io/ascii_case.h"
 #include "analysis/io/readers.h"
 
 namespace holostep::io {
 
 Result<Capture> read_capture(const std::string& path, const ReadOptions& options) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = ascii_lower(std::filesystem::path(path).extension().string());
   if (ext == ".c3d") return read_c3d(path, options.c3d);
   if (ext == ".trc") return read_trc(path);
   if (ext == ".mot" || ext == ".sto") return read_mot(path);

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "analysis/io/ascii_case.h"
 #include "analysis/io/readers.h"
 #include "analysis/io/text_scan.h"
 
@@ -30,12 +31,7 @@ struct TrcHeader {
   std::vector<std::string> names;
 };
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
+std::string lower(std::string_view s) { return ascii_lower(s); }
 
 std::optional<double> metres_per(const std::string& units) {
   const std::string u = lower(units);

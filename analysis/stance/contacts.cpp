@@ -7,6 +7,7 @@
 #include <limits>
 #include <span>
 
+#include "analysis/io/ascii_case.h"
 #include "analysis/stance/butterworth.h"
 #include "analysis/stance/filtfilt.h"
 #include "analysis/stance/order_statistic.h"
@@ -126,8 +127,8 @@ void virtual_heel_track(const Coords& back, const Coords& front, const VirtualHe
 
 bool is_heel_marker(const std::string& label) {
   const std::size_t colon = label.rfind(':');
-  std::string name = colon == std::string::npos ? label : label.substr(colon + 1);
-  for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  const std::string name =
+      io::ascii_upper(colon == std::string::npos ? label : label.substr(colon + 1));
   for (const char* suffix : {"HEE", "HEEL", "CAL"}) {
     const std::string s(suffix);
     if (name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) {
