@@ -12,6 +12,7 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kCortexOcclusion = 9999999.0f;
 
 struct Column {
+  std::size_t offset;  // of the point's first word in a frame
   float* xyz;
   float* residual;
   float coord_factor;     // file value to stored unit (int: includes POINT:SCALE)
@@ -27,10 +28,10 @@ std::size_t decode(const std::uint8_t* data, std::size_t first, std::size_t end,
   constexpr std::size_t W = kFloat ? 4 : 2;
   const std::size_t n = cols.size();
   for (std::size_t f = first; f < end; ++f) {
-    const std::uint8_t* q = data + f * frame_bytes;
-    for (std::size_t j = 0; j < n; ++j, q += 4 * W) {
+    const std::uint8_t* frame = data + f * frame_bytes;
+    for (std::size_t j = 0; j < n; ++j) {
       Column& c = cols[j];
-      if (c.xyz == nullptr) continue;  // a point the caller did not ask for
+      const std::uint8_t* q = frame + c.offset;
       float x, y, z;
       int word;
       if constexpr (kFloat) {
@@ -54,7 +55,7 @@ std::size_t decode(const std::uint8_t* data, std::size_t first, std::size_t end,
       if constexpr (kFloat) {
         if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
           const std::size_t k = !std::isfinite(x) ? 0 : !std::isfinite(y) ? 1 : 2;
-          return f * frame_bytes + j * 4 * W + k * W + 1;  // 1-based so 0 can mean success
+          return f * frame_bytes + c.offset + k * W + 1;  // 1-based so 0 can mean success
         }
       }
       at_origin += static_cast<std::size_t>((x == 0.0f) & (y == 0.0f) & (z == 0.0f));
@@ -90,14 +91,13 @@ Result<bool> decode_c3d_points(const std::uint8_t* file, const DataLayout& L,
                                std::size_t first, std::size_t count, const std::string& path,
                                std::size_t* at_origin) {
   const float abs_scale = static_cast<float>(std::abs(L.scale));
+  // Only the points the caller asked for: a file may hold ten times more than an analysis reads.
   std::vector<Column> cols;
   cols.reserve(targets.size());
-  for (const auto& t : targets) {
-    if (t.trajectory == nullptr) {
-      cols.push_back({nullptr, nullptr, 0.0f, 0.0f});
-      continue;
-    }
-    cols.push_back({t.trajectory->xyz.data(), t.trajectory->residual.data(),
+  for (std::size_t j = 0; j < targets.size(); ++j) {
+    const auto& t = targets[j];
+    if (t.trajectory == nullptr) continue;
+    cols.push_back({j * 4 * L.word_bytes, t.trajectory->xyz.data(), t.trajectory->residual.data(),
                     L.is_float ? t.factor : t.factor * abs_scale, t.factor * abs_scale});
   }
   const std::size_t end = first + count;
