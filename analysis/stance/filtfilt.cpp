@@ -271,38 +271,64 @@ namespace {
 // samples): 1 lane 195 M samples/s, 4 lanes 332-356, 8 lanes 391, 12 signals (6 + 6) 414-421.
 constexpr int kMaxLanes = 8;
 
+// Two lanes per vector register: GCC/Clang vector extensions, SSE2 on any x86-64, NEON on ARM.
+// Element-wise IEEE operations (and -ffp-contract=off) keep each lane bit-identical to the scalar
+// recursion; the recursion is bound by multiply/add throughput, so two lanes per instruction
+// nearly halve its cost.
+using Pair = double __attribute__((vector_size(16)));
+
 // The order-3 recursion of df2t_order3 on kLanes signals at once, each lane's state kept across
-// calls; per lane the same operations in the same order.
+// calls; per lane the same operations in the same order. Lanes go in pairs, an odd one alone.
 template <int kLanes>
 struct Order3Lanes {
+  static constexpr int kPairs = kLanes / 2;
+  static constexpr bool kOdd = kLanes % 2 == 1;
   double b0, b1, b2, b3, a1, a2, a3;
-  double z0[kLanes], z1[kLanes], z2[kLanes];
+  Pair z0[kPairs > 0 ? kPairs : 1], z1[kPairs > 0 ? kPairs : 1], z2[kPairs > 0 ? kPairs : 1];
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0;  // the odd lane
 
   Order3Lanes(const Normalized& f)
       : b0(f.b[0]), b1(f.b[1]), b2(f.b[2]), b3(f.b[3]), a1(f.a[1]), a2(f.a[2]), a3(f.a[3]) {}
 
   // The steady state of a step input of size x0[l] (lfilter_zi scaled, as filtfilt starts).
   void start(const std::vector<double>& zi, const double* x0) {
-    for (int l = 0; l < kLanes; ++l) {
-      z0[l] = zi[0] * x0[l];
-      z1[l] = zi[1] * x0[l];
-      z2[l] = zi[2] * x0[l];
+    for (int p = 0; p < kPairs; ++p) {
+      const Pair x = {x0[2 * p], x0[2 * p + 1]};
+      z0[p] = zi[0] * x;
+      z1[p] = zi[1] * x;
+      z2[p] = zi[2] * x;
+    }
+    if constexpr (kOdd) {
+      s0 = zi[0] * x0[kLanes - 1];
+      s1 = zi[1] * x0[kLanes - 1];
+      s2 = zi[2] * x0[kLanes - 1];
     }
   }
 
-  // Sample i of every lane: in[l][i * stride] in, out[l][i * stride] out (out may be in, or null
-  // for padding whose output is not needed); i runs backwards when kReverse.
-  template <bool kReverse>
-  void run(double* const* in, double* const* out, std::size_t count, std::size_t stride) {
+  // Sample i of every lane: in[l][i] in, out[l][i] out when kStore (out may be in; padding whose
+  // output is not needed is run without storing); i runs backwards when kReverse.
+  template <bool kReverse, bool kStore>
+  void run(double* const* in, double* const* out, std::size_t count) {
     for (std::size_t j = 0; j < count; ++j) {
-      const std::size_t i = (kReverse ? count - 1 - j : j) * stride;
-      for (int l = 0; l < kLanes; ++l) {
-        const double x = in[l][i];
-        const double y = z0[l] + b0 * x;
-        z0[l] = z1[l] + x * b1 - y * a1;
-        z1[l] = z2[l] + x * b2 - y * a2;
-        z2[l] = x * b3 - y * a3;
-        if (out[l] != nullptr) out[l][i] = y;
+      const std::size_t i = kReverse ? count - 1 - j : j;
+      for (int p = 0; p < kPairs; ++p) {
+        const Pair x = {in[2 * p][i], in[2 * p + 1][i]};
+        const Pair y = z0[p] + b0 * x;
+        z0[p] = z1[p] + x * b1 - y * a1;
+        z1[p] = z2[p] + x * b2 - y * a2;
+        z2[p] = x * b3 - y * a3;
+        if constexpr (kStore) {
+          out[2 * p][i] = y[0];
+          out[2 * p + 1][i] = y[1];
+        }
+      }
+      if constexpr (kOdd) {
+        const double x = in[kLanes - 1][i];
+        const double y = s0 + b0 * x;
+        s0 = s1 + x * b1 - y * a1;
+        s1 = s2 + x * b2 - y * a2;
+        s2 = x * b3 - y * a3;
+        if constexpr (kStore) out[kLanes - 1][i] = y;
       }
     }
   }
@@ -319,14 +345,12 @@ void filtfilt_lanes(const Normalized& f, const std::vector<double>& zi, std::siz
   double* sig[kLanes];
   double* left[kLanes];
   double* right[kLanes];
-  double* none[kLanes];
   double first[kLanes];
   for (int l = 0; l < kLanes; ++l) {
     const std::span<double> x = group[static_cast<std::size_t>(l)];
     sig[l] = x.data();
     left[l] = pad.data() + 2 * edge * static_cast<std::size_t>(l);
     right[l] = left[l] + edge;
-    none[l] = nullptr;
     // Odd extension: left = 2 x[0] - x[edge..1], right = 2 x[n-1] - x[n-2..n-1-edge].
     for (std::size_t i = 0; i < edge; ++i) left[l][i] = 2.0 * x[0] - x[edge - i];
     for (std::size_t i = 0; i < edge; ++i) right[l][i] = 2.0 * x[n - 1] - x[n - 2 - i];
@@ -334,14 +358,14 @@ void filtfilt_lanes(const Normalized& f, const std::vector<double>& zi, std::siz
   }
   Order3Lanes<kLanes> filter(f);
   filter.start(zi, first);
-  filter.template run<false>(left, none, edge, 1);
-  filter.template run<false>(sig, sig, n, 1);
-  filter.template run<false>(right, right, edge, 1);
+  filter.template run<false, false>(left, left, edge);
+  filter.template run<false, true>(sig, sig, n);
+  filter.template run<false, true>(right, right, edge);
   double last[kLanes];
   for (int l = 0; l < kLanes; ++l) last[l] = right[l][edge - 1];
   filter.start(zi, last);
-  filter.template run<true>(right, none, edge, 1);
-  filter.template run<true>(sig, sig, n, 1);
+  filter.template run<true, false>(right, right, edge);
+  filter.template run<true, true>(sig, sig, n);
 }
 
 }  // namespace
