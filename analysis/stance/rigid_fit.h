@@ -21,9 +21,10 @@ Eigen::Matrix3d best_rotation(const Eigen::Matrix3d& h,
                               double lambda_upper = std::numeric_limits<double>::infinity());
 
 // The direction of R_i d for each cloud's best rotation R_i (out[i] = s_i R_i d with s_i > 0):
-// what a heading needs, without normalising the quaternion or building the matrix. Four clouds
-// at a time, with their Newton iterations in lockstep so independent fits overlap in the CPU; a
-// converged root may take an extra Newton step, so it agrees with best_rotation to rounding.
+// what a heading needs, without normalising the quaternion or building the matrix. Eight clouds
+// at a time, two per vector register, with their Newton iterations in lockstep so independent
+// fits overlap in the CPU; a converged root may take an extra Newton step, so it agrees with
+// best_rotation to rounding.
 void best_rotated_directions(std::span<const Eigen::Matrix3d> h,
                              std::span<const double> lambda_upper, const Eigen::Vector3d& d,
                              std::span<Eigen::Vector3d> out);
