@@ -32,15 +32,16 @@ std::vector<double> unwrap(std::span<const double> p) {
   double cumulative = 0.0;
   for (std::size_t i = 1; i < p.size(); ++i) {
     const double dd = p[i] - p[i - 1];
+    if (std::abs(dd) < discont) {  // no correction: most steps of a heading track
+      cumulative += 0.0;
+      up[i] = p[i] + cumulative;
+      continue;
+    }
     double ddmod = python_mod(dd - low, period) + low;
     if (ddmod == low && dd > 0.0) {
       ddmod = high;  // a jump of exactly +π stays +π
     }
-    double correction = ddmod - dd;
-    if (std::abs(dd) < discont) {
-      correction = 0.0;
-    }
-    cumulative += correction;
+    cumulative += ddmod - dd;
     up[i] = p[i] + cumulative;
   }
   return up;

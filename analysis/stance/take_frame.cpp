@@ -12,8 +12,8 @@ GroundPose TakeFrame::from_lab(double a, double b, double yaw) const {
   // forward = +a, left = +b, so x = -b', y = a'.
   const double da = a - origin_a_;
   const double db = b - origin_b_;
-  const double c = std::cos(front_yaw_);
-  const double s = std::sin(front_yaw_);
+  const double c = cos_front_;
+  const double s = sin_front_;
   const double fa = c * da + s * db;
   const double fb = -s * da + c * db;
   return {-fb, fa, wrap_rad_pi(yaw - front_yaw_)};
