@@ -196,19 +196,11 @@ bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& 
   }
   pm /= static_cast<double>(n);
   qm /= static_cast<double>(n);
-  Eigen::Matrix3d rot;
-  if (n >= 3) {
-    // Kabsch: the rotation that best maps the centred reference points onto the current ones.
-    KabschSums sums;
-    const double qmv[3] = {qm[0], qm[1], qm[2]};
-    for (std::size_t k = 0; k < n; ++k) {
-      const Eigen::Vector3d p = ref.points[idx[k]] - pm;
-      sums.add(p.data(), &seg.markers[idx[k]].xyz[3 * f], qmv);
-    }
-    rot = sums.rotation();
-  } else {
+  if (n == 2) {
     // Two markers fix only the rotation about the vertical: match their ground projections. The
-    // angle's cosine and sine come straight from the two vectors (no atan2, sin, cos).
+    // angle's cosine and sine come straight from the two vectors (no atan2, sin, cos), and the
+    // rotation is applied in the ground plane (the product with the 3x3 matrix it stands for adds
+    // only exact zeros).
     const Eigen::Vector3d p = horizontal(ref.points[idx[1]] - ref.points[idx[0]], ax);
     const Eigen::Vector3d q =
         horizontal(marker_point(seg.markers[idx[1]], f) - marker_point(seg.markers[idx[0]], f), ax);
@@ -218,14 +210,21 @@ bool fit_frame(const Segment& seg, const ReferenceCloud& ref, const GroundAxes& 
     if (!(norm > 0.0)) return false;  // a marker pair stacked vertically gives no direction
     const double cd = dot / norm;
     const double sd = cross / norm;
-    // Rotation about `up`, counter-clockwise in the (a, b) plane.
-    rot = Eigen::Matrix3d::Zero();
-    rot(ax.a, ax.a) = cd;
-    rot(ax.a, ax.b) = -sd;
-    rot(ax.b, ax.a) = sd;
-    rot(ax.b, ax.b) = cd;
-    rot(ax.up, ax.up) = 1.0;
+    const Eigen::Vector3d r = ref.centroid - pm;
+    a = (cd * r[ax.a] - sd * r[ax.b]) + qm[ax.a];
+    b = (sd * r[ax.a] + cd * r[ax.b]) + qm[ax.b];
+    const Eigen::Vector3d& d = ref.direction;
+    heading = std::atan2(sd * d[ax.a] + cd * d[ax.b], cd * d[ax.a] - sd * d[ax.b]);
+    return true;
   }
+  // Kabsch: the rotation that best maps the centred reference points onto the current ones.
+  KabschSums sums;
+  const double qmv[3] = {qm[0], qm[1], qm[2]};
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d p = ref.points[idx[k]] - pm;
+    sums.add(p.data(), &seg.markers[idx[k]].xyz[3 * f], qmv);
+  }
+  const Eigen::Matrix3d rot = sums.rotation();
   const Eigen::Vector3d centre = rot * (ref.centroid - pm) + qm;
   a = centre[ax.a];
   b = centre[ax.b];
