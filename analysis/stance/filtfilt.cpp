@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include "analysis/stance/simd_pair.h"
+
 namespace holostep::stance {
 
 namespace {
@@ -271,14 +273,10 @@ namespace {
 // samples): 1 lane 195 M samples/s, 4 lanes 332-356, 8 lanes 391, 12 signals (6 + 6) 414-421.
 constexpr int kMaxLanes = 8;
 
-// Two lanes per vector register: GCC/Clang vector extensions, SSE2 on any x86-64, NEON on ARM.
-// Element-wise IEEE operations (and -ffp-contract=off) keep each lane bit-identical to the scalar
-// recursion; the recursion is bound by multiply/add throughput, so two lanes per instruction
-// nearly halve its cost.
-using Pair = double __attribute__((vector_size(16)));
-
 // The order-3 recursion of df2t_order3 on kLanes signals at once, each lane's state kept across
-// calls; per lane the same operations in the same order. Lanes go in pairs, an odd one alone.
+// calls; per lane the same operations in the same order. Lanes go in pairs (simd_pair.h), an odd
+// one alone: the recursion is bound by multiply/add throughput, so two lanes per instruction
+// nearly halve its cost.
 template <int kLanes>
 struct Order3Lanes {
   static constexpr int kPairs = kLanes / 2;

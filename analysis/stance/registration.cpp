@@ -7,6 +7,7 @@
 
 #include "analysis/stance/angles.h"
 #include "analysis/stance/rigid_fit.h"
+#include "analysis/stance/simd_pair.h"
 
 namespace holostep::stance {
 namespace {
@@ -82,6 +83,39 @@ KabschSums complete_frame_sums(const Segment& seg, const ReferenceCloud& ref, st
   for (std::size_t k = 0; k < n; ++k)
     sums.add(ref.centred[k].data(), &seg.markers[k].xyz[3 * f], qm);
   return sums;
+}
+
+// complete_frame_sums of two frames side by side (lane l: frame f[l]): the same operations per
+// lane, so the same sums, for half the instructions.
+void complete_frame_sums_pair(const Segment& seg, const ReferenceCloud& ref, const std::size_t f[2],
+                              Eigen::Matrix3d h[2], double bound[2], double qm_out[2][3]) {
+  const std::size_t n = seg.markers.size();
+  Pair qm[3] = {};
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* c0 = &seg.markers[k].xyz[3 * f[0]];
+    const double* c1 = &seg.markers[k].xyz[3 * f[1]];
+    for (int d = 0; d < 3; ++d) qm[d] += Pair{c0[d], c1[d]};
+  }
+  for (auto& m : qm) m /= static_cast<double>(n);
+  Pair s[3][3] = {};
+  Pair spread2 = {};
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* p = ref.centred[k].data();
+    const double* c0 = &seg.markers[k].xyz[3 * f[0]];
+    const double* c1 = &seg.markers[k].xyz[3 * f[1]];
+    const Pair q[3] = {Pair{c0[0], c1[0]} - qm[0], Pair{c0[1], c1[1]} - qm[1],
+                       Pair{c0[2], c1[2]} - qm[2]};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) s[i][j] += p[i] * q[j];
+    }
+    spread2 += p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+  }
+  for (int l = 0; l < 2; ++l) {
+    h[l] << s[0][0][l], s[0][1][l], s[0][2][l], s[1][0][l], s[1][1][l], s[1][2][l], s[2][0][l],
+        s[2][1][l], s[2][2][l];
+    bound[l] = 0.5 * spread2[l];
+    for (int d = 0; d < 3; ++d) qm_out[l][d] = qm[d][l];
+  }
 }
 
 bool all_usable(const Segment& seg, std::size_t f) {
@@ -264,7 +298,17 @@ void fit_complete_frames(const Segment& seg, const ReferenceCloud& ref, const Gr
                          const std::vector<std::size_t>& frames, PoseTrack& out) {
   std::vector<Eigen::Matrix3d> h(frames.size());
   std::vector<double> bound(frames.size());
-  for (std::size_t i = 0; i < frames.size(); ++i) {
+  std::size_t first = 0;
+  for (; first + 2 <= frames.size(); first += 2) {
+    double qm[2][3];
+    complete_frame_sums_pair(seg, ref, &frames[first], &h[first], &bound[first], qm);
+    for (int l = 0; l < 2; ++l) {
+      // The reference centroid maps onto the current one: the centre is their mean.
+      out.a[frames[first + static_cast<std::size_t>(l)]] = qm[l][ax.a];
+      out.b[frames[first + static_cast<std::size_t>(l)]] = qm[l][ax.b];
+    }
+  }
+  for (std::size_t i = first; i < frames.size(); ++i) {
     const std::size_t f = frames[i];
     double qm[3];
     const KabschSums sums = complete_frame_sums(seg, ref, f, qm);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/stance/simd_pair.h"
+
 namespace holostep::stance {
 namespace {
 
@@ -12,17 +14,6 @@ namespace {
 // the dominant eigenvector is not resolved to ~1e-10 and the SVD decides.
 constexpr double kMinRelativeAdjugate = 1e-6;
 constexpr int kMaxNewtonSteps = 60;
-
-// Two lanes per vector register (GCC/Clang vector extensions: SSE2 on x86-64, NEON on ARM); with
-// -ffp-contract=off each lane performs exactly the scalar operations.
-using Pair = double __attribute__((vector_size(16)));
-using PairMask = long long __attribute__((vector_size(16)));  // a Pair comparison: -1 or 0
-
-Pair abs_of(Pair x) {
-  constexpr long long kNoSign = 0x7fffffffffffffffLL;
-  return reinterpret_cast<Pair>(reinterpret_cast<PairMask>(x) & kNoSign);
-}
-double abs_of(double x) { return std::abs(x); }
 
 // The twelve 2x2 minors of a 4x4 matrix a that its determinant and adjugate are built from:
 // s from rows 0-1, c from rows 2-3 (Laplace expansion along the first two rows).
