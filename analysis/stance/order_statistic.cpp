@@ -14,6 +14,58 @@ constexpr std::size_t kMaxBins = 1024;
 constexpr std::size_t kMinBins = 64;
 // Below this many values one nth_element is as fast as the extra histogram passes.
 constexpr std::size_t kDirectBelow = 256;
+// From this many values, a bracket from a sample first (one comparison pass instead of the
+// histogram's two binning passes); the sample has about kSample values.
+constexpr std::size_t kBracketFrom = 4096;
+constexpr std::size_t kSample = 512;
+
+// The k-th smallest through a bracket [t_lo, t_hi] taken from a strided sample around rank k:
+// one pass counts the values below t_lo and gathers those inside, and when k falls among the
+// gathered ones, it is their (k - below)-th. False when the sample's bracket missed rank k (the
+// caller then takes the histogram route); never a wrong answer.
+bool kth_by_bracket(std::span<const double> values, const Extent& e, std::size_t k,
+                    std::vector<double>& scratch, double& out) {
+  const std::size_t n = values.size();
+  const std::size_t stride = n / kSample;
+  scratch.clear();
+  for (std::size_t i = stride / 2; i < n; i += stride) {
+    if (!std::isnan(values[i])) scratch.push_back(values[i]);
+  }
+  const std::size_t m = scratch.size();
+  if (m < kSample / 4) return false;
+  // The sample rank of the k-th value spreads like a binomial's: sqrt(q (1 - q) m).
+  const double q = (static_cast<double>(k) + 0.5) / static_cast<double>(e.count);
+  const double margin = 3.5 * std::sqrt(q * (1.0 - q) * static_cast<double>(m)) + 2.0;
+  const double centre = q * static_cast<double>(m);
+  const auto below_index = static_cast<std::ptrdiff_t>(std::floor(centre - margin));
+  const auto above_index = static_cast<std::ptrdiff_t>(std::ceil(centre + margin));
+  double t_lo = -std::numeric_limits<double>::infinity();
+  double t_hi = std::numeric_limits<double>::infinity();
+  const auto last = static_cast<std::ptrdiff_t>(m) - 1;
+  if (below_index > 0) {
+    std::nth_element(scratch.begin(), scratch.begin() + below_index, scratch.end());
+    t_lo = scratch[static_cast<std::size_t>(below_index)];
+  }
+  if (above_index < last) {
+    const auto from = scratch.begin() + std::max<std::ptrdiff_t>(below_index, 0);
+    std::nth_element(from, scratch.begin() + above_index, scratch.end());
+    t_hi = scratch[static_cast<std::size_t>(above_index)];
+  }
+  scratch.clear();
+  std::size_t below = 0;
+  for (double v : values) {
+    if (v < t_lo) {
+      ++below;
+    } else if (v <= t_hi) {  // NaN fails both tests
+      scratch.push_back(v);
+    }
+  }
+  if (k < below || k - below >= scratch.size()) return false;
+  const auto at = scratch.begin() + static_cast<std::ptrdiff_t>(k - below);
+  std::nth_element(scratch.begin(), at, scratch.end());
+  out = *at;
+  return true;
+}
 
 }  // namespace
 
@@ -45,6 +97,11 @@ double kth_smallest_in(std::span<const double> values, const Extent& e, std::siz
     }
     return select(k);
   }
+  double bracketed = 0.0;
+  if (e.count >= kBracketFrom && kth_by_bracket(values, e, k, scratch, bracketed)) {
+    return bracketed;
+  }
+  scratch.clear();
   // bin(v) = floor((v - lo) * scale) is non-decreasing in v under IEEE rounding, clamped to the
   // last bin, so every value of a lower bin is <= every value of a higher one.
   const double lo = e.lo;

@@ -38,6 +38,35 @@ TEST(OrderStatistic, MatchesSortingOnHeightsWithTiesGapsAndOutliers) {
   }
 }
 
+// Long, smooth time series (foot heights, speeds) take the sampled-bracket route: a stepping
+// height profile, a ramp (sorted input, where a strided sample is most regular) and a reversed
+// one, with ties and gaps, against sorting at low, middle and high ranks.
+TEST(OrderStatistic, MatchesSortingOnLongTimeSeries) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.0005);
+  std::vector<double> scratch;
+  for (std::size_t n : {4096U, 5000U, 28513U, 100000U}) {
+    std::vector<double> steps(n);
+    std::vector<double> ramp(n);
+    std::vector<double> down(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = static_cast<double>(i) / 480.0;
+      const double lift = std::max(0.0, std::sin(2.0 * 3.14159265358979 * t));
+      steps[i] = 0.02 + 0.1 * lift * lift + noise(rng);
+      ramp[i] = static_cast<double>(i / 3);  // ties in threes
+      down[i] = -static_cast<double>(i);
+    }
+    for (std::size_t i = 17; i < n; i += 97) steps[i] = kNaN;
+    for (const std::vector<double>* v : {&steps, &ramp, &down}) {
+      const std::size_t finite = extent_not_nan(*v).count;
+      for (std::size_t k :
+           {std::size_t{0}, finite / 50, finite / 2, finite - finite / 50, finite - 1}) {
+        EXPECT_EQ(kth_smallest(*v, k, scratch), sorted_kth(*v, k)) << "n " << n << " k " << k;
+      }
+    }
+  }
+}
+
 TEST(OrderStatistic, ConstantAndEmptyInputs) {
   std::vector<double> scratch;
   const std::vector<double> same(5000, 0.25);
