@@ -11,6 +11,7 @@
 #include "analysis/io/writers.h"
 #include "analysis/stance/analysis_input.h"
 #include "analysis/stance/analyze_take.h"
+#include "analysis/stance/helper_thread.h"
 #include "analysis/synth/synthetic_take.h"
 
 namespace {
@@ -20,7 +21,10 @@ using holostep::stance::AnalyzeTakeJob;
 
 // `full_read`: every point and the analog data, as a general reader would; otherwise what
 // `holostep analyze` reads (analysis_read_options).
-void analyze_file(benchmark::State& state, const std::string& path, bool full_read) {
+// `helper`: a second thread for the take (AnalyzeTakeJob::helper), as `holostep analyze` gives a
+// lone take on a machine with a spare core.
+void analyze_file(benchmark::State& state, const std::string& path, bool full_read,
+                  holostep::stance::HelperThread* helper) {
   const holostep::io::ReadOptions options =
       full_read ? holostep::io::ReadOptions{} : holostep::stance::analysis_read_options();
   for (auto _ : state) {
@@ -31,6 +35,7 @@ void analyze_file(benchmark::State& state, const std::string& path, bool full_re
     }
     AnalyzeTakeJob job;
     job.capture = &capture.value();
+    job.helper = helper;
     auto take = job.Run();
     if (!take.ok()) {
       state.SkipWithError(take.error().message().c_str());
@@ -64,7 +69,24 @@ std::string sixty_second_take() {
   return path;
 }
 
-void register_all() {
+// Names: analyze/ (one thread), analyze_full_read/ (one thread, every point and the analog data),
+// analyze_2threads/ (with a helper thread: wall time, and CPU time of both threads).
+void register_one(const std::string& stem, const std::string& path,
+                  holostep::stance::HelperThread* helper) {
+  for (bool full : {false, true}) {
+    benchmark::RegisterBenchmark(
+        ("analyze" + std::string(full ? "_full_read/" : "/") + stem).c_str(), analyze_file, path,
+        full, nullptr)
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::RegisterBenchmark(("analyze_2threads/" + stem).c_str(), analyze_file, path, false,
+                               helper)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->MeasureProcessCPUTime();
+}
+
+void register_all(holostep::stance::HelperThread* helper) {
   const fs::path data(HOLOSTEP_SHARED_DATA);
   for (const char* rel :
        {"btkdata-c3d/FunctionalWalk.c3d", "btkdata-c3d/PiG_Motion-FlatFoot-Full.c3d",
@@ -72,23 +94,10 @@ void register_all() {
         "epfl-stepping-subject12/171.c3d", "epfl-stepping-subject12/313.c3d",
         "cmu-stepping/131_02.bvh"}) {
     const fs::path p = data / rel;
-    if (!fs::exists(p)) continue;
-    for (bool full : {false, true}) {
-      benchmark::RegisterBenchmark(
-          ((full ? "analyze_full_read/" : "analyze/") + p.stem().string()).c_str(), analyze_file,
-          p.string(), full)
-          ->Unit(benchmark::kMillisecond);
-    }
+    if (fs::exists(p)) register_one(p.stem().string(), p.string(), helper);
   }
   const std::string synthetic = sixty_second_take();
-  if (!synthetic.empty()) {
-    for (bool full : {false, true}) {
-      benchmark::RegisterBenchmark(
-          full ? "analyze_full_read/synthetic_60s_480hz" : "analyze/synthetic_60s_480hz",
-          analyze_file, synthetic, full)
-          ->Unit(benchmark::kMillisecond);
-    }
-  }
+  if (!synthetic.empty()) register_one("synthetic_60s_480hz", synthetic, helper);
 }
 
 }  // namespace
@@ -99,7 +108,8 @@ int main(int argc, char** argv) {
   if (std::getenv("HOLOSTEP_BENCH_DEFAULT_HEAP") == nullptr) {
     holostep::io::keep_freed_memory_for_reuse();
   }
-  register_all();
+  holostep::stance::HelperThread helper;
+  register_all(&helper);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

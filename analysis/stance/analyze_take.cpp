@@ -240,6 +240,7 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   // A treadmill trial is analysed in the belt's frame (belt_compensation.h).
   const LowFeet low = low_feet(body);
   compensate_treadmill(static_cast<double>(range_first) / rate, body, low, take.warnings);
+  // `body` is final from here: the helper (if any) may read it.
 
   CalibrationWindow cal;
   if (!find_calibration_window(body, settings.calibration, cal, take.warnings, error)) {
@@ -257,10 +258,24 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   take.body_height_m = height.metres;
   take.body_height_source = height.source;
 
+  // With a helper: the right foot's registration, then the contact smoothing, run there while
+  // this thread registers the left foot and detects the stances. Declared before the tasks that
+  // write them, so they outlive the tasks (each Deferred waits for its task when it goes).
   RegisteredBody reg;
-  if (!(c.skeleton ? register_skeleton(body, *c.skeleton, cal, reg, error)
-                   : register_body(body, cal, reg, take.warnings, error))) {
-    return fail(c, error);
+  FootRegistration right_fit;
+  PreparedContacts contact_points;
+  if (c.skeleton) {
+    if (!register_skeleton(body, *c.skeleton, cal, reg, error)) return fail(c, error);
+  }
+  Deferred right_task(c.skeleton ? nullptr : helper, [&] {
+    if (!c.skeleton) right_fit = register_foot_track(body, Foot::kRight, cal, reg.right);
+  });
+  Deferred contact_task(helper, [&] { contact_points = prepare_contacts(body, settings.contact); });
+  if (!c.skeleton) {
+    const FootRegistration left_fit = register_foot_track(body, Foot::kLeft, cal, reg.left);
+    right_task.wait();
+    if (first_foot_error(left_fit, right_fit, error)) return fail(c, error);
+    register_pelvis(body, cal, reg, take.warnings);
   }
 
   const auto tf = butterworth(settings.stance.filter_order, settings.stance.cutoff_hz, rate);
@@ -322,7 +337,8 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   take.stances.insert(take.stances.end(), right.begin(), right.end());
   std::sort(take.stances.begin(), take.stances.end(),
             [](const Stance& a, const Stance& b) { return a.start_frame < b.start_frame; });
-  detect_contacts(body, settings.contact, take.stances, take.events);
+  contact_task.wait();
+  detect_contacts(body, settings.contact, std::move(contact_points), take.stances, take.events);
 
   const std::size_t last_frame = body.frames - 1;
   take.starts_at_rest = !left.empty() && !right.empty() && left.front().start_frame == 0 &&

@@ -8,6 +8,7 @@
 
 #include "analysis/io/capture.h"
 #include "analysis/io/read_error.h"
+#include "analysis/stance/helper_thread.h"
 #include "analysis/stance/stance_automaton.h"
 #include "analysis/stance/take.h"
 #include "analysis/stance/take_settings.h"
@@ -26,6 +27,9 @@ struct AnalyzeTakeJob {
   std::string markers = "auto";  // preset name or marker-set JSON path
   AnalysisSettings settings;
   FrameCriteria* criteria = nullptr;  // optional output
+  // Optional: a second thread for the right foot's registration and the contact smoothing (a
+  // lone long take on a machine with a spare core). Same results with or without.
+  HelperThread* helper = nullptr;
 
   // Checks the inputs (absurd settings, empty capture) before Run; the message says what is wrong.
   bool Validate(std::string& why) const;

@@ -20,8 +20,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // not define it.
 constexpr double kLowestQuantile = 0.02;
 
-using Coords = std::array<std::vector<double>, 3>;  // one point's lab x, y, z per frame
-
 double lowest_height(const std::vector<double>& z, std::vector<double>& scratch) {
   return kth_smallest_of(
       z,
@@ -31,7 +29,7 @@ double lowest_height(const std::vector<double>& z, std::vector<double>& scratch)
       scratch);
 }
 
-bool fully_usable(const Coords& c) {
+bool fully_usable(const ContactCoords& c) {
   for (const auto& axis : c) {
     if (std::any_of(axis.begin(), axis.end(), [](double v) { return std::isnan(v); })) return false;
   }
@@ -41,10 +39,6 @@ bool fully_usable(const Coords& c) {
 // One point's coordinates and lowest height, and its strike and off rules at a frame (contacts.h,
 // take_settings.h). Evaluated per frame on demand: the contact search reads only the few frames
 // around each stance, not the whole take.
-struct ContactPoint {
-  Coords c;
-  double lowest = kNaN;
-};
 
 struct PointRules {
   int up;
@@ -107,8 +101,8 @@ bool heel_axes(const double* back, const double* front, int up, double* u, doubl
   return true;
 }
 
-void virtual_heel_track(const Coords& back, const Coords& front, const VirtualHeel& heel, int up,
-                        Coords& out) {
+void virtual_heel_track(const ContactCoords& back, const ContactCoords& front,
+                        const VirtualHeel& heel, int up, ContactCoords& out) {
   const std::size_t frames = back[0].size();
   for (auto& axis : out) axis.resize(frames);
   for (std::size_t f = 0; f < frames; ++f) {
@@ -208,51 +202,12 @@ namespace {
 
 // A foot's contact points (its markers, smoothed where fully usable, and the virtual heel) with the
 // rules that flag them.
+// The foot's points with the rules that flag them.
 class FootContact {
  public:
-  FootContact(const Segment& foot, const GroundAxes& axes, double rate_hz,
-              const ContactSettings& settings, const VirtualHeel& heel)
-      : rules_(axes.up, rate_hz, settings) {
-    const std::size_t frames = foot.markers.empty() ? 0 : foot.markers[0].xyz.size() / 3;
-    if (frames == 0) return;
-    io::Result<TransferFunction> tf = io::ReadError{"", "", "no smoothing"};
-    if (settings.smoothing_hz > 0.0 && settings.smoothing_hz < 0.5 * rate_hz) {
-      tf = butterworth(3, settings.smoothing_hz, rate_hz);
-    }
-    // Every fully usable marker's three coordinates are filtered in one call (side by side: see
-    // filtfilt_in_place); a short or gappy track stays raw (still usable for contacts, just
-    // noisier), and so does every track when the take is too short for the filter's padding.
-    points_.resize(foot.markers.size());
-    std::vector<std::span<double>> signals;
-    for (std::size_t i = 0; i < foot.markers.size(); ++i) {
-      Coords& point = points_[i].c;
-      const std::vector<double>& xyz = foot.markers[i].xyz;
-      for (auto& coordinate : point) coordinate.resize(frames);
-      double* x = point[0].data();
-      double* y = point[1].data();
-      double* z = point[2].data();
-      for (std::size_t f = 0; f < frames; ++f) {
-        x[f] = xyz[3 * f];
-        y[f] = xyz[3 * f + 1];
-        z[f] = xyz[3 * f + 2];
-      }
-      if (tf.ok() && fully_usable(point)) {
-        for (auto& coordinate : point) signals.emplace_back(coordinate);
-      }
-    }
-    if (tf.ok()) filtfilt_in_place(tf.value(), signals);
-    if (heel.present() && heel.back >= 0 && heel.front >= 0 &&
-        static_cast<std::size_t>(std::max(heel.back, heel.front)) < points_.size()) {
-      ContactPoint track;
-      virtual_heel_track(points_[static_cast<std::size_t>(heel.back)].c,
-                         points_[static_cast<std::size_t>(heel.front)].c, heel, axes.up, track.c);
-      points_.push_back(std::move(track));
-    }
-    std::vector<double> scratch;
-    scratch.reserve(frames);
-    for (ContactPoint& p : points_)
-      p.lowest = lowest_height(p.c[static_cast<std::size_t>(axes.up)], scratch);
-  }
+  FootContact(const FootContactPoints& points, const GroundAxes& axes, double rate_hz,
+              const ContactSettings& settings)
+      : rules_(axes.up, rate_hz, settings), points_(points.points) {}
 
   // Bit 1: some point strikes at f, bit 2: some point is off-ready (still in contact) at f.
   unsigned flags(std::size_t f) const {
@@ -277,16 +232,76 @@ class FootContact {
 
  private:
   PointRules rules_;
-  std::vector<ContactPoint> points_;
+  const std::vector<ContactPoint>& points_;
 };
 
 }  // namespace
+
+FootContactPoints smooth_foot_points(const Segment& foot, const GroundAxes& axes, double rate_hz,
+                                     const ContactSettings& settings) {
+  FootContactPoints out;
+  const std::size_t frames = foot.markers.empty() ? 0 : foot.markers[0].xyz.size() / 3;
+  if (frames == 0) return out;
+  io::Result<TransferFunction> tf = io::ReadError{"", "", "no smoothing"};
+  if (settings.smoothing_hz > 0.0 && settings.smoothing_hz < 0.5 * rate_hz) {
+    tf = butterworth(3, settings.smoothing_hz, rate_hz);
+  }
+  // Every fully usable marker's three coordinates are filtered in one call (side by side: see
+  // filtfilt_in_place); a short or gappy track stays raw (still usable for contacts, just
+  // noisier), and so does every track when the take is too short for the filter's padding.
+  out.points.resize(foot.markers.size());
+  std::vector<std::span<double>> signals;
+  for (std::size_t i = 0; i < foot.markers.size(); ++i) {
+    ContactCoords& point = out.points[i].c;
+    const std::vector<double>& xyz = foot.markers[i].xyz;
+    for (auto& coordinate : point) coordinate.resize(frames);
+    double* x = point[0].data();
+    double* y = point[1].data();
+    double* z = point[2].data();
+    for (std::size_t f = 0; f < frames; ++f) {
+      x[f] = xyz[3 * f];
+      y[f] = xyz[3 * f + 1];
+      z[f] = xyz[3 * f + 2];
+    }
+    if (tf.ok() && fully_usable(point)) {
+      for (auto& coordinate : point) signals.emplace_back(coordinate);
+    }
+  }
+  if (tf.ok()) filtfilt_in_place(tf.value(), signals);
+  std::vector<double> scratch;
+  scratch.reserve(frames);
+  for (ContactPoint& p : out.points)
+    p.lowest = lowest_height(p.c[static_cast<std::size_t>(axes.up)], scratch);
+  return out;
+}
+
+void add_virtual_heel(const VirtualHeel& heel, const GroundAxes& axes, FootContactPoints& points) {
+  if (!heel.present() || heel.back < 0 || heel.front < 0 ||
+      static_cast<std::size_t>(std::max(heel.back, heel.front)) >= points.points.size()) {
+    return;
+  }
+  ContactPoint track;
+  virtual_heel_track(points.points[static_cast<std::size_t>(heel.back)].c,
+                     points.points[static_cast<std::size_t>(heel.front)].c, heel, axes.up, track.c);
+  std::vector<double> scratch;
+  track.lowest = lowest_height(track.c[static_cast<std::size_t>(axes.up)], scratch);
+  points.points.push_back(std::move(track));
+}
+
+PreparedContacts prepare_contacts(const BodyMarkers& body, const ContactSettings& settings) {
+  PreparedContacts out;
+  out.feet[0] = smooth_foot_points(body.left, body.axes, body.rate_hz, settings);
+  out.feet[1] = smooth_foot_points(body.right, body.axes, body.rate_hz, settings);
+  return out;
+}
 
 ContactFlags foot_contact_flags(const Segment& foot, const GroundAxes& axes, double rate_hz,
                                 const ContactSettings& settings, const VirtualHeel& heel) {
   const std::size_t frames = foot.markers.empty() ? 0 : foot.markers[0].xyz.size() / 3;
   ContactFlags flags{std::vector<unsigned char>(frames, 0), std::vector<unsigned char>(frames, 0)};
-  const FootContact contact(foot, axes, rate_hz, settings, heel);
+  FootContactPoints points = smooth_foot_points(foot, axes, rate_hz, settings);
+  add_virtual_heel(heel, axes, points);
+  const FootContact contact(points, axes, rate_hz, settings);
   for (std::size_t f = 0; f < frames; ++f) {
     const unsigned bits = contact.flags(f);
     flags.strike[f] = (bits & 1U) != 0 ? 1 : 0;
@@ -297,6 +312,12 @@ ContactFlags foot_contact_flags(const Segment& foot, const GroundAxes& axes, dou
 
 void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
                      std::vector<Stance>& stances, std::vector<TakeEvent>& events) {
+  detect_contacts(body, settings, prepare_contacts(body, settings), stances, events);
+}
+
+void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
+                     PreparedContacts prepared, std::vector<Stance>& stances,
+                     std::vector<TakeEvent>& events) {
   std::vector<FootContact> feet;
   feet.reserve(2);
   for (int side = 0; side < 2; ++side) {
@@ -313,7 +334,9 @@ void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
                                  ? VirtualHeel{}
                                  : fit_virtual_heel(segment, body.axes, longest->start_frame,
                                                     longest->end_frame, settings);
-    feet.emplace_back(segment, body.axes, body.rate_hz, settings, heel);
+    FootContactPoints& points = prepared.feet[side];
+    add_virtual_heel(heel, body.axes, points);
+    feet.emplace_back(points, body.axes, body.rate_hz, settings);
   }
   const auto window = static_cast<std::size_t>(std::round(settings.search_window_s * body.rate_hz));
   for (std::size_t i = 0; i < stances.size(); ++i) {

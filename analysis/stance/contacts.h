@@ -6,7 +6,9 @@
 // these; the runtime times heel strike and toe off from them.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -50,10 +52,35 @@ struct ContactFlags {
 ContactFlags foot_contact_flags(const Segment& foot, const GroundAxes& axes, double rate_hz,
                                 const ContactSettings& settings, const VirtualHeel& heel = {});
 
+// A foot point's lab x, y, z per frame (12 Hz smoothed where fully usable) and its lowest height.
+using ContactCoords = std::array<std::vector<double>, 3>;
+struct ContactPoint {
+  ContactCoords c;
+  double lowest = std::numeric_limits<double>::quiet_NaN();  // NaN: no height, no part
+};
+struct FootContactPoints {
+  std::vector<ContactPoint> points;  // the foot's markers in Segment order, then the virtual heel
+};
+
+// The part of the contact layer that needs no stance (smoothing every marker of a foot: most of
+// its cost), so it can run beside the stance detection.
+FootContactPoints smooth_foot_points(const Segment& foot, const GroundAxes& axes, double rate_hz,
+                                     const ContactSettings& settings);
+// Appends the virtual heel's track (from the smoothed back and front markers), when present.
+void add_virtual_heel(const VirtualHeel& heel, const GroundAxes& axes, FootContactPoints& points);
+struct PreparedContacts {
+  FootContactPoints feet[2];  // left, right
+};
+PreparedContacts prepare_contacts(const BodyMarkers& body, const ContactSettings& settings);
+
 // Fills contact_start_s / contact_end_s of every stance (stances of one foot must not overlap;
 // frames index `body`), and appends foot_strike / foot_off events. Each foot's virtual heel is
 // fitted on its longest stance.
 void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
                      std::vector<Stance>& stances, std::vector<TakeEvent>& events);
+// The same from points prepared beforehand (prepare_contacts of the same body and settings).
+void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
+                     PreparedContacts prepared, std::vector<Stance>& stances,
+                     std::vector<TakeEvent>& events);
 
 }  // namespace holostep::stance

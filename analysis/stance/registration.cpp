@@ -352,23 +352,50 @@ bool register_foot(const char* name, const Segment& seg, const ReferenceCloud& r
 
 }  // namespace
 
+FootRegistration register_foot_track(const BodyMarkers& body, Foot foot,
+                                     const CalibrationWindow& calibration, PoseTrack& out) {
+  const GroundAxes& ax = body.axes;
+  const bool left = foot == Foot::kLeft;
+  const Segment& seg = left ? body.left : body.right;
+  const char* name = left ? "left" : "right";
+  FootRegistration r;
+  ReferenceCloud ref = build_foot_reference(seg, calibration, body.frames);
+  prepare_complete_fit(ref);
+  if (!foot_direction(seg, ref, ax, ref.direction)) {
+    r.has_heading = false;
+    r.error = name;
+    r.error += " foot has no usable back marker at calibration, so its heading is undefined";
+    return r;
+  }
+  r.tracked = register_foot(name, seg, ref, ax, body.frames, out, r.error);
+  return r;
+}
+
+bool first_foot_error(const FootRegistration& left, const FootRegistration& right,
+                      std::string& error) {
+  if (!left.has_heading || !right.has_heading) {
+    error = !left.has_heading ? left.error : right.error;
+    return true;
+  }
+  if (!left.tracked || !right.tracked) {
+    error = !left.tracked ? left.error : right.error;
+    return true;
+  }
+  return false;
+}
+
 bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration,
                    RegisteredBody& out, std::vector<std::string>& warnings, std::string& error) {
+  const FootRegistration left = register_foot_track(body, Foot::kLeft, calibration, out.left);
+  const FootRegistration right = register_foot_track(body, Foot::kRight, calibration, out.right);
+  if (first_foot_error(left, right, error)) return false;
+  register_pelvis(body, calibration, out, warnings);
+  return true;
+}
+
+void register_pelvis(const BodyMarkers& body, const CalibrationWindow& calibration,
+                     RegisteredBody& out, std::vector<std::string>& warnings) {
   const GroundAxes& ax = body.axes;
-  ReferenceCloud left = build_foot_reference(body.left, calibration, body.frames);
-  ReferenceCloud right = build_foot_reference(body.right, calibration, body.frames);
-  prepare_complete_fit(left);
-  prepare_complete_fit(right);
-  for (auto [seg, ref, name] :
-       {std::tuple{&body.left, &left, "left"}, std::tuple{&body.right, &right, "right"}}) {
-    if (!foot_direction(*seg, *ref, ax, ref->direction)) {
-      error = name;
-      error += " foot has no usable back marker at calibration, so its heading is undefined";
-      return false;
-    }
-  }
-  if (!register_foot("left", body.left, left, ax, body.frames, out.left, error)) return false;
-  if (!register_foot("right", body.right, right, ax, body.frames, out.right, error)) return false;
   set_front_yaw(calibration, out);
 
   ReferenceCloud pelvis = build_reference(body.pelvis, calibration);
@@ -412,7 +439,6 @@ bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration
   out.pelvis.heading = unwrap(out.pelvis.heading);
 
   set_take_origin(calibration, out);
-  return true;
 }
 
 void set_front_yaw(const CalibrationWindow& calibration, RegisteredBody& body) {

@@ -8,6 +8,7 @@
 
 #include "analysis/stance/body_markers.h"
 #include "analysis/stance/calibration_pose.h"
+#include "analysis/stance/take.h"
 
 namespace holostep::stance {
 
@@ -27,8 +28,26 @@ struct RegisteredBody {
 
 // Fails (false + error naming the frames) when a foot has fewer than two usable markers in some
 // frame. A pelvis frame without markers takes the feet's midpoint and mean heading, with a warning.
+// The same as register_foot_track for both feet, first_foot_error, then register_pelvis.
 bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration,
                    RegisteredBody& out, std::vector<std::string>& warnings, std::string& error);
+
+// The pieces of register_body, for callers that fit the two feet on two threads: each foot is
+// independent of the other; the pelvis needs both.
+struct FootRegistration {
+  bool has_heading = true;  // a back marker at calibration
+  bool tracked = true;      // >= 2 usable markers in every frame
+  std::string error;
+};
+FootRegistration register_foot_track(const BodyMarkers& body, Foot foot,
+                                     const CalibrationWindow& calibration, PoseTrack& out);
+// The error register_body reports: a foot without a heading (left first), else a foot lost in
+// some frames (left first). False when both feet registered.
+bool first_foot_error(const FootRegistration& left, const FootRegistration& right,
+                      std::string& error);
+// Heading 0 (set_front_yaw), the pelvis track, and the take origin (set_take_origin).
+void register_pelvis(const BodyMarkers& body, const CalibrationWindow& calibration,
+                     RegisteredBody& out, std::vector<std::string>& warnings);
 
 // Heading 0 of the take: the circular mean of both feet's headings over the calibration window.
 void set_front_yaw(const CalibrationWindow& calibration, RegisteredBody& body);

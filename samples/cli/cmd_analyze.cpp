@@ -1,16 +1,19 @@
 // `holostep analyze FILE...`: the stance analysis of each take, written as DIR/<take>.take.json.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "analysis/io/atomic_file.h"
 #include "analysis/io/readers.h"
 #include "analysis/stance/analysis_input.h"
 #include "analysis/stance/analyze_take.h"
+#include "analysis/stance/helper_thread.h"
 #include "analysis/stance/take_json.h"
 #include "samples/cli/commands.h"
 #include "samples/cli/parallel_batch.h"
@@ -30,6 +33,7 @@ struct AnalyzeArgs {
   double off_speed = 0.0;
   double contact_height = 0.0;
   unsigned jobs = 0;
+  unsigned take_threads = 0;  // 0: 2 when a core is left over per job, else 1
   bool dump_criteria = false;
   bool quiet = false;
 };
@@ -105,8 +109,17 @@ int run(const AnalyzeArgs& args) {
     return 2;
   }
   std::vector<std::string> summaries(args.files.size());
+  // A take gets a helper thread when every job can have two cores (one take on a multi-core
+  // machine); results are the same either way (AnalyzeTakeJob::helper).
+  const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+  const std::size_t jobs = std::min<std::size_t>(args.jobs == 0 ? cores : args.jobs,
+                                                 std::max<std::size_t>(1, args.files.size()));
+  const bool helpers = args.take_threads == 0 ? 2 * jobs <= cores : args.take_threads >= 2;
   const BatchOutcome outcome =
       run_batch(args.files.size(), args.jobs, !args.quiet, [&](std::size_t i, std::string& err) {
+        // One helper per batch worker thread, made on its first take.
+        thread_local std::unique_ptr<stance::HelperThread> helper;
+        if (helpers && helper == nullptr) helper = std::make_unique<stance::HelperThread>();
         const std::string& file = args.files[i];
         auto capture = io::read_capture(file, stance::analysis_read_options(args.markers));
         if (!capture.ok()) {
@@ -119,6 +132,7 @@ int run(const AnalyzeArgs& args) {
         job.markers = args.markers;
         job.settings = settings;
         job.criteria = args.dump_criteria ? &criteria : nullptr;
+        job.helper = helper.get();
         auto take = job.Run();
         if (!take.ok()) {
           err = take.error().message();
@@ -176,6 +190,9 @@ void register_analyze(CLI::App& app, int& exit_code) {
                   "Calibration frames FIRST:LAST (default: first still window)");
   cmd->add_option("--out", args->out, "Output folder (default holostep-out)");
   cmd->add_option("--jobs", args->jobs, "Parallel takes (default: all cores)");
+  cmd->add_option("--take-threads", args->take_threads,
+                  "Threads per take, 1 or 2 (default: 2 when each job has two cores)")
+      ->check(CLI::Range(1, 2));
   cmd->add_flag("--dump-criteria", args->dump_criteria,
                 "Also write <take>.criteria.csv with per-frame V, C and state");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
