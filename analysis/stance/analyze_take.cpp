@@ -31,6 +31,8 @@ namespace holostep::stance {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// Frames x foot markers from which a take's halves go to the helper thread.
+constexpr std::size_t kHelperMinWork = 8000;
 
 io::ReadError fail(const io::Capture& c, const std::string& reason) {
   return io::ReadError{c.source_path, "", reason};
@@ -240,7 +242,11 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   // A treadmill trial is analysed in the belt's frame (belt_compensation.h).
   const LowFeet low = low_feet(body);
   compensate_treadmill(static_cast<double>(range_first) / rate, body, low, take.warnings);
-  // `body` is final from here: the helper (if any) may read it.
+  // `body` is final from here: the helper (if any) may read it. A short take stays on one thread:
+  // handing work over costs 10-50 us, more than the helper saves below kHelperMinWork (measured
+  // with analyze_bench: FunctionalWalk, PiG and walking2 ran slower with it, 171.c3d faster).
+  const std::size_t work = body.frames * (body.left.markers.size() + body.right.markers.size());
+  HelperThread* const worker = work >= kHelperMinWork ? helper : nullptr;
 
   CalibrationWindow cal;
   if (!find_calibration_window(body, settings.calibration, cal, take.warnings, error)) {
@@ -267,10 +273,10 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   if (c.skeleton) {
     if (!register_skeleton(body, *c.skeleton, cal, reg, error)) return fail(c, error);
   }
-  Deferred right_task(c.skeleton ? nullptr : helper, [&] {
+  Deferred right_task(c.skeleton ? nullptr : worker, [&] {
     if (!c.skeleton) right_fit = register_foot_track(body, Foot::kRight, cal, reg.right);
   });
-  Deferred contact_task(helper, [&] { contact_points = prepare_contacts(body, settings.contact); });
+  Deferred contact_task(worker, [&] { contact_points = prepare_contacts(body, settings.contact); });
   if (!c.skeleton) {
     const FootRegistration left_fit = register_foot_track(body, Foot::kLeft, cal, reg.left);
     right_task.wait();
@@ -296,6 +302,10 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
     }
   }
   if (!filter_tracks(tf.value(), reg, error)) return fail(c, error);
+  // The feet's tracks are final: the treadmill check (it reads only them and `body`) runs on the
+  // helper, after the contact smoothing, while this thread detects stances and contacts.
+  TreadmillCheck belt;
+  Deferred belt_task(worker, [&] { belt = check_treadmill(body, reg, rate, low); });
 
   const FootTrack left_track{reg.left.a, reg.left.b, reg.left.heading};
   const FootTrack right_track{reg.right.a, reg.right.b, reg.right.heading};
@@ -394,7 +404,7 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   take.strategy = classify_strategy(path, std::min(move_first, final_first), final_first,
                                     take.body_height_m, settings.strategy, take.strategy_reason);
 
-  const TreadmillCheck belt = check_treadmill(body, reg, rate, low);
+  belt_task.wait();
   if (belt.suspected) take.warnings.push_back(belt.message);
 
   // Back from the analysed range to the file's frame numbering.
