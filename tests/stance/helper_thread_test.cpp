@@ -61,6 +61,8 @@ std::string analysed_json(const io::Capture& capture, HelperThread* helper) {
   return take.ok() ? take_to_json(take.value()).dump() : std::string();
 }
 
+// The scenarios are 480 Hz takes of 4-10 s with four markers per foot, above the size from which
+// the analysis hands work to the helper (kHelperMinWork).
 TEST(HelperThread, AnalysisWithAHelperEqualsTheAnalysisWithout) {
   HelperThread helper;
   for (const auto& info : synth::scenario_list()) {
@@ -77,6 +79,8 @@ TEST(HelperThread, AnalysisWithAHelperEqualsTheAnalysisWithout) {
   }
 }
 
+// 101.c3d goes to the helper; FunctionalWalk and the 131_02 skeleton are too small and stay on one
+// thread even when given one.
 TEST(HelperThread, RealTakesWithAHelperEqualTheAnalysisWithout) {
   HOLOSTEP_SHARED_FILE(epfl, "epfl-stepping-subject12/101.c3d");
   HOLOSTEP_SHARED_FILE(gait, "btkdata-c3d/FunctionalWalk.c3d");
