@@ -61,7 +61,7 @@ std::string analysed_json(const io::Capture& capture, HelperThread* helper) {
   return take.ok() ? take_to_json(take.value()).dump() : std::string();
 }
 
-// The scenarios are 480 Hz takes of 4-10 s with four markers per foot, above the size from which
+// The scenarios are 480 Hz takes of 3-4.5 s with four markers per foot, above the size from which
 // the analysis hands work to the helper (kHelperMinWork).
 TEST(HelperThread, AnalysisWithAHelperEqualsTheAnalysisWithout) {
   HelperThread helper;
