@@ -2,10 +2,12 @@
 """HoloStep against the SciPy peer, per take, read -> all results: the table of docs/performance.md.
 
 Usage: /usr/bin/python3 bench/python/speed_table.py [--bench build/bin/analyze_bench]
-           [--data ../shared/data] [--repeat 10] [--repetitions 5]
+           [--data ../shared/data] [--repeat 10] [--repetitions 7]
 
 HoloStep side: `analyze_bench` (Google Benchmark, in-process, what `holostep analyze` reads and its
-batch heap policy), median CPU time of --repetitions repetitions. Peer side: `run_peer.py`, best CPU
+batch heap policy), median CPU time of --repetitions repetitions on one thread, and the median wall
+time with a helper thread (analyze_2threads/: what `holostep analyze` does for a lone take when a
+second core is free; takes under 8,000 frames x foot markers stay on one thread). Peer side: `run_peer.py`, best CPU
 time of --repeat runs, once with glibc's default heap and once with the same heap policy as
 HoloStep's (GLIBC_TUNABLES, fair to numpy, which allocates the same way); the ratio uses the
 faster of the two. Both sides run one after the other on the same files, so they see the same
@@ -35,16 +37,23 @@ SIXTY = ("synthetic_60s_480hz", os.path.join(tempfile.gettempdir(), "holostep_be
 
 def holostep_ms(bench, repetitions):
     out = subprocess.run(
-        [bench, "--benchmark_filter=^analyze/", "--benchmark_min_time=0.3",
+        # Warm-up and interleaved repetitions: on this shared VM the first benchmark of a run and
+    # slow stretches of the machine otherwise land on one take.
+    [bench, "--benchmark_filter=^analyze(_2threads)?/", "--benchmark_min_time=0.3",
+     "--benchmark_min_warmup_time=0.2", "--benchmark_enable_random_interleaving=true",
          f"--benchmark_repetitions={repetitions}", "--benchmark_report_aggregates_only=true",
          "--benchmark_format=json"], check=True, capture_output=True, text=True).stdout
-    ms = {}
+    one, two = {}, {}
     for b in json.loads(out)["benchmarks"]:
-        if b.get("aggregate_name") == "median":
-            name = b["run_name"].split("/", 1)[1]
-            scale = {"ms": 1.0, "us": 1e-3, "ns": 1e-6, "s": 1e3}[b["time_unit"]]
-            ms[name] = b["cpu_time"] * scale
-    return ms
+        if b.get("aggregate_name") != "median":
+            continue
+        group, name = b["run_name"].split("/")[:2]
+        scale = {"ms": 1.0, "us": 1e-3, "ns": 1e-6, "s": 1e3}[b["time_unit"]]
+        if group == "analyze":
+            one[name] = b["cpu_time"] * scale
+        elif group == "analyze_2threads":
+            two[name] = b["real_time"] * scale
+    return one, two
 
 
 def peer_ms(files, repeat, same_heap):
@@ -67,9 +76,9 @@ def main():
     ap.add_argument("--bench", default=os.path.join(ROOT, "build", "bin", "analyze_bench"))
     ap.add_argument("--data", default=os.path.join(ROOT, "..", "shared", "data"))
     ap.add_argument("--repeat", type=int, default=10)
-    ap.add_argument("--repetitions", type=int, default=5)
+    ap.add_argument("--repetitions", type=int, default=7)
     args = ap.parse_args()
-    hs = holostep_ms(args.bench, args.repetitions)  # also writes the 60 s take when it is missing
+    hs, hs2 = holostep_ms(args.bench, args.repetitions)  # also writes the 60 s take if missing
     takes = [(name, os.path.join(args.data, rel)) for name, rel in TAKES]
     takes = [(n, p) for n, p in takes if os.path.exists(p)]
     if os.path.exists(SIXTY[1]):
@@ -77,17 +86,19 @@ def main():
     files = [p for _, p in takes]
     default = peer_ms(files, args.repeat, False)
     tuned = peer_ms(files, args.repeat, True)
-    print("| take | HoloStep ms | peer ms (default / same heap) | ratio |")
-    print("|---|---|---|---|")
-    worst = None
+    print("| take | HoloStep ms, 1 thread (CPU) | 2 threads (wall) | peer ms (default / same heap)"
+          " | ratio, 1 thread | ratio, 2 threads |")
+    print("|---|---|---|---|---|---|")
+    worst1 = worst2 = float("inf")
     for name, path in takes:
         take = os.path.splitext(os.path.basename(path))[0]
-        h = hs.get(name)
+        h1, h2 = hs.get(name, float("nan")), hs2.get(name, float("nan"))
         p = min(default[take], tuned[take])
-        ratio = p / h if h else float("nan")
-        worst = ratio if worst is None else min(worst, ratio)
-        print(f"| {name} | {h:.3f} | {default[take]:.1f} / {tuned[take]:.1f} | **{ratio:.1f}x** |")
-    print(f"\nlowest ratio {worst:.1f}x (target 50x)")
+        r1, r2 = p / h1, p / h2
+        worst1, worst2 = min(worst1, r1), min(worst2, r2)
+        print(f"| {name} | {h1:.3f} | {h2:.3f} | {default[take]:.1f} / {tuned[take]:.1f} "
+              f"| **{r1:.1f}x** | **{r2:.1f}x** |")
+    print(f"\nlowest ratio {worst1:.1f}x on one thread, {worst2:.1f}x on two (target 50x)")
 
 
 if __name__ == "__main__":
