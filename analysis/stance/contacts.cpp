@@ -334,7 +334,7 @@ void detect_contacts(const BodyMarkers& body, const ContactSettings& settings,
                                  ? VirtualHeel{}
                                  : fit_virtual_heel(segment, body.axes, longest->start_frame,
                                                     longest->end_frame, settings);
-    FootContactPoints& points = prepared.feet[side];
+    FootContactPoints& points = prepared.feet[static_cast<std::size_t>(side)];
     add_virtual_heel(heel, body.axes, points);
     feet.emplace_back(points, body.axes, body.rate_hz, settings);
   }

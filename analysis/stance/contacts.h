@@ -69,7 +69,7 @@ FootContactPoints smooth_foot_points(const Segment& foot, const GroundAxes& axes
 // Appends the virtual heel's track (from the smoothed back and front markers), when present.
 void add_virtual_heel(const VirtualHeel& heel, const GroundAxes& axes, FootContactPoints& points);
 struct PreparedContacts {
-  FootContactPoints feet[2];  // left, right
+  std::array<FootContactPoints, 2> feet;  // left, right
 };
 PreparedContacts prepare_contacts(const BodyMarkers& body, const ContactSettings& settings);
 

@@ -279,7 +279,7 @@ constexpr int kMaxLanes = 8;
 // nearly halve its cost.
 template <int kLanes>
 struct Order3Lanes {
-  static constexpr int kPairs = kLanes / 2;
+  static constexpr std::size_t kPairs = kLanes / 2;
   static constexpr bool kOdd = kLanes % 2 == 1;
   double b0, b1, b2, b3, a1, a2, a3;
   Pair z0[kPairs > 0 ? kPairs : 1], z1[kPairs > 0 ? kPairs : 1], z2[kPairs > 0 ? kPairs : 1];
@@ -290,7 +290,7 @@ struct Order3Lanes {
 
   // The steady state of a step input of size x0[l] (lfilter_zi scaled, as filtfilt starts).
   void start(const std::vector<double>& zi, const double* x0) {
-    for (int p = 0; p < kPairs; ++p) {
+    for (std::size_t p = 0; p < kPairs; ++p) {
       const Pair x = {x0[2 * p], x0[2 * p + 1]};
       z0[p] = zi[0] * x;
       z1[p] = zi[1] * x;
@@ -309,7 +309,7 @@ struct Order3Lanes {
   void run(double* const* in, double* const* out, std::size_t count) {
     for (std::size_t j = 0; j < count; ++j) {
       const std::size_t i = kReverse ? count - 1 - j : j;
-      for (int p = 0; p < kPairs; ++p) {
+      for (std::size_t p = 0; p < kPairs; ++p) {
         const Pair x = {in[2 * p][i], in[2 * p + 1][i]};
         const Pair y = z0[p] + b0 * x;
         z0[p] = z1[p] + x * b1 - y * a1;

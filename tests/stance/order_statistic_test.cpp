@@ -53,7 +53,8 @@ TEST(OrderStatistic, MatchesSortingOnLongTimeSeries) {
       const double t = static_cast<double>(i) / 480.0;
       const double lift = std::max(0.0, std::sin(2.0 * 3.14159265358979 * t));
       steps[i] = 0.02 + 0.1 * lift * lift + noise(rng);
-      ramp[i] = static_cast<double>(i / 3);  // ties in threes
+      const std::size_t triple = i / 3;  // ties in threes
+      ramp[i] = static_cast<double>(triple);
       down[i] = -static_cast<double>(i);
     }
     for (std::size_t i = 17; i < n; i += 97) steps[i] = kNaN;
