@@ -90,9 +90,11 @@ void register_all(holostep::stance::HelperThread* helper) {
   const fs::path data(HOLOSTEP_SHARED_DATA);
   for (const char* rel :
        {"btkdata-c3d/FunctionalWalk.c3d", "btkdata-c3d/PiG_Motion-FlatFoot-Full.c3d",
-        "opensim-core-gait/walking2.c3d", "epfl-stepping-subject12/101.c3d",
+        "btkdata-c3d/sub_labels.c3d", "opensim-core-gait/walking2.c3d",
+        "opensim-core-gait/subject01_walk1.trc", "epfl-stepping-subject12/101.c3d",
         "epfl-stepping-subject12/171.c3d", "epfl-stepping-subject12/313.c3d",
-        "cmu-stepping/131_02.bvh"}) {
+        "cmu-stepping/131_02.bvh", "100style-transitions/Neutral_TR1.bvh",
+        "bandai-namco-motion-nc/dataset-1_walk_normal_001.bvh"}) {
     const fs::path p = data / rel;
     if (fs::exists(p)) register_one(p.stem().string(), p.string(), helper);
   }

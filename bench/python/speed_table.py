@@ -27,7 +27,9 @@ SAME_HEAP = "glibc.malloc.trim_threshold=268435456:glibc.malloc.mmap_threshold=3
 TAKES = [
     ("FunctionalWalk", "btkdata-c3d/FunctionalWalk.c3d"),
     ("PiG_Motion-FlatFoot-Full", "btkdata-c3d/PiG_Motion-FlatFoot-Full.c3d"),
+    ("sub_labels", "btkdata-c3d/sub_labels.c3d"),
     ("walking2", "opensim-core-gait/walking2.c3d"),
+    ("subject01_walk1", "opensim-core-gait/subject01_walk1.trc"),
     ("101", "epfl-stepping-subject12/101.c3d"),
     ("171", "epfl-stepping-subject12/171.c3d"),
     ("313", "epfl-stepping-subject12/313.c3d"),
