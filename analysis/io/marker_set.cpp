@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "analysis/io/ascii_case.h"
@@ -34,8 +35,16 @@ struct MarkerName {
   std::size_t valid_frames = 0;
 };
 
-std::vector<MarkerName> index_markers(const Capture& capture) {
+// The capture's markers, and for each bare key the markers that carry it (in capture order): a
+// set's labels are looked up, not compared with every marker (FunctionalWalk has 146).
+struct MarkerIndex {
   std::vector<MarkerName> names;
+  std::unordered_map<std::string, std::vector<std::size_t>> by_key;
+};
+
+MarkerIndex index_markers(const Capture& capture) {
+  MarkerIndex index;
+  std::vector<MarkerName>& names = index.names;
   names.reserve(capture.markers.size());
   for (const auto& m : capture.markers) {
     const auto colon = m.label.rfind(':');
@@ -43,9 +52,10 @@ std::vector<MarkerName> index_markers(const Capture& capture) {
     n.prefix = colon == std::string::npos ? "" : m.label.substr(0, colon + 1);
     n.key = lower(colon == std::string::npos ? m.label : m.label.substr(colon + 1));
     n.valid_frames = count_valid(m);
+    index.by_key[n.key].push_back(names.size());
     names.push_back(std::move(n));
   }
-  return names;
+  return index;
 }
 
 std::string join(const std::vector<std::string>& items) {
@@ -76,9 +86,13 @@ struct Attempt {
 
 class Resolver {
  public:
-  Resolver(const Capture& capture, const std::vector<MarkerName>& names, const MarkerSet& set,
+  Resolver(const Capture& capture, const MarkerIndex& index, const MarkerSet& set,
            std::string prefix)
-      : capture_(capture), names_(names), set_(set), prefix_(std::move(prefix)) {}
+      : capture_(capture),
+        names_(index.names),
+        by_key_(index.by_key),
+        set_(set),
+        prefix_(std::move(prefix)) {}
 
   Attempt run() {
     Attempt a;
@@ -127,7 +141,13 @@ class Resolver {
   int find(const std::string& label) const {
     const std::string l = lower(label);
     int empty_one = -1;
-    for (std::size_t i = 0; i < names_.size(); ++i) {
+    const bool bare = l.find(':') == std::string::npos;
+    const auto hit = bare ? by_key_.find(l) : by_key_.end();
+    if (bare && hit == by_key_.end()) return -1;
+    // A bare label can only match markers with its key; a prefixed one is compared with all.
+    const std::size_t candidates = bare ? hit->second.size() : names_.size();
+    for (std::size_t c = 0; c < candidates; ++c) {
+      const std::size_t i = bare ? hit->second[c] : c;
       if (!matches_lower(i, l)) {
         continue;
       }
@@ -237,6 +257,7 @@ class Resolver {
 
   const Capture& capture_;
   const std::vector<MarkerName>& names_;
+  const std::unordered_map<std::string, std::vector<std::size_t>>& by_key_;
   const MarkerSet& set_;
   std::string prefix_;
   std::vector<int> used_;
@@ -258,11 +279,10 @@ std::vector<std::string> distinct_prefixes(const std::vector<MarkerName>& names)
 
 // The best prefix for one set: the successful attempt with the most markers, else the failed one
 // that came closest (its reason is the most useful to report).
-Attempt best_attempt(const Capture& capture, const std::vector<MarkerName>& names,
-                     const MarkerSet& set) {
+Attempt best_attempt(const Capture& capture, const MarkerIndex& index, const MarkerSet& set) {
   std::optional<Attempt> best_ok, best_failed;
-  for (const auto& prefix : distinct_prefixes(names)) {
-    Attempt a = Resolver(capture, names, set, prefix).run();
+  for (const auto& prefix : distinct_prefixes(index.names)) {
+    Attempt a = Resolver(capture, index, set, prefix).run();
     if (a.hard_error) {
       continue;
     }
@@ -278,7 +298,7 @@ Attempt best_attempt(const Capture& capture, const std::vector<MarkerName>& name
     return *best_failed;
   }
   // Every prefix broke require_all: report it for the unprefixed labels (what the user wrote).
-  return Resolver(capture, names, set, "").run();
+  return Resolver(capture, index, set, "").run();
 }
 
 Result<MarkerMatch> finish(const Capture& capture, Attempt a) {
