@@ -28,6 +28,32 @@ std::optional<text::Field> value_after(std::string_view line, std::string_view l
   return text::Field{line.substr(colon + 1), colon + 2};
 }
 
+// One motion row's values appended straight to `values`, without a field list (most of a BVH
+// read is its motion rows). False, with `values` as it was, unless the row is exactly `channels`
+// valid numbers: the caller then reports what is wrong with it.
+bool parse_row(std::string_view row, std::size_t channels, std::vector<double>& values) {
+  const std::size_t before = values.size();
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  std::size_t count = 0;
+  std::size_t i = 0;
+  for (;;) {
+    while (i < row.size() && is_space(row[i])) ++i;
+    if (i >= row.size()) break;
+    const std::size_t start = i;
+    while (i < row.size() && !is_space(row[i])) ++i;
+    const text::Number n = text::parse_number(row.substr(start, i - start));
+    if (n.status != text::NumberStatus::kOk || count == channels) {
+      values.resize(before);
+      return false;
+    }
+    values.push_back(n.value);
+    ++count;
+  }
+  if (count == channels) return true;
+  values.resize(before);
+  return false;
+}
+
 }  // namespace
 
 Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor,
@@ -80,12 +106,18 @@ Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor,
   std::size_t last_row_line = line.number;
   while (cursor.next(line)) {
     if (text::is_blank(line.text)) continue;
-    const auto fields = text::split_whitespace(line.text);
     if (rows >= m.frames) {
       return ReadError{path, text::at_line(line.number),
                        "more motion rows than 'Frames: " + std::to_string(m.frames) + "' (line " +
                            std::to_string(frames_line) + ")"};
     }
+    if (parse_row(line.text, channels, m.values)) {
+      ++rows;
+      last_row_line = line.number;
+      continue;
+    }
+    // Not exactly `channels` numbers: the field list says which value is wrong, and where.
+    const auto fields = text::split_whitespace(line.text);
     if (fields.size() != channels) {
       const bool cut_off = fields.size() < channels && cursor.ended_without_newline();
       std::string reason = cut_off ? "truncated: file ends inside motion row " : "motion row ";
