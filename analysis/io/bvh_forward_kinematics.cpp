@@ -55,7 +55,8 @@ void forward_kinematics(const Hierarchy& hierarchy, const Motion& motion, double
         const double v = motion.at(f, j.first_channel + c);
         const Channel ch = j.channels[c];
         if (is_rotation(ch)) {
-          local = multiply(local, axis_rotation(axis_of(ch), v));
+          // A zero angle is the identity (rigs write "0.0000" for locked joints): skip it.
+          if (v != 0.0) local = multiply(local, axis_rotation(axis_of(ch), v));
         } else {
           translation[axis_of(ch)] = v;
         }

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 
@@ -73,6 +74,47 @@ std::vector<Field> split_whitespace(std::string_view line) {
   return fields;
 }
 
+namespace {
+
+// Clinger's fast path for the fixed-point numbers text captures are made of ("-20.3817"): with at
+// most 15 significant digits the digits form an integer m < 2^53 and the value is m / 10^k with
+// k <= 22, two exactly representable doubles, so one IEEE division gives the correctly rounded
+// value, the one from_chars gives. False (nothing set) for any other form: exponents, long
+// mantissas, ".5", "1.", inf/nan, which then go to from_chars.
+bool parse_fixed_point(std::string_view t, double& value) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  std::size_t i = 0;
+  const bool negative = !t.empty() && t[0] == '-';
+  if (negative) ++i;
+  std::uint64_t m = 0;
+  int digits = 0;  // significant digits so far (leading zeros excluded)
+  const std::size_t int_start = i;
+  for (; i < t.size() && t[i] >= '0' && t[i] <= '9'; ++i) {
+    m = m * 10 + static_cast<std::uint64_t>(t[i] - '0');
+    if (m != 0) ++digits;
+  }
+  if (i == int_start) return false;
+  int fraction = 0;
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    const std::size_t frac_start = i;
+    for (; i < t.size() && t[i] >= '0' && t[i] <= '9'; ++i) {
+      m = m * 10 + static_cast<std::uint64_t>(t[i] - '0');
+      if (m != 0) ++digits;
+      ++fraction;
+    }
+    if (i == frac_start) return false;
+  }
+  if (i != t.size() || digits > 15 || fraction > 22) return false;
+  const double magnitude = static_cast<double>(m) / kPow10[fraction];
+  value = negative ? -magnitude : magnitude;
+  return true;
+}
+
+}  // namespace
+
 Number parse_number(std::string_view token) {
   token = trim(token);
   if (token.empty()) return {NumberStatus::kEmpty, 0.0};
@@ -84,6 +126,7 @@ Number parse_number(std::string_view token) {
     }
   }
   double value = 0.0;
+  if (parse_fixed_point(token, value)) return {NumberStatus::kOk, value};
   const char* first = token.data();
   const char* last = token.data() + token.size();
   const auto [ptr, ec] = std::from_chars(first, last, value, std::chars_format::general);

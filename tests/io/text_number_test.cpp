@@ -1,0 +1,69 @@
+// text::parse_number's fixed-point fast path against std::from_chars, the reference it must equal
+// bit for bit (both are correctly rounded), on the number forms of BVH, TRC and MOT files and on
+// the forms that must leave the fast path.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <charconv>
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include "analysis/io/text_scan.h"
+
+namespace holostep::io::text {
+namespace {
+
+double reference(const std::string& s) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  EXPECT_TRUE(ec == std::errc() && ptr == s.data() + s.size()) << s;
+  return v;
+}
+
+void expect_same(const std::string& s) {
+  const Number n = parse_number(s);
+  ASSERT_EQ(n.status, NumberStatus::kOk) << s;
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(n.value), std::bit_cast<std::uint64_t>(reference(s))) << s;
+}
+
+TEST(TextNumber, FixedPointMatchesFromCharsBitForBit) {
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 200000; ++trial) {
+    const int int_digits = 1 + static_cast<int>(rng() % 9);
+    const int frac_digits = static_cast<int>(rng() % 12);
+    std::string s = (rng() % 2 == 0) ? "-" : "";
+    for (int d = 0; d < int_digits; ++d) s += static_cast<char>('0' + rng() % 10);
+    if (frac_digits > 0) {
+      s += '.';
+      for (int d = 0; d < frac_digits; ++d) s += static_cast<char>('0' + rng() % 10);
+    }
+    expect_same(s);
+  }
+}
+
+TEST(TextNumber, EdgeFormsMatchFromChars) {
+  // Zeros and signs, leading zeros, 15 and 16 significant digits (the fast path's edge), 22 and
+  // 23 fraction digits, exponents and long mantissas (from_chars' path).
+  for (const char* s :
+       {"0", "-0", "0.0000", "-0.0000", "007.250", "-000.000001", "123456789012345",
+        "1234567890123456", "9007199254740993", "0.1234567890123456789012",
+        "0.00000000000000000000001", "1e5", "-2.5E-3", "17976931348623157e292",
+        "4.9406564584124654e-324", "0.30000000000000004", "12345678901234567890.5"}) {
+    expect_same(s);
+  }
+  EXPECT_EQ(parse_number("+1.5").value, 1.5);
+  EXPECT_EQ(parse_number(" -3.25\t").value, -3.25);
+}
+
+TEST(TextNumber, MalformedNumbersAreStillRejected) {
+  for (const char* s : {"-", ".", "1.2.3", "--1", "+-1", "1-", "abc", "1,5", "0x10"}) {
+    EXPECT_EQ(parse_number(s).status, NumberStatus::kNotANumber) << s;
+  }
+  EXPECT_EQ(parse_number("").status, NumberStatus::kEmpty);
+  EXPECT_EQ(parse_number("1e999").status, NumberStatus::kNotFinite);
+  EXPECT_EQ(parse_number("inf").status, NumberStatus::kNotFinite);
+}
+
+}  // namespace
+}  // namespace holostep::io::text
