@@ -39,14 +39,22 @@ bool parse_row(std::string_view row, std::size_t channels, std::vector<double>& 
   for (;;) {
     while (i < row.size() && is_space(row[i])) ++i;
     if (i >= row.size()) break;
-    const std::size_t start = i;
-    while (i < row.size() && !is_space(row[i])) ++i;
-    const text::Number n = text::parse_number(row.substr(start, i - start));
-    if (n.status != text::NumberStatus::kOk || count == channels) {
+    if (count == channels) {
       values.resize(before);
       return false;
     }
-    values.push_back(n.value);
+    double v = 0.0;
+    if (!text::parse_fixed_point_at(row, i, v)) {  // other forms: the whole token, strictly
+      const std::size_t start = i;
+      while (i < row.size() && !is_space(row[i])) ++i;
+      const text::Number n = text::parse_number(row.substr(start, i - start));
+      if (n.status != text::NumberStatus::kOk) {
+        values.resize(before);
+        return false;
+      }
+      v = n.value;
+    }
+    values.push_back(v);
     ++count;
   }
   if (count == channels) return true;

@@ -79,14 +79,16 @@ namespace {
 // Clinger's fast path for the fixed-point numbers text captures are made of ("-20.3817"): with at
 // most 15 significant digits the digits form an integer m < 2^53 and the value is m / 10^k with
 // k <= 22, two exactly representable doubles, so one IEEE division gives the correctly rounded
-// value, the one from_chars gives. False (nothing set) for any other form: exponents, long
-// mantissas, ".5", "1.", inf/nan, which then go to from_chars.
-bool parse_fixed_point(std::string_view t, double& value) {
-  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  std::size_t i = 0;
-  const bool negative = !t.empty() && t[0] == '-';
+// value, the one from_chars gives. Other forms (exponents, long mantissas, ".5", "1.", inf/nan)
+// are left to from_chars.
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+}  // namespace
+
+bool parse_fixed_point_at(std::string_view t, std::size_t& pos, double& value) {
+  std::size_t i = pos;
+  const bool negative = i < t.size() && t[i] == '-';
   if (negative) ++i;
   std::uint64_t m = 0;
   int digits = 0;  // significant digits so far (leading zeros excluded)
@@ -107,13 +109,16 @@ bool parse_fixed_point(std::string_view t, double& value) {
     }
     if (i == frac_start) return false;
   }
-  if (i != t.size() || digits > 15 || fraction > 22) return false;
+  if (digits > 15 || fraction > 22) return false;
+  // A letter, sign or second dot right after is not the end of this number ("1.5e3", "1.2.3").
+  if (i < t.size() && t[i] != ' ' && t[i] != '\t' && t[i] != '\r') return false;
   const double magnitude = static_cast<double>(m) / kPow10[fraction];
   value = negative ? -magnitude : magnitude;
+  pos = i;
   return true;
 }
 
-}  // namespace
+namespace {}  // namespace
 
 Number parse_number(std::string_view token) {
   token = trim(token);
@@ -126,7 +131,10 @@ Number parse_number(std::string_view token) {
     }
   }
   double value = 0.0;
-  if (parse_fixed_point(token, value)) return {NumberStatus::kOk, value};
+  std::size_t end = 0;
+  if (parse_fixed_point_at(token, end, value) && end == token.size()) {
+    return {NumberStatus::kOk, value};
+  }
   const char* first = token.data();
   const char* last = token.data() + token.size();
   const auto [ptr, ec] = std::from_chars(first, last, value, std::chars_format::general);

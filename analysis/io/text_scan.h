@@ -63,6 +63,11 @@ struct Number {
 // Strict decimal parse of a whole token (surrounding spaces ignored, one leading '+' allowed).
 // "nan"/"inf" parse but come back kNotFinite so callers can reject them with a clear reason.
 Number parse_number(std::string_view token);
+// The fixed-point number ("-20.3817": optional '-', digits, optional '.' and digits) that starts
+// at s[pos], when it has at most 15 significant digits and 22 decimals: `value` is what
+// parse_number gives for it and `pos` moves past it. False (pos unchanged) for any other form;
+// the caller then takes the token to parse_number. For rows of numbers read in one pass.
+bool parse_fixed_point_at(std::string_view s, std::size_t& pos, double& value);
 // Whole-token base-10 integer, or nullopt.
 std::optional<long> parse_integer(std::string_view token);
 

@@ -56,6 +56,26 @@ TEST(TextNumber, EdgeFormsMatchFromChars) {
   EXPECT_EQ(parse_number(" -3.25\t").value, -3.25);
 }
 
+TEST(TextNumber, FixedPointInARowStopsAtTheSpaceOrDeclines) {
+  const std::string row = "-20.3817 0.0000\t7 1.5e3 1.2.3";
+  std::size_t pos = 0;
+  double v = 0.0;
+  ASSERT_TRUE(parse_fixed_point_at(row, pos, v));
+  EXPECT_EQ(v, -20.3817);
+  EXPECT_EQ(pos, 8U);
+  pos = 9;
+  ASSERT_TRUE(parse_fixed_point_at(row, pos, v));
+  EXPECT_EQ(v, 0.0);
+  pos = 16;
+  ASSERT_TRUE(parse_fixed_point_at(row, pos, v));
+  EXPECT_EQ(v, 7.0);
+  for (std::size_t at : {std::size_t{18}, std::size_t{24}}) {  // "1.5e3", "1.2.3": not this form
+    pos = at;
+    EXPECT_FALSE(parse_fixed_point_at(row, pos, v)) << at;
+    EXPECT_EQ(pos, at);
+  }
+}
+
 TEST(TextNumber, MalformedNumbersAreStillRejected) {
   for (const char* s : {"-", ".", "1.2.3", "--1", "+-1", "1-", "abc", "1,5", "0x10"}) {
     EXPECT_EQ(parse_number(s).status, NumberStatus::kNotANumber) << s;
