@@ -15,7 +15,8 @@ estimate and compensation) -> find_still_window (calibration) -> register_foot, 
 (pelvis_peer.py) -> lowpass -> criterion + moving_average -> automaton -> micro_step_filter ->
 pinned part (pinned_peer.py) -> contacts and events (contact_peer.py) -> take results
 (results_peer.py: pelvis poses, target, gamma, strategy) -> treadmill check; analyze() chains
-them, analyze_file() adds the read (C3D with tests/tools/c3d_numpy.py, TRC with trc_numpy.py).
+them, analyze_file() adds the read (C3D with tests/tools/c3d_numpy.py, TRC with trc_numpy.py,
+BVH with bvh_numpy.py; skeleton_peer.py replaces marker set, body height and registration).
 The stages after the micro-step filter and the treadmill (added 2026-12-13) follow pipeline.md
 sections 8b, 9 and 10, with analysis/stance/{pinned_interval,contacts,treadmill,
 belt_compensation,strategy,take_frame,analyze_take}.cpp read where the text leaves room
@@ -164,6 +165,43 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
       movement's first frame; the first frame reaching 1/2 (and 1/5) of it, else the last;
       bearing = atan2(-dx, dy); distance to the 0..gamma arc on unwrapped angles.
   S6  starts_at_rest for the results is R13's rule; ends_at_rest is reported.
+  Skeletons (BVH, added 2026-12-13; docs/pipeline.md section 4 "Skeletons" and "Body height",
+  8b, 9, with analysis/io/bvh_*.cpp, marker_presets.cpp, marker_set.cpp and analysis/stance/
+  skeleton_{registration,body_height}.cpp, analyze_take.cpp read where the text leaves room).
+  The reader is bench/python/bvh_numpy.py (readings B1-B7 in its docstring: tokens, End Site
+  names "<parent>_End", Frames / Frame Time lines, FK R = R_c1 R_c2 R_c3 with position channels
+  replacing OFFSET components, unit guess from the first ankle/foot joint's leg, float32 positions,
+  Y up); the joint set, body height and registration are bench/python/skeleton_peer.py:
+  J1  Joint set bvh-skeleton, used for every BVH (the marker presets are not tried): per foot the
+      ankle slot (LeftFoot, LeftAnkle, Foot_L, foot.L) then the toe slot (LeftToeBase, LeftToe,
+      Toes_L, Toe_L, toe.L); pelvis Hips/pelvis and the two hip joints (LeftUpLeg, LeftHip,
+      UpperLeg_L, thigh.L); head Head. The first variant present and valid fills a slot; labels
+      compared case-insensitively after a prefix (up to the last ':'), each distinct prefix tried,
+      the one matching most joints kept. The back joint is the ankle.
+  J2  End sites directly below a matched foot or head joint join the segment after the joints
+      (toe -> toe end site; an ankle's own end site for a rig without toes).
+  J3  Body height: --body-height, else the mean over both legs of |ankle OFFSET| + |knee OFFSET|
+      (float32 metres, the knee = the ankle's parent) / 0.491, accepted in (0.5, 2.5) m, else an
+      error; head joints are not used.
+  J4  No reference cloud and no fit. Foot centre = ground projection of the mean of the ankle and
+      its front joints; front joints = the other joints that are not end sites, or the end sites
+      when there are none. Every one of them must be usable in every frame of the range (else a
+      PeerError).
+  J5  Foot heading = yaw of ankle -> mean of the front joints on the ground; where that vector is
+      <= 1e-6 m long the last heading is held (0 before the first); numpy.unwrap of the lab yaw.
+  J6  Heading 0 = circular mean of both feet's unwrapped lab yaws over the calibration frames (the
+      same still-window search R3 as markers, on the joints); the pipeline's foot heading is the
+      unwrapped lab yaw minus heading 0 (no wrap before the unwrap: a 2 pi k shift at most).
+  J7  Pelvis (when every pelvis joint is usable throughout): centre = mean of its joints' ground
+      projections; yaw = heading 0 + atan2(sum cross, sum dot) of the centred ground layout
+      against the centred calibration layout (each joint's mean over the window), unwrapped; 0
+      added for a single joint. Take origin = its mean over the calibration window (S1).
+  J8  Otherwise the feet stand in: their midpoint and the plain (not circular) mean of the two
+      unwrapped lab foot yaws.
+  J9  Pinned part (P1) on the raw registered joint pose: no 12 Hz low-pass for a skeleton.
+      Contacts (K1-K7) take the foot's joints (end sites included) as points, a virtual heel
+      behind the ankle (no joint name ends in HEE/HEEL/CAL); treadmill and take results as for
+      markers.
   Two usable markers (R4): a yaw-only fit of the reference cloud, as pipeline.md section 4 now
   states (--two-marker mean keeps the earlier reading, their mean and heel->toe direction, which
   loses a stance on walking2.c3d where a foot shows only its two forefoot markers).
@@ -185,6 +223,7 @@ import contact_peer  # noqa: E402  (the stages after the micro-step filter, one 
 import pelvis_peer  # noqa: E402
 import pinned_peer  # noqa: E402
 import results_peer  # noqa: E402
+import skeleton_peer  # noqa: E402  (BVH: joint set, body height, registration)
 import treadmill_peer  # noqa: E402
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
@@ -288,10 +327,28 @@ def load_trc(path, zero_as_missing=True):
     return cap
 
 
+def load_bvh(path, zero_as_missing=True):
+    """BVH -> Capture with bench/python/bvh_numpy.py: every joint (end sites included) a
+    trajectory in metres, Y up; cap.skeleton holds the rig (names, parents, offsets, end sites)."""
+    import bvh_numpy
+
+    labels, pts, rate, up, skeleton, warnings = bvh_numpy.read(path)
+    reader_valid = (~np.isnan(pts[:, :, 0])).sum(axis=0)
+    if zero_as_missing:
+        pts[np.all(pts == 0.0, axis=2)] = np.nan
+    cap = Capture(labels, pts, rate, up, path)
+    cap.reader_valid_counts = reader_valid
+    cap.skeleton = skeleton
+    cap.reader_warnings = warnings
+    return cap
+
+
 def load_capture(path, zero_as_missing=True):
-    """By extension: .trc with trc_numpy, anything else as C3D."""
+    """By extension: .trc with trc_numpy, .bvh with bvh_numpy, anything else as C3D."""
     if path.lower().endswith(".trc"):
         return load_trc(path, zero_as_missing)
+    if path.lower().endswith(".bvh"):
+        return load_bvh(path, zero_as_missing)
     return load_c3d(path, zero_as_missing)
 
 
@@ -728,7 +785,15 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
     valid_counts = getattr(cap, "reader_valid_counts", None)
     if valid_counts is None:
         valid_counts = (~np.isnan(cap.xyz[:, :, 0])).sum(axis=0)
-    ms = match_marker_set(cap.labels, valid_counts)
+    skeleton = getattr(cap, "skeleton", None)  # a BVH rig: readings J1-J8
+    if skeleton is not None:
+        warnings += getattr(cap, "reader_warnings", [])
+        try:
+            ms = skeleton_peer.match_skeleton(cap.labels, valid_counts, skeleton)
+        except ValueError as e:
+            raise PeerError(str(e))
+    else:
+        ms = match_marker_set(cap.labels, valid_counts)
     warnings += ms.warnings
     axes = ground_axes(cap.up)
     ia, ib, iu = axes
@@ -796,7 +861,7 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
                             f"calibration falls back to frame {c0 + r0}, the first with every foot "
                             "marker visible")
     refs, ref_src = {}, {}
-    for f in FEET:
+    for f in FEET if skeleton is None else ():  # a skeleton fits no reference cloud (J4)
         c = cols(ms.feet[f]["idx"])
         refs[f], ref_src[f] = reference_cloud(filled[:, c], usable[:, c], c0, c1)
         if np.isnan(refs[f][ms.feet[f]["back"], 0]):
@@ -805,7 +870,12 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
              "reference_cloud": ref_src}
 
     # body height (R8)
-    if body_height_m is not None:
+    if skeleton is not None:
+        try:
+            bh, bh_src = skeleton_peer.body_height(ms, cap.labels, skeleton, body_height_m)
+        except ValueError as e:
+            raise PeerError(str(e))
+    elif body_height_m is not None:
         bh, bh_src = float(body_height_m), "--body-height"
     elif ms.preset == "phasespace":
         bh, bh_src = PHASESPACE_BODY_HEIGHT_M, "phasespace layout default (seed normalisation height)"
@@ -830,16 +900,32 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
 
     # 4. registration
     centre, lab_yaw = {}, {}
-    for f in FEET:
+    if skeleton is not None:  # joint vectors, no fit (J4-J8); the pelvis is done here too
+        ends = set(skeleton.end_sites)
+        try:
+            centre, lab_yaw, heading0, p_centre, p_lab_heading, p_warn = \
+                skeleton_peer.register_skeleton(
+                    {f: (filled[:, foot_cols[f]], usable[:, foot_cols[f]], ms.feet[f]["back"],
+                         [cap.labels[used[j]] in ends for j in foot_cols[f]]) for f in FEET},
+                    (filled[:, cols(ms.pelvis)], usable[:, cols(ms.pelvis)]), c0, c1, axes)
+        except ValueError as e:
+            raise PeerError(str(e))
+        if p_warn:
+            warnings.append(p_warn)
+        heading = {f: lab_yaw[f] - heading0 for f in FEET}
+    for f in FEET if skeleton is None else ():
         c = cols(ms.feet[f]["idx"])
         centre[f], lab_yaw[f] = register_foot(filled[:, c], usable[:, c], refs[f],
                                               ms.feet[f]["back"], axes, heading_vector, two_marker)
-    # Heading 0 (R6): circular mean of both fitted foot headings over the calibration frames.
-    win_yaw = np.r_[lab_yaw["left"][c0:c1 + 1], lab_yaw["right"][c0:c1 + 1]]
-    heading0 = math.atan2(float(np.sin(win_yaw).sum()), float(np.cos(win_yaw).sum()))
-    heading = {f: np.unwrap(wrap(lab_yaw[f] - heading0)) for f in FEET}
+    if skeleton is None:
+        # Heading 0 (R6): circular mean of both fitted foot headings over the calibration frames.
+        win_yaw = np.r_[lab_yaw["left"][c0:c1 + 1], lab_yaw["right"][c0:c1 + 1]]
+        heading0 = math.atan2(float(np.sin(win_yaw).sum()), float(np.cos(win_yaw).sum()))
+        heading = {f: np.unwrap(wrap(lab_yaw[f] - heading0)) for f in FEET}
     pc = cols(ms.pelvis)
-    if pelvis_heading == "fit":
+    if skeleton is not None:
+        pass  # registered above
+    elif pelvis_heading == "fit":
         # R7b: the C++'s rigid fit of the pelvis calibration cloud (pelvis_peer.py).
         p_centre, p_lab_heading, unseen = pelvis_peer.register_pelvis(
             filled[:, pc], usable[:, pc], c0, c1, heading0, axes,
@@ -898,7 +984,10 @@ def analyze(cap, body_height_m=None, calibration=None, heading_vector="ground",
     # 8b. pinned part (P1-P3): the foot's own V on the pose low-passed at 12 Hz
     pinned = {}
     for f in FEET:
-        pin_c, pin_h = pinned_peer.smooth_pose(centre[f], heading[f], rate)
+        if skeleton is not None:  # J9: the raw joint pose, no 12 Hz low-pass
+            pin_c, pin_h = centre[f], heading[f]
+        else:
+            pin_c, pin_h = pinned_peer.smooth_pose(centre[f], heading[f], rate)
         pinned[f] = pinned_peer.pinned_intervals(criterion(pin_c, pin_h, rate, bh),
                                                  [(s, e) for s, e, _, _ in kept[f]],
                                                  frames_for(SWING_CONFIRM_S, rate), THRESHOLD_PER480)

@@ -1,0 +1,241 @@
+#!/usr/bin/python3
+"""Skeleton captures (BVH) in the Python peer: joint set, body height from the leg bones, and the
+registration of feet and pelvis from joint vectors (docs/pipeline.md section 4 "Skeletons (BVH)"
+and "Body height"; analysis/io/marker_presets.cpp, marker_set.cpp, analysis/stance/
+skeleton_registration.cpp and skeleton_body_height.cpp read where the text leaves room, readings
+J1-J8 in stance_peer.py's docstring). Vectorised over frames.
+
+The stages that do not differ for skeletons (gap fill, tracked range, treadmill, still window,
+low-pass, criterion, automaton, micro-step filter, contacts, take results) stay in stance_peer.py;
+there the pinned part of a skeleton stance is measured on the raw (unfiltered) joint pose.
+"""
+
+import math
+
+import numpy as np
+
+LEG_PER_BODY_HEIGHT = 0.491  # thigh 0.245 + shank 0.246 (Winter's segment fractions)
+MIN_BODY_HEIGHT_M, MAX_BODY_HEIGHT_M = 0.5, 2.5
+FLAT_FOOT_HEADING_M = 1e-6  # a foot pointing straight down has no ground heading below this
+
+# J1: one slot per joint, each listing the rig variants in order (CMU cgspeed / Mixamo, CMU bvh11
+# and 100STYLE, Bandai Namco, Blender); the first of a foot's slots is its back (ankle) joint.
+SKELETON = {
+    "left": [["LeftFoot", "LeftAnkle", "Foot_L", "foot.L"],
+             ["LeftToeBase", "LeftToe", "Toes_L", "Toe_L", "toe.L"]],
+    "right": [["RightFoot", "RightAnkle", "Foot_R", "foot.R"],
+              ["RightToeBase", "RightToe", "Toes_R", "Toe_R", "toe.R"]],
+    "pelvis": [["Hips", "pelvis"], ["LeftUpLeg", "LeftHip", "UpperLeg_L", "thigh.L"],
+               ["RightUpLeg", "RightHip", "UpperLeg_R", "thigh.R"]],
+    "head": [["Head"]],
+}
+
+
+class JointSet:
+    """stance_peer.MarkerSet's fields for a skeleton (feet idx/back, pelvis, head, warnings)."""
+
+    def __init__(self):
+        self.preset = "bvh-skeleton"
+        self.feet = {}
+        self.pelvis, self.pelvis_left, self.pelvis_right, self.head = [], [], [], []
+        self.warnings = []
+        self.matched = 0
+
+
+def _split(label):
+    """'mixamorig:LeftFoot' -> ('mixamorig:', 'leftfoot')."""
+    cut = label.rfind(":")
+    return label[:cut + 1], label[cut + 1:].lower()
+
+
+def _resolve(labels, valid_counts, skeleton, prefix):
+    """J1, J2 for one prefix -> (JointSet, failure text or '')."""
+    names = [_split(lab) for lab in labels]
+    by_key = {}
+    for i, (p, k) in enumerate(names):
+        if p == prefix:
+            by_key.setdefault(k, []).append(i)
+    js, used, dropped = JointSet(), set(), []
+
+    def find(label):
+        hits = by_key.get(label.lower(), [])
+        live = [i for i in hits if valid_counts[i] > 0]
+        return live[0] if live else (hits[0] if hits else None)
+
+    def segment(slots):
+        out = []
+        for slot in slots:
+            for label in slot:
+                i = find(label)
+                if i is None or i in used:
+                    continue
+                if valid_counts[i] == 0:
+                    dropped.append(labels[i])
+                    continue
+                out.append(i)
+                used.add(i)
+                break
+        return out
+
+    def add_end_sites(idx):
+        # J2: the end site right below a foot or head joint (toe tip, head top) joins the segment.
+        for i in list(idx):
+            if labels[i] not in skeleton.names:
+                continue
+            parent = skeleton.names.index(labels[i])
+            for k, par in enumerate(skeleton.parents):
+                child = skeleton.names[k]
+                if par != parent or child not in skeleton.end_sites:
+                    continue
+                for m, lab in enumerate(labels):
+                    if lab == child and valid_counts[m] > 0 and m not in used:
+                        idx.append(m)
+                        used.add(m)
+                        break
+        return idx
+
+    feet = {f: segment(SKELETON[f]) for f in ("left", "right")}
+    js.pelvis = segment(SKELETON["pelvis"])
+    js.head = segment(SKELETON["head"])
+    for f in ("left", "right"):
+        feet[f] = add_end_sites(feet[f])
+    js.head = add_end_sites(js.head)
+    for f in ("left", "right"):
+        back = None
+        for label in SKELETON[f][0]:
+            hit = [pos for pos, i in enumerate(feet[f]) if names[i] == (prefix, label.lower())]
+            if hit:
+                back = hit[0]
+                break
+        js.feet[f] = {"idx": feet[f], "back": back}
+    js.matched = len(feet["left"]) + len(feet["right"]) + len(js.pelvis) + len(js.head)
+    if dropped:
+        js.warnings.append("markers valid in no frame, dropped: " + ", ".join(sorted(set(dropped))))
+    problems = [f"{f} foot has {len(feet[f])} usable joint(s), needs 2" for f in ("left", "right")
+                if len(feet[f]) < 2]
+    if not js.pelvis:
+        problems.append("pelvis has no usable joint, needs 1")
+    return js, "; ".join(problems)
+
+
+def match_skeleton(labels, valid_counts, skeleton):
+    """J1: the bvh-skeleton joint set, tried with every distinct label prefix; the successful one
+    matching the most joints wins (the first on a tie). Raises ValueError naming the failure."""
+    prefixes = []
+    for lab in labels:
+        p = _split(lab)[0]
+        if p not in prefixes:
+            prefixes.append(p)
+    best, failures = None, []
+    for prefix in prefixes or [""]:
+        js, why = _resolve(labels, valid_counts, skeleton, prefix)
+        if why:
+            failures.append(why)
+        elif best is None or js.matched > best.matched:
+            best = js
+    if best is None:
+        raise ValueError("bvh-skeleton: " + " | ".join(failures))
+    return best
+
+
+def body_height(js, labels, skeleton, body_height_m=None):
+    """J3: the user's value; else the mean over the legs of |ankle OFFSET| + |knee OFFSET| (metres,
+    the float32 offsets of the reader) / 0.491, the ankle being each foot's back joint, the knee
+    its parent. -> (metres, source). Raises ValueError when no leg or an implausible height."""
+    if body_height_m is not None:
+        return float(body_height_m), "--body-height"
+    legs = []
+    for f in ("left", "right"):
+        back = js.feet[f]["back"]
+        if back is None:
+            continue
+        name = labels[js.feet[f]["idx"][back]]
+        if name not in skeleton.names:
+            continue
+        j = skeleton.names.index(name)
+        knee = skeleton.parents[j]
+        if knee < 0:
+            continue
+        legs.append(float(np.linalg.norm(skeleton.offsets_m[j]) +
+                          np.linalg.norm(skeleton.offsets_m[knee])))
+    if not legs:
+        raise ValueError("no ankle joint with a knee above it gives a leg length; pass --body-height")
+    leg = sum(legs) / len(legs)
+    h = leg / LEG_PER_BODY_HEIGHT
+    src = f"skeleton leg length (thigh + shank {leg:.3f} m / {LEG_PER_BODY_HEIGHT})"
+    if not MIN_BODY_HEIGHT_M < h < MAX_BODY_HEIGHT_M:
+        raise ValueError(src + f" gives an implausible height {h:.3f} m; pass --body-height")
+    return h, src
+
+
+def foot_pose(points, usable, back, is_end):
+    """J4, J5. One foot: points F x K x 3 (gap filled), usable F x K, back: index of the ankle in K,
+    is_end: K booleans. -> (centre F x 3, lab yaw F unwrapped) with the ground yaw taken by the
+    caller; here the 3D mean and the ankle -> front vector. Raises ValueError when a joint is
+    unusable or the foot has no joint in front of the ankle."""
+    others = [k for k in range(points.shape[1]) if k != back]
+    front = [k for k in others if not is_end[k]] or [k for k in others if is_end[k]]
+    if back is None or not front:
+        raise ValueError("foot needs an ankle (back) joint and a joint in front of it")
+    sel = [back] + front
+    bad = ~usable[:, sel].all(axis=1)
+    if bad.any():
+        raise ValueError(f"foot joint unusable in frame {int(np.flatnonzero(bad)[0])}")
+    centre = points[:, sel].mean(axis=1)
+    vec = points[:, front].mean(axis=1) - points[:, back]
+    return centre, vec
+
+
+def ground_yaw_held(va, vb):
+    """J5: yaw of a ground vector; where it is shorter than 1e-6 m the last yaw is held (0 before
+    the first)."""
+    yaw = np.arctan2(vb, va)
+    flat = np.hypot(va, vb) <= FLAT_FOOT_HEADING_M
+    if flat.any():
+        idx = np.where(~flat, np.arange(yaw.size), -1)
+        idx = np.maximum.accumulate(idx)
+        yaw = np.where(idx >= 0, yaw[np.maximum(idx, 0)], 0.0)
+    return yaw
+
+
+def register_skeleton(feet, pelvis, c0, c1, axes):
+    """J4-J8. feet: {foot: (points F x K x 3, usable F x K, back, is_end)}; pelvis: (points, usable)
+    of the pelvis joints; c0, c1: calibration frames. -> (foot centres {foot: F x 2 lab ground},
+    foot headings {foot: unwrapped lab yaw}, heading 0, pelvis centre F x 2, pelvis unwrapped lab
+    yaw F, warning or None)."""
+    ia, ib, _ = axes
+    centre, lab_yaw = {}, {}
+    for f, (pts, us, back, is_end) in feet.items():
+        try:
+            c, v = foot_pose(pts, us, back, is_end)
+        except ValueError as e:
+            raise ValueError(f"{f} {e}")
+        centre[f] = c[:, [ia, ib]]
+        lab_yaw[f] = np.unwrap(ground_yaw_held(v[:, ia], v[:, ib]))
+    # J6: heading 0 = circular mean of both feet's (unwrapped) yaws over the calibration frames.
+    win = np.r_[lab_yaw["left"][c0:c1 + 1], lab_yaw["right"][c0:c1 + 1]]
+    heading0 = math.atan2(float(np.sin(win).sum()), float(np.cos(win).sum()))
+    pts, us = pelvis
+    warning = None
+    if pts.shape[1] and us.all():
+        # J7: pelvis = mean of its joints; yaw = heading 0 + 2D Procrustes yaw of the centred
+        # ground layout onto the calibration one (each joint's mean over the window).
+        g = pts[:, :, [ia, ib]]
+        ref = g[c0:c1 + 1].mean(axis=0)
+        ref = ref - ref.mean(axis=0)
+        p_centre = g.mean(axis=1)
+        cur = g - p_centre[:, None, :]
+        if g.shape[1] > 1:
+            cross = (ref[None, :, 0] * cur[:, :, 1] - ref[None, :, 1] * cur[:, :, 0]).sum(axis=1)
+            dot = (ref[None, :, 0] * cur[:, :, 0] + ref[None, :, 1] * cur[:, :, 1]).sum(axis=1)
+            fit = np.arctan2(cross, dot)
+        else:
+            fit = np.zeros(g.shape[0])
+        p_yaw = np.unwrap(heading0 + fit)
+    else:
+        # J8: without usable pelvis joints throughout, the feet stand in: midpoint and the plain
+        # mean of the two unwrapped lab yaws.
+        p_centre = 0.5 * (centre["left"] + centre["right"])
+        p_yaw = 0.5 * (lab_yaw["left"] + lab_yaw["right"])
+        warning = "pelvis joints unusable: the feet's midpoint and mean heading stand in"
+    return centre, lab_yaw, heading0, p_centre, p_yaw, warning
