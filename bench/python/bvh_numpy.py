@@ -56,7 +56,8 @@ class Skeleton:
     """What the analysis needs of a rig: joint names, parents, scaled offsets, end sites."""
 
     def __init__(self, names, parents, offsets_m, end_sites):
-        self.names, self.parents, self.offsets_m, self.end_sites = names, parents, offsets_m, end_sites
+        self.names, self.parents = names, parents
+        self.offsets_m, self.end_sites = offsets_m, end_sites
 
 
 def _number(text, path, line, what):
@@ -293,7 +294,12 @@ def forward_kinematics(joints, values, scale):
 def read(path):
     """-> (labels, xyz_m frames x joints x 3, rate_hz, up, Skeleton, warnings)."""
     with open(path, "r", encoding="latin-1") as fh:
-        lines = fh.read().splitlines()
+        return read_text(fh.read(), path)
+
+
+def read_text(text, path="<string>"):
+    """read() of a BVH held in a string."""
+    lines = text.splitlines()
     joints, channels, start = parse_hierarchy(lines, path)
     values, frame_time = parse_motion(lines, start, channels, path)
     scale, _, warning = guess_units(joints)
@@ -302,3 +308,103 @@ def read(path):
     skel = Skeleton([j.name for j in joints], [j.parent for j in joints], offsets,
                     [j.name for j in joints if j.end_site])
     return skel.names, xyz, 1.0 / frame_time, "y", skel, [warning]
+
+
+# ----------------------------------------------------------------------------------------------
+# Self-test (run by stance_peer.py --selftest): a hand-written rig whose positions were worked out
+# by hand, in centimetres (leg 45 + 40 = 85 units -> 0.85 m, so the unit guess is cm).
+TEST_BVH = """HIERARCHY
+ROOT Hips
+{
+  OFFSET 5 5 5
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+  JOINT LeftHip
+  {
+    OFFSET 10 0 0
+    CHANNELS 3 Zrotation Yrotation Xrotation
+    JOINT LeftKnee
+    {
+      OFFSET 0 -45 0
+      CHANNELS 3 Zrotation Yrotation Xrotation
+      JOINT LeftAnkle
+      {
+        OFFSET 0 -40 0
+        CHANNELS 3 Zrotation Yrotation Xrotation
+        JOINT LeftToe
+        {
+          OFFSET 0 -5 15
+          CHANNELS 3 Zrotation Yrotation Xrotation
+          End Site
+          {
+            OFFSET 0 0 5
+          }
+        }
+      }
+    }
+  }
+  JOINT RightHip {
+    OFFSET -10 0 0
+    CHANNELS 3 Zrotation Yrotation Xrotation
+    JOINT RightKnee
+    {
+      OFFSET 0 -45 0
+      CHANNELS 3 Zrotation Yrotation Xrotation
+      JOINT RightAnkle
+      {
+        OFFSET 0 -40 0
+        CHANNELS 3 Zrotation Yrotation Xrotation
+        JOINT RightToe
+        {
+          OFFSET 0 -5 15
+          CHANNELS 0
+          End Site
+          {
+            OFFSET 0 0 5
+          }
+        }
+      }
+    }
+  }
+}
+MOTION
+Frames:  2
+Frame   Time: 0.01
+
+0 90 0 0 0 0  0 0 0  0 0 0  0 0 0  0 0 0  0 0 0  0 0 0  0 0 0
+1 90 2 0 90 0  0 0 0  0 0 90  0 0 0  0 0 0  90 90 0  0 0 0  0 0 0
+"""
+# Frame 1: root at (1, 90, 2) turned 90 deg about +y ((x, y, z) -> (z, y, -x)); the left knee
+# turned 90 deg about x ((x, y, z) -> (x, -z, y)); the right hip Zrotation 90 then Yrotation 90,
+# R = Rz Ry (Ry first on a vector, so (0, -45, 0) -> (45, 0, 0); the other order gives (0, 0, -45)).
+TEST_POSITIONS_CM = {
+    0: {"Hips": (0, 90, 0), "LeftHip": (10, 90, 0), "LeftKnee": (10, 45, 0),
+        "LeftAnkle": (10, 5, 0), "LeftToe": (10, 0, 15), "LeftToe_End": (10, 0, 20), "RightToe_End": (-10, 0, 20)},
+    1: {"Hips": (1, 90, 2), "LeftHip": (1, 90, -8), "LeftKnee": (1, 45, -8),
+        "LeftAnkle": (-39, 45, -8), "LeftToe": (-44, 30, -8), "LeftToe_End": (-44, 25, -8),
+        "RightHip": (1, 90, 12), "RightKnee": (1, 90, -33), "RightAnkle": (1, 90, -73)},
+}
+
+
+def selftest(check):
+    labels, xyz, rate, up, skel, warnings = read_text(TEST_BVH)
+    check(labels[:6] == ["Hips", "LeftHip", "LeftKnee", "LeftAnkle", "LeftToe", "LeftToe_End"]
+          and skel.end_sites == ["LeftToe_End", "RightToe_End"] and skel.parents[5] == 4,
+          f"BVH hierarchy: {len(labels)} joints, end sites {skel.end_sites}")
+    check(abs(rate - 100.0) < 1e-9 and up == "y" and xyz.shape == (2, 11, 3)
+          and warnings[0].startswith("BVH units guessed as cm"), f"BVH motion: {warnings[0]}")
+    worst = max(float(np.abs(xyz[f, labels.index(j)] - np.array(p) * 0.01).max())
+                for f, joints in TEST_POSITIONS_CM.items() for j, p in joints.items())
+    check(worst < 1e-6, f"BVH forward kinematics against hand-worked positions: max |d| "
+                        f"{worst:.1e} m")
+    check(np.allclose(skel.offsets_m[3], [0.0, -0.40, 0.0]), "BVH offsets scaled to metres")
+    for bad, why in ((TEST_BVH.replace("Frames:  2", "Frames: 3"), "Frames count mismatch"),
+                     (TEST_BVH.replace("0 0 0  0 0 0\n1 90", "0 0 0\n1 90"), "motion row has"),
+                     (TEST_BVH.replace("CHANNELS 0", "CHANNELS 1"), "says 1 but lists 0"),
+                     (TEST_BVH.replace("Xrotation\n  JOINT LeftHip", "Wrotation\n  JOINT LeftHip"),
+                      "unknown channel")):
+        try:
+            read_text(bad)
+            got = "no error"
+        except BvhError as e:
+            got = str(e)
+        check(why in got and "line " in got, f"BVH error names line and reason: {got}")

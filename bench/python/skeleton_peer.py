@@ -159,7 +159,8 @@ def body_height(js, labels, skeleton, body_height_m=None):
         legs.append(float(np.linalg.norm(skeleton.offsets_m[j]) +
                           np.linalg.norm(skeleton.offsets_m[knee])))
     if not legs:
-        raise ValueError("no ankle joint with a knee above it gives a leg length; pass --body-height")
+        raise ValueError("no ankle joint with a knee above it gives a leg length; pass "
+                         "--body-height")
     leg = sum(legs) / len(legs)
     h = leg / LEG_PER_BODY_HEIGHT
     src = f"skeleton leg length (thigh + shank {leg:.3f} m / {LEG_PER_BODY_HEIGHT})"
@@ -239,3 +240,75 @@ def register_skeleton(feet, pelvis, c0, c1, axes):
         p_yaw = 0.5 * (lab_yaw["left"] + lab_yaw["right"])
         warning = "pelvis joints unusable: the feet's midpoint and mean heading stand in"
     return centre, lab_yaw, heading0, p_centre, p_yaw, warning
+
+
+# ----------------------------------------------------------------------------------------------
+# Self-test (run by stance_peer.py --selftest).
+def selftest(check):
+    import bvh_numpy
+
+    labels, xyz, _, _, skel, _ = bvh_numpy.read_text(bvh_numpy.TEST_BVH)
+    valid = np.full(len(labels), xyz.shape[0])
+    js = match_skeleton(labels, valid, skel)
+    names = {f: [labels[i] for i in js.feet[f]["idx"]] for f in ("left", "right")}
+    check(names["left"] == ["LeftAnkle", "LeftToe", "LeftToe_End"] and js.feet["left"]["back"] == 0
+          and [labels[i] for i in js.pelvis] == ["Hips", "LeftHip", "RightHip"],
+          f"skeleton joint set: left {names['left']}, pelvis {[labels[i] for i in js.pelvis]}")
+    pref = ["rig:" + lab for lab in labels]  # a Mixamo-style rig prefix on every joint
+    skel2 = bvh_numpy.Skeleton(pref, skel.parents, skel.offsets_m,
+                               ["rig:" + e for e in skel.end_sites])
+    js2 = match_skeleton(pref, valid, skel2)
+    check([pref[i] for i in js2.feet["right"]["idx"]] == ["rig:RightAnkle", "rig:RightToe",
+                                                           "rig:RightToe_End"],
+          "a 'rig:' prefix is stripped before matching")
+    h, _ = body_height(js, labels, skel)
+    check(abs(h - 0.85 / 0.491) < 1e-6, f"body height from leg bones {h:.4f} m (0.85 m / 0.491)")
+
+    # Registration, Y up (a = z, b = x): feet turning through +-pi, a pelvis turning by phi.
+    axes = (2, 0, 1)
+    n = 60
+    theta = np.linspace(0.0, 3.0 * np.pi, n)  # foot yaw, crosses pi and 2 pi
+    phi = np.linspace(0.0, 1.0, n)  # pelvis yaw change
+    feet = {}
+    for f, side in (("left", 0.1), ("right", -0.1)):
+        pts = np.zeros((n, 3, 3))
+        pts[:, 0, 0] = side  # ankle: x = b
+        pts[:, 0, 2] = 0.02 * np.arange(n)  # z = a, walking forward
+        pts[:, 0, 1] = 0.08
+        for k, r in ((1, 0.15), (2, 0.20)):  # toe, toe end site
+            pts[:, k, 2] = pts[:, 0, 2] + r * np.cos(theta)
+            pts[:, k, 0] = pts[:, 0, 0] + r * np.sin(theta)
+            pts[:, k, 1] = 0.02
+        feet[f] = (pts, np.ones((n, 3), dtype=bool), 0, [False, False, True])
+    feet["right"][0][10:13, 1, 2] = feet["right"][0][10:13, 0, 2]  # toe straight below: held yaw
+    feet["right"][0][10:13, 1, 0] = feet["right"][0][10:13, 0, 0]
+    pel = np.zeros((n, 3, 3))
+    for k, (da, db) in enumerate(((0.0, 0.0), (0.05, 0.12), (0.05, -0.12))):
+        pel[:, k, 2] = 1.0 + da * np.cos(phi) - db * np.sin(phi)
+        pel[:, k, 0] = 0.3 + da * np.sin(phi) + db * np.cos(phi)
+        pel[:, k, 1] = 0.95
+    cen, yaw, h0, pc, py, warn = register_skeleton(feet, (pel, np.ones((n, 3), dtype=bool)), 0, 0,
+                                                   axes)
+    want_c = 0.5 * (feet["left"][0][:, 0] + feet["left"][0][:, 1])[:, [2, 0]]
+    check(np.allclose(cen["left"], want_c) and np.allclose(yaw["left"], theta),
+          "skeleton foot: centre = mean of ankle and toe (end site left out), yaw unwrapped")
+    check(np.allclose(yaw["right"][10:13], yaw["right"][9]),
+          "a foot pointing straight down keeps its last heading")
+    check(abs(h0) < 1e-12 and np.allclose(py, phi) and warn is None
+          and np.allclose(pc, pel[:, :, [2, 0]].mean(axis=1)),
+          "skeleton pelvis: mean of the joints, heading 0 + the 2D fit's yaw")
+    us = np.ones((n, 3), dtype=bool)
+    us[5, 1] = False
+    _, _, _, pc2, py2, warn2 = register_skeleton(feet, (pel, us), 0, 0, axes)
+    check(warn2 is not None and np.allclose(py2, 0.5 * (yaw["left"] + yaw["right"])),
+          "pelvis joint unusable: the feet stand in")
+    bad = dict(feet)
+    u2 = np.ones((n, 3), dtype=bool)
+    u2[7, 1] = False
+    bad["left"] = (feet["left"][0], u2, 0, [False, False, True])
+    try:
+        register_skeleton(bad, (pel, np.ones((n, 3), dtype=bool)), 0, 0, axes)
+        got = "no error"
+    except ValueError as e:
+        got = str(e)
+    check(got == "left foot joint unusable in frame 7", f"unusable foot joint: {got}")

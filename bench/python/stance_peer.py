@@ -1183,6 +1183,10 @@ def selftest():
          for a, b in zip(res5["stances"], res["stances"])]
     check(len(res5["stances"]) == 4 and max(d) < 0.1, f"60 Hz vs 480 Hz: max |d| {max(d):.3f} s")
     _selftest_later_stages(check)
+    import bvh_numpy
+
+    bvh_numpy.selftest(check)
+    skeleton_peer.selftest(check)
     print("selftest", "passed" if ok else "FAILED")
     return 0 if ok else 1
 
