@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Run the Python stance peer on C3D files: one DIR/<take>.peer.json per file.
+"""Run the Python stance peer on C3D, TRC and BVH files: one DIR/<take>.peer.json per file.
 
-Usage: /usr/bin/python3 bench/python/run_peer.py FILE.c3d|FILE.trc... --out DIR
+Usage: /usr/bin/python3 bench/python/run_peer.py FILE.c3d|FILE.trc|FILE.bvh... --out DIR
            [--body-height M] [--calibration A:B] [--repeat N] [--zero-kept]
            [--heading-vector ground|mapped-3d] [--still-range M] [--rest-needs-still]
            [--two-marker fit|mean] [--pelvis-heading fit|left-right] [--quiet]
