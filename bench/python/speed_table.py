@@ -33,6 +33,9 @@ TAKES = [
     ("101", "epfl-stepping-subject12/101.c3d"),
     ("171", "epfl-stepping-subject12/171.c3d"),
     ("313", "epfl-stepping-subject12/313.c3d"),
+    ("131_02", "cmu-stepping/131_02.bvh"),  # skeletons: bvh_numpy.py + skeleton_peer.py
+    ("Neutral_TR1", "100style-transitions/Neutral_TR1.bvh"),
+    ("dataset-1_walk_normal_001", "bandai-namco-motion-nc/dataset-1_walk_normal_001.bvh"),
 ]
 SIXTY = ("synthetic_60s_480hz", os.path.join(tempfile.gettempdir(), "holostep_bench_60s_480hz.c3d"))
 
