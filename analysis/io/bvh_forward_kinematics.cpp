@@ -29,7 +29,7 @@ Quat axis_rotation(int axis, double degrees) {
 }
 
 void forward_kinematics(const Hierarchy& hierarchy, const Motion& motion, double metres_per_unit,
-                        Skeleton& out) {
+                        Skeleton& out, const std::vector<char>& needed) {
   const std::size_t joints = hierarchy.joints.size();
   out.joint_names.clear();
   out.parents.clear();
@@ -48,6 +48,7 @@ void forward_kinematics(const Hierarchy& hierarchy, const Motion& motion, double
   std::vector<std::array<double, 3>> position(joints);
   for (std::size_t f = 0; f < motion.frames; ++f) {
     for (std::size_t i = 0; i < joints; ++i) {
+      if (!needed.empty() && needed[i] == 0) continue;
       const Joint& j = hierarchy.joints[i];
       std::array<double, 3> translation = j.offset;
       Quat local;

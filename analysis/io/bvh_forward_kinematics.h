@@ -30,7 +30,9 @@ Quat axis_rotation(int axis, double degrees);
 
 // Fills joint_names, parents, offsets (scaled), end_sites, world_position (scaled) and
 // world_rotation of `out` for all motion frames. Positions are multiplied by metres_per_unit.
+// `needed` (one flag per joint; empty: all) limits the world poses computed to those joints,
+// which must include every ancestor of a needed joint; the others stay zero.
 void forward_kinematics(const Hierarchy& hierarchy, const Motion& motion, double metres_per_unit,
-                        Skeleton& out);
+                        Skeleton& out, const std::vector<char>& needed = {});
 
 }  // namespace holostep::io::bvh

@@ -2,6 +2,7 @@
 // and expose every joint also as a marker trajectory so marker-based analysis runs on skeletons.
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "analysis/io/bvh_forward_kinematics.h"
 #include "analysis/io/bvh_hierarchy.h"
@@ -41,12 +42,30 @@ Result<Capture> read_bvh(const std::string& path, const BvhReadOptions& options)
     c.warnings.push_back(guess.warning);
   }
 
+  // Kept joints (an end site with its parent), and what their world poses need: every ancestor.
+  const std::size_t joints = hierarchy->joints.size();
+  std::vector<char> keep(joints, 1);
+  std::vector<char> needed;
+  if (options.keep_joint) {
+    needed.assign(joints, 0);
+    for (std::size_t j = 0; j < joints; ++j) {
+      const bvh::Joint& joint = hierarchy->joints[j];
+      keep[j] = joint.end_site && joint.parent >= 0
+                    ? keep[static_cast<std::size_t>(joint.parent)]
+                    : static_cast<char>(options.keep_joint(joint.name) ? 1 : 0);
+      for (int a = static_cast<int>(j);
+           keep[j] != 0 && a >= 0 && needed[static_cast<std::size_t>(a)] == 0;
+           a = hierarchy->joints[static_cast<std::size_t>(a)].parent) {
+        needed[static_cast<std::size_t>(a)] = 1;
+      }
+    }
+  }
   Skeleton skeleton;
-  bvh::forward_kinematics(*hierarchy, *motion, scale, skeleton);
-  const std::size_t joints = skeleton.joints();
-  c.markers.resize(joints);
+  bvh::forward_kinematics(*hierarchy, *motion, scale, skeleton, needed);
   for (std::size_t j = 0; j < joints; ++j) {
-    Trajectory& t = c.markers[j];
+    if (keep[j] == 0) continue;
+    c.markers.emplace_back();
+    Trajectory& t = c.markers.back();
     t.label = skeleton.joint_names[j];
     t.xyz.resize(c.frames * 3);
     for (std::size_t f = 0; f < c.frames; ++f) {

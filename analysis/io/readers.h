@@ -21,6 +21,11 @@ struct C3dReadOptions {
 struct BvhReadOptions {
   // Metres per BVH unit; 0 = guess from the skeleton's leg length (cm vs m vs CMU units) and warn.
   double metres_per_unit = 0.0;
+  // Joints whose label this returns false for get no marker trajectory, and no world pose unless
+  // a kept joint hangs below them (Skeleton::world_position/world_rotation stay zero for them); an
+  // end site goes with its parent. The Skeleton still lists every joint (names, parents, offsets).
+  // An analysis needs the legs and the hips of a 30-60 joint rig. Empty: every joint.
+  std::function<bool(const std::string& label)> keep_joint;
 };
 
 Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options = {});

@@ -68,7 +68,7 @@ std::string inserted(std::size_t before, const std::string& text) {
 TEST(BvhBadInput, TheGoodBaseFileReads) {
   const std::string path = test::temp_dir("bvh_bad") + "/good.bvh";
   std::ofstream(path, std::ios::binary) << join(kGood);
-  const auto r = read_bvh(path, BvhReadOptions{0.01});
+  const auto r = read_bvh(path, BvhReadOptions{0.01, {}});
   ASSERT_TRUE(r.ok()) << r.error().message();
   EXPECT_EQ(r->frames, 2u);
   EXPECT_EQ(r->markers.size(), 3u);  // Hips, Knee, Knee_End

@@ -17,7 +17,7 @@ namespace {
 Capture read_text(const std::string& name, const std::string& content, double metres = 1.0) {
   const std::string path = test::temp_dir("bvh_fk") + "/" + name;
   std::ofstream(path, std::ios::binary) << content;
-  auto r = read_bvh(path, BvhReadOptions{metres});
+  auto r = read_bvh(path, BvhReadOptions{metres, {}});
   EXPECT_TRUE(r.ok()) << r.error().message();
   return r.ok() ? std::move(r).value() : Capture{};
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "analysis/io/bvh_hierarchy.h"
 #include "analysis/io/bvh_units.h"
@@ -186,7 +187,7 @@ TEST(BvhReader, BandaiSixChannelJointsMatchTheTable) {
 TEST(BvhReader, ExplicitUnitOverridesTheGuess) {
   HOLOSTEP_SHARED_FILE(path, "100style-transitions/Neutral_TR1.bvh");
   const auto guessed = read_bvh(path);
-  const auto metres = read_bvh(path, BvhReadOptions{1.0});
+  const auto metres = read_bvh(path, BvhReadOptions{1.0, {}});
   ASSERT_TRUE(guessed.ok() && metres.ok());
   EXPECT_EQ(metres->source_units, "m");
   EXPECT_TRUE(metres->warnings.empty());
@@ -195,7 +196,38 @@ TEST(BvhReader, ExplicitUnitOverridesTheGuess) {
   for (std::size_t f = 0; f < a.frames(); f += 100) {
     EXPECT_NEAR(b.y(f), a.y(f) * 100.0, 1e-3);
   }
-  EXPECT_FALSE(read_bvh(path, BvhReadOptions{-1.0}).ok());
+  EXPECT_FALSE(read_bvh(path, BvhReadOptions{-1.0, {}}).ok());
+}
+
+}  // namespace
+}  // namespace holostep::io
+
+namespace holostep::io {
+namespace {
+
+// keep_joint: the kept joints (and their end sites) come out exactly as in a full read, the others
+// are not in the Capture, and the Skeleton still describes every joint.
+TEST(BvhReader, KeptJointsMatchAFullReadAndTakeTheirEndSites) {
+  HOLOSTEP_SHARED_FILE(path, "cmu-stepping/131_02.bvh");
+  auto full = read_bvh(path);
+  ASSERT_TRUE(full.ok()) << full.error().message();
+  BvhReadOptions options;
+  options.keep_joint = [](const std::string& name) {
+    return name == "LeftAnkle" || name == "LeftToe" || name == "Hips";
+  };
+  auto part = read_bvh(path, options);
+  ASSERT_TRUE(part.ok()) << part.error().message();
+  std::vector<std::string> labels;
+  for (const Trajectory& t : part->markers) labels.push_back(t.label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"Hips", "LeftAnkle", "LeftToe", "LeftToe_End"}));
+  for (const Trajectory& t : part->markers) {
+    const Trajectory* f = full->find_marker(t.label);
+    ASSERT_NE(f, nullptr) << t.label;
+    EXPECT_EQ(t.xyz, f->xyz) << t.label;
+  }
+  ASSERT_TRUE(part->skeleton.has_value());
+  EXPECT_EQ(part->skeleton->joint_names, full->skeleton->joint_names);
+  EXPECT_EQ(part->skeleton->offsets, full->skeleton->offsets);
 }
 
 }  // namespace
