@@ -271,7 +271,9 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   FootRegistration right_fit;
   PreparedContacts contact_points;
   if (c.skeleton) {
-    if (!register_skeleton(body, *c.skeleton, cal, reg, error)) return fail(c, error);
+    if (!register_skeleton(body, *c.skeleton, cal, reg, error, &take.warnings)) {
+      return fail(c, error);
+    }
   }
   Deferred right_task(c.skeleton ? nullptr : worker, [&] {
     if (!c.skeleton) right_fit = register_foot_track(body, Foot::kRight, cal, reg.right);

@@ -101,6 +101,9 @@ void centre(std::vector<double>& a, std::vector<double>& b, double& ma, double& 
   }
 }
 
+// The pelvis track from its joints; a frame where one of them is unusable stays NaN (the caller
+// fills it from the feet). False when the pelvis has no joint or a joint is unusable throughout
+// the calibration window (no layout to fit).
 bool register_pelvis(const BodyMarkers& body, const CalibrationWindow& cal, RegisteredBody& out) {
   const GroundAxes& ax = body.axes;
   const std::vector<MarkerTrack>& m = body.pelvis.markers;
@@ -118,6 +121,7 @@ bool register_pelvis(const BodyMarkers& body, const CalibrationWindow& cal, Regi
     }
     ref_a[i] /= static_cast<double>(cal.last - cal.first + 1);
     ref_b[i] /= static_cast<double>(cal.last - cal.first + 1);
+    if (std::isnan(ref_a[i]) || std::isnan(ref_b[i])) return false;
   }
   double ra = 0.0;
   double rb = 0.0;
@@ -125,11 +129,13 @@ bool register_pelvis(const BodyMarkers& body, const CalibrationWindow& cal, Regi
   std::vector<double> cur_a(k);
   std::vector<double> cur_b(k);
   for (std::size_t f = 0; f < body.frames; ++f) {
-    for (std::size_t i = 0; i < k; ++i) {
-      if (!m[i].usable(f)) return false;
+    bool seen = true;
+    for (std::size_t i = 0; i < k && seen; ++i) {
+      seen = m[i].usable(f);
       cur_a[i] = m[i].at(f, ax.a);
       cur_b[i] = m[i].at(f, ax.b);
     }
+    if (!seen) continue;
     double ca = 0.0;
     double cb = 0.0;
     centre(cur_a, cur_b, ca, cb);
@@ -138,7 +144,6 @@ bool register_pelvis(const BodyMarkers& body, const CalibrationWindow& cal, Regi
     // One joint (the root alone) gives no heading: the fit of a single centred point is 0.
     out.pelvis.heading[f] = out.front_yaw + (k > 1 ? yaw_fit(ref_a, ref_b, cur_a, cur_b) : 0.0);
   }
-  out.pelvis.heading = unwrap(out.pelvis.heading);
   return true;
 }
 
@@ -151,20 +156,31 @@ bool is_end_site(const io::Skeleton& skeleton, const std::string& label) {
 
 bool register_skeleton(const BodyMarkers& body, const io::Skeleton& skeleton,
                        const CalibrationWindow& calibration, RegisteredBody& out,
-                       std::string& error) {
+                       std::string& error, std::vector<std::string>* warnings) {
   const GroundAxes& ax = body.axes;
   if (!register_foot("left", body.left, skeleton, ax, body.frames, out.left, error)) return false;
   if (!register_foot("right", body.right, skeleton, ax, body.frames, out.right, error)) {
     return false;
   }
   set_front_yaw(calibration, out);
-  if (!register_pelvis(body, calibration, out)) {
-    // No usable pelvis joints: the feet stand in, as in the marker registration.
-    for (std::size_t f = 0; f < body.frames; ++f) {
-      out.pelvis.a[f] = 0.5 * (out.left.a[f] + out.right.a[f]);
-      out.pelvis.b[f] = 0.5 * (out.left.b[f] + out.right.b[f]);
-      out.pelvis.heading[f] = 0.5 * (out.left.heading[f] + out.right.heading[f]);
-    }
+  register_pelvis(body, calibration, out);
+  // Frames without usable pelvis joints (or a rig without them): the feet stand in, as in the
+  // marker registration, with their circular mean heading (the plain mean of two unwrapped yaws
+  // near +-pi, +3.13 and -3.13, would face the other way).
+  std::size_t substituted = 0;
+  for (std::size_t f = 0; f < body.frames; ++f) {
+    if (!std::isnan(out.pelvis.heading[f])) continue;
+    out.pelvis.a[f] = 0.5 * (out.left.a[f] + out.right.a[f]);
+    out.pelvis.b[f] = 0.5 * (out.left.b[f] + out.right.b[f]);
+    out.pelvis.heading[f] =
+        std::atan2(std::sin(out.left.heading[f]) + std::sin(out.right.heading[f]),
+                   std::cos(out.left.heading[f]) + std::cos(out.right.heading[f]));
+    ++substituted;
+  }
+  out.pelvis.heading = unwrap(out.pelvis.heading);
+  if (substituted > 0 && warnings != nullptr) {
+    warnings->push_back("pelvis joints unusable in " + std::to_string(substituted) +
+                        " frames: the feet's midpoint stands in for the pelvis there");
   }
   set_take_origin(calibration, out);
   return true;

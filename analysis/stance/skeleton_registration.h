@@ -24,10 +24,11 @@ bool is_end_site(const io::Skeleton& skeleton, const std::string& label);
 // joints; heading 0 = the feet's mean heading over the calibration window (as register_body);
 // pelvis = mean of its joints, heading = front yaw + the yaw-only (2D) fit of its joints' ground
 // projections onto their calibration layout, which stays well posed when the hip joints lie on
-// one line; without pelvis joints the feet's midpoint and mean heading stand in. Fails (false +
+// one line; in frames without usable pelvis joints the feet's midpoint and circular mean heading
+// stand in (counted in a warning). Fails (false +
 // error) when a foot has no back joint or no joint in front of it, or a foot joint is unusable.
 bool register_skeleton(const BodyMarkers& body, const io::Skeleton& skeleton,
                        const CalibrationWindow& calibration, RegisteredBody& out,
-                       std::string& error);
+                       std::string& error, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace holostep::stance

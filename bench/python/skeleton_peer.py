@@ -218,27 +218,38 @@ def register_skeleton(feet, pelvis, c0, c1, axes):
     heading0 = math.atan2(float(np.sin(win).sum()), float(np.cos(win).sum()))
     pts, us = pelvis
     warning = None
-    if pts.shape[1] and us.all():
+    n = centre["left"].shape[0]
+    p_centre = np.full((n, 2), np.nan)
+    p_raw = np.full(n, np.nan)
+    seen = us.all(axis=1) if pts.shape[1] else np.zeros(n, dtype=bool)
+    g = pts[:, :, [ia, ib]] if pts.shape[1] else None
+    ref = g[c0:c1 + 1].mean(axis=0) if g is not None else None
+    if g is not None and np.isfinite(ref).all():
         # J7: pelvis = mean of its joints; yaw = heading 0 + 2D Procrustes yaw of the centred
         # ground layout onto the calibration one (each joint's mean over the window).
-        g = pts[:, :, [ia, ib]]
-        ref = g[c0:c1 + 1].mean(axis=0)
         ref = ref - ref.mean(axis=0)
-        p_centre = g.mean(axis=1)
-        cur = g - p_centre[:, None, :]
+        gc = g.mean(axis=1)
+        cur = g - gc[:, None, :]
         if g.shape[1] > 1:
             cross = (ref[None, :, 0] * cur[:, :, 1] - ref[None, :, 1] * cur[:, :, 0]).sum(axis=1)
             dot = (ref[None, :, 0] * cur[:, :, 0] + ref[None, :, 1] * cur[:, :, 1]).sum(axis=1)
             fit = np.arctan2(cross, dot)
         else:
-            fit = np.zeros(g.shape[0])
-        p_yaw = np.unwrap(heading0 + fit)
+            fit = np.zeros(n)
+        p_centre[seen] = gc[seen]
+        p_raw[seen] = heading0 + fit[seen]
     else:
-        # J8: without usable pelvis joints throughout, the feet stand in: midpoint and the plain
-        # mean of the two unwrapped lab yaws.
-        p_centre = 0.5 * (centre["left"] + centre["right"])
-        p_yaw = 0.5 * (lab_yaw["left"] + lab_yaw["right"])
-        warning = "pelvis joints unusable: the feet's midpoint and mean heading stand in"
+        seen = np.zeros(n, dtype=bool)
+    # J8: frames without usable pelvis joints take the feet's midpoint and the circular mean of
+    # their lab yaws; then the whole pelvis yaw is unwrapped.
+    miss = ~seen
+    if miss.any():
+        p_centre[miss] = 0.5 * (centre["left"][miss] + centre["right"][miss])
+        p_raw[miss] = np.arctan2(np.sin(lab_yaw["left"][miss]) + np.sin(lab_yaw["right"][miss]),
+                                 np.cos(lab_yaw["left"][miss]) + np.cos(lab_yaw["right"][miss]))
+        warning = (f"pelvis joints unusable in {int(miss.sum())} frames: the feet's midpoint "
+                   "stands in for the pelvis there")
+    p_yaw = np.unwrap(p_raw)
     return centre, lab_yaw, heading0, p_centre, p_yaw, warning
 
 
@@ -300,8 +311,12 @@ def selftest(check):
     us = np.ones((n, 3), dtype=bool)
     us[5, 1] = False
     _, _, _, pc2, py2, warn2 = register_skeleton(feet, (pel, us), 0, 0, axes)
-    check(warn2 is not None and np.allclose(py2, 0.5 * (yaw["left"] + yaw["right"])),
-          "pelvis joint unusable: the feet stand in")
+    mean5 = math.atan2(math.sin(yaw["left"][5]) + math.sin(yaw["right"][5]),
+                       math.cos(yaw["left"][5]) + math.cos(yaw["right"][5]))
+    check(warn2 is not None and "1 frames" in warn2 and np.allclose(py2[[4, 6]], phi[[4, 6]])
+          and abs(math.remainder(py2[5] - mean5, 2 * math.pi)) < 1e-9,
+          "pelvis joint unusable in one frame: the feet stand in there (circular mean), the fit "
+          "elsewhere")
     bad = dict(feet)
     u2 = np.ones((n, 3), dtype=bool)
     u2[7, 1] = False

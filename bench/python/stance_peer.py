@@ -192,12 +192,14 @@ Readings chosen where docs/pipeline.md leaves room (the simplest one each time):
   J6  Heading 0 = circular mean of both feet's unwrapped lab yaws over the calibration frames (the
       same still-window search R3 as markers, on the joints); the pipeline's foot heading is the
       unwrapped lab yaw minus heading 0 (no wrap before the unwrap: a 2 pi k shift at most).
-  J7  Pelvis (when every pelvis joint is usable throughout): centre = mean of its joints' ground
+  J7  Pelvis (in frames where every pelvis joint is usable): centre = mean of its joints' ground
       projections; yaw = heading 0 + atan2(sum cross, sum dot) of the centred ground layout
       against the centred calibration layout (each joint's mean over the window), unwrapped; 0
       added for a single joint. Take origin = its mean over the calibration window (S1).
-  J8  Otherwise the feet stand in: their midpoint and the plain (not circular) mean of the two
-      unwrapped lab foot yaws.
+  J8  Other frames (or a rig without pelvis joints): the feet stand in, their midpoint and the
+      circular mean of the two lab foot yaws (as the C++ since 2026-12-13; before, it switched the
+      whole take to the feet on one bad frame and took the plain mean of the unwrapped yaws, which
+      faces backwards for feet near lab +-180 deg), with a warning counting the frames.
   J9  Pinned part (P1) on the raw registered joint pose: no 12 Hz low-pass for a skeleton.
       Contacts (K1-K7) take the foot's joints (end sites included) as points, a virtual heel
       behind the ankle (no joint name ends in HEE/HEEL/CAL); treadmill and take results as for

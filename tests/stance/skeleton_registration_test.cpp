@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "analysis/stance/pinned_interval.h"
@@ -102,6 +104,44 @@ TEST(SkeletonRegistration, PelvisTurnsWithCollinearHipJoints) {
     EXPECT_NEAR(reg.pelvis.b[f], 0.0, 1e-12);
   }
   EXPECT_NEAR(reg.origin_a, 0.5, 1e-12);
+}
+
+double facing_back_left(std::size_t) { return kPi - 0.01; }    // atan2 gives +3.13
+double facing_back_right(std::size_t) { return -kPi + 0.01; }  // and -3.13
+
+// Frames without usable pelvis joints take the feet's midpoint and circular mean heading: for feet
+// facing lab 180 deg that is 180 deg, where the plain mean of +3.13 and -3.13 would be 0.
+TEST(SkeletonRegistration, FeetStandInForAMissingPelvisFrameByFrame) {
+  const std::size_t n = 40;
+  BodyMarkers body = body_with(turning_foot("Left", n, 0.0, 0.1, facing_back_left),
+                               turning_foot("Right", n, 0.0, -0.1, facing_back_right), n);
+  for (double lateral : {0.1, -0.1}) {
+    body.pelvis.markers.push_back(track("hip", n, [=](std::size_t f) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      if (f >= 10 && f < 20) return std::array<double, 3>{nan, nan, nan};
+      return std::array<double, 3>{0.0, -lateral, 0.9};  // facing -x: left hip at -y
+    }));
+  }
+  RegisteredBody reg;
+  std::string error;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(
+      register_skeleton(body, end_sites_only(), {0, 4, false, false}, reg, error, &warnings))
+      << error;
+  for (std::size_t f = 0; f < n; ++f) {
+    EXPECT_NEAR(std::cos(reg.pelvis.heading[f]), -1.0, 1e-6) << f;  // facing back throughout
+    EXPECT_NEAR(reg.pelvis.a[f], 0.0, 1e-9) << f;
+  }
+  ASSERT_EQ(warnings.size(), 1U);
+  EXPECT_NE(warnings[0].find("10 frames"), std::string::npos) << warnings[0];
+  // No pelvis joints at all: every frame from the feet.
+  body.pelvis.markers.clear();
+  warnings.clear();
+  ASSERT_TRUE(
+      register_skeleton(body, end_sites_only(), {0, 4, false, false}, reg, error, &warnings));
+  EXPECT_NEAR(std::cos(reg.pelvis.heading[25]), -1.0, 1e-6);
+  ASSERT_EQ(warnings.size(), 1U);
+  EXPECT_NE(warnings[0].find("40 frames"), std::string::npos) << warnings[0];
 }
 
 TEST(SkeletonRegistration, FootWithoutAJointInFrontIsAnError) {
