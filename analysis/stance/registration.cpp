@@ -21,11 +21,10 @@ struct ReferenceCloud {
   std::vector<Eigen::Vector3d> points;  // NaN when the marker was never seen in the window
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // horizontal
-  // Every point known: the points about the centroid and their squared spread, for frames that
-  // see every marker (most frames), which then skip the per-frame centring of the reference.
+  // Every point known: the points about the centroid, for frames that see every marker (most
+  // frames), which then skip the per-frame centring of the reference.
   bool complete = false;
   std::vector<Eigen::Vector3d> centred;
-  double spread2 = 0.0;
 };
 
 // H = sum (ref_k - ref_mean)(cur_k - cur_mean)^T and both clouds' squared spread, in plain
@@ -59,34 +58,12 @@ void prepare_complete_fit(ReferenceCloud& ref) {
                                           [](const auto& p) { return std::isnan(p[0]); });
   if (!ref.complete) return;
   ref.centred.clear();
-  ref.spread2 = 0.0;
-  for (const Eigen::Vector3d& p : ref.points) {
-    ref.centred.push_back(p - ref.centroid);
-    ref.spread2 += ref.centred.back().squaredNorm();
-  }
+  for (const Eigen::Vector3d& p : ref.points) ref.centred.push_back(p - ref.centroid);
 }
 
-// The Kabsch sums of a frame that sees every marker of a complete reference (>= 3 markers), with
-// the reference centroid and spread precomputed; qm receives the current centroid.
-KabschSums complete_frame_sums(const Segment& seg, const ReferenceCloud& ref, std::size_t f,
-                               double* qm) {
-  const std::size_t n = seg.markers.size();
-  qm[0] = qm[1] = qm[2] = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double* c = &seg.markers[k].xyz[3 * f];
-    qm[0] += c[0];
-    qm[1] += c[1];
-    qm[2] += c[2];
-  }
-  for (int k = 0; k < 3; ++k) qm[k] /= static_cast<double>(n);
-  KabschSums sums;
-  for (std::size_t k = 0; k < n; ++k)
-    sums.add(ref.centred[k].data(), &seg.markers[k].xyz[3 * f], qm);
-  return sums;
-}
-
-// complete_frame_sums of two frames side by side (lane l: frame f[l]): the same operations per
-// lane, so the same sums, for half the instructions.
+// The Kabsch sums of two frames that see every marker of a complete reference (>= 3 markers), side
+// by side (lane l: frame f[l]; the same frame twice for a lone one), with the reference centred
+// beforehand; qm_out receives each frame's centroid.
 void complete_frame_sums_pair(const Segment& seg, const ReferenceCloud& ref, const std::size_t f[2],
                               Eigen::Matrix3d h[2], double bound[2], double qm_out[2][3]) {
   const std::size_t n = seg.markers.size();
@@ -299,24 +276,20 @@ void fit_complete_frames(const Segment& seg, const ReferenceCloud& ref, const Gr
   std::vector<Eigen::Matrix3d> h(frames.size());
   std::vector<double> bound(frames.size());
   std::size_t first = 0;
-  for (; first + 2 <= frames.size(); first += 2) {
+  for (; first < frames.size(); first += 2) {
+    const bool lone = first + 1 == frames.size();
+    const std::size_t f[2] = {frames[first], frames[lone ? first : first + 1]};
+    Eigen::Matrix3d hp[2];
+    double bp[2];
     double qm[2][3];
-    complete_frame_sums_pair(seg, ref, &frames[first], &h[first], &bound[first], qm);
-    for (int l = 0; l < 2; ++l) {
+    complete_frame_sums_pair(seg, ref, f, hp, bp, qm);
+    for (std::size_t l = 0; l < (lone ? 1U : 2U); ++l) {
+      h[first + l] = hp[l];
+      bound[first + l] = bp[l];
       // The reference centroid maps onto the current one: the centre is their mean.
-      out.a[frames[first + static_cast<std::size_t>(l)]] = qm[l][ax.a];
-      out.b[frames[first + static_cast<std::size_t>(l)]] = qm[l][ax.b];
+      out.a[f[l]] = qm[l][ax.a];
+      out.b[f[l]] = qm[l][ax.b];
     }
-  }
-  for (std::size_t i = first; i < frames.size(); ++i) {
-    const std::size_t f = frames[i];
-    double qm[3];
-    const KabschSums sums = complete_frame_sums(seg, ref, f, qm);
-    h[i] = sums.matrix();
-    bound[i] = 0.5 * sums.spread2;
-    // The reference centroid maps onto the current one: the centre is their mean.
-    out.a[f] = qm[ax.a];
-    out.b[f] = qm[ax.b];
   }
   std::vector<Eigen::Vector3d> dir(frames.size());
   best_rotated_directions(h, bound, ref.direction, dir);
