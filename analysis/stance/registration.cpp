@@ -357,15 +357,6 @@ bool first_foot_error(const FootRegistration& left, const FootRegistration& righ
   return false;
 }
 
-bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration,
-                   RegisteredBody& out, std::vector<std::string>& warnings, std::string& error) {
-  const FootRegistration left = register_foot_track(body, Foot::kLeft, calibration, out.left);
-  const FootRegistration right = register_foot_track(body, Foot::kRight, calibration, out.right);
-  if (first_foot_error(left, right, error)) return false;
-  register_pelvis(body, calibration, out, warnings);
-  return true;
-}
-
 void register_pelvis(const BodyMarkers& body, const CalibrationWindow& calibration,
                      RegisteredBody& out, std::vector<std::string>& warnings) {
   const GroundAxes& ax = body.axes;

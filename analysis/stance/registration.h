@@ -26,14 +26,11 @@ struct RegisteredBody {
   double origin_b = 0.0;
 };
 
-// Fails (false + error naming the frames) when a foot has fewer than two usable markers in some
-// frame. A pelvis frame without markers takes the feet's midpoint and mean heading, with a warning.
-// The same as register_foot_track for both feet, first_foot_error, then register_pelvis.
-bool register_body(const BodyMarkers& body, const CalibrationWindow& calibration,
-                   RegisteredBody& out, std::vector<std::string>& warnings, std::string& error);
-
-// The pieces of register_body, for callers that fit the two feet on two threads: each foot is
-// independent of the other; the pelvis needs both.
+// Registration of a marker take: register_foot_track for each foot (independent of each other, so
+// the two may run on two threads), first_foot_error, then register_pelvis (it needs both feet).
+// A foot fails when it has no back marker at calibration or fewer than two usable markers in some
+// frame (the error names the frames). A pelvis frame without markers takes the feet's midpoint
+// and mean heading, with a warning.
 struct FootRegistration {
   bool has_heading = true;  // a back marker at calibration
   bool tracked = true;      // >= 2 usable markers in every frame
@@ -41,7 +38,7 @@ struct FootRegistration {
 };
 FootRegistration register_foot_track(const BodyMarkers& body, Foot foot,
                                      const CalibrationWindow& calibration, PoseTrack& out);
-// The error register_body reports: a foot without a heading (left first), else a foot lost in
+// The error to report: a foot without a heading (left first), else a foot lost in
 // some frames (left first). False when both feet registered.
 bool first_foot_error(const FootRegistration& left, const FootRegistration& right,
                       std::string& error);
