@@ -50,15 +50,13 @@ class TokenStream {
   std::size_t line_ = 0;
 };
 
-bool iequals(std::string_view a, std::string_view b) { return ascii_iequal(a, b); }
-
 std::optional<Channel> channel_from(std::string_view name) {
   static constexpr std::pair<std::string_view, Channel> kNames[] = {
       {"Xposition", Channel::kXposition}, {"Yposition", Channel::kYposition},
       {"Zposition", Channel::kZposition}, {"Xrotation", Channel::kXrotation},
       {"Yrotation", Channel::kYrotation}, {"Zrotation", Channel::kZrotation}};
   for (const auto& [text, channel] : kNames) {
-    if (iequals(name, text)) return channel;
+    if (ascii_iequal(name, text)) return channel;
   }
   return std::nullopt;
 }
@@ -70,14 +68,14 @@ class Parser {
 
   Result<Hierarchy> run() {
     auto first = tokens_.next();
-    if (!first || !iequals(first->text, "HIERARCHY")) {
+    if (!first || !ascii_iequal(first->text, "HIERARCHY")) {
       const std::size_t line = first ? first->line : cursor_.last_number() + 1;
       return error(line, "expected 'HIERARCHY' as the first word of the file");
     }
     while (true) {
       auto t = tokens_.next();
       if (!t) return truncated();
-      if (iequals(t->text, "MOTION")) {
+      if (ascii_iequal(t->text, "MOTION")) {
         if (!open_.empty()) {
           const Joint& j = h_.joints[open_.back()];
           return error(t->line, "unbalanced braces: MOTION reached with " +
@@ -107,8 +105,8 @@ class Parser {
   }
 
   Result<bool> keyword(const Token& t) {
-    if (iequals(t.text, "ROOT") || iequals(t.text, "JOINT")) return begin_joint(t, false);
-    if (iequals(t.text, "End")) return begin_joint(t, true);
+    if (ascii_iequal(t.text, "ROOT") || ascii_iequal(t.text, "JOINT")) return begin_joint(t, false);
+    if (ascii_iequal(t.text, "End")) return begin_joint(t, true);
     if (t.text == "{") {
       if (!awaiting_brace_)
         return error_at(t, "unexpected '{' (not after ROOT, JOINT or End Site)");
@@ -129,14 +127,14 @@ class Parser {
       return error_at(t, "expected ROOT, found " + text::quote(t.text) + " outside any joint");
     }
     Joint& j = h_.joints[open_.back()];
-    if (iequals(t.text, "OFFSET")) return offset(t, j);
-    if (iequals(t.text, "CHANNELS")) return channels(t, j);
+    if (ascii_iequal(t.text, "OFFSET")) return offset(t, j);
+    if (ascii_iequal(t.text, "CHANNELS")) return channels(t, j);
     return error_at(t, "unexpected " + text::quote(t.text) + " in joint '" + j.name +
                            "' (expected OFFSET, CHANNELS, JOINT, End Site or '}')");
   }
 
   Result<bool> begin_joint(const Token& t, bool end_site) {
-    const bool root = iequals(t.text, "ROOT");
+    const bool root = ascii_iequal(t.text, "ROOT");
     if (!root && open_.empty()) {
       return error_at(t, text::quote(t.text) + " outside any ROOT block");
     }
@@ -153,7 +151,7 @@ class Parser {
     j.end_site = end_site;
     j.parent = open_.empty() ? -1 : open_.back();
     if (end_site) {
-      if (rest.size() != 1 || !iequals(rest[0].text, "Site")) {
+      if (rest.size() != 1 || !ascii_iequal(rest[0].text, "Site")) {
         return error_at(t, "expected 'End Site'");
       }
       const std::string base = h_.joints[j.parent].name + "_End";

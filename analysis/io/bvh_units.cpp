@@ -23,13 +23,11 @@ constexpr KnownUnit kUnits[] = {{1.0, "m", "metres"},
 constexpr double kShortestLegM = 0.5;
 constexpr double kLongestLegM = 1.2;
 
-std::string lower(const std::string& s) { return ascii_lower(s); }
-
 // Ankle names across the skeletons we meet: CMU/100STYLE "LeftAnkle", Mixamo "LeftFoot", Bandai
 // "Foot_L", Blender "foot.L". Toe and end joints are excluded: "LeftFootToe", "Foot_L_End".
 bool looks_like_ankle(const Joint& j) {
   if (j.end_site) return false;
-  const std::string n = lower(j.name);
+  const std::string n = ascii_lower(j.name);
   if (n.find("toe") != std::string::npos || n.find("end") != std::string::npos) return false;
   return n.find("ankle") != std::string::npos || n.find("foot") != std::string::npos;
 }

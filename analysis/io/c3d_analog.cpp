@@ -10,8 +10,6 @@
 namespace holostep::io::c3d {
 namespace {
 
-std::string upper(const std::string& s) { return ascii_upper(s); }
-
 template <C3dProcessor P>
 void decode(const std::uint8_t* data, const DataLayout& L, const AnalogScaling& k,
             std::size_t first, std::size_t end, std::vector<AnalogChannel>& out) {
@@ -50,7 +48,7 @@ std::vector<AnalogChannel> prepare_c3d_analog(const DataLayout& L, const Paramet
   const auto labels = params.string_series("ANALOG", "LABELS");
   const auto units = params.string_series("ANALOG", "UNITS");
   const auto format = params.strings("ANALOG", "FORMAT");
-  const bool unsigned_raw = !format.empty() && upper(format.front()) == "UNSIGNED";
+  const bool unsigned_raw = !format.empty() && ascii_upper(format.front()) == "UNSIGNED";
   std::vector<double> offset = params.numbers("ANALOG", "OFFSET", unsigned_raw);
   std::vector<double> scale = params.numbers("ANALOG", "SCALE");
   const double gen_scale = params.number("ANALOG", "GEN_SCALE").value_or(1.0);

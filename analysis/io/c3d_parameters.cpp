@@ -11,10 +11,6 @@
 namespace holostep::io::c3d {
 namespace {
 
-std::string upper(std::string_view s) { return ascii_upper(s); }
-
-bool iequal(std::string_view a, std::string_view b) { return ascii_iequal(a, b); }
-
 std::string trim_right(const char* s, std::size_t n) {
   while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\0')) --n;
   return std::string(s, n);
@@ -26,14 +22,14 @@ std::string at(std::size_t byte) { return "byte " + std::to_string(byte); }
 
 const Parameter* Parameters::find(std::string_view group, std::string_view name) const {
   for (const auto& p : all) {
-    if (iequal(p.group, group) && iequal(p.name, name)) return &p;
+    if (ascii_iequal(p.group, group) && ascii_iequal(p.name, name)) return &p;
   }
   return nullptr;
 }
 
 bool Parameters::has_group(std::string_view group) const {
   return std::any_of(groups.begin(), groups.end(),
-                     [&](const std::string& g) { return iequal(g, group); });
+                     [&](const std::string& g) { return ascii_iequal(g, group); });
 }
 
 std::vector<double> Parameters::numbers(std::string_view group, std::string_view name,
@@ -128,8 +124,8 @@ Result<Parameters> parse_c3d_parameters(const std::uint8_t* file, std::size_t si
       return ReadError{path, at(pos),
                        "truncated parameter section: record name runs past end of file"};
     }
-    const std::string name = upper(trim_right(reinterpret_cast<const char*>(file + pos + 2),
-                                              static_cast<std::size_t>(name_len)));
+    const std::string name = ascii_upper(trim_right(reinterpret_cast<const char*>(file + pos + 2),
+                                                    static_cast<std::size_t>(name_len)));
     const int next = read_i16(file + offset_pos, processor);
 
     if (id < 0) {

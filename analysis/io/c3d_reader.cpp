@@ -18,11 +18,9 @@
 namespace holostep::io {
 namespace {
 
-std::string lower(const std::string& s) { return ascii_lower(s); }
-
 // Metres per POINT:UNITS unit; unknown units are read as mm with a warning.
 float metres_per_unit(const std::string& units, std::vector<std::string>& warnings) {
-  const std::string u = lower(units);
+  const std::string u = ascii_lower(units);
   if (u == "mm" || u.empty()) return 0.001f;
   if (u == "cm") return 0.01f;
   if (u == "dm") return 0.1f;
@@ -34,7 +32,7 @@ float metres_per_unit(const std::string& units, std::vector<std::string>& warnin
 UpAxis up_axis(const c3d::Parameters& params) {
   const auto y_screen = params.strings("POINT", "Y_SCREEN");
   if (!y_screen.empty()) {
-    const std::string s = lower(y_screen.front());
+    const std::string s = ascii_lower(y_screen.front());
     if (s.find('x') != std::string::npos) return UpAxis::kX;
     if (s.find('y') != std::string::npos) return UpAxis::kY;
   }

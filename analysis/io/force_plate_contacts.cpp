@@ -21,15 +21,13 @@ double median_of_sorted(const std::vector<float>& v, std::size_t begin, std::siz
   return n % 2 == 1 ? v[mid] : 0.5 * (static_cast<double>(v[mid - 1]) + v[mid]);
 }
 
-std::string lower(std::string_view s) { return ascii_lower(s); }
-
 // Seconds of each analog sample. OpenSim tables print time rounded to 4 decimals, so their own
 // column is the honest time base; everywhere else the samples are evenly spaced from frame 0.
 std::vector<double> sample_times(const Capture& capture, std::size_t samples) {
   std::vector<double> t(samples);
   if (capture.format == "mot" || capture.format == "sto") {
     for (const auto& ch : capture.analogs) {
-      if (lower(ch.label) == "time" && ch.values.size() == samples && samples > 0) {
+      if (ascii_lower(ch.label) == "time" && ch.values.size() == samples && samples > 0) {
         for (std::size_t k = 0; k < samples; ++k) t[k] = ch.values[k] - ch.values[0];
         return t;
       }
@@ -47,8 +45,8 @@ std::optional<std::string> nearest_side(const Capture& capture, std::string_view
   std::optional<std::string> best;
   double best_gap = window_s;
   for (const auto& e : capture.events) {
-    if (lower(e.label) != label) continue;
-    const std::string side = lower(e.context);
+    if (ascii_lower(e.label) != label) continue;
+    const std::string side = ascii_lower(e.context);
     if (side != kLeft && side != kRight) continue;
     const double gap = std::abs(e.time_s - t);
     if (gap <= best_gap) {
@@ -84,7 +82,7 @@ const std::array<std::array<std::vector<std::string>, 2>, 3>& foot_marker_labels
 
 std::string strip_prefix(const std::string& label) {
   const auto colon = label.rfind(':');
-  return lower(colon == std::string::npos ? label : label.substr(colon + 1));
+  return ascii_lower(colon == std::string::npos ? label : label.substr(colon + 1));
 }
 
 struct FrameRange {

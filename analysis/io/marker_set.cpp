@@ -13,10 +13,8 @@
 namespace holostep::io {
 namespace {
 
-std::string lower(std::string_view s) { return ascii_lower(s); }
-
 bool ends_with_json(const std::string& s) {
-  return s.size() >= 5 && lower(s.substr(s.size() - 5)) == ".json";
+  return s.size() >= 5 && ascii_lower(s.substr(s.size() - 5)) == ".json";
 }
 
 std::size_t count_valid(const Trajectory& t) {
@@ -50,7 +48,7 @@ MarkerIndex index_markers(const Capture& capture) {
     const auto colon = m.label.rfind(':');
     MarkerName n;
     n.prefix = colon == std::string::npos ? "" : m.label.substr(0, colon + 1);
-    n.key = lower(colon == std::string::npos ? m.label : m.label.substr(colon + 1));
+    n.key = ascii_lower(colon == std::string::npos ? m.label : m.label.substr(colon + 1));
     n.valid_frames = count_valid(m);
     index.by_key[n.key].push_back(names.size());
     names.push_back(std::move(n));
@@ -132,14 +130,14 @@ class Resolver {
   // `l` is the label lower-cased (by the caller, once for all markers).
   bool matches_lower(std::size_t i, const std::string& l) const {
     if (l.find(':') != std::string::npos) {
-      return lower(names_[i].prefix) + names_[i].key == l;
+      return ascii_lower(names_[i].prefix) + names_[i].key == l;
     }
     return names_[i].prefix == prefix_ && names_[i].key == l;
   }
 
   // Index of the first marker matching `label`, preferring one with valid samples; -1 if none.
   int find(const std::string& label) const {
-    const std::string l = lower(label);
+    const std::string l = ascii_lower(label);
     int empty_one = -1;
     const bool bare = l.find(':') == std::string::npos;
     const auto hit = bare ? by_key_.find(l) : by_key_.end();
@@ -229,7 +227,7 @@ class Resolver {
 
   int back_marker(const std::vector<int>& foot, const std::vector<std::string>& back) const {
     for (const auto& label : back) {
-      const std::string l = lower(label);
+      const std::string l = ascii_lower(label);
       for (int idx : foot) {
         if (matches_lower(static_cast<std::size_t>(idx), l)) {
           return idx;
@@ -395,7 +393,7 @@ std::function<bool(const std::string& label)> marker_set_label_filter(
   for (const MarkerSet* set : sets) {
     for (const auto* group : {&set->left_foot, &set->right_foot, &set->pelvis, &set->head}) {
       for (const MarkerSlot& slot : *group) {
-        for (const std::string& label : slot.labels) wanted.push_back(lower(label));
+        for (const std::string& label : slot.labels) wanted.push_back(ascii_lower(label));
       }
     }
   }
@@ -403,7 +401,7 @@ std::function<bool(const std::string& label)> marker_set_label_filter(
   wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
   return [wanted = std::move(wanted)](const std::string& label) {
     const auto known = [&](const std::string& key) {
-      return std::binary_search(wanted.begin(), wanted.end(), lower(key));
+      return std::binary_search(wanted.begin(), wanted.end(), ascii_lower(key));
     };
     const std::size_t colon = label.rfind(':');
     return known(label) || (colon != std::string::npos && known(label.substr(colon + 1)));

@@ -19,8 +19,6 @@
 namespace holostep::io {
 namespace {
 
-std::string lower(std::string_view s) { return ascii_lower(s); }
-
 bool ends_with(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
 }
@@ -63,7 +61,7 @@ Result<std::optional<long>> header_count(const std::string& path,
 }
 
 std::string unit_for(const std::string& label) {
-  const std::string l = lower(label);
+  const std::string l = ascii_lower(label);
   if (l.find("torque") != std::string::npos || l.find("moment") != std::string::npos) return "N.m";
   if (l.find("force_v") != std::string::npos) return "N";
   if (l.find("force_p") != std::string::npos) return "m";
@@ -152,7 +150,7 @@ Result<Capture> read_mot(const std::string& path) {
                      "column count mismatch: nColumns=" + std::to_string(**n_columns) +
                          " but the label row has " + std::to_string(columns) + " labels"};
   }
-  if (columns == 0 || lower(label_fields[0].text) != "time") {
+  if (columns == 0 || ascii_lower(label_fields[0].text) != "time") {
     return ReadError{path, text::at_line_column(label_line, columns ? label_fields[0].column : 1),
                      "the first column must be 'time', found " +
                          text::quote(columns ? label_fields[0].text : "")};
@@ -160,7 +158,8 @@ Result<Capture> read_mot(const std::string& path) {
 
   Capture c;
   c.source_path = path;
-  c.format = lower(std::filesystem::path(path).extension().string()) == ".sto" ? "sto" : "mot";
+  c.format =
+      ascii_lower(std::filesystem::path(path).extension().string()) == ".sto" ? "sto" : "mot";
   c.up = UpAxis::kY;
   c.first_frame = 0;  // rows are unnumbered
   if (const auto it = header.find("inDegrees"); it != header.end()) {

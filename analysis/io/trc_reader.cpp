@@ -31,10 +31,8 @@ struct TrcHeader {
   std::vector<std::string> names;
 };
 
-std::string lower(std::string_view s) { return ascii_lower(s); }
-
 std::optional<double> metres_per(const std::string& units) {
-  const std::string u = lower(units);
+  const std::string u = ascii_lower(units);
   if (u == "mm") return 0.001;
   if (u == "cm") return 0.01;
   if (u == "m") return 1.0;
