@@ -21,12 +21,12 @@ bool is_end_site(const io::Skeleton& skeleton, const std::string& label);
 
 // Per frame: foot centre = ground projection of the mean of its joints (end sites excluded when
 // the foot has a joint besides the ankle), foot heading = yaw of back joint -> mean of the other
-// joints; heading 0 = the feet's mean heading over the calibration window (as the marker registration);
-// pelvis = mean of its joints, heading = front yaw + the yaw-only (2D) fit of its joints' ground
-// projections onto their calibration layout, which stays well posed when the hip joints lie on
-// one line; in frames without usable pelvis joints the feet's midpoint and circular mean heading
-// stand in (counted in a warning). Fails (false +
-// error) when a foot has no back joint or no joint in front of it, or a foot joint is unusable.
+// joints; heading 0 = the feet's mean heading over the calibration window (as the marker
+// registration); pelvis = mean of its joints, heading = front yaw + the yaw-only (2D) fit of its
+// joints' ground projections onto their calibration layout, which stays well posed when the hip
+// joints lie on one line; in frames without usable pelvis joints the feet's midpoint and circular
+// mean heading stand in (counted in a warning). Fails (false + error) when a foot has no back joint
+// or no joint in front of it, or a foot joint is unusable.
 bool register_skeleton(const BodyMarkers& body, const io::Skeleton& skeleton,
                        const CalibrationWindow& calibration, RegisteredBody& out,
                        std::string& error, std::vector<std::string>* warnings = nullptr);
