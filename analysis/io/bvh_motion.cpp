@@ -29,9 +29,11 @@ std::optional<text::Field> value_after(std::string_view line, std::string_view l
 }
 
 // One motion row's values appended straight to `values`, without a field list (most of a BVH
-// read is its motion rows). False, with `values` as it was, unless the row is exactly `channels`
-// valid numbers: the caller then reports what is wrong with it.
-bool parse_row(std::string_view row, std::size_t channels, std::vector<double>& values) {
+// read is its motion rows); a channel whose `wanted` flag is 0 is a token skipped and a 0 stored
+// (wanted null: every channel). False, with `values` as it was, unless the row is exactly
+// `channels` tokens and every wanted one a valid number: the caller then reports what is wrong.
+bool parse_row(std::string_view row, std::size_t channels, const char* wanted,
+               std::vector<double>& values) {
   const std::size_t before = values.size();
   const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
   std::size_t count = 0;
@@ -44,7 +46,9 @@ bool parse_row(std::string_view row, std::size_t channels, std::vector<double>& 
       return false;
     }
     double v = 0.0;
-    if (!text::parse_fixed_point_at(row, i, v)) {  // other forms: the whole token, strictly
+    if (wanted != nullptr && wanted[count] == 0) {
+      while (i < row.size() && !is_space(row[i])) ++i;
+    } else if (!text::parse_fixed_point_at(row, i, v)) {  // other forms: the whole token, strictly
       const std::size_t start = i;
       while (i < row.size() && !is_space(row[i])) ++i;
       const text::Number n = text::parse_number(row.substr(start, i - start));
@@ -64,8 +68,14 @@ bool parse_row(std::string_view row, std::size_t channels, std::vector<double>& 
 
 }  // namespace
 
-Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor,
-                            std::size_t channels) {
+Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor, std::size_t channels,
+                            const std::vector<char>& wanted) {
+  if (!wanted.empty() && wanted.size() != channels) {
+    return ReadError{path, "",
+                     "internal: channel mask of " + std::to_string(wanted.size()) + " flags for " +
+                         std::to_string(channels) + " channels"};
+  }
+  const char* wanted_flags = wanted.empty() ? nullptr : wanted.data();
   Motion m;
   m.channels = channels;
   text::Line line;
@@ -119,7 +129,7 @@ Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor,
                        "more motion rows than 'Frames: " + std::to_string(m.frames) + "' (line " +
                            std::to_string(frames_line) + ")"};
     }
-    if (parse_row(line.text, channels, m.values)) {
+    if (parse_row(line.text, channels, wanted_flags, m.values)) {
       ++rows;
       last_row_line = line.number;
       continue;
@@ -137,7 +147,12 @@ Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor,
       }
       return ReadError{path, text::at_line(line.number), reason};
     }
-    for (const auto& f : fields) {
+    for (std::size_t c = 0; c < fields.size(); ++c) {
+      const text::Field& f = fields[c];
+      if (wanted_flags != nullptr && wanted_flags[c] == 0) {
+        m.values.push_back(0.0);
+        continue;
+      }
       const text::Number n = text::parse_number(f.text);
       if (n.status != text::NumberStatus::kOk) {
         return text::number_error(path, line.number, f, n.status,

@@ -23,7 +23,9 @@ struct Motion {
 
 // Reads from the line after "MOTION" to the end of the file. `channels` is the HIERARCHY's total;
 // every row must hold exactly that many numbers and the row count must equal "Frames:".
-Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor,
-                            std::size_t channels);
+// `wanted` (one flag per channel; empty: all) names the channels to parse: the others are skipped
+// as tokens (not checked as numbers) and read as 0.
+Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor, std::size_t channels,
+                            const std::vector<char>& wanted = {});
 
 }  // namespace holostep::io::bvh

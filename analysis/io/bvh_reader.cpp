@@ -22,25 +22,6 @@ Result<Capture> read_bvh(const std::string& path, const BvhReadOptions& options)
   text::LineCursor cursor(*bytes);
   auto hierarchy = bvh::parse_hierarchy(path, cursor);
   if (!hierarchy) return hierarchy.error();
-  auto motion = bvh::parse_motion(path, cursor, hierarchy->channel_count);
-  if (!motion) return motion.error();
-
-  Capture c;
-  c.source_path = path;
-  c.format = "bvh";
-  c.rate_hz = 1.0 / motion->frame_time_s;
-  c.frames = motion->frames;
-  c.first_frame = 0;  // BVH rows are unnumbered; index them from 0 as dataset notes do
-  c.up = UpAxis::kY;
-  double scale = options.metres_per_unit;
-  if (scale > 0.0) {
-    c.source_units = bvh::unit_name(scale);
-  } else {
-    const bvh::UnitGuess guess = bvh::guess_units(*hierarchy);
-    scale = guess.metres_per_unit;
-    c.source_units = guess.unit;
-    c.warnings.push_back(guess.warning);
-  }
 
   // Kept joints (an end site with its parent), and what their world poses need: every ancestor.
   const std::size_t joints = hierarchy->joints.size();
@@ -60,6 +41,38 @@ Result<Capture> read_bvh(const std::string& path, const BvhReadOptions& options)
       }
     }
   }
+  // Only the needed joints' channels are parsed: a 30-60 joint rig's arms, spine and head are
+  // most of each motion row.
+  std::vector<char> wanted;
+  if (!needed.empty()) {
+    wanted.assign(hierarchy->channel_count, 0);
+    for (std::size_t j = 0; j < joints; ++j) {
+      const bvh::Joint& joint = hierarchy->joints[j];
+      for (std::size_t k = 0; needed[j] != 0 && k < joint.channels.size(); ++k) {
+        wanted[joint.first_channel + k] = 1;
+      }
+    }
+  }
+  auto motion = bvh::parse_motion(path, cursor, hierarchy->channel_count, wanted);
+  if (!motion) return motion.error();
+
+  Capture c;
+  c.source_path = path;
+  c.format = "bvh";
+  c.rate_hz = 1.0 / motion->frame_time_s;
+  c.frames = motion->frames;
+  c.first_frame = 0;  // BVH rows are unnumbered; index them from 0 as dataset notes do
+  c.up = UpAxis::kY;
+  double scale = options.metres_per_unit;
+  if (scale > 0.0) {
+    c.source_units = bvh::unit_name(scale);
+  } else {
+    const bvh::UnitGuess guess = bvh::guess_units(*hierarchy);
+    scale = guess.metres_per_unit;
+    c.source_units = guess.unit;
+    c.warnings.push_back(guess.warning);
+  }
+
   Skeleton skeleton;
   bvh::forward_kinematics(*hierarchy, *motion, scale, skeleton, needed);
   for (std::size_t j = 0; j < joints; ++j) {

@@ -24,17 +24,27 @@ struct BvhReadOptions {
   // Joints whose label this returns false for get no marker trajectory, and no world pose unless
   // a kept joint hangs below them (Skeleton::world_position/world_rotation stay zero for them); an
   // end site goes with its parent. The Skeleton still lists every joint (names, parents, offsets).
-  // An analysis needs the legs and the hips of a 30-60 joint rig. Empty: every joint.
+  // The motion channels of joints that need no world pose are not parsed (so not checked for bad
+  // numbers either; each row's token count still is). An analysis needs the legs and the hips of
+  // a 30-60 joint rig. Empty: every joint.
   std::function<bool(const std::string& label)> keep_joint;
 };
 
+struct TrcReadOptions {
+  // Markers whose label this returns false for are not put in the Capture and their columns are
+  // not parsed (so not checked for bad numbers either; the row's field count still is). Empty:
+  // every marker.
+  std::function<bool(const std::string& label)> keep_marker;
+};
+
 Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options = {});
-Result<Capture> read_trc(const std::string& path);
+Result<Capture> read_trc(const std::string& path, const TrcReadOptions& options = {});
 Result<Capture> read_mot(const std::string& path);  // OpenSim .mot / .sto tables
 Result<Capture> read_bvh(const std::string& path, const BvhReadOptions& options = {});
 
 struct ReadOptions {
   C3dReadOptions c3d;
+  TrcReadOptions trc;
   BvhReadOptions bvh;
 };
 

@@ -1,5 +1,6 @@
 #include "analysis/io/text_scan.h"
 
+#include <bit>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -48,16 +49,70 @@ std::string_view trim(std::string_view s) {
 
 bool is_blank(std::string_view s) { return trim(s).empty(); }
 
+namespace {
+
+// Eight bytes at a time: a table row is mostly short fields, and one library search per field
+// costs more than the scan itself.
+constexpr std::uint64_t kOnes = 0x0101010101010101ULL;
+constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7FULL;
+
+std::uint64_t load8(const char* p) {
+  std::uint64_t word;
+  std::memcpy(&word, p, 8);
+  if constexpr (std::endian::native == std::endian::big) word = __builtin_bswap64(word);
+  return word;
+}
+
+// The top bit of every byte of `word` that equals the byte repeated in `pattern`; exact per byte
+// (no borrow crosses bytes in this form). Byte i of the input is bit 8 i + 7.
+std::uint64_t byte_hits(std::uint64_t word, std::uint64_t pattern) {
+  const std::uint64_t x = word ^ pattern;
+  return ~(((x & kLow7) + kLow7) | x | kLow7);
+}
+
+}  // namespace
+
+std::size_t find_byte(std::string_view s, std::size_t from, char c) {
+  const std::uint64_t pattern = kOnes * static_cast<unsigned char>(c);
+  const char* data = s.data();
+  const std::size_t n = s.size();
+  std::size_t i = from;
+  for (; i + 8 <= n; i += 8) {
+    const std::uint64_t hits = byte_hits(load8(data + i), pattern);
+    if (hits != 0) return i + static_cast<std::size_t>(std::countr_zero(hits)) / 8;
+  }
+  for (; i < n; ++i) {
+    if (data[i] == c) return i;
+  }
+  return std::string_view::npos;
+}
+
+void split_on_into(std::string_view line, char separator, std::vector<Field>& fields) {
+  fields.clear();
+  const std::uint64_t pattern = kOnes * static_cast<unsigned char>(separator);
+  const char* data = line.data();
+  const std::size_t n = line.size();
+  std::size_t start = 0;
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    for (std::uint64_t hits = byte_hits(load8(data + i), pattern); hits != 0; hits &= hits - 1) {
+      const std::size_t at = i + static_cast<std::size_t>(std::countr_zero(hits)) / 8;
+      fields.push_back({line.substr(start, at - start), start + 1});
+      start = at + 1;
+    }
+  }
+  for (; i < n; ++i) {
+    if (data[i] == separator) {
+      fields.push_back({line.substr(start, i - start), start + 1});
+      start = i + 1;
+    }
+  }
+  fields.push_back({line.substr(start), start + 1});
+}
+
 std::vector<Field> split_on(std::string_view line, char separator) {
   std::vector<Field> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = line.find(separator, start);
-    const std::size_t stop = end == std::string_view::npos ? line.size() : end;
-    fields.push_back({line.substr(start, stop - start), start + 1});
-    if (end == std::string_view::npos) break;
-    start = end + 1;
-  }
+  split_on_into(line, separator, fields);
   return fields;
 }
 
@@ -84,9 +139,9 @@ namespace {
 constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                              1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
-}  // namespace
-
-bool parse_fixed_point_at(std::string_view t, std::size_t& pos, double& value) {
+// One digit at a time, counting significant digits as it goes: the rule in its plain form, for
+// the numbers of more than 19 digits, where the 64-bit integer of the loop below overflows.
+bool parse_fixed_point_by_digit(std::string_view t, std::size_t& pos, double& value) {
   std::size_t i = pos;
   const bool negative = i < t.size() && t[i] == '-';
   if (negative) ++i;
@@ -118,7 +173,47 @@ bool parse_fixed_point_at(std::string_view t, std::size_t& pos, double& value) {
   return true;
 }
 
-namespace {}  // namespace
+// Appends the run of digits at p[0, end) to m (m = m * 10^run + digits) and returns the run's
+// length; m is meaningful only for runs that keep the total within 19 digits (below 2^64).
+std::size_t take_digits(const char* p, const char* end, std::uint64_t& m) {
+  const char* q = p;
+  for (; q != end; ++q) {
+    const auto d = static_cast<unsigned>(static_cast<unsigned char>(*q)) - '0';
+    if (d > 9) break;
+    m = m * 10 + d;
+  }
+  return static_cast<std::size_t>(q - p);
+}
+
+}  // namespace
+
+bool parse_fixed_point_at(std::string_view t, std::size_t& pos, double& value) {
+  const char* p = t.data() + pos;
+  const char* end = t.data() + t.size();
+  const bool negative = p != end && *p == '-';
+  if (negative) ++p;
+  std::uint64_t m = 0;
+  const std::size_t int_digits = take_digits(p, end, m);
+  if (int_digits == 0) return false;
+  p += int_digits;
+  std::size_t fraction = 0;
+  if (p != end && *p == '.') {
+    ++p;
+    fraction = take_digits(p, end, m);
+    if (fraction == 0) return false;
+    p += fraction;
+  }
+  if (int_digits + fraction > 19) return parse_fixed_point_by_digit(t, pos, value);
+  // With at most 19 digits m is exact, and its decimal length is the count of significant digits
+  // (leading zeros excluded, trailing ones included): at most 15 means m < 10^15.
+  if (m >= 1000000000000000ULL) return false;
+  // A letter, sign or second dot right after is not the end of this number ("1.5e3", "1.2.3").
+  if (p != end && *p != ' ' && *p != '\t' && *p != '\r') return false;
+  const double magnitude = static_cast<double>(m) / kPow10[fraction];
+  value = negative ? -magnitude : magnitude;
+  pos = static_cast<std::size_t>(p - t.data());
+  return true;
+}
 
 Number parse_number(std::string_view token) {
   token = trim(token);

@@ -50,6 +50,8 @@ struct Field {
 
 // Splits on every `separator`, keeping empty fields ("a\t\tb" gives three fields).
 std::vector<Field> split_on(std::string_view line, char separator);
+// The same into `fields` (cleared first), for a reader that splits every row into one vector.
+void split_on_into(std::string_view line, char separator, std::vector<Field>& fields);
 // Splits on runs of spaces/tabs, dropping empty pieces.
 std::vector<Field> split_whitespace(std::string_view line);
 
@@ -68,6 +70,9 @@ Number parse_number(std::string_view token);
 // parse_number gives for it and `pos` moves past it. False (pos unchanged) for any other form;
 // the caller then takes the token to parse_number. For rows of numbers read in one pass.
 bool parse_fixed_point_at(std::string_view s, std::size_t& pos, double& value);
+// Position of the first `c` at or after `from`, or npos: for skipping a field of a row without
+// parsing it (eight bytes at a time; a library search per short field costs more than that).
+std::size_t find_byte(std::string_view s, std::size_t from, char c);
 // Whole-token base-10 integer, or nullopt.
 std::optional<long> parse_integer(std::string_view token);
 

@@ -153,9 +153,135 @@ Result<bool> check_axis_line(const std::string& path, const Line& line, std::siz
   return true;
 }
 
+// A data row's values: Frame#, Time (and its text, for a warning), and the kept markers'
+// coordinates in file units with a missing flag per marker.
+struct Row {
+  long frame = 0;
+  double time = 0.0;
+  std::string_view time_text;
+  std::vector<double> xyz;
+  std::vector<char> missing;
+};
+
+constexpr std::size_t kSkipped = std::numeric_limits<std::size_t>::max();
+
+// What a data row must hold: 2 + 3 * names fields; file marker m's coordinates go to kept slot
+// slot[m], or are not parsed (kSkipped).
+struct RowLayout {
+  const std::string& path;
+  const TrcHeader& header;
+  const std::vector<std::size_t>& slot;
+  std::size_t kept;
+  std::size_t fields() const { return 2 + 3 * header.names.size(); }
+};
+
+// The row as nearly every writer makes it: tab-separated, Frame# digits, every parsed value a
+// plain fixed-point number or an empty field, trailing blanks after the last field. One pass,
+// skipping the columns of markers not kept. False leaves the row to parse_checked_row, which
+// reads the same numbers field by field and names whatever is wrong; a true here never hides an
+// error that path would report, other than in a skipped column.
+bool parse_plain_row(std::string_view s, const RowLayout& layout, Row& row) {
+  const std::size_t n = s.size();
+  std::size_t pos = 0;
+  long frame = 0;
+  const std::size_t frame_start = pos;
+  while (pos < n && s[pos] >= '0' && s[pos] <= '9' && pos - frame_start < 18) {
+    frame = frame * 10 + (s[pos] - '0');
+    ++pos;
+  }
+  if (pos == frame_start || pos >= n || s[pos] != '\t') return false;
+  const std::size_t time_start = ++pos;
+  if (!text::parse_fixed_point_at(s, pos, row.time) || pos >= n || s[pos] != '\t') return false;
+  row.time_text = s.substr(time_start, pos - time_start);
+  row.frame = frame;
+  const std::size_t markers = layout.header.names.size();
+  for (std::size_t m = 0; m < markers; ++m) {
+    const std::size_t k = layout.slot[m];
+    if (k != kSkipped) row.missing[k] = 0;
+    for (std::size_t a = 0; a < 3; ++a) {
+      // pos is on the tab before this field.
+      ++pos;
+      const bool last = m + 1 == markers && a == 2;
+      if (k == kSkipped) {
+        pos = text::find_byte(s, pos, '\t');
+        if (pos == std::string_view::npos) {
+          if (!last) return false;
+          pos = n;
+        }
+        continue;
+      }
+      if (pos == n || s[pos] == '\t') {
+        row.missing[k] = 1;
+      } else if (!text::parse_fixed_point_at(s, pos, row.xyz[3 * k + a])) {
+        return false;
+      }
+      if (last) break;
+      if (pos >= n || s[pos] != '\t') return false;
+    }
+  }
+  return text::is_blank(s.substr(pos));
+}
+
+// Field by field, with an error naming the line, column and reason for anything that is not a
+// row of 2 + 3 * markers fields of finite numbers.
+Result<bool> parse_checked_row(const Line& line, const RowLayout& layout,
+                               std::vector<Field>& fields, Row& row) {
+  const std::string& path = layout.path;
+  const std::size_t expected_fields = layout.fields();
+  const std::size_t markers = layout.header.names.size();
+  text::split_on_into(line.text, '\t', fields);
+  drop_trailing_empty(fields, expected_fields);
+  if (fields.size() < expected_fields) {
+    return ReadError{path, text::at_line(line.number),
+                     "truncated row: " + std::to_string(fields.size()) + " of " +
+                         std::to_string(expected_fields) + " fields (Frame#, Time, 3 x " +
+                         std::to_string(markers) + " coordinates)"};
+  }
+  if (fields.size() > expected_fields) {
+    return ReadError{path, text::at_line_column(line.number, fields[expected_fields].column),
+                     "row has " + std::to_string(fields.size()) + " fields, more than the " +
+                         std::to_string(expected_fields) + " that NumMarkers " +
+                         std::to_string(markers) + " allows"};
+  }
+  const auto frame = text::parse_integer(fields[0].text);
+  if (!frame) {
+    const text::Number n = text::parse_number(fields[0].text);
+    return text::number_error(path, line.number, fields[0],
+                              n.status == NumberStatus::kOk ? NumberStatus::kNotANumber : n.status,
+                              "Frame# (an integer)");
+  }
+  const text::Number time = text::parse_number(fields[1].text);
+  if (time.status != NumberStatus::kOk) {
+    return text::number_error(path, line.number, fields[1], time.status, "Time");
+  }
+  row.frame = *frame;
+  row.time = time.value;
+  row.time_text = fields[1].text;
+  for (std::size_t m = 0; m < markers; ++m) {
+    const std::size_t k = layout.slot[m];
+    if (k == kSkipped) continue;
+    row.missing[k] = 0;
+    for (std::size_t a = 0; a < 3; ++a) {
+      const Field& f = fields[2 + 3 * m + a];
+      const text::Number v = text::parse_number(f.text);
+      if (v.status == NumberStatus::kEmpty) {
+        row.missing[k] = 1;
+        continue;
+      }
+      if (v.status != NumberStatus::kOk) {
+        return text::number_error(
+            path, line.number, f, v.status,
+            std::string(1, static_cast<char>('x' + a)) + " of marker " + layout.header.names[m]);
+      }
+      row.xyz[3 * k + a] = v.value;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
-Result<Capture> read_trc(const std::string& path) {
+Result<Capture> read_trc(const std::string& path, const TrcReadOptions& options) {
   auto bytes = text::load_file(path);
   if (!bytes) return bytes.error();
   text::LineCursor cursor(*bytes);
@@ -191,13 +317,17 @@ Result<Capture> read_trc(const std::string& path) {
   // Reserve from the declared count, capped by what the file could possibly hold.
   const std::size_t reserve =
       std::min<std::size_t>(static_cast<std::size_t>(h.num_frames), bytes->size() / 4 + 1);
-  c.markers.resize(markers);
+  // File marker m goes to c.markers[slot[m]], or nowhere (kSkipped) when the options leave it out.
+  std::vector<std::size_t> slot(markers, kSkipped);
   for (std::size_t m = 0; m < markers; ++m) {
-    c.markers[m].label = h.names[m];
-    c.markers[m].xyz.reserve(reserve * 3);
+    if (options.keep_marker && !options.keep_marker(h.names[m])) continue;
+    slot[m] = c.markers.size();
+    c.markers.emplace_back();
+    c.markers.back().label = h.names[m];
+    c.markers.back().xyz.reserve(reserve * 3);
   }
 
-  const std::size_t expected_fields = 2 + 3 * markers;
+  const RowLayout layout{path, h, slot, c.markers.size()};
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::size_t rows = 0;
   std::size_t last_row_line = header[4].number;
@@ -206,75 +336,43 @@ Result<Capture> read_trc(const std::string& path) {
   bool warned_time = false;
   bool warned_frame = false;
   Line line;
+  std::vector<Field> fields;
+  Row row;
+  row.xyz.resize(3 * layout.kept);
+  row.missing.resize(layout.kept);
   while (cursor.next(line)) {
     if (text::is_blank(line.text)) continue;
-    auto fields = text::split_on(line.text, '\t');
-    drop_trailing_empty(fields, expected_fields);
-    if (fields.size() < expected_fields) {
-      return ReadError{path, text::at_line(line.number),
-                       "truncated row: " + std::to_string(fields.size()) + " of " +
-                           std::to_string(expected_fields) + " fields (Frame#, Time, 3 x " +
-                           std::to_string(markers) + " coordinates)"};
-    }
-    if (fields.size() > expected_fields) {
-      return ReadError{path, text::at_line_column(line.number, fields[expected_fields].column),
-                       "row has " + std::to_string(fields.size()) + " fields, more than the " +
-                           std::to_string(expected_fields) + " that NumMarkers " +
-                           std::to_string(markers) + " allows"};
+    if (!parse_plain_row(line.text, layout, row)) {
+      if (auto ok = parse_checked_row(line, layout, fields, row); !ok) return ok.error();
     }
     if (static_cast<long>(rows) >= h.num_frames) {
       return ReadError{path, text::at_line(line.number),
                        "more data rows than NumFrames (" + std::to_string(h.num_frames) + ")"};
     }
-    const auto frame = text::parse_integer(fields[0].text);
-    if (!frame) {
-      const text::Number n = text::parse_number(fields[0].text);
-      return text::number_error(
-          path, line.number, fields[0],
-          n.status == NumberStatus::kOk ? NumberStatus::kNotANumber : n.status,
-          "Frame# (an integer)");
-    }
-    const text::Number time = text::parse_number(fields[1].text);
-    if (time.status != NumberStatus::kOk) {
-      return text::number_error(path, line.number, fields[1], time.status, "Time");
-    }
     if (rows == 0) {
-      c.first_frame = *frame;
-      first_time = time.value;
+      c.first_frame = row.frame;
+      first_time = row.time;
     } else {
-      if (*frame != previous_frame + 1 && !warned_frame) {
-        c.warnings.push_back(text::at_line(line.number) + ": Frame# " + std::to_string(*frame) +
+      if (row.frame != previous_frame + 1 && !warned_frame) {
+        c.warnings.push_back(text::at_line(line.number) + ": Frame# " + std::to_string(row.frame) +
                              " does not follow " + std::to_string(previous_frame));
         warned_frame = true;
       }
       const double expected_time = first_time + static_cast<double>(rows) / h.rate_hz;
-      if (std::abs(time.value - expected_time) > 0.5 / h.rate_hz && !warned_time) {
+      if (std::abs(row.time - expected_time) > 0.5 / h.rate_hz && !warned_time) {
         c.warnings.push_back(
-            text::at_line(line.number) + ": Time " + std::string(text::trim(fields[1].text)) +
+            text::at_line(line.number) + ": Time " + std::string(text::trim(row.time_text)) +
             " disagrees with DataRate (expected " + std::to_string(expected_time) + ")");
         warned_time = true;
       }
     }
-    previous_frame = *frame;
-    for (std::size_t m = 0; m < markers; ++m) {
-      double xyz[3];
-      bool missing = false;
-      for (int k = 0; k < 3; ++k) {
-        const Field& f = fields[2 + 3 * m + k];
-        const text::Number n = text::parse_number(f.text);
-        if (n.status == NumberStatus::kEmpty) {
-          missing = true;
-          continue;
-        }
-        if (n.status != NumberStatus::kOk) {
-          return text::number_error(
-              path, line.number, f, n.status,
-              std::string(1, static_cast<char>('x' + k)) + " of marker " + h.names[m]);
-        }
-        xyz[k] = n.value * h.metres_per_unit;
+    previous_frame = row.frame;
+    for (std::size_t k = 0; k < layout.kept; ++k) {
+      auto& out = c.markers[k].xyz;
+      for (std::size_t a = 0; a < 3; ++a) {
+        out.push_back(row.missing[k] ? nan
+                                     : static_cast<float>(row.xyz[3 * k + a] * h.metres_per_unit));
       }
-      auto& out = c.markers[m].xyz;
-      for (int k = 0; k < 3; ++k) out.push_back(missing ? nan : static_cast<float>(xyz[k]));
     }
     ++rows;
     last_row_line = line.number;

@@ -76,6 +76,47 @@ TEST(TextNumber, FixedPointInARowStopsAtTheSpaceOrDeclines) {
   }
 }
 
+// Inside a row the parser reads eight bytes at a time; the buffer's last bytes one at a time. Every
+// run length, leading zeros, and every kind of byte after the number, against from_chars and
+// the rule (at most 15 significant digits and 22 decimals, then a blank or the end).
+TEST(TextNumber, FixedPointInsideARowMatchesFromCharsAndTheRule) {
+  std::mt19937_64 rng(11);
+  const std::string after[] = {"", "\t", " ", "\r", "e5", ".5", "x", "\x80", "/", ":", "-"};
+  for (int trial = 0; trial < 100000; ++trial) {
+    const int int_digits = 1 + static_cast<int>(rng() % 22);
+    const int frac_digits = static_cast<int>(rng() % 26) - 1;  // -1: no '.'
+    const int zeros = static_cast<int>(rng() % 4) == 0 ? static_cast<int>(rng() % 20) : 0;
+    std::string number = (rng() % 2 == 0) ? "-" : "";
+    int significant = 0;
+    const auto digit = [&](bool may_lead) {
+      const char c = zeros > 0 && may_lead ? '0' : static_cast<char>('0' + rng() % 10);
+      if (significant > 0 || c != '0') ++significant;
+      number += c;
+    };
+    for (int d = 0; d < int_digits; ++d) digit(d < zeros);
+    if (frac_digits >= 0) {
+      number += '.';
+      for (int d = 0; d < frac_digits; ++d) digit(int_digits + d < zeros);
+    }
+    std::string tail = after[rng() % std::size(after)];
+    if (tail == ".5" && frac_digits < 0) tail = ".5.";  // ".5" would only extend the number
+    const std::string row = "7\t" + number + tail + (rng() % 2 == 0 ? "" : "\t12345678.25");
+    const bool ends_here = tail.empty() || tail == "\t" || tail == " " || tail == "\r";
+    const bool expected =
+        frac_digits != 0 && ends_here && significant <= 15 && std::max(frac_digits, 0) <= 22;
+    std::size_t pos = 2;
+    double v = 0.0;
+    ASSERT_EQ(parse_fixed_point_at(row, pos, v), expected) << row;
+    if (!expected) {
+      EXPECT_EQ(pos, 2U) << row;
+      continue;
+    }
+    EXPECT_EQ(pos, 2 + number.size()) << row;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(v), std::bit_cast<std::uint64_t>(reference(number)))
+        << row;
+  }
+}
+
 TEST(TextNumber, MalformedNumbersAreStillRejected) {
   for (const char* s : {"-", ".", "1.2.3", "--1", "+-1", "1-", "abc", "1,5", "0x10"}) {
     EXPECT_EQ(parse_number(s).status, NumberStatus::kNotANumber) << s;
