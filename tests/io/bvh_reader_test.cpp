@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -228,6 +230,57 @@ TEST(BvhReader, KeptJointsMatchAFullReadAndTakeTheirEndSites) {
   ASSERT_TRUE(part->skeleton.has_value());
   EXPECT_EQ(part->skeleton->joint_names, full->skeleton->joint_names);
   EXPECT_EQ(part->skeleton->offsets, full->skeleton->offsets);
+}
+
+// With keep_joint the channels of joints that need no world pose are skipped as tokens: a bad
+// number there is no error (a full read names it), a kept joint comes out as in a full read, and a
+// row with a token missing is still an error.
+TEST(BvhReader, ChannelsOfUnneededJointsAreCountedButNotParsed) {
+  const std::string hierarchy =
+      "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n"
+      "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+      "  JOINT LeftLeg\n  {\n    OFFSET 1 -10 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      "    End Site\n    {\n      OFFSET 0 -10 0\n    }\n  }\n"
+      "  JOINT Arm\n  {\n    OFFSET 0 10 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      "    End Site\n    {\n      OFFSET 5 0 0\n    }\n  }\n}\n"
+      "MOTION\nFrames: 2\nFrame Time: 0.1\n";
+  const auto write = [&](const std::string& name, const std::string& rows) {
+    const std::string path = test::temp_dir("bvh_skip") + "/" + name;
+    std::ofstream(path, std::ios::binary) << hierarchy << rows;
+    return path;
+  };
+  BvhReadOptions options;
+  options.metres_per_unit = 0.01;
+  const std::string good =
+      write("good.bvh", "0 20 0 0 0 0 10 0 0 5 0 0\n0 20 1 0 0 0 20 0 0 1 0 0\n");
+  const std::string bad_arm =
+      write("bad_arm.bvh", "0 20 0 0 0 0 10 0 0 abc 0 0\n0 20 1 0 0 0 20 0 0 1 0 0\n");
+  const auto full = read_bvh(good, options);
+  ASSERT_TRUE(full.ok()) << full.error().message();
+  options.keep_joint = [](const std::string& name) { return name == "LeftLeg"; };
+  auto part = read_bvh(bad_arm, options);
+  ASSERT_TRUE(part.ok()) << part.error().message();
+  ASSERT_EQ(part->markers.size(), 2u);  // LeftLeg and its end site
+  for (const Trajectory& t : part->markers) {
+    const Trajectory* f = full->find_marker(t.label);
+    ASSERT_NE(f, nullptr) << t.label;
+    EXPECT_EQ(t.xyz, f->xyz) << t.label;
+  }
+  // The leg turned 10 degrees about z in frame 0: its end site is off the vertical.
+  EXPECT_NEAR(marker(*part, "LeftLeg_End").x(0), 0.01 + 0.1 * std::sin(10 * std::numbers::pi / 180),
+              1e-6);
+
+  BvhReadOptions all;
+  all.metres_per_unit = 0.01;
+  const auto strict = read_bvh(bad_arm, all);
+  ASSERT_FALSE(strict.ok());
+  EXPECT_NE(strict.error().reason.find("a channel value of frame 0"), std::string::npos)
+      << strict.error().reason;
+  const auto cut =
+      read_bvh(write("cut.bvh", "0 20 0 0 0 0 10 0 0 5 0\n0 20 1 0 0 0 20 0 0 1 0 0\n"), options);
+  ASSERT_FALSE(cut.ok());
+  EXPECT_NE(cut.error().reason.find("has 11 values, expected 12"), std::string::npos)
+      << cut.error().reason;
 }
 
 }  // namespace

@@ -136,5 +136,106 @@ TEST(TrcReader, WarnsWhenTimeColumnDisagreesWithRate) {
   EXPECT_NE(r->warnings[0].find("disagrees with DataRate"), std::string::npos);
 }
 
+// keep_marker: the kept markers come out exactly as in a full read, whatever form each row takes
+// (plain rows go the one-pass way, the others field by field), and the others are not read.
+TEST(TrcReader, KeptMarkersMatchAFullReadWhateverTheRowForm) {
+  const std::string header =
+      "PathFileType\t4\t(X/Y/Z)\tk.trc\n"
+      "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n100\t100\t6\t3\tmm\n"
+      "Frame#\tTime\tA\t\t\tB\t\t\tC\t\t\t\n\t\tX1\tY1\tZ1\tX2\tY2\tZ2\tX3\tY3\tZ3\t\n";
+  const std::string rows =
+      "1\t0.00\t617.247620\t-1055.2\t170.78\t1\t2\t3\t4.5\t-5.5\t6\t\n"  // plain
+      "2\t0.01\t1\t2\t3\t1\t2\t3\t\t\t\t\t\n"                            // C missing
+      "3\t0.02\t+4\t5e1\t 6 \t1\t2\t3\t7\t8\t9\n"                        // forms, no tail
+      "4\t0.03\t1\t\t3\t1\t2\t3\t0.000000\t-0.0\t12345678901234567890.5\n"
+      "5\t0.04\t1\t2\t3\t1\t2\t3\t1\t2\t3\t\t\t\n"   // trailing tabs
+      "6\t0.05\t-7.25\t8\t9\t1\t2\t3\t1\t2\t3\r\n";  // CRLF
+  const std::string path = write_text("keep.trc", header + rows);
+  const auto full = read_trc(path);
+  ASSERT_TRUE(full.ok()) << full.error().message();
+  TrcReadOptions options;
+  options.keep_marker = [](const std::string& label) { return label != "B"; };
+  const auto part = read_trc(path, options);
+  ASSERT_TRUE(part.ok()) << part.error().message();
+  ASSERT_EQ(part->markers.size(), 2u);
+  EXPECT_EQ(part->frames, 6u);
+  for (const Trajectory& t : part->markers) {
+    const Trajectory* f = full->find_marker(t.label);
+    ASSERT_NE(f, nullptr) << t.label;
+    ASSERT_EQ(t.xyz.size(), f->xyz.size());
+    for (std::size_t i = 0; i < t.xyz.size(); ++i) {
+      const bool both_nan = std::isnan(t.xyz[i]) && std::isnan(f->xyz[i]);
+      EXPECT_TRUE(both_nan || t.xyz[i] == f->xyz[i]) << t.label << " " << i;
+    }
+  }
+  EXPECT_EQ(part->find_marker("B"), nullptr);
+  const Trajectory& a = *part->find_marker("A");
+  EXPECT_FLOAT_EQ(a.x(0), 0.61724762f);
+  EXPECT_FLOAT_EQ(a.y(2), 0.05f);
+  EXPECT_FLOAT_EQ(a.z(2), 0.006f);
+  EXPECT_FALSE(a.valid(3));
+  EXPECT_FLOAT_EQ(a.x(5), -0.00725f);
+  EXPECT_FALSE(part->find_marker("C")->valid(1));
+  EXPECT_FLOAT_EQ(part->find_marker("C")->z(3), 12345678901234567.8905f);
+}
+
+// A skipped marker's columns are not parsed, but every row still needs its field count, and a
+// kept marker's bad value is still named.
+TEST(TrcReader, SkippedColumnsAreCountedButNotParsed) {
+  const std::string header =
+      "PathFileType\t4\t(X/Y/Z)\ts.trc\n"
+      "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n100\t100\t2\t2\tm\n"
+      "Frame#\tTime\tA\t\t\tB\n\t\tX1\tY1\tZ1\tX2\tY2\tZ2\n";
+  TrcReadOptions keep_a;
+  keep_a.keep_marker = [](const std::string& label) { return label == "A"; };
+  const std::string bad_b = write_text("bad_b.trc", header +
+                                                        "1\t0\t1\t2\t3\tx\t2\t3\n"
+                                                        "2\t0.01\t1\t2\t3\t1\t2\t3\n");
+  const auto part = read_trc(bad_b, keep_a);
+  ASSERT_TRUE(part.ok()) << part.error().message();
+  EXPECT_FLOAT_EQ(part->markers[0].z(1), 3.0f);
+  const auto full = read_trc(bad_b);
+  ASSERT_FALSE(full.ok());
+  EXPECT_EQ(full.error().where, "line 6, column 11");
+  EXPECT_NE(full.error().reason.find("x of marker B"), std::string::npos) << full.error().reason;
+
+  const std::string short_row = write_text("short_row.trc", header +
+                                                                "1\t0\t1\t2\t3\t1\t2\n"
+                                                                "2\t0.01\t1\t2\t3\t1\t2\t3\n");
+  const auto cut = read_trc(short_row, keep_a);
+  ASSERT_FALSE(cut.ok());
+  EXPECT_EQ(cut.error().where, "line 6");
+  EXPECT_NE(cut.error().reason.find("truncated row: 7 of 8 fields"), std::string::npos)
+      << cut.error().reason;
+
+  const std::string bad_a = write_text("bad_a.trc", header +
+                                                        "1\t0\t1\t2\t3\t1\t2\t3\n"
+                                                        "2\t0.01\t1\t2,5\t3\t1\t2\t3\n");
+  const auto named = read_trc(bad_a, keep_a);
+  ASSERT_FALSE(named.ok());
+  EXPECT_EQ(named.error().where, "line 7, column 10");
+  EXPECT_NE(named.error().reason.find("y of marker A"), std::string::npos) << named.error().reason;
+}
+
+// On the shared treadmill take: the analysis's read keeps the feet, pelvis and head markers, bit
+// for bit as a full read has them.
+TEST(TrcReader, AnalysisReadOfTheOpenSimTakeMatchesAFullRead) {
+  HOLOSTEP_SHARED_FILE(path, "opensim-core-gait/subject01_walk1.trc");
+  const auto full = read_trc(path);
+  ASSERT_TRUE(full.ok()) << full.error().message();
+  TrcReadOptions options;
+  options.keep_marker = [](const std::string& label) {
+    return label.find("Toe") != std::string::npos;
+  };
+  const auto part = read_trc(path, options);
+  ASSERT_TRUE(part.ok()) << part.error().message();
+  ASSERT_EQ(part->markers.size(), 6u);
+  for (const Trajectory& t : part->markers) {
+    const Trajectory* f = full->find_marker(t.label);
+    ASSERT_NE(f, nullptr) << t.label;
+    EXPECT_EQ(t.xyz, f->xyz) << t.label;
+  }
+}
+
 }  // namespace
 }  // namespace holostep::io
