@@ -16,6 +16,10 @@ option(HOLOSTEP_BUILD_BENCH "Build the benchmarks" ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Bit-for-bit parity with SciPy's filters needs the same operation order: no fused multiply-add.
 add_compile_options(-ffp-contract=off)
+# Nothing reads errno after a math call; without this GCC keeps a branch to the library beside
+# every inline sqrt, and loops of square roots (virtual heel, rigid fits) cannot be vectorised.
+# It changes no result: sqrt is exact either way.
+add_compile_options(-fno-math-errno)
 
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)

@@ -101,20 +101,47 @@ bool heel_axes(const double* back, const double* front, int up, double* u, doubl
   return true;
 }
 
-void virtual_heel_track(const ContactCoords& back, const ContactCoords& front,
-                        const VirtualHeel& heel, int up, ContactCoords& out) {
+// heel_axes for every frame at once, the same operations in the same order (so the same bits),
+// written without branches so that the compiler runs several frames per vector instruction: the
+// square roots and divisions were most of the contact layer's per-frame cost.
+template <int Up>
+void virtual_heel_track_up(const ContactCoords& back, const ContactCoords& front,
+                           const VirtualHeel& heel, ContactCoords& out) {
   const std::size_t frames = back[0].size();
   for (auto& axis : out) axis.resize(frames);
+  const double* b0 = back[0].data();
+  const double* b1 = back[1].data();
+  const double* b2 = back[2].data();
+  const double* t0 = front[0].data();
+  const double* t1 = front[1].data();
+  const double* t2 = front[2].data();
+  double* o0 = out[0].data();
+  double* o1 = out[1].data();
+  double* o2 = out[2].data();
+  const double along = heel.along_m;
+  const double up = heel.up_m;
   for (std::size_t f = 0; f < frames; ++f) {
-    const double b[3] = {back[0][f], back[1][f], back[2][f]};
-    const double t[3] = {front[0][f], front[1][f], front[2][f]};
-    double u[3];
+    double u[3] = {t0[f] - b0[f], t1[f] - b1[f], t2[f] - b2[f]};
+    const double n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    const double inv_n = 1.0 / std::sqrt(n2);
+    for (double& c : u) c *= inv_n;
     double w[3];
-    const bool ok = heel_axes(b, t, up, u, w);  // NaN markers fail here too
-    for (std::size_t k = 0; k < 3; ++k) {
-      out[k][f] = ok ? b[k] + heel.along_m * u[k] + heel.up_m * w[k] : kNaN;
-    }
+    for (int k = 0; k < 3; ++k) w[k] = (k == Up ? 1.0 : 0.0) - u[Up] * u[k];
+    const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    const double inv_w = 1.0 / std::sqrt(w2);
+    for (double& c : w) c *= inv_w;
+    const bool ok = n2 > 0.0 && w2 > 1e-12;  // NaN markers fail here too
+    o0[f] = ok ? b0[f] + along * u[0] + up * w[0] : kNaN;
+    o1[f] = ok ? b1[f] + along * u[1] + up * w[1] : kNaN;
+    o2[f] = ok ? b2[f] + along * u[2] + up * w[2] : kNaN;
   }
+}
+
+void virtual_heel_track(const ContactCoords& back, const ContactCoords& front,
+                        const VirtualHeel& heel, int up, ContactCoords& out) {
+  if (up == 0) virtual_heel_track_up<0>(back, front, heel, out);
+  if (up == 1) virtual_heel_track_up<1>(back, front, heel, out);
+  if (up == 2) virtual_heel_track_up<2>(back, front, heel, out);
 }
 
 }  // namespace
