@@ -22,15 +22,20 @@ bool fill_track(const io::Capture& capture, int index, std::size_t max_gap, Mark
   const io::Trajectory& t = capture.markers[static_cast<std::size_t>(index)];
   const std::size_t n = capture.frames;
   out.label = t.label;
-  // Straight float -> double copy; only a track with missing samples goes through the fill.
-  out.xyz.assign(t.xyz.begin(), t.xyz.begin() + static_cast<std::ptrdiff_t>(3 * n));
+  // The float -> double copy, then one pass for the origin test and a missing sample; only a
+  // track with missing samples goes through the fill.
   // Some systems (the seed's Phasespace captures) write an occluded marker as exactly (0, 0, 0)
   // with a valid residual; a real marker never sits exactly on the lab origin, so it is missing.
+  out.xyz.assign(t.xyz.begin(), t.xyz.begin() + static_cast<std::ptrdiff_t>(3 * n));
+  double* p = out.xyz.data();
+  const double nan = std::nan("");
   std::size_t origin_frames = 0;
-  for (std::size_t f = 0; f < n; ++f) {
-    double* p = &out.xyz[3 * f];
-    if (p[0] == 0.0 && p[1] == 0.0 && p[2] == 0.0) {
-      p[0] = p[1] = p[2] = std::nan("");
+  bool any_missing = false;
+  for (std::size_t f = 0; f < 3 * n; f += 3) {
+    const bool origin = p[f] == 0.0 && p[f + 1] == 0.0 && p[f + 2] == 0.0;
+    any_missing |= std::isnan(p[f]);
+    if (origin) {
+      p[f] = p[f + 1] = p[f + 2] = nan;
       ++origin_frames;
     }
   }
@@ -38,8 +43,7 @@ bool fill_track(const io::Capture& capture, int index, std::size_t max_gap, Mark
     warnings.push_back(t.label + ": " + std::to_string(origin_frames) +
                        " frames at exactly (0, 0, 0) taken as missing");
   }
-  bool any_missing = origin_frames > 0;
-  for (std::size_t f = 0; f < n && !any_missing; ++f) any_missing = !t.valid(f);
+  any_missing = any_missing || origin_frames > 0;
   if (!any_missing) return true;
   std::vector<double> coord(n);
   for (int k = 0; k < 3; ++k) {
