@@ -15,9 +15,11 @@ constexpr std::size_t kMinBins = 64;
 // Below this many values one nth_element is as fast as the extra histogram passes.
 constexpr std::size_t kDirectBelow = 256;
 // From this many values, a bracket from a sample first (one comparison pass instead of the
-// histogram's two binning passes); the sample has about kSample values.
-constexpr std::size_t kBracketFrom = 4096;
-constexpr std::size_t kSample = 512;
+// histogram's two binning passes). The sample has about 256 values below 4,096 (one 480 Hz
+// trial's 2,000 frames: a larger sample costs more to partition than its narrower bracket saves)
+// and 512 from there (callgrind on 101.c3d and the 60 s take).
+constexpr std::size_t kBracketFrom = 1024;
+constexpr std::size_t sample_size(std::size_t n) { return n < 4096 ? 256 : 512; }
 
 // The k-th smallest through a bracket [t_lo, t_hi] taken from a strided sample around rank k:
 // one pass counts the values below t_lo and gathers those inside, and when k falls among the
@@ -26,13 +28,14 @@ constexpr std::size_t kSample = 512;
 bool kth_by_bracket(std::span<const double> values, const Extent& e, std::size_t k,
                     std::vector<double>& scratch, double& out) {
   const std::size_t n = values.size();
-  const std::size_t stride = n / kSample;
+  const std::size_t wanted = sample_size(n);
+  const std::size_t stride = n / wanted;
   scratch.clear();
   for (std::size_t i = stride / 2; i < n; i += stride) {
     if (!std::isnan(values[i])) scratch.push_back(values[i]);
   }
   const std::size_t m = scratch.size();
-  if (m < kSample / 4) return false;
+  if (m < wanted / 4) return false;
   // The sample rank of the k-th value spreads like a binomial's: sqrt(q (1 - q) m).
   const double q = (static_cast<double>(k) + 0.5) / static_cast<double>(e.count);
   const double margin = 3.5 * std::sqrt(q * (1.0 - q) * static_cast<double>(m)) + 2.0;

@@ -1,6 +1,6 @@
 // The k-th smallest of many values (a low quantile of a foot's heights, a median speed). Whole-take
 // signals have tens of thousands of samples and std::nth_element's partitioning passes were a
-// tenth of the analysis time. So the search is narrowed first: from 4,096 values to a bracket
+// tenth of the analysis time. So the search is narrowed first: from 1,024 values to a bracket
 // around rank k taken from a strided sample and confirmed by one counting pass, else (or when the
 // bracket misses) to the one bin of a histogram where the cumulative count passes k (binning is
 // monotone). Either way the answer is the element nth_element gives.

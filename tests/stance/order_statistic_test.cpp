@@ -45,7 +45,7 @@ TEST(OrderStatistic, MatchesSortingOnLongTimeSeries) {
   std::mt19937 rng(11);
   std::normal_distribution<double> noise(0.0, 0.0005);
   std::vector<double> scratch;
-  for (std::size_t n : {4096U, 5000U, 28513U, 100000U}) {
+  for (std::size_t n : {1024U, 1966U, 4095U, 4096U, 5000U, 28513U, 100000U}) {
     std::vector<double> steps(n);
     std::vector<double> ramp(n);
     std::vector<double> down(n);
