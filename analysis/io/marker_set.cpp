@@ -376,7 +376,7 @@ std::vector<std::string> marker_labels(const Capture& capture, const std::vector
 }
 
 std::function<bool(const std::string& label)> marker_set_label_filter(
-    const std::string& preset_or_json_path) {
+    const std::string& preset_or_json_path, bool with_head) {
   std::vector<const MarkerSet*> sets;
   std::optional<MarkerSet> loaded;
   if (preset_or_json_path.empty() || preset_or_json_path == "auto") {
@@ -392,6 +392,7 @@ std::function<bool(const std::string& label)> marker_set_label_filter(
   std::vector<std::string> wanted;
   for (const MarkerSet* set : sets) {
     for (const auto* group : {&set->left_foot, &set->right_foot, &set->pelvis, &set->head}) {
+      if (group == &set->head && !with_head) continue;
       for (const MarkerSlot& slot : *group) {
         for (const std::string& label : slot.labels) wanted.push_back(ascii_lower(label));
       }

@@ -77,8 +77,9 @@ Result<MarkerMatch> match_marker_set(const Capture& capture,
 // Whether a capture label (with or without a subject prefix) is one that `preset_or_json_path`
 // could match: any preset's label for "auto". Readers use it to skip the points an analysis never
 // reads. A JSON set that cannot be loaded keeps every label (matching then reports its error).
+// Without `with_head` the head group's labels are left out.
 std::function<bool(const std::string& label)> marker_set_label_filter(
-    const std::string& preset_or_json_path = "auto");
+    const std::string& preset_or_json_path = "auto", bool with_head = true);
 
 // Labels of `indices` in `capture.markers`, for reports.
 std::vector<std::string> marker_labels(const Capture& capture, const std::vector<int>& indices);

@@ -67,5 +67,20 @@ TEST(C3dPointFilter, SubjectPrefixedLabelsAreKept) {
   EXPECT_FALSE(keep("M003"));
 }
 
+// Skeleton reads leave the head group out (their body height comes from the leg bones): only the
+// head's labels go.
+TEST(C3dPointFilter, WithoutTheHeadOnlyTheHeadGroupGoes) {
+  const auto all = marker_set_label_filter("auto");
+  const auto headless = marker_set_label_filter("auto", /*with_head=*/false);
+  for (const char* foot_or_pelvis : {"LeftAnkle", "RightToe", "Hips", "LHEE", "RASI"}) {
+    EXPECT_TRUE(all(foot_or_pelvis)) << foot_or_pelvis;
+    EXPECT_TRUE(headless(foot_or_pelvis)) << foot_or_pelvis;
+  }
+  for (const char* head : {"Head", "LFHD"}) {
+    EXPECT_TRUE(all(head)) << head;
+    EXPECT_FALSE(headless(head)) << head;
+  }
+}
+
 }  // namespace
 }  // namespace holostep::io
