@@ -115,13 +115,15 @@ int run(const AnalyzeArgs& args) {
   const std::size_t jobs = std::min<std::size_t>(args.jobs == 0 ? cores : args.jobs,
                                                  std::max<std::size_t>(1, args.files.size()));
   const bool helpers = args.take_threads == 0 ? 2 * jobs <= cores : args.take_threads >= 2;
+  // Built once per batch, not per file: the label filters sort every preset's labels.
+  const io::ReadOptions read_options = stance::analysis_read_options(args.markers);
   const BatchOutcome outcome =
       run_batch(args.files.size(), args.jobs, !args.quiet, [&](std::size_t i, std::string& err) {
         // One helper per batch worker thread, made on its first take.
         thread_local std::unique_ptr<stance::HelperThread> helper;
         if (helpers && helper == nullptr) helper = std::make_unique<stance::HelperThread>();
         const std::string& file = args.files[i];
-        auto capture = io::read_capture(file, stance::analysis_read_options(args.markers));
+        auto capture = io::read_capture(file, read_options);
         if (!capture.ok()) {
           err = capture.error().message();
           return false;
