@@ -245,7 +245,7 @@ TEST(BvhReader, ChannelsOfUnneededJointsAreCountedButNotParsed) {
       "    End Site\n    {\n      OFFSET 5 0 0\n    }\n  }\n}\n"
       "MOTION\nFrames: 2\nFrame Time: 0.1\n";
   const auto write = [&](const std::string& name, const std::string& rows) {
-    const std::string path = test::temp_dir("bvh_skip") + "/" + name;
+    std::string path = test::temp_dir("bvh_skip") + "/" + name;
     std::ofstream(path, std::ios::binary) << hierarchy << rows;
     return path;
   };

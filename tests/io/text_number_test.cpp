@@ -100,7 +100,10 @@ TEST(TextNumber, FixedPointInsideARowMatchesFromCharsAndTheRule) {
     }
     std::string tail = after[rng() % std::size(after)];
     if (tail == ".5" && frac_digits < 0) tail = ".5.";  // ".5" would only extend the number
-    const std::string row = "7\t" + number + tail + (rng() % 2 == 0 ? "" : "\t12345678.25");
+    std::string row = "7\t";
+    row += number;
+    row += tail;
+    if (rng() % 2 == 1) row += "\t12345678.25";
     const bool ends_here = tail.empty() || tail == "\t" || tail == " " || tail == "\r";
     const bool expected =
         frac_digits != 0 && ends_here && significant <= 15 && std::max(frac_digits, 0) <= 22;

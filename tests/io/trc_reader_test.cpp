@@ -12,7 +12,7 @@ namespace holostep::io {
 namespace {
 
 std::string write_text(const std::string& name, const std::string& content) {
-  const std::string path = test::temp_dir("trc_reader") + "/" + name;
+  std::string path = test::temp_dir("trc_reader") + "/" + name;
   std::ofstream(path, std::ios::binary) << content;
   return path;
 }
@@ -69,12 +69,14 @@ TEST(TrcReader, ScalesUnitsAndTreatsEmptyFieldsAsMissing) {
       "8\t0.5\t+4\t5e1\t6\t10\t\t30\t\n";
   for (const auto& [units, scale] :
        {std::pair<std::string, double>{"mm", 0.001}, {"cm", 0.01}, {"m", 1.0}}) {
-    const std::string path = write_text(
-        "units_" + units + ".trc",
+    std::string text =
         "PathFileType\t4\t(X/Y/Z)\tx.trc\n"
         "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\t"
-        "OrigNumFrames\n2\t2\t2\t2\t" +
-            units + "\t2\t7\t2\n" + body);
+        "OrigNumFrames\n2\t2\t2\t2\t";
+    text += units;
+    text += "\t2\t7\t2\n";
+    text += body;
+    const std::string path = write_text("units_" + units + ".trc", text);
     const auto r = read_trc(path);
     ASSERT_TRUE(r.ok()) << r.error().message();
     const Capture& c = r.value();
