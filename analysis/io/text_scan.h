@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -86,5 +87,64 @@ std::string quote(std::string_view token);
 // "x of marker L.Heel"). Call only when parse_number gave kNotANumber or kNotFinite.
 ReadError number_error(const std::string& path, std::size_t line, const Field& field,
                        NumberStatus status, const std::string& what);
+
+namespace detail {
+
+// Clinger's fast path for the fixed-point numbers text captures are made of ("-20.3817"): with at
+// most 15 significant digits the digits form an integer m < 2^53 and the value is m / 10^k with
+// k <= 22, two exactly representable doubles, so one IEEE division gives the correctly rounded
+// value, the one from_chars gives. Other forms (exponents, long mantissas, ".5", "1.", inf/nan)
+// are left to from_chars.
+inline constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                    1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                    1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// Appends the run of digits at p[0, end) to m (m = m * 10^run + digits) and returns the run's
+// length; m is meaningful only for runs that keep the total within 19 digits (below 2^64).
+inline std::size_t take_digits(const char* p, const char* end, std::uint64_t& m) {
+  const char* q = p;
+  for (; q != end; ++q) {
+    const auto d = static_cast<unsigned>(static_cast<unsigned char>(*q)) - '0';
+    if (d > 9) break;
+    m = m * 10 + d;
+  }
+  return static_cast<std::size_t>(q - p);
+}
+
+// The same rule one digit at a time, counting significant digits as it goes, for numbers of more
+// than 19 digits, where the 64-bit integer of the loop above overflows.
+bool parse_fixed_point_by_digit(std::string_view t, std::size_t& pos, double& value);
+
+}  // namespace detail
+
+// Inline: the text readers call it once per number of every row, and the call itself cost a
+// fifth of it.
+inline bool parse_fixed_point_at(std::string_view t, std::size_t& pos, double& value) {
+  const char* p = t.data() + pos;
+  const char* end = t.data() + t.size();
+  const bool negative = p != end && *p == '-';
+  if (negative) ++p;
+  std::uint64_t m = 0;
+  const std::size_t int_digits = detail::take_digits(p, end, m);
+  if (int_digits == 0) return false;
+  p += int_digits;
+  std::size_t fraction = 0;
+  if (p != end && *p == '.') {
+    ++p;
+    fraction = detail::take_digits(p, end, m);
+    if (fraction == 0) return false;
+    p += fraction;
+  }
+  if (int_digits + fraction > 19) return detail::parse_fixed_point_by_digit(t, pos, value);
+  // With at most 19 digits m is exact, and its decimal length is the count of significant digits
+  // (leading zeros excluded, trailing ones included): at most 15 means m < 10^15.
+  if (m >= 1000000000000000ULL) return false;
+  // A letter, sign or second dot right after is not the end of this number ("1.5e3", "1.2.3").
+  if (p != end && *p != ' ' && *p != '\t' && *p != '\r') return false;
+  const double magnitude = static_cast<double>(m) / detail::kPow10[fraction];
+  value = negative ? -magnitude : magnitude;
+  pos = static_cast<std::size_t>(p - t.data());
+  return true;
+}
 
 }  // namespace holostep::io::text
