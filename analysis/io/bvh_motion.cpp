@@ -29,10 +29,11 @@ std::optional<text::Field> value_after(std::string_view line, std::string_view l
 }
 
 // One motion row's values appended straight to `values`, without a field list (most of a BVH
-// read is its motion rows); a channel whose `wanted` flag is 0 is a token skipped and a 0 stored
-// (wanted null: every channel). False, with `values` as it was, unless the row is exactly
-// `channels` tokens and every wanted one a valid number: the caller then reports what is wrong.
-bool parse_row(std::string_view row, std::size_t channels, const char* wanted,
+// read is its motion rows). skip_run[c] (null: every channel is wanted) is the number of channels
+// from c on that are not wanted: their tokens are skipped together and 0s stored. False, with
+// `values` as it was, unless the row is exactly `channels` tokens and every wanted one a valid
+// number: the caller then reports what is wrong.
+bool parse_row(std::string_view row, std::size_t channels, const std::size_t* skip_run,
                std::vector<double>& values) {
   const std::size_t before = values.size();
   const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
@@ -45,10 +46,18 @@ bool parse_row(std::string_view row, std::size_t channels, const char* wanted,
       values.resize(before);
       return false;
     }
+    if (skip_run != nullptr && skip_run[count] > 0) {
+      const std::size_t run = skip_run[count];
+      if (!text::skip_tokens(row, i, run)) {
+        values.resize(before);
+        return false;
+      }
+      values.resize(values.size() + run);
+      count += run;
+      continue;
+    }
     double v = 0.0;
-    if (wanted != nullptr && wanted[count] == 0) {
-      while (i < row.size() && !is_space(row[i])) ++i;
-    } else if (!text::parse_fixed_point_at(row, i, v)) {  // other forms: the whole token, strictly
+    if (!text::parse_fixed_point_at(row, i, v)) {  // other forms: the whole token, strictly
       const std::size_t start = i;
       while (i < row.size() && !is_space(row[i])) ++i;
       const text::Number n = text::parse_number(row.substr(start, i - start));
@@ -76,6 +85,11 @@ Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor, s
                          std::to_string(channels) + " channels"};
   }
   const char* wanted_flags = wanted.empty() ? nullptr : wanted.data();
+  std::vector<std::size_t> skip_run;
+  if (!wanted.empty()) {
+    skip_run.assign(channels + 1, 0);
+    for (std::size_t c = channels; c-- > 0;) skip_run[c] = wanted[c] != 0 ? 0 : skip_run[c + 1] + 1;
+  }
   Motion m;
   m.channels = channels;
   text::Line line;
@@ -129,7 +143,7 @@ Result<Motion> parse_motion(const std::string& path, text::LineCursor& cursor, s
                        "more motion rows than 'Frames: " + std::to_string(m.frames) + "' (line " +
                            std::to_string(frames_line) + ")"};
     }
-    if (parse_row(line.text, channels, wanted_flags, m.values)) {
+    if (parse_row(line.text, channels, skip_run.empty() ? nullptr : skip_run.data(), m.values)) {
       ++rows;
       last_row_line = line.number;
       continue;

@@ -55,6 +55,7 @@ namespace {
 // costs more than the scan itself.
 constexpr std::uint64_t kOnes = 0x0101010101010101ULL;
 constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7FULL;
+constexpr std::uint64_t kHigh = 0x8080808080808080ULL;
 
 std::uint64_t load8(const char* p) {
   std::uint64_t word;
@@ -85,6 +86,42 @@ std::size_t find_byte(std::string_view s, std::size_t from, char c) {
     if (data[i] == c) return i;
   }
   return std::string_view::npos;
+}
+
+bool skip_tokens(std::string_view s, std::size_t& pos, std::size_t count) {
+  // pos is on a token's first byte: the first of the count + 1 token starts to reach. A token
+  // starts where a non-blank byte follows a blank one (or the position itself).
+  std::size_t need = count + 1;
+  const char* data = s.data();
+  const std::size_t n = s.size();
+  std::size_t i = pos;
+  bool previous_nonblank = false;
+  for (; i + 8 <= n; i += 8) {
+    const std::uint64_t word = load8(data + i);
+    const std::uint64_t blank = byte_hits(word, kOnes * ' ') | byte_hits(word, kOnes * '\t') |
+                                byte_hits(word, kOnes * '\r');
+    const std::uint64_t nonblank = ~blank & kHigh;
+    const std::uint64_t before = (nonblank << 8) | (previous_nonblank ? 0x80U : 0U);
+    std::uint64_t starts = nonblank & ~before;
+    const auto found = static_cast<std::size_t>(std::popcount(starts));
+    if (found >= need) {
+      for (std::size_t k = 1; k < need; ++k) starts &= starts - 1;
+      pos = i + static_cast<std::size_t>(std::countr_zero(starts)) / 8;
+      return true;
+    }
+    need -= found;
+    previous_nonblank = (nonblank >> 63) != 0;
+  }
+  for (; i < n; ++i) {
+    const bool nonblank = data[i] != ' ' && data[i] != '\t' && data[i] != '\r';
+    if (nonblank && !previous_nonblank && --need == 0) {
+      pos = i;
+      return true;
+    }
+    previous_nonblank = nonblank;
+  }
+  pos = n;
+  return need == 1;
 }
 
 void split_on_into(std::string_view line, char separator, std::vector<Field>& fields) {

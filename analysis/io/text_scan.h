@@ -74,6 +74,11 @@ bool parse_fixed_point_at(std::string_view s, std::size_t& pos, double& value);
 // Position of the first `c` at or after `from`, or npos: for skipping a field of a row without
 // parsing it (eight bytes at a time; a library search per short field costs more than that).
 std::size_t find_byte(std::string_view s, std::size_t from, char c);
+// From `pos` on the first byte of a token of a row of tokens separated by spaces, tabs or CRs:
+// moves `pos` past `count` tokens to the first byte of the next one (or to s.size() when the row
+// ends there); false (pos at s.size()) when fewer than `count` tokens are left. Eight bytes at a
+// time, for skipping the columns a reader does not need.
+bool skip_tokens(std::string_view s, std::size_t& pos, std::size_t count);
 // Whole-token base-10 integer, or nullopt.
 std::optional<long> parse_integer(std::string_view token);
 
