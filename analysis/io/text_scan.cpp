@@ -103,7 +103,9 @@ bool skip_tokens(std::string_view s, std::size_t& pos, std::size_t count) {
     const std::uint64_t nonblank = ~blank & kHigh;
     const std::uint64_t before = (nonblank << 8) | (previous_nonblank ? 0x80U : 0U);
     std::uint64_t starts = nonblank & ~before;
-    const auto found = static_cast<std::size_t>(std::popcount(starts));
+    // One flag per byte, in its top bit: the multiplication sums the bytes into the top one (no
+    // popcount instruction in baseline x86-64; the library call cost more than the rest).
+    const auto found = static_cast<std::size_t>(((starts >> 7) * kOnes) >> 56);
     if (found >= need) {
       for (std::size_t k = 1; k < need; ++k) starts &= starts - 1;
       pos = i + static_cast<std::size_t>(std::countr_zero(starts)) / 8;
@@ -198,6 +200,47 @@ bool detail::parse_fixed_point_by_digit(std::string_view t, std::size_t& pos, do
   return true;
 }
 
+namespace {
+
+// A whole token "<digits>[.<digits>](e|E)[+|-]<digits>" (what exporters write for tiny angles:
+// "5.1072e-06") with at most 15 significant digits and a power of ten within +-22 once the
+// fraction is folded in: Clinger's fast path again, m * 10^p or m / 10^-p, one correctly rounded
+// operation on exact operands, so the double from_chars gives. False for any other token.
+bool parse_exponent_form(std::string_view t, double& value) {
+  const char* p = t.data();
+  const char* end = t.data() + t.size();
+  const bool negative = p != end && *p == '-';
+  if (negative) ++p;
+  std::uint64_t m = 0;
+  const std::size_t int_digits = detail::take_digits(p, end, m);
+  if (int_digits == 0) return false;
+  p += int_digits;
+  std::size_t fraction = 0;
+  if (p != end && *p == '.') {
+    ++p;
+    fraction = detail::take_digits(p, end, m);
+    p += fraction;
+  }
+  if (int_digits + fraction > 19 || m >= 1000000000000000ULL) return false;
+  if (p == end || (*p != 'e' && *p != 'E')) return false;
+  ++p;
+  const bool negative_exponent = p != end && *p == '-';
+  if (p != end && (*p == '-' || *p == '+')) ++p;
+  std::uint64_t e = 0;
+  const std::size_t exponent_digits = detail::take_digits(p, end, e);
+  if (exponent_digits == 0 || exponent_digits > 4 || p + exponent_digits != end) return false;
+  const long power = (negative_exponent ? -static_cast<long>(e) : static_cast<long>(e)) -
+                     static_cast<long>(fraction);
+  if (power < -22 || power > 22) return false;
+  const auto mantissa = static_cast<double>(m);
+  const double magnitude =
+      power >= 0 ? mantissa * detail::kPow10[power] : mantissa / detail::kPow10[-power];
+  value = negative ? -magnitude : magnitude;
+  return true;
+}
+
+}  // namespace
+
 Number parse_number(std::string_view token) {
   token = trim(token);
   if (token.empty()) return {NumberStatus::kEmpty, 0.0};
@@ -213,6 +256,7 @@ Number parse_number(std::string_view token) {
   if (parse_fixed_point_at(token, end, value) && end == token.size()) {
     return {NumberStatus::kOk, value};
   }
+  if (parse_exponent_form(token, value)) return {NumberStatus::kOk, value};
   const char* first = token.data();
   const char* last = token.data() + token.size();
   const auto [ptr, ec] = std::from_chars(first, last, value, std::chars_format::general);

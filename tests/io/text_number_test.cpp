@@ -120,6 +120,36 @@ TEST(TextNumber, FixedPointInsideARowMatchesFromCharsAndTheRule) {
   }
 }
 
+// Exponent forms ("5.1072e-06", as Bandai's BVH writes small angles) take a second fast path
+// while the power of ten stays within +-22; they must equal from_chars bit for bit either way.
+TEST(TextNumber, ExponentFormsMatchFromCharsBitForBit) {
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 200000; ++trial) {
+    std::string s = (rng() % 2 == 0) ? "-" : "";
+    const int int_digits = 1 + static_cast<int>(rng() % 8);
+    const int frac_digits = static_cast<int>(rng() % 12) - 1;  // -1: no '.'
+    for (int d = 0; d < int_digits; ++d) s += static_cast<char>('0' + rng() % 10);
+    if (frac_digits >= 0) {
+      s += '.';
+      for (int d = 0; d < frac_digits; ++d) s += static_cast<char>('0' + rng() % 10);
+    }
+    s += (rng() % 2 == 0) ? 'e' : 'E';
+    const int sign = static_cast<int>(rng() % 3);
+    if (sign == 1) s += '-';
+    if (sign == 2) s += '+';
+    s += std::to_string(rng() % 40);
+    expect_same(s);
+  }
+  for (const char* s : {"5.1072e-06", "-1.3905e-06", "1e22", "1e23", "1e-22", "1e-23", "1.e5",
+                        "0e0", "-0.0e5", "123456789012345e7", "1234567890123456e-3", "1e0005",
+                        "9007199254740993e0", "4.9406564584124654e-324"}) {
+    expect_same(s);
+  }
+  for (const char* s : {"1e", "1e+", "e5", "1e5.0", "1e-5e2", "1ee5", "1e5 x"}) {
+    EXPECT_EQ(parse_number(s).status, NumberStatus::kNotANumber) << s;
+  }
+}
+
 TEST(TextNumber, MalformedNumbersAreStillRejected) {
   for (const char* s : {"-", ".", "1.2.3", "--1", "+-1", "1-", "abc", "1,5", "0x10"}) {
     EXPECT_EQ(parse_number(s).status, NumberStatus::kNotANumber) << s;
