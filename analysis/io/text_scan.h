@@ -1,6 +1,7 @@
 // Line and number scanning shared by the text readers (TRC, MOT/STO, BVH). Every piece carries its
 // 1-based line and column so a reader can say exactly where a file went wrong. Numbers are parsed
-// with std::from_chars: no locale (a German "1,5" never sneaks in as 1) and no partial matches.
+// without locale (a German "1,5" never sneaks in as 1) and without partial matches: plain decimal
+// forms by Clinger's exact fast path below, anything else by std::from_chars, with the same double.
 #pragma once
 
 #include <cstddef>
@@ -98,8 +99,8 @@ namespace detail {
 // Clinger's fast path for the fixed-point numbers text captures are made of ("-20.3817"): with at
 // most 15 significant digits the digits form an integer m < 2^53 and the value is m / 10^k with
 // k <= 22, two exactly representable doubles, so one IEEE division gives the correctly rounded
-// value, the one from_chars gives. Other forms (exponents, long mantissas, ".5", "1.", inf/nan)
-// are left to from_chars.
+// value, the one from_chars gives. parse_number takes exponent forms the same way while the power
+// of ten stays within +-22; other forms (long mantissas, ".5", "1.", inf/nan) go to from_chars.
 inline constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                     1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                     1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
