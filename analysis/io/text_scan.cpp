@@ -209,19 +209,9 @@ namespace {
 bool parse_exponent_form(std::string_view t, double& value) {
   const char* p = t.data();
   const char* end = t.data() + t.size();
-  const bool negative = p != end && *p == '-';
-  if (negative) ++p;
-  std::uint64_t m = 0;
-  const std::size_t int_digits = detail::take_digits(p, end, m);
-  if (int_digits == 0) return false;
-  p += int_digits;
-  std::size_t fraction = 0;
-  if (p != end && *p == '.') {
-    ++p;
-    fraction = detail::take_digits(p, end, m);
-    p += fraction;
-  }
-  if (int_digits + fraction > 19 || m >= 1000000000000000ULL) return false;
+  detail::Mantissa d;
+  if (!detail::take_mantissa(p, end, d)) return false;
+  if (d.int_digits + d.fraction > 19 || d.m >= 1000000000000000ULL) return false;
   if (p == end || (*p != 'e' && *p != 'E')) return false;
   ++p;
   const bool negative_exponent = p != end && *p == '-';
@@ -230,12 +220,12 @@ bool parse_exponent_form(std::string_view t, double& value) {
   const std::size_t exponent_digits = detail::take_digits(p, end, e);
   if (exponent_digits == 0 || exponent_digits > 4 || p + exponent_digits != end) return false;
   const long power = (negative_exponent ? -static_cast<long>(e) : static_cast<long>(e)) -
-                     static_cast<long>(fraction);
+                     static_cast<long>(d.fraction);
   if (power < -22 || power > 22) return false;
-  const auto mantissa = static_cast<double>(m);
+  const auto mantissa = static_cast<double>(d.m);
   const double magnitude =
       power >= 0 ? mantissa * detail::kPow10[power] : mantissa / detail::kPow10[-power];
-  value = negative ? -magnitude : magnitude;
+  value = d.negative ? -magnitude : magnitude;
   return true;
 }
 

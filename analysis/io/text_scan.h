@@ -117,6 +117,30 @@ inline std::size_t take_digits(const char* p, const char* end, std::uint64_t& m)
   return static_cast<std::size_t>(q - p);
 }
 
+// "[-]digits[.digits]" at p: every digit in one integer m (meaningful for at most 19 digits), how
+// many before and after the '.', and p moved past them. False when no digit precedes the '.'.
+struct Mantissa {
+  std::uint64_t m = 0;
+  std::size_t int_digits = 0;
+  std::size_t fraction = 0;
+  bool negative = false;
+  bool dot = false;
+};
+inline bool take_mantissa(const char*& p, const char* end, Mantissa& out) {
+  out.negative = p != end && *p == '-';
+  if (out.negative) ++p;
+  out.int_digits = take_digits(p, end, out.m);
+  if (out.int_digits == 0) return false;
+  p += out.int_digits;
+  out.dot = p != end && *p == '.';
+  if (out.dot) {
+    ++p;
+    out.fraction = take_digits(p, end, out.m);
+    p += out.fraction;
+  }
+  return true;
+}
+
 // The same rule one digit at a time, counting significant digits as it goes, for numbers of more
 // than 19 digits, where the 64-bit integer of the loop above overflows.
 bool parse_fixed_point_by_digit(std::string_view t, std::size_t& pos, double& value);
@@ -128,27 +152,16 @@ bool parse_fixed_point_by_digit(std::string_view t, std::size_t& pos, double& va
 inline bool parse_fixed_point_at(std::string_view t, std::size_t& pos, double& value) {
   const char* p = t.data() + pos;
   const char* end = t.data() + t.size();
-  const bool negative = p != end && *p == '-';
-  if (negative) ++p;
-  std::uint64_t m = 0;
-  const std::size_t int_digits = detail::take_digits(p, end, m);
-  if (int_digits == 0) return false;
-  p += int_digits;
-  std::size_t fraction = 0;
-  if (p != end && *p == '.') {
-    ++p;
-    fraction = detail::take_digits(p, end, m);
-    if (fraction == 0) return false;
-    p += fraction;
-  }
-  if (int_digits + fraction > 19) return detail::parse_fixed_point_by_digit(t, pos, value);
+  detail::Mantissa d;
+  if (!detail::take_mantissa(p, end, d) || (d.dot && d.fraction == 0)) return false;
+  if (d.int_digits + d.fraction > 19) return detail::parse_fixed_point_by_digit(t, pos, value);
   // With at most 19 digits m is exact, and its decimal length is the count of significant digits
   // (leading zeros excluded, trailing ones included): at most 15 means m < 10^15.
-  if (m >= 1000000000000000ULL) return false;
+  if (d.m >= 1000000000000000ULL) return false;
   // A letter, sign or second dot right after is not the end of this number ("1.5e3", "1.2.3").
   if (p != end && *p != ' ' && *p != '\t' && *p != '\r') return false;
-  const double magnitude = static_cast<double>(m) / detail::kPow10[fraction];
-  value = negative ? -magnitude : magnitude;
+  const double magnitude = static_cast<double>(d.m) / detail::kPow10[d.fraction];
+  value = d.negative ? -magnitude : magnitude;
   pos = static_cast<std::size_t>(p - t.data());
   return true;
 }
