@@ -401,11 +401,26 @@ std::function<bool(const std::string& label)> marker_set_label_filter(
   std::sort(wanted.begin(), wanted.end());
   wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
   return [wanted = std::move(wanted)](const std::string& label) {
-    const auto known = [&](const std::string& key) {
-      return std::binary_search(wanted.begin(), wanted.end(), ascii_lower(key));
+    // `wanted` is sorted lower case; the key is folded character by character as it is compared
+    // (a reader asks once per point, 146 times on FunctionalWalk: no string per question).
+    const auto before = [](std::string_view a, std::string_view b) {
+      const std::size_t n = std::min(a.size(), b.size());
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto ca = static_cast<unsigned char>(ascii_lower(a[i]));
+        const auto cb = static_cast<unsigned char>(ascii_lower(b[i]));
+        if (ca != cb) return ca < cb;
+      }
+      return a.size() < b.size();
+    };
+    const auto known = [&](std::string_view key) {
+      const auto it =
+          std::lower_bound(wanted.begin(), wanted.end(), key,
+                           [&](const std::string& w, std::string_view k) { return before(w, k); });
+      return it != wanted.end() && !before(key, *it);
     };
     const std::size_t colon = label.rfind(':');
-    return known(label) || (colon != std::string::npos && known(label.substr(colon + 1)));
+    return known(label) ||
+           (colon != std::string::npos && known(std::string_view(label).substr(colon + 1)));
   };
 }
 
