@@ -52,12 +52,18 @@ void forward_kinematics(const Hierarchy& hierarchy, const Motion& motion, double
       const Joint& j = hierarchy.joints[i];
       std::array<double, 3> translation = j.offset;
       Quat local;
+      bool turned = false;
       for (std::size_t c = 0; c < j.channels.size(); ++c) {
         const double v = motion.at(f, j.first_channel + c);
         const Channel ch = j.channels[c];
         if (is_rotation(ch)) {
-          // A zero angle is the identity (rigs write "0.0000" for locked joints): skip it.
-          if (v != 0.0) local = multiply(local, axis_rotation(axis_of(ch), v));
+          // A zero angle is the identity (rigs write "0.0000" for locked joints): skip it. The
+          // first turn is taken as it is: the identity times it gives its very components (its
+          // zero ones are +0, and x + 0 = x), so the product would only cost time.
+          if (v == 0.0) continue;
+          const Quat turn = axis_rotation(axis_of(ch), v);
+          local = turned ? multiply(local, turn) : turn;
+          turned = true;
         } else {
           translation[axis_of(ch)] = v;
         }
