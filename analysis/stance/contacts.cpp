@@ -229,7 +229,6 @@ namespace {
 
 // A foot's contact points (its markers, smoothed where fully usable, and the virtual heel) with the
 // rules that flag them.
-// The foot's points with the rules that flag them.
 class FootContact {
  public:
   FootContact(const FootContactPoints& points, const GroundAxes& axes, double rate_hz,
@@ -244,20 +243,19 @@ class FootContact {
     }
     return out;
   }
-  bool strike(std::size_t f) const {
+  bool strike(std::size_t f) const { return any(f, 1U); }
+  bool off(std::size_t f) const { return any(f, 2U); }
+
+ private:
+  // Whether some point has `bit` at f; stops at the first that has (the boundary searches ask
+  // one bit frame after frame).
+  bool any(std::size_t f, unsigned bit) const {
     for (const ContactPoint& p : points_) {
-      if (!std::isnan(p.lowest) && (rules_.flags(p, f) & 1U) != 0) return true;
-    }
-    return false;
-  }
-  bool off(std::size_t f) const {
-    for (const ContactPoint& p : points_) {
-      if (!std::isnan(p.lowest) && (rules_.flags(p, f) & 2U) != 0) return true;
+      if (!std::isnan(p.lowest) && (rules_.flags(p, f) & bit) != 0) return true;
     }
     return false;
   }
 
- private:
   PointRules rules_;
   const std::vector<ContactPoint>& points_;
 };
