@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -182,18 +183,13 @@ struct RowLayout {
 // error that path would report, other than in a skipped column.
 bool parse_plain_row(std::string_view s, const RowLayout& layout, Row& row) {
   const std::size_t n = s.size();
-  std::size_t pos = 0;
-  long frame = 0;
-  const std::size_t frame_start = pos;
-  while (pos < n && s[pos] >= '0' && s[pos] <= '9' && pos - frame_start < 18) {
-    frame = frame * 10 + (s[pos] - '0');
-    ++pos;
-  }
-  if (pos == frame_start || pos >= n || s[pos] != '\t') return false;
+  std::uint64_t frame = 0;
+  std::size_t pos = text::detail::take_digits(s.data(), s.data() + n, frame);
+  if (pos == 0 || pos > 18 || pos >= n || s[pos] != '\t') return false;  // 18 digits fit a long
   const std::size_t time_start = ++pos;
   if (!text::parse_fixed_point_at(s, pos, row.time) || pos >= n || s[pos] != '\t') return false;
   row.time_text = s.substr(time_start, pos - time_start);
-  row.frame = frame;
+  row.frame = static_cast<long>(frame);
   const std::size_t markers = layout.header.names.size();
   for (std::size_t m = 0; m < markers; ++m) {
     const std::size_t k = layout.slot[m];
