@@ -33,5 +33,13 @@ add_test(NAME PythonPeer.FindsTheSameStancesAsHolostep
 set_tests_properties(PythonPeer.FindsTheSameStancesAsHolostep PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 300)
 
+# Mutated captures (scripts/fuzz_readers.py): a named error or a result, never a crash. The
+# synthetic seeds always run; the shared takes are added when present (required in CI).
+add_test(NAME Robustness.MutatedCapturesNeverCrash
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/fuzz_readers.py
+                 --bin $<TARGET_FILE:holostep> --synthetic --data ${HOLOSTEP_SHARED_DATA}
+                 --cases 2000 --seed 1)
+set_tests_properties(Robustness.MutatedCapturesNeverCrash PROPERTIES TIMEOUT 600)
+
 # Every C++ source follows .clang-format.
 add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
