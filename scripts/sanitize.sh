@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The whole test suite again on an AddressSanitizer + UndefinedBehaviorSanitizer build (build-asan/):
+# out-of-bounds reads in the text fast paths, use-after-free, leaks, signed overflow, misaligned
+# loads. Any report aborts the process (abort_on_error: a CLI test that expects exit status 1 for
+# bad input must not mistake a sanitizer exit for it), so it fails its test. `.ci/run` runs this
+# after scripts/test.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+# float-cast-overflow: a NaN or huge coordinate cast to an integer (frame counts, int16 words).
+checks="address,undefined,float-cast-overflow"
+flags="-fsanitize=$checks -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOLOSTEP_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=$checks" >/dev/null
+cmake --build build-asan -j"$(nproc)"
+# Style is a source check, the same on every build.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:abort_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" --no-tests=error -E '^Style\.'
