@@ -180,8 +180,9 @@ def main(argv=None):
     seeds = [(p, open(p, "rb").read()) for p in paths]
     for p, data in seeds:  # every seed itself must read cleanly
         bad, rc, err = run([args.bin, "inspect", p])
-        if rc != 0:
+        if bad or rc != 0:
             print(f"seed {p} does not read (rc {rc}):\n{err[-2000:]}")
+            shutil.rmtree(work, ignore_errors=True)
             return 1
     failures = 0
     kinds = {}
@@ -203,16 +204,22 @@ def main(argv=None):
             bad, rc, err = run(cmd)
             if not bad:
                 continue
-            # Find the culprit one file at a time.
+            # Find the culprit one file at a time. A batch that fails while no file alone does
+            # still counts: the failure is real even if it needs the batch to show.
+            found = 0
             for f in batch:
                 one = cmd[:-len(batch)] + [f]
                 b1, rc1, err1 = run(one)
                 if b1:
-                    failures += 1
+                    found += 1
                     print(f"FAIL rc={rc1} {' '.join(one[:2])} {f}\n{err1[-2000:]}", flush=True)
                     if args.keep:
                         os.makedirs(args.keep, exist_ok=True)
                         shutil.copy(f, args.keep)
+            failures += max(found, 1)
+            if found == 0:
+                print(f"FAIL rc={rc} {' '.join(cmd[:2])} on a batch of {len(batch)}, no file alone:"
+                      f"\n{err[-2000:]}", flush=True)
         for f in batch:
             os.remove(f)
         print(f"{done}/{args.cases} cases, {failures} failures", file=sys.stderr, flush=True)
