@@ -26,6 +26,7 @@ find_package(glm CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
 
 add_subdirectory(runtime)
 add_subdirectory(analysis)

@@ -1,0 +1,108 @@
+// A planned repositioning (schema holostep.plan/1, docs/formats.md): what the planner writes and
+// the motion stage reads. Fixed capacity, no heap: a Plan is a plain value an engine can copy,
+// store per agent and pass across threads.
+//
+// Frame: the ground frame of the request (the "take frame" of the CLI): metres, x to the
+// character's right, y forward, heading counter-clockwise from +y in radians (a left turn is
+// positive). Times: seconds from the start of the request (t = 0: both feet at rest at `start`).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "runtime/core/ground_pose.h"
+#include "runtime/core/stepping_types.h"
+
+namespace holostep::runtime {
+
+// Capacity of a plan: foot moves (what a take calls step_count), and pelvis curve knots.
+inline constexpr int kMaxFootprints = 16;
+inline constexpr int kMaxPelvisKeys = 2 * kMaxFootprints + 2;
+// Step counts a model can assign a probability to: 0 .. kMaxStepCount.
+inline constexpr int kMaxStepCount = kMaxFootprints;
+
+// How a foot turns while it moves: lifted and placed (kNone), or turned on the ground about its
+// heel or its toe (a pivot: the foot never leaves the ground far).
+enum class Pivot : std::uint8_t { kNone = 0, kHeel = 1, kToe = 2 };
+
+// One foot move: the foot leaves the ground at `lift_s` (the end of its previous stance) and its
+// new stance starts at `land_s` at `pose` (the foot's reference point on the ground, see
+// docs/formats.md: the ground projection of the midpoint between ankle and ball, heading = the
+// yaw of ankle -> ball).
+struct Footprint {
+  Foot foot = Foot::kLeft;
+  StepKind kind = StepKind::kForward;
+  Pivot pivot = Pivot::kNone;
+  GroundPose pose;
+  float lift_s = 0.0f;
+  float land_s = 0.0f;
+};
+
+// Where both feet and the pelvis are at rest (the start, or the end of the plan).
+struct RestPose {
+  GroundPose pelvis;
+  GroundPose left;
+  GroundPose right;
+};
+
+// The pelvis's ground trajectory: a C1 piecewise cubic Hermite curve through knots (time, pose,
+// planar velocity, yaw rate); heading is unwrapped along the curve (it may leave (-pi, pi]).
+// Before the first knot and after the last the pose holds. evaluate_pelvis() in pelvis_curve.h.
+struct PelvisKey {
+  float t_s = 0.0f;
+  GroundPose pose;
+  glm::vec2 velocity_mps{0.0f, 0.0f};
+  float yaw_rate_radps = 0.0f;
+};
+struct PelvisCurve {
+  int key_count = 0;
+  std::array<PelvisKey, kMaxPelvisKeys> keys{};
+};
+
+// A limit or choice the planner had to change, and why (a Plan lists every one it made).
+enum class Override : std::uint8_t {
+  kStepCountRaised = 0,      // the requested or predicted count would break a limit
+  kStartingFootChanged = 1,  // the requested starting foot cannot start without crossing
+  kStrategyChanged = 2,      // the requested strategy cannot respect the limits
+};
+struct OverrideNote {
+  Override what = Override::kStepCountRaised;
+  int requested = 0;  // count, or the Foot / Strategy value as an int
+  int used = 0;
+  const char* limit = "";  // static string naming the limit, e.g. "max_step_length_bh"
+};
+inline constexpr int kMaxOverrides = 4;
+
+struct Plan {
+  float body_height_m = 1.75f;
+
+  // The choices and the model's probabilities behind them.
+  Foot starting_foot = Foot::kLeft;
+  int step_count = 0;  // foot moves = footprint_count
+  Strategy strategy = Strategy::kShortestPath;
+  // True when `strategy` is kOther because the plan follows an exemplar the analysis labelled
+  // "other" (the auto strategy may do so).
+  bool strategy_from_exemplar = false;
+  float p_left = 0.5f;                                  // P(starting foot = left)
+  std::array<float, kMaxStepCount + 1> p_step_count{};  // index = count
+  std::array<float, kStrategyCount> p_strategy{};       // index = Strategy value
+  bool extrapolated = false;  // the goal lies outside the data the model was fitted on
+
+  RestPose start;
+  RestPose final_pose;
+
+  int footprint_count = 0;
+  std::array<Footprint, kMaxFootprints> footprints{};
+
+  PelvisCurve pelvis;
+  float duration_s = 0.0f;  // last land_s plus the settling time (docs/formats.md)
+
+  int override_count = 0;
+  std::array<OverrideNote, kMaxOverrides> overrides{};
+
+  // Echo of the request's randomness, so a plan says how it was drawn.
+  std::uint64_t seed = 0;
+  float variability = 0.0f;
+};
+
+}  // namespace holostep::runtime
