@@ -6,6 +6,11 @@
 
 namespace holostep::runtime {
 
+// Capacity of a plan and of a captured exemplar: foot moves (what a take calls step_count). Step
+// counts a model can give a probability to: 0 .. kMaxStepCount.
+inline constexpr int kMaxFootprints = 16;
+inline constexpr int kMaxStepCount = kMaxFootprints;
+
 enum class Foot : std::uint8_t { kLeft = 0, kRight = 1 };
 inline const char* to_string(Foot f) { return f == Foot::kLeft ? "left" : "right"; }
 inline Foot other(Foot f) { return f == Foot::kLeft ? Foot::kRight : Foot::kLeft; }

@@ -13,7 +13,6 @@
 #include <string_view>
 
 #include "runtime/core/stepping_types.h"
-#include "runtime/planner/plan.h"
 
 namespace holostep::runtime {
 

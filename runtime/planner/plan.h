@@ -15,11 +15,8 @@
 
 namespace holostep::runtime {
 
-// Capacity of a plan: foot moves (what a take calls step_count), and pelvis curve knots.
-inline constexpr int kMaxFootprints = 16;
+// Capacity of the pelvis curve (kMaxFootprints is in stepping_types.h).
 inline constexpr int kMaxPelvisKeys = 2 * kMaxFootprints + 2;
-// Step counts a model can assign a probability to: 0 .. kMaxStepCount.
-inline constexpr int kMaxStepCount = kMaxFootprints;
 
 // How a foot turns while it moves: lifted and placed (kNone), or turned on the ground about its
 // heel or its toe (a pivot: the foot never leaves the ground far).
