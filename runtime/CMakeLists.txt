@@ -27,3 +27,15 @@ add_library(holostep_runtime INTERFACE)
 target_link_libraries(holostep_runtime INTERFACE holostep_runtime_gltf holostep_runtime_motion
                                                  holostep_runtime_planner holostep_runtime_model
                                                  holostep_runtime_core)
+
+# The default model ships inside holostep_runtime_model: runtime/model/default_model.json as a
+# byte array, regenerated whenever the JSON changes.
+set(holostep_default_model_json ${CMAKE_CURRENT_SOURCE_DIR}/model/default_model.json)
+set(holostep_default_model_cpp ${CMAKE_CURRENT_BINARY_DIR}/default_model_data.cpp)
+add_custom_command(
+  OUTPUT ${holostep_default_model_cpp}
+  COMMAND ${CMAKE_COMMAND} -DIN=${holostep_default_model_json} -DOUT=${holostep_default_model_cpp}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/model/embed_model.cmake
+  DEPENDS ${holostep_default_model_json} ${CMAKE_CURRENT_SOURCE_DIR}/model/embed_model.cmake
+  COMMENT "Embedding the default stepping model")
+target_sources(holostep_runtime_model PRIVATE ${holostep_default_model_cpp})

@@ -1,0 +1,580 @@
+#include "runtime/model/model_json_reader.h"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "runtime/model/model_priors.h"
+
+namespace holostep::runtime {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Inside the reader a bad field ends the read by this exception; read_model_json turns it into a
+// ModelError, so nothing escapes.
+struct FieldError {
+  std::string field;
+  std::string reason;
+};
+
+[[noreturn]] void fail(const std::string& path, std::string reason) {
+  throw FieldError{path, std::move(reason)};
+}
+
+std::string num_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+std::string at(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+std::string at(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+const json& member(const json& obj, std::string_view key, const std::string& path) {
+  if (!obj.is_object()) fail(path, "not an object");
+  const auto it = obj.find(key);
+  if (it == obj.end()) fail(at(path, key), "missing");
+  return *it;
+}
+
+const json* optional_member(const json& obj, std::string_view key, const std::string& path) {
+  if (!obj.is_object()) fail(path, "not an object");
+  const auto it = obj.find(key);
+  return it == obj.end() ? nullptr : &*it;
+}
+
+double number(const json& j, const std::string& path, double lo, double hi) {
+  if (!j.is_number()) fail(path, "not a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) fail(path, "not finite");
+  if (v < lo) fail(path, num_text(v) + " is below " + num_text(lo));
+  if (v > hi) fail(path, num_text(v) + " is above " + num_text(hi));
+  return v;
+}
+
+double number(const json& obj, std::string_view key, const std::string& path, double lo,
+              double hi) {
+  return number(member(obj, key, path), at(path, key), lo, hi);
+}
+
+int integer(const json& j, const std::string& path, long lo, long hi) {
+  if (!j.is_number_integer()) {
+    if (j.is_number_float()) {
+      const double v = j.get<double>();
+      if (!std::isfinite(v) || v != std::floor(v)) fail(path, "not an integer");
+      if (v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
+        fail(path, num_text(v) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+      }
+      return static_cast<int>(v);
+    }
+    fail(path, "not an integer");
+  }
+  if (j.is_number_unsigned() && j.get<unsigned long long>() > static_cast<unsigned long long>(hi)) {
+    fail(path, "is above " + std::to_string(hi));
+  }
+  const long long v = j.get<long long>();
+  if (v < lo || v > hi) {
+    fail(path, std::to_string(v) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+  }
+  return static_cast<int>(v);
+}
+
+int integer(const json& obj, std::string_view key, const std::string& path, long lo, long hi) {
+  return integer(member(obj, key, path), at(path, key), lo, hi);
+}
+
+const std::string& text(const json& j, const std::string& path) {
+  if (!j.is_string()) fail(path, "not a string");
+  return j.get_ref<const std::string&>();
+}
+
+const json& array(const json& j, const std::string& path, std::size_t min_size,
+                  std::size_t max_size) {
+  if (!j.is_array()) fail(path, "not an array");
+  if (j.size() < min_size || j.size() > max_size) {
+    fail(path,
+         "has " + std::to_string(j.size()) + " elements, expected " +
+             (min_size == max_size ? std::to_string(min_size)
+                                   : std::to_string(min_size) + ".." + std::to_string(max_size)));
+  }
+  return j;
+}
+
+const json& array(const json& obj, std::string_view key, const std::string& path,
+                  std::size_t min_size, std::size_t max_size) {
+  return array(member(obj, key, path), at(path, key), min_size, max_size);
+}
+
+constexpr double kHuge = 1e12;  // bound on coefficients: anything larger is a broken fit
+
+// {"terms": [names], "coef": [numbers]} (or the coefficient array given by `coef` when the
+// terms are shared by several forms).
+LinearForm linear_form(const json& terms, const std::string& terms_path, const json& coef,
+                       const std::string& coef_path) {
+  array(terms, terms_path, 1, kTermCount);
+  array(coef, coef_path, terms.size(), terms.size());
+  LinearForm f;
+  std::array<bool, kTermCount> seen{};
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    const std::string& name = text(terms[i], at(terms_path, i));
+    const auto t = term_from_name(name);
+    if (!t) fail(at(terms_path, i), "unknown term '" + name + "'");
+    const int k = static_cast<int>(*t);
+    if (seen[k]) fail(at(terms_path, i), "term '" + name + "' given twice");
+    seen[k] = true;
+    f.coef[k] = number(coef[i], at(coef_path, i), -kHuge, kHuge);
+  }
+  return f;
+}
+
+std::array<double, 2> pair(const json& j, const std::string& path, double lo, double hi) {
+  array(j, path, 2, 2);
+  return {number(j[0], at(path, 0), lo, hi), number(j[1], at(path, 1), lo, hi)};
+}
+
+// ---- starting foot ---------------------------------------------------------------------------
+
+QdaBin qda_bin(const json& j, const std::string& path) {
+  QdaBin b;
+  b.count = integer(j, "count", path, 0, 100000000);
+  const json& fitted = member(j, "fitted", path);
+  if (!fitted.is_boolean()) fail(at(path, "fitted"), "not true or false");
+  b.fitted = fitted.get<bool>();
+  if (!b.fitted) {
+    text(member(j, "reason", path), at(path, "reason"));
+    return b;
+  }
+  const json& classes = array(j, "classes", path, 2, 2);
+  const char* labels[2] = {"left", "right"};
+  for (int k = 0; k < 2; ++k) {
+    const std::string p = at(at(path, "classes"), k);
+    const json& c = classes[k];
+    if (text(member(c, "label", p), at(p, "label")) != labels[k]) {
+      fail(at(p, "label"), std::string("expected \"") + labels[k] + "\" (np.unique order)");
+    }
+    QdaClass& q = b.classes[k];
+    q.count = integer(c, "count", p, 2, 100000000);
+    q.prior = number(c, "prior", p, 1e-12, 1.0);
+    q.mean = pair(member(c, "mean", p), at(p, "mean"), -kHuge, kHuge);
+    const json& rot = array(c, "rotation", p, 2, 2);
+    for (int r = 0; r < 2; ++r) {
+      const auto row = pair(rot[r], at(at(p, "rotation"), r), -1.0 - 1e-9, 1.0 + 1e-9);
+      q.rotation[r] = row;
+    }
+    q.scalings = pair(member(c, "scalings", p), at(p, "scalings"), 1e-300, kHuge);
+    if (q.scalings[0] <= 0.0 || q.scalings[1] <= 0.0) fail(at(p, "scalings"), "not positive");
+  }
+  if (b.classes[0].count + b.classes[1].count != b.count) {
+    fail(at(path, "count"), "differs from the sum of the classes' counts");
+  }
+  return b;
+}
+
+StartingFootModel starting_foot(const json& j, const std::string& path) {
+  StartingFootModel m;
+  const json& qda = member(j, "qda", path);
+  const std::string qp = at(path, "qda");
+  m.reg_param = number(qda, "reg_param", qp, 0.0, 1.0);
+  const json& bins = array(qda, "bins", qp, kGammaBinCount, kGammaBinCount);
+  for (int b = 0; b < kGammaBinCount; ++b) m.qda[b] = qda_bin(bins[b], at(at(qp, "bins"), b));
+
+  const std::string pp = at(path, "predictor");
+  const json& p = member(j, "predictor", path);
+  const std::string& kind = text(member(p, "kind", pp), at(pp, "kind"));
+  if (kind == "prior") {
+    m.predictor = FootPredictor::kPrior;
+  } else if (kind == "logistic") {
+    m.predictor = FootPredictor::kLogistic;
+    m.logit =
+        linear_form(member(p, "terms", pp), at(pp, "terms"), member(p, "coef", pp), at(pp, "coef"));
+  } else if (kind == "qda") {
+    m.predictor = FootPredictor::kQda;
+  } else if (kind == "qda_shrunk") {
+    m.predictor = FootPredictor::kQdaShrunk;
+    m.prior_episodes = number(p, "prior_episodes", pp, 0.0, 1e9);
+  } else {
+    fail(at(pp, "kind"), "unknown predictor '" + kind + "' (prior, logistic, qda, qda_shrunk)");
+  }
+  return m;
+}
+
+// ---- step count ------------------------------------------------------------------------------
+
+CountDistribution count_distribution(const json& j, const std::string& path) {
+  if (!j.is_object() || j.empty()) fail(path, "not an object of count: probability");
+  CountDistribution d{};
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string p = at(path, it.key());
+    int c = -1;
+    if (it.key().empty() || it.key().size() > 2 ||
+        it.key().find_first_not_of("0123456789") != std::string::npos) {
+      fail(p, "key is not a step count");
+    }
+    c = std::stoi(it.key());
+    if (c > kMaxStepCount) fail(p, "step count above " + std::to_string(kMaxStepCount));
+    d[c] = number(it.value(), p, 0.0, 1.0);
+  }
+  return d;
+}
+
+StepCountModel step_count(const json& j, const std::string& path) {
+  StepCountModel m;
+  const std::string pp = at(path, "predictor");
+  const json& p = member(j, "predictor", path);
+  const std::string& kind = text(member(p, "kind", pp), at(pp, "kind"));
+  if (kind == "prior") {
+    m.predictor = CountPredictor::kPrior;
+  } else if (kind == "per_bin") {
+    m.predictor = CountPredictor::kPerBin;
+    const json& bins = array(p, "bins", pp, kGammaBinCount, kGammaBinCount);
+    for (int b = 0; b < kGammaBinCount; ++b) {
+      const std::string bp = at(at(pp, "bins"), b);
+      m.per_bin[b] = count_distribution(member(bins[b], "p", bp), at(bp, "p"));
+    }
+  } else if (kind == "knn") {
+    m.predictor = CountPredictor::kKnn;
+    m.knn_k = integer(p, "k", pp, 1, kMaxKnnNeighbours);
+    m.knn_gamma_scale_bh = number(p, "gamma_scale_bh", pp, 0.0, 100.0);
+    const json& pts = array(p, "points", pp, 1, 10000000);
+    m.knn_points.reserve(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const std::string q = at(at(pp, "points"), i);
+      array(pts[i], q, 4, 4);
+      KnnPoint k;
+      k.dx_bh = number(pts[i][0], at(q, 0), -100.0, 100.0);
+      k.dy_bh = number(pts[i][1], at(q, 1), -100.0, 100.0);
+      k.gamma_rad = number(pts[i][2], at(q, 2), -180.0, 180.0) * kPi / 180.0;
+      k.count = integer(pts[i][3], at(q, 3), 0, kMaxStepCount);
+      m.knn_points.push_back(k);
+    }
+  } else if (kind == "multinomial") {
+    m.predictor = CountPredictor::kMultinomial;
+    const json& counts = array(p, "counts", pp, 1, kMaxStepCount + 1);
+    const json& coef = array(p, "coef", pp, counts.size(), counts.size());
+    m.class_count = static_cast<int>(counts.size());
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+      m.classes[i] = integer(counts[i], at(at(pp, "counts"), i), 0, kMaxStepCount);
+      if (i > 0 && m.classes[i] <= m.classes[i - 1]) {
+        fail(at(at(pp, "counts"), i), "counts must increase");
+      }
+      m.class_score[i] =
+          linear_form(member(p, "terms", pp), at(pp, "terms"), coef[i], at(at(pp, "coef"), i));
+    }
+  } else {
+    fail(at(pp, "kind"), "unknown predictor '" + kind + "' (prior, per_bin, knn, multinomial)");
+  }
+  return m;
+}
+
+// ---- strategy --------------------------------------------------------------------------------
+
+StrategyDistribution strategy_distribution(const json& j, const std::string& path) {
+  array(j, path, kStrategyCount, kStrategyCount);
+  StrategyDistribution d{};
+  for (int i = 0; i < kStrategyCount; ++i) d[i] = number(j[i], at(path, i), 0.0, 1.0);
+  return d;
+}
+
+StrategyModel strategy(const json& j, const std::string& path) {
+  StrategyModel m;
+  m.turn_in_place_bh = number(j, "turn_in_place_bh", path, 0.0, 10.0);
+  const json& counts = array(j, "counts", path, kGammaBinCount, kGammaBinCount);
+  for (int b = 0; b < kGammaBinCount; ++b) {
+    const std::string cp = at(at(path, "counts"), b);
+    array(counts[b], cp, kStrategyCount, kStrategyCount);
+    for (int i = 0; i < kStrategyCount; ++i) {
+      m.counts[b][i] = integer(counts[b][i], at(cp, i), 0, 100000000);
+    }
+  }
+  const std::string pp = at(path, "predictor");
+  const json& p = member(j, "predictor", path);
+  const std::string& kind = text(member(p, "kind", pp), at(pp, "kind"));
+  if (kind == "prior") {
+    m.predictor = StrategyPredictor::kPrior;
+  } else if (kind == "per_bin") {
+    m.predictor = StrategyPredictor::kPerBin;
+    const json& bins = array(p, "bins", pp, kGammaBinCount, kGammaBinCount);
+    for (int b = 0; b < kGammaBinCount; ++b) {
+      m.per_bin[b] = strategy_distribution(bins[b], at(at(pp, "bins"), b));
+    }
+  } else if (kind == "softmax") {
+    m.predictor = StrategyPredictor::kSoftmax;
+    const json& coef = array(p, "coef", pp, kStrategyCount, kStrategyCount);
+    for (int i = 0; i < kStrategyCount; ++i) {
+      m.score[i] =
+          linear_form(member(p, "terms", pp), at(pp, "terms"), coef[i], at(at(pp, "coef"), i));
+    }
+  } else {
+    fail(at(pp, "kind"), "unknown predictor '" + kind + "' (prior, per_bin, softmax)");
+  }
+  return m;
+}
+
+StrategyFeatureModels strategy_features(const json& j, const std::string& path) {
+  StrategyFeatureModels m{};
+  for (int i = 0; i < kStrategyFeatureCount; ++i) {
+    const char* name = to_string(static_cast<StrategyFeature>(i));
+    const std::string fp = at(path, name);
+    const json& f = member(j, name, path);
+    const std::string& kind = text(member(f, "kind", fp), at(fp, "kind"));
+    if (kind == "prior") continue;
+    if (kind != "linear") fail(at(fp, "kind"), "unknown kind '" + kind + "' (prior, linear)");
+    m[i].fitted = true;
+    m[i].mean =
+        linear_form(member(f, "terms", fp), at(fp, "terms"), member(f, "coef", fp), at(fp, "coef"));
+    const json& sd = array(f, "sd_by_bin", fp, kGammaBinCount, kGammaBinCount);
+    for (int b = 0; b < kGammaBinCount; ++b) {
+      m[i].sd_by_bin[b] = number(sd[b], at(at(fp, "sd_by_bin"), b), 0.0, kHuge);
+    }
+  }
+  return m;
+}
+
+// ---- step statistics -------------------------------------------------------------------------
+
+// {"count": n, "q": [9 values]}; {"count": 0} alone is the documented prior.
+Quantiles quantiles(const json& j, const std::string& path, double lo, double hi,
+                    const Quantiles& prior) {
+  Quantiles q;
+  q.count = integer(j, "count", path, 0, 2000000000);
+  if (q.count == 0 && optional_member(j, "q", path) == nullptr) return prior;
+  const json& v = array(j, "q", path, kQuantileLevels.size(), kQuantileLevels.size());
+  for (std::size_t i = 0; i < kQuantileLevels.size(); ++i) {
+    q.values[i] = static_cast<float>(number(v[i], at(at(path, "q"), i), lo, hi));
+    if (i > 0 && q.values[i] < q.values[i - 1]) {
+      fail(at(at(path, "q"), i), "quantiles must not decrease");
+    }
+  }
+  return q;
+}
+
+StepStatistics step_statistics(const json& j, const std::string& path) {
+  const StepStatistics prior = prior_step_statistics();
+  StepStatistics s;
+  s.swing_s = quantiles(member(j, "swing_s", path), at(path, "swing_s"), 0.0, 60.0, prior.swing_s);
+  s.double_support_s = quantiles(member(j, "double_support_s", path), at(path, "double_support_s"),
+                                 0.0, 60.0, prior.double_support_s);
+  s.first_lift_s = quantiles(member(j, "first_lift_s", path), at(path, "first_lift_s"), 0.0, 60.0,
+                             prior.first_lift_s);
+  s.settle_s =
+      quantiles(member(j, "settle_s", path), at(path, "settle_s"), 0.0, 60.0, prior.settle_s);
+  s.rest_foot_gap_bh = quantiles(member(j, "rest_foot_gap_bh", path), at(path, "rest_foot_gap_bh"),
+                                 0.0, 10.0, prior.rest_foot_gap_bh);
+  const json& kinds = member(j, "by_kind", path);
+  for (int k = 0; k < kStepKindCount; ++k) {
+    const char* name = to_string(static_cast<StepKind>(k));
+    const std::string kp = at(at(path, "by_kind"), name);
+    const json& e = member(kinds, name, at(path, "by_kind"));
+    s.kind_count[k] = integer(e, "count", kp, 0, 2000000000);
+    s.length_bh[k] =
+        quantiles(member(e, "length_bh", kp), at(kp, "length_bh"), -10.0, 10.0, prior.length_bh[k]);
+    s.width_bh[k] =
+        quantiles(member(e, "width_bh", kp), at(kp, "width_bh"), -10.0, 10.0, prior.width_bh[k]);
+    s.heading_change_deg[k] =
+        quantiles(member(e, "heading_change_deg", kp), at(kp, "heading_change_deg"), -360.0, 360.0,
+                  prior.heading_change_deg[k]);
+  }
+  return s;
+}
+
+// ---- coverage --------------------------------------------------------------------------------
+
+Coverage coverage(const json& j, const std::string& path) {
+  Coverage c;
+  const json& rings = array(j, "ring_outer_bh", path, 1, kMaxCoverageRings);
+  c.ring_count = static_cast<int>(rings.size());
+  for (int r = 0; r < c.ring_count; ++r) {
+    c.ring_outer_bh[r] = number(rings[r], at(at(path, "ring_outer_bh"), r), 1e-6, 100.0);
+    if (r > 0 && c.ring_outer_bh[r] <= c.ring_outer_bh[r - 1]) {
+      fail(at(at(path, "ring_outer_bh"), r), "rings must grow outward");
+    }
+  }
+  c.sector_count = integer(j, "sectors", path, 1, kMaxCoverageSectors);
+  c.neighbourhood = integer(j, "neighbourhood", path, 0, 8);
+  c.min_count = integer(j, "min_count", path, 1, 100000000);
+  const json& counts = array(j, "counts", path, kGammaBinCount, kGammaBinCount);
+  for (int b = 0; b < kGammaBinCount; ++b) {
+    const std::string bp = at(at(path, "counts"), b);
+    array(counts[b], bp, c.ring_count, c.ring_count);
+    for (int r = 0; r < c.ring_count; ++r) {
+      const std::string rp = at(bp, r);
+      array(counts[b][r], rp, c.sector_count, c.sector_count);
+      for (int s = 0; s < c.sector_count; ++s) {
+        c.counts[b][r][s] = integer(counts[b][r][s], at(rp, s), 0, 100000000);
+      }
+    }
+  }
+  return c;
+}
+
+// ---- sub-models ------------------------------------------------------------------------------
+
+// A subject may leave out any head: it then answers with the population's (docs/model-format.md).
+SubModel sub_model(const json& j, const std::string& path, const SubModel* population) {
+  if (!j.is_object()) fail(path, "not an object");
+  SubModel m = population != nullptr ? *population : SubModel{};
+  if (population != nullptr) m.id = text(member(j, "id", path), at(path, "id"));
+  if (population != nullptr && m.id.empty()) fail(at(path, "id"), "empty");
+  m.episodes = integer(j, "episodes", path, 0, 2000000000);
+  auto head = [&](std::string_view key) -> const json* {
+    return population != nullptr ? optional_member(j, key, path) : &member(j, key, path);
+  };
+  if (const json* h = head("coverage")) m.coverage = coverage(*h, at(path, "coverage"));
+  if (const json* h = head("starting_foot")) {
+    m.starting_foot = starting_foot(*h, at(path, "starting_foot"));
+  }
+  if (const json* h = head("step_count")) m.step_count = step_count(*h, at(path, "step_count"));
+  if (const json* h = head("strategy")) m.strategy = strategy(*h, at(path, "strategy"));
+  if (const json* h = head("strategy_features")) {
+    m.strategy_features = strategy_features(*h, at(path, "strategy_features"));
+  }
+  if (const json* h = head("step_statistics")) {
+    m.step_statistics = step_statistics(*h, at(path, "step_statistics"));
+  }
+  return m;
+}
+
+// ---- exemplars -------------------------------------------------------------------------------
+
+Foot foot_of(const json& j, const std::string& path) {
+  const std::string& f = text(j, path);
+  if (f == "left") return Foot::kLeft;
+  if (f == "right") return Foot::kRight;
+  fail(path, "'" + f + "' is not left or right");
+}
+
+Strategy strategy_of(const json& j, const std::string& path) {
+  const std::string& s = text(j, path);
+  for (int i = 0; i < kStrategyCount; ++i) {
+    if (s == to_string(static_cast<Strategy>(i))) return static_cast<Strategy>(i);
+  }
+  fail(path, "'" + s + "' is not line_of_sight, shortest_path or other");
+}
+
+void exemplars(const json& j, const std::string& path, RawSteppingModel& raw) {
+  const double pos = number(j, "position_unit_bh", path, 1e-9, 1.0);
+  const double head = number(j, "heading_unit_deg", path, 1e-9, 360.0) * kPi / 180.0;
+  const double time = number(j, "time_unit_s", path, 1e-9, 60.0);
+  raw.exemplar_gamma_scale_bh = number(j, "gamma_scale_bh", path, 0.0, 100.0);
+  const json& items = array(j, "items", path, 0, 1000000);
+  raw.exemplars.reserve(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string ip = at(at(path, "items"), i);
+    const json& e = items[i];
+    Exemplar x;
+    raw.exemplar_takes.push_back(text(member(e, "take", ip), at(ip, "take")));
+    raw.exemplar_subjects.push_back(text(member(e, "subject", ip), at(ip, "subject")));
+    const json& t = array(e, "target", ip, 3, 3);
+    x.target.dx_bh = number(t[0], at(at(ip, "target"), 0), -1e9, 1e9) * pos;
+    x.target.dy_bh = number(t[1], at(at(ip, "target"), 1), -1e9, 1e9) * pos;
+    x.target.gamma_deg = number(t[2], at(at(ip, "target"), 2), -1e9, 1e9) * head * 180.0 / kPi;
+    if (std::fabs(x.target.dx_bh) > 100.0 || std::fabs(x.target.dy_bh) > 100.0) {
+      fail(at(ip, "target"), "farther than 100 body heights");
+    }
+    if (x.target.gamma_deg <= -180.0 - 1e-6 || x.target.gamma_deg > 180.0 + 1e-6) {
+      fail(at(at(ip, "target"), 2), "gamma outside (-180, 180]");
+    }
+    x.starting_foot = foot_of(member(e, "foot", ip), at(ip, "foot"));
+    x.strategy = strategy_of(member(e, "strategy", ip), at(ip, "strategy"));
+    auto pose = [&](const json& a, const std::string& p, Foot foot) {
+      array(a, p, 3, 3);
+      ExemplarFootprint f;
+      f.foot = foot;
+      f.x_bh = static_cast<float>(number(a[0], at(p, 0), -1e9, 1e9) * pos);
+      f.y_bh = static_cast<float>(number(a[1], at(p, 1), -1e9, 1e9) * pos);
+      f.heading_rad = static_cast<float>(number(a[2], at(p, 2), -1e9, 1e9) * head);
+      if (std::fabs(f.x_bh) > 100.0f || std::fabs(f.y_bh) > 100.0f) fail(p, "too far");
+      if (std::fabs(f.heading_rad) > 8.0f * static_cast<float>(kPi)) fail(at(p, 2), "too large");
+      return f;
+    };
+    const json& rest = array(e, "rest", ip, 2, 2);
+    x.start_left = pose(rest[0], at(at(ip, "rest"), 0), Foot::kLeft);
+    x.start_right = pose(rest[1], at(at(ip, "rest"), 1), Foot::kRight);
+    const json& moves = array(e, "moves", ip, 1, kMaxExemplarFootprints);
+    x.footprint_count = static_cast<int>(moves.size());
+    x.step_count = x.footprint_count;
+    for (std::size_t m = 0; m < moves.size(); ++m) {
+      const std::string mp = at(at(ip, "moves"), m);
+      array(moves[m], mp, 6, 6);
+      const int foot = integer(moves[m][0], at(mp, 0), 0, 1);
+      const json pose_part = {moves[m][1], moves[m][2], moves[m][3]};
+      ExemplarFootprint f = pose(pose_part, mp, static_cast<Foot>(foot));
+      f.lift_s = static_cast<float>(number(moves[m][4], at(mp, 4), -1e9, 1e9) * time);
+      f.land_s = static_cast<float>(number(moves[m][5], at(mp, 5), -1e9, 1e9) * time);
+      if (f.lift_s < 0.0f || f.lift_s > 600.0f) fail(at(mp, 4), "lift time outside 0..600 s");
+      if (f.land_s < f.lift_s || f.land_s > 600.0f) {
+        fail(at(mp, 5), "lands before it lifts, or after 600 s");
+      }
+      x.footprints[m] = f;
+    }
+    x.first_lift_s = static_cast<float>(number(e, "first_lift", ip, 0.0, 1e9) * time);
+    x.settle_s = static_cast<float>(number(e, "settle", ip, 0.0, 1e9) * time);
+    if (x.first_lift_s > 600.0f) fail(at(ip, "first_lift"), "above 600 s");
+    if (x.settle_s > 600.0f) fail(at(ip, "settle"), "above 600 s");
+    raw.exemplars.push_back(x);
+  }
+}
+
+RawSteppingModel read_document(const json& doc) {
+  if (!doc.is_object()) fail("", "the document is not a JSON object");
+  const std::string& schema = text(member(doc, "schema", ""), "schema");
+  if (schema != kModelSchema) {
+    fail("schema", "'" + schema + "' is not " + std::string(kModelSchema));
+  }
+  RawSteppingModel raw;
+  const json& prov = member(doc, "provenance", "");
+  raw.provenance.holostep_version =
+      text(member(prov, "holostep_version", "provenance"), "provenance.holostep_version");
+  raw.provenance.created_by =
+      text(member(prov, "created_by", "provenance"), "provenance.created_by");
+  raw.provenance.note = text(member(prov, "note", "provenance"), "provenance.note");
+  raw.provenance.episode_count = integer(prov, "episodes", "provenance", 0, 2000000000);
+  const json& bins = array(doc, "gamma_bin_centres_deg", "", kGammaBinCount, kGammaBinCount);
+  for (int b = 0; b < kGammaBinCount; ++b) {
+    if (number(bins[b], at("gamma_bin_centres_deg", b), -180.0, 180.0) != kGammaBinCentreDeg[b]) {
+      fail(at("gamma_bin_centres_deg", b),
+           "holostep.model/1 fixes the bins at 0, 45, 90, 135, "
+           "180, -135, -90, -45");
+    }
+  }
+  raw.population = sub_model(member(doc, "population", ""), "population", nullptr);
+  raw.population.id.clear();
+  const json& subjects = array(doc, "subjects", "", 0, 100000);
+  for (std::size_t s = 0; s < subjects.size(); ++s) {
+    raw.subjects.push_back(sub_model(subjects[s], at("subjects", s), &raw.population));
+  }
+  exemplars(member(doc, "exemplars", ""), "exemplars", raw);
+  return raw;
+}
+
+}  // namespace
+
+ModelResult<RawSteppingModel> read_model_json(std::string_view text, std::string_view file) {
+  const std::string name(file);
+  try {
+    json doc;
+    try {
+      doc = json::parse(text.begin(), text.end());
+    } catch (const json::exception& e) {
+      // The parser's message gives the byte, e.g. "number overflow parsing '1e999'".
+      return ModelError{name, "", std::string("not valid JSON: ") + e.what()};
+    }
+    return read_document(doc);
+  } catch (const FieldError& e) {
+    return ModelError{name, e.field, e.reason};
+  } catch (const std::exception& e) {
+    return ModelError{name, "", std::string("cannot be read: ") + e.what()};
+  } catch (...) {
+    return ModelError{name, "", "cannot be read"};
+  }
+}
+
+}  // namespace holostep::runtime

@@ -1,0 +1,280 @@
+// The queries of model_queries.h: pure functions of the immutable model, no allocation.
+#include "runtime/model/model_queries.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "runtime/model/model_priors.h"
+#include "runtime/model/stepping_model.h"
+
+namespace holostep::runtime {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+
+double sigmoid(double z) {
+  if (z >= 0.0) return 1.0 / (1.0 + std::exp(-z));
+  const double e = std::exp(z);
+  return e / (1.0 + e);
+}
+
+double distance_bh(const ModelTarget& t) {
+  return std::sqrt(t.dx_bh * t.dx_bh + t.dy_bh * t.dy_bh);
+}
+
+TermValues terms_of(const ModelTarget& t) {
+  return compute_terms(t.dx_bh, t.dy_bh, t.gamma_deg * kDegToRad);
+}
+
+bool finite_target(const ModelTarget& t) {
+  return std::isfinite(t.dx_bh) && std::isfinite(t.dy_bh) && std::isfinite(t.gamma_deg);
+}
+
+// Softmax of in into out (same size).
+void softmax(std::span<const double> in, std::span<double> out) {
+  double top = in[0];
+  for (std::size_t i = 1; i < in.size(); ++i) top = std::max(top, in[i]);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    out[i] = std::exp(in[i] - top);
+    sum += out[i];
+  }
+  for (std::size_t i = 0; i < in.size(); ++i) out[i] /= sum;
+}
+
+// Squared distance between two targets: planar in body heights, plus the re-orientation as a
+// point on a circle of radius gamma_scale_bh.
+double target_distance2(const ModelTarget& t, double cos_g, double sin_g, const KnnPoint& p,
+                        double gamma_scale_bh) {
+  const double ddx = t.dx_bh - p.dx_bh;
+  const double ddy = t.dy_bh - p.dy_bh;
+  const double dc = cos_g - p.cos_g;
+  const double ds = sin_g - p.sin_g;
+  return ddx * ddx + ddy * ddy + gamma_scale_bh * gamma_scale_bh * (dc * dc + ds * ds);
+}
+
+float clamp_feature(double v, double lo, double hi) {
+  return static_cast<float>(std::clamp(v, lo, hi));
+}
+
+}  // namespace
+
+int find_subject(const SteppingModel& model, std::string_view id) {
+  for (int s = 0; s < model.subject_count(); ++s) {
+    if (model.sub_model(s).id == id) return s;
+  }
+  return kPopulation;
+}
+
+float quantile_at(const Quantiles& q, float u) {
+  if (std::isnan(u)) u = 0.5f;
+  u = std::clamp(u, 0.0f, 1.0f);
+  for (std::size_t i = 0; i + 1 < kQuantileLevels.size(); ++i) {
+    if (u <= kQuantileLevels[i + 1]) {
+      const float span = kQuantileLevels[i + 1] - kQuantileLevels[i];
+      const float w = (u - kQuantileLevels[i]) / span;
+      return q.values[i] + w * (q.values[i + 1] - q.values[i]);
+    }
+  }
+  return q.values.back();
+}
+
+double qda_logit_left(const QdaBin& bin, double dx_bh, double dy_bh) {
+  std::array<double, 2> d{};
+  for (int k = 0; k < 2; ++k) {
+    const QdaClass& c = bin.classes[k];
+    const double x0 = dx_bh - c.mean[0];
+    const double x1 = dy_bh - c.mean[1];
+    double norm2 = 0.0;
+    double log_det = 0.0;
+    for (int j = 0; j < 2; ++j) {
+      // sklearn: X2 = (x - mu) @ (R * S ** -0.5); norm2 = sum(X2 ** 2)
+      const double inv_sqrt = 1.0 / std::sqrt(c.scalings[j]);
+      const double z = x0 * (c.rotation[0][j] * inv_sqrt) + x1 * (c.rotation[1][j] * inv_sqrt);
+      norm2 += z * z;
+      log_det += std::log(c.scalings[j]);
+    }
+    d[k] = -0.5 * (norm2 + log_det) + std::log(c.prior);
+  }
+  return d[0] - d[1];
+}
+
+bool covers(const SteppingModel& model, int subject, const ModelTarget& target) {
+  if (!finite_target(target)) return false;
+  const Coverage& c = model.sub_model(subject).coverage;
+  if (c.ring_count == 0 || c.sector_count == 0) return false;
+  const double dist = distance_bh(target);
+  int ring = 0;
+  while (ring < c.ring_count && dist >= c.ring_outer_bh[ring]) ++ring;
+  if (ring == c.ring_count) return false;
+  // Bearing: the heading that faces the target (counter-clockwise from +y), sector 0 centred on
+  // straight ahead.
+  const double bearing_deg = std::atan2(-target.dx_bh, target.dy_bh) / kDegToRad;
+  const double width = 360.0 / c.sector_count;
+  const double k = std::floor((bearing_deg + 0.5 * width) / width);
+  int sector = static_cast<int>(std::fmod(k, static_cast<double>(c.sector_count)));
+  if (sector < 0) sector += c.sector_count;
+  sector = std::clamp(sector, 0, c.sector_count - 1);
+  return c.covered[gamma_bin(target.gamma_deg)][ring][sector] != 0;
+}
+
+double predict_p_left(const SteppingModel& model, int subject, const ModelTarget& target) {
+  if (!finite_target(target)) return 0.5;
+  const SubModel& m = model.sub_model(subject);
+  const StartingFootModel& f = m.starting_foot;
+  const double prior = prior_logit_left(target);
+  if (f.predictor == FootPredictor::kPrior || !covers(model, subject, target)) {
+    return sigmoid(prior);
+  }
+  if (f.predictor == FootPredictor::kLogistic) return sigmoid(f.logit(terms_of(target)));
+  const QdaBin& bin = f.qda[gamma_bin(target.gamma_deg)];
+  if (!bin.fitted) return sigmoid(prior);
+  const double qda = qda_logit_left(bin, target.dx_bh, target.dy_bh);
+  if (f.predictor == FootPredictor::kQda) return sigmoid(qda);
+  const double w = f.prior_episodes / (bin.count + f.prior_episodes);
+  return sigmoid((1.0 - w) * qda + w * prior);
+}
+
+void predict_step_count(const SteppingModel& model, int subject, const ModelTarget& target,
+                        std::span<double, kMaxStepCount + 1> p) {
+  std::fill(p.begin(), p.end(), 0.0);
+  const SubModel& m = model.sub_model(subject);
+  const StepCountModel& s = m.step_count;
+  if (!finite_target(target) || s.predictor == CountPredictor::kPrior ||
+      !covers(model, subject, target)) {
+    ModelTarget t = target;
+    if (!finite_target(t)) t = ModelTarget{};
+    prior_step_count(t, p);
+    return;
+  }
+  switch (s.predictor) {
+    case CountPredictor::kPerBin: {
+      const CountDistribution& d = s.per_bin[gamma_bin(target.gamma_deg)];
+      std::copy(d.begin(), d.end(), p.begin());
+      return;
+    }
+    case CountPredictor::kKnn: {
+      const double g = target.gamma_deg * kDegToRad;
+      const double cg = std::cos(g);
+      const double sg = std::sin(g);
+      const int k = std::min<int>(s.knn_k, static_cast<int>(s.knn_points.size()));
+      std::array<double, kMaxKnnNeighbours> best_d{};
+      std::array<int, kMaxKnnNeighbours> best_i{};
+      int found = 0;
+      for (int i = 0; i < static_cast<int>(s.knn_points.size()); ++i) {
+        const double d = target_distance2(target, cg, sg, s.knn_points[i], s.knn_gamma_scale_bh);
+        if (found == k && d >= best_d[k - 1]) continue;
+        int j = found < k ? found++ : k - 1;
+        // Strictly farther neighbours move down; an equal distance keeps the earlier point first.
+        while (j > 0 && best_d[j - 1] > d) {
+          best_d[j] = best_d[j - 1];
+          best_i[j] = best_i[j - 1];
+          --j;
+        }
+        best_d[j] = d;
+        best_i[j] = i;
+      }
+      for (int j = 0; j < found; ++j) p[s.knn_points[best_i[j]].count] += 1.0 / found;
+      return;
+    }
+    case CountPredictor::kMultinomial: {
+      const TermValues v = terms_of(target);
+      std::array<double, kMaxStepCount + 1> score{};
+      for (int i = 0; i < s.class_count; ++i) score[i] = s.class_score[i](v);
+      std::array<double, kMaxStepCount + 1> prob{};
+      softmax(std::span<const double>(score.data(), s.class_count),
+              std::span<double>(prob.data(), s.class_count));
+      for (int i = 0; i < s.class_count; ++i) p[s.classes[i]] = prob[i];
+      return;
+    }
+    case CountPredictor::kPrior:
+      break;
+  }
+}
+
+int step_count_median(std::span<const double, kMaxStepCount + 1> p) {
+  double cumulative = 0.0;
+  for (int c = 0; c <= kMaxStepCount; ++c) {
+    cumulative += p[c];
+    // A little below 1/2 so that rounding in a sum of probabilities does not move the median.
+    if (cumulative >= 0.5 - 1e-12) return c;
+  }
+  return kMaxStepCount;
+}
+
+std::array<double, kStrategyCount> predict_strategy(const SteppingModel& model, int subject,
+                                                    const ModelTarget& target) {
+  const SubModel& m = model.sub_model(subject);
+  const StrategyModel& s = m.strategy;
+  if (!finite_target(target)) return prior_strategy(ModelTarget{}, s.turn_in_place_bh);
+  if (distance_bh(target) < s.turn_in_place_bh) return {0.0, 0.0, 1.0};
+  if (s.predictor == StrategyPredictor::kPrior || !covers(model, subject, target)) {
+    return prior_strategy(target, s.turn_in_place_bh);
+  }
+  if (s.predictor == StrategyPredictor::kPerBin) return s.per_bin[gamma_bin(target.gamma_deg)];
+  const TermValues v = terms_of(target);
+  std::array<double, kStrategyCount> score{};
+  for (int i = 0; i < kStrategyCount; ++i) score[i] = s.score[i](v);
+  std::array<double, kStrategyCount> p{};
+  softmax(score, p);
+  return p;
+}
+
+StrategyFeatures predict_strategy_features(const SteppingModel& model, int subject,
+                                           const ModelTarget& target) {
+  const ModelTarget t = finite_target(target) ? target : ModelTarget{};
+  StrategyFeatures out = prior_strategy_features(t);
+  if (!finite_target(target) || !covers(model, subject, target)) return out;
+  const StrategyFeatureModels& f = model.sub_model(subject).strategy_features;
+  const TermValues v = terms_of(t);
+  const int bin = gamma_bin(t.gamma_deg);
+  // Each feature's range as the analysis measures it (docs/model-format.md).
+  const std::array<std::array<double, 2>, kStrategyFeatureCount> range = {
+      {{0.0, 720.0}, {0.0, 10.0}, {0.0, 180.0}, {0.0, 2.0}, {0.0, 1.0}}};
+  std::array<Moments*, kStrategyFeatureCount> slot = {
+      &out.extra_rotation_deg, &out.extra_distance_bh, &out.mean_step_rotation_deg,
+      &out.step_length_bh, &out.first_step_share};
+  for (int i = 0; i < kStrategyFeatureCount; ++i) {
+    if (!f[i].fitted) continue;
+    slot[i]->mean = clamp_feature(f[i].mean(v), range[i][0], range[i][1]);
+    slot[i]->sd = static_cast<float>(f[i].sd_by_bin[bin]);
+  }
+  return out;
+}
+
+const StepStatistics& step_statistics(const SteppingModel& model, int subject) {
+  return model.sub_model(subject).step_statistics;
+}
+
+std::span<const Exemplar> exemplars(const SteppingModel& model) { return model.exemplar_list(); }
+
+int nearest_exemplars(const SteppingModel& model, const ModelTarget& target, const Foot* foot,
+                      int step_count, std::span<int> out) {
+  if (!finite_target(target)) return 0;
+  const std::span<const Exemplar> list = model.exemplar_list();
+  const std::span<const KnnPoint> keys = model.exemplar_keys();
+  const double g = target.gamma_deg * kDegToRad;
+  const double cg = std::cos(g);
+  const double sg = std::sin(g);
+  const int cap = static_cast<int>(std::min<std::size_t>(out.size(), kMaxKnnNeighbours));
+  std::array<double, kMaxKnnNeighbours> best_d{};
+  int found = 0;
+  for (int i = 0; i < static_cast<int>(list.size()); ++i) {
+    if (foot != nullptr && list[i].starting_foot != *foot) continue;
+    if (step_count > 0 && list[i].step_count != step_count) continue;
+    const double d = target_distance2(target, cg, sg, keys[i], model.exemplar_gamma_scale_bh());
+    if (cap == 0 || (found == cap && d >= best_d[cap - 1])) continue;
+    int j = found < cap ? found++ : cap - 1;
+    while (j > 0 && best_d[j - 1] > d) {
+      best_d[j] = best_d[j - 1];
+      out[j] = out[j - 1];
+      --j;
+    }
+    best_d[j] = d;
+    out[j] = i;
+  }
+  return found;
+}
+
+}  // namespace holostep::runtime
