@@ -16,7 +16,8 @@ endfunction()
 holostep_part(holostep_analysis_io io nlohmann_json::nlohmann_json)
 holostep_part(holostep_analysis_stance stance holostep_analysis_io Eigen3::Eigen)
 holostep_part(holostep_analysis_synth synth holostep_analysis_io)
+holostep_part(holostep_analysis_model model holostep_analysis_stance Eigen3::Eigen)
 
 add_library(holostep_analysis INTERFACE)
-target_link_libraries(holostep_analysis INTERFACE holostep_analysis_stance holostep_analysis_synth
-                                                  holostep_analysis_io)
+target_link_libraries(holostep_analysis INTERFACE holostep_analysis_model holostep_analysis_stance
+                                                  holostep_analysis_synth holostep_analysis_io)
