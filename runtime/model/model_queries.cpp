@@ -208,7 +208,6 @@ std::array<double, kStrategyCount> predict_strategy(const SteppingModel& model, 
   const SubModel& m = model.sub_model(subject);
   const StrategyModel& s = m.strategy;
   if (!finite_target(target)) return prior_strategy(ModelTarget{}, s.turn_in_place_bh);
-  if (distance_bh(target) < s.turn_in_place_bh) return {0.0, 0.0, 1.0};
   if (s.predictor == StrategyPredictor::kPrior || !covers(model, subject, target)) {
     return prior_strategy(target, s.turn_in_place_bh);
   }

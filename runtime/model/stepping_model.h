@@ -81,8 +81,9 @@ enum class StrategyPredictor : std::uint8_t { kPrior, kPerBin, kSoftmax };
 using StrategyDistribution = std::array<double, kStrategyCount>;
 struct StrategyModel {
   StrategyPredictor predictor = StrategyPredictor::kPrior;
-  // Below this translation the analysis labels every take "other" (a turn in place), so the
-  // model does too.
+  // The analysis labels a take "other" below this translation (a turn in place); the prior
+  // answers so there. (The fitted predictors learn it: the label measures the translation over
+  // the movement, the target between the rests' mean poses, so the two disagree near it.)
   double turn_in_place_bh = 0.1;
   std::array<StrategyDistribution, kGammaBinCount> per_bin{};            // kPerBin
   std::array<LinearForm, kStrategyCount> score{};                        // kSoftmax

@@ -11,5 +11,8 @@ void register_convert(CLI::App& app, int& exit_code);
 void register_synth(CLI::App& app, int& exit_code);
 void register_analyze(CLI::App& app, int& exit_code);
 void register_calibrate(CLI::App& app, int& exit_code);
+void register_fit(CLI::App& app, int& exit_code);
+void register_predict(CLI::App& app, int& exit_code);
+void register_evaluate(CLI::App& app, int& exit_code);
 
 }  // namespace holostep::cli

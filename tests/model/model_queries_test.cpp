@@ -264,8 +264,9 @@ TEST(ModelQueries, MultinomialCountsAndSoftmaxStrategy) {
   const auto s = predict_strategy(*m, kPopulation, t);
   EXPECT_NEAR(s[0], e0 / (e0 + 1.0 + e2), 1e-12);
   EXPECT_NEAR(s[1], 1.0 / (e0 + 1.0 + e2), 1e-12);
-  // Below the turn-in-place translation the label is "other" whatever the model.
-  EXPECT_EQ(predict_strategy(*m, kPopulation, {0.02, 0.03, 120.0})[2], 1.0);
+  // The fitted softmax answers near the origin too (only the prior applies the turn-in-place
+  // rule).
+  EXPECT_LT(predict_strategy(*m, kPopulation, {0.02, 0.03, 120.0})[2], 0.5);
 }
 
 TEST(ModelQueries, CoverageUsesTheNeighbourhood) {

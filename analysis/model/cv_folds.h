@@ -1,0 +1,16 @@
+// The folds of the fit's model selection: repeated K-fold over episodes in take order, each
+// repeat a seeded Fisher-Yates permutation (the same on every platform: no std::shuffle).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace holostep::model {
+
+// fold[i] in [0, folds) for i in [0, n): fold sizes differ by at most one.
+std::vector<int> assign_folds(int n, int folds, std::uint64_t seed, int repeat);
+
+// Every `step`-th index of [0, n) so that at most `max_count` remain (all when n <= max_count).
+std::vector<int> selection_subset(int n, int max_count);
+
+}  // namespace holostep::model

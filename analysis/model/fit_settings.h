@@ -1,0 +1,43 @@
+// Every tunable of `holostep fit`, named once with its unit; provenance.settings of the model
+// records them.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace holostep::model {
+
+struct FitSettings {
+  double max_reach_bh = 0.4;      // episodes with a farther target are out of range
+  double pivot_max_bh = 0.07;     // moves shorter than this are pivots (the seed's micro-step)
+  double turn_in_place_bh = 0.1;  // the strategy label's own turn-in-place translation
+  // Model selection: repeated K-fold cross-validation inside the fitted episodes, folds drawn
+  // from the episodes sorted by take name with this seed (so the same takes give the same model).
+  int cv_folds = 10;
+  int cv_repeats = 3;
+  std::uint64_t cv_seed = 12;
+  // Above this many episodes the candidates are compared on a deterministic subset of this size
+  // (every ⌈n/size⌉-th episode in take order) and the chosen one is fitted on all.
+  int selection_max_episodes = 1500;
+  // Candidate grids.
+  std::vector<double> qda_reg_params = {0.0, 0.0003, 0.001, 0.003, 0.01, 0.03};
+  std::vector<double> qda_prior_episodes = {1.0, 2.0, 5.0, 10.0, 20.0};
+  std::vector<double> logistic_penalties = {0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0};
+  std::vector<int> knn_ks = {1, 3, 5, 7, 9, 13, 17};
+  std::vector<double> knn_gamma_scales_bh = {0.1, 0.2, 0.3, 0.5};
+  std::vector<double> feature_penalties = {0.1, 1.0, 10.0, 100.0};
+  double strategy_pseudo_count = 0.5;  // per class and bin, for the per-bin strategy frequencies
+  double probability_floor = 1e-6;     // log-losses clip probabilities to [floor, 1 - floor]
+  // Sub-models and aggregate-only data.
+  int min_subject_episodes = 30;  // fewer: the subject answers with the population's heads
+  // In a model that holds aggregate-only data, no statistic (class mean and covariance,
+  // quantiles, residual spread) of fewer episodes or steps than this is stored.
+  int min_aggregate_count = 5;
+  // Coverage grid: rings 0.05 bh (in place), then every 0.1 bh up to max_reach_bh.
+  int coverage_sectors = 8;
+  int coverage_neighbourhood = 1;
+  int coverage_min_count = 1;
+  double exemplar_gamma_scale_bh = 0.2;
+};
+
+}  // namespace holostep::model

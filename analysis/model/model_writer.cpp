@@ -1,0 +1,307 @@
+#include "analysis/model/model_writer.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "analysis/io/atomic_file.h"
+
+namespace holostep::model {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+constexpr double kPi = 3.14159265358979323846;
+// Exemplar units (docs/model-format.md §Exemplars).
+constexpr double kPositionUnit_bh = 0.001;
+constexpr double kHeadingUnit_deg = 0.1;
+constexpr double kTimeUnit_s = 0.001;
+
+const char* kFeatureNames[kFeatureCount] = {"extra_rotation_deg", "extra_distance_bh",
+                                            "mean_step_rotation_deg", "step_length_bh",
+                                            "first_step_share"};
+const char* kKindNames[kMoveKindCount] = {"forward", "side", "back", "pivot"};
+
+long units(double v, double unit) { return std::lround(v / unit); }
+
+json term_names(const TermSet& t) {
+  json a = json::array();
+  for (int i : t) a.push_back(std::string(kTermNames[i]));
+  return a;
+}
+
+json cv_json(const std::vector<CandidateScore>& cv, const std::string& chosen, bool counts) {
+  json c = json::array();
+  for (const CandidateScore& s : cv) {
+    json e = {{"candidate", s.name}, {"loss", s.loss}, {"accuracy", s.accuracy}};
+    if (counts) e["mae"] = s.mae;
+    if (!s.storable) e["storable"] = false;
+    c.push_back(e);
+  }
+  return {{"chosen", chosen}, {"candidates", c}};
+}
+
+json qda_bin(const QdaFit& q) {
+  if (!q.fitted) return {{"count", q.count}, {"fitted", false}, {"reason", q.reason}};
+  json classes = json::array();
+  const char* labels[2] = {"left", "right"};
+  for (int k = 0; k < 2; ++k) {
+    const QdaClassFit& c = q.classes[k];
+    classes.push_back(
+        {{"label", labels[k]},
+         {"count", c.count},
+         {"prior", c.prior},
+         {"mean", {c.mean[0], c.mean[1]}},
+         {"rotation", {{c.rotation[0][0], c.rotation[0][1]}, {c.rotation[1][0], c.rotation[1][1]}}},
+         {"scalings", {c.scalings[0], c.scalings[1]}}});
+  }
+  return {{"count", q.count}, {"fitted", true}, {"classes", classes}};
+}
+
+json foot_json(const FootHead& h) {
+  json p;
+  switch (h.kind) {
+    case FootHead::Kind::kPrior:
+      p = {{"kind", "prior"}};
+      break;
+    case FootHead::Kind::kLogistic:
+      p = {{"kind", "logistic"}, {"terms", term_names(h.terms)}, {"coef", h.coef}};
+      break;
+    case FootHead::Kind::kQda:
+      p = {{"kind", "qda"}};
+      break;
+    case FootHead::Kind::kQdaShrunk:
+      p = {{"kind", "qda_shrunk"}, {"prior_episodes", h.prior_episodes}};
+      break;
+  }
+  json bins = json::array();
+  for (const QdaFit& q : h.qda) bins.push_back(qda_bin(q));
+  return {{"predictor", p},
+          {"qda", {{"reg_param", h.qda_reg_param}, {"bins", bins}}},
+          {"cv", cv_json(h.cv, h.chosen, false)}};
+}
+
+json count_json(const CountHead& h) {
+  json p;
+  switch (h.kind) {
+    case CountHead::Kind::kPrior:
+      p = {{"kind", "prior"}};
+      break;
+    case CountHead::Kind::kPerBin: {
+      json bins = json::array();
+      for (const CountProbabilities& d : h.per_bin) {
+        json o = json::object();
+        for (int c = 0; c <= kMaxCount; ++c) {
+          if (d[c] > 0.0) o[std::to_string(c)] = d[c];
+        }
+        bins.push_back({{"p", o}});
+      }
+      p = {{"kind", "per_bin"}, {"bins", bins}};
+      break;
+    }
+    case CountHead::Kind::kKnn: {
+      json pts = json::array();
+      for (const auto& q : h.knn_points) pts.push_back({q[0], q[1], q[2], std::lround(q[3])});
+      p = {{"kind", "knn"},
+           {"k", h.knn_k},
+           {"gamma_scale_bh", h.knn_gamma_scale_bh},
+           {"points", pts}};
+      break;
+    }
+    case CountHead::Kind::kMultinomial:
+      p = {{"kind", "multinomial"},
+           {"counts", h.classes},
+           {"terms", term_names(h.terms)},
+           {"coef", h.coef}};
+      break;
+  }
+  return {{"predictor", p}, {"cv", cv_json(h.cv, h.chosen, true)}};
+}
+
+json strategy_json(const StrategyHead& h) {
+  json p;
+  switch (h.kind) {
+    case StrategyHead::Kind::kPrior:
+      p = {{"kind", "prior"}};
+      break;
+    case StrategyHead::Kind::kPerBin: {
+      json bins = json::array();
+      for (const auto& d : h.per_bin) bins.push_back({d[0], d[1], d[2]});
+      p = {{"kind", "per_bin"}, {"bins", bins}};
+      break;
+    }
+    case StrategyHead::Kind::kSoftmax:
+      p = {{"kind", "softmax"},
+           {"terms", term_names(h.terms)},
+           {"coef", {h.coef[0], h.coef[1], h.coef[2]}}};
+      break;
+  }
+  json counts = json::array();
+  for (const auto& c : h.counts) counts.push_back({c[0], c[1], c[2]});
+  return {{"predictor", p},
+          {"turn_in_place_bh", h.turn_in_place_bh},
+          {"counts", counts},
+          {"cv", cv_json(h.cv, h.chosen, false)}};
+}
+
+json features_json(const std::array<FeatureHead, kFeatureCount>& f) {
+  json o;
+  for (int i = 0; i < kFeatureCount; ++i) {
+    if (!f[i].fitted) {
+      o[kFeatureNames[i]] = {{"kind", "prior"}};
+      continue;
+    }
+    o[kFeatureNames[i]] = {{"kind", "linear"},        {"terms", term_names(f[i].terms)},
+                           {"coef", f[i].coef},       {"sd_by_bin", f[i].sd_by_bin},
+                           {"penalty", f[i].penalty}, {"cv_rmse", f[i].cv_rmse}};
+  }
+  return o;
+}
+
+json quantiles_json(const QuantileSummary& q) {
+  if (q.count == 0) return {{"count", 0}};
+  return {{"count", q.count}, {"q", q.q}};
+}
+
+json statistics_json(const StatisticsFit& s) {
+  json kinds;
+  for (int k = 0; k < kMoveKindCount; ++k) {
+    kinds[kKindNames[k]] = {{"count", s.kind_count[k]},
+                            {"length_bh", quantiles_json(s.length_bh[k])},
+                            {"width_bh", quantiles_json(s.width_bh[k])},
+                            {"heading_change_deg", quantiles_json(s.heading_change_deg[k])}};
+  }
+  return {{"swing_s", quantiles_json(s.swing_s)},
+          {"double_support_s", quantiles_json(s.double_support_s)},
+          {"first_lift_s", quantiles_json(s.first_lift_s)},
+          {"settle_s", quantiles_json(s.settle_s)},
+          {"rest_foot_gap_bh", quantiles_json(s.rest_foot_gap_bh)},
+          {"by_kind", kinds}};
+}
+
+json coverage_json(const CoverageFit& c) {
+  json bins = json::array();
+  for (int b = 0; b < kBinCount; ++b) {
+    json rings = json::array();
+    for (std::size_t r = 0; r < c.ring_outer_bh.size(); ++r) {
+      json sec = json::array();
+      for (int s = 0; s < c.sectors; ++s) sec.push_back(c.at(b, static_cast<int>(r), s));
+      rings.push_back(sec);
+    }
+    bins.push_back(rings);
+  }
+  return {{"ring_outer_bh", c.ring_outer_bh},
+          {"sectors", c.sectors},
+          {"neighbourhood", c.neighbourhood},
+          {"min_count", c.min_count},
+          {"counts", bins}};
+}
+
+json sub_model_json(const SubModelFit& m, bool subject) {
+  json o;
+  if (subject) o["id"] = m.id;
+  o["episodes"] = m.episodes;
+  if (subject && !m.has_heads) return o;
+  o["coverage"] = coverage_json(m.coverage);
+  o["starting_foot"] = foot_json(m.foot);
+  o["step_count"] = count_json(m.count);
+  o["strategy"] = strategy_json(m.strategy);
+  o["strategy_features"] = features_json(m.features);
+  o["step_statistics"] = statistics_json(m.statistics);
+  return o;
+}
+
+json pose_units(const NormalisedPose& p) {
+  return {units(p.x_bh, kPositionUnit_bh), units(p.y_bh, kPositionUnit_bh),
+          units(p.heading_rad * 180.0 / kPi, kHeadingUnit_deg)};
+}
+
+const char* strategy_name(int s) {
+  return s == 0 ? "line_of_sight" : s == 1 ? "shortest_path" : "other";
+}
+
+json exemplar_json(const EpisodeSample& e) {
+  json moves = json::array();
+  const double t0 = e.moves.front().lift_s;
+  for (const FootMove& m : e.moves) {
+    const json p = pose_units(m.to);
+    moves.push_back({m.foot == stance::Foot::kLeft ? 0 : 1, p[0], p[1], p[2],
+                     units(m.lift_s - t0, kTimeUnit_s), units(m.land_s - t0, kTimeUnit_s)});
+  }
+  return {{"take", e.take},
+          {"subject", e.subject},
+          {"target",
+           {units(e.dx_bh, kPositionUnit_bh), units(e.dy_bh, kPositionUnit_bh),
+            units(e.gamma_deg, kHeadingUnit_deg)}},
+          {"foot", e.starting_foot == 0 ? "left" : "right"},
+          {"strategy", strategy_name(e.strategy)},
+          {"rest", {pose_units(e.rest_left), pose_units(e.rest_right)}},
+          {"moves", moves},
+          {"first_lift", units(e.first_lift_s.value_or(0.0), kTimeUnit_s)},
+          {"settle", units(e.settle_s.value_or(0.0), kTimeUnit_s)}};
+}
+
+json settings_json(const FitSettings& s) {
+  return {{"max_reach_bh", s.max_reach_bh},
+          {"pivot_max_bh", s.pivot_max_bh},
+          {"turn_in_place_bh", s.turn_in_place_bh},
+          {"cv_folds", s.cv_folds},
+          {"cv_repeats", s.cv_repeats},
+          {"cv_seed", s.cv_seed},
+          {"selection_max_episodes", s.selection_max_episodes},
+          {"qda_reg_params", s.qda_reg_params},
+          {"qda_prior_episodes", s.qda_prior_episodes},
+          {"logistic_penalties", s.logistic_penalties},
+          {"knn_ks", s.knn_ks},
+          {"knn_gamma_scales_bh", s.knn_gamma_scales_bh},
+          {"feature_penalties", s.feature_penalties},
+          {"strategy_pseudo_count", s.strategy_pseudo_count},
+          {"min_subject_episodes", s.min_subject_episodes},
+          {"min_aggregate_count", s.min_aggregate_count}};
+}
+
+}  // namespace
+
+std::string model_to_json(const ModelFit& fit, const FitProvenance& prov) {
+  json takes;
+  for (const EpisodeSample& e : fit.samples) {
+    const std::string key = e.subject.empty() ? "(no subject)" : e.subject;
+    if (!takes.contains(key)) takes[key] = json::array();
+    takes[key].push_back(e.take);
+  }
+  json skipped = json::object();
+  for (const auto& [why, n] : prov.skipped) skipped[why] = n;
+  json attribution = json::object();
+  for (const auto& [who, line] : prov.attribution) attribution[who] = line;
+  json doc;
+  doc["schema"] = "holostep.model/1";
+  doc["provenance"] = {{"holostep_version", prov.holostep_version},
+                       {"created_by", "holostep fit"},
+                       {"note", prov.note},
+                       {"episodes", static_cast<int>(fit.samples.size())},
+                       {"aggregate_only_data", fit.aggregate_only_data},
+                       {"duplicates_dropped", prov.duplicates},
+                       {"skipped", skipped},
+                       {"attribution", attribution},
+                       {"settings", settings_json(fit.settings)},
+                       {"takes", takes.is_null() ? json::object() : takes}};
+  doc["gamma_bin_centres_deg"] = {0, 45, 90, 135, 180, -135, -90, -45};
+  doc["population"] = sub_model_json(fit.population, false);
+  json subjects = json::array();
+  for (const SubModelFit& s : fit.subjects) subjects.push_back(sub_model_json(s, true));
+  doc["subjects"] = subjects;
+  json items = json::array();
+  for (const EpisodeSample* e : fit.exemplars) items.push_back(exemplar_json(*e));
+  doc["exemplars"] = {{"position_unit_bh", kPositionUnit_bh},
+                      {"heading_unit_deg", kHeadingUnit_deg},
+                      {"time_unit_s", kTimeUnit_s},
+                      {"gamma_scale_bh", fit.settings.exemplar_gamma_scale_bh},
+                      {"items", items}};
+  return doc.dump() + "\n";
+}
+
+io::Result<bool> write_model(const std::string& path, const ModelFit& fit,
+                             const FitProvenance& provenance) {
+  return io::write_atomically(path, model_to_json(fit, provenance));
+}
+
+}  // namespace holostep::model
