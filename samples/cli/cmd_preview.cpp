@@ -1,0 +1,129 @@
+// `holostep preview --plan P.json --glb A.glb [--take T.take.json] --out DIR`: a self-contained
+// web page folder that plays the planned repositioning on the animated character, with the
+// planned footprints and, given a take, the captured stances (docs/viewer.md). Every input is
+// checked first; a missing or mismatched file is named, exits 2 and writes nothing.
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "samples/cli/commands.h"
+#include "samples/cli/preview_folder.h"
+#include "samples/cli/preview_inputs.h"
+
+namespace holostep::cli {
+namespace {
+
+struct PreviewArgs {
+  std::string plan;
+  std::string glb;
+  std::string take;
+  std::string out;
+  std::string name;  // default: the plan's file name without .json / .plan.json
+  std::string left_foot, right_foot;
+};
+
+constexpr int kBadInput = 2;
+constexpr int kCannotWrite = 1;
+
+std::string default_name(const std::string& plan_path) {
+  std::string name = std::filesystem::path(plan_path).filename().string();
+  for (const char* suffix : {".json", ".plan"}) {
+    const std::string s = suffix;
+    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) {
+      name.erase(name.size() - s.size());
+    }
+  }
+  return name.empty() ? "preview" : name;
+}
+
+std::string seconds(double s) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(2) << s << " s";
+  return o.str();
+}
+
+int run_preview(const PreviewArgs& args) {
+  const auto fail = [](int code, const io::ReadError& e) {
+    std::cerr << "holostep preview: " << e.message() << "\n";
+    return code;
+  };
+  if (args.left_foot.empty() != args.right_foot.empty()) {
+    std::cerr << "holostep preview: --left-foot and --right-foot go together\n";
+    return kBadInput;
+  }
+  const auto plan = read_plan_summary(args.plan);
+  if (!plan) return fail(kBadInput, plan.error());
+  std::optional<TakeSummary> take;
+  if (!args.take.empty()) {
+    auto t = read_take_summary(args.take);
+    if (!t) return fail(kBadInput, t.error());
+    take = *t;
+  }
+  auto viewer = find_viewer_dir();
+  if (!viewer) return fail(kCannotWrite, viewer.error());
+  auto candidates = read_foot_joint_names(*viewer + "/foot_joint_names.json");
+  if (!candidates) return fail(kCannotWrite, candidates.error());
+  FootJointPairs pairs;
+  if (!args.left_foot.empty()) pairs.emplace_back(args.left_foot, args.right_foot);
+  if (plan->foot_joints) pairs.push_back(*plan->foot_joints);
+  pairs.insert(pairs.end(), candidates->begin(), candidates->end());
+  const auto glb = read_glb_summary(args.glb, pairs);
+  if (!glb) return fail(kBadInput, glb.error());
+
+  PreviewItem item;
+  item.name = args.name.empty() ? default_name(args.plan) : args.name;
+  item.glb_path = args.glb;
+  item.plan_path = args.plan;
+  item.take_path = args.take;
+  item.foot_joints = std::make_pair(glb->left_foot, glb->right_foot);
+  auto written = write_preview_folder(*viewer, {item}, args.out);
+  if (!written) return fail(kCannotWrite, written.error());
+
+  std::cout << "preview " << item.name << ": plan " << plan->step_count << " steps, "
+            << plan->starting_foot << " foot first, " << plan->strategy << ", "
+            << seconds(plan->duration_s);
+  if (take) {
+    std::cout << "; take " << take->step_count << " steps, "
+              << (take->starting_foot ? *take->starting_foot + " foot first" : "not at rest")
+              << ", " << (take->strategy.empty() ? "no strategy" : take->strategy) << ", "
+              << take->stance_count << " stances";
+  }
+  std::cout << "\n  character: clip \"" << glb->clip << "\" " << seconds(glb->clip_duration_s)
+            << ", feet " << glb->left_foot << " / " << glb->right_foot << "\n";
+  if (!glb->clip_named) {
+    std::cout << "  note: no animation is named \"holostep\"; the page plays the first one\n";
+  }
+  if (std::abs(glb->clip_duration_s - plan->duration_s) > 1.0 / 30.0) {
+    std::cout << "  note: the animation lasts " << seconds(glb->clip_duration_s) << ", the plan "
+              << seconds(plan->duration_s) << "\n";
+  }
+  std::cout << "wrote " << args.out << "/ (index.html, preview.json, assets/, three/)\n"
+            << "open it through a local web server, e.g.\n"
+            << "  /usr/bin/python3 -m http.server 8000 --bind 127.0.0.1 --directory " << args.out
+            << "\n  then http://127.0.0.1:8000/\n";
+  return 0;
+}
+
+}  // namespace
+
+void register_preview(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<PreviewArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "preview", "Write a web page folder that plays a plan on an animated glTF beside a take");
+  cmd->add_option("--plan", args->plan, "Plan (holostep.plan/1 JSON)")->required();
+  cmd->add_option("--glb", args->glb, "Animated, skinned glTF binary (.glb)")->required();
+  cmd->add_option("--take", args->take, "Analysed take of the same repositioning (holostep.take/1)");
+  cmd->add_option("--out", args->out, "Output folder (replaced if it is an earlier preview)")
+      ->required();
+  cmd->add_option("--name", args->name, "Name shown in the page (default: the plan's file name)");
+  cmd->add_option("--left-foot", args->left_foot, "Left foot joint name (default: common names)");
+  cmd->add_option("--right-foot", args->right_foot, "Right foot joint name");
+  cmd->callback([args, &exit_code] { exit_code = run_preview(*args); });
+}
+
+}  // namespace holostep::cli
