@@ -206,7 +206,7 @@ io::Result<FootJointPairs> read_foot_joint_names(const std::string& path) {
 io::Result<PlanSummary> read_plan_summary(const std::string& path) {
   return guarded<PlanSummary>(path, [&] {
     const json j = parse_json(read_bytes(path), "a stepping plan");
-    check_schema(j, "holostep.plan", "a stepping plan (holostep.plan/1)");
+    check_schema(j, "holostep.plan", "a stepping plan");
     PlanSummary s;
     s.starting_foot = foot(j, "starting_foot", "");
     s.step_count = count(j, "step_count", "");
@@ -241,7 +241,7 @@ io::Result<PlanSummary> read_plan_summary(const std::string& path) {
 io::Result<TakeSummary> read_take_summary(const std::string& path) {
   return guarded<TakeSummary>(path, [&] {
     const json j = parse_json(read_bytes(path), "an analysed take");
-    check_schema(j, "holostep.take", "an analysed take (holostep.take/1)");
+    check_schema(j, "holostep.take", "an analysed take");
     TakeSummary s;
     const json& start = field(j, "starting_foot", "");
     if (!start.is_null()) s.starting_foot = foot(j, "starting_foot", "");

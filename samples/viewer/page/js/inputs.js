@@ -24,11 +24,11 @@ export async function fetchJson(url, what) {
 function checkSchema(json, file, family, what) {
   const schema = json && typeof json === 'object' ? json.schema : undefined;
   if (typeof schema !== 'string') {
-    throw new InputError(file, `is not a ${what}: no "schema" string (expected "${family}/1")`);
+    throw new InputError(file, `is not ${what}: no "schema" string (expected "${family}/1")`);
   }
   const match = /^(holostep\.[a-z-]+)\/(\d+)(\.\d+)?$/.exec(schema);
   if (!match || match[1] !== family) {
-    throw new InputError(file, `is "${schema}", not a ${what} ("${family}/1")`);
+    throw new InputError(file, `is "${schema}", not ${what} ("${family}/1")`);
   }
   if (match[2] !== '1') {
     throw new InputError(file, `is ${schema}: this preview reads major version 1 only`);
@@ -90,7 +90,7 @@ function list(obj, key, file) {
 }
 
 export function readPlan(json, file) {
-  checkSchema(json, file, 'holostep.plan', 'stepping plan');
+  checkSchema(json, file, 'holostep.plan', 'a stepping plan');
   const footprints = list(json, 'footprints', file).map((fp, i) => {
     const where = `footprints[${i}].`;
     const pose = groundPose(fp, where, file);
@@ -126,7 +126,7 @@ export function readPlan(json, file) {
 }
 
 export function readTake(json, file) {
-  checkSchema(json, file, 'holostep.take', 'analysed take');
+  checkSchema(json, file, 'holostep.take', 'an analysed take');
   const stances = list(json, 'stances', file).map((s, i) => {
     const where = `stances[${i}].`;
     return {
@@ -154,7 +154,7 @@ export function readTake(json, file) {
 
 // preview.json (holostep.preview/1): which files to show. docs/viewer.md.
 export function readManifest(json, file) {
-  checkSchema(json, file, 'holostep.preview', 'preview manifest');
+  checkSchema(json, file, 'holostep.preview', 'a preview manifest');
   const items = list(json, 'items', file);
   if (items.length === 0) throw new InputError(file, 'items is empty');
   return items.map((item, i) => {

@@ -1,0 +1,26 @@
+# The web preview (docs/viewer.md): the command on bad input, and the page in Debian's chromium
+# (headless, software WebGL) driven by npm playwright-core. Each test skips (77) with a message
+# when chromium, node_modules or shared data are missing, and fails under
+# HOLOSTEP_REQUIRE_SHARED_DATA=1. Screenshots land in build/tests/viewer/.
+set(VIEWER_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
+set(VIEWER_STAGE ${PROJECT_BINARY_DIR}/share/holostep/viewer)
+set(VIEWER_SHOTS ${PROJECT_BINARY_DIR}/tests/viewer)
+
+add_test(NAME Viewer.PreviewCommandRejectsBadInput
+         COMMAND /usr/bin/python3 ${VIEWER_TESTS}/preview_command_test.py
+                 --holostep $<TARGET_FILE:holostep> --viewer ${VIEWER_STAGE})
+set_tests_properties(Viewer.PreviewCommandRejectsBadInput PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 120)
+
+foreach(case planned epfl bad-page)
+  set(name_planned Viewer.BrowserPlaysPlanBesideSyntheticTake)
+  set(name_epfl Viewer.BrowserShowsEpflTakeOnRiggedFigure)
+  set(name_bad-page Viewer.BrowserPageNamesBadInput)
+  add_test(NAME ${name_${case}}
+           COMMAND /usr/bin/python3 ${VIEWER_TESTS}/preview_browser_test.py --case ${case}
+                   --holostep $<TARGET_FILE:holostep> --viewer ${VIEWER_STAGE}
+                   --data ${HOLOSTEP_SHARED_DATA} --out ${VIEWER_SHOTS})
+  # One browser at a time: two SwiftShader renderers on two cores starve the other tests.
+  set_tests_properties(${name_${case}} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240
+                       RESOURCE_LOCK chromium)
+endforeach()
