@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+bash scripts/install-node-deps.sh
 bash scripts/build.sh
 out=build/demo
 mkdir -p "$out"

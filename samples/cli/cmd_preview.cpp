@@ -117,7 +117,8 @@ void register_preview(CLI::App& app, int& exit_code) {
       "preview", "Write a web page folder that plays a plan on an animated glTF beside a take");
   cmd->add_option("--plan", args->plan, "Plan (holostep.plan/1 JSON)")->required();
   cmd->add_option("--glb", args->glb, "Animated, skinned glTF binary (.glb)")->required();
-  cmd->add_option("--take", args->take, "Analysed take of the same repositioning (holostep.take/1)");
+  cmd->add_option("--take", args->take,
+                  "Analysed take of the same repositioning (holostep.take/1)");
   cmd->add_option("--out", args->out, "Output folder (replaced if it is an earlier preview)")
       ->required();
   cmd->add_option("--name", args->name, "Name shown in the page (default: the plan's file name)");

@@ -46,7 +46,8 @@ io::Result<bool> copy_into(const fs::path& from, const fs::path& to) {
   std::error_code ec;
   fs::create_directories(to.parent_path(), ec);
   if (!ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
-  if (ec) return io::ReadError{to.string(), "", "cannot copy " + from.string() + ": " + ec.message()};
+  if (ec)
+    return io::ReadError{to.string(), "", "cannot copy " + from.string() + ": " + ec.message()};
   return true;
 }
 
@@ -62,19 +63,21 @@ io::Result<bool> fill_folder(const fs::path& dir, const std::string& viewer_dir,
   std::set<std::string> stems;
   for (const PreviewItem& item : items) {
     std::string stem = file_stem(item.name);
-    for (int n = 2; !stems.insert(stem).second; ++n) stem = file_stem(item.name) + "-" + std::to_string(n);
+    for (int n = 2; !stems.insert(stem).second; ++n)
+      stem = file_stem(item.name) + "-" + std::to_string(n);
     json entry = {{"name", item.name},
                   {"glb", "assets/" + stem + ".glb"},
                   {"plan", "assets/" + stem + ".plan.json"},
                   {"take", nullptr}};
-    std::vector<std::pair<std::string, std::string>> copies = {
-        {item.glb_path, entry["glb"]}, {item.plan_path, entry["plan"]}};
+    std::vector<std::pair<std::string, std::string>> copies = {{item.glb_path, entry["glb"]},
+                                                               {item.plan_path, entry["plan"]}};
     if (!item.take_path.empty()) {
       entry["take"] = "assets/" + stem + ".take.json";
       copies.emplace_back(item.take_path, entry["take"]);
     }
     if (item.foot_joints) {
-      entry["foot_joints"] = {{"left", item.foot_joints->first}, {"right", item.foot_joints->second}};
+      entry["foot_joints"] = {{"left", item.foot_joints->first},
+                              {"right", item.foot_joints->second}};
     }
     for (const auto& [from, to] : copies) {
       auto copied = copy_into(from, dir / to);
@@ -96,8 +99,11 @@ io::Result<std::string> find_viewer_dir() {
   }
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return io::ReadError{"/proc/self/exe", "", "cannot find the running executable: " + ec.message()};
-  const fs::path dir = (exe.parent_path() / ".." / "share" / "holostep" / "viewer").lexically_normal();
+  if (ec)
+    return io::ReadError{"/proc/self/exe", "",
+                         "cannot find the running executable: " + ec.message()};
+  const fs::path dir =
+      (exe.parent_path() / ".." / "share" / "holostep" / "viewer").lexically_normal();
   if (!fs::is_regular_file(dir / "files.txt")) {
     return io::ReadError{dir.string(), "", std::string("no staged viewer here: ") + kInstallHint};
   }
@@ -115,11 +121,13 @@ io::Result<std::vector<std::string>> viewer_files(const std::string& viewer_dir)
     if (line.find("..") != std::string::npos || line[0] == '/') {
       return io::ReadError{listing.string(), "", "lists a path outside the viewer: " + line};
     }
-    if (!fs::is_regular_file(fs::path(viewer_dir) / line)) missing += (missing.empty() ? "" : ", ") + line;
+    if (!fs::is_regular_file(fs::path(viewer_dir) / line))
+      missing += (missing.empty() ? "" : ", ") + line;
     files.push_back(line);
   }
   if (!missing.empty()) {
-    return io::ReadError{viewer_dir, "", "the staged viewer lacks " + missing + ": " + kInstallHint};
+    return io::ReadError{viewer_dir, "",
+                         "the staged viewer lacks " + missing + ": " + kInstallHint};
   }
   if (files.empty()) return io::ReadError{listing.string(), "", "is empty"};
   return files;

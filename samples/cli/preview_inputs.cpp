@@ -60,8 +60,8 @@ const char* family_name(const std::string& family) {
 void check_schema(const json& j, const std::string& family, const char* what) {
   const auto expected = family + "/1";
   if (!j.is_object() || !j.contains("schema") || !j["schema"].is_string()) {
-    throw Bad{"", std::string("is not ") + what + ": no \"schema\" string (expected \"" +
-                      expected + "\")"};
+    throw Bad{"", std::string("is not ") + what + ": no \"schema\" string (expected \"" + expected +
+                      "\")"};
   }
   const std::string schema = j["schema"].get<std::string>();
   const auto parts = split_schema(schema);
@@ -153,8 +153,8 @@ json glb_json(const std::string& b) {
   if (b.size() < 20 || u32(b, 0) != kMagic) {
     throw Bad{"", "is not a glTF binary (.glb): no \"glTF\" magic at byte 0"};
   }
-  if (u32(b, 4) != 2) throw Bad{"byte 4", "glTF binary version " + std::to_string(u32(b, 4)) +
-                                              ", only 2 is read"};
+  if (u32(b, 4) != 2)
+    throw Bad{"byte 4", "glTF binary version " + std::to_string(u32(b, 4)) + ", only 2 is read"};
   if (u32(b, 8) != b.size()) {
     throw Bad{"byte 8", "header says " + std::to_string(u32(b, 8)) + " bytes, the file has " +
                             std::to_string(b.size()) + " (truncated?)"};
@@ -179,9 +179,9 @@ std::string normalise_joint_name(const std::string& name) {
   std::string out;
   for (const char c : name) {
     if (std::strchr("[].:/", c) != nullptr && c != '\0') continue;
-    out += std::isspace(static_cast<unsigned char>(c)) ? '_'
-                                                       : static_cast<char>(std::tolower(
-                                                             static_cast<unsigned char>(c)));
+    out += std::isspace(static_cast<unsigned char>(c))
+               ? '_'
+               : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   }
   return out;
 }
@@ -231,8 +231,8 @@ io::Result<PlanSummary> read_plan_summary(const std::string& path) {
     }
     if (j.contains("foot_joints") && !j["foot_joints"].is_null()) {
       const json& fj = j["foot_joints"];
-      s.foot_joints = std::make_pair(text(fj, "left", "foot_joints."),
-                                     text(fj, "right", "foot_joints."));
+      s.foot_joints =
+          std::make_pair(text(fj, "left", "foot_joints."), text(fj, "right", "foot_joints."));
     }
     return s;
   });
