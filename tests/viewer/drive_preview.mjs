@@ -1,4 +1,4 @@
-// node drive_preview.mjs URL SHOT.png PLAN.json
+// node drive_preview.mjs URL SHOT.png [T1,T2,...] [SHOT_T]
 //
 // Opens a HoloStep preview in Debian's /usr/bin/chromium (headless, software WebGL) through
 // playwright-core, waits for `window.holostep.ready` or an 'error: ...' title, then measures
@@ -12,9 +12,9 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
-const [url, shot, timesArg] = process.argv.slice(2);
+const [url, shot, timesArg, shotTimeArg] = process.argv.slice(2);
 if (!url || !shot) {
-  console.error('usage: node drive_preview.mjs URL SHOT.png [T1,T2,...]');
+  console.error('usage: node drive_preview.mjs URL SHOT.png [T1,T2,...] [SHOT_T]');
   process.exit(2);
 }
 const times = (timesArg ?? '0,0.3,0.6,0.9,1.2').split(',').map(Number);
@@ -104,6 +104,8 @@ try {
       };
     }, { end, colours });
   }
+  // The screenshot at SHOT_T when given, else where the pixel count left it (the end).
+  if (out.ready && shotTimeArg !== undefined) await page.evaluate((t) => window.holostep.setTime(t), Number(shotTimeArg));
   await page.screenshot({ path: shot });
   out.screenshot = shot;
 } catch (e) {

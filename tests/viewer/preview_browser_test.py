@@ -110,6 +110,23 @@ def case_planned(args, work):
     check_pixels(result, expect_take=True)
     print(f"renderer: {h['renderer']}\nscreenshot: {shot}")
 
+    # A folder of two items (as a demo writes): ?item=1 shows the second, mid-step.
+    other_plan = os.path.join(FIXTURES, "turn_right_3_steps.plan.json")
+    other_glb = vh.figure_for(other_plan, work)
+    shutil.copy(other_plan, os.path.join(folder, "assets", "second.plan.json"))
+    shutil.copy(other_glb, os.path.join(folder, "assets", "second.glb"))
+    manifest_path = os.path.join(folder, "preview.json")
+    manifest = json.load(open(manifest_path))
+    manifest["items"].append({"name": "second", "glb": "assets/second.glb",
+                              "plan": "assets/second.plan.json", "take": None})
+    json.dump(manifest, open(manifest_path, "w"))
+    second = vh.drive(folder, os.path.join(args.out, "preview_second_item.png"), [1.0],
+                      query="?item=1&autoplay=0", shot_time=1.0)
+    check_clean(second)
+    assert second["holostep"]["item"] == "second" and second["holostep"]["footprints"] == 3, second["holostep"]
+    assert second["holostep"]["stances"] == 0
+    check_feet(second, other_glb, ("foot_l", "foot_r"))
+
 
 def case_epfl(args, work):
     c3d = vh.need_shared(os.path.join(args.data, "epfl-stepping-subject12", "101.c3d"))

@@ -105,12 +105,12 @@ class Server:
         self.httpd.server_close()
 
 
-def drive(folder, shot, times, query=""):
+def drive(folder, shot, times, query="", shot_time=None):
     """Serves `folder`, opens it in chromium, returns drive_preview.mjs's JSON."""
     with Server(folder) as server:
         proc = subprocess.run(
             ["node", os.path.join(HERE, "drive_preview.mjs"), server.url + query, shot,
-             ",".join(str(t) for t in times)],
+             ",".join(str(t) for t in times)] + ([] if shot_time is None else [str(shot_time)]),
             capture_output=True, text=True, timeout=180, cwd=HERE)
     if proc.returncode != 0 or not proc.stdout.strip():
         raise Failure(f"drive_preview.mjs exited {proc.returncode}\n{proc.stdout}\n{proc.stderr}")

@@ -31,10 +31,11 @@ function makeStage(container) {
     new THREE.MeshLambertMaterial({ color: 0x8d9196, polygonOffset: true, polygonOffsetFactor: 1,
       polygonOffsetUnits: 1 }));
   ground.rotation.x = -Math.PI / 2;
+  ground.position.y = -0.004;  // under the grid and the markers, clear of depth fighting
   ground.name = 'ground';
   scene.add(ground);
   const grid = new THREE.GridHelper(40, 80, 0x5f6368, 0x72767b);  // 0.5 m squares
-  grid.position.y = 0.001;
+  grid.position.y = -0.001;
   scene.add(grid);
   const camera = new THREE.PerspectiveCamera(28, container.clientWidth / container.clientHeight, 0.01, 200);
   const controls = new OrbitControls(camera, renderer.domElement);
