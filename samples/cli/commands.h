@@ -14,5 +14,6 @@ void register_calibrate(CLI::App& app, int& exit_code);
 void register_fit(CLI::App& app, int& exit_code);
 void register_predict(CLI::App& app, int& exit_code);
 void register_evaluate(CLI::App& app, int& exit_code);
+void register_preview(CLI::App& app, int& exit_code);
 
 }  // namespace holostep::cli
