@@ -405,6 +405,7 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   const std::size_t move_first = take.starts_at_rest ? cal.last : 0;
   take.strategy = classify_strategy(path, std::min(move_first, final_first), final_first,
                                     take.body_height_m, settings.strategy, take.strategy_reason);
+  if (pelvis_path != nullptr) *pelvis_path = path;
 
   belt_task.wait();
   if (belt.suspected) take.warnings.push_back(belt.message);

@@ -10,6 +10,7 @@
 #include "analysis/io/read_error.h"
 #include "analysis/stance/helper_thread.h"
 #include "analysis/stance/stance_automaton.h"
+#include "analysis/stance/strategy.h"
 #include "analysis/stance/take.h"
 #include "analysis/stance/take_settings.h"
 
@@ -27,6 +28,9 @@ struct AnalyzeTakeJob {
   std::string markers = "auto";  // preset name or marker-set JSON path
   AnalysisSettings settings;
   FrameCriteria* criteria = nullptr;  // optional output
+  // Optional output: the filtered pelvis path in the take frame, one entry per analysed frame
+  // (index 0 = Take::analysed_first_frame); what `analyze --episodes` splits sessions with.
+  PelvisPath* pelvis_path = nullptr;
   // Optional: a second thread for the right foot's registration and the contact smoothing (a
   // lone long take on a machine with a spare core). Same results with or without.
   HelperThread* helper = nullptr;

@@ -9,8 +9,10 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include "analysis/io/atomic_file.h"
 #include "analysis/io/readers.h"
+#include "analysis/model/episodes.h"
 #include "analysis/stance/analysis_input.h"
 #include "analysis/stance/analyze_take.h"
 #include "analysis/stance/helper_thread.h"
@@ -36,7 +38,60 @@ struct AnalyzeArgs {
   unsigned take_threads = 0;  // 0: 2 when a core is left over per job, else 1
   bool dump_criteria = false;
   bool quiet = false;
+  bool episodes = false;   // --episodes: split sessions at their rests
+  double max_reach = 0.4;  // --max-reach, body heights
 };
+
+// --episodes: writes the take's episodes (or the take with its episode block) and says what it
+// did, every episode not used counted with its reason.
+bool write_episodes(const stance::Take& take, const stance::PelvisPath& path, double max_reach,
+                    const std::string& base, std::string& summary, std::string& err) {
+  model::EpisodeSettings es;
+  es.max_reach_bh = max_reach;
+  const model::SessionSplit split = model::split_session(take, path, es);
+  std::ostringstream o;
+  auto write = [&](const model::TakeRecord& r, const std::string& file) {
+    nlohmann::json j = stance::take_to_json(r.take);
+    model::add_episode_block(j, r.episode);
+    auto w = io::write_atomically(file, j.dump(1) + "\n");
+    if (!w.ok()) err = w.error().message();
+    return w.ok();
+  };
+  if (split.episodes.empty()) {
+    model::EpisodeInfo info;
+    info.present = true;
+    info.session = take.name;
+    info.motion_end_s = take.frames > 0 ? static_cast<double>(take.frames - 1) / take.rate_hz : 0.0;
+    info.in_range = false;
+    info.out_of_range_reason = split.not_rest_to_rest.empty()
+                                   ? "not rest to rest: no movement between two rests"
+                                   : split.not_rest_to_rest.front();
+    if (!write({base + ".take.json", take, info}, base + ".take.json")) return false;
+    o << "  episodes: none rest to rest; " << info.out_of_range_reason << "\n";
+  } else if (split.single) {
+    if (!write(split.episodes.front(), base + ".take.json")) return false;
+    const model::EpisodeInfo& e = split.episodes.front().episode;
+    o << "  episodes: 1 (the take itself)" << (e.in_range ? "" : ", " + e.out_of_range_reason)
+      << "\n";
+  } else {
+    int in_range = 0;
+    for (const model::TakeRecord& r : split.episodes) {
+      if (!write(r, base + ".ep" + std::to_string(r.episode.index) + ".take.json")) return false;
+      in_range += r.episode.in_range ? 1 : 0;
+    }
+    o << "  episodes: " << split.episodes.size() << " rest to rest (" << in_range << " in range), "
+      << split.rests.size() << " rests\n";
+    for (const model::TakeRecord& r : split.episodes) {
+      if (!r.episode.in_range)
+        o << "    " << r.take.name << ": " << r.episode.out_of_range_reason << "\n";
+    }
+  }
+  for (const std::string& why : split.not_rest_to_rest) {
+    if (!split.episodes.empty()) o << "    not used: " << why << "\n";
+  }
+  summary += o.str();
+  return true;
+}
 
 const char* state_name(stance::FootState s) {
   return s == stance::FootState::kStance  ? "stance"
@@ -135,6 +190,8 @@ int run(const AnalyzeArgs& args) {
         job.settings = settings;
         job.criteria = args.dump_criteria ? &criteria : nullptr;
         job.helper = helper.get();
+        stance::PelvisPath pelvis;
+        job.pelvis_path = args.episodes ? &pelvis : nullptr;
         auto take = job.Run();
         if (!take.ok()) {
           err = take.error().message();
@@ -142,7 +199,14 @@ int run(const AnalyzeArgs& args) {
         }
         const std::string base =
             (std::filesystem::path(args.out) / std::filesystem::path(file).stem()).string();
-        auto written = stance::write_take_json(take.value(), base + ".take.json");
+        std::string episode_summary;
+        if (args.episodes) {
+          if (!write_episodes(take.value(), pelvis, args.max_reach, base, episode_summary, err)) {
+            return false;
+          }
+        }
+        auto written = args.episodes ? io::Result<bool>(true)
+                                     : stance::write_take_json(take.value(), base + ".take.json");
         if (written.ok() && args.dump_criteria) {
           written =
               io::write_atomically(base + ".criteria.csv", criteria_csv(criteria, take->rate_hz));
@@ -151,7 +215,7 @@ int run(const AnalyzeArgs& args) {
           err = written.error().message();
           return false;
         }
-        summaries[i] = summary(take.value());
+        summaries[i] = summary(take.value()) + episode_summary;
         return true;
       });
   for (const std::string& s : summaries) std::cout << s;
@@ -198,6 +262,12 @@ void register_analyze(CLI::App& app, int& exit_code) {
   cmd->add_flag("--dump-criteria", args->dump_criteria,
                 "Also write <take>.criteria.csv with per-frame V, C and state");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
+  cmd->add_flag("--episodes", args->episodes,
+                "Split sessions at rests: DIR/<take>.ep<N>.take.json per episode (a take of one "
+                "episode keeps <take>.take.json), each with an episode block");
+  cmd->add_option("--max-reach", args->max_reach,
+                  "--episodes: farther targets are out of range, body heights (default 0.4)")
+      ->check(CLI::Range(0.01, 10.0));
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }
 
