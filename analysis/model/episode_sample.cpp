@@ -56,8 +56,10 @@ const char* to_string(MoveKind k) {
 std::optional<EpisodeSample> make_sample(const TakeRecord& record, const SampleSettings& settings,
                                          std::string& why) {
   const stance::Take& t = record.take;
-  if (record.episode.present && !record.episode.in_range) {
-    why = "out of range: " + record.episode.out_of_range_reason;
+  // The episode block's own verdict, except its reach: the fit applies its own --max-reach.
+  if (record.episode.present && !record.episode.in_range &&
+      record.episode.out_of_range_reason.rfind("out of range:", 0) != 0) {
+    why = record.episode.out_of_range_reason;
     return std::nullopt;
   }
   if (!t.starts_at_rest || !t.ends_at_rest || !t.starting_foot) {

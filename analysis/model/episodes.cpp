@@ -211,8 +211,18 @@ SessionSplit split_session(const stance::Take& take, const stance::PelvisPath& p
     info.index = i + 1;
     info.count = count;
     info.session = take.name;
-    info.motion_start_s = static_cast<double>(ra.last + offset) / rate;
-    info.motion_end_s = static_cast<double>(rb.first + offset) / rate;
+    // The movement starts where the pelvis leaves strict stillness (an edge rest may hold the
+    // weight shift) and ends where it reaches it again (or where the recording stops).
+    std::size_t start = ra.first;
+    for (std::size_t f = ra.first; f <= ra.last; ++f) {
+      if (still[f] == 2) start = f;
+    }
+    std::size_t end = rb.last;
+    for (std::size_t f = rb.last + 1; f-- > rb.first;) {
+      if (still[f] == 2) end = f;
+    }
+    info.motion_start_s = static_cast<double>(start + offset) / rate;
+    info.motion_end_s = static_cast<double>(end + offset) / rate;
     const double dist = std::hypot(t.dx_bh, t.dy_bh);
     if (first_left == nullptr || first_right == nullptr || t.stances.size() < 3) {
       info.in_range = false;

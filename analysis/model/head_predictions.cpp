@@ -89,18 +89,20 @@ CountProbabilities head_count(const CountHead& h, double dx, double dy, double g
     case CountHead::Kind::kPerBin:
       return h.per_bin[gamma_bin_of(gamma_deg)];
     case CountHead::Kind::kKnn: {
+      // As runtime/model: points decoded as integer * unit, gamma * pi / 180.
       const double g = gamma_deg * kDegToRad;
       const double s2 = h.knn_gamma_scale_bh * h.knn_gamma_scale_bh;
       std::vector<std::pair<double, int>> d;
       d.reserve(h.knn_points.size());
       for (std::size_t i = 0; i < h.knn_points.size(); ++i) {
         const auto& q = h.knn_points[i];
-        const double pg = q[2] * kDegToRad;
+        const double px = q[0] * kKnnPositionUnit_bh;
+        const double py = q[1] * kKnnPositionUnit_bh;
+        const double pg = q[2] * kKnnHeadingUnit_deg * kPi / 180.0;
         const double dc = std::cos(g) - std::cos(pg);
         const double ds = std::sin(g) - std::sin(pg);
-        d.push_back(
-            {(dx - q[0]) * (dx - q[0]) + (dy - q[1]) * (dy - q[1]) + s2 * (dc * dc + ds * ds),
-             static_cast<int>(i)});
+        d.push_back({(dx - px) * (dx - px) + (dy - py) * (dy - py) + s2 * (dc * dc + ds * ds),
+                     static_cast<int>(i)});
       }
       const int k = std::min<int>(h.knn_k, static_cast<int>(d.size()));
       std::partial_sort(d.begin(), d.begin() + k, d.end());

@@ -18,6 +18,8 @@ namespace holostep::model {
 inline constexpr int kBinCount = 8;
 inline constexpr int kMaxCount = 16;
 using CountProbabilities = std::array<double, kMaxCount + 1>;
+inline constexpr double kKnnPositionUnit_bh = 0.001;
+inline constexpr double kKnnHeadingUnit_deg = 0.1;
 
 // One candidate predictor's cross-validated scores (mean per episode over folds and repeats).
 struct CandidateScore {
@@ -44,7 +46,8 @@ struct CountHead {
   std::array<CountProbabilities, kBinCount> per_bin{};
   int knn_k = 0;
   double knn_gamma_scale_bh = 0.0;
-  std::vector<std::array<double, 4>> knn_points;  // dx, dy, gamma_deg, count
+  // dx, dy in kKnnPositionUnit_bh, gamma in kKnnHeadingUnit_deg (integers), count.
+  std::vector<std::array<double, 4>> knn_points;
   std::vector<int> classes;
   TermSet terms;
   std::vector<std::vector<double>> coef;  // per class, per term

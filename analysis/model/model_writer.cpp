@@ -1,6 +1,9 @@
 #include "analysis/model/model_writer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "analysis/io/atomic_file.h"
@@ -14,7 +17,7 @@ constexpr double kPi = 3.14159265358979323846;
 // Exemplar units (docs/model-format.md §Exemplars).
 constexpr double kPositionUnit_bh = 0.001;
 constexpr double kHeadingUnit_deg = 0.1;
-constexpr double kTimeUnit_s = 0.001;
+constexpr double kTimeUnit_s = 0.01;
 
 const char* kFeatureNames[kFeatureCount] = {"extra_rotation_deg", "extra_distance_bh",
                                             "mean_step_rotation_deg", "step_length_bh",
@@ -29,11 +32,19 @@ json term_names(const TermSet& t) {
   return a;
 }
 
+// Six significant digits: the cross-validation scores are a record, not parameters.
+double six_digits(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return std::strtod(buf, nullptr);
+}
+
 json cv_json(const std::vector<CandidateScore>& cv, const std::string& chosen, bool counts) {
   json c = json::array();
   for (const CandidateScore& s : cv) {
-    json e = {{"candidate", s.name}, {"loss", s.loss}, {"accuracy", s.accuracy}};
-    if (counts) e["mae"] = s.mae;
+    json e = {
+        {"candidate", s.name}, {"loss", six_digits(s.loss)}, {"accuracy", six_digits(s.accuracy)}};
+    if (counts) e["mae"] = six_digits(s.mae);
     if (!s.storable) e["storable"] = false;
     c.push_back(e);
   }
@@ -100,10 +111,14 @@ json count_json(const CountHead& h) {
     }
     case CountHead::Kind::kKnn: {
       json pts = json::array();
-      for (const auto& q : h.knn_points) pts.push_back({q[0], q[1], q[2], std::lround(q[3])});
+      for (const auto& q : h.knn_points) {
+        pts.push_back({std::lround(q[0]), std::lround(q[1]), std::lround(q[2]), std::lround(q[3])});
+      }
       p = {{"kind", "knn"},
            {"k", h.knn_k},
            {"gamma_scale_bh", h.knn_gamma_scale_bh},
+           {"position_unit_bh", kKnnPositionUnit_bh},
+           {"heading_unit_deg", kKnnHeadingUnit_deg},
            {"points", pts}};
       break;
     }
@@ -210,34 +225,39 @@ json sub_model_json(const SubModelFit& m, bool subject) {
   return o;
 }
 
-json pose_units(const NormalisedPose& p) {
-  return {units(p.x_bh, kPositionUnit_bh), units(p.y_bh, kPositionUnit_bh),
-          units(p.heading_rad * 180.0 / kPi, kHeadingUnit_deg)};
-}
+// The exemplar layout string of holostep.model/1 (the runtime checks it).
+constexpr const char* kExemplarLayout =
+    "take, subject, dx, dy, gamma, foot, strategy, [rest left x, y, heading, rest right x, y, "
+    "heading], [[foot, x, y, heading, lift, land], ...], first_lift, settle";
 
-const char* strategy_name(int s) {
-  return s == 0 ? "line_of_sight" : s == 1 ? "shortest_path" : "other";
-}
-
-json exemplar_json(const EpisodeSample& e) {
+json exemplar_json(const EpisodeSample& e, int subject) {
   json moves = json::array();
   const double t0 = e.moves.front().lift_s;
   for (const FootMove& m : e.moves) {
-    const json p = pose_units(m.to);
-    moves.push_back({m.foot == stance::Foot::kLeft ? 0 : 1, p[0], p[1], p[2],
+    moves.push_back({m.foot == stance::Foot::kLeft ? 0 : 1, units(m.to.x_bh, kPositionUnit_bh),
+                     units(m.to.y_bh, kPositionUnit_bh),
+                     units(m.to.heading_rad * 180.0 / kPi, kHeadingUnit_deg),
                      units(m.lift_s - t0, kTimeUnit_s), units(m.land_s - t0, kTimeUnit_s)});
   }
-  return {{"take", e.take},
-          {"subject", e.subject},
-          {"target",
-           {units(e.dx_bh, kPositionUnit_bh), units(e.dy_bh, kPositionUnit_bh),
-            units(e.gamma_deg, kHeadingUnit_deg)}},
-          {"foot", e.starting_foot == 0 ? "left" : "right"},
-          {"strategy", strategy_name(e.strategy)},
-          {"rest", {pose_units(e.rest_left), pose_units(e.rest_right)}},
-          {"moves", moves},
-          {"first_lift", units(e.first_lift_s.value_or(0.0), kTimeUnit_s)},
-          {"settle", units(e.settle_s.value_or(0.0), kTimeUnit_s)}};
+  auto pose = [](const NormalisedPose& p, json& a) {
+    a.push_back(units(p.x_bh, kPositionUnit_bh));
+    a.push_back(units(p.y_bh, kPositionUnit_bh));
+    a.push_back(units(p.heading_rad * 180.0 / kPi, kHeadingUnit_deg));
+  };
+  json rest = json::array();
+  pose(e.rest_left, rest);
+  pose(e.rest_right, rest);
+  return {e.take,
+          subject,
+          units(e.dx_bh, kPositionUnit_bh),
+          units(e.dy_bh, kPositionUnit_bh),
+          units(e.gamma_deg, kHeadingUnit_deg),
+          e.starting_foot,
+          e.strategy,
+          rest,
+          moves,
+          units(e.first_lift_s.value_or(0.0), kTimeUnit_s),
+          units(e.settle_s.value_or(0.0), kTimeUnit_s)};
 }
 
 json settings_json(const FitSettings& s) {
@@ -289,12 +309,25 @@ std::string model_to_json(const ModelFit& fit, const FitProvenance& prov) {
   json subjects = json::array();
   for (const SubModelFit& s : fit.subjects) subjects.push_back(sub_model_json(s, true));
   doc["subjects"] = subjects;
+  std::vector<std::string> exemplar_subjects;
+  for (const EpisodeSample* e : fit.exemplars) {
+    if (std::find(exemplar_subjects.begin(), exemplar_subjects.end(), e->subject) ==
+        exemplar_subjects.end()) {
+      exemplar_subjects.push_back(e->subject);
+    }
+  }
+  std::sort(exemplar_subjects.begin(), exemplar_subjects.end());
   json items = json::array();
-  for (const EpisodeSample* e : fit.exemplars) items.push_back(exemplar_json(*e));
-  doc["exemplars"] = {{"position_unit_bh", kPositionUnit_bh},
+  for (const EpisodeSample* e : fit.exemplars) {
+    const auto it = std::find(exemplar_subjects.begin(), exemplar_subjects.end(), e->subject);
+    items.push_back(exemplar_json(*e, static_cast<int>(it - exemplar_subjects.begin())));
+  }
+  doc["exemplars"] = {{"layout", kExemplarLayout},
+                      {"position_unit_bh", kPositionUnit_bh},
                       {"heading_unit_deg", kHeadingUnit_deg},
                       {"time_unit_s", kTimeUnit_s},
                       {"gamma_scale_bh", fit.settings.exemplar_gamma_scale_bh},
+                      {"subjects", exemplar_subjects},
                       {"items", items}};
   return doc.dump() + "\n";
 }

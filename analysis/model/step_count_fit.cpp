@@ -57,9 +57,14 @@ CountHead fit_on(const Candidate& c, const Samples& s, const Eigen::MatrixXd& te
   } else if (c.kind == CountHead::Kind::kKnn) {
     h.knn_k = c.k;
     h.knn_gamma_scale_bh = c.scale;
+    // Targets at the file's resolution (integers of kKnnPositionUnit_bh and kKnnHeadingUnit_deg),
+    // so the fitter and the runtime measure the same distances.
     for (int i : train) {
       h.knn_points.push_back(
-          {s[i]->dx_bh, s[i]->dy_bh, s[i]->gamma_deg, static_cast<double>(s[i]->step_count)});
+          {static_cast<double>(std::lround(s[i]->dx_bh / kKnnPositionUnit_bh)),
+           static_cast<double>(std::lround(s[i]->dy_bh / kKnnPositionUnit_bh)),
+           static_cast<double>(std::lround(s[i]->gamma_deg / kKnnHeadingUnit_deg)),
+           static_cast<double>(s[i]->step_count)});
     }
   } else if (c.kind == CountHead::Kind::kMultinomial) {
     std::map<int, int> index;

@@ -243,15 +243,20 @@ StepCountModel step_count(const json& j, const std::string& path) {
     m.predictor = CountPredictor::kKnn;
     m.knn_k = integer(p, "k", pp, 1, kMaxKnnNeighbours);
     m.knn_gamma_scale_bh = number(p, "gamma_scale_bh", pp, 0.0, 100.0);
+    const double pos = number(p, "position_unit_bh", pp, 1e-9, 1.0);
+    const double head = number(p, "heading_unit_deg", pp, 1e-9, 360.0);
     const json& pts = array(p, "points", pp, 1, 10000000);
     m.knn_points.reserve(pts.size());
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const std::string q = at(at(pp, "points"), i);
       array(pts[i], q, 4, 4);
       KnnPoint k;
-      k.dx_bh = number(pts[i][0], at(q, 0), -100.0, 100.0);
-      k.dy_bh = number(pts[i][1], at(q, 1), -100.0, 100.0);
-      k.gamma_rad = number(pts[i][2], at(q, 2), -180.0, 180.0) * kPi / 180.0;
+      k.dx_bh = number(pts[i][0], at(q, 0), -1e9, 1e9) * pos;
+      k.dy_bh = number(pts[i][1], at(q, 1), -1e9, 1e9) * pos;
+      const double g = number(pts[i][2], at(q, 2), -1e9, 1e9) * head;
+      if (std::fabs(k.dx_bh) > 100.0 || std::fabs(k.dy_bh) > 100.0) fail(q, "too far");
+      if (g <= -180.0 - 1e-6 || g > 180.0 + 1e-6) fail(at(q, 2), "gamma outside (-180, 180]");
+      k.gamma_rad = g * kPi / 180.0;
       k.count = integer(pts[i][3], at(q, 3), 0, kMaxStepCount);
       m.knn_points.push_back(k);
     }
@@ -444,81 +449,71 @@ SubModel sub_model(const json& j, const std::string& path, const SubModel* popul
 
 // ---- exemplars -------------------------------------------------------------------------------
 
-Foot foot_of(const json& j, const std::string& path) {
-  const std::string& f = text(j, path);
-  if (f == "left") return Foot::kLeft;
-  if (f == "right") return Foot::kRight;
-  fail(path, "'" + f + "' is not left or right");
-}
-
-Strategy strategy_of(const json& j, const std::string& path) {
-  const std::string& s = text(j, path);
-  for (int i = 0; i < kStrategyCount; ++i) {
-    if (s == to_string(static_cast<Strategy>(i))) return static_cast<Strategy>(i);
-  }
-  fail(path, "'" + s + "' is not line_of_sight, shortest_path or other");
-}
+// Exemplar items are positional (docs/model-format.md §Exemplars): the layout string names them.
+constexpr std::string_view kExemplarLayout =
+    "take, subject, dx, dy, gamma, foot, strategy, [rest left x, y, heading, rest right x, y, "
+    "heading], [[foot, x, y, heading, lift, land], ...], first_lift, settle";
 
 void exemplars(const json& j, const std::string& path, RawSteppingModel& raw) {
+  if (text(member(j, "layout", path), at(path, "layout")) != kExemplarLayout) {
+    fail(at(path, "layout"), "not the holostep.model/1 exemplar layout");
+  }
   const double pos = number(j, "position_unit_bh", path, 1e-9, 1.0);
   const double head = number(j, "heading_unit_deg", path, 1e-9, 360.0) * kPi / 180.0;
   const double time = number(j, "time_unit_s", path, 1e-9, 60.0);
   raw.exemplar_gamma_scale_bh = number(j, "gamma_scale_bh", path, 0.0, 100.0);
+  const json& subjects = array(j, "subjects", path, 0, 100000);
+  for (std::size_t s = 0; s < subjects.size(); ++s) text(subjects[s], at(at(path, "subjects"), s));
   const json& items = array(j, "items", path, 0, 1000000);
   raw.exemplars.reserve(items.size());
+  auto scaled = [&](const json& v, const std::string& p, double unit, double limit) {
+    const double x = number(v, p, -1e9, 1e9) * unit;
+    if (std::fabs(x) > limit) fail(p, "outside -" + num_text(limit) + " .. " + num_text(limit));
+    return x;
+  };
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string ip = at(at(path, "items"), i);
-    const json& e = items[i];
+    const json& e = array(items[i], ip, 11, 11);
     Exemplar x;
-    raw.exemplar_takes.push_back(text(member(e, "take", ip), at(ip, "take")));
-    raw.exemplar_subjects.push_back(text(member(e, "subject", ip), at(ip, "subject")));
-    const json& t = array(e, "target", ip, 3, 3);
-    x.target.dx_bh = number(t[0], at(at(ip, "target"), 0), -1e9, 1e9) * pos;
-    x.target.dy_bh = number(t[1], at(at(ip, "target"), 1), -1e9, 1e9) * pos;
-    x.target.gamma_deg = number(t[2], at(at(ip, "target"), 2), -1e9, 1e9) * head * 180.0 / kPi;
-    if (std::fabs(x.target.dx_bh) > 100.0 || std::fabs(x.target.dy_bh) > 100.0) {
-      fail(at(ip, "target"), "farther than 100 body heights");
-    }
-    if (x.target.gamma_deg <= -180.0 - 1e-6 || x.target.gamma_deg > 180.0 + 1e-6) {
-      fail(at(at(ip, "target"), 2), "gamma outside (-180, 180]");
-    }
-    x.starting_foot = foot_of(member(e, "foot", ip), at(ip, "foot"));
-    x.strategy = strategy_of(member(e, "strategy", ip), at(ip, "strategy"));
-    auto pose = [&](const json& a, const std::string& p, Foot foot) {
-      array(a, p, 3, 3);
+    raw.exemplar_takes.push_back(text(e[0], at(ip, 0)));
+    const int subject = integer(e[1], at(ip, 1), 0, static_cast<long>(subjects.size()) - 1);
+    raw.exemplar_subjects.push_back(subjects[subject].get<std::string>());
+    x.target.dx_bh = scaled(e[2], at(ip, 2), pos, 100.0);
+    x.target.dy_bh = scaled(e[3], at(ip, 3), pos, 100.0);
+    x.target.gamma_deg = scaled(e[4], at(ip, 4), head * 180.0 / kPi, 180.0 + 1e-6);
+    if (x.target.gamma_deg <= -180.0 - 1e-6) fail(at(ip, 4), "gamma outside (-180, 180]");
+    x.starting_foot = static_cast<Foot>(integer(e[5], at(ip, 5), 0, 1));
+    x.strategy = static_cast<Strategy>(integer(e[6], at(ip, 6), 0, kStrategyCount - 1));
+    const std::string rp = at(ip, 7);
+    const json& rest = array(e[7], rp, 6, 6);
+    auto pose = [&](const json& a, std::size_t k, const std::string& p, Foot foot) {
       ExemplarFootprint f;
       f.foot = foot;
-      f.x_bh = static_cast<float>(number(a[0], at(p, 0), -1e9, 1e9) * pos);
-      f.y_bh = static_cast<float>(number(a[1], at(p, 1), -1e9, 1e9) * pos);
-      f.heading_rad = static_cast<float>(number(a[2], at(p, 2), -1e9, 1e9) * head);
-      if (std::fabs(f.x_bh) > 100.0f || std::fabs(f.y_bh) > 100.0f) fail(p, "too far");
-      if (std::fabs(f.heading_rad) > 8.0f * static_cast<float>(kPi)) fail(at(p, 2), "too large");
+      f.x_bh = static_cast<float>(scaled(a[k], at(p, k), pos, 100.0));
+      f.y_bh = static_cast<float>(scaled(a[k + 1], at(p, k + 1), pos, 100.0));
+      f.heading_rad = static_cast<float>(scaled(a[k + 2], at(p, k + 2), head, 8.0 * kPi));
       return f;
     };
-    const json& rest = array(e, "rest", ip, 2, 2);
-    x.start_left = pose(rest[0], at(at(ip, "rest"), 0), Foot::kLeft);
-    x.start_right = pose(rest[1], at(at(ip, "rest"), 1), Foot::kRight);
-    const json& moves = array(e, "moves", ip, 1, kMaxExemplarFootprints);
+    x.start_left = pose(rest, 0, rp, Foot::kLeft);
+    x.start_right = pose(rest, 3, rp, Foot::kRight);
+    const std::string mp = at(ip, 8);
+    const json& moves = array(e[8], mp, 1, kMaxExemplarFootprints);
     x.footprint_count = static_cast<int>(moves.size());
     x.step_count = x.footprint_count;
     for (std::size_t m = 0; m < moves.size(); ++m) {
-      const std::string mp = at(at(ip, "moves"), m);
-      array(moves[m], mp, 6, 6);
-      const int foot = integer(moves[m][0], at(mp, 0), 0, 1);
-      const json pose_part = {moves[m][1], moves[m][2], moves[m][3]};
-      ExemplarFootprint f = pose(pose_part, mp, static_cast<Foot>(foot));
-      f.lift_s = static_cast<float>(number(moves[m][4], at(mp, 4), -1e9, 1e9) * time);
-      f.land_s = static_cast<float>(number(moves[m][5], at(mp, 5), -1e9, 1e9) * time);
-      if (f.lift_s < 0.0f || f.lift_s > 600.0f) fail(at(mp, 4), "lift time outside 0..600 s");
-      if (f.land_s < f.lift_s || f.land_s > 600.0f) {
-        fail(at(mp, 5), "lands before it lifts, or after 600 s");
-      }
+      const std::string p = at(mp, m);
+      const json& mv = array(moves[m], p, 6, 6);
+      ExemplarFootprint f = pose(mv, 1, p, static_cast<Foot>(integer(mv[0], at(p, 0), 0, 1)));
+      f.lift_s = static_cast<float>(scaled(mv[4], at(p, 4), time, 600.0));
+      f.land_s = static_cast<float>(scaled(mv[5], at(p, 5), time, 600.0));
+      if (f.lift_s < 0.0f) fail(at(p, 4), "lifts before the first lift");
+      if (f.land_s < f.lift_s) fail(at(p, 5), "lands before it lifts");
       x.footprints[m] = f;
     }
-    x.first_lift_s = static_cast<float>(number(e, "first_lift", ip, 0.0, 1e9) * time);
-    x.settle_s = static_cast<float>(number(e, "settle", ip, 0.0, 1e9) * time);
-    if (x.first_lift_s > 600.0f) fail(at(ip, "first_lift"), "above 600 s");
-    if (x.settle_s > 600.0f) fail(at(ip, "settle"), "above 600 s");
+    x.first_lift_s = static_cast<float>(scaled(e[9], at(ip, 9), time, 600.0));
+    x.settle_s = static_cast<float>(scaled(e[10], at(ip, 10), time, 600.0));
+    if (x.first_lift_s < 0.0f) fail(at(ip, 9), "negative");
+    if (x.settle_s < 0.0f) fail(at(ip, 10), "negative");
     raw.exemplars.push_back(x);
   }
 }

@@ -164,15 +164,19 @@ TEST(ModelLoader, SubjectsInheritMissingHeads) {
 
 TEST(ModelLoader, ExemplarsAreDecodedInTheirUnits) {
   json d = default_doc();
-  d["exemplars"]["items"] = json::array({{{"take", "t1"},
-                                          {"subject", "s"},
-                                          {"target", {100, 200, 900}},
-                                          {"foot", "right"},
-                                          {"strategy", "shortest_path"},
-                                          {"rest", {{-80, 0, 0}, {80, 0, 0}}},
-                                          {"moves", {{1, 100, 150, 450, 400, 800}}},
-                                          {"first_lift", 350},
-                                          {"settle", 300}}});
+  d["exemplars"]["subjects"] = {"s"};
+  // take, subject, dx, dy, gamma, foot, strategy, rest, moves, first_lift, settle
+  d["exemplars"]["items"] = json::array({{"t1",
+                                          0,
+                                          100,
+                                          200,
+                                          900,
+                                          1,
+                                          1,
+                                          {-80, 0, 0, 80, 0, 0},
+                                          {{1, 100, 150, 450, 40, 80}},
+                                          35,
+                                          30}});
   auto m = load_model_buffer(d.dump());
   ASSERT_TRUE(m.ok()) << m.error().message();
   ASSERT_EQ(exemplars(*m.value()).size(), 1u);
@@ -185,10 +189,15 @@ TEST(ModelLoader, ExemplarsAreDecodedInTheirUnits) {
   EXPECT_NEAR(e.footprints[0].land_s, 0.8f, 1e-6);
   EXPECT_NEAR(e.first_lift_s, 0.35f, 1e-6);
   EXPECT_EQ(m.value()->exemplar_take(0), "t1");
-  d["exemplars"]["items"][0]["moves"][0][5] = 300;  // lands before it lifts
-  EXPECT_EQ(load_error(d).field, "exemplars.items[0].moves[0][5]");
-  d["exemplars"]["items"][0]["moves"] = json::array();
-  EXPECT_EQ(load_error(d).field, "exemplars.items[0].moves");
+  EXPECT_EQ(m.value()->exemplar_subject(0), "s");
+  d["exemplars"]["items"][0][8][0][5] = 30;  // lands before it lifts
+  EXPECT_EQ(load_error(d).field, "exemplars.items[0][8][0][5]");
+  d["exemplars"]["items"][0][8] = json::array();
+  EXPECT_EQ(load_error(d).field, "exemplars.items[0][8]");
+  d["exemplars"]["items"][0][1] = 3;  // no such subject
+  EXPECT_EQ(load_error(d).field, "exemplars.items[0][1]");
+  d["exemplars"]["layout"] = "take, foot";
+  EXPECT_EQ(load_error(d).field, "exemplars.layout");
 }
 
 TEST(ModelLoader, GarbageNeverThrows) {

@@ -201,12 +201,16 @@ TEST(ModelQueries, KnnCountsTheNearestPoints) {
   };
   std::vector<P> ps;
   for (int i = 0; i < 150; ++i) {
-    P p{u(rng), u(rng), u(rng) * 449.0, count(rng)};
+    P p{std::round(u(rng) * 1000) / 1000, std::round(u(rng) * 1000) / 1000,
+        std::round(u(rng) * 4490.0) / 10, count(rng)};
     ps.push_back(p);
-    points.push_back({p.x, p.y, p.g, p.c});
+    points.push_back(
+        {std::lround(p.x * 1000), std::lround(p.y * 1000), std::lround(p.g * 10), p.c});
   }
   d["population"]["step_count"]["predictor"] = {
-      {"kind", "knn"}, {"k", 7}, {"gamma_scale_bh", 0.25}, {"points", points}};
+      {"kind", "knn"},           {"k", 7},
+      {"gamma_scale_bh", 0.25},  {"position_unit_bh", 0.001},
+      {"heading_unit_deg", 0.1}, {"points", points}};
   auto m = load(d);
   ASSERT_NE(m, nullptr);
   for (int trial = 0; trial < 50; ++trial) {
@@ -297,10 +301,13 @@ TEST(ModelQueries, CoverageUsesTheNeighbourhood) {
 
 json exemplar(double dx, double dy, double g, const char* foot, int moves) {
   json mv = json::array();
-  for (int i = 0; i < moves; ++i) mv.push_back({i % 2, 10 * i, 20 * i, 0, 100 * i, 100 * i + 50});
-  return {{"take", "t"},  {"subject", "s"},      {"target", {dx * 1000, dy * 1000, g * 10}},
-          {"foot", foot}, {"strategy", "other"}, {"rest", {{-80, 0, 0}, {80, 0, 0}}},
-          {"moves", mv},  {"first_lift", 300},   {"settle", 200}};
+  for (int i = 0; i < moves; ++i) mv.push_back({i % 2, 10 * i, 20 * i, 0, 10 * i, 10 * i + 5});
+  return {"t",       0,
+          dx * 1000, dy * 1000,
+          g * 10,    std::string(foot) == "left" ? 0 : 1,
+          2,         {-80, 0, 0, 80, 0, 0},
+          mv,        30,
+          20};
 }
 
 TEST(ModelQueries, NearestExemplarsByBruteForce) {
@@ -323,6 +330,7 @@ TEST(ModelQueries, NearestExemplarsByBruteForce) {
     items.push_back(exemplar(e.x, e.y, e.g, e.f == Foot::kLeft ? "left" : "right", e.n));
   }
   d["exemplars"]["items"] = items;
+  d["exemplars"]["subjects"] = {"s"};
   d["exemplars"]["gamma_scale_bh"] = 0.3;
   auto m = load(d);
   ASSERT_NE(m, nullptr);
@@ -358,13 +366,15 @@ TEST(ModelQueries, QueriesDoNotAllocateAndAgreeAcrossThreads) {
   json d = default_doc();
   cover_everything(d["population"]);
   json points = json::array();
-  for (int i = 0; i < 40; ++i)
-    points.push_back({0.01 * i, 0.2 - 0.01 * i, 9.0 * i - 180.0, 2 + i % 3});
+  for (int i = 0; i < 40; ++i) points.push_back({10 * i, 200 - 10 * i, 90 * i - 1790, 2 + i % 3});
   d["population"]["step_count"]["predictor"] = {
-      {"kind", "knn"}, {"k", 5}, {"gamma_scale_bh", 0.2}, {"points", points}};
+      {"kind", "knn"},           {"k", 5},
+      {"gamma_scale_bh", 0.2},   {"position_unit_bh", 0.001},
+      {"heading_unit_deg", 0.1}, {"points", points}};
   d["population"]["starting_foot"]["predictor"] = {
       {"kind", "logistic"}, {"terms", {"1", "dx", "sin_g"}}, {"coef", {0.1, -9.0, 1.2}}};
   d["exemplars"]["items"] = json::array({exemplar(0.1, 0.1, 45, "left", 3)});
+  d["exemplars"]["subjects"] = {"s"};
   auto m = load(d);
   ASSERT_NE(m, nullptr);
   auto run_all = [&](double& sum) {
