@@ -25,6 +25,9 @@ endforeach()
 if(TARGET cli_tests)
   add_dependencies(cli_tests holostep)
 endif()
+if(TARGET model_tests)
+  add_dependencies(model_tests holostep)
+endif()
 
 # The independent SciPy peer (bench/python) and holostep analyze must find the same stances.
 add_test(NAME PythonPeer.FindsTheSameStancesAsHolostep
