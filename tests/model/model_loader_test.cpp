@@ -8,6 +8,7 @@
 #include <string>
 
 #include "runtime/model/model_loader.h"
+#include "tests/model/prior_model_doc.h"
 #include "tests/support/shared_data.h"
 
 namespace holostep::runtime {
@@ -15,7 +16,7 @@ namespace {
 
 using nlohmann::json;
 
-json default_doc() { return json::parse(default_model_json()); }
+json default_doc() { return test::prior_model_doc(); }
 
 ModelError load_error(const json& doc) {
   auto m = load_model_buffer(doc.dump(), "test.json");
@@ -35,6 +36,7 @@ TEST(ModelLoader, FileAndBufferGiveTheSameModel) {
   const std::string dir = test::temp_dir("model_loader");
   const std::string path = dir + "/m.json";
   std::ofstream(path) << default_model_json();
+  // (the built-in default model, whatever it holds)
   auto a = load_model_file(path);
   ASSERT_TRUE(a.ok()) << a.error().message();
   auto b = load_model_buffer(default_model_json());

@@ -14,6 +14,7 @@
 #include "runtime/model/gamma_bins.h"
 #include "runtime/model/model_loader.h"
 #include "runtime/model/model_priors.h"
+#include "tests/model/prior_model_doc.h"
 
 // Allocations made so far by this test binary (allocation_counter_test.cpp).
 long allocations_so_far();
@@ -24,7 +25,7 @@ namespace {
 using nlohmann::json;
 constexpr double kPi = 3.14159265358979323846;
 
-json default_doc() { return json::parse(default_model_json()); }
+json default_doc() { return test::prior_model_doc(); }
 
 // Every cell counted: the whole space within the outer ring is covered.
 void cover_everything(json& sub) {
@@ -81,10 +82,10 @@ TEST(StepCountMedian, LowerMedian) {
 }
 
 TEST(ModelQueries, PriorOnlyModelAnswersThePriors) {
-  auto m = load_default_model();
+  auto m = load_model_buffer(default_doc().dump());
   ASSERT_TRUE(m.ok());
   const SteppingModel& model = *m.value();
-  // The placeholder default covers nothing: every answer is the documented prior.
+  // A model of no data covers nothing: every answer is the documented prior.
   const ModelTarget right{0.2, 0.1, 0.0};
   EXPECT_LT(predict_p_left(model, kPopulation, right), 0.1);  // same side
   const ModelTarget turn_left{0.0, 0.0, 90.0};
