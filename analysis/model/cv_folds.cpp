@@ -1,5 +1,7 @@
 #include "analysis/model/cv_folds.h"
 
+#include "analysis/model/fit_settings.h"
+
 #include <algorithm>
 #include <numeric>
 
@@ -34,6 +36,10 @@ std::vector<int> selection_subset(int n, int max_count) {
   const int step = n <= max_count ? 1 : (n + max_count - 1) / max_count;
   for (int i = 0; i < n; i += step) out.push_back(i);
   return out;
+}
+
+int selection_repeats(int n, const FitSettings& settings) {
+  return n > settings.selection_max_episodes ? 1 : settings.cv_repeats;
 }
 
 }  // namespace holostep::model

@@ -55,7 +55,7 @@ FeatureHead fit_feature_head(const Samples& s, const Eigen::MatrixXd& terms, int
     const int m = static_cast<int>(sel.size());
     double se = 0.0;
     int count = 0;
-    for (int rep = 0; rep < settings.cv_repeats; ++rep) {
+    for (int rep = 0; rep < selection_repeats(n, settings); ++rep) {
       const std::vector<int> fold = assign_folds(m, settings.cv_folds, settings.cv_seed, rep);
       for (int f = 0; f < settings.cv_folds; ++f) {
         std::vector<int> train;

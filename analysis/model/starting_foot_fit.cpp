@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <tuple>
 
 #include "analysis/model/cv_folds.h"
 #include "analysis/model/head_fits.h"
@@ -44,7 +46,7 @@ struct Candidate {
 
 void predict_fold(const Candidate& c, const Samples& s, const Eigen::MatrixXd& terms,
                   const std::vector<int>& train, const std::vector<int>& test,
-                  const QdaSettings& q_base, std::vector<double>& p_left) {
+                  const QdaSettings& q_base, std::vector<double>& p_left, Eigen::MatrixXd* warm) {
   if (c.kind == 0) {
     for (int i : test) p_left[i] = sigmoid(prior_logit_left(s[i]->dx_bh, s[i]->gamma_deg));
     return;
@@ -61,7 +63,7 @@ void predict_fold(const Candidate& c, const Samples& s, const Eigen::MatrixXd& t
   }
   std::vector<int> y;
   for (int i : train) y.push_back(s[i]->starting_foot);
-  const SoftmaxFit f = fit_softmax(design(terms, train, c.terms), y, 2, c.penalty);
+  const SoftmaxFit f = fit_softmax(design(terms, train, c.terms), y, 2, c.penalty, warm);
   const Eigen::MatrixXd xt = design(terms, test, c.terms);
   for (std::size_t r = 0; r < test.size(); ++r) {
     p_left[test[r]] = sigmoid((f.coef.row(0) - f.coef.row(1)).dot(xt.row(r)));
@@ -85,6 +87,9 @@ FootHead fit_foot_head(const Samples& s, const Eigen::MatrixXd& terms, const Fit
     cands.push_back({name_of("logistic odd-terms penalty", l), 3, 0, 0, odd_terms(), l});
     cands.push_back({name_of("logistic all-terms penalty", l), 3, 0, 0, all_terms(), l});
   }
+  const int repeats = selection_repeats(n, settings);
+  // Regressions warm-start from the last solution of the same terms and fold.
+  std::map<std::tuple<std::size_t, int, int>, Eigen::MatrixXd> warm;
   // Scores over the selection subset, folds in its order.
   auto score = [&](const Candidate& c) {
     CandidateScore out;
@@ -94,14 +99,14 @@ FootHead fit_foot_head(const Samples& s, const Eigen::MatrixXd& terms, const Fit
     double loss = 0.0;
     double hits = 0.0;
     int count = 0;
-    for (int rep = 0; rep < settings.cv_repeats; ++rep) {
+    for (int rep = 0; rep < repeats; ++rep) {
       const std::vector<int> fold = assign_folds(m, settings.cv_folds, settings.cv_seed, rep);
       for (int f = 0; f < settings.cv_folds; ++f) {
         std::vector<int> train;
         std::vector<int> test;
         for (int r = 0; r < m; ++r) (fold[r] == f ? test : train).push_back(sel[r]);
         if (test.empty() || train.empty()) continue;
-        predict_fold(c, s, terms, train, test, q_base, p);
+        predict_fold(c, s, terms, train, test, q_base, p, &warm[{c.terms.size(), rep, f}]);
         for (int i : test) {
           const double pl =
               std::clamp(p[i], settings.probability_floor, 1.0 - settings.probability_floor);

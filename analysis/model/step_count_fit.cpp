@@ -37,7 +37,7 @@ struct Candidate {
 };
 
 CountHead fit_on(const Candidate& c, const Samples& s, const Eigen::MatrixXd& terms,
-                 const std::vector<int>& train) {
+                 const std::vector<int>& train, Eigen::MatrixXd* warm = nullptr) {
   CountHead h;
   h.kind = c.kind;
   if (c.kind == CountHead::Kind::kPerBin) {
@@ -77,7 +77,7 @@ CountHead fit_on(const Candidate& c, const Samples& s, const Eigen::MatrixXd& te
     for (int i : train) y.push_back(index[s[i]->step_count]);
     h.terms = even_terms();
     const SoftmaxFit f = fit_softmax(design(terms, train, h.terms), y,
-                                     static_cast<int>(h.classes.size()), c.penalty);
+                                     static_cast<int>(h.classes.size()), c.penalty, warm);
     for (std::size_t k = 0; k < h.classes.size(); ++k) {
       std::vector<double> row(h.terms.size());
       for (std::size_t j = 0; j < h.terms.size(); ++j)
@@ -94,15 +94,85 @@ std::string name_of(const char* f, double a, double b = 0.0) {
   return buf;
 }
 
+// Scores of every kNN candidate: for each gamma scale and fold the neighbours of each held-out
+// episode are sorted once, and every k reads the same list.
+void score_knn(const Samples& s, const std::vector<int>& sel, const FitSettings& settings,
+               int repeats, std::vector<CandidateScore>& scores, std::size_t first) {
+  const int m = static_cast<int>(sel.size());
+  const int kmax = *std::max_element(settings.knn_ks.begin(), settings.knn_ks.end());
+  const std::size_t nk = settings.knn_ks.size();
+  std::vector<double> loss(scores.size(), 0.0), hits(scores.size(), 0.0), err(scores.size(), 0.0);
+  int count_per = 0;
+  // Points at the file's resolution, as fit_on stores them.
+  struct P {
+    double x, y, c, s;
+  };
+  std::vector<P> pts(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double g = std::lround(s[i]->gamma_deg / kKnnHeadingUnit_deg) * kKnnHeadingUnit_deg *
+                     3.14159265358979323846 / 180.0;
+    pts[i] = {std::lround(s[i]->dx_bh / kKnnPositionUnit_bh) * kKnnPositionUnit_bh,
+              std::lround(s[i]->dy_bh / kKnnPositionUnit_bh) * kKnnPositionUnit_bh, std::cos(g),
+              std::sin(g)};
+  }
+  for (int rep = 0; rep < repeats; ++rep) {
+    const std::vector<int> fold = assign_folds(m, settings.cv_folds, settings.cv_seed, rep);
+    for (int f = 0; f < settings.cv_folds; ++f) {
+      std::vector<int> train;
+      std::vector<int> test;
+      for (int r = 0; r < m; ++r) (fold[r] == f ? test : train).push_back(sel[r]);
+      if (test.empty() || train.empty()) continue;
+      const int k_cap = std::min<int>(kmax, static_cast<int>(train.size()));
+      std::vector<std::pair<double, int>> d(train.size());
+      for (int i : test) {
+        const double tg = s[i]->gamma_deg * 3.14159265358979323846 / 180.0;
+        const double tc = std::cos(tg);
+        const double ts = std::sin(tg);
+        for (std::size_t gi = 0; gi < settings.knn_gamma_scales_bh.size(); ++gi) {
+          const double s2 = settings.knn_gamma_scales_bh[gi] * settings.knn_gamma_scales_bh[gi];
+          for (std::size_t t = 0; t < train.size(); ++t) {
+            const P& q = pts[train[t]];
+            const double ex = s[i]->dx_bh - q.x;
+            const double ey = s[i]->dy_bh - q.y;
+            const double dc = tc - q.c;
+            const double ds = ts - q.s;
+            d[t] = {ex * ex + ey * ey + s2 * (dc * dc + ds * ds), static_cast<int>(t)};
+          }
+          std::partial_sort(d.begin(), d.begin() + k_cap, d.end());
+          for (std::size_t ki = 0; ki < nk; ++ki) {
+            const int k = std::min(settings.knn_ks[ki], k_cap);
+            CountProbabilities p{};
+            for (int j = 0; j < k; ++j) p[s[train[d[j].second]]->step_count] += 1.0 / k;
+            const std::size_t c = first + ki * settings.knn_gamma_scales_bh.size() + gi;
+            const int y = s[i]->step_count;
+            const int med = median_count(p);
+            loss[c] += rps(p, y);
+            hits[c] += med == y ? 1.0 : 0.0;
+            err[c] += std::abs(med - y);
+          }
+        }
+        ++count_per;
+      }
+    }
+  }
+  for (std::size_t c = first; c < first + nk * settings.knn_gamma_scales_bh.size(); ++c) {
+    scores[c].loss = count_per > 0 ? loss[c] / count_per : 0.0;
+    scores[c].accuracy = count_per > 0 ? hits[c] / count_per : 0.0;
+    scores[c].mae = count_per > 0 ? err[c] / count_per : 0.0;
+  }
+}
+
 }  // namespace
 
 CountHead fit_count_head(const Samples& s, const Eigen::MatrixXd& terms,
                          const FitSettings& settings, bool aggregate_only) {
   const int n = static_cast<int>(s.size());
   const std::vector<int> sel = selection_subset(n, settings.selection_max_episodes);
+  const int repeats = selection_repeats(n, settings);
   std::vector<Candidate> cands;
   cands.push_back({"prior", CountHead::Kind::kPrior});
   cands.push_back({"per_bin", CountHead::Kind::kPerBin});
+  const std::size_t first_knn = cands.size();
   for (int k : settings.knn_ks) {
     for (double sc : settings.knn_gamma_scales_bh) {
       cands.push_back({name_of("knn k %g gamma_scale_bh %g", k, sc), CountHead::Kind::kKnn, k, sc});
@@ -112,48 +182,54 @@ CountHead fit_count_head(const Samples& s, const Eigen::MatrixXd& terms,
     cands.push_back({name_of("multinomial even-terms penalty %g", l), CountHead::Kind::kMultinomial,
                      0, 0.0, l});
   }
-  CountHead head;
-  int best = -1;
-  for (const Candidate& c : cands) {
-    CandidateScore sc;
-    sc.name = c.name;
-    sc.storable = !(c.kind == CountHead::Kind::kKnn && aggregate_only);
-    const int m = static_cast<int>(sel.size());
-    double loss = 0.0;
-    double hits = 0.0;
-    double err = 0.0;
-    int count = 0;
-    for (int rep = 0; rep < settings.cv_repeats; ++rep) {
-      const std::vector<int> fold = assign_folds(m, settings.cv_folds, settings.cv_seed, rep);
-      for (int f = 0; f < settings.cv_folds; ++f) {
-        std::vector<int> train;
-        std::vector<int> test;
-        for (int r = 0; r < m; ++r) (fold[r] == f ? test : train).push_back(sel[r]);
-        if (test.empty() || train.empty()) continue;
-        const CountHead h = fit_on(c, s, terms, train);
+  std::vector<CandidateScore> scores(cands.size());
+  for (std::size_t i = 0; i < cands.size(); ++i) {
+    scores[i].name = cands[i].name;
+    scores[i].storable = !(cands[i].kind == CountHead::Kind::kKnn && aggregate_only);
+  }
+  if (!settings.knn_ks.empty()) score_knn(s, sel, settings, repeats, scores, first_knn);
+  // The others fold by fold; the regressions warm-start from the previous penalty's solution.
+  const int m = static_cast<int>(sel.size());
+  for (int rep = 0; rep < repeats; ++rep) {
+    const std::vector<int> fold = assign_folds(m, settings.cv_folds, settings.cv_seed, rep);
+    for (int f = 0; f < settings.cv_folds; ++f) {
+      std::vector<int> train;
+      std::vector<int> test;
+      for (int r = 0; r < m; ++r) (fold[r] == f ? test : train).push_back(sel[r]);
+      if (test.empty() || train.empty()) continue;
+      Eigen::MatrixXd warm;
+      for (std::size_t ci = 0; ci < cands.size(); ++ci) {
+        const Candidate& c = cands[ci];
+        if (c.kind == CountHead::Kind::kKnn) continue;
+        const CountHead h = fit_on(c, s, terms, train, &warm);
+        CandidateScore& sc = scores[ci];
         for (int i : test) {
           const CountProbabilities p = head_count(h, s[i]->dx_bh, s[i]->dy_bh, s[i]->gamma_deg);
           const int y = s[i]->step_count;
           const int med = median_count(p);
-          loss += rps(p, y);
-          hits += med == y ? 1.0 : 0.0;
-          err += std::abs(med - y);
-          ++count;
+          sc.loss += rps(p, y);
+          sc.accuracy += med == y ? 1.0 : 0.0;
+          sc.mae += std::abs(med - y);
         }
       }
     }
-    sc.loss = count > 0 ? loss / count : 0.0;
-    sc.accuracy = count > 0 ? hits / count : 0.0;
-    sc.mae = count > 0 ? err / count : 0.0;
-    head.cv.push_back(sc);
-    const int i = static_cast<int>(head.cv.size()) - 1;
-    if (sc.storable && (best < 0 || sc.loss < head.cv[best].loss)) best = i;
+  }
+  const double held_out = static_cast<double>(m) * repeats;
+  int best = -1;
+  for (std::size_t ci = 0; ci < cands.size(); ++ci) {
+    CandidateScore& sc = scores[ci];
+    if (cands[ci].kind != CountHead::Kind::kKnn && held_out > 0) {
+      sc.loss /= held_out;
+      sc.accuracy /= held_out;
+      sc.mae /= held_out;
+    }
+    if (sc.storable && (best < 0 || sc.loss < scores[best].loss)) best = static_cast<int>(ci);
   }
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
   const Candidate& c = cands[best];
   CountHead fitted = fit_on(c, s, terms, all);
-  fitted.cv = std::move(head.cv);
+  fitted.cv = std::move(scores);
   fitted.chosen = c.name;
   return fitted;
 }

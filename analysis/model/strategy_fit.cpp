@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "analysis/model/cv_folds.h"
 #include "analysis/model/head_fits.h"
@@ -25,7 +26,8 @@ struct Candidate {
 };
 
 StrategyHead fit_on(const Candidate& c, const Samples& s, const Eigen::MatrixXd& terms,
-                    const std::vector<int>& train, const FitSettings& settings) {
+                    const std::vector<int>& train, const FitSettings& settings,
+                    Eigen::MatrixXd* warm = nullptr) {
   StrategyHead h;
   h.kind = c.kind;
   h.turn_in_place_bh = settings.turn_in_place_bh;
@@ -58,7 +60,7 @@ StrategyHead fit_on(const Candidate& c, const Samples& s, const Eigen::MatrixXd&
       std::vector<int> y;
       for (int i : moved) y.push_back(index[s[i]->strategy]);
       const SoftmaxFit f = fit_softmax(design(terms, moved, h.terms), y,
-                                       static_cast<int>(present.size()), c.penalty);
+                                       static_cast<int>(present.size()), c.penalty, warm);
       for (std::size_t k = 0; k < present.size(); ++k) {
         for (std::size_t j = 0; j < h.terms.size(); ++j) {
           h.coef[present[k]][j] = f.coef(static_cast<Eigen::Index>(k), j);
@@ -82,6 +84,8 @@ StrategyHead fit_strategy_head(const Samples& s, const Eigen::MatrixXd& terms,
     std::snprintf(buf, sizeof buf, "softmax penalty %g", l);
     cands.push_back({buf, StrategyHead::Kind::kSoftmax, l});
   }
+  const int repeats = selection_repeats(n, settings);
+  std::map<std::pair<int, int>, Eigen::MatrixXd> warm;  // per (repeat, fold)
   std::vector<CandidateScore> scores;
   int best = 0;
   for (const Candidate& c : cands) {
@@ -91,14 +95,14 @@ StrategyHead fit_strategy_head(const Samples& s, const Eigen::MatrixXd& terms,
     double loss = 0.0;
     double hits = 0.0;
     int count = 0;
-    for (int rep = 0; rep < settings.cv_repeats; ++rep) {
+    for (int rep = 0; rep < repeats; ++rep) {
       const std::vector<int> fold = assign_folds(m, settings.cv_folds, settings.cv_seed, rep);
       for (int f = 0; f < settings.cv_folds; ++f) {
         std::vector<int> train;
         std::vector<int> test;
         for (int r = 0; r < m; ++r) (fold[r] == f ? test : train).push_back(sel[r]);
         if (test.empty() || train.empty()) continue;
-        const StrategyHead h = fit_on(c, s, terms, train, settings);
+        const StrategyHead h = fit_on(c, s, terms, train, settings, &warm[{rep, f}]);
         for (int i : test) {
           const auto p = head_strategy(h, s[i]->dx_bh, s[i]->dy_bh, s[i]->gamma_deg);
           const int y = s[i]->strategy;
