@@ -12,6 +12,12 @@ report; bad input must end as a named error (exit status 1), never as a crash.
 --synthetic makes its own seeds (a `holostep synth` C3D, its TRC from `holostep convert`, and a small
 BVH written here), so it needs no data; --data adds real takes from ../shared/data (absent: exit 77,
 or 1 when HOLOSTEP_REQUIRE_SHARED_DATA=1). CTest runs both (Robustness.MutatedCapturesNeverCrash).
+
+--model-cases N (default 300) also mutates stepping models (holostep.model/1: the built-in default
+model and one fitted here on the synthetic scenarios, with exemplars) as text and as JSON (values
+replaced by odd ones, fields dropped, arrays emptied or grown) and runs `holostep predict --model`
+on each: a bad model must end as a named error (exit status 2, "field ..." or "not valid JSON"),
+never as a crash.
 """
 import argparse
 import os
@@ -139,10 +145,104 @@ def synthetic_seeds(holostep, work):
     return [c3d, trc, bvh]
 
 
-def run(cmd):
+ODD_JSON = [None, -1, 0, 1e308, -1e308, 1e-320, 2**63, -(2**63), 17, 3.5, "x", "", [], {}, [[]],
+            True, "left", [0] * 40, {"kind": "knn"}]
+
+
+def json_paths(doc, prefix=()):
+    """Every (path, value) of a JSON document."""
+    yield prefix, doc
+    if isinstance(doc, dict):
+        for k, v in doc.items():
+            yield from json_paths(v, prefix + (k,))
+    elif isinstance(doc, list):
+        for i, v in enumerate(doc[:50]):
+            yield from json_paths(v, prefix + (i,))
+
+
+def mutate_model(text, rng):
+    """A holostep.model/1 text mutated as text or as JSON."""
+    import json
+    if rng.random() < 0.3:
+        return mutate_text(text, rng)
+    doc = json.loads(text)
+    paths = [p for p, _ in json_paths(doc) if p]
+    for _ in range(rng.randint(1, 3)):
+        path = rng.choice(paths)
+        parent = doc
+        try:
+            for key in path[:-1]:
+                parent = parent[key]
+            kind = rng.randrange(4)
+            if kind == 0:
+                parent[path[-1]] = rng.choice(ODD_JSON)
+            elif kind == 1 and isinstance(parent, dict):
+                del parent[path[-1]]
+            elif kind == 2 and isinstance(parent[path[-1]], list):
+                parent[path[-1]] = parent[path[-1]] * rng.choice([0, 2, 50])
+            elif isinstance(parent[path[-1]], (int, float)) and not isinstance(parent[path[-1]], bool):
+                parent[path[-1]] = parent[path[-1]] * rng.choice([-1, 0, 1e6, -1e-6]) + rng.choice([0, 1])
+        except (KeyError, IndexError, TypeError):
+            continue
+    return json.dumps(doc).encode(), "json"
+
+
+def model_seeds(holostep, work):
+    """The built-in default model and one fitted on the synthetic scenarios (with exemplars)."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    seeds = [os.path.join(root, "runtime", "model", "default_model.json")]
+    takes = os.path.join(work, "model-takes")
+    caps = []
+    for name in ["turn135-left50", "side-step-right", "back-step", "pivot-turn-180",
+                 "forward-3-steps", "micro-adjust-end"]:
+        c = os.path.join(work, f"model-{name}.c3d")
+        if subprocess.run([holostep, "synth", "--scenario", name, "--out", c, "--rate", "120"],
+                          capture_output=True).returncode == 0:
+            caps.append(c)
+    subprocess.run([holostep, "analyze", "--quiet", "--episodes", "--out", takes] + caps,
+                   capture_output=True)
+    fitted = os.path.join(work, "model-fitted.json")
+    if subprocess.run([holostep, "fit", takes, "--out", fitted, "--cv-repeats", "1", "--quiet"],
+                      capture_output=True).returncode == 0:
+        seeds.append(fitted)
+    return seeds, takes
+
+
+def fuzz_models(args, rng, work):
+    seeds, takes = model_seeds(args.bin, work)
+    texts = [(p, open(p, "rb").read()) for p in seeds]
+    for p, _ in texts:  # every seed model itself must load
+        rc = subprocess.run([args.bin, "predict", "--model", p, takes], capture_output=True).returncode
+        if rc != 0:
+            print(f"seed model {p} does not load (rc {rc})")
+            return 1, {}
+    failures = 0
+    kinds = {}
+    for i in range(args.model_cases):
+        path, text = rng.choice(texts)
+        mutated, kind = mutate_model(text, rng)
+        kinds["model-" + kind] = kinds.get("model-" + kind, 0) + 1
+        case = os.path.join(work, f"model{i:05d}.json")
+        with open(case, "wb") as f:
+            f.write(mutated)
+        bad, rc, err = run([args.bin, "predict", "--model", case, takes, "--json"], ok=(0, 2))
+        named = rc == 0 or "field " in err or "not valid JSON" in err or "cannot" in err
+        if bad or not named:
+            failures += 1
+            print(f"FAIL rc={rc} predict --model {case} (from {os.path.basename(path)})\n"
+                  f"{err[-2000:]}", flush=True)
+            if args.keep:
+                os.makedirs(args.keep, exist_ok=True)
+                shutil.copy(case, args.keep)
+        os.remove(case)
+    print(f"{args.model_cases} model cases: {failures} failures", file=sys.stderr, flush=True)
+    return failures, kinds
+
+
+def run(cmd, ok=(0, 1)):
     p = subprocess.run(cmd, capture_output=True, timeout=600)
     err = p.stderr.decode(errors="replace")
-    bad = p.returncode not in (0, 1) or "Sanitizer" in err or "runtime error" in err
+    bad = p.returncode not in ok or "Sanitizer" in err or "runtime error" in err
     return bad, p.returncode, err
 
 
@@ -156,6 +256,8 @@ def main(argv=None):
     ap.add_argument("--batch", type=int, default=100)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--keep", default=None, help="directory for the files that failed")
+    ap.add_argument("--model-cases", type=int, default=300,
+                    help="mutated holostep.model/1 files run through `holostep predict`")
     args = ap.parse_args(argv)
     rng = random.Random(args.seed)
     work = tempfile.mkdtemp(prefix="holostep-fuzz-")
@@ -223,6 +325,11 @@ def main(argv=None):
         for f in batch:
             os.remove(f)
         print(f"{done}/{args.cases} cases, {failures} failures", file=sys.stderr, flush=True)
+    if args.model_cases > 0:
+        model_failures, model_kinds = fuzz_models(args, rng, work)
+        failures += model_failures
+        kinds.update(model_kinds)
+        done += args.model_cases
     shutil.rmtree(work, ignore_errors=True)
     print(f"{done} cases ({', '.join(f'{k} {v}' for k, v in sorted(kinds.items()))}): "
           f"{failures} failures")
