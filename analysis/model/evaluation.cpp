@@ -152,7 +152,7 @@ bool evaluate(const std::vector<EpisodeSample>& samples, const EvaluationSetting
       const EpisodeSample& e = *test[t];
       const Prediction& p = pred[t];
       const int foot = p.p_left >= 0.5 ? 0 : 1;
-      const int count = median_count(p.p_count);
+      const int count = most_likely_count(p.p_count);
       const int strategy = static_cast<int>(
           std::max_element(p.p_strategy.begin(), p.p_strategy.end()) - p.p_strategy.begin());
       model.add(e, foot, count, strategy);

@@ -34,13 +34,12 @@ int gamma_bin_of(double gamma_deg) {
   return static_cast<int>(m < 0.0 ? m + 8.0 : m);
 }
 
-int median_count(const CountProbabilities& p) {
-  double c = 0.0;
-  for (int i = 0; i <= kMaxCount; ++i) {
-    c += p[i];
-    if (c >= 0.5 - 1e-12) return i;
+int most_likely_count(const CountProbabilities& p) {
+  int best = 0;
+  for (int c = 1; c <= kMaxCount; ++c) {
+    if (p[c] > p[best]) best = c;
   }
-  return kMaxCount;
+  return best;
 }
 
 double prior_logit_left(double dx, double gamma_deg) {

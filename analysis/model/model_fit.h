@@ -141,6 +141,6 @@ double prior_logit_left(double dx, double gamma_deg);
 CountProbabilities prior_count(double dx, double dy, double gamma_deg);
 
 int gamma_bin_of(double gamma_deg);
-int median_count(const CountProbabilities& p);
+int most_likely_count(const CountProbabilities& p);
 
 }  // namespace holostep::model

@@ -1,5 +1,5 @@
-// The step-count head: the prior, the per-bin frequencies (whose median is the seed's per-bin
-// median), k nearest neighbours, and penalised multinomial regressions; the lowest
+// The step-count head: the prior, the per-bin frequencies (the seed's per-bin counts as a
+// distribution), k nearest neighbours, and penalised multinomial regressions; the lowest
 // cross-validated ranked probability score wins among those the model may hold (kNN needs the
 // episodes' own targets, which an aggregate-only model must not store: it is scored, reported
 // and not chosen).
@@ -145,7 +145,7 @@ void score_knn(const Samples& s, const std::vector<int>& sel, const FitSettings&
             for (int j = 0; j < k; ++j) p[s[train[d[j].second]]->step_count] += 1.0 / k;
             const std::size_t c = first + ki * settings.knn_gamma_scales_bh.size() + gi;
             const int y = s[i]->step_count;
-            const int med = median_count(p);
+            const int med = most_likely_count(p);
             loss[c] += rps(p, y);
             hits[c] += med == y ? 1.0 : 0.0;
             err[c] += std::abs(med - y);
@@ -206,7 +206,7 @@ CountHead fit_count_head(const Samples& s, const Eigen::MatrixXd& terms,
         for (int i : test) {
           const CountProbabilities p = head_count(h, s[i]->dx_bh, s[i]->dy_bh, s[i]->gamma_deg);
           const int y = s[i]->step_count;
-          const int med = median_count(p);
+          const int med = most_likely_count(p);
           sc.loss += rps(p, y);
           sc.accuracy += med == y ? 1.0 : 0.0;
           sc.mae += std::abs(med - y);

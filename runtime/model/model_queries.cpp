@@ -193,14 +193,12 @@ void predict_step_count(const SteppingModel& model, int subject, const ModelTarg
   }
 }
 
-int step_count_median(std::span<const double, kMaxStepCount + 1> p) {
-  double cumulative = 0.0;
-  for (int c = 0; c <= kMaxStepCount; ++c) {
-    cumulative += p[c];
-    // A little below 1/2 so that rounding in a sum of probabilities does not move the median.
-    if (cumulative >= 0.5 - 1e-12) return c;
+int most_likely_step_count(std::span<const double, kMaxStepCount + 1> p) {
+  int best = 0;
+  for (int c = 1; c <= kMaxStepCount; ++c) {
+    if (p[c] > p[best]) best = c;
   }
-  return kMaxStepCount;
+  return best;
 }
 
 std::array<double, kStrategyCount> predict_strategy(const SteppingModel& model, int subject,

@@ -104,9 +104,9 @@ double predict_p_left(const SteppingModel& model, int subject, const ModelTarget
 // P(step count = c) for c = 0 .. kMaxStepCount into `p` (size kMaxStepCount + 1; sums to 1).
 void predict_step_count(const SteppingModel& model, int subject, const ModelTarget& target,
                         std::span<double, kMaxStepCount + 1> p);
-// The step count a prediction stands for: the median of p (the smallest c whose cumulative
-// probability reaches 1/2), which minimises the expected absolute error.
-int step_count_median(std::span<const double, kMaxStepCount + 1> p);
+// The step count a prediction stands for: the most probable (the smaller of equals), which
+// makes the exact rate highest; the planner may sample p instead.
+int most_likely_step_count(std::span<const double, kMaxStepCount + 1> p);
 // P(strategy) indexed by Strategy value (sums to 1).
 std::array<double, kStrategyCount> predict_strategy(const SteppingModel& model, int subject,
                                                     const ModelTarget& target);

@@ -66,7 +66,7 @@ TEST(DefaultModel, LoadsAndSaysWhatItIs) {
   EXPECT_LT(runtime::predict_p_left(model, runtime::kPopulation, {0.25, 0.1, 0.0}), 0.2);
   std::array<double, runtime::kMaxStepCount + 1> p{};
   runtime::predict_step_count(model, runtime::kPopulation, {0.0, 0.05, 180.0}, p);
-  const int half_turn = runtime::step_count_median(p);
+  const int half_turn = runtime::most_likely_step_count(p);
   EXPECT_GE(half_turn, 2);
   EXPECT_LE(half_turn, 4);
 }

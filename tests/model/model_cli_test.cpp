@@ -53,15 +53,18 @@ TEST(ModelCli, FitPredictContract) {
     EXPECT_EQ(o["starting_foot"] == "left", p >= 0.5);
     ASSERT_TRUE(o["step_count"].is_number_integer());
     double sum = 0.0;
-    double cumulative = 0.0;
-    int median = -1;
+    int best = -1;
+    double best_p = -1.0;
     for (const auto& [k, v] : o["p_steps"].items()) {
       sum += v.get<double>();
-      cumulative += v.get<double>();
-      if (median < 0 && cumulative >= 0.5 - 1e-12) median = std::stoi(k);
+      const int c = std::stoi(k);
+      if (v.get<double>() > best_p || (v.get<double>() == best_p && c < best)) {
+        best_p = v.get<double>();
+        best = c;
+      }
     }
     EXPECT_NEAR(sum, 1.0, 1e-9);
-    EXPECT_EQ(o["step_count"].get<int>(), median);
+    EXPECT_EQ(o["step_count"].get<int>(), best);  // the most probable count
     EXPECT_TRUE(o["strategy"] == "line_of_sight" || o["strategy"] == "shortest_path" ||
                 o["strategy"] == "other");
   }

@@ -97,7 +97,7 @@ TEST(ModelFit, RecoversTheSyntheticRules) {
       const int want = static_cast<int>(
           std::lround(2.0 + 4.0 * r + 1.5 * std::fabs(std::sin(0.5 * g * 3.14159265358979 / 180))));
       const CountProbabilities p = head_count(fit.population.count, 0.0, r, g);
-      hits += median_count(p) == want;
+      hits += most_likely_count(p) == want;
       ++total;
     }
   }

@@ -70,15 +70,15 @@ TEST(Quantiles, LinearBetweenLevels) {
   EXPECT_FLOAT_EQ(quantile_at(q, std::nanf("")), 4.0f);
 }
 
-TEST(StepCountMedian, LowerMedian) {
+TEST(MostLikelyStepCount, TheMostProbableAndTheSmallerOfEquals) {
   std::array<double, kMaxStepCount + 1> p{};
   p[2] = 0.5;
   p[3] = 0.5;
-  EXPECT_EQ(step_count_median(p), 2);
-  p[2] = 0.2;
+  EXPECT_EQ(most_likely_step_count(p), 2);
+  p[2] = 0.3;
   p[3] = 0.25;
-  p[4] = 0.55;
-  EXPECT_EQ(step_count_median(p), 4);
+  p[4] = 0.45;
+  EXPECT_EQ(most_likely_step_count(p), 4);
 }
 
 TEST(ModelQueries, PriorOnlyModelAnswersThePriors) {
@@ -94,11 +94,11 @@ TEST(ModelQueries, PriorOnlyModelAnswersThePriors) {
   // A half turn in place: at most 4 steps (stepping.md item 4) and no fewer than a quarter turn.
   predict_step_count(model, kPopulation, {0.0, 0.0, 180.0}, p);
   EXPECT_NEAR(std::accumulate(p.begin(), p.end(), 0.0), 1.0, 1e-12);
-  const int half = step_count_median(p);
+  const int half = most_likely_step_count(p);
   EXPECT_GE(half, 2);
   EXPECT_LE(half, 4);
   predict_step_count(model, kPopulation, {0.0, 0.0, 90.0}, p);
-  EXPECT_LE(step_count_median(p), half);
+  EXPECT_LE(most_likely_step_count(p), half);
   const auto s = predict_strategy(model, kPopulation, {0.0, 0.0, 90.0});
   EXPECT_EQ(s[2], 1.0);  // a turn in place is "other" by the label's definition
   EXPECT_EQ(step_statistics(model, kPopulation).swing_s.count, 0);
