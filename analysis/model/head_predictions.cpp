@@ -47,7 +47,7 @@ double prior_logit_left(double dx, double gamma_deg) {
 }
 
 CountProbabilities prior_count(double dx, double dy, double gamma_deg) {
-  const double mu = 1.6 + 5.0 * std::sqrt(dx * dx + dy * dy) +
+  const double mu = 1.6 + 3.0 * std::sqrt(dx * dx + dy * dy) +
                     1.8 * std::fabs(std::sin(0.5 * gamma_deg * kDegToRad));
   CountProbabilities p{};
   double sum = 0.0;

@@ -18,10 +18,11 @@ double prior_logit_left(const ModelTarget& t);
 
 // Step count: P(c) proportional to exp(-(c - mu)^2 / (2 sd^2)) for c in 1 .. kMaxStepCount with
 // mu = kPriorCountBase + kPriorCountPerBh * distance + kPriorCountPerHalfTurn * |sin(gamma/2)|:
-// two moves for a small adjustment, ~3.4 for a half turn in place (at most 4, item 4), more
-// with distance, never fewer for a larger turn (item 5).
+// two moves for a small adjustment, ~3.4 for a half turn in place (at most 4, item 4), one
+// more per third of a body height (a move covers up to about that), never fewer for a larger
+// turn (item 5).
 inline constexpr double kPriorCountBase = 1.6;
-inline constexpr double kPriorCountPerBh = 5.0;
+inline constexpr double kPriorCountPerBh = 3.0;
 inline constexpr double kPriorCountPerHalfTurn = 1.8;
 inline constexpr double kPriorCountSd = 0.6;
 void prior_step_count(const ModelTarget& t, std::span<double, kMaxStepCount + 1> p);
