@@ -27,6 +27,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
+find_package(Boost 1.74 CONFIG REQUIRED COMPONENTS headers)  # Boost.Polygon (figures' Voronoi)
 
 add_subdirectory(runtime)
 add_subdirectory(analysis)

@@ -17,7 +17,11 @@ holostep_part(holostep_analysis_io io nlohmann_json::nlohmann_json)
 holostep_part(holostep_analysis_stance stance holostep_analysis_io Eigen3::Eigen)
 holostep_part(holostep_analysis_synth synth holostep_analysis_io)
 holostep_part(holostep_analysis_model model holostep_analysis_stance Eigen3::Eigen)
+# The figures of `holostep figures`: SVG, Boost.Polygon's Voronoi, the runtime model's QDA.
+holostep_part(holostep_analysis_figures figures holostep_analysis_model holostep_runtime_model
+              Boost::headers)
 
 add_library(holostep_analysis INTERFACE)
-target_link_libraries(holostep_analysis INTERFACE holostep_analysis_model holostep_analysis_stance
+target_link_libraries(holostep_analysis INTERFACE holostep_analysis_figures holostep_analysis_model
+                                                  holostep_analysis_stance
                                                   holostep_analysis_synth holostep_analysis_io)

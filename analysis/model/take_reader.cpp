@@ -193,6 +193,19 @@ TakeRecord read_document(const json& d) {
         static_cast<std::size_t>(integer(c, "last_frame", "calibration", 0, 2000000000L));
     t.calibration_still = c.contains("still") && c["still"].is_boolean() && c["still"].get<bool>();
   }
+  // The analysed range (where both feet are tracked; the rows of <take>.criteria.csv). Take files
+  // written before the field existed count as analysed whole.
+  t.analysed_first_frame = 0;
+  t.analysed_last_frame = t.frames > 0 ? t.frames - 1 : 0;
+  if (d.contains("analysed_frames")) {
+    const json& a = member(d, "analysed_frames", "");
+    t.analysed_first_frame =
+        static_cast<std::size_t>(integer(a, "first", "analysed_frames", 0, 2000000000L));
+    t.analysed_last_frame =
+        static_cast<std::size_t>(integer(a, "last", "analysed_frames", 0, 2000000000L));
+    if (t.analysed_last_frame < t.analysed_first_frame)
+      fail("analysed_frames.last", "before first");
+  }
   if (d.contains("warnings") && d["warnings"].is_array()) {
     for (const json& w : d["warnings"]) {
       if (w.is_string()) t.warnings.push_back(w.get<std::string>());

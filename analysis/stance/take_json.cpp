@@ -49,6 +49,7 @@ json take_to_json(const Take& t) {
           {"preset", t.preset},
           {"body_height_m", t.body_height_m},
           {"body_height_source", t.body_height_source},
+          {"analysed_frames", {{"first", t.analysed_first_frame}, {"last", t.analysed_last_frame}}},
           {"calibration",
            {{"first_frame", t.calibration_first},
             {"last_frame", t.calibration_last},

@@ -13,6 +13,7 @@
 #include "analysis/io/writers.h"
 #include "analysis/synth/scenarios.h"
 #include "analysis/synth/synthetic_take.h"
+#include "analysis/synth/target_script.h"
 #include "analysis/synth/truth_json.h"
 #include "samples/cli/commands.h"
 
@@ -29,6 +30,10 @@ struct SynthArgs {
   std::string layout = "phasespace19";
   std::vector<std::string> gaps;
   bool list = false;
+  std::string target;  // "dx,dy,gamma": a script to that target instead of a scenario
+  std::string first_foot = "left";
+  int moves = 2;
+  std::string gait = "walk";
 };
 
 // "M003:1.2:0.25" -> gap of M003 from 1.2 s for 0.25 s.
@@ -69,6 +74,28 @@ int run_synth(const SynthArgs& args) {
     return 2;
   }
   auto script = synth::make_scenario(args.scenario);
+  if (!args.target.empty()) {
+    synth::TargetRequest request;
+    if (!synth::parse_target(args.target, request)) {
+      std::cerr << "holostep synth: --target: '" << args.target
+                << "' is not DX_M,DY_M,GAMMA_DEG (three numbers)\n";
+      return 2;
+    }
+    if (args.first_foot != "left" && args.first_foot != "right") {
+      std::cerr << "holostep synth: --first-foot: '" << args.first_foot
+                << "' is not left or right\n";
+      return 2;
+    }
+    request.first_foot = args.first_foot == "left" ? synth::Foot::kLeft : synth::Foot::kRight;
+    request.moves = args.moves;
+    if (args.gait != "walk" && args.gait != "pairs") {
+      std::cerr << "holostep synth: --gait: '" << args.gait << "' is not walk or pairs\n";
+      return 2;
+    }
+    request.gait = args.gait == "walk" ? synth::TargetGait::kWalk : synth::TargetGait::kPairs;
+    request.pelvis_start = {0.2, -0.1, synth::deg_to_rad(20.0)};  // anywhere but the lab origin
+    script = synth::target_script(request);
+  }
   if (!script) {
     std::cerr << "holostep synth: " << script.error().message() << "\n";
     return 2;
@@ -128,7 +155,7 @@ void register_synth(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "synth", "Write a synthetic stepping take (C3D) with its ground truth (JSON)");
   cmd->add_option("--out", args->out, "Output C3D file");
-  cmd->add_option(
+  CLI::Option* scenario = cmd->add_option(
       "--scenario", args->scenario,
       std::string("Built-in scenario (default ") + synth::kDefaultScenario + "; see --list)");
   cmd->add_option("--rate", args->rate_hz, "Sampling rate in Hz (default 480)")
@@ -141,6 +168,16 @@ void register_synth(CLI::App& app, int& exit_code) {
   cmd->add_option("--layout", args->layout, "Marker layout: phasespace19 (default), plug-in-gait");
   cmd->add_option("--gap", args->gaps, "Occlusion MARKER:START_S:DURATION_S (repeatable)");
   cmd->add_flag("--list", args->list, "List the built-in scenarios and exit");
+  cmd->add_option("--target", args->target,
+                  "Instead of a scenario: step to this goal pelvis DX_M,DY_M,GAMMA_DEG (initial "
+                  "body frame, x right, y forward, gamma counter-clockwise)")
+      ->excludes(scenario);
+  cmd->add_option("--first-foot", args->first_foot, "With --target: left (default) or right");
+  cmd->add_option("--moves", args->moves, "With --target: foot moves, the step count (default 2)")
+      ->check(CLI::Range(2, 16));
+  cmd->add_option("--gait", args->gait,
+                  "With --target: walk (feet pass each other, default) or pairs (the second foot "
+                  "joins the first; even move counts)");
   cmd->callback([args, &exit_code] { exit_code = run_synth(*args); });
 }
 
