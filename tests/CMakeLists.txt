@@ -11,7 +11,7 @@ target_compile_definitions(holostep_test_support PUBLIC ${HOLOSTEP_TEST_DEFS})
 target_link_libraries(holostep_test_support PUBLIC GTest::gtest)
 
 # One test binary per part, so a part's tests build without the others.
-foreach(part io stance synth cli runtime model planner motion gltf plugin)
+foreach(part io stance synth cli runtime model planner motion gltf plugin figures)
   file(GLOB part_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*_test.cpp)
   if(part_sources)
     add_executable(${part}_tests ${part_sources})

@@ -91,11 +91,14 @@ std::string starting_foot_qda_figure(const FigureData& data, const ModelInfo& mo
     } else {
       subtitle += "no QDA";
     }
-    svg.open("g", {{"class", "panel"},
-                   {"data-bin", std::to_string(bin)},
-                   {"data-gamma", svg_number(runtime::kGammaBinCentreDeg[bin], 0)},
-                   {"data-episodes", std::to_string(left + right)},
-                   {"data-qda", fitted ? "fitted" : "not fitted"}});
+    SvgAttributes panel_tags = {{"class", "panel"},
+                                {"data-bin", std::to_string(bin)},
+                                {"data-gamma", svg_number(runtime::kGammaBinCentreDeg[bin], 0)},
+                                {"data-episodes", std::to_string(left + right)},
+                                {"data-qda", fitted ? "fitted" : "not fitted"}};
+    const SvgAttributes extent_tags = area_tags(area);
+    panel_tags.insert(panel_tags.end(), extent_tags.begin(), extent_tags.end());
+    svg.open("g", panel_tags);
     draw_map_axes(svg, area, bin, subtitle);
     const std::string clip_id = "clip-bin-" + std::to_string(bin);
     define_clip(svg, area, clip_id);

@@ -63,10 +63,13 @@ std::string step_count_voronoi_figure(const FigureData& data) {
                   std::to_string(counts.back()) + ", median " +
                   std::to_string(counts[(counts.size() - 1) / 2]);
     }
-    svg.open("g", {{"class", "panel"},
-                   {"data-bin", std::to_string(bin)},
-                   {"data-gamma", svg_number(runtime::kGammaBinCentreDeg[bin], 0)},
-                   {"data-episodes", std::to_string(cells.episodes.size())}});
+    SvgAttributes panel_tags = {{"class", "panel"},
+                                {"data-bin", std::to_string(bin)},
+                                {"data-gamma", svg_number(runtime::kGammaBinCentreDeg[bin], 0)},
+                                {"data-episodes", std::to_string(cells.episodes.size())}};
+    const SvgAttributes extent_tags = area_tags(area);
+    panel_tags.insert(panel_tags.end(), extent_tags.begin(), extent_tags.end());
+    svg.open("g", panel_tags);
     draw_map_axes(svg, area, bin, subtitle);
     if (!cells.voronoi.ok) {
       svg.text(area.left() + 6, area.top() + 16, "no map: " + cells.voronoi.error, "start", 9,

@@ -50,10 +50,13 @@ std::string strategy_map_figure(const FigureData& data) {
     const std::string subtitle = "n = " + std::to_string(cells.episodes.size()) + ": LoS " +
                                  std::to_string(counts[0]) + ", SP " + std::to_string(counts[1]) +
                                  ", other " + std::to_string(counts[2]);
-    svg.open("g", {{"class", "panel"},
-                   {"data-bin", std::to_string(bin)},
-                   {"data-gamma", svg_number(runtime::kGammaBinCentreDeg[bin], 0)},
-                   {"data-episodes", std::to_string(cells.episodes.size())}});
+    SvgAttributes panel_tags = {{"class", "panel"},
+                                {"data-bin", std::to_string(bin)},
+                                {"data-gamma", svg_number(runtime::kGammaBinCentreDeg[bin], 0)},
+                                {"data-episodes", std::to_string(cells.episodes.size())}};
+    const SvgAttributes extent_tags = area_tags(area);
+    panel_tags.insert(panel_tags.end(), extent_tags.begin(), extent_tags.end());
+    svg.open("g", panel_tags);
     draw_map_axes(svg, area, bin, subtitle);
     if (!cells.voronoi.ok) {
       svg.text(area.left() + 6, area.top() + 16, "no map: " + cells.voronoi.error, "start", 9,

@@ -203,7 +203,10 @@ std::string take_figure(const TakeFigureInput& in) {
   AxesStyle plan_style;
   plan_style.x_label = "x (body heights, + right of the start)";
   plan_style.y_label = "y (body heights, + forward)";
-  svg.open("g", {{"class", "plan"}});
+  SvgAttributes plan_tags = area_tags(plan);
+  plan_tags.push_back({"class", "plan"});
+  plan_tags.push_back({"data-body-height-m", svg_number(bh, 4)});
+  svg.open("g", plan_tags);
   draw_axes(svg, plan, plan_style);
   svg.text(plan.left(), plan.top() - 8, "Footprints", "start", 12, {{"font-weight", "bold"}});
   define_clip(svg, plan, "clip-plan");
@@ -277,7 +280,11 @@ std::string take_figure(const TakeFigureInput& in) {
   crit_style.x_ticks = 8;
   crit_style.y_ticks = 6;
   const double offset_s = static_cast<double>(t.analysed_first_frame) / rate;
-  svg.open("g", {{"class", "criteria"}, {"data-available", in.criteria != nullptr ? "yes" : "no"}});
+  SvgAttributes crit_tags = area_tags(crit);
+  crit_tags.push_back({"class", "criteria"});
+  crit_tags.push_back({"data-available", in.criteria != nullptr ? "yes" : "no"});
+  crit_tags.push_back({"data-time-offset-s", svg_number(offset_s, 6)});
+  svg.open("g", crit_tags);
   svg.text(crit.left(), crit.top() - 22, "Stance criterion C = V \xE2\x88\x92 0.5 V(other foot)",
            "start", 12, {{"font-weight", "bold"}});
   svg.text(

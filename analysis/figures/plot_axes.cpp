@@ -124,6 +124,14 @@ void define_clip(SvgWriter& svg, const PlotArea& area, const std::string& id) {
   svg.close();
 }
 
+SvgAttributes area_tags(const PlotArea& area) {
+  const Rect& d = area.data();
+  return {{"data-extent", svg_number(d.x_lo, 6) + " " + svg_number(d.y_lo, 9) + " " +
+                              svg_number(d.x_hi, 6) + " " + svg_number(d.y_hi, 9)},
+          {"data-box", svg_number(area.left()) + " " + svg_number(area.top()) + " " +
+                           svg_number(area.width()) + " " + svg_number(area.height())}};
+}
+
 std::string svg_points(const PlotArea& area, const std::vector<Point2>& points) {
   std::string s;
   s.reserve(points.size() * 14);

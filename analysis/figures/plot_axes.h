@@ -64,6 +64,10 @@ void draw_axes(SvgWriter& svg, const PlotArea& area, const AxesStyle& style);
 // A <clipPath> with id `id` over the area's pixel box, for the panel's content.
 void define_clip(SvgWriter& svg, const PlotArea& area, const std::string& id);
 
+// data-extent ("x_lo y_lo x_hi y_hi", data units) and data-box ("left top width height", pixels)
+// of an area, so a reader of the SVG (the figures test) can map pixels back to data.
+SvgAttributes area_tags(const PlotArea& area);
+
 // "x,y x,y ..." in pixels of data points (the `points` of a polyline or polygon).
 std::string svg_points(const PlotArea& area, const std::vector<Point2>& points);
 
