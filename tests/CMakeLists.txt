@@ -43,3 +43,18 @@ set_tests_properties(Robustness.MutatedCapturesNeverCrash PROPERTIES TIMEOUT 600
 
 # Every C++ source follows .clang-format.
 add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+
+# holostep figures (docs/figures.md): every SVG parses, rasterises with rsvg-convert and matches
+# the take files it draws; on a synthetic corpus always, on the seed's trials when present
+# (required in CI).
+add_test(NAME Figures.SyntheticCorpusFiguresMatchTheData
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/figures/check_figures.py
+                 --holostep $<TARGET_FILE:holostep> --source ${PROJECT_SOURCE_DIR}
+                 --work ${PROJECT_BINARY_DIR}/figures-check --mode synthetic)
+add_test(NAME Figures.EpflTrialsFiguresMatchTheData
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/figures/check_figures.py
+                 --holostep $<TARGET_FILE:holostep> --source ${PROJECT_SOURCE_DIR}
+                 --work ${PROJECT_BINARY_DIR}/figures-check --mode epfl
+                 --data ${HOLOSTEP_SHARED_DATA})
+set_tests_properties(Figures.SyntheticCorpusFiguresMatchTheData Figures.EpflTrialsFiguresMatchTheData
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)

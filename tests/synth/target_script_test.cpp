@@ -24,7 +24,7 @@ TEST(TargetScript, TheTakeReachesTheGoalWithTheRequestedFootAndMoves) {
                         {0.00, 0.45, 0.0, Foot::kRight, 2, TargetGait::kWalk},
                         {0.10, -0.35, 180.0, Foot::kRight, 4, TargetGait::kWalk},
                         {-0.45, 0.00, 0.0, Foot::kLeft, 4, TargetGait::kPairs},
-                        {0.00, 0.00, -135.0, Foot::kRight, 2, TargetGait::kWalk}};
+                        {0.00, 0.00, -135.0, Foot::kRight, 3, TargetGait::kWalk}};
   for (const Case& c : cases) {
     TargetRequest r;
     r.dx_m = c.dx_m;

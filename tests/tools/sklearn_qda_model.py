@@ -40,10 +40,12 @@ def take_files(inputs):
 
 
 def usable(d, max_reach):
+    t = d.get("target", {})
+    if not all(isinstance(v, (int, float)) for v in (t.get("dx_bh"), t.get("dy_bh"), d.get("gamma_deg"))):
+        return False  # holostep refuses such a file (it reports the field); so does the reference
     ep = d.get("episode")
     if ep is not None and not ep.get("in_range", True):
         return False
-    t = d["target"]
     return (d["starts_at_rest"] and d["ends_at_rest"] and d["starting_foot"] is not None
             and math.hypot(t["dx_bh"], t["dy_bh"]) <= max_reach)
 
