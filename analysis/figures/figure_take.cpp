@@ -329,8 +329,8 @@ std::string take_figure(const TakeFigureInput& in) {
   const PlotArea band(560, 430, 510, 64, {0.0, 0.0, duration_s, 2.0});
   svg.open("g", {{"class", "stance-timeline"}});
   svg.text(band.left(), band.top() - 8,
-           "Stances (bars, numbered as the footprints); strip: the automaton's state per frame "
-           "(dark stance, light swing, grey unknown)",
+           "Stance bars (numbered as the footprints); strip: automaton state (dark stance, light "
+           "swing, grey unknown)",
            "start", 9);
   for (int row = 0; row < 2; ++row) {
     const Foot foot = row == 0 ? Foot::kLeft : Foot::kRight;
@@ -394,16 +394,23 @@ std::string take_figure(const TakeFigureInput& in) {
 
   // ---- the stances as a list ----
   svg.open("g", {{"class", "stance-list"}});
-  svg.text(560, list_top + 14, "#  foot  stance (s)        position (m)      heading", "start", 9,
-           {{"font-family", "DejaVu Sans Mono, monospace"},
-            {"font-weight", "bold"},
-            {"xml:space", "preserve"}});
+  char header[160];
+  std::snprintf(header, sizeof header, "%-2s %-5s %-11s  %-16s %7s", "#", "foot", "stance (s)",
+                "position (m)", "heading");
+  svg.text(560, list_top + 14, header, "start", 9,
+           {{"font-family", "DejaVu Sans Mono, monospace"}, {"xml:space", "preserve"}});
   for (std::size_t k = 0; k < order.size(); ++k) {
     const stance::Stance& s = *order[k];
     char line[160];
-    std::snprintf(line, sizeof line, "%-2zu %-5s %5.2f-%5.2f  (%6.3f, %6.3f)  %6.1f\xC2\xB0%s",
-                  k + 1, s.foot == Foot::kLeft ? "L" : "R", s.start_s, s.end_s, s.pose.x_m,
-                  s.pose.y_m, s.pose.heading_rad * 180.0 / std::numbers::pi,
+    // Rounded to what is printed first, so that no value prints as "-0.0".
+    const auto shown = [](double v, double unit) {
+      const double r = std::round(v / unit) * unit;
+      return r == 0.0 ? 0.0 : r;
+    };
+    std::snprintf(line, sizeof line, "%-2zu %-5s %5.2f-%5.2f  (%6.3f, %6.3f) %6.1f\xC2\xB0%s",
+                  k + 1, s.foot == Foot::kLeft ? "L" : "R", s.start_s, s.end_s,
+                  shown(s.pose.x_m, 0.001), shown(s.pose.y_m, 0.001),
+                  shown(s.pose.heading_rad * 180.0 / std::numbers::pi, 0.1),
                   s.merged > 0 ? (" +" + std::to_string(s.merged) + " merged").c_str() : "");
     svg.text(560, list_top + 30 + 15 * static_cast<double>(k), line, "start", 9,
              {{"class", "stance-row"},
