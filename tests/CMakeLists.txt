@@ -58,3 +58,5 @@ add_test(NAME Figures.EpflTrialsFiguresMatchTheData
                  --data ${HOLOSTEP_SHARED_DATA})
 set_tests_properties(Figures.SyntheticCorpusFiguresMatchTheData Figures.EpflTrialsFiguresMatchTheData
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+# The web preview: holostep preview and the page in headless chromium (tests/viewer/).
+add_subdirectory(viewer)

@@ -12,5 +12,9 @@ void register_synth(CLI::App& app, int& exit_code);
 void register_analyze(CLI::App& app, int& exit_code);
 void register_calibrate(CLI::App& app, int& exit_code);
 void register_figures(CLI::App& app, int& exit_code);
+void register_fit(CLI::App& app, int& exit_code);
+void register_predict(CLI::App& app, int& exit_code);
+void register_evaluate(CLI::App& app, int& exit_code);
+void register_preview(CLI::App& app, int& exit_code);
 
 }  // namespace holostep::cli
