@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the PNGs of docs/figures.md from redistributable data only: HoloStep's own synthetic
-# corpus (tests/tools/synthetic_corpus.py, seeded) with a scikit-learn QDA model of it
-# (tests/tools/sklearn_qda_model.py), and the CMU take 131_02 (CMU terms: free to include with
+# corpus (tests/tools/synthetic_corpus.py, seeded) with the model `holostep fit` makes of it, and
+# the CMU take 131_02 (CMU terms: free to include with
 # the acknowledgement in docs/figures.md). Never run it on the EPFL trials: they have no licence.
 # Needs build/bin/holostep; writes build/figures-docs/ and docs/figures/*.png.
 set -euo pipefail
@@ -11,8 +11,8 @@ work=build/figures-docs
 rm -rf "$work"
 mkdir -p "$work" docs/figures
 /usr/bin/python3 tests/tools/synthetic_corpus.py --holostep "$bin" --out "$work/corpus"
-/usr/bin/python3 tests/tools/sklearn_qda_model.py --base runtime/model/default_model.json \
-  --out "$work/model.json" "$work/corpus/takes"
+"$bin" fit "$work/corpus/takes" --out "$work/model.json" --max-reach 1.0 --quiet \
+  --note "HoloStep synthetic corpus (tests/tools/synthetic_corpus.py, seed 12)"
 "$bin" figures "$work/corpus/takes" --model "$work/model.json" --out "$work/figures" --quiet \
   --label "HoloStep synthetic corpus (seed 12)"
 for f in left_foot_percentage step_count_voronoi starting_foot_qda strategy_map; do

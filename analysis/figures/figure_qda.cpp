@@ -3,6 +3,7 @@
 // sets P(left) = 0.2, 0.4, 0.5, 0.6, 0.8 of the model's quadratic discriminant analysis of that
 // re-orientation bin, traced by marching squares on the QDA logit (ln(p / (1 - p)): -1.386,
 // -0.405, 0, 0.405, 1.386).
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -140,8 +141,9 @@ std::string starting_foot_qda_figure(const FigureData& data, const ModelInfo& mo
         }
         if (longest != nullptr) {
           // The label sits on the longest line, each level at another fraction of its length
-          // so that labels of nearby lines do not overlap.
-          const double fraction = 0.12 + 0.19 * static_cast<double>(level);
+          // so that labels of nearby lines do not overlap (0.5 away from the start marker).
+          constexpr std::array<double, 5> kLabelAt = {0.1, 0.28, 0.82, 0.64, 0.46};
+          const double fraction = kLabelAt[level];
           const Point2 at = longest->points[static_cast<std::size_t>(
               fraction * static_cast<double>(longest->points.size() - 1))];
           svg.text(area.px(at.x), area.py(at.y) + 3, svg_number(p, 1), "middle", 8.5,

@@ -428,6 +428,27 @@ def check_outputs(out, take_dir, takes, model, png_dir, rasterise_takes=None):
     return episodes
 
 
+def check_fit_model(args, work, takes_dir, takes):
+    """`holostep fit` on the same takes (every target it may use): its plain QDA drawn, checked
+    against scikit-learn refitted with the fit's own reg_param."""
+    fit_path = os.path.join(work, "fit_model.json")
+    r = run([args.holostep, "fit", takes_dir, "--out", fit_path, "--max-reach", str(MAX_REACH_BH),
+             "--quiet"])
+    if not check(r.returncode == 0, "holostep fit: exit %d: %s" % (r.returncode, r.stderr[-1000:])):
+        return
+    out = os.path.join(work, "figures_fit")
+    r = run([args.holostep, "figures", takes_dir, "--model", fit_path, "--out", out, "--quiet",
+             "--no-take-figures"])
+    check(r.returncode == 0, "figures with the fitted model: exit %d: %s" % (r.returncode, r.stderr))
+    episodes = [{"take": xml_text(d["take"]), "dx": d["target"]["dx_bh"], "dy": d["target"]["dy_bh"],
+                 "bin": gamma_bin(d["gamma_deg"]), "foot": d["starting_foot"]}
+                for d in takes.values() if usable(d)]
+    path = os.path.join(out, "starting_foot_qda.svg")
+    root = parse_svg(path)
+    if root is not None:
+        check_qda(path, root, episodes, json.load(open(fit_path)))
+
+
 def synthetic(args):
     work = os.path.join(args.work, "synthetic")
     shutil.rmtree(work, ignore_errors=True)
@@ -437,6 +458,7 @@ def synthetic(args):
              "--out", corpus, "--size", "small"])
     if not check(r.returncode == 0, "synthetic_corpus.py failed: " + r.stdout + r.stderr):
         return
+    check_fit_model(args, work, os.path.join(corpus, "takes"), load_takes(os.path.join(corpus, "takes")))
     takes_dir = os.path.join(work, "takes")
     shutil.copytree(os.path.join(corpus, "takes"), takes_dir)
     stems = sorted(load_takes(takes_dir))
@@ -529,6 +551,7 @@ def epfl(args):
     check(r.returncode == 0, "figures on the EPFL takes: exit %d: %s" % (r.returncode, r.stderr[-2000:]))
     takes = load_takes(takes_dir)
     check(len(takes) == len(trials), "%d take files for %d trials" % (len(takes), len(trials)))
+    check_fit_model(args, work, takes_dir, takes)
     # Every take figure is checked; one in ten is rasterised (the population figures always).
     return check_outputs(out, takes_dir, takes, json.load(open(model_path)), os.path.join(work, "png"),
                          rasterise_takes=10)
