@@ -63,8 +63,10 @@ MapPage map_page(const Rect& data) {
   page.panels.assign(runtime::kGammaBinCount, PlotArea(0, 0, 1, 1, data));
   for (int k = 0; k < runtime::kGammaBinCount; ++k) {
     const int bin = kBinsInPanelOrder[k];
-    const double left = kMarginLeftPx + (k % 4) * (kPanelPx + kPanelGapX);
-    const double top = kTitleBlockPx + (k / 4) * (kPanelPx + kPanelGapY) + 30.0;
+    const int column = k % 4;
+    const int row = k / 4;
+    const double left = kMarginLeftPx + column * (kPanelPx + kPanelGapX);
+    const double top = kTitleBlockPx + row * (kPanelPx + kPanelGapY) + 30.0;
     page.panels[bin] = PlotArea(left, top, kPanelPx, kPanelPx, data);
   }
   page.legend_top = kTitleBlockPx + 2 * (kPanelPx + kPanelGapY) + 30.0;

@@ -42,6 +42,7 @@ Point2 at_pose(const stance::GroundPose& pose, double u_m, double v_m, double bh
 
 std::vector<Point2> sole(const stance::Stance& s, double bh) {
   std::vector<Point2> pts;
+  pts.reserve(kLeftSole.size());
   const double mirror = s.foot == Foot::kLeft ? 1.0 : -1.0;
   for (const Point2& p : kLeftSole) pts.push_back(at_pose(s.pose, mirror * p.x, p.y, bh));
   // Counter-clockwise in the plot whichever foot (the mirror flips the winding).

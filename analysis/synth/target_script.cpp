@@ -18,8 +18,10 @@ StepScript target_script(const TargetRequest& r) {
   const double half = s.stance_width_m / 2.0;
   Foot foot = r.first_foot;
   for (int k = 1; k <= moves; ++k) {
+    const int pair = (k + 1) / 2;  // whole pairs: ceil(k / 2) of moves / 2
+    const int pairs = moves / 2;
     const double t = r.gait == TargetGait::kPairs
-                         ? static_cast<double>((k + 1) / 2) / static_cast<double>(moves / 2)
+                         ? static_cast<double>(pair) / static_cast<double>(pairs)
                          : std::min(1.0, static_cast<double>(k) / static_cast<double>(moves - 1));
     // The pelvis pose at t in the initial body frame, and the foot beside it.
     const double heading = deg_to_rad(r.gamma_deg * t);
