@@ -11,7 +11,7 @@ target_compile_definitions(holostep_test_support PUBLIC ${HOLOSTEP_TEST_DEFS})
 target_link_libraries(holostep_test_support PUBLIC GTest::gtest)
 
 # One test binary per part, so a part's tests build without the others.
-foreach(part io stance synth cli runtime model planner motion gltf plugin)
+foreach(part io stance synth cli runtime model planner motion gltf plugin figures)
   file(GLOB part_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*_test.cpp)
   if(part_sources)
     add_executable(${part}_tests ${part_sources})
@@ -47,5 +47,19 @@ set_tests_properties(Robustness.MutatedCapturesNeverCrash PROPERTIES TIMEOUT 600
 # Every C++ source follows .clang-format.
 add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 
+# holostep figures (docs/figures.md): every SVG parses, rasterises with rsvg-convert and matches
+# the take files it draws; on a synthetic corpus always, on the seed's trials when present
+# (required in CI).
+add_test(NAME Figures.SyntheticCorpusFiguresMatchTheData
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/figures/check_figures.py
+                 --holostep $<TARGET_FILE:holostep> --source ${PROJECT_SOURCE_DIR}
+                 --work ${PROJECT_BINARY_DIR}/figures-check --mode synthetic)
+add_test(NAME Figures.EpflTrialsFiguresMatchTheData
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/figures/check_figures.py
+                 --holostep $<TARGET_FILE:holostep> --source ${PROJECT_SOURCE_DIR}
+                 --work ${PROJECT_BINARY_DIR}/figures-check --mode epfl
+                 --data ${HOLOSTEP_SHARED_DATA})
+set_tests_properties(Figures.SyntheticCorpusFiguresMatchTheData Figures.EpflTrialsFiguresMatchTheData
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 # The web preview: holostep preview and the page in headless chromium (tests/viewer/).
 add_subdirectory(viewer)

@@ -11,6 +11,7 @@ void register_convert(CLI::App& app, int& exit_code);
 void register_synth(CLI::App& app, int& exit_code);
 void register_analyze(CLI::App& app, int& exit_code);
 void register_calibrate(CLI::App& app, int& exit_code);
+void register_figures(CLI::App& app, int& exit_code);
 void register_fit(CLI::App& app, int& exit_code);
 void register_predict(CLI::App& app, int& exit_code);
 void register_evaluate(CLI::App& app, int& exit_code);
