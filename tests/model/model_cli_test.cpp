@@ -7,8 +7,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "analysis/io/writers.h"
 #include "analysis/model/synthetic_episodes.h"
 #include "analysis/stance/take_json.h"
+#include "analysis/synth/synthetic_take.h"
 #include "tests/cli/cli_run.h"
 #include "tests/support/shared_data.h"
 
@@ -224,6 +226,40 @@ TEST(ModelCli, SubjectsCsvMakesSubModels) {
   auto none = run_holostep(
       {"predict", "--model", dir + "/m.json", "--subject", "nobody", dir + "/takes"}, dir);
   EXPECT_EQ(none.status, 2);
+}
+
+TEST(ModelCli, AnalyzeEpisodesWritesEachEpisodeAndSaysWhy) {
+  const std::string dir = test::temp_dir("cli_episodes");
+  // Two episodes 2.5 s apart: a step forward (left first), then 0.9 m forward (beyond 0.4 bh).
+  synth::StepScript s;
+  s.name = "two";
+  s.steps = {synth::step_to(synth::Foot::kLeft, 0.8, 0.5, -0.1, 0.3, 0.0),
+             synth::step_to(synth::Foot::kRight, 1.45, 0.5, 0.1, 0.3, 0.0),
+             synth::step_to(synth::Foot::kRight, 4.0, 0.5, 0.1, 0.6, 0.0),
+             synth::step_to(synth::Foot::kLeft, 4.65, 0.5, -0.1, 0.9, 0.0),
+             synth::step_to(synth::Foot::kRight, 5.3, 0.5, 0.1, 1.2, 0.0),
+             synth::step_to(synth::Foot::kLeft, 5.95, 0.5, -0.1, 1.2, 0.0)};
+  auto take = synth::generate_take(s);
+  ASSERT_TRUE(take.ok()) << take.error().message();
+  ASSERT_TRUE(io::write_c3d(take->capture, dir + "/two.c3d").ok());
+  auto run =
+      run_holostep({"analyze", dir + "/two.c3d", "--episodes", "--out", dir + "/takes"}, dir);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/takes/two.ep1.take.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/takes/two.ep2.take.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/takes/two.take.json"));  // nothing fitted twice
+  EXPECT_NE(run.out.find("episodes: 2 rest to rest (1 in range)"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("two.ep2: out of range: target"), std::string::npos) << run.out;
+  const json ep1 = json::parse(test::slurp(dir + "/takes/two.ep1.take.json"));
+  EXPECT_EQ(ep1["take"], "two.ep1");
+  EXPECT_EQ(ep1["starting_foot"], "left");
+  EXPECT_EQ(ep1["step_count"], 2);
+  EXPECT_EQ(ep1["episode"]["in_range"], true);
+  // fit counts the episode beyond reach with its reason.
+  auto fit = run_holostep({"fit", dir + "/takes", "--out", dir + "/m.json"}, dir);
+  EXPECT_EQ(fit.status, 0) << fit.err;
+  EXPECT_NE(fit.err.find("out of range 1"), std::string::npos) << fit.err;
+  EXPECT_EQ(json::parse(test::slurp(dir + "/m.json"))["provenance"]["skipped"]["out of range"], 1);
 }
 
 }  // namespace
