@@ -204,7 +204,21 @@ json coverage_json(const CoverageFit& c) {
     }
     bins.push_back(rings);
   }
-  return {{"ring_outer_bh", c.ring_outer_bh},
+  // What the file says about the space it does not cover (the loader reads only the grid).
+  int cells = 0;
+  int filled = 0;
+  for (int b = 0; b < kBinCount; ++b) {
+    for (std::size_t r = 0; r < c.ring_outer_bh.size(); ++r) {
+      for (int s = 0; s < c.sectors; ++s) {
+        ++cells;
+        filled += c.at(b, static_cast<int>(r), s) > 0 ? 1 : 0;
+      }
+    }
+  }
+  return {{"outside", "every answer is the documented prior (docs/model-format.md, Priors)"},
+          {"cells_with_data", filled},
+          {"cells", cells},
+          {"ring_outer_bh", c.ring_outer_bh},
           {"sectors", c.sectors},
           {"neighbourhood", c.neighbourhood},
           {"min_count", c.min_count},
