@@ -62,6 +62,21 @@ enum class Override : std::uint8_t {
   kStartingFootChanged = 1,  // the requested starting foot cannot start without crossing
   kStrategyChanged = 2,      // the requested strategy cannot respect the limits
 };
+inline const char* to_string(Override o) {
+  return o == Override::kStepCountRaised       ? "step_count_raised"
+         : o == Override::kStartingFootChanged ? "starting_foot_changed"
+                                               : "strategy_changed";
+}
+
+// Where the footprints came from: the captured exemplars of the model warped to the request, or
+// the rule-based placement (docs/planner.md); kNone for a plan with no move.
+enum class Placement : std::uint8_t { kNone = 0, kExemplar = 1, kRule = 2 };
+inline const char* to_string(Placement p) {
+  return p == Placement::kExemplar ? "exemplar" : p == Placement::kRule ? "rule" : "none";
+}
+inline const char* to_string(Pivot p) {
+  return p == Pivot::kHeel ? "heel" : p == Pivot::kToe ? "toe" : "none";
+}
 struct OverrideNote {
   Override what = Override::kStepCountRaised;
   int requested = 0;  // count, or the Foot / Strategy value as an int
@@ -84,6 +99,10 @@ struct Plan {
   std::array<float, kMaxStepCount + 1> p_step_count{};  // index = count
   std::array<float, kStrategyCount> p_strategy{};       // index = Strategy value
   bool extrapolated = false;  // the goal lies outside the data the model was fitted on
+  // False for a plan made without a model (rule-only): the probabilities are then the rule's
+  // choices with probability 1.
+  bool model_used = false;
+  Placement placement = Placement::kNone;
 
   RestPose start;
   RestPose final_pose;

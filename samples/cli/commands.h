@@ -11,5 +11,6 @@ void register_convert(CLI::App& app, int& exit_code);
 void register_synth(CLI::App& app, int& exit_code);
 void register_analyze(CLI::App& app, int& exit_code);
 void register_calibrate(CLI::App& app, int& exit_code);
+void register_plan(CLI::App& app, int& exit_code);
 
 }  // namespace holostep::cli

@@ -1,0 +1,96 @@
+#include "runtime/planner/limit_check.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "runtime/planner/foot_geometry.h"
+
+namespace holostep::runtime::detail {
+namespace {
+
+// The planner keeps this far inside every limit, so that a plan checked again by anyone (in
+// double precision, after a JSON round trip) still passes.
+constexpr float kInsideM = 1e-4f;
+constexpr float kInsideRad = 1e-4f;
+
+}  // namespace
+
+StepLimits step_limits(const HumanLimits& limits, float body_height_m, const GroundPose& left,
+                       const GroundPose& right) {
+  const float bh = body_height_m;
+  const float rad = 1.0f / kDegPerRad;
+  StepLimits s;
+  s.max_step_m = limits.max_step_bh * bh - kInsideM;
+  s.max_length_m = limits.max_step_length_bh * bh - kInsideM;
+  s.max_back_m = limits.max_back_step_length_bh * bh - kInsideM;
+  s.max_width_m = limits.max_step_width_bh * bh - kInsideM;
+  s.max_turn_rad = limits.max_step_turn_deg * rad - kInsideRad;
+  s.foot_length_m = limits.foot_length_bh * bh;
+  s.foot_width_m = limits.foot_width_bh * bh;
+  // The start's own relation is admitted (it is also the end's).
+  const float gap = feet_gap_m(left, right, s.foot_length_m, s.foot_width_m);
+  const float yaw = feet_yaw_rad(left, right);
+  const float distance = glm::length(right.position - left.position);
+  s.min_gap_m = std::min(limits.min_feet_gap_m + kInsideM, gap - kInsideM);
+  s.max_feet_distance_m =
+      std::max(limits.max_feet_distance_bh * bh - kInsideM, distance + kInsideM);
+  s.max_feet_yaw_rad = std::max(limits.max_feet_yaw_deg * rad - kInsideRad, yaw + kInsideRad);
+  s.max_toe_in_rad = std::max(limits.max_feet_toe_in_deg * rad - kInsideRad, -yaw + kInsideRad);
+  return s;
+}
+
+const char* check_move(const StepLimits& limits, const GroundPose& pelvis, Foot moving,
+                       const GroundPose& from, const GroundPose& to, const GroundPose& other) {
+  const glm::vec2 d = rotate(to.position - from.position, -pelvis.heading_rad);
+  if (!(glm::length(d) <= limits.max_step_m)) return "max_step_bh";
+  if (!(d.y <= limits.max_length_m)) return "max_step_length_bh";
+  if (!(-d.y <= limits.max_back_m)) return "max_back_step_length_bh";
+  if (!(std::abs(d.x) <= limits.max_width_m)) return "max_step_width_bh";
+  if (!(std::abs(wrap_angle(to.heading_rad - from.heading_rad)) <= limits.max_turn_rad)) {
+    return "max_step_turn_deg";
+  }
+  const GroundPose& left = moving == Foot::kLeft ? to : other;
+  const GroundPose& right = moving == Foot::kLeft ? other : to;
+  const float yaw = feet_yaw_rad(left, right);
+  if (!(yaw <= limits.max_feet_yaw_rad)) return "max_feet_yaw_deg";
+  if (!(-yaw <= limits.max_toe_in_rad)) return "max_feet_toe_in_deg";
+  if (!(glm::length(right.position - left.position) <= limits.max_feet_distance_m)) {
+    return "max_feet_distance_bh";
+  }
+  if (!(feet_lateral_m(left, right) > kInsideM)) return "no_crossing";
+  if (!(feet_gap_m(left, right, limits.foot_length_m, limits.foot_width_m) >= limits.min_gap_m)) {
+    return "min_feet_gap_m";
+  }
+  return nullptr;
+}
+
+void stance_pelvises(const PlanContext& ctx, const MoveSequence& seq,
+                     std::array<GroundPose, kMaxFootprints + 1>& pelvis) {
+  std::array<GroundPose, 2> feet = ctx.start;
+  pelvis[0] = GroundPose{};  // the start pelvis is the frame's origin
+  for (int j = 0; j < seq.count; ++j) {
+    feet[index(foot_of_move(seq.first, j))] = seq.pose[j];
+    pelvis[j + 1] =
+        pelvis_from_feet(feet[0], feet[1], ctx.offset[0], ctx.offset[1], pelvis[j].heading_rad);
+  }
+}
+
+const char* check_sequence(const PlanContext& ctx, const MoveSequence& seq) {
+  std::array<GroundPose, 2> feet = ctx.start;
+  float heading = 0.0f;
+  for (int j = 0; j < seq.count; ++j) {
+    const Foot f = foot_of_move(seq.first, j);
+    const GroundPose pelvis =
+        pelvis_from_feet(feet[0], feet[1], ctx.offset[0], ctx.offset[1], heading);
+    heading = pelvis.heading_rad;
+    const char* broken =
+        check_move(ctx.limits, pelvis, f, feet[index(f)], seq.pose[j], feet[1 - index(f)]);
+    if (broken != nullptr) return broken;
+    feet[index(f)] = seq.pose[j];
+  }
+  return nullptr;
+}
+
+}  // namespace holostep::runtime::detail

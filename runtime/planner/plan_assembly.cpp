@@ -1,0 +1,200 @@
+#include "runtime/planner/plan_assembly.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "runtime/planner/choice_draws.h"
+#include "runtime/planner/foot_geometry.h"
+#include "runtime/planner/limit_check.h"
+
+namespace holostep::runtime::detail {
+namespace {
+
+float draw_or(const Quantiles* q, float prior, const TimingSource& timing, std::uint32_t stream) {
+  if (q == nullptr) return prior;
+  const float v = draw_quantile(*q, timing.variability, uniform01(timing.seed, stream));
+  return std::isfinite(v) ? v : prior;
+}
+
+// Lift-off and touch-down of every move, seconds from the request's start.
+void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimits& limits,
+                const TimingSource& timing, Plan& plan, float& settle_s) {
+  const PlannerSettings& s = *ctx.settings;
+  const StepStatistics* st = timing.stats;
+  float first_lift = seq.timed ? seq.first_lift_s
+                               : draw_or(st ? &st->first_lift_s : nullptr, s.prior_first_lift_s,
+                                         timing, kStreamFirstLift);
+  settle_s = seq.timed
+                 ? seq.settle_s
+                 : draw_or(st ? &st->settle_s : nullptr, s.prior_settle_s, timing, kStreamSettle);
+  if (!std::isfinite(first_lift)) first_lift = s.prior_first_lift_s;
+  if (!(std::isfinite(settle_s) && settle_s > 0.0f)) settle_s = s.prior_settle_s;
+  first_lift = std::max(first_lift, limits.min_first_lift_s);
+  float t = first_lift;
+  for (int j = 0; j < seq.count; ++j) {
+    float lift = 0.0f;
+    float land = 0.0f;
+    if (seq.timed) {
+      lift = first_lift + (seq.lift_s[j] - seq.lift_s[0]);
+      land = first_lift + (seq.land_s[j] - seq.lift_s[0]);
+    } else {
+      const float swing = draw_or(st ? &st->swing_s : nullptr, s.prior_swing_s, timing,
+                                  kStreamSwing + 2 * static_cast<std::uint32_t>(j));
+      lift = t;
+      land = t + swing;
+    }
+    // Alternation: a foot lifts only once the other has landed, after some double support.
+    if (j > 0) lift = std::max(lift, plan.footprints[j - 1].land_s + limits.min_double_support_s);
+    if (!std::isfinite(lift)) lift = t;
+    if (!(std::isfinite(land) && land >= lift + limits.min_swing_s))
+      land = lift + limits.min_swing_s;
+    plan.footprints[j].lift_s = lift;
+    plan.footprints[j].land_s = land;
+    const float ds = draw_or(st ? &st->double_support_s : nullptr, s.prior_double_support_s, timing,
+                             kStreamDoubleSupport + 2 * static_cast<std::uint32_t>(j));
+    t = land + std::max(ds, limits.min_double_support_s);
+  }
+}
+
+// Piecewise cubic Hermite slopes that keep each coordinate monotone between knots (Fritsch and
+// Butland): no overshoot past a knot, zero at the ends (rest).
+void monotone_slopes(const float* t, const float* v, int n, int stride_v, float* m, int stride_m) {
+  for (int k = 0; k < n; ++k) m[k * stride_m] = 0.0f;
+  for (int k = 1; k + 1 < n; ++k) {
+    const float h0 = t[k] - t[k - 1];
+    const float h1 = t[k + 1] - t[k];
+    if (!(h0 > 0.0f && h1 > 0.0f)) continue;
+    const float d0 = (v[k * stride_v] - v[(k - 1) * stride_v]) / h0;
+    const float d1 = (v[(k + 1) * stride_v] - v[k * stride_v]) / h1;
+    if (!(d0 * d1 > 0.0f)) continue;
+    const float w0 = 2.0f * h1 + h0;
+    const float w1 = h1 + 2.0f * h0;
+    m[k * stride_m] = (w0 + w1) / (w0 / d0 + w1 / d1);
+  }
+}
+
+void pelvis_curve(const PlanContext& ctx, const MoveSequence& seq,
+                  const std::array<GroundPose, kMaxFootprints + 1>& pelvis,
+                  const GroundPose& origin, float duration_s, Plan& plan) {
+  const PlannerSettings& s = *ctx.settings;
+  std::array<float, kMaxPelvisKeys> t{};
+  std::array<GroundPose, kMaxPelvisKeys> pose{};  // start pelvis frame, heading unwrapped
+  int n = 0;
+  t[n] = 0.0f;
+  pose[n++] = pelvis[0];
+  std::array<GroundPose, 2> feet = ctx.start;
+  for (int j = 0; j < seq.count; ++j) {
+    const int moving = index(foot_of_move(seq.first, j));
+    const GroundPose& stance = feet[1 - moving];
+    // Weight over the stance foot, across the pelvis's front only (the feet's reference points
+    // sit ahead of the pelvis by the markers' placement, not by the weight).
+    const glm::vec2 to_stance =
+        rotate(stance.position - pelvis[j].position, -pelvis[j].heading_rad);
+    GroundPose lift = pelvis[j];
+    lift.position += rotate({s.weight_shift_fraction * to_stance.x, 0.0f}, pelvis[j].heading_rad);
+    lift.heading_rad +=
+        s.pelvis_yaw_lead_fraction * (pelvis[j + 1].heading_rad - pelvis[j].heading_rad);
+    t[n] = plan.footprints[j].lift_s;
+    pose[n++] = lift;
+    t[n] = plan.footprints[j].land_s;
+    pose[n++] = pelvis[j + 1];
+    feet[moving] = seq.pose[j];
+  }
+  if (seq.count > 0) {
+    t[n] = duration_s;
+    pose[n++] = pelvis[seq.count];
+  }
+  std::array<float, kMaxPelvisKeys> vx{}, vy{}, vh{};
+  std::array<float, kMaxPelvisKeys> px{}, py{}, ph{};
+  for (int k = 0; k < n; ++k) {
+    px[k] = pose[k].position.x;
+    py[k] = pose[k].position.y;
+    ph[k] = pose[k].heading_rad;
+  }
+  monotone_slopes(t.data(), px.data(), n, 1, vx.data(), 1);
+  monotone_slopes(t.data(), py.data(), n, 1, vy.data(), 1);
+  monotone_slopes(t.data(), ph.data(), n, 1, vh.data(), 1);
+  plan.pelvis.key_count = n;
+  for (int k = 0; k < n; ++k) {
+    PelvisKey& key = plan.pelvis.keys[k];
+    key.t_s = t[k];
+    key.pose.position = origin.position + rotate(pose[k].position, origin.heading_rad);
+    key.pose.heading_rad = origin.heading_rad + pose[k].heading_rad;
+    key.velocity_mps = rotate({vx[k], vy[k]}, origin.heading_rad);
+    key.yaw_rate_radps = vh[k];
+  }
+}
+
+// The last knot is the goal as the caller gave it (composing the local goal back into the world
+// would round it).
+void end_at_goal(const GroundPose& goal_world, Plan& plan) {
+  PelvisKey& last = plan.pelvis.keys[plan.pelvis.key_count - 1];
+  last.pose.position = goal_world.position;
+  last.pose.heading_rad += wrap_angle(goal_world.heading_rad - last.pose.heading_rad);
+}
+
+}  // namespace
+
+StepKind classify_move(const PlannerSettings& settings, float body_height_m, float foot_length_m,
+                       const GroundPose& pelvis, const GroundPose& from, const GroundPose& to,
+                       Pivot& pivot) {
+  pivot = Pivot::kNone;
+  const glm::vec2 d = rotate(to.position - from.position, -pelvis.heading_rad);
+  const float turn = std::abs(wrap_angle(to.heading_rad - from.heading_rad)) * kDegPerRad;
+  if (glm::length(d) < settings.pivot_max_move_bh * body_height_m &&
+      turn >= settings.pivot_min_turn_deg) {
+    // Turns about whichever end of the foot moves less.
+    const float half = 0.5f * foot_length_m;
+    const glm::vec2 heel0 = from.position - half * facing(from.heading_rad);
+    const glm::vec2 heel1 = to.position - half * facing(to.heading_rad);
+    const glm::vec2 toe0 = from.position + half * facing(from.heading_rad);
+    const glm::vec2 toe1 = to.position + half * facing(to.heading_rad);
+    pivot = glm::length(heel1 - heel0) <= glm::length(toe1 - toe0) ? Pivot::kHeel : Pivot::kToe;
+    return StepKind::kPivot;
+  }
+  if (std::abs(d.y) >= std::abs(d.x)) return d.y >= 0.0f ? StepKind::kForward : StepKind::kBack;
+  return StepKind::kSide;
+}
+
+void assemble_plan(const PlanContext& ctx, const MoveSequence& seq, const RestPose& start_world,
+                   const GroundPose& goal_world, const HumanLimits& limits,
+                   const TimingSource& timing, Plan& plan) {
+  const GroundPose& origin = start_world.pelvis;
+  plan.body_height_m = ctx.body_height_m;
+  plan.start = start_world;
+  plan.footprint_count = seq.count;
+  float settle_s = 0.0f;
+  move_times(ctx, seq, limits, timing, plan, settle_s);
+
+  std::array<GroundPose, kMaxFootprints + 1> pelvis{};
+  stance_pelvises(ctx, seq, pelvis);
+  // The end is the goal exactly (the fit of the final feet equals it up to rounding), with the
+  // heading unwrapped the way the plan turned.
+  pelvis[seq.count].position = ctx.goal.position;
+  pelvis[seq.count].heading_rad = pelvis[seq.count].heading_rad +
+                                  wrap_angle(ctx.goal.heading_rad - pelvis[seq.count].heading_rad);
+
+  std::array<GroundPose, 2> feet = ctx.start;
+  for (int j = 0; j < seq.count; ++j) {
+    Footprint& fp = plan.footprints[j];
+    fp.foot = foot_of_move(seq.first, j);
+    const int i = index(fp.foot);
+    fp.kind = classify_move(*ctx.settings, ctx.body_height_m, ctx.limits.foot_length_m, pelvis[j],
+                            feet[i], seq.pose[j], fp.pivot);
+    fp.pose = compose(origin, seq.pose[j]);
+    feet[i] = seq.pose[j];
+  }
+  for (int j = seq.count; j < kMaxFootprints; ++j) plan.footprints[j] = Footprint{};
+
+  plan.duration_s = seq.count > 0 ? plan.footprints[seq.count - 1].land_s + settle_s : 0.0f;
+  pelvis_curve(ctx, seq, pelvis, origin, plan.duration_s, plan);
+  if (seq.count > 0) end_at_goal(goal_world, plan);
+
+  plan.final_pose.pelvis = goal_world;
+  plan.final_pose.left = compose(origin, ctx.final_pose[0]);
+  plan.final_pose.right = compose(origin, ctx.final_pose[1]);
+}
+
+}  // namespace holostep::runtime::detail

@@ -1,0 +1,30 @@
+// From a chosen sequence of moves to the Plan: the moves' times, kinds and pivots, the pelvis
+// curve, and everything in the request's world frame. Internal to the planner.
+#pragma once
+
+#include "runtime/model/model_queries.h"
+#include "runtime/planner/human_limits.h"
+#include "runtime/planner/plan.h"
+#include "runtime/planner/planner_context.h"
+
+namespace holostep::runtime::detail {
+
+struct TimingSource {
+  const StepStatistics* stats = nullptr;  // nullptr: the settings' priors (medians)
+  float variability = 0.0f;
+  std::uint64_t seed = 0;
+};
+
+// Fills the footprints, times, pelvis curve, final pose and duration of `plan` (the choices,
+// probabilities and overrides are the caller's). `start_world` is the request's start.
+void assemble_plan(const PlanContext& ctx, const MoveSequence& seq, const RestPose& start_world,
+                   const GroundPose& goal_world, const HumanLimits& limits,
+                   const TimingSource& timing, Plan& plan);
+
+// The kind of a move of foot `from` -> `to` with the pelvis at lift-off `pelvis`, and the point
+// it turns about when it is a pivot.
+StepKind classify_move(const PlannerSettings& settings, float body_height_m, float foot_length_m,
+                       const GroundPose& pelvis, const GroundPose& from, const GroundPose& to,
+                       Pivot& pivot);
+
+}  // namespace holostep::runtime::detail

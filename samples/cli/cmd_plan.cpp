@@ -1,0 +1,429 @@
+// `holostep plan`: footprint plans (holostep.plan/1) for one goal (--to), for the repositioning of
+// captured takes (--like), or for a CSV of requests (--requests). Every mode builds a request JSON
+// object and plans it through runtime::plan_json_for_request, the function the C plugin's
+// holostep_plan_json() calls, so the bytes are the same for the same request.
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/io/atomic_file.h"
+#include "runtime/planner/plan_service.h"
+#include "samples/cli/commands.h"
+
+namespace holostep::cli {
+namespace {
+
+using nlohmann::json;
+
+struct PlanArgs {
+  std::string to;
+  std::string to_world;
+  std::string from;
+  std::vector<std::string> like;
+  std::string requests;
+  std::string out;
+  std::string model;
+  bool no_model = false;
+  double body_height_m = 1.75;
+  std::string foot = "auto";
+  std::string steps = "auto";
+  std::string strategy = "auto";
+  std::string placement = "auto";
+  std::string subject;
+  std::uint64_t seed = 0;
+  double variability = 0.0;
+};
+
+// A whole-string decimal number, or false.
+bool parse_number(const std::string& text, double& v) {
+  if (text.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  v = std::strtod(text.c_str(), &end);
+  return errno == 0 && end == text.c_str() + text.size();
+}
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::string cur;
+  std::istringstream in(text);
+  while (std::getline(in, cur, sep)) parts.push_back(cur);
+  if (!text.empty() && text.back() == sep) parts.emplace_back();
+  return parts;
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  const auto b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+// "A,B,C,..." -> n numbers into a JSON array.
+bool numbers(const std::string& text, std::size_t n, json& out, std::string& error,
+             const char* what) {
+  const std::vector<std::string> parts = split(text, ',');
+  if (parts.size() != n) {
+    error = std::string(what) + ": expected " + std::to_string(n) + " comma-separated numbers";
+    return false;
+  }
+  out = json::array();
+  for (const std::string& p : parts) {
+    double v = 0.0;
+    if (!parse_number(trim(p), v)) {
+      error = std::string(what) + ": '" + p + "' is not a number";
+      return false;
+    }
+    out.push_back(v);
+  }
+  return true;
+}
+
+// A step count option: "auto" or an integer as JSON.
+json steps_value(const std::string& s) {
+  double v = 0.0;
+  if (s != "auto" && parse_number(s, v) && v == static_cast<double>(static_cast<long long>(v))) {
+    return static_cast<long long>(v);
+  }
+  return s;  // the request parser names it if it is neither
+}
+
+// The options every mode shares, as request keys.
+void add_options(const PlanArgs& a, json& req) {
+  req["foot"] = a.foot;
+  req["steps"] = steps_value(a.steps);
+  req["strategy"] = a.strategy;
+  req["placement"] = a.placement;
+  req["seed"] = a.seed;
+  req["variability"] = a.variability;
+  if (!a.subject.empty()) req["subject"] = a.subject;
+}
+
+json triple_of(const json& pose) {
+  return json::array({pose.at("x_m").get<double>(), pose.at("y_m").get<double>(),
+                      pose.at("heading_deg").get<double>()});
+}
+
+// The request that replans a captured take (holostep.take/1): its first stance of each foot and
+// its initial pelvis to its final pelvis, at its body height.
+bool request_like(const std::string& path, const PlanArgs& a, json& req, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "cannot open";
+    return false;
+  }
+  json take;
+  try {
+    take = json::parse(in);
+    if (take.value("schema", std::string()) != "holostep.take/1") {
+      error = "not a holostep.take/1 file";
+      return false;
+    }
+    const json* first[2] = {nullptr, nullptr};
+    for (const json& s : take.at("stances")) {
+      const int f = s.at("foot").get<std::string>() == "left" ? 0 : 1;
+      if (first[f] == nullptr ||
+          s.at("start_s").get<double>() < first[f]->at("start_s").get<double>()) {
+        first[f] = &s;
+      }
+    }
+    if (first[0] == nullptr || first[1] == nullptr) {
+      error = "the take has no stance of each foot";
+      return false;
+    }
+    req = json::object();
+    req["from"] = {{"pelvis", triple_of(take.at("initial_pelvis"))},
+                   {"left", triple_of(*first[0])},
+                   {"right", triple_of(*first[1])}};
+    req["to_world"] = triple_of(take.at("final_pelvis"));
+    req["body_height_m"] = take.at("body_height_m").get<double>();
+  } catch (const std::exception& e) {
+    error = std::string("not a readable take: ") + e.what();
+    return false;
+  }
+  add_options(a, req);
+  return true;
+}
+
+// Columns of --requests (docs/formats.md).
+const char* const kNumberColumns[] = {"dx_m",
+                                      "dy_m",
+                                      "gamma_deg",
+                                      "body_height_m",
+                                      "seed",
+                                      "variability",
+                                      "from_pelvis_x_m",
+                                      "from_pelvis_y_m",
+                                      "from_pelvis_heading_deg",
+                                      "from_left_x_m",
+                                      "from_left_y_m",
+                                      "from_left_heading_deg",
+                                      "from_right_x_m",
+                                      "from_right_y_m",
+                                      "from_right_heading_deg"};
+const char* const kTextColumns[] = {"id", "foot", "steps", "strategy", "placement", "subject"};
+
+bool known_column(const std::string& c) {
+  for (const char* k : kNumberColumns) {
+    if (c == k) return true;
+  }
+  for (const char* k : kTextColumns) {
+    if (c == k) return true;
+  }
+  return false;
+}
+
+// One CSV row as a request; empty cells take the defaults.
+bool request_of_row(const std::vector<std::string>& header, const std::vector<std::string>& cells,
+                    json& req, std::string& error) {
+  if (cells.size() != header.size()) {
+    error =
+        std::to_string(cells.size()) + " cells for " + std::to_string(header.size()) + " columns";
+    return false;
+  }
+  req = json::object();
+  json to = json::array({0.0, 0.0, 0.0});
+  json from = {{"pelvis", {0.0, 0.0, 0.0}}, {"left", {0.0, 0.0, 0.0}}, {"right", {0.0, 0.0, 0.0}}};
+  int from_cells = 0;
+  bool has_to[3] = {false, false, false};
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    const std::string& c = header[i];
+    const std::string v = trim(cells[i]);
+    if (v.empty() || c == "id") continue;
+    bool is_number = false;
+    for (const char* k : kNumberColumns) is_number = is_number || c == k;
+    if (!is_number) {
+      req[c] = c == "steps" ? steps_value(v) : json(v);
+      continue;
+    }
+    double x = 0.0;
+    if (!parse_number(v, x)) {
+      error = c + ": '" + v + "' is not a number";
+      return false;
+    }
+    if (c == "dx_m" || c == "dy_m" || c == "gamma_deg") {
+      const int k = c == "dx_m" ? 0 : c == "dy_m" ? 1 : 2;
+      to[k] = x;
+      has_to[k] = true;
+    } else if (c == "seed") {
+      if (!(x >= 0.0 && x < 1.8446744073709552e19) ||
+          x != static_cast<double>(static_cast<std::uint64_t>(x))) {
+        error = "seed: '" + v + "' is not a non-negative integer";
+        return false;
+      }
+      req["seed"] = static_cast<std::uint64_t>(x);
+    } else if (c.rfind("from_", 0) == 0) {
+      const std::string part = c.substr(5, c.find('_', 5) - 5);  // pelvis, left, right
+      const int k = c.find("_x_m") != std::string::npos   ? 0
+                    : c.find("_y_m") != std::string::npos ? 1
+                                                          : 2;
+      from[part][k] = x;
+      ++from_cells;
+    } else {
+      req[c] = x;
+    }
+  }
+  if (!has_to[0] || !has_to[1] || !has_to[2]) {
+    error = "dx_m, dy_m and gamma_deg are required";
+    return false;
+  }
+  if (from_cells != 0 && from_cells != 9) {
+    error = "give all nine from_* cells or none";
+    return false;
+  }
+  req["to"] = to;
+  if (from_cells == 9) req["from"] = from;
+  return true;
+}
+
+std::string error_line(const std::string& source, const std::string& error) {
+  json e = {{"schema", "holostep.plan-error/1"}, {"source", source}, {"error", error}};
+  return e.dump() + "\n";
+}
+
+int write_output(const PlanArgs& a, const std::string& text) {
+  if (a.out.empty()) {
+    std::cout << text;
+    return 0;
+  }
+  const auto written = io::write_atomically(a.out, text);
+  if (!written) {
+    std::cerr << "holostep plan: " << written.error().message() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int run_plan(const PlanArgs& a) {
+  const int modes = (!a.to.empty() || !a.to_world.empty() ? 1 : 0) + (a.like.empty() ? 0 : 1) +
+                    (a.requests.empty() ? 0 : 1);
+  if (modes != 1) {
+    std::cerr << "holostep plan: give one of --to/--to-world, --like TAKE.json... or --requests "
+                 "FILE.csv\n";
+    return 2;
+  }
+  if (!a.model.empty()) {
+    std::cerr << "holostep plan: --model: model files cannot be read yet (runtime/model has no "
+                 "loader in this build); use --no-model\n";
+    return 2;
+  }
+  const runtime::SteppingModel* model = nullptr;
+  const runtime::PlannerSettings settings;
+
+  if (!a.to.empty() || !a.to_world.empty()) {
+    json req = json::object();
+    std::string error;
+    if (!a.to.empty() && !a.to_world.empty()) {
+      std::cerr << "holostep plan: give --to or --to-world, not both\n";
+      return 2;
+    }
+    if (!numbers(a.to.empty() ? a.to_world : a.to, 3, req[a.to.empty() ? "to_world" : "to"], error,
+                 a.to.empty() ? "--to-world" : "--to")) {
+      std::cerr << "holostep plan: " << error << "\n";
+      return 2;
+    }
+    if (!a.from.empty()) {
+      json v;
+      if (!numbers(a.from, 9, v, error, "--from")) {
+        std::cerr << "holostep plan: " << error << "\n";
+        return 2;
+      }
+      req["from"] = {{"pelvis", {v[0], v[1], v[2]}},
+                     {"left", {v[3], v[4], v[5]}},
+                     {"right", {v[6], v[7], v[8]}}};
+    }
+    req["body_height_m"] = a.body_height_m;
+    add_options(a, req);
+    const runtime::JsonPlanOutcome r = runtime::plan_json_for_request(req.dump(), model, settings);
+    if (!r.ok) {
+      std::cerr << "holostep plan: " << r.error << "\n";
+      return 1;
+    }
+    return write_output(a, r.json);
+  }
+
+  std::string lines;
+  int failed = 0;
+  int total = 0;
+  const auto plan_one = [&](const std::string& source, const json& req) {
+    const runtime::JsonPlanOutcome r = runtime::plan_json_for_request(req.dump(), model, settings);
+    if (r.ok) {
+      lines += r.json;
+    } else {
+      ++failed;
+      std::cerr << "holostep plan: " << source << ": " << r.error << "\n";
+      lines += error_line(source, r.error);
+    }
+  };
+
+  if (!a.like.empty()) {
+    for (const std::string& path : a.like) {
+      ++total;
+      json req;
+      std::string error;
+      if (!request_like(path, a, req, error)) {
+        ++failed;
+        std::cerr << "holostep plan: " << path << ": " << error << "\n";
+        lines += error_line(path, error);
+        continue;
+      }
+      plan_one(path, req);
+    }
+  } else {
+    if (a.out.empty()) {
+      std::cerr << "holostep plan: --requests needs --out PLANS.jsonl\n";
+      return 2;
+    }
+    std::ifstream in(a.requests, std::ios::binary);
+    if (!in) {
+      std::cerr << "holostep plan: " << a.requests << ": cannot open\n";
+      return 1;
+    }
+    std::string line;
+    std::vector<std::string> header;
+    int row = 0;
+    while (std::getline(in, line)) {
+      ++row;
+      const std::string t = trim(line);
+      if (t.empty() || t[0] == '#') continue;
+      std::vector<std::string> cells = split(t, ',');
+      if (header.empty()) {
+        for (std::string& c : cells) c = trim(c);
+        for (const std::string& c : cells) {
+          if (!known_column(c)) {
+            std::cerr << "holostep plan: " << a.requests << ": line " << row << ": unknown column '"
+                      << c << "' (docs/formats.md lists them)\n";
+            return 1;
+          }
+        }
+        header = cells;
+        continue;
+      }
+      ++total;
+      const std::string source = a.requests + ":" + std::to_string(row);
+      json req;
+      std::string error;
+      if (!request_of_row(header, cells, req, error)) {
+        ++failed;
+        std::cerr << "holostep plan: " << source << ": " << error << "\n";
+        lines += error_line(source, error);
+        continue;
+      }
+      plan_one(source, req);
+    }
+    if (header.empty()) {
+      std::cerr << "holostep plan: " << a.requests << ": no header line\n";
+      return 1;
+    }
+  }
+  if (write_output(a, lines) != 0) return 1;
+  if (failed > 0) {
+    std::cerr << "holostep plan: " << failed << " of " << total << " requests failed\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_plan(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<PlanArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan",
+      "Plan footprints (holostep.plan/1 JSON) for a repositioning: one goal, takes, or a CSV");
+  cmd->add_option("--to", a->to,
+                  "Goal pelvis DX,DY,GAMMA_DEG in the start pelvis frame (m, m, deg; x right, y "
+                  "forward, gamma counter-clockwise)");
+  cmd->add_option("--to-world", a->to_world, "Goal pelvis X,Y,HEADING_DEG in the world frame");
+  cmd->add_option("--from", a->from,
+                  "Start PX,PY,PH,LX,LY,LH,RX,RY,RH: pelvis, left and right foot (m, m, deg); "
+                  "default: pelvis at the origin facing +y, feet side by side");
+  cmd->add_option("--like", a->like,
+                  "Replan captured takes (holostep.take/1): start = first stances and initial "
+                  "pelvis, goal = final pelvis; one JSON line per take");
+  cmd->add_option("--requests", a->requests, "CSV of requests, one per row (docs/formats.md)");
+  cmd->add_option("--out", a->out, "Write here (atomically) instead of standard output");
+  cmd->add_option("--model", a->model, "Stepping model (holostep.model/1); default: built in");
+  cmd->add_flag("--no-model", a->no_model, "Rule-only planning (no model)");
+  cmd->add_option("--body-height", a->body_height_m, "Body height in metres (default 1.75)");
+  cmd->add_option("--foot", a->foot, "Starting foot: auto (default), left, right");
+  cmd->add_option("--steps", a->steps, "Step count (foot moves): auto (default) or 0..16");
+  cmd->add_option("--strategy", a->strategy, "auto (default), line_of_sight, shortest_path");
+  cmd->add_option("--placement", a->placement,
+                  "auto (default: exemplars where near, else rules), rule");
+  cmd->add_option("--subject", a->subject, "Subject id of the model (default: the population)");
+  cmd->add_option("--seed", a->seed, "Seed of the variability draws (default 0)");
+  cmd->add_option("--variability", a->variability,
+                  "0 (default): most likely choices; 1: drawn from the model's distributions");
+  cmd->callback([a, &exit_code] { exit_code = run_plan(*a); });
+}
+
+}  // namespace holostep::cli
