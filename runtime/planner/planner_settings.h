@@ -18,6 +18,8 @@ struct PlannerSettings {
   // A turn wider than this (either way) goes toward the starting foot's side: people turning
   // about 180 degrees open with the foot on the side they turn to.
   float wide_turn_deg = 160.0f;
+  // A move that would crowd the other foot may instead land this much farther from it.
+  float rule_outward_bh = 0.04f;
 
   // Rule-only choices (no model): the step count is the smallest for which no move is longer
   // than rule_step_bh nor turns more than rule_step_turn_deg; the starting foot is the turn's

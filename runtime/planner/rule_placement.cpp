@@ -11,9 +11,13 @@
 namespace holostep::runtime::detail {
 namespace {
 
-// A pelvis path from the start (identity) to the goal, by progress s in [0, 1].
-struct PelvisPath {
-  glm::vec2 goal{0.0f, 0.0f};
+// The path of the stance centre (the midpoint of the feet's rest offsets, facing the start
+// pelvis's heading) from its start to its place at the goal, by progress s in [0, 1]. Turning
+// about the feet's centre, not the pelvis: the pelvis of a capture often stands some centimetres
+// behind the feet, and people turn on their feet.
+struct CentrePath {
+  glm::vec2 from{0.0f, 0.0f};
+  glm::vec2 to{0.0f, 0.0f};
   bool line_of_sight = false;
   float turn_rad = 0.0f;     // shortest_path: the whole turn
   float bearing_rad = 0.0f;  // line_of_sight: first turn (toward the bearing) ...
@@ -23,7 +27,7 @@ struct PelvisPath {
   GroundPose at(float s) const {
     GroundPose p;
     if (!line_of_sight) {
-      p.position = goal * s;
+      p.position = from + (to - from) * s;
       p.heading_rad = turn_rad * s;
       return p;
     }
@@ -34,21 +38,34 @@ struct PelvisPath {
                             : bearing_rad + rest_rad * ((s - b) / (1.0f - b));
     // Walking starts halfway through the first turn and ends halfway through the last.
     const float t = std::clamp((s - 0.5f * a) / (1.0f - a), 0.0f, 1.0f);
-    p.position = goal * t;
+    p.position = from + (to - from) * t;
     return p;
   }
 };
 
-PelvisPath make_path(const PlanContext& ctx, Foot first, Strategy strategy) {
-  PelvisPath path;
-  path.goal = ctx.goal.position;
+struct Centre {
+  GroundPose start;                  // the stance centre at the start (start pelvis frame)
+  std::array<GroundPose, 2> foot{};  // each foot in the centre's frame
+};
+
+Centre stance_centre(const PlanContext& ctx) {
+  Centre c;
+  c.start.position = 0.5f * (ctx.offset[0].position + ctx.offset[1].position);
+  for (int f = 0; f < 2; ++f) c.foot[f] = relative(c.start, ctx.offset[f]);
+  return c;
+}
+
+CentrePath make_path(const PlanContext& ctx, const Centre& centre, Foot first, Strategy strategy) {
+  CentrePath path;
+  path.from = centre.start.position;
+  path.to = compose(ctx.goal, centre.start).position;
   path.turn_share = ctx.settings->los_turn_share;
   path.turn_rad = planned_turn_rad(ctx, first);
-  const float distance = glm::length(ctx.goal.position);
+  const glm::vec2 d = path.to - path.from;
   if (strategy == Strategy::kLineOfSight &&
-      distance >= ctx.settings->los_min_distance_bh * ctx.body_height_m) {
+      glm::length(d) >= ctx.settings->los_min_distance_bh * ctx.body_height_m) {
     path.line_of_sight = true;
-    path.bearing_rad = std::atan2(-ctx.goal.position.x, ctx.goal.position.y);
+    path.bearing_rad = std::atan2(-d.x, d.y);
     path.rest_rad = wrap_angle(ctx.goal.heading_rad - path.bearing_rad);
   }
   return path;
@@ -60,6 +77,9 @@ float progress(int j, int n, float exponent) {
   const float x = static_cast<float>(j + 1) / static_cast<float>(n - 1);
   return 1.0f - std::pow(1.0f - x, exponent);
 }
+
+// Mean of two headings (the short way).
+float mean_heading(float a, float b) { return a + 0.5f * wrap_angle(b - a); }
 
 bool is_last_move_of_its_foot(int j, int n) { return j >= n - 2; }
 
@@ -108,7 +128,9 @@ const char* place_by_rule(const PlanContext& ctx, Foot first, int count, Strateg
     return check_sequence(ctx, seq);
   }
 
-  const PelvisPath path = make_path(ctx, first, strategy);
+  const Centre centre = stance_centre(ctx);
+  const CentrePath path = make_path(ctx, centre, first, strategy);
+  const float turn_travel_m = 0.11f * ctx.body_height_m;  // per radian, as the stance criterion
   std::array<GroundPose, 2> feet = ctx.start;
   std::array<float, 2> reached = {0.0f, 0.0f};  // progress of each foot's last placement
   float pelvis_heading = 0.0f;
@@ -122,26 +144,80 @@ const char* place_by_rule(const PlanContext& ctx, Foot first, int count, Strateg
       seq.pose[j] = ctx.final_pose[i];
       const char* broken = check_move(ctx.limits, pelvis, f, feet[i], seq.pose[j], feet[1 - i]);
       if (broken != nullptr) return broken;
-    } else {
-      // The scheduled progress, or a shorter move when that one breaks a limit (a foot that
-      // would cross or crowd the other takes a smaller step first).
-      const float target = progress(j, count, ctx.settings->progress_exponent);
-      const char* first_broken = nullptr;
-      bool placed = false;
-      for (const float share : {1.0f, 0.6f, 0.3f}) {
-        const float s = reached[i] + (target - reached[i]) * share;
-        const GroundPose p = compose(path.at(s), ctx.offset[i]);
-        const char* broken = check_move(ctx.limits, pelvis, f, feet[i], p, feet[1 - i]);
-        if (broken == nullptr) {
-          seq.pose[j] = p;
-          reached[i] = s;
-          placed = true;
-          break;
-        }
-        if (first_broken == nullptr) first_broken = broken;
-      }
-      if (!placed) return first_broken;
+      feet[i] = seq.pose[j];
+      continue;
     }
+    // Candidates for this move, the nominal one first: the foot on the centre's path at the
+    // scheduled progress; the same at a shorter share; turned in place (a pivot); side by side
+    // with the other foot at the nominal heading (stepping round it); straight toward its goal.
+    // The one nearest the nominal pose that keeps this move, and (when the closing moves come
+    // next) the two closing moves, within the limits.
+    const float target = progress(j, count, ctx.settings->progress_exponent);
+    const GroundPose nominal = compose(path.at(target), centre.foot[i]);
+    const GroundPose& partner = feet[1 - i];
+    constexpr int kCandidates = 9;
+    std::array<GroundPose, kCandidates> candidate{};
+    std::array<float, kCandidates> share{};
+    share.fill(target);
+    candidate[0] = nominal;
+    for (int k = 1; k <= 2; ++k) {
+      share[k] = reached[i] + (target - reached[i]) * (k == 1 ? 0.6f : 0.3f);
+      candidate[k] = compose(path.at(share[k]), centre.foot[i]);
+    }
+    candidate[3] = {feet[i].position, nominal.heading_rad};
+    const glm::vec2 beside = centre.foot[i].position - centre.foot[1 - i].position;
+    candidate[4] = {
+        partner.position + rotate(beside, mean_heading(partner.heading_rad, nominal.heading_rad)),
+        nominal.heading_rad};
+    const float along = reached[i] < 1.0f ? (target - reached[i]) / (1.0f - reached[i]) : 1.0f;
+    candidate[5] = {feet[i].position + along * (ctx.final_pose[i].position - feet[i].position),
+                    nominal.heading_rad};
+    // The nominal, pivot and side-by-side poses moved away from the other foot (a foot turned
+    // across the other's heel needs a few centimetres more room).
+    const float outward_m = ctx.settings->rule_outward_bh * ctx.body_height_m;
+    for (int k = 0; k < 3; ++k) {
+      const GroundPose& c = candidate[k == 0 ? 0 : k == 1 ? 3 : 4];
+      const glm::vec2 away = c.position - partner.position;
+      const float d = glm::length(away);
+      candidate[6 + k] = c;
+      if (d > 1e-6f) candidate[6 + k].position += away * (outward_m / d);
+    }
+    std::array<float, kCandidates> cost{};
+    std::array<int, kCandidates> order{};
+    for (int k = 0; k < kCandidates; ++k) {
+      cost[k] =
+          glm::length(candidate[k].position - nominal.position) +
+          turn_travel_m * std::abs(wrap_angle(candidate[k].heading_rad - nominal.heading_rad));
+      order[k] = k;
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] < cost[b]; });
+    const char* first_broken = nullptr;
+    int chosen = -1;
+    for (const int k : order) {
+      const char* broken = check_move(ctx.limits, pelvis, f, feet[i], candidate[k], partner);
+      if (broken == nullptr && j == count - 3) {
+        // Look ahead: the partner's closing move, then this foot's.
+        std::array<GroundPose, 2> next = feet;
+        next[i] = candidate[k];
+        const GroundPose p1 =
+            pelvis_from_feet(next[0], next[1], ctx.offset[0], ctx.offset[1], pelvis_heading);
+        broken = check_move(ctx.limits, p1, other(f), next[1 - i], ctx.final_pose[1 - i], next[i]);
+        if (broken == nullptr) {
+          next[1 - i] = ctx.final_pose[1 - i];
+          const GroundPose p2 =
+              pelvis_from_feet(next[0], next[1], ctx.offset[0], ctx.offset[1], p1.heading_rad);
+          broken = check_move(ctx.limits, p2, f, next[i], ctx.final_pose[i], next[1 - i]);
+        }
+      }
+      if (broken == nullptr) {
+        chosen = k;
+        break;
+      }
+      if (first_broken == nullptr) first_broken = broken;
+    }
+    if (chosen < 0) return first_broken;
+    seq.pose[j] = candidate[chosen];
+    reached[i] = share[chosen];
     feet[i] = seq.pose[j];
   }
   return nullptr;

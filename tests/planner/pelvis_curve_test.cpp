@@ -44,9 +44,9 @@ TEST(PelvisCurve, DerivativeMatchesFiniteDifference) {
   const PelvisCurve c = three_knots();
   for (float t = 0.05f; t < 2.45f; t += 0.1f) {
     const float h = 1e-3f;
-    const float fd = (evaluate_pelvis(c, t + h).pose.position.x -
-                      evaluate_pelvis(c, t - h).pose.position.x) /
-                     (2.0f * h);
+    const float fd =
+        (evaluate_pelvis(c, t + h).pose.position.x - evaluate_pelvis(c, t - h).pose.position.x) /
+        (2.0f * h);
     EXPECT_NEAR(evaluate_pelvis(c, t).velocity_mps.x, fd, 2e-3f) << t;
   }
 }
