@@ -8,8 +8,9 @@
 namespace holostep::runtime {
 
 struct HumanLimits {
-  // One foot move, measured on the foot's reference point. Length is along the front of the
-  // pelvis at lift-off (positive forward), width across it.
+  // One foot move, measured on the foot's reference point in the frame of both feet before the
+  // lift (their midpoint, their mean heading), as the model measures moves: length along that
+  // heading (positive forward), width across it.
   float max_step_bh = 0.5f;              // displacement of one move
   float max_step_length_bh = 0.5f;       // forward part of a move
   float max_back_step_length_bh = 0.5f;  // backward part of a move

@@ -41,9 +41,14 @@ StepLimits step_limits(const HumanLimits& limits, float body_height_m, const Gro
   return s;
 }
 
-const char* check_move(const StepLimits& limits, const GroundPose& pelvis, Foot moving,
-                       const GroundPose& from, const GroundPose& to, const GroundPose& other) {
-  const glm::vec2 d = rotate(to.position - from.position, -pelvis.heading_rad);
+GroundPose feet_frame(const GroundPose& a, const GroundPose& b) {
+  return {0.5f * (a.position + b.position),
+          a.heading_rad + 0.5f * wrap_angle(b.heading_rad - a.heading_rad)};
+}
+
+const char* check_move(const StepLimits& limits, Foot moving, const GroundPose& from,
+                       const GroundPose& to, const GroundPose& other) {
+  const glm::vec2 d = rotate(to.position - from.position, -feet_frame(from, other).heading_rad);
   if (!(glm::length(d) <= limits.max_step_m)) return "max_step_bh";
   if (!(d.y <= limits.max_length_m)) return "max_step_length_bh";
   if (!(-d.y <= limits.max_back_m)) return "max_back_step_length_bh";
@@ -79,14 +84,9 @@ void stance_pelvises(const PlanContext& ctx, const MoveSequence& seq,
 
 const char* check_sequence(const PlanContext& ctx, const MoveSequence& seq) {
   std::array<GroundPose, 2> feet = ctx.start;
-  float heading = 0.0f;
   for (int j = 0; j < seq.count; ++j) {
     const Foot f = foot_of_move(seq.first, j);
-    const GroundPose pelvis =
-        pelvis_from_feet(feet[0], feet[1], ctx.offset[0], ctx.offset[1], heading);
-    heading = pelvis.heading_rad;
-    const char* broken =
-        check_move(ctx.limits, pelvis, f, feet[index(f)], seq.pose[j], feet[1 - index(f)]);
+    const char* broken = check_move(ctx.limits, f, feet[index(f)], seq.pose[j], feet[1 - index(f)]);
     if (broken != nullptr) return broken;
     feet[index(f)] = seq.pose[j];
   }

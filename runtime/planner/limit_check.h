@@ -8,10 +8,14 @@ namespace holostep::runtime::detail {
 StepLimits step_limits(const HumanLimits& limits, float body_height_m, const GroundPose& left,
                        const GroundPose& right);
 
+// The frame of two feet on the ground: origin at their midpoint, heading their mean heading (the
+// frame in which the model measures a move's length and width, docs/model-format.md).
+GroundPose feet_frame(const GroundPose& a, const GroundPose& b);
+
 // The limit (its HumanLimits name) one move breaks: `moving` goes from `from` to `to` while the
-// other foot stands at `other`; `pelvis` is the pelvis at lift-off. nullptr when none.
-const char* check_move(const StepLimits& limits, const GroundPose& pelvis, Foot moving,
-                       const GroundPose& from, const GroundPose& to, const GroundPose& other);
+// other foot stands at `other`. nullptr when none.
+const char* check_move(const StepLimits& limits, Foot moving, const GroundPose& from,
+                       const GroundPose& to, const GroundPose& other);
 
 // The first limit any move of `seq` breaks, or nullptr.
 const char* check_sequence(const PlanContext& ctx, const MoveSequence& seq);

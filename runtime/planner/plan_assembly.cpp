@@ -138,13 +138,11 @@ void end_at_goal(const GroundPose& goal_world, Plan& plan) {
 }  // namespace
 
 StepKind classify_move(const PlannerSettings& settings, float body_height_m, float foot_length_m,
-                       const GroundPose& pelvis, const GroundPose& from, const GroundPose& to,
+                       const GroundPose& from, const GroundPose& to, const GroundPose& other,
                        Pivot& pivot) {
   pivot = Pivot::kNone;
-  const glm::vec2 d = rotate(to.position - from.position, -pelvis.heading_rad);
-  const float turn = std::abs(wrap_angle(to.heading_rad - from.heading_rad)) * kDegPerRad;
-  if (glm::length(d) < settings.pivot_max_move_bh * body_height_m &&
-      turn >= settings.pivot_min_turn_deg) {
+  const glm::vec2 d = rotate(to.position - from.position, -feet_frame(from, other).heading_rad);
+  if (glm::length(d) < settings.pivot_max_move_bh * body_height_m) {
     // Turns about whichever end of the foot moves less.
     const float half = 0.5f * foot_length_m;
     const glm::vec2 heel0 = from.position - half * facing(from.heading_rad);
@@ -181,8 +179,8 @@ void assemble_plan(const PlanContext& ctx, const MoveSequence& seq, const RestPo
     Footprint& fp = plan.footprints[j];
     fp.foot = foot_of_move(seq.first, j);
     const int i = index(fp.foot);
-    fp.kind = classify_move(*ctx.settings, ctx.body_height_m, ctx.limits.foot_length_m, pelvis[j],
-                            feet[i], seq.pose[j], fp.pivot);
+    fp.kind = classify_move(*ctx.settings, ctx.body_height_m, ctx.limits.foot_length_m, feet[i],
+                            seq.pose[j], feet[1 - i], fp.pivot);
     fp.pose = compose(origin, seq.pose[j]);
     feet[i] = seq.pose[j];
   }

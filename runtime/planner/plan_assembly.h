@@ -21,10 +21,11 @@ void assemble_plan(const PlanContext& ctx, const MoveSequence& seq, const RestPo
                    const GroundPose& goal_world, const HumanLimits& limits,
                    const TimingSource& timing, Plan& plan);
 
-// The kind of a move of foot `from` -> `to` with the pelvis at lift-off `pelvis`, and the point
-// it turns about when it is a pivot.
+// The kind of a move `from` -> `to` while the other foot stands at `other`, by the model's rule
+// (docs/model-format.md: the displacement in the frame of both feet before the lift), and the
+// point a pivot turns about.
 StepKind classify_move(const PlannerSettings& settings, float body_height_m, float foot_length_m,
-                       const GroundPose& pelvis, const GroundPose& from, const GroundPose& to,
+                       const GroundPose& from, const GroundPose& to, const GroundPose& other,
                        Pivot& pivot);
 
 }  // namespace holostep::runtime::detail

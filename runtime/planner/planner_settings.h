@@ -38,11 +38,10 @@ struct PlannerSettings {
   int exemplar_blend_count = 3;
   bool mirror_exemplars = true;
 
-  // A move is a pivot when its reference point travels less than pivot_max_move_bh while the
-  // foot turns at least pivot_min_turn_deg; it turns about the heel or the toe, whichever moves
-  // less.
-  float pivot_max_move_bh = 0.05f;
-  float pivot_min_turn_deg = 20.0f;
+  // A move is a pivot when its reference point travels less than pivot_max_move_bh (the model's
+  // step-kind rule: the seed's micro-step distance, so a pivot is mostly rotation); it turns about
+  // the heel or the toe, whichever moves less.
+  float pivot_max_move_bh = 0.07f;
 
   // Pelvis curve: at each lift-off the pelvis has moved weight_shift_fraction of the way (across
   // its front) toward the stance foot, and its heading has turned pelvis_yaw_lead_fraction of the

@@ -133,16 +133,12 @@ const char* place_by_rule(const PlanContext& ctx, Foot first, int count, Strateg
   const float turn_travel_m = 0.11f * ctx.body_height_m;  // per radian, as the stance criterion
   std::array<GroundPose, 2> feet = ctx.start;
   std::array<float, 2> reached = {0.0f, 0.0f};  // progress of each foot's last placement
-  float pelvis_heading = 0.0f;
   for (int j = 0; j < count; ++j) {
     const Foot f = foot_of_move(first, j);
     const int i = index(f);
-    const GroundPose pelvis =
-        pelvis_from_feet(feet[0], feet[1], ctx.offset[0], ctx.offset[1], pelvis_heading);
-    pelvis_heading = pelvis.heading_rad;
     if (is_last_move_of_its_foot(j, count)) {
       seq.pose[j] = ctx.final_pose[i];
-      const char* broken = check_move(ctx.limits, pelvis, f, feet[i], seq.pose[j], feet[1 - i]);
+      const char* broken = check_move(ctx.limits, f, feet[i], seq.pose[j], feet[1 - i]);
       if (broken != nullptr) return broken;
       feet[i] = seq.pose[j];
       continue;
@@ -194,19 +190,15 @@ const char* place_by_rule(const PlanContext& ctx, Foot first, int count, Strateg
     const char* first_broken = nullptr;
     int chosen = -1;
     for (const int k : order) {
-      const char* broken = check_move(ctx.limits, pelvis, f, feet[i], candidate[k], partner);
+      const char* broken = check_move(ctx.limits, f, feet[i], candidate[k], partner);
       if (broken == nullptr && j == count - 3) {
         // Look ahead: the partner's closing move, then this foot's.
         std::array<GroundPose, 2> next = feet;
         next[i] = candidate[k];
-        const GroundPose p1 =
-            pelvis_from_feet(next[0], next[1], ctx.offset[0], ctx.offset[1], pelvis_heading);
-        broken = check_move(ctx.limits, p1, other(f), next[1 - i], ctx.final_pose[1 - i], next[i]);
+        broken = check_move(ctx.limits, other(f), next[1 - i], ctx.final_pose[1 - i], next[i]);
         if (broken == nullptr) {
           next[1 - i] = ctx.final_pose[1 - i];
-          const GroundPose p2 =
-              pelvis_from_feet(next[0], next[1], ctx.offset[0], ctx.offset[1], p1.heading_rad);
-          broken = check_move(ctx.limits, p2, f, next[i], ctx.final_pose[i], next[1 - i]);
+          broken = check_move(ctx.limits, f, next[i], ctx.final_pose[i], next[1 - i]);
         }
       }
       if (broken == nullptr) {

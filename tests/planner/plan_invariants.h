@@ -81,26 +81,13 @@ inline double lateral(const P2& l, const P2& r) {
   return dx * std::cos(mean) + dy * std::sin(mean);
 }
 
-// The rest pelvis two feet imply, given each foot's offset in the pelvis frame.
-inline P2 implied_pelvis(const P2& l, const P2& r, const P2& ol, const P2& orr, double near) {
-  const double hl = near + wrap(l.h - ol.h - near);
-  const double hr = near + wrap(r.h - orr.h - near);
-  const double h = 0.5 * (hl + hr);
-  const double c = std::cos(h), s = std::sin(h);
-  const double xl = l.x - (c * ol.x - s * ol.y), yl = l.y - (s * ol.x + c * ol.y);
-  const double xr = r.x - (c * orr.x - s * orr.y), yr = r.y - (s * orr.x + c * orr.y);
-  return {0.5 * (xl + xr), 0.5 * (yl + yr), h};
-}
-
 // Every move and every double-support stance of `plan` within `lim` (the "both feet" limits
 // widened to the start's own values, as documented), alternation, times, no NaN.
 inline std::string check_limits(const Plan& plan, const HumanLimits& lim) {
   std::ostringstream why;
   const double bh = plan.body_height_m;
   const double tol = 1e-5;  // metres or radians of float rounding
-  const P2 pelvis0 = p2(plan.start.pelvis);
   P2 feet[2] = {p2(plan.start.left), p2(plan.start.right)};
-  const P2 off[2] = {rel(pelvis0, feet[0]), rel(pelvis0, feet[1])};
   const double L = lim.foot_length_bh * bh, W = lim.foot_width_bh * bh;
   const double start_gap = gap(feet[0], feet[1], L, W);
   const double start_yaw = wrap(feet[0].h - feet[1].h);
@@ -109,7 +96,6 @@ inline std::string check_limits(const Plan& plan, const HumanLimits& lim) {
   const double max_yaw = std::max<double>(lim.max_feet_yaw_deg * kPi / 180.0, start_yaw);
   const double max_toe_in = std::max<double>(lim.max_feet_toe_in_deg * kPi / 180.0, -start_yaw);
   const double max_dist = std::max<double>(lim.max_feet_distance_bh * bh, start_dist);
-  double near = pelvis0.h;
   double prev_land = -1.0;
   for (int j = 0; j < plan.footprint_count; ++j) {
     const runtime::Footprint& fp = plan.footprints[j];
@@ -121,9 +107,12 @@ inline std::string check_limits(const Plan& plan, const HumanLimits& lim) {
         !std::isfinite(fp.lift_s) || !std::isfinite(fp.land_s)) {
       return "move " + std::to_string(j) + " is not finite";
     }
-    const P2 pelvis = implied_pelvis(feet[0], feet[1], off[0], off[1], near);
-    near = pelvis.h;
-    const P2 a = rel(pelvis, feet[i]), b = rel(pelvis, to);
+    // The move in the frame of both feet before the lift (docs/model-format.md).
+    const P2& o = feet[1 - i];
+    const P2 frame{
+        0.5 * (feet[i].x + o.x), 0.5 * (feet[i].y + o.y),
+        std::atan2(std::sin(feet[i].h) + std::sin(o.h), std::cos(feet[i].h) + std::cos(o.h))};
+    const P2 a = rel(frame, feet[i]), b = rel(frame, to);
     const double dx = b.x - a.x, dy = b.y - a.y;
     const std::string m = "move " + std::to_string(j) + ": ";
     if (std::hypot(dx, dy) > lim.max_step_bh * bh + tol) return m + "max_step_bh";
