@@ -19,4 +19,23 @@ inline void append_number(std::string& out, float v) {
   out.append(buf, r.ptr);
 }
 
+// An angle in radians written in degrees with three decimals (trailing zeros dropped): 0.001 degree
+// is far below any use, and a value read back and written again gives the same text (a float's
+// rounding moves a few thousand degrees by less than the half-unit 0.0005).
+inline void append_degrees(std::string& out, float radians) {
+  if (!std::isfinite(radians)) {
+    out += "null";
+    return;
+  }
+  double d = std::round(static_cast<double>(radians) * (180.0 / 3.14159265358979323846) * 1000.0) /
+             1000.0;
+  if (d == 0.0) d = 0.0;  // -0 -> 0
+  char buf[48];
+  const auto r = std::to_chars(buf, buf + sizeof buf, d, std::chars_format::fixed, 3);
+  char* end = r.ptr;
+  while (end > buf && end[-1] == '0') --end;
+  if (end > buf && end[-1] == '.') --end;
+  out.append(buf, end);
+}
+
 }  // namespace holostep::runtime::detail

@@ -13,7 +13,6 @@ namespace holostep::runtime {
 namespace {
 
 constexpr double kPiD = 3.14159265358979323846;
-float to_deg(float rad) { return static_cast<float>(static_cast<double>(rad) * (180.0 / kPiD)); }
 float to_rad(double deg) { return static_cast<float>(deg * (kPiD / 180.0)); }
 
 // ---- writer ----------------------------------------------------------------------------------
@@ -45,6 +44,10 @@ struct Writer {
     key(k);
     detail::append_number(out, v);
   }
+  void degrees(const char* k, float radians) {
+    key(k);
+    detail::append_degrees(out, radians);
+  }
   void integer(const char* k, std::uint64_t v) {
     key(k);
     out += std::to_string(v);
@@ -64,7 +67,7 @@ struct Writer {
     open('{');
     number("x_m", p.position.x);
     number("y_m", p.position.y);
-    number("heading_deg", to_deg(p.heading_rad));
+    degrees("heading_deg", p.heading_rad);
     close('}');
   }
   void rest(const char* k, const RestPose& r) {
@@ -132,7 +135,7 @@ std::string plan_to_json(const Plan& plan) {
     w.text("pivot", to_string(f.pivot));
     w.number("x_m", f.pose.position.x);
     w.number("y_m", f.pose.position.y);
-    w.number("heading_deg", to_deg(f.pose.heading_rad));
+    w.degrees("heading_deg", f.pose.heading_rad);
     w.number("lift_s", f.lift_s);
     w.number("land_s", f.land_s);
     w.close('}');
@@ -148,10 +151,10 @@ std::string plan_to_json(const Plan& plan) {
     w.number("t_s", key.t_s);
     w.number("x_m", key.pose.position.x);
     w.number("y_m", key.pose.position.y);
-    w.number("heading_deg", to_deg(key.pose.heading_rad));
+    w.degrees("heading_deg", key.pose.heading_rad);
     w.number("vx_mps", key.velocity_mps.x);
     w.number("vy_mps", key.velocity_mps.y);
-    w.number("yaw_rate_degps", to_deg(key.yaw_rate_radps));
+    w.degrees("yaw_rate_degps", key.yaw_rate_radps);
     w.close('}');
   }
   w.close(']');

@@ -86,13 +86,14 @@ inline double lateral(const P2& l, const P2& r) {
 inline std::string check_limits(const Plan& plan, const HumanLimits& lim) {
   std::ostringstream why;
   const double bh = plan.body_height_m;
-  const double tol = 1e-5;  // metres or radians of float rounding
+  // Metres or radians of float rounding: world coordinates up to 100 m carry ~1e-5 m each.
+  const double tol = 1e-4;
   P2 feet[2] = {p2(plan.start.left), p2(plan.start.right)};
   const double L = lim.foot_length_bh * bh, W = lim.foot_width_bh * bh;
   const double start_gap = gap(feet[0], feet[1], L, W);
   const double start_yaw = wrap(feet[0].h - feet[1].h);
   const double start_dist = std::hypot(feet[1].x - feet[0].x, feet[1].y - feet[0].y);
-  const double min_gap = std::min<double>(lim.min_feet_gap_m, start_gap) - 1e-5;
+  const double min_gap = std::min<double>(lim.min_feet_gap_m, start_gap) - tol;
   const double max_yaw = std::max<double>(lim.max_feet_yaw_deg * kPi / 180.0, start_yaw);
   const double max_toe_in = std::max<double>(lim.max_feet_toe_in_deg * kPi / 180.0, -start_yaw);
   const double max_dist = std::max<double>(lim.max_feet_distance_bh * bh, start_dist);
