@@ -19,6 +19,9 @@ int run(int argc, char** argv) {
   holostep::cli::register_calibrate(app, exit_code);
   holostep::cli::register_synth(app, exit_code);
   holostep::cli::register_plan(app, exit_code);
+  holostep::cli::register_fit(app, exit_code);
+  holostep::cli::register_predict(app, exit_code);
+  holostep::cli::register_evaluate(app, exit_code);
   holostep::cli::register_preview(app, exit_code);
   try {
     app.parse(argc, argv);
