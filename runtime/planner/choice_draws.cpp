@@ -1,7 +1,6 @@
 #include "runtime/planner/choice_draws.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace holostep::runtime::detail {
@@ -50,16 +49,7 @@ int draw_index(std::span<const double> p, float variability, float u) {
 
 float draw_quantile(const Quantiles& q, float variability, float u) {
   const float v = std::clamp(variability, 0.0f, 1.0f);
-  const float level = std::clamp(0.5f + v * (u - 0.5f), 0.0f, 1.0f);
-  // Linear between the quantile levels (as quantile_at in runtime/model).
-  for (std::size_t i = 1; i < kQuantileLevels.size(); ++i) {
-    if (level <= kQuantileLevels[i]) {
-      const float a = kQuantileLevels[i - 1];
-      const float t = (level - a) / (kQuantileLevels[i] - a);
-      return q.values[i - 1] + t * (q.values[i] - q.values[i - 1]);
-    }
-  }
-  return q.values.back();
+  return quantile_at(q, std::clamp(0.5f + v * (u - 0.5f), 0.0f, 1.0f));
 }
 
 }  // namespace holostep::runtime::detail

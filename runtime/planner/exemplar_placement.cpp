@@ -11,7 +11,7 @@
 namespace holostep::runtime::detail {
 namespace {
 
-constexpr int kMaxBlend = 4;
+constexpr int kMaxBlend = 16;
 // Heading change counts as this much travel when a foot's progress along its own path is
 // measured (body heights per radian: the stance criterion's rotation weight).
 constexpr float kTurnTravelBhPerRad = 0.11f;
@@ -64,9 +64,24 @@ void warp(const PlanContext& ctx, const Exemplar& e, bool mirrored, MoveSequence
   for (int f = 0; f < 2; ++f) {
     offset[f] = {ctx.offset[f].position / bh, ctx.offset[f].heading_rad};
   }
+  // Both plans turn about the centre of their feet (the midpoint of the rest feet, facing the
+  // start pelvis's heading), which moves on a straight line to its place at the goal while its
+  // heading turns evenly: the footprints are carried over in that moving frame.
+  const GroundPose centre_e{0.5f * (start_e[0].position + start_e[1].position), 0.0f};
+  const GroundPose centre_r{0.5f * (offset[0].position + offset[1].position), 0.0f};
+  const glm::vec2 centre_e_end = compose(goal_e, centre_e).position;
+  const glm::vec2 centre_r_end = compose({goal_r, ctx.goal.heading_rad}, centre_r).position;
+  const auto along_e = [&](float w) {
+    return GroundPose{centre_e.position + (centre_e_end - centre_e.position) * w,
+                      goal_e.heading_rad * w};
+  };
+  const auto along_r = [&](float w) {
+    return GroundPose{centre_r.position + (centre_r_end - centre_r.position) * w, turn_r * w};
+  };
 
-  // Each foot's final relation to the goal in the exemplar, and its path length.
-  std::array<GroundPose, 2> final_e = start_e;
+  // Each foot's relation to the centre at the start and at the goal, in the exemplar and in the
+  // request (where the goal relation is the start's, carried), and each foot's path length.
+  std::array<GroundPose, 2> last_e = start_e;
   std::array<float, 2> total = {0.0f, 0.0f};
   std::array<GroundPose, 2> prev = start_e;
   std::array<int, 2> moves_of = {0, 0};
@@ -76,10 +91,15 @@ void warp(const PlanContext& ctx, const Exemplar& e, bool mirrored, MoveSequence
     total[f] += glm::length(p.position - prev[f].position) +
                 kTurnTravelBhPerRad * std::abs(wrap_angle(p.heading_rad - prev[f].heading_rad));
     prev[f] = p;
-    final_e[f] = p;
+    last_e[f] = p;
     ++moves_of[f];
   }
-  for (int f = 0; f < 2; ++f) final_e[f] = relative(goal_e, final_e[f]);
+  std::array<GroundPose, 2> start_rel_e{}, final_rel_e{}, rel_r{};
+  for (int f = 0; f < 2; ++f) {
+    start_rel_e[f] = relative(along_e(0.0f), start_e[f]);
+    final_rel_e[f] = relative(along_e(1.0f), last_e[f]);
+    rel_r[f] = relative(centre_r, offset[f]);
+  }
 
   std::array<float, 2> done = {0.0f, 0.0f};
   std::array<int, 2> seen = {0, 0};
@@ -100,14 +120,13 @@ void warp(const PlanContext& ctx, const Exemplar& e, bool mirrored, MoveSequence
     const float w = total[f] > 1e-6f
                         ? done[f] / total[f]
                         : static_cast<float>(seen[f]) / static_cast<float>(moves_of[f]);
-    const GroundPose along_e{goal_e.position * w, goal_e.heading_rad * w};
-    const GroundPose along_r{goal_r * w, turn_r * w};
-    GroundPose local = relative(along_e, p);
-    local.position += (1.0f - w) * (offset[f].position - start_e[f].position) +
-                      w * (offset[f].position - final_e[f].position);
-    local.heading_rad += (1.0f - w) * wrap_angle(offset[f].heading_rad - start_e[f].heading_rad) +
-                         w * wrap_angle(offset[f].heading_rad - final_e[f].heading_rad);
-    const GroundPose r = compose(along_r, local);
+    GroundPose local = relative(along_e(w), p);
+    local.position += (1.0f - w) * (rel_r[f].position - start_rel_e[f].position) +
+                      w * (rel_r[f].position - final_rel_e[f].position);
+    local.heading_rad +=
+        (1.0f - w) * wrap_angle(rel_r[f].heading_rad - start_rel_e[f].heading_rad) +
+        w * wrap_angle(rel_r[f].heading_rad - final_rel_e[f].heading_rad);
+    const GroundPose r = compose(along_r(w), local);
     seq.pose[k] = {r.position * bh, r.heading_rad};
   }
   seq.timed = true;

@@ -27,8 +27,8 @@ inline void append_degrees(std::string& out, float radians) {
     out += "null";
     return;
   }
-  double d = std::round(static_cast<double>(radians) * (180.0 / 3.14159265358979323846) * 1000.0) /
-             1000.0;
+  double d =
+      std::round(static_cast<double>(radians) * (180.0 / 3.14159265358979323846) * 1000.0) / 1000.0;
   if (d == 0.0) d = 0.0;  // -0 -> 0
   char buf[48];
   const auto r = std::to_chars(buf, buf + sizeof buf, d, std::chars_format::fixed, 3);

@@ -27,6 +27,15 @@ struct PlanFootstepsJob {
   PlanResult Run() const;
 };
 
+// The limits a job should use with a model (HumanLimits's defaults narrowed to the sub-model's
+// statistics: limits_from_statistics), or the defaults without one.
+HumanLimits default_limits(const SteppingModel* model, int subject);
+
+// The default start's distance between the feet: the median of the sub-model's
+// rest_foot_gap_bh, or the settings' prior without a model, times the body height.
+float default_rest_gap_m(const SteppingModel* model, int subject, float body_height_m,
+                         const PlannerSettings& settings);
+
 // The default start of the CLI: the pelvis at `pelvis` with the feet side by side, their
 // reference points rest_gap_m apart across the pelvis, facing its heading.
 RestPose side_by_side_start(const GroundPose& pelvis, float rest_gap_m);

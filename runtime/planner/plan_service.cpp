@@ -23,12 +23,18 @@ PlanResult plan_from_spec(const PlanRequestSpec& spec, const SteppingModel* mode
       error = "bad_option: a subject needs a model (subject " + spec.subject + ")";
       return {PlanStatus::kBadOption, "subject"};
     }
-    error = "bad_option: the model has no subject " + spec.subject;
-    return {PlanStatus::kBadOption, "subject"};
+    const int s = find_subject(*model, spec.subject);
+    if (s == kPopulation) {
+      error = "bad_option: the model has no subject " + spec.subject;
+      return {PlanStatus::kBadOption, "subject"};
+    }
+    job.request.options.subject = s;
   }
+  const int subject = job.request.options.subject;
+  job.limits = default_limits(model, subject);
   if (!spec.has_start) {
-    const float gap_m = settings.prior_rest_gap_bh * spec.request.body_height_m;
-    job.request.start = side_by_side_start(GroundPose{}, gap_m);
+    job.request.start = side_by_side_start(
+        GroundPose{}, default_rest_gap_m(model, subject, spec.request.body_height_m, settings));
   }
   job.output = &plan;
   const PlanResult r = job.Run();

@@ -32,10 +32,12 @@ struct PlannerSettings {
   // exemplar_scale_deg); only those within exemplar_max_distance count, the nearest
   // exemplar_blend_count are blended with weights exp(-distance^2 / 2). Mirrored exemplars
   // (left <-> right) count too when mirror_exemplars.
-  float exemplar_scale_bh = 0.1f;
-  float exemplar_scale_deg = 30.0f;
-  float exemplar_max_distance = 1.5f;
-  int exemplar_blend_count = 3;
+  // Chosen on the EPFL development trials with models fitted on the other folds
+  // (docs/planner.md): a wider neighbourhood blends more people and keeps more of their counts.
+  float exemplar_scale_bh = 0.2f;
+  float exemplar_scale_deg = 45.0f;
+  float exemplar_max_distance = 2.5f;
+  int exemplar_blend_count = 8;  // at most 16
   bool mirror_exemplars = true;
 
   // A move is a pivot when its reference point travels less than pivot_max_move_bh (the model's

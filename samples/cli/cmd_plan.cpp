@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/io/atomic_file.h"
+#include "runtime/model/model_loader.h"
 #include "runtime/planner/plan_service.h"
 #include "samples/cli/commands.h"
 
@@ -270,12 +271,20 @@ int run_plan(const PlanArgs& a) {
                  "FILE.csv\n";
     return 2;
   }
-  if (!a.model.empty()) {
-    std::cerr << "holostep plan: --model: model files cannot be read yet (runtime/model has no "
-                 "loader in this build); use --no-model\n";
+  if (!a.model.empty() && a.no_model) {
+    std::cerr << "holostep plan: give --model or --no-model, not both\n";
     return 2;
   }
-  const runtime::SteppingModel* model = nullptr;
+  runtime::ModelPtr loaded;
+  if (!a.no_model) {
+    auto m = a.model.empty() ? runtime::load_default_model() : runtime::load_model_file(a.model);
+    if (!m.ok()) {
+      std::cerr << "holostep plan: " << m.error().message() << "\n";
+      return 1;
+    }
+    loaded = m.value();
+  }
+  const runtime::SteppingModel* model = loaded.get();
   const runtime::PlannerSettings settings;
 
   if (!a.to.empty() || !a.to_world.empty()) {

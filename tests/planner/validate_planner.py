@@ -1,0 +1,259 @@
+#!/usr/bin/env python3
+"""The planner against people: replan every analysed trial with `holostep plan --like`, each with a
+model fitted on the other folds, and compare the plans with the captured footprints.
+
+  tests/planner/validate_planner.py --bin BUILD/bin/holostep --takes DIR [--folds 10]
+      [--markdown OUT.md] [--check]
+
+DIR holds `holostep analyze` output (*.take.json) of the development trials. For each fold the
+script fits a model on the other folds (`holostep fit --max-reach 0.6`) and plans the fold's
+trials that start and end at rest, in these variants:
+
+  planner       the planner as shipped (auto choices, exemplars where near, else rules)
+  planner-rule  the model's choices, rule-based placement only (--placement rule)
+  rule-only     no model at all (--no-model): rule choices, fixed step length
+and, with the captured starting foot and step count forced (--foot, --steps), the footprint
+error of each placement on every trial:
+  forced-planner, forced-rule
+beside the issue's rule baseline, computed here: each foot's final footprint where that foot
+stood relative to the pelvis at the start, carried to the goal pelvis, the foot's moves spread
+evenly on the straight line from its start to there (with the captured foot and count).
+
+Metrics: starting-foot agreement, step count exact and within one, and for equal counts the mean
+distance / heading error of the i-th footprints (per trial, then median and mean over trials),
+and the mean error of the final two footprints. --check exits 1 unless the issue's targets hold
+(count within one >= 95 %, median footprint distance below the rule baseline's, final footprints
+no farther than the baseline's). Exits 77 when DIR has no takes (shared data absent).
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+
+def wrap(a):
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def compose(frame, local):
+    x, y, h = frame
+    lx, ly, lh = local
+    c, s = math.cos(h), math.sin(h)
+    return (x + c * lx - s * ly, y + s * lx + c * ly, wrap(h + lh))
+
+
+def relative(frame, world):
+    x, y, h = frame
+    dx, dy = world[0] - x, world[1] - y
+    c, s = math.cos(h), math.sin(h)
+    return (c * dx + s * dy, -s * dx + c * dy, wrap(world[2] - h))
+
+
+def load_take(path):
+    d = json.load(open(path))
+    stances = sorted(d["stances"], key=lambda s: s["start_s"])
+    first, moves = {}, []
+    for s in stances:
+        pose = (s["x_m"], s["y_m"], math.radians(s["heading_deg"]))
+        if s["foot"] in first:
+            moves.append((s["foot"], pose))
+        else:
+            first[s["foot"]] = pose
+    p = lambda q: (q["x_m"], q["y_m"], math.radians(q["heading_deg"]))
+    return {"name": d["take"], "path": path, "rest": d["starts_at_rest"] and d["ends_at_rest"],
+            "foot": d["starting_foot"], "count": d["step_count"], "first": first, "moves": moves,
+            "pelvis0": p(d["initial_pelvis"]), "pelvis1": p(d["final_pelvis"])}
+
+
+def baseline(take):
+    """The issue's rule baseline with the captured starting foot and step count."""
+    p0, p1 = take["pelvis0"], take["pelvis1"]
+    final = {f: compose(p1, relative(p0, take["first"][f])) for f in ("left", "right")}
+    n, first = take["count"], take["foot"]
+    other = "right" if first == "left" else "left"
+    order = [first if j % 2 == 0 else other for j in range(n)]
+    total = {f: order.count(f) for f in ("left", "right")}
+    seen = {"left": 0, "right": 0}
+    out = []
+    for f in order:
+        seen[f] += 1
+        t = seen[f] / total[f]
+        a, b = take["first"][f], final[f]
+        out.append((f, (a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]),
+                        wrap(a[2] + t * wrap(b[2] - a[2])))))
+    return out
+
+
+def plan_moves(plan):
+    return [(fp["foot"], (fp["x_m"], fp["y_m"], math.radians(fp["heading_deg"])))
+            for fp in plan["footprints"]]
+
+
+def footprint_error(planned, captured):
+    d = [math.hypot(p[1][0] - c[1][0], p[1][1] - c[1][1]) for p, c in zip(planned, captured)]
+    h = [abs(math.degrees(wrap(p[1][2] - c[1][2]))) for p, c in zip(planned, captured)]
+    return sum(d) / len(d), sum(h) / len(h)
+
+
+def run(cmd):
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    return p.returncode, p.stdout, p.stderr
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bin", required=True)
+    ap.add_argument("--takes", required=True)
+    ap.add_argument("--folds", type=int, default=10)
+    ap.add_argument("--markdown", default=None)
+    ap.add_argument("--check", action="store_true")
+    ap.add_argument("--keep", default=None, help="folder for the fold models and plans")
+    args = ap.parse_args(argv)
+
+    paths = sorted(glob.glob(os.path.join(args.takes, "*.take.json")))
+    if not paths:
+        print(f"no *.take.json in {args.takes}", file=sys.stderr)
+        return 1 if os.environ.get("HOLOSTEP_REQUIRE_SHARED_DATA") == "1" else 77
+    takes = [load_take(p) for p in paths]
+    usable = [t for t in takes if t["rest"] and t["foot"] in ("left", "right") and t["count"] >= 1]
+    work = args.keep or tempfile.mkdtemp(prefix="holostep-planval-")
+    os.makedirs(work, exist_ok=True)
+
+    variants = {"planner": [], "planner-rule": ["--placement", "rule"], "rule-only": ["--no-model"]}
+    results = {v: {} for v in list(variants) + ["forced-planner", "forced-rule"]}
+    for k in range(args.folds):
+        held = [t for i, t in enumerate(takes) if i % args.folds == k]
+        train = [t["path"] for i, t in enumerate(takes) if i % args.folds != k]
+        model = os.path.join(work, f"fold{k}.model.json")
+        rc, _, err = run([args.bin, "fit", "--quiet", "--max-reach", "0.6", "--out", model] + train)
+        if rc != 0:
+            print(f"fit of fold {k} failed:\n{err}", file=sys.stderr)
+            return 1
+        held = [t for t in held if t in usable]
+        if not held:
+            continue
+        likes = []
+        for t in held:
+            likes += ["--like", t["path"]]
+        for v, extra in variants.items():
+            m = [] if v == "rule-only" else ["--model", model]
+            rc, out, err = run([args.bin, "plan"] + m + extra + likes)
+            lines = out.splitlines()
+            for t, line in zip(held, lines):
+                results[v][t["name"]] = json.loads(line)
+        # Forced captured foot and count: one call per trial.
+        for v, extra in (("forced-planner", []), ("forced-rule", ["--placement", "rule"])):
+            for t in held:
+                rc, out, err = run([args.bin, "plan", "--model", model, "--like", t["path"],
+                                    "--foot", t["foot"], "--steps", str(t["count"])] + extra)
+                results[v][t["name"]] = json.loads(out)
+
+    for v, plans in results.items():
+        with open(os.path.join(work, f"{v}.json"), "w") as f:
+            json.dump(plans, f)
+
+    def summary(name, get_moves):
+        foot = count = within = equal = 0
+        dist, head, fin_d, fin_h, used_exemplar = [], [], [], [], 0
+        errors = 0
+        for t in usable:
+            planned = get_moves(t)
+            if planned is None:
+                errors += 1
+                continue
+            plan_foot, plan_count, moves, placement = planned
+            foot += plan_foot == t["foot"]
+            count += plan_count == t["count"]
+            within += abs(plan_count - t["count"]) <= 1
+            used_exemplar += placement == "exemplar"
+            if plan_count == t["count"] and plan_count > 0:
+                equal += 1
+                d, h = footprint_error(moves, t["moves"])
+                dist.append(d)
+                head.append(h)
+            # Each foot's final footprint against the captured one.
+            last_p = dict(t["first"])
+            for f, p in moves:
+                last_p[f] = p
+            last_c = dict(t["first"])
+            for f, p in t["moves"]:
+                last_c[f] = p
+            fin_d.append(statistics.mean(math.hypot(last_p[f][0] - last_c[f][0],
+                                                    last_p[f][1] - last_c[f][1])
+                                         for f in ("left", "right")))
+            fin_h.append(statistics.mean(abs(math.degrees(wrap(last_p[f][2] - last_c[f][2])))
+                                         for f in ("left", "right")))
+        n = len(usable)
+        return {"variant": name, "trials": n, "errors": errors, "foot": foot / n,
+                "count": count / n, "within1": within / n, "equal": equal,
+                "median_dist_m": statistics.median(dist) if dist else float("nan"),
+                "mean_dist_m": statistics.mean(dist) if dist else float("nan"),
+                "median_head_deg": statistics.median(head) if head else float("nan"),
+                "final_dist_m": statistics.mean(fin_d), "final_head_deg": statistics.mean(fin_h),
+                "exemplar_share": used_exemplar / n}
+
+    def from_plan(v):
+        def get(t):
+            p = results[v].get(t["name"])
+            if p is None or p.get("schema") != "holostep.plan/1":
+                return None
+            return p["starting_foot"], p["step_count"], plan_moves(p), p["placement"]
+        return get
+
+    rows = [summary(v, from_plan(v)) for v in results]
+    rows.append(summary("issue rule baseline (captured foot, count)",
+                        lambda t: (t["foot"], t["count"], baseline(t), "rule")))
+
+    # Exemplars against rules on the same trials: those where both forced plans kept the count.
+    paired = []
+    for t in usable:
+        a, b = results["forced-planner"].get(t["name"]), results["forced-rule"].get(t["name"])
+        if a and b and a["step_count"] == t["count"] == b["step_count"] and t["count"] > 0:
+            paired.append((footprint_error(plan_moves(a), t["moves"])[0],
+                           footprint_error(plan_moves(b), t["moves"])[0],
+                           footprint_error(baseline(t), t["moves"])[0]))
+    paired_text = ""
+    if paired:
+        cols = list(zip(*paired))
+        paired_text = (
+            f"\nSame {len(paired)} trials (captured foot and count forced, kept by both placements): "
+            f"exemplars {100 * statistics.median(cols[0]):.1f} cm median "
+            f"({100 * statistics.mean(cols[0]):.1f} cm mean), rules "
+            f"{100 * statistics.median(cols[1]):.1f} cm ({100 * statistics.mean(cols[1]):.1f} cm), "
+            f"issue rule baseline {100 * statistics.median(cols[2]):.1f} cm "
+            f"({100 * statistics.mean(cols[2]):.1f} cm); exemplars closer in "
+            f"{sum(a < b for a, b, _ in paired)} of {len(paired)}.\n")
+
+    header = ("| variant | trials | starting foot | count exact | count within 1 | equal counts | "
+              "footprint distance, median (mean) | heading error, median | final footprints "
+              "(mean distance, heading) | plans from exemplars |")
+    lines = [header, "|" + "---|" * 10]
+    for r in rows:
+        lines.append(
+            f"| {r['variant']} | {r['trials']} | {100 * r['foot']:.1f} % | {100 * r['count']:.1f} % | "
+            f"{100 * r['within1']:.1f} % | {r['equal']} | {100 * r['median_dist_m']:.1f} cm "
+            f"({100 * r['mean_dist_m']:.1f} cm) | {r['median_head_deg']:.1f} deg | "
+            f"{100 * r['final_dist_m']:.1f} cm, {r['final_head_deg']:.1f} deg | "
+            f"{100 * r['exemplar_share']:.0f} % |")
+    text = "\n".join(lines) + "\n" + paired_text
+    print(text)
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write(text)
+    if args.check:
+        planner = rows[0]
+        base = rows[-1]
+        ok = (planner["within1"] >= 0.95 and planner["median_dist_m"] < base["median_dist_m"] and
+              planner["final_dist_m"] <= base["final_dist_m"] + 1e-6)
+        print("targets " + ("met" if ok else "NOT met"))
+        return 0 if ok else 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
