@@ -46,3 +46,8 @@ add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check
 
 # The web preview: holostep preview and the page in headless chromium (tests/viewer/).
 add_subdirectory(viewer)
+
+# The planner tests fit a model from the shared EPFL trials with the built `holostep`.
+if(TARGET planner_tests)
+  add_dependencies(planner_tests holostep)
+endif()

@@ -134,7 +134,9 @@ struct Search {
     const char* rule_broken = place_by_rule(*ctx, foot, count, geometry, out.seq);
     if (rule_broken == nullptr) {
       out.placement = count == 0 ? Placement::kNone : Placement::kRule;
-      out.label = geometry;
+      // The label chosen (an "other" drawn from the model stays "other": its geometry is the
+      // more likely of the two, as docs/planner.md says).
+      out.label = strategy;
       return nullptr;
     }
     return broken != nullptr && std::string_view(broken) != "no_exemplar_near" ? broken

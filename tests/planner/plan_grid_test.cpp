@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "runtime/planner/plan_footsteps_job.h"
+#include "tests/planner/model_fixtures.h"
 #include "tests/planner/plan_invariants.h"
 #include "tests/planner/plan_request_fixtures.h"
 
@@ -97,7 +98,7 @@ bool plan_all_options(const SteppingModel* model, PlanRequest request, const Hum
 void run_grid(const SteppingModel* model, bool offset_start, int bearing_step_deg,
               int gamma_step_deg) {
   const float bh = offset_start ? 1.86f : 1.75f;
-  const HumanLimits limits;
+  const HumanLimits limits = default_limits(model, kPopulationSubject);
   GridCounts counts;
   const int rings = static_cast<int>(std::floor(0.4f * bh / 0.02f + 1e-4f));
   for (int ring = 0; ring <= rings; ++ring) {
@@ -116,9 +117,10 @@ void run_grid(const SteppingModel* model, bool offset_start, int bearing_step_de
     }
   }
   std::printf(
-      "[ grid    ] %ld plans: %ld with the step count raised, %ld with the foot changed, "
+      "[ grid    ] %s: %ld plans: %ld with the step count raised, %ld with the foot changed, "
       "%ld with the strategy changed; at most %d moves\n",
-      counts.plans, counts.raised, counts.foot_changed, counts.strategy_changed, counts.max_steps);
+      model != nullptr ? "model" : "rule-only", counts.plans, counts.raised, counts.foot_changed,
+      counts.strategy_changed, counts.max_steps);
 }
 
 TEST(PlanGrid, RuleOnlyEveryGoalEveryForcedOptionKeepsTheLimitsAndEndsAtTheGoal) {
@@ -126,6 +128,19 @@ TEST(PlanGrid, RuleOnlyEveryGoalEveryForcedOptionKeepsTheLimitsAndEndsAtTheGoal)
 }
 
 TEST(PlanGrid, RuleOnlyFromAStartWithTheCapturesFootOffsets) { run_grid(nullptr, true, 30, 15); }
+
+TEST(PlanGrid, BuiltInModelEveryGoalEveryForcedOption) {
+  const auto model = load_default_model();
+  ASSERT_TRUE(model.ok()) << model.error().message();
+  run_grid(model.value().get(), false, 30, 5);
+}
+
+// The model fitted on the EPFL trials: exemplars warped over the whole grid.
+TEST(PlanGrid, FittedModelEveryGoalEveryForcedOption) {
+  HOLOSTEP_EPFL_MODEL(model);
+  run_grid(model.get(), false, 15, 5);
+  run_grid(model.get(), true, 30, 15);
+}
 
 }  // namespace
 }  // namespace holostep::runtime
