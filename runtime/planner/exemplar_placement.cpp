@@ -11,16 +11,9 @@
 namespace holostep::runtime::detail {
 namespace {
 
-constexpr int kMaxBlend = 16;
 // Heading change counts as this much travel when a foot's progress along its own path is
 // measured (body heights per radian: the stance criterion's rotation weight).
 constexpr float kTurnTravelBhPerRad = 0.11f;
-
-struct Candidate {
-  int index = -1;
-  bool mirrored = false;
-  float distance = 0.0f;
-};
 
 ExemplarFootprint mirror(const ExemplarFootprint& f) {
   ExemplarFootprint m = f;
@@ -159,70 +152,126 @@ void restore_finals(const PlanContext& ctx, MoveSequence& seq) {
 
 float exemplar_distance(const PlannerSettings& settings, const ModelTarget& request,
                         const Exemplar& e, bool mirrored) {
+  return std::sqrt(exemplar_distance2(settings, request, e, mirrored));
+}
+
+float exemplar_distance2(const PlannerSettings& settings, const ModelTarget& request,
+                         const Exemplar& e, bool mirrored) {
   const double sign = mirrored ? -1.0 : 1.0;
   const double dx = request.dx_bh - sign * e.target.dx_bh;
   const double dy = request.dy_bh - e.target.dy_bh;
-  double dg = std::remainder(request.gamma_deg - sign * e.target.gamma_deg, 360.0);
-  const double p = std::hypot(dx, dy) / settings.exemplar_scale_bh;
-  dg /= settings.exemplar_scale_deg;
-  return static_cast<float>(std::hypot(p, dg));
+  double dg = request.gamma_deg - sign * e.target.gamma_deg;  // both in (-180, 180]
+  if (dg > 180.0) dg -= 360.0;
+  if (dg < -180.0) dg += 360.0;
+  const double p2 = (dx * dx + dy * dy) / (settings.exemplar_scale_bh * settings.exemplar_scale_bh);
+  return static_cast<float>(p2 +
+                            dg * dg / (settings.exemplar_scale_deg * settings.exemplar_scale_deg));
+}
+
+void Nearest::offer(int want, int index, bool mirrored, float d2) {
+  if (kept == want && !(d2 < best[want - 1].distance)) return;
+  int at = kept < want ? kept : want - 1;
+  while (at > 0 && best[at - 1].distance > d2) {
+    best[at] = best[at - 1];
+    --at;
+  }
+  best[at] = {index, mirrored, d2};
+  if (kept < want) ++kept;
+}
+
+void find_exemplars(const PlanContext& ctx, Foot first, const ExemplarChoice& choice,
+                    ExemplarPool& pool) {
+  for (int c = 0; c <= kMaxFootprints; ++c) pool.labelled[c].kept = pool.any[c].kept = 0;
+  const PlannerSettings& settings = *ctx.settings;
+  const float bh = ctx.body_height_m;
+  const int want = std::clamp(settings.exemplar_blend_count, 1, kMaxBlend);
+  const float max_d2 = settings.exemplar_max_distance * settings.exemplar_max_distance;
+  // exemplar_distance2, inline and in float.
+  const float tx = ctx.goal.position.x / bh;
+  const float ty = ctx.goal.position.y / bh;
+  const float tg = ctx.goal.heading_rad * kDegPerRad;
+  const float inv_bh2 = 1.0f / (settings.exemplar_scale_bh * settings.exemplar_scale_bh);
+  const float inv_deg2 = 1.0f / (settings.exemplar_scale_deg * settings.exemplar_scale_deg);
+  const int n = static_cast<int>(choice.exemplars.size());
+  const bool keyed = choice.keys.size() == choice.exemplars.size();
+  for (int i = 0; i < n; ++i) {
+    // Target and count from the compact keys when there are some: the exemplar itself is read
+    // only once it is near.
+    float ex = 0.0f, ey = 0.0f, eg = 0.0f;
+    int count = 0;
+    if (keyed) {
+      const KnnPoint& k = choice.keys[i];
+      count = k.count;
+      ex = static_cast<float>(k.dx_bh);
+      ey = static_cast<float>(k.dy_bh);
+      eg = static_cast<float>(k.gamma_rad) * kDegPerRad;
+    } else {
+      const Exemplar& e = choice.exemplars[i];
+      count = e.step_count;
+      ex = static_cast<float>(e.target.dx_bh);
+      ey = static_cast<float>(e.target.dy_bh);
+      eg = static_cast<float>(e.target.gamma_deg);
+    }
+    if (count < 2 || count > kMaxFootprints) continue;
+    std::array<float, 2> d2{};
+    for (int m = 0; m < 2; ++m) {
+      const float sign = m == 1 ? -1.0f : 1.0f;
+      const float dx = tx - sign * ex;
+      const float dy = ty - ey;
+      float dg = tg - sign * eg;  // both in (-180, 180]
+      if (dg > 180.0f) dg -= 360.0f;
+      if (dg < -180.0f) dg += 360.0f;
+      d2[m] = (dx * dx + dy * dy) * inv_bh2 + dg * dg * inv_deg2;
+    }
+    if (!(d2[0] <= max_d2) && !(d2[1] <= max_d2 && settings.mirror_exemplars)) continue;
+    const Exemplar& e = choice.exemplars[i];
+    if (static_cast<int>(e.strategy) >= kStrategyCount || e.step_count != count) continue;
+    const bool label_ok = choice.any_strategy || e.strategy == choice.strategy;
+    if (!label_ok && !choice.fall_back_to_any) continue;
+    // Exactly one of the two is a plan that starts with `first`.
+    const bool mirrored = e.starting_foot != first;
+    if (mirrored && !settings.mirror_exemplars) continue;
+    const float d = d2[mirrored ? 1 : 0];
+    if (!(d <= max_d2)) continue;
+    if (label_ok) pool.labelled[count].offer(want, i, mirrored, d);
+    if (choice.fall_back_to_any) pool.any[count].offer(want, i, mirrored, d);
+  }
 }
 
 const char* place_from_exemplars(const PlanContext& ctx, Foot first, int count,
-                                 const ExemplarChoice& choice, MoveSequence& seq) {
-  const PlannerSettings& settings = *ctx.settings;
-  const float bh = ctx.body_height_m;
-  const ModelTarget target{ctx.goal.position.x / bh, ctx.goal.position.y / bh,
-                           ctx.goal.heading_rad * kDegPerRad};
-  // The nearest few, kept sorted (ties by index, then unmirrored first: deterministic).
-  std::array<Candidate, kMaxBlend> best{};
-  int kept = 0;
-  const int want = std::clamp(settings.exemplar_blend_count, 1, kMaxBlend);
-  const int n = static_cast<int>(choice.exemplars.size());
-  for (int i = 0; i < n; ++i) {
-    const Exemplar& e = choice.exemplars[i];
-    if (e.step_count != count || !alternates(e)) continue;
-    if (static_cast<int>(e.strategy) >= kStrategyCount) continue;
-    if (!choice.any_strategy && e.strategy != choice.strategy) continue;
-    for (const bool mirrored : {false, true}) {
-      if (mirrored && !settings.mirror_exemplars) continue;
-      const Foot starts = mirrored ? other(e.starting_foot) : e.starting_foot;
-      if (starts != first) continue;
-      const float d = exemplar_distance(settings, target, e, mirrored);
-      if (!(d <= settings.exemplar_max_distance)) continue;
-      if (kept == want && !(d < best[want - 1].distance)) continue;
-      int at = kept < want ? kept : want - 1;
-      while (at > 0 && best[at - 1].distance > d) {
-        best[at] = best[at - 1];
-        --at;
-      }
-      best[at] = {i, mirrored, d};
-      if (kept < want) ++kept;
-    }
+                                 const ExemplarChoice& choice, const ExemplarPool& pool,
+                                 MoveSequence& seq) {
+  if (count < 2 || count > kMaxFootprints) return "no_exemplar_near";
+  const Nearest& labelled = pool.labelled[count];
+  const Nearest& any = pool.any[count];
+  const Nearest& found = labelled.kept > 0 || !choice.fall_back_to_any ? labelled : any;
+  // Exemplars whose moves do not alternate from their starting foot are not plans of ours.
+  Nearest near;
+  for (int c = 0; c < found.kept; ++c) {
+    if (alternates(choice.exemplars[found.best[c].index])) near.best[near.kept++] = found.best[c];
   }
+  const int kept = near.kept;
   if (kept == 0) return "no_exemplar_near";
+  const std::array<Candidate, kMaxBlend>& best = near.best;
 
   // Weighted blend of the warped candidates; with variability, toward one drawn by weight.
   std::array<float, kMaxBlend> weight{};
   std::array<float, kStrategyCount> label_weight{};
   for (int c = 0; c < kept; ++c) {
-    weight[c] = std::exp(-0.5f * best[c].distance * best[c].distance);
+    weight[c] = std::exp(-0.5f * best[c].distance);  // distance holds the squared distance
     label_weight[static_cast<int>(choice.exemplars[best[c].index].strategy)] += weight[c];
   }
-  MoveSequence warped;
-  warped.first = first;
-  warped.count = count;
-  seq = MoveSequence{};
-  seq.first = first;
-  seq.count = count;
+  std::array<MoveSequence, kMaxBlend> warped;
   float acc = 0.0f;
   for (int c = 0; c < kept; ++c) {
-    warp(ctx, choice.exemplars[best[c].index], best[c].mirrored, warped);
+    warped[c].first = first;
+    warped[c].count = count;
+    warp(ctx, choice.exemplars[best[c].index], best[c].mirrored, warped[c]);
     acc += weight[c];
     if (c == 0) {
-      seq = warped;
+      seq = warped[c];
     } else {
-      mix(seq, warped, weight[c] / acc);
+      mix(seq, warped[c], weight[c] / acc);
     }
   }
   if (choice.variability > 0.0f && kept > 1) {
@@ -242,8 +291,7 @@ const char* place_from_exemplars(const PlanContext& ctx, Foot first, int count,
         break;
       }
     }
-    warp(ctx, choice.exemplars[best[pick].index], best[pick].mirrored, warped);
-    mix(seq, warped, choice.variability);
+    mix(seq, warped[pick], choice.variability);
   }
   seq.exemplars_used = kept;
   // The label the blend follows: the one with the most weight (the first kept wins ties).
@@ -255,16 +303,14 @@ const char* place_from_exemplars(const PlanContext& ctx, Foot first, int count,
   restore_finals(ctx, seq);
   const char* broken = check_sequence(ctx, seq);
   if (broken == nullptr) return nullptr;
-  // A blend can break a limit none of its members breaks (or the reverse): try each alone.
+  // A blend can break a limit none of its members breaks (or the reverse): try each alone,
+  // nearest first (this keeps the person's count in more plans than giving up on the blend).
   for (int c = 0; c < kept; ++c) {
-    warped.first = first;
-    warped.count = count;
-    warp(ctx, choice.exemplars[best[c].index], best[c].mirrored, warped);
-    restore_finals(ctx, warped);
-    if (check_sequence(ctx, warped) == nullptr) {
-      warped.exemplars_used = 1;
-      warped.label = choice.exemplars[best[c].index].strategy;
-      seq = warped;
+    restore_finals(ctx, warped[c]);
+    if (check_sequence(ctx, warped[c]) == nullptr) {
+      seq = warped[c];
+      seq.exemplars_used = 1;
+      seq.label = choice.exemplars[best[c].index].strategy;
       return nullptr;
     }
   }

@@ -1,5 +1,7 @@
 #include "runtime/planner/model_answers.h"
 
+#include "runtime/model/stepping_model.h"
+
 namespace holostep::runtime::detail {
 
 void ask_model(const SteppingModel& model, int subject, const ModelTarget& target,
@@ -11,6 +13,7 @@ void ask_model(const SteppingModel& model, int subject, const ModelTarget& targe
   a.covered = covers(model, s, target);
   a.stats = &step_statistics(model, s);
   a.exemplars = exemplars(model);
+  a.exemplar_keys = model.exemplar_keys();
 }
 
 }  // namespace holostep::runtime::detail

@@ -105,6 +105,24 @@ struct Search {
   const ModelAnswers* answers;
   const PlanOptions* options;
   bool strategy_forced;
+  // The exemplars near the request for the foot and strategy last asked (one pass per pair).
+  mutable ExemplarPool pool;
+  mutable bool pool_ready = false;
+  mutable Foot pool_foot = Foot::kLeft;
+  mutable Strategy pool_strategy = Strategy::kShortestPath;
+
+  ExemplarChoice choice_for(Strategy strategy) const {
+    ExemplarChoice choice;
+    choice.exemplars = answers->exemplars;
+    choice.keys = answers->exemplar_keys;
+    choice.any_strategy = false;
+    choice.strategy = strategy;
+    choice.variability = options->variability;
+    choice.u_pick = uniform01(options->seed, kStreamExemplar);
+    // An auto strategy may follow the nearest exemplars whatever their label.
+    choice.fall_back_to_any = !strategy_forced;
+    return choice;
+  }
 
   // One placement of `count` moves; the first limit it breaks, or nullptr with `out` filled.
   const char* place(Foot foot, int count, Strategy strategy, Attempt& out) const {
@@ -112,18 +130,14 @@ struct Search {
     const bool exemplars_allowed =
         options->placement != PlacementOption::kRule && !answers->exemplars.empty() && count >= 2;
     if (exemplars_allowed) {
-      ExemplarChoice choice;
-      choice.exemplars = answers->exemplars;
-      choice.any_strategy = false;
-      choice.strategy = strategy;
-      choice.variability = options->variability;
-      choice.u_pick = uniform01(options->seed, kStreamExemplar);
-      broken = place_from_exemplars(*ctx, foot, count, choice, out.seq);
-      if (broken != nullptr && !strategy_forced) {
-        // An auto strategy may follow the nearest exemplars whatever their label.
-        choice.any_strategy = true;
-        broken = place_from_exemplars(*ctx, foot, count, choice, out.seq);
+      const ExemplarChoice choice = choice_for(strategy);
+      if (!pool_ready || pool_foot != foot || pool_strategy != strategy) {
+        find_exemplars(*ctx, foot, choice, pool);
+        pool_ready = true;
+        pool_foot = foot;
+        pool_strategy = strategy;
       }
+      broken = place_from_exemplars(*ctx, foot, count, choice, pool, out.seq);
       if (broken == nullptr) {
         out.placement = Placement::kExemplar;
         out.label = out.seq.label;
@@ -292,7 +306,8 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
 
   // The lowest count from the chosen one that respects every limit; then the other foot, then
   // the other strategy, each change reported.
-  const Search search{&ctx, &a, &o, strategy_forced};
+  const Search search{&ctx, &a,    &o,          strategy_forced,
+                      {},   false, Foot::kLeft, Strategy::kShortestPath};
   Attempt attempt;
   const char* broken = nullptr;
   int used = search.lowest_count(foot, count, strategy, attempt, broken);

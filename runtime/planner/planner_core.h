@@ -7,6 +7,7 @@
 #include <span>
 
 #include "runtime/model/model_queries.h"
+#include "runtime/model/stepping_model.h"
 #include "runtime/planner/human_limits.h"
 #include "runtime/planner/plan.h"
 #include "runtime/planner/plan_request.h"
@@ -23,6 +24,7 @@ struct ModelAnswers {
   bool covered = true;
   const StepStatistics* stats = nullptr;  // timing distributions; nullptr: the settings' priors
   std::span<const Exemplar> exemplars;
+  std::span<const KnnPoint> exemplar_keys;  // beside exemplars (SteppingModel::exemplar_keys)
 };
 
 // The request's problems, in a fixed order (docs/planner.md), or kOk. `subject_count` is the

@@ -33,11 +33,12 @@ struct PlannerSettings {
   // exemplar_blend_count are blended with weights exp(-distance^2 / 2). Mirrored exemplars
   // (left <-> right) count too when mirror_exemplars.
   // Chosen on the EPFL development trials with models fitted on the other folds
-  // (docs/planner.md): a wider neighbourhood blends more people and keeps more of their counts.
+  // (docs/planner.md): a wider neighbourhood blends more people and keeps more of their counts;
+  // beyond 1.5 the error does not change (within 1 mm) and the search reads more exemplars.
   float exemplar_scale_bh = 0.2f;
   float exemplar_scale_deg = 45.0f;
-  float exemplar_max_distance = 2.5f;
-  int exemplar_blend_count = 8;  // at most 16
+  float exemplar_max_distance = 1.5f;
+  int exemplar_blend_count = 8;  // at most 8
   bool mirror_exemplars = true;
 
   // A move is a pivot when its reference point travels less than pivot_max_move_bh (the model's

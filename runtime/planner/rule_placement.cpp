@@ -186,7 +186,13 @@ const char* place_by_rule(const PlanContext& ctx, Foot first, int count, Strateg
           turn_travel_m * std::abs(wrap_angle(candidate[k].heading_rad - nominal.heading_rad));
       order[k] = k;
     }
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] < cost[b]; });
+    // Insertion sort, stable (std::stable_sort may allocate a buffer; a plan call must not).
+    for (int a = 1; a < kCandidates; ++a) {
+      const int k = order[a];
+      int b = a;
+      for (; b > 0 && cost[order[b - 1]] > cost[k]; --b) order[b] = order[b - 1];
+      order[b] = k;
+    }
     const char* first_broken = nullptr;
     int chosen = -1;
     for (const int k : order) {
