@@ -16,6 +16,7 @@
 
 #include "analysis/io/atomic_file.h"
 #include "runtime/model/model_loader.h"
+#include "runtime/planner/plan_json.h"
 #include "runtime/planner/plan_service.h"
 #include "samples/cli/commands.h"
 
@@ -29,6 +30,8 @@ struct PlanArgs {
   std::string to_world;
   std::string from;
   std::vector<std::string> like;
+  std::string request;
+  std::vector<std::string> check_plan;
   std::string requests;
   std::string out;
   std::string model;
@@ -263,12 +266,55 @@ int write_output(const PlanArgs& a, const std::string& text) {
   return 0;
 }
 
+bool read_file(const std::string& path, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream s;
+  s << in.rdbuf();
+  text = s.str();
+  return static_cast<bool>(in) || in.eof();
+}
+
+// --check-plan: every plan (one JSON per line, or one JSON document) read back with the parser
+// the motion stage uses; each error names the file, the line and the field.
+int check_plans(const std::vector<std::string>& files) {
+  int bad = 0;
+  int plans = 0;
+  for (const std::string& path : files) {
+    std::string text;
+    if (!read_file(path, text)) {
+      std::cerr << "holostep plan: " << path << ": cannot open\n";
+      ++bad;
+      continue;
+    }
+    // JSON lines when the first line is a whole object ({...}), else one document.
+    std::vector<std::string> docs = split(text, '\n');
+    const std::string first = docs.empty() ? std::string() : trim(docs.front());
+    if (first.size() < 2 || first.front() != '{' || first.back() != '}') docs = {text};
+    int line = 0;
+    for (const std::string& d : docs) {
+      ++line;
+      if (trim(d).empty()) continue;
+      runtime::Plan plan;
+      const runtime::PlanParseResult r = runtime::parse_plan_json(d, plan);
+      ++plans;
+      if (!r.ok) {
+        ++bad;
+        std::cerr << "holostep plan: " << path << ":" << line << ": " << r.error << "\n";
+      }
+    }
+  }
+  std::cout << plans << " plans read, " << bad << " refused\n";
+  return bad > 0 ? 1 : 0;
+}
+
 int run_plan(const PlanArgs& a) {
+  if (!a.check_plan.empty()) return check_plans(a.check_plan);
   const int modes = (!a.to.empty() || !a.to_world.empty() ? 1 : 0) + (a.like.empty() ? 0 : 1) +
-                    (a.requests.empty() ? 0 : 1);
+                    (a.requests.empty() ? 0 : 1) + (a.request.empty() ? 0 : 1);
   if (modes != 1) {
-    std::cerr << "holostep plan: give one of --to/--to-world, --like TAKE.json... or --requests "
-                 "FILE.csv\n";
+    std::cerr << "holostep plan: give one of --to/--to-world, --request FILE.json, --like "
+                 "TAKE.json... or --requests FILE.csv\n";
     return 2;
   }
   if (!a.model.empty() && a.no_model) {
@@ -286,6 +332,21 @@ int run_plan(const PlanArgs& a) {
   }
   const runtime::SteppingModel* model = loaded.get();
   const runtime::PlannerSettings settings;
+
+  if (!a.request.empty()) {
+    // The request as the C plugin's holostep_plan_json() takes it, byte for byte.
+    std::string text;
+    if (!read_file(a.request, text)) {
+      std::cerr << "holostep plan: " << a.request << ": cannot open\n";
+      return 1;
+    }
+    const runtime::JsonPlanOutcome r = runtime::plan_json_for_request(text, model, settings);
+    if (!r.ok) {
+      std::cerr << "holostep plan: " << a.request << ": " << r.error << "\n";
+      return 1;
+    }
+    return write_output(a, r.json);
+  }
 
   if (!a.to.empty() || !a.to_world.empty()) {
     json req = json::object();
@@ -418,7 +479,11 @@ void register_plan(CLI::App& app, int& exit_code) {
   cmd->add_option("--like", a->like,
                   "Replan captured takes (holostep.take/1): start = first stances and initial "
                   "pelvis, goal = final pelvis; one JSON line per take");
+  cmd->add_option("--request", a->request,
+                  "A plan request JSON file (docs/formats.md), as the C plugin takes it");
   cmd->add_option("--requests", a->requests, "CSV of requests, one per row (docs/formats.md)");
+  cmd->add_option("--check-plan", a->check_plan,
+                  "Read plans (holostep.plan/1, JSON or JSON lines) back and report any error");
   cmd->add_option("--out", a->out, "Write here (atomically) instead of standard output");
   cmd->add_option("--model", a->model, "Stepping model (holostep.model/1); default: built in");
   cmd->add_flag("--no-model", a->no_model, "Rule-only planning (no model)");

@@ -1,0 +1,74 @@
+// A plan call allocates nothing: every operator new of this test binary is counted (the
+// replacement lives in this file alone, so the code it counts cannot inline around it).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "runtime/model/model_loader.h"
+#include "runtime/planner/plan_footsteps_job.h"
+#include "tests/planner/model_fixtures.h"
+#include "tests/planner/plan_request_fixtures.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
+
+namespace holostep::runtime {
+namespace {
+
+long plan_allocations(const SteppingModel* model) {
+  PlanFootstepsJob job;
+  job.model = model;
+  job.limits = default_limits(model, kPopulationSubject);
+  Plan plan;
+  job.output = &plan;
+  long during = 0;
+  for (int g = -180; g <= 180; g += 20) {
+    for (int b = 0; b < 360; b += 40) {
+      for (const float r : {0.0f, 0.2f, 0.45f, 0.69f}) {
+        const float a = static_cast<float>(b) * 3.14159265f / 180.0f;
+        job.request = test::request_to(-r * std::sin(a), r * std::cos(a), static_cast<float>(g));
+        job.request.options.variability = static_cast<float>(b) / 360.0f;
+        job.request.options.step_count = g % 60 == 0 ? kAutoStepCount : (b / 40) % 7;
+        const long before = g_allocations.load();
+        const PlanResult res = job.Run();
+        during += g_allocations.load() - before;
+        EXPECT_TRUE(res.ok());
+      }
+    }
+  }
+  return during;
+}
+
+TEST(PlanAllocation, CounterSeesAnAllocation) {
+  const long before = g_allocations.load();
+  auto* v = new std::vector<int>(100);
+  EXPECT_GE(g_allocations.load() - before, 2);
+  delete v;
+}
+
+TEST(PlanAllocation, APlanCallAllocatesNothing) {
+  EXPECT_EQ(plan_allocations(nullptr), 0);
+  const auto builtin = load_default_model();
+  ASSERT_TRUE(builtin.ok());
+  EXPECT_EQ(plan_allocations(builtin.value().get()), 0);
+  HOLOSTEP_EPFL_MODEL(model);
+  EXPECT_EQ(plan_allocations(model.get()), 0);
+}
+
+}  // namespace
+}  // namespace holostep::runtime
