@@ -7,11 +7,14 @@ fails when a process dies on a signal, exits with a status other than 0/1, or pr
 report; bad input must end as a named error (exit status 1), never as a crash.
 
   scripts/fuzz_readers.py --bin BUILD/bin/holostep [--seeds FILE...] [--data DIR] [--synthetic]
-                          [--cases 2000] [--seed 1] [--keep DIR]
+                          [--plans] [--cases 2000] [--seed 1] [--keep DIR]
 
 --synthetic makes its own seeds (a `holostep synth` C3D, its TRC from `holostep convert`, and a small
 BVH written here), so it needs no data; --data adds real takes from ../shared/data (absent: exit 77,
 or 1 when HOLOSTEP_REQUIRE_SHARED_DATA=1). CTest runs both (Robustness.MutatedCapturesNeverCrash).
+--plans adds the planner's readers: plan files (holostep.plan/1 JSON lines, read back by
+`holostep plan --check-plan`), plan requests (JSON, `holostep plan --request`) and request CSVs
+(`holostep plan --requests`), seeded with plans and requests made here.
 """
 import argparse
 import os
@@ -139,6 +142,54 @@ def synthetic_seeds(holostep, work):
     return [c3d, trc, bvh]
 
 
+PLAN_REQUESTS = [
+    '{"to": [0.2, 0.3, 45]}',
+    '{"to": [-0.1, 0.05, 180], "foot": "right", "steps": 4, "strategy": "shortest_path"}',
+    '{"to_world": [1.2, 2.1, -30], "body_height_m": 1.62, "variability": 0.8, "seed": 12, '
+    '"from": {"pelvis": [1.0, 2.0, 10], "left": [0.9, 2.1, 12], "right": [1.15, 2.05, 8]}}',
+]
+PLAN_CSV = ("id,dx_m,dy_m,gamma_deg,body_height_m,foot,steps,strategy,seed,variability\n"
+            "a,0.2,0.3,45,1.75,auto,auto,auto,0,0\n"
+            "b,-0.3,0.1,-120,1.8,left,4,line_of_sight,5,1\n"
+            "c,0.0,-0.2,90,,right,,,,0.5\n")
+
+
+def plan_seeds(holostep, work):
+    """A plan request JSON per line of PLAN_REQUESTS, a request CSV and the plans of both."""
+    seeds = []
+    for i, text in enumerate(PLAN_REQUESTS):
+        path = os.path.join(work, f"seed-request{i}.request.json")
+        with open(path, "w") as f:
+            f.write(text)
+        seeds.append(path)
+    csv = os.path.join(work, "seed-requests.csv")
+    with open(csv, "w") as f:
+        f.write(PLAN_CSV)
+    plans = os.path.join(work, "seed-plans.plan.jsonl")
+    subprocess.run([holostep, "plan", "--requests", csv, "--out", plans], check=True,
+                   capture_output=True)
+    return seeds + [csv, plans]
+
+
+# What reads each kind of seed, and whether one process can take a batch of files.
+def commands_for(path, work):
+    if path.endswith(".request.json"):
+        return [([None, "plan", "--request"], True)]
+    if path.endswith(".plan.jsonl"):
+        return [([None, "plan", "--check-plan"], True)]
+    if path.endswith(".csv"):
+        return [([None, "plan", "--out", os.path.join(work, "plans.jsonl"), "--requests"], False)]
+    return [([None, "inspect"], True),
+            ([None, "analyze", "--quiet", "--out", os.path.join(work, "out")], True)]
+
+
+def seed_extension(path):
+    for ext in (".request.json", ".plan.jsonl"):
+        if path.endswith(ext):
+            return ext
+    return os.path.splitext(path)[1].lower()
+
+
 def run(cmd):
     p = subprocess.run(cmd, capture_output=True, timeout=600)
     err = p.stderr.decode(errors="replace")
@@ -152,6 +203,8 @@ def main(argv=None):
     ap.add_argument("--seeds", nargs="+", default=[])
     ap.add_argument("--data", default=None, help="shared data directory: adds its small takes")
     ap.add_argument("--synthetic", action="store_true", help="add seeds made here")
+    ap.add_argument("--plans", action="store_true",
+                    help="add plan, plan request and request CSV seeds made here")
     ap.add_argument("--cases", type=int, default=2000)
     ap.add_argument("--batch", type=int, default=100)
     ap.add_argument("--seed", type=int, default=1)
@@ -175,53 +228,60 @@ def main(argv=None):
             paths += wanted
     if args.synthetic:
         paths += synthetic_seeds(args.bin, work)
+    if args.plans:
+        paths += plan_seeds(args.bin, work)
     if not paths:
-        ap.error("no seeds: give --seeds, --data or --synthetic")
+        ap.error("no seeds: give --seeds, --data, --synthetic or --plans")
     seeds = [(p, open(p, "rb").read()) for p in paths]
-    for p, data in seeds:  # every seed itself must read cleanly
-        bad, rc, err = run([args.bin, "inspect", p])
-        if bad or rc != 0:
-            print(f"seed {p} does not read (rc {rc}):\n{err[-2000:]}")
-            shutil.rmtree(work, ignore_errors=True)
-            return 1
+    for p, data in seeds:  # every seed itself must read cleanly (by its first reader)
+        for template, _ in commands_for(p, work)[:1]:
+            bad, rc, err = run([args.bin] + template[1:] + [p])
+            if bad or rc != 0:
+                print(f"seed {p} does not read (rc {rc}):\n{err[-2000:]}")
+                shutil.rmtree(work, ignore_errors=True)
+                return 1
     failures = 0
     kinds = {}
     done = 0
     while done < args.cases:
-        batch = []
+        batch = {}  # seed kind -> mutated files
         for i in range(min(args.batch, args.cases - done)):
             path, data = rng.choice(seeds)
-            ext = os.path.splitext(path)[1].lower()
+            ext = seed_extension(path)
             mutated, kind = (mutate_binary if ext == ".c3d" else mutate_text)(data, rng)
             kinds[kind] = kinds.get(kind, 0) + 1
             out = os.path.join(work, f"case{done + i:06d}{ext}")
             with open(out, "wb") as f:
                 f.write(mutated)
-            batch.append(out)
-        done += len(batch)
-        for cmd in ([args.bin, "inspect"] + batch,
-                    [args.bin, "analyze", "--quiet", "--out", os.path.join(work, "out")] + batch):
-            bad, rc, err = run(cmd)
-            if not bad:
-                continue
-            # Find the culprit one file at a time. A batch that fails while no file alone does
-            # still counts: the failure is real even if it needs the batch to show.
-            found = 0
-            for f in batch:
-                one = cmd[:-len(batch)] + [f]
-                b1, rc1, err1 = run(one)
-                if b1:
-                    found += 1
-                    print(f"FAIL rc={rc1} {' '.join(one[:2])} {f}\n{err1[-2000:]}", flush=True)
-                    if args.keep:
-                        os.makedirs(args.keep, exist_ok=True)
-                        shutil.copy(f, args.keep)
-            failures += max(found, 1)
-            if found == 0:
-                print(f"FAIL rc={rc} {' '.join(cmd[:2])} on a batch of {len(batch)}, no file alone:"
-                      f"\n{err[-2000:]}", flush=True)
-        for f in batch:
-            os.remove(f)
+            batch.setdefault(ext, []).append(out)
+        done += sum(len(b) for b in batch.values())
+        for ext, files in batch.items():
+            for template, batched in commands_for(files[0], work):
+                groups = [files] if batched else [[f] for f in files]
+                for group in groups:
+                    cmd = [args.bin] + template[1:] + group
+                    bad, rc, err = run(cmd)
+                    if not bad:
+                        continue
+                    # Find the culprit one file at a time. A batch that fails while no file
+                    # alone does still counts: the failure is real even if it needs the batch.
+                    found = 0
+                    for f in group:
+                        one = [args.bin] + template[1:] + [f]
+                        b1, rc1, err1 = run(one)
+                        if b1:
+                            found += 1
+                            print(f"FAIL rc={rc1} {' '.join(one[1:3])} {f}\n{err1[-2000:]}",
+                                  flush=True)
+                            if args.keep:
+                                os.makedirs(args.keep, exist_ok=True)
+                                shutil.copy(f, args.keep)
+                    failures += max(found, 1)
+                    if found == 0:
+                        print(f"FAIL rc={rc} {' '.join(cmd[1:3])} on a batch of {len(group)}, "
+                              f"no file alone:\n{err[-2000:]}", flush=True)
+            for f in files:
+                os.remove(f)
         print(f"{done}/{args.cases} cases, {failures} failures", file=sys.stderr, flush=True)
     shutil.rmtree(work, ignore_errors=True)
     print(f"{done} cases ({', '.join(f'{k} {v}' for k, v in sorted(kinds.items()))}): "

@@ -51,3 +51,19 @@ add_subdirectory(viewer)
 if(TARGET planner_tests)
   add_dependencies(planner_tests holostep)
 endif()
+
+# The planner's readers (plan files, plan requests, request CSVs) under mutation: a named error or
+# a plan, never a crash.
+add_test(NAME Robustness.MutatedPlansAndRequestsNeverCrash
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/fuzz_readers.py
+                 --bin $<TARGET_FILE:holostep> --plans --cases 2000 --seed 1)
+set_tests_properties(Robustness.MutatedPlansAndRequestsNeverCrash PROPERTIES TIMEOUT 600)
+
+# Plans of the EPFL development trials against the captured footprints, models fitted on the
+# other folds (docs/validation.md): the issue's targets must hold.
+add_test(NAME PlannerValidation.EpflTrialsAgainstPeople
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/planner/validate_planner.py
+                 --bin $<TARGET_FILE:holostep>
+                 --c3d ${HOLOSTEP_SHARED_DATA}/epfl-stepping-subject12 --check)
+set_tests_properties(PlannerValidation.EpflTrialsAgainstPeople PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 1500)

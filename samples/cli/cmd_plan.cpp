@@ -30,7 +30,7 @@ struct PlanArgs {
   std::string to_world;
   std::string from;
   std::vector<std::string> like;
-  std::string request;
+  std::vector<std::string> request;
   std::vector<std::string> check_plan;
   std::string requests;
   std::string out;
@@ -250,7 +250,8 @@ bool request_of_row(const std::vector<std::string>& header, const std::vector<st
 
 std::string error_line(const std::string& source, const std::string& error) {
   json e = {{"schema", "holostep.plan-error/1"}, {"source", source}, {"error", error}};
-  return e.dump() + "\n";
+  // A parse error may quote the bad bytes of the input: invalid UTF-8 becomes U+FFFD.
+  return e.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 int write_output(const PlanArgs& a, const std::string& text) {
@@ -333,16 +334,16 @@ int run_plan(const PlanArgs& a) {
   const runtime::SteppingModel* model = loaded.get();
   const runtime::PlannerSettings settings;
 
-  if (!a.request.empty()) {
+  if (a.request.size() == 1) {
     // The request as the C plugin's holostep_plan_json() takes it, byte for byte.
     std::string text;
-    if (!read_file(a.request, text)) {
-      std::cerr << "holostep plan: " << a.request << ": cannot open\n";
+    if (!read_file(a.request[0], text)) {
+      std::cerr << "holostep plan: " << a.request[0] << ": cannot open\n";
       return 1;
     }
     const runtime::JsonPlanOutcome r = runtime::plan_json_for_request(text, model, settings);
     if (!r.ok) {
-      std::cerr << "holostep plan: " << a.request << ": " << r.error << "\n";
+      std::cerr << "holostep plan: " << a.request[0] << ": " << r.error << "\n";
       return 1;
     }
     return write_output(a, r.json);
@@ -394,7 +395,26 @@ int run_plan(const PlanArgs& a) {
     }
   };
 
-  if (!a.like.empty()) {
+  if (a.request.size() > 1) {
+    for (const std::string& path : a.request) {
+      ++total;
+      std::string text;
+      if (!read_file(path, text)) {
+        ++failed;
+        std::cerr << "holostep plan: " << path << ": cannot open\n";
+        lines += error_line(path, "cannot open");
+        continue;
+      }
+      const runtime::JsonPlanOutcome r = runtime::plan_json_for_request(text, model, settings);
+      if (r.ok) {
+        lines += r.json;
+      } else {
+        ++failed;
+        std::cerr << "holostep plan: " << path << ": " << r.error << "\n";
+        lines += error_line(path, r.error);
+      }
+    }
+  } else if (!a.like.empty()) {
     for (const std::string& path : a.like) {
       ++total;
       json req;
@@ -480,7 +500,8 @@ void register_plan(CLI::App& app, int& exit_code) {
                   "Replan captured takes (holostep.take/1): start = first stances and initial "
                   "pelvis, goal = final pelvis; one JSON line per take");
   cmd->add_option("--request", a->request,
-                  "A plan request JSON file (docs/formats.md), as the C plugin takes it");
+                  "Plan request JSON files (docs/formats.md), as the C plugin takes them; one "
+                  "JSON line per file when several");
   cmd->add_option("--requests", a->requests, "CSV of requests, one per row (docs/formats.md)");
   cmd->add_option("--check-plan", a->check_plan,
                   "Read plans (holostep.plan/1, JSON or JSON lines) back and report any error");

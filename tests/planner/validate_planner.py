@@ -2,10 +2,11 @@
 """The planner against people: replan every analysed trial with `holostep plan --like`, each with a
 model fitted on the other folds, and compare the plans with the captured footprints.
 
-  tests/planner/validate_planner.py --bin BUILD/bin/holostep --takes DIR [--folds 10]
-      [--markdown OUT.md] [--check]
+  tests/planner/validate_planner.py --bin BUILD/bin/holostep (--takes DIR | --c3d DIR)
+      [--folds 10] [--markdown OUT.md] [--check] [--keep DIR]
 
-DIR holds `holostep analyze` output (*.take.json) of the development trials. For each fold the
+--takes DIR holds `holostep analyze` output (*.take.json) of the development trials; --c3d DIR
+analyses the captures of DIR first (../shared/data/epfl-stepping-subject12). For each fold the
 script fits a model on the other folds (`holostep fit --max-reach 0.6`) and plans the fold's
 trials that start and end at rest, in these variants:
 
@@ -108,21 +109,36 @@ def run(cmd):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bin", required=True)
-    ap.add_argument("--takes", required=True)
+    ap.add_argument("--takes", default=None)
+    ap.add_argument("--c3d", default=None, help="folder of captures to analyse first")
     ap.add_argument("--folds", type=int, default=10)
     ap.add_argument("--markdown", default=None)
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--keep", default=None, help="folder for the fold models and plans")
     args = ap.parse_args(argv)
 
+    work = args.keep or tempfile.mkdtemp(prefix="holostep-planval-")
+    os.makedirs(work, exist_ok=True)
+    required = os.environ.get("HOLOSTEP_REQUIRE_SHARED_DATA") == "1"
+    if args.c3d is not None:
+        captures = sorted(p for p in glob.glob(os.path.join(args.c3d, "*.c3d"))
+                          if os.path.basename(p) not in ("Body.c3d", "Left.c3d", "Right.c3d"))
+        if not captures:
+            print(f"no captures in {args.c3d}", file=sys.stderr)
+            return 1 if required else 77
+        args.takes = os.path.join(work, "takes")
+        rc, _, err = run([args.bin, "analyze", "--quiet", "--out", args.takes] + captures)
+        if rc != 0:
+            print(f"analyze failed:\n{err[-2000:]}", file=sys.stderr)
+            return 1
+    if args.takes is None:
+        ap.error("give --takes or --c3d")
     paths = sorted(glob.glob(os.path.join(args.takes, "*.take.json")))
     if not paths:
         print(f"no *.take.json in {args.takes}", file=sys.stderr)
-        return 1 if os.environ.get("HOLOSTEP_REQUIRE_SHARED_DATA") == "1" else 77
+        return 1 if required else 77
     takes = [load_take(p) for p in paths]
     usable = [t for t in takes if t["rest"] and t["foot"] in ("left", "right") and t["count"] >= 1]
-    work = args.keep or tempfile.mkdtemp(prefix="holostep-planval-")
-    os.makedirs(work, exist_ok=True)
 
     variants = {"planner": [], "planner-rule": ["--placement", "rule"], "rule-only": ["--no-model"]}
     results = {v: {} for v in list(variants) + ["forced-planner", "forced-rule"]}
