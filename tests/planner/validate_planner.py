@@ -90,6 +90,70 @@ def baseline(take):
     return out
 
 
+def capsule_gap(a, b, length, width):
+    """Clearance between two foot outlines (capsules), by dense sampling of both axes."""
+    half = 0.5 * max(length - width, 0.0)
+    pts = lambda p: [(p[0] - math.sin(p[2]) * t, p[1] + math.cos(p[2]) * t)
+                     for t in [-half + 2 * half * i / 40 for i in range(41)]]
+    pa, pb = pts(a), pts(b)
+    return min(math.hypot(x[0] - y[0], x[1] - y[1]) for x in pa for y in pb) - width
+
+
+def limits_people_break(take, bh):
+    """The default HumanLimits (human_limits.h) this captured trial itself breaks."""
+    feet = dict(take["first"])
+    length, width = 0.152 * bh, 0.055 * bh
+    gap0 = capsule_gap(feet["left"], feet["right"], length, width)
+    yaw0 = wrap(feet["left"][2] - feet["right"][2])
+    broken = set()
+    for i, (f, p) in enumerate(take["moves"]):
+        if i > 0 and take["moves"][i - 1][0] == f:
+            broken.add("alternation")
+        if math.hypot(p[0] - feet[f][0], p[1] - feet[f][1]) > 0.5 * bh:
+            broken.add("max_step_bh")
+        if abs(math.degrees(wrap(p[2] - feet[f][2]))) > 180:
+            broken.add("max_step_turn_deg")
+        feet[f] = p
+        l, r = feet["left"], feet["right"]
+        yaw = wrap(l[2] - r[2])
+        if yaw > max(math.radians(120), yaw0):
+            broken.add("max_feet_yaw_deg")
+        if -yaw > max(math.radians(80), -yaw0):
+            broken.add("max_feet_toe_in_deg")
+        if math.hypot(r[0] - l[0], r[1] - l[1]) > 0.5 * bh:
+            broken.add("max_feet_distance_bh")
+        mean = math.atan2(math.sin(l[2]) + math.sin(r[2]), math.cos(l[2]) + math.cos(r[2]))
+        if (r[0] - l[0]) * math.cos(mean) + (r[1] - l[1]) * math.sin(mean) <= 0:
+            broken.add("no_crossing")
+        if capsule_gap(l, r, length, width) < min(0.06, gap0):
+            broken.add("min_feet_gap_m")
+    return broken
+
+
+def timing_medians(paths):
+    """Medians of first lift, swing, double support and settle over the takes (the planner's
+    priors without a model, planner_settings.h)."""
+    first, swing, double, settle = [], [], [], []
+    for path in paths:
+        d = json.load(open(path))
+        if not (d["starts_at_rest"] and d["ends_at_rest"]):
+            continue
+        prev, moves = {}, []
+        for s in sorted(d["stances"], key=lambda s: s["start_s"]):
+            if s["foot"] in prev:
+                moves.append((prev[s["foot"]]["end_s"], s["start_s"]))
+            prev[s["foot"]] = s
+        if not moves:
+            continue
+        moves.sort(key=lambda m: m[1])
+        first.append(moves[0][0])
+        swing += [b - a for a, b in moves]
+        double += [max(moves[i + 1][0] - moves[i][1], 0.0) for i in range(len(moves) - 1)]
+        settle.append(d["duration_s"] - moves[-1][1])
+    m = statistics.median
+    return m(first), m(swing), m(double), m(settle)
+
+
 def plan_moves(plan):
     return [(fp["foot"], (fp["x_m"], fp["y_m"], math.radians(fp["heading_deg"])))
             for fp in plan["footprints"]]
@@ -233,11 +297,26 @@ def main(argv=None):
             paired.append((footprint_error(plan_moves(a), t["moves"])[0],
                            footprint_error(plan_moves(b), t["moves"])[0],
                            footprint_error(baseline(t), t["moves"])[0]))
+    # The planner against the issue's baseline on the trials where the planner's count is the
+    # person's (the issue's target compares these).
+    equal_pairs = []
+    for t in usable:
+        p = results["planner"].get(t["name"])
+        if p and p.get("schema") == "holostep.plan/1" and p["step_count"] == t["count"] > 0:
+            equal_pairs.append((footprint_error(plan_moves(p), t["moves"])[0],
+                                footprint_error(baseline(t), t["moves"])[0]))
     paired_text = ""
+    if equal_pairs:
+        cols = list(zip(*equal_pairs))
+        paired_text += (
+            f"\nPlanner (auto) on its {len(equal_pairs)} equal-count trials: "
+            f"{100 * statistics.median(cols[0]):.1f} cm median ({100 * statistics.mean(cols[0]):.1f} cm "
+            f"mean); the issue's rule baseline on the same trials "
+            f"{100 * statistics.median(cols[1]):.1f} cm ({100 * statistics.mean(cols[1]):.1f} cm).\n")
     if paired:
         cols = list(zip(*paired))
-        paired_text = (
-            f"\nSame {len(paired)} trials (captured foot and count forced, kept by both placements): "
+        paired_text += (
+            f"Same {len(paired)} trials (captured foot and count forced, kept by both placements): "
             f"exemplars {100 * statistics.median(cols[0]):.1f} cm median "
             f"({100 * statistics.mean(cols[0]):.1f} cm mean), rules "
             f"{100 * statistics.median(cols[1]):.1f} cm ({100 * statistics.mean(cols[1]):.1f} cm), "
@@ -256,7 +335,20 @@ def main(argv=None):
             f"({100 * r['mean_dist_m']:.1f} cm) | {r['median_head_deg']:.1f} deg | "
             f"{100 * r['final_dist_m']:.1f} cm, {r['final_head_deg']:.1f} deg | "
             f"{100 * r['exemplar_share']:.0f} % |")
-    text = "\n".join(lines) + "\n" + paired_text
+    broken = {}
+    for t in usable:
+        bh = json.load(open(t["path"]))["body_height_m"]
+        for b in limits_people_break(t, bh):
+            broken[b] = broken.get(b, 0) + 1
+    any_broken = sum(1 for t in usable if limits_people_break(
+        t, json.load(open(t["path"]))["body_height_m"]))
+    people_text = (f"\nCaptured trials that themselves break a default limit: {any_broken} of "
+                   f"{len(usable)} (" + ", ".join(f"{k} {v}" for k, v in sorted(broken.items())) +
+                   "); the planner raises the count there.\n")
+    fl, sw, ds, st = timing_medians(paths)
+    timing_text = (f"Timing medians of these takes: first lift {fl:.2f} s, swing {sw:.2f} s, "
+                   f"double support {ds:.2f} s, settle {st:.2f} s.\n")
+    text = "\n".join(lines) + "\n" + paired_text + people_text + timing_text
     print(text)
     if args.markdown:
         with open(args.markdown, "w") as f:
@@ -264,7 +356,9 @@ def main(argv=None):
     if args.check:
         planner = rows[0]
         base = rows[-1]
-        ok = (planner["within1"] >= 0.95 and planner["median_dist_m"] < base["median_dist_m"] and
+        closer = bool(equal_pairs) and (statistics.median(c[0] for c in equal_pairs) <
+                                        statistics.median(c[1] for c in equal_pairs))
+        ok = (planner["within1"] >= 0.95 and closer and
               planner["final_dist_m"] <= base["final_dist_m"] + 1e-6)
         print("targets " + ("met" if ok else "NOT met"))
         return 0 if ok else 1
