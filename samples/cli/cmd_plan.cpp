@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/io/atomic_file.h"
+#include "analysis/model/take_reader.h"
 #include "runtime/model/model_loader.h"
 #include "runtime/planner/plan_json.h"
 #include "runtime/planner/plan_service.h"
@@ -111,48 +112,35 @@ void add_options(const PlanArgs& a, json& req) {
   if (!a.subject.empty()) req["subject"] = a.subject;
 }
 
-json triple_of(const json& pose) {
-  return json::array({pose.at("x_m").get<double>(), pose.at("y_m").get<double>(),
-                      pose.at("heading_deg").get<double>()});
+json triple_of(const stance::GroundPose& p) {
+  return json::array({p.x_m, p.y_m, p.heading_rad * (180.0 / 3.14159265358979323846)});
 }
 
-// The request that replans a captured take (holostep.take/1): its first stance of each foot and
-// its initial pelvis to its final pelvis, at its body height.
+// The request that replans a captured take (holostep.take/1, read by analysis/model's take
+// reader): its first stance of each foot and its initial pelvis to its final pelvis, at its body
+// height.
 bool request_like(const std::string& path, const PlanArgs& a, json& req, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open";
+  const auto record = model::read_take_json(path);
+  if (!record) {
+    error = record.error().message();
     return false;
   }
-  json take;
-  try {
-    take = json::parse(in);
-    if (take.value("schema", std::string()) != "holostep.take/1") {
-      error = "not a holostep.take/1 file";
-      return false;
-    }
-    const json* first[2] = {nullptr, nullptr};
-    for (const json& s : take.at("stances")) {
-      const int f = s.at("foot").get<std::string>() == "left" ? 0 : 1;
-      if (first[f] == nullptr ||
-          s.at("start_s").get<double>() < first[f]->at("start_s").get<double>()) {
-        first[f] = &s;
-      }
-    }
-    if (first[0] == nullptr || first[1] == nullptr) {
-      error = "the take has no stance of each foot";
-      return false;
-    }
-    req = json::object();
-    req["from"] = {{"pelvis", triple_of(take.at("initial_pelvis"))},
-                   {"left", triple_of(*first[0])},
-                   {"right", triple_of(*first[1])}};
-    req["to_world"] = triple_of(take.at("final_pelvis"));
-    req["body_height_m"] = take.at("body_height_m").get<double>();
-  } catch (const std::exception& e) {
-    error = std::string("not a readable take: ") + e.what();
+  const stance::Take& take = record->take;
+  const stance::Stance* first[2] = {nullptr, nullptr};
+  for (const stance::Stance& s : take.stances) {
+    const int f = s.foot == stance::Foot::kLeft ? 0 : 1;
+    if (first[f] == nullptr || s.start_s < first[f]->start_s) first[f] = &s;
+  }
+  if (first[0] == nullptr || first[1] == nullptr) {
+    error = "the take has no stance of each foot";
     return false;
   }
+  req = json::object();
+  req["from"] = {{"pelvis", triple_of(take.initial_pelvis)},
+                 {"left", triple_of(first[0]->pose)},
+                 {"right", triple_of(first[1]->pose)}};
+  req["to_world"] = triple_of(take.final_pelvis);
+  req["body_height_m"] = take.body_height_m;
   add_options(a, req);
   return true;
 }
