@@ -60,18 +60,20 @@ void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimi
 
 // Piecewise cubic Hermite slopes that keep each coordinate monotone between knots (Fritsch and
 // Butland): no overshoot past a knot, zero at the ends (rest).
-void monotone_slopes(const float* t, const float* v, int n, int stride_v, float* m, int stride_m) {
-  for (int k = 0; k < n; ++k) m[k * stride_m] = 0.0f;
+void monotone_slopes(const std::array<float, kMaxPelvisKeys>& t,
+                     const std::array<float, kMaxPelvisKeys>& v, int n,
+                     std::array<float, kMaxPelvisKeys>& m) {
+  m.fill(0.0f);
   for (int k = 1; k + 1 < n; ++k) {
     const float h0 = t[k] - t[k - 1];
     const float h1 = t[k + 1] - t[k];
     if (!(h0 > 0.0f && h1 > 0.0f)) continue;
-    const float d0 = (v[k * stride_v] - v[(k - 1) * stride_v]) / h0;
-    const float d1 = (v[(k + 1) * stride_v] - v[k * stride_v]) / h1;
+    const float d0 = (v[k] - v[k - 1]) / h0;
+    const float d1 = (v[k + 1] - v[k]) / h1;
     if (!(d0 * d1 > 0.0f)) continue;
     const float w0 = 2.0f * h1 + h0;
     const float w1 = h1 + 2.0f * h0;
-    m[k * stride_m] = (w0 + w1) / (w0 / d0 + w1 / d1);
+    m[k] = (w0 + w1) / (w0 / d0 + w1 / d1);
   }
 }
 
@@ -113,9 +115,9 @@ void pelvis_curve(const PlanContext& ctx, const MoveSequence& seq,
     py[k] = pose[k].position.y;
     ph[k] = pose[k].heading_rad;
   }
-  monotone_slopes(t.data(), px.data(), n, 1, vx.data(), 1);
-  monotone_slopes(t.data(), py.data(), n, 1, vy.data(), 1);
-  monotone_slopes(t.data(), ph.data(), n, 1, vh.data(), 1);
+  monotone_slopes(t, px, n, vx);
+  monotone_slopes(t, py, n, vy);
+  monotone_slopes(t, ph, n, vh);
   plan.pelvis.key_count = n;
   for (int k = 0; k < n; ++k) {
     PelvisKey& key = plan.pelvis.keys[k];

@@ -198,7 +198,8 @@ bool request_of_row(const std::vector<std::string>& header, const std::vector<st
     }
     double x = 0.0;
     if (!parse_number(v, x)) {
-      error = c + ": '" + v + "' is not a number";
+      error = c;
+      error += ": '" + v + "' is not a number";
       return false;
     }
     if (c == "dx_m" || c == "dy_m" || c == "gamma_deg") {
