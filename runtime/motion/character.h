@@ -1,0 +1,150 @@
+// The immutable, shareable description of one rigged character that the motion drives: its joint
+// hierarchy and rest pose, which joints are the pelvis and the two legs, and everything about
+// them the pose evaluation needs precomputed (ozz's RawSkeleton -> SkeletonBuilder -> Skeleton:
+// RawCharacter -> build_character() -> Character). Any number of agents share one Character
+// read-only, on any number of threads.
+//
+// Joint order is the caller's (for glTF: skin.joints), never re-sorted; `eval_order` is the
+// explicit parents-first order the evaluation walks.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "runtime/core/ground_pose.h"
+#include "runtime/core/stepping_types.h"
+#include "runtime/motion/transform.h"
+
+namespace holostep::runtime {
+
+inline constexpr int kMaxCharacterJoints = 1024;
+// For a leg without a toe joint: the virtual ball of the foot, this far ahead of the ankle along
+// the character's rest facing (about 0.55 of a foot length of 0.15 body heights).
+inline constexpr float kVirtualBallAheadOfAnkleBh = 0.08f;
+
+// Joint indices of one leg. `toe` (the ball of the foot) may be absent (-1): the foot's
+// reference point then uses a virtual ball `virtual_ball_ahead_of_ankle_bh` ahead of the ankle
+// along the character's rest facing (docs/motion.md).
+struct LegJoints {
+  int hip = -1;    // thigh joint, at the hip
+  int knee = -1;   // shin joint, at the knee
+  int ankle = -1;  // foot joint, at the ankle
+  int toe = -1;    // ball / toe joint, or -1
+};
+
+struct RawJoint {
+  std::string name;
+  int parent = -1;  // joint index, or -1 for a root of the joint forest
+  // Fixed transform between the parent joint's frame and this joint's local frame: the product
+  // of the non-joint nodes in between (identity when the parent node is the joint itself). For a
+  // root joint: the world transform of its non-joint ancestors, unit scale included.
+  glm::mat4 parent_offset{1.0f};
+  JointTransform rest;  // the joint's own local TRS in the rest pose
+};
+
+// A character as a loader hands it to the builder. Positions in metres after parent_offset,
+// model space = glTF scene world (+Y up).
+struct RawCharacter {
+  std::vector<RawJoint> joints;
+  int pelvis = -1;
+  std::array<LegJoints, 2> legs{};  // index = Foot value (left 0, right 1)
+  // Height of the ground under the rest pose in model space (the lowest skinned vertex, or the
+  // loader's estimate), and the standing height above it (top of the head).
+  float ground_height_m = 0.0f;
+  float rest_height_m = 0.0f;
+  // Optional clip layered on the upper body (joints above the legs, below the pelvis): local
+  // rotations sampled at `layer_rate_hz`, frame-major (frame * joint_count + joint), looped.
+  std::vector<glm::quat> layer_rotations;
+  float layer_rate_hz = 0.0f;
+  std::string layer_name;
+};
+
+// What the evaluation does with a joint.
+enum class JointRole : std::uint8_t {
+  kRest = 0,        // rest local, forward kinematics only
+  kLayered = 1,     // local rotation from the layered clip (upper body)
+  kRootMotion = 2,  // the topmost joint above the pelvis: carries the plan's ground trajectory
+  kPelvis = 3,
+  kHip = 4,
+  kKnee = 5,
+  kAnkle = 6,
+};
+
+// One leg, precomputed.
+struct LegRig {
+  LegJoints joints;
+  float thigh_length_m = 0.0f;  // hip -> knee
+  float shin_length_m = 0.0f;   // knee -> ankle
+  // Rest bone direction and knee hinge axis in the thigh's and the shin's own frames, as the
+  // rotation of the frame (bone, hinge, bone x hinge): the IK rebuilds each bone's model
+  // rotation from its new direction and hinge (docs/motion.md, "Legs").
+  glm::quat thigh_frame{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::quat shin_frame{1.0f, 0.0f, 0.0f, 0.0f};
+  // The hip in the pelvis joint's frame (rigid: the joints in between keep their rest locals).
+  glm::vec3 hip_in_pelvis{0.0f};
+  // The ankle joint's rest model transform seen from the foot's rest ground placement (the
+  // reference point at the ground, yawed to the foot's rest heading; glTF axes: +Z forward).
+  ModelTransform ankle_in_placement;
+  // Ground points of the foot in the same frame: heel = under the ankle, toe = under the ball.
+  glm::vec3 heel_in_placement{0.0f};
+  glm::vec3 toe_in_placement{0.0f};
+  GroundPose rest_reference;  // the foot's rest reference point (plan axes)
+  // False for an IK-style rig whose foot hangs elsewhere than below the shin: the evaluation
+  // then puts the foot at the chain's end itself.
+  bool ankle_below_knee = true;
+};
+
+struct Character {
+  // Per joint, in joint index order.
+  std::vector<std::string> names;
+  std::vector<std::int16_t> parents;
+  std::vector<ModelTransform> parent_offsets;  // RawJoint::parent_offset as a similarity
+  std::vector<JointTransform> rest_locals;
+  std::vector<ModelTransform> rest_models;  // rest pose, model space
+  std::vector<JointRole> roles;
+  std::vector<std::int16_t> leg_of;       // Foot value of a leg joint's leg, or -1
+  std::vector<std::int16_t> eval_order;   // parents before children
+  std::vector<std::int16_t> driven;       // joints whose locals the motion changes, in eval order
+
+  int pelvis = -1;
+  int root_motion = -1;  // joint carrying the ground trajectory, or -1 (pelvis is a root)
+  std::array<LegRig, 2> legs{};
+
+  float ground_height_m = 0.0f;
+  float rest_height_m = 0.0f;
+  float rest_facing_rad = 0.0f;  // rest heading (plan convention: 0 = glTF +Z)
+  // The pelvis joint seen from the rest ground placement of the character (pelvis ground point,
+  // rest facing): its height above the ground is translation.y.
+  ModelTransform pelvis_in_placement;
+  ModelTransform root_in_placement;  // same for the root-motion joint (if any)
+  GroundPose rest_pelvis;            // plan axes
+
+  // Layered clip (empty when none).
+  std::vector<glm::quat> layer_rotations;
+  float layer_rate_hz = 0.0f;
+  int layer_frame_count = 0;
+  std::string layer_name;
+
+  int joint_count() const { return static_cast<int>(parents.size()); }
+  // Joint index by exact name, or -1.
+  int find(const std::string& name) const;
+};
+
+// Checks and packs a raw character. Returns "" on success, else the reason (what is wrong, with
+// the joint's name). Never throws.
+std::string build_character(const RawCharacter& raw, Character* out);
+
+// Plan ground (x right, y forward, heading CCW) <-> glTF model space (+Y up, +Z forward).
+inline glm::vec3 ground_to_model(glm::vec2 p, float height_m = 0.0f) {
+  return {-p.x, height_m, p.y};
+}
+inline glm::vec2 model_to_ground(const glm::vec3& p) { return {-p.x, p.z}; }
+// The rigid transform that puts a body's ground frame (origin on the ground, +Z forward) at a
+// ground pose.
+ModelTransform ground_placement(const GroundPose& pose, float height_m = 0.0f);
+
+}  // namespace holostep::runtime

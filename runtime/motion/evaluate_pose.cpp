@@ -1,0 +1,244 @@
+#include "runtime/motion/evaluate_pose.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "runtime/motion/foot_motion.h"
+#include "runtime/motion/pelvis_motion.h"
+#include "runtime/motion/two_bone_ik.h"
+
+namespace holostep::runtime {
+namespace {
+
+constexpr float kRadToDeg = 180.0f / 3.14159265358979323846f;
+
+// Smooth minimum never above min(a, b) (polynomial, width k): C1, equal to min(a, b) once the
+// two differ by more than k.
+float smooth_min(float a, float b, float k) {
+  if (!(k > 0.0f)) return std::min(a, b);
+  const float h = std::max(k - std::abs(a - b), 0.0f) / k;
+  return std::min(a, b) - 0.25f * h * h * k;
+}
+
+glm::quat frame_rotation(const glm::vec3& a, const glm::vec3& b) {
+  const glm::vec3 e1 = glm::normalize(a);
+  const glm::vec3 e2 = glm::normalize(b - glm::dot(b, e1) * e1);
+  return glm::quat_cast(glm::mat3(e1, e2, glm::cross(e1, e2)));
+}
+
+JointTransform to_local(const ModelTransform& frame, const ModelTransform& model,
+                        const JointTransform& rest) {
+  const ModelTransform l = compose(inverse(frame), model);
+  return {l.translation, glm::normalize(l.rotation), rest.scale};
+}
+
+glm::quat layer_rotation(const Character& c, int joint, float t_s) {
+  const float f = t_s * c.layer_rate_hz;
+  const int count = c.layer_frame_count;
+  const float base = std::floor(f);
+  const float alpha = f - base;
+  int f0 = static_cast<int>(std::fmod(base, static_cast<float>(count)));
+  if (f0 < 0) f0 += count;
+  const int f1 = f0 + 1 == count ? 0 : f0 + 1;
+  const std::size_t n = static_cast<std::size_t>(c.joint_count());
+  const glm::quat q0 = c.layer_rotations[static_cast<std::size_t>(f0) * n + static_cast<std::size_t>(joint)];
+  glm::quat q1 = c.layer_rotations[static_cast<std::size_t>(f1) * n + static_cast<std::size_t>(joint)];
+  if (glm::dot(q0, q1) < 0.0f) q1 = -q1;
+  return glm::normalize(q0 * (1.0f - alpha) + q1 * alpha);
+}
+
+// The highest pelvis for which a leg reaches its ankle target with at most `reach` of its
+// length; the hip at the target's height when even that cannot.
+float pelvis_height_limit(const ModelTransform& pelvis, const LegRig& rig, const glm::vec3& target,
+                          float reach) {
+  const glm::vec3 o = pelvis.scale * (pelvis.rotation * rig.hip_in_pelvis);
+  const float dx = pelvis.translation.x + o.x - target.x;
+  const float dz = pelvis.translation.z + o.z - target.z;
+  const float r = reach * (rig.thigh_length_m + rig.shin_length_m);
+  const float horizontal2 = dx * dx + dz * dz;
+  const float vertical = horizontal2 < r * r ? std::sqrt(r * r - horizontal2) : 0.0f;
+  return target.y - o.y + vertical;
+}
+
+}  // namespace
+
+std::string start_plan(const Character& character, const Plan& plan,
+                       const MotionSettings& settings, MotionAgent* agent) {
+  if (agent == nullptr) return "no agent";
+  if (character.joint_count() == 0) return "the character is empty";
+  PlanTimeline timeline;
+  std::string error = build_timeline(plan, settings, character.rest_height_m, &timeline);
+  if (!error.empty()) return error;
+  agent->plan = &plan;
+  agent->settings = settings;
+  agent->timeline = timeline;
+  agent->time_s = 0.0f;
+  return "";
+}
+
+bool EvaluatePoseJob::Validate() const {
+  if (character == nullptr || agent == nullptr || agent->plan == nullptr) return false;
+  const auto n = static_cast<std::size_t>(character->joint_count());
+  return n > 0 && locals.size() >= n && models.size() >= n;
+}
+
+bool EvaluatePoseJob::Run() const {
+  if (!Validate()) return false;
+  const Character& c = *character;
+  const MotionAgent& a = *agent;
+  const MotionSettings& settings = a.settings;
+  const float bh = c.rest_height_m;
+  const float t = std::isfinite(a.time_s) ? std::clamp(a.time_s, 0.0f, a.timeline.duration_s) : 0.0f;
+
+  FootSample feet[2];
+  for (int side = 0; side < 2; ++side) {
+    feet[side] = sample_foot(c.legs[static_cast<std::size_t>(side)],
+                             a.timeline.feet[static_cast<std::size_t>(side)], t, settings, bh);
+  }
+  const PelvisMotion pm = sample_pelvis(*a.plan, a.timeline, t, settings, bh);
+  ModelTransform pelvis = compose(ground_placement(pm.swayed), c.pelvis_in_placement);
+  const float rest_height = c.pelvis_in_placement.translation.y;
+  float height = rest_height + pm.height_offset_m;
+  const float blend = settings.reach_blend_bh * bh;
+  for (int side = 0; side < 2; ++side) {
+    height = smooth_min(height,
+                        pelvis_height_limit(pelvis, c.legs[static_cast<std::size_t>(side)],
+                                            feet[side].ankle.translation,
+                                            settings.stance_reach_fraction),
+                        blend);
+  }
+  pelvis.translation.y = std::max(height, settings.min_pelvis_height_fraction * rest_height);
+
+  glm::vec3 knee_at[2];
+  glm::vec3 ankle_at[2];
+  glm::vec3 hinge_at[2];
+  for (const std::int16_t j16 : c.eval_order) {
+    const auto j = static_cast<std::size_t>(j16);
+    const int p = c.parents[j];
+    const ModelTransform frame =
+        p < 0 ? c.parent_offsets[j] : compose(models[static_cast<std::size_t>(p)], c.parent_offsets[j]);
+    const JointTransform& rest = c.rest_locals[j];
+    ModelTransform model;
+    switch (c.roles[j]) {
+      case JointRole::kRest:
+        locals[j] = rest;
+        models[j] = compose(frame, to_model(rest));
+        continue;
+      case JointRole::kLayered: {
+        JointTransform l = rest;
+        l.rotation = layer_rotation(c, j16, t);
+        locals[j] = l;
+        models[j] = compose(frame, to_model(l));
+        continue;
+      }
+      case JointRole::kRootMotion:
+        model = compose(ground_placement(pm.trajectory), c.root_in_placement);
+        break;
+      case JointRole::kPelvis:
+        model = pelvis;
+        break;
+      case JointRole::kHip: {
+        const int side = c.leg_of[j];
+        const LegRig& rig = c.legs[static_cast<std::size_t>(side)];
+        const ModelTransform fk = compose(frame, to_model(rest));
+        const float yaw = feet[side].yaw_rad;
+        TwoBoneIkJob ik;
+        ik.hip = fk.translation;
+        ik.target = feet[side].ankle.translation;
+        ik.pole = {std::sin(yaw), 0.0f, std::cos(yaw)};
+        ik.fallback_hinge = {-std::cos(yaw), 0.0f, std::sin(yaw)};
+        ik.thigh_length_m = rig.thigh_length_m;
+        ik.shin_length_m = rig.shin_length_m;
+        ik.soften_start_fraction = settings.soften_start_fraction;
+        ik.max_reach_fraction = settings.max_reach_fraction;
+        float reach = 0.0f;
+        bool reached = false;
+        ik.knee = &knee_at[side];
+        ik.ankle = &ankle_at[side];
+        ik.hinge = &hinge_at[side];
+        ik.reach_fraction = &reach;
+        ik.reached = &reached;
+        if (!ik.Run()) return false;
+        if (report != nullptr) {
+          report->reach_fraction[static_cast<std::size_t>(side)] = reach;
+          report->reached[static_cast<std::size_t>(side)] = reached;
+          report->stance[static_cast<std::size_t>(side)] = feet[side].stance;
+          const glm::vec3 thigh = knee_at[side] - ik.hip;
+          const glm::vec3 shin = ankle_at[side] - knee_at[side];
+          const float cosine =
+              glm::dot(thigh, shin) / (glm::length(thigh) * glm::length(shin));
+          report->knee_flexion_deg[static_cast<std::size_t>(side)] =
+              std::acos(std::clamp(cosine, -1.0f, 1.0f)) * kRadToDeg;
+        }
+        model = {frame_rotation(knee_at[side] - ik.hip, hinge_at[side]) *
+                     glm::conjugate(rig.thigh_frame),
+                 ik.hip, fk.scale};
+        break;
+      }
+      case JointRole::kKnee: {
+        const int side = c.leg_of[j];
+        const LegRig& rig = c.legs[static_cast<std::size_t>(side)];
+        const ModelTransform fk = compose(frame, to_model(rest));
+        model = {frame_rotation(ankle_at[side] - knee_at[side], hinge_at[side]) *
+                     glm::conjugate(rig.shin_frame),
+                 fk.translation, fk.scale};
+        break;
+      }
+      case JointRole::kAnkle: {
+        const int side = c.leg_of[j];
+        const ModelTransform fk = compose(frame, to_model(rest));
+        // Below the shin: where the chain puts it (the target, when reached). Hung elsewhere
+        // (IK-style rigs): at the chain's end.
+        const bool chained = c.legs[static_cast<std::size_t>(side)].ankle_below_knee;
+        model = {feet[side].ankle.rotation, chained ? fk.translation : ankle_at[side], fk.scale};
+        break;
+      }
+    }
+    models[j] = model;
+    locals[j] = to_local(frame, model, rest);
+  }
+  if (report != nullptr) report->pelvis_height_m = pelvis.translation.y;
+  return true;
+}
+
+bool EvaluateBatchJob::Validate() const {
+  if (character == nullptr) return false;
+  const auto n = static_cast<std::size_t>(character->joint_count());
+  return n > 0 && locals.size() >= agents.size() * n && models.size() >= agents.size() * n &&
+         (reports.empty() || reports.size() >= agents.size());
+}
+
+bool EvaluateBatchJob::Run() const {
+  if (!Validate()) return false;
+  const auto n = static_cast<std::size_t>(character->joint_count());
+  bool ok = true;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    EvaluatePoseJob job;
+    job.character = character;
+    job.agent = &agents[i];
+    job.locals = locals.subspan(i * n, n);
+    job.models = models.subspan(i * n, n);
+    job.report = reports.empty() ? nullptr : &reports[i];
+    ok = job.Run() && ok;  // an agent without a plan fails alone; the others still run
+  }
+  return ok;
+}
+
+EvaluateBatchJob EvaluateBatchJob::slice(std::size_t first, std::size_t count) const {
+  EvaluateBatchJob part = *this;
+  const std::size_t n = character == nullptr ? 0 : static_cast<std::size_t>(character->joint_count());
+  first = std::min(first, agents.size());
+  count = std::min(count, agents.size() - first);
+  part.agents = agents.subspan(first, count);
+  part.locals = locals.size() >= (first + count) * n ? locals.subspan(first * n, count * n)
+                                                     : std::span<JointTransform>();
+  part.models = models.size() >= (first + count) * n ? models.subspan(first * n, count * n)
+                                                     : std::span<ModelTransform>();
+  part.reports = reports.empty() ? reports : reports.subspan(first, count);
+  return part;
+}
+
+}  // namespace holostep::runtime

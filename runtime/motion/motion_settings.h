@@ -1,0 +1,30 @@
+// Every tunable of the motion, named once with its unit. Lengths in body heights (_bh) scale with
+// the character's own rest height. docs/motion.md says what each does and why its default.
+#pragma once
+
+namespace holostep::runtime {
+
+struct MotionSettings {
+  // Swing foot.
+  float swing_height_bh = 0.035f;  // peak lift of the sole (6 cm at 1.75 m: short steps)
+  float pivot_pitch_deg = 8.0f;    // peak pitch of a pivoting foot about its heel or toe
+
+  // Pelvis: the weight shift toward the stance foot, its bob and the knee bend while stepping.
+  float weight_shift_s = 0.35f;       // longest ramp of the sway before a lift and after a land
+  float sway_fraction = 0.35f;        // share of the pelvis -> stance-foot offset it sways
+  float sway_max_bh = 0.02f;          // cap on the sway (3.5 cm at 1.75 m)
+  float bob_height_bh = 0.005f;       // rise of the pelvis in single support
+  float stepping_crouch_bh = 0.008f;  // extra lowering while stepping (softer knees)
+  // The pelvis is lowered so that no leg needs more than this share of its length...
+  float stance_reach_fraction = 0.985f;
+  // ...through a smooth minimum this wide (no kink when a leg's limit takes over).
+  float reach_blend_bh = 0.015f;
+  float min_pelvis_height_fraction = 0.5f;  // of its rest height: lowest the limit may take it
+
+  // Legs: the IK's soft reach limit. Beyond `soften_start_fraction` of the leg's length the
+  // reach approaches `max_reach_fraction` asymptotically (never reaches it, never beyond).
+  float soften_start_fraction = 0.99f;
+  float max_reach_fraction = 0.995f;
+};
+
+}  // namespace holostep::runtime

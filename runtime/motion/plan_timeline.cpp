@@ -1,0 +1,167 @@
+#include "runtime/motion/plan_timeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+#include "runtime/planner/pelvis_curve.h"
+
+namespace holostep::runtime {
+namespace {
+
+// A swing shorter than this is a teleport, not a step.
+constexpr float kMinSwingS = 0.01f;
+// Shortest ramp of the weight shift (a faster one would jerk the pelvis).
+constexpr float kMinSwayRampS = 0.1f;
+
+bool finite(const GroundPose& p) {
+  return std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.heading_rad);
+}
+
+std::string footprint_label(int i) { return "footprint " + std::to_string(i); }
+
+const FootStance& stance_at(const FootTimeline& foot, float t_s) {
+  int k = 0;
+  while (k + 1 < foot.stance_count && foot.stances[static_cast<std::size_t>(k + 1)].begin_s <= t_s) {
+    ++k;
+  }
+  return foot.stances[static_cast<std::size_t>(k)];
+}
+
+}  // namespace
+
+std::string build_timeline(const Plan& plan, const MotionSettings& settings, float body_height_m,
+                           PlanTimeline* out) {
+  const int n = plan.footprint_count;
+  if (n < 0 || n > kMaxFootprints) {
+    return "the plan has " + std::to_string(n) + " footprints (0.." +
+           std::to_string(kMaxFootprints) + " allowed)";
+  }
+  if (!finite(plan.start.left) || !finite(plan.start.right) || !finite(plan.start.pelvis)) {
+    return "the plan's start pose is not finite";
+  }
+  if (!std::isfinite(plan.duration_s) || plan.duration_s < 0.0f) {
+    return "the plan's duration is not a finite non-negative number";
+  }
+  if (plan.pelvis.key_count < 1 || plan.pelvis.key_count > kMaxPelvisKeys) {
+    return "the plan's pelvis curve has " + std::to_string(plan.pelvis.key_count) + " knots";
+  }
+  for (int k = 0; k < plan.pelvis.key_count; ++k) {
+    const PelvisKey& key = plan.pelvis.keys[static_cast<std::size_t>(k)];
+    if (!std::isfinite(key.t_s) || !finite(key.pose) || !std::isfinite(key.velocity_mps.x) ||
+        !std::isfinite(key.velocity_mps.y) || !std::isfinite(key.yaw_rate_radps)) {
+      return "pelvis knot " + std::to_string(k) + " is not finite";
+    }
+    if (k > 0 && !(key.t_s > plan.pelvis.keys[static_cast<std::size_t>(k - 1)].t_s)) {
+      return "pelvis knot " + std::to_string(k) + " is not later than the one before";
+    }
+  }
+  // Footprints by lift time (stable: equal lifts keep the plan's order).
+  std::array<int, kMaxFootprints> order{};
+  for (int i = 0; i < n; ++i) {
+    const Footprint& f = plan.footprints[static_cast<std::size_t>(i)];
+    if (f.foot != Foot::kLeft && f.foot != Foot::kRight) return footprint_label(i) + ": bad foot";
+    if (!finite(f.pose) || !std::isfinite(f.lift_s) || !std::isfinite(f.land_s)) {
+      return footprint_label(i) + " is not finite";
+    }
+    if (f.lift_s < 0.0f || !(f.land_s - f.lift_s >= kMinSwingS)) {
+      return footprint_label(i) + ": lift_s " + std::to_string(f.lift_s) + " and land_s " +
+             std::to_string(f.land_s) + " do not make a swing (lift >= 0, land after lift)";
+    }
+    if (f.pivot != Pivot::kNone && f.pivot != Pivot::kHeel && f.pivot != Pivot::kToe) {
+      return footprint_label(i) + ": unknown pivot";
+    }
+    order[static_cast<std::size_t>(i)] = i;
+  }
+  std::stable_sort(order.begin(), order.begin() + n, [&plan](int a, int b) {
+    return plan.footprints[static_cast<std::size_t>(a)].lift_s <
+           plan.footprints[static_cast<std::size_t>(b)].lift_s;
+  });
+  // One foot on the ground at all times: each swing starts once the previous one has landed.
+  for (int k = 1; k < n; ++k) {
+    const Footprint& prev = plan.footprints[static_cast<std::size_t>(order[k - 1])];
+    const Footprint& next = plan.footprints[static_cast<std::size_t>(order[k])];
+    if (next.lift_s < prev.land_s) {
+      return footprint_label(order[k]) + " lifts at " + std::to_string(next.lift_s) + " s before " +
+             footprint_label(order[k - 1]) + " lands at " + std::to_string(prev.land_s) +
+             " s: both feet would be off the ground";
+    }
+  }
+
+  PlanTimeline t;
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int side = 0; side < 2; ++side) {
+    FootTimeline& foot = t.feet[static_cast<std::size_t>(side)];
+    foot.stance_count = 1;
+    foot.stances[0] = {side == 0 ? plan.start.left : plan.start.right, -inf, inf, Pivot::kNone};
+  }
+  float last_land = 0.0f;
+  for (int k = 0; k < n; ++k) {
+    const Footprint& f = plan.footprints[static_cast<std::size_t>(order[k])];
+    FootTimeline& foot = t.feet[static_cast<std::size_t>(f.foot)];
+    FootStance& prev = foot.stances[static_cast<std::size_t>(foot.stance_count - 1)];
+    prev.end_s = f.lift_s;
+    prev.next_pivot = f.pivot;
+    foot.stances[static_cast<std::size_t>(foot.stance_count)] = {f.pose, f.land_s, inf,
+                                                                 Pivot::kNone};
+    ++foot.stance_count;
+    last_land = std::max(last_land, f.land_s);
+  }
+  t.duration_s = std::max(plan.duration_s, last_land);
+
+  // Weight-shift windows: the ramps of neighbouring swings share the double support between
+  // them, so the sway never sums past one full shift; a ramp is never shorter than
+  // kMinSwayRampS (a shorter double support cross-fades around its middle).
+  t.window_count = n;
+  const float sway_cap = settings.sway_max_bh * body_height_m;
+  const float ramp_max = std::max(settings.weight_shift_s, kMinSwayRampS);
+  for (int k = 0; k < n; ++k) {
+    const Footprint& f = plan.footprints[static_cast<std::size_t>(order[k])];
+    SwayWindow& w = t.windows[static_cast<std::size_t>(k)];
+    w.lift_s = f.lift_s;
+    w.land_s = f.land_s;
+    if (k == 0) {
+      w.rise_begin_s = f.lift_s - std::min(f.lift_s, ramp_max);
+      w.rise_end_s = std::max(f.lift_s, w.rise_begin_s + kMinSwayRampS);
+    } else {
+      const float prev_land = plan.footprints[static_cast<std::size_t>(order[k - 1])].land_s;
+      const float half = 0.5f * (f.lift_s - prev_land);
+      if (half >= 0.5f * kMinSwayRampS) {
+        w.rise_begin_s = f.lift_s - std::min(half, ramp_max);
+        w.rise_end_s = f.lift_s;
+      } else {
+        const float mid = prev_land + half;
+        w.rise_begin_s = mid - 0.5f * kMinSwayRampS;
+        w.rise_end_s = mid + 0.5f * kMinSwayRampS;
+      }
+    }
+    if (k + 1 == n) {
+      w.fall_end_s = f.land_s + std::min(t.duration_s - f.land_s, ramp_max);
+      w.fall_begin_s = std::min(f.land_s, w.fall_end_s - kMinSwayRampS);
+    } else {
+      const float next_lift = plan.footprints[static_cast<std::size_t>(order[k + 1])].lift_s;
+      const float half = 0.5f * (next_lift - f.land_s);
+      if (half >= 0.5f * kMinSwayRampS) {
+        w.fall_begin_s = f.land_s;
+        w.fall_end_s = f.land_s + std::min(half, ramp_max);
+      } else {
+        const float mid = f.land_s + half;
+        w.fall_begin_s = mid - 0.5f * kMinSwayRampS;
+        w.fall_end_s = mid + 0.5f * kMinSwayRampS;
+      }
+    }
+    const float mid = 0.5f * (f.lift_s + f.land_s);
+    const FootStance& support = stance_at(t.feet[static_cast<std::size_t>(other(f.foot))], mid);
+    const glm::vec2 toward = support.pose.position - evaluate_pelvis(plan.pelvis, mid).pose.position;
+    glm::vec2 sway = settings.sway_fraction * toward;
+    const float len = glm::length(sway);
+    if (len > sway_cap && len > 0.0f) sway *= sway_cap / len;
+    w.sway_m = sway;
+  }
+  *out = t;
+  return "";
+}
+
+}  // namespace holostep::runtime
