@@ -43,3 +43,4 @@ set_tests_properties(Robustness.MutatedCapturesNeverCrash PROPERTIES TIMEOUT 600
 
 # Every C++ source follows .clang-format.
 add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+include(${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf_checks.cmake)

@@ -16,14 +16,14 @@ struct MotionSettings {
   float bob_height_bh = 0.005f;       // rise of the pelvis in single support
   float stepping_crouch_bh = 0.008f;  // extra lowering while stepping (softer knees)
   // The pelvis is lowered so that no leg needs more than this share of its length...
-  float stance_reach_fraction = 0.985f;
+  float stance_reach_fraction = 0.988f;
   // ...through a smooth minimum this wide (no kink when a leg's limit takes over).
-  float reach_blend_bh = 0.015f;
+  float reach_blend_bh = 0.008f;
   float min_pelvis_height_fraction = 0.5f;  // of its rest height: lowest the limit may take it
 
   // Legs: the IK's soft reach limit. Beyond `soften_start_fraction` of the leg's length the
   // reach approaches `max_reach_fraction` asymptotically (never reaches it, never beyond).
-  float soften_start_fraction = 0.99f;
+  float soften_start_fraction = 0.992f;
   float max_reach_fraction = 0.995f;
 };
 

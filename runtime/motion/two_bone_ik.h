@@ -21,7 +21,7 @@ struct TwoBoneIkJob {
   glm::vec3 fallback_hinge{1.0f, 0.0f, 0.0f};
   float thigh_length_m = 0.0f;
   float shin_length_m = 0.0f;
-  float soften_start_fraction = 0.99f;
+  float soften_start_fraction = 0.992f;
   float max_reach_fraction = 0.995f;
 
   // Outputs (knee and ankle required, the rest optional).

@@ -1,0 +1,308 @@
+#!/usr/bin/env python3
+"""Measures HoloStep's animated glTF files from the files themselves (glb_numpy.py, no HoloStep
+code) against what issue 13 demands, and the naive baseline's foot slide beside them.
+
+  check_motion.py DIR [--json OUT.json] [--require-character NAME]...
+
+DIR holds holostep_motion_fixtures output (index.json, NAME.json, NAME.glb, NAME.baseline.glb).
+For every case, with the plan's stance windows (a footprint's land_s to that foot's next lift_s;
+the start stance from 0 to the first lift):
+  * at every key time of the file, the stance foot's ankle and toe joints stay within 0.1 mm and
+    0.01 degrees of where they landed, and the landing is at the planned reference point and
+    heading (midpoint of ankle and toe on the ground, yaw of ankle -> toe) within the same bounds;
+  * sampled at 240 Hz between keys (LINEAR, as a player interpolates), within 1 mm;
+  * no joint of a foot (ankle and below) more than 1 mm below the ground, ever;
+  * at the end the pelvis is over the plan's goal (1 mm) and faces its heading (0.05 degrees);
+  * knee flexion within [KNEE_MIN_DEG, KNEE_MAX_DEG] and bent toward the foot's front (no
+    hyper-extension, no flip); hip -> ankle never beyond 99.5 % of the leg's rest length;
+  * no joint moves faster than MAX_JOINT_SPEED_MPS or turns faster than MAX_JOINT_TURN_DEGPS
+    between consecutive 240 Hz samples (no jump);
+  * the animation is LINEAR, keyed on the 1/fps grid and at every lift_s and land_s, from 0 to
+    the plan's duration.
+The baseline's slide per stance (the largest horizontal distance of the stance ankle from where
+the stance began) is reported, as is HoloStep's on the same measure. Exit 1 on any violation.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from glb_numpy import Glb  # noqa: E402
+
+PIN_KEY_M = 1e-4
+PIN_KEY_DEG = 0.01
+PIN_BETWEEN_M = 1e-3
+BELOW_GROUND_M = 1e-3
+GOAL_M = 1e-3
+GOAL_DEG = 0.05
+KNEE_MIN_DEG = 5.0
+KNEE_MAX_DEG = 110.0
+MAX_REACH = 0.995
+MAX_JOINT_SPEED_MPS = 4.0
+MAX_JOINT_TURN_DEGPS = 720.0
+SAMPLE_HZ = 240.0
+
+
+def ground(p):
+    return np.array([-p[0], p[1]])  # plan (x, y) -> glTF (-x, ., y) on the ground
+
+
+def rotation_deg(a, b):
+    """Angle between two rotation matrices (scale removed)."""
+    ra = a[:3, :3] / np.linalg.norm(a[:3, :3], axis=0)
+    rb = b[:3, :3] / np.linalg.norm(b[:3, :3], axis=0)
+    r = ra.T @ rb
+    # atan2 of the axis part and the trace part: accurate for small angles (acos is not).
+    s = 0.5 * math.sqrt((r[2, 1] - r[1, 2]) ** 2 + (r[0, 2] - r[2, 0]) ** 2 + (r[1, 0] - r[0, 1]) ** 2)
+    c = 0.5 * (np.trace(r) - 1.0)
+    return math.degrees(math.atan2(s, c))
+
+
+def descendants(glb, node):
+    out = [node]
+    for c in glb.nodes[node].get("children", []):
+        out += descendants(glb, c)
+    return out
+
+
+def stance_windows(plan, foot):
+    """[(begin, end, footprint pose or None for the start)] of one foot."""
+    prints = sorted([f for f in plan["footprints"] if f["foot"] == foot], key=lambda f: f["lift_s"])
+    windows = []
+    begin, pose = 0.0, plan["start"][foot]
+    for f in prints:
+        windows.append((begin, f["lift_s"], pose))
+        begin, pose = f["land_s"], f["pose"]
+    windows.append((begin, plan["duration_s"], pose))
+    return windows
+
+
+class Case:
+    def __init__(self, folder, side):
+        self.side = side
+        self.name = side["name"]
+        self.glb = Glb(os.path.join(folder, side["file"]))
+        self.anim = self.glb.animation(side["animation"])
+        self.base = Glb(os.path.join(folder, side["baseline"]))
+        self.base_anim = self.base.animation("baseline")
+        self.plan = side["plan"]
+        self.rig = side["rig"]
+        self.failures = []
+        rest = self.glb.world(self.glb.rest_locals())
+        self.leg_length = {}
+        for foot in ("left", "right"):
+            r = self.rig[foot]
+            h, k, a = (rest[r[x]][:3, 3] for x in ("hip", "knee", "ankle"))
+            self.leg_length[foot] = np.linalg.norm(k - h) + np.linalg.norm(a - k)
+
+    def fail(self, what):
+        if len(self.failures) < 12:
+            self.failures.append(what)
+
+    def foot_nodes(self, foot):
+        r = self.rig[foot]
+        return [r["ankle"]] + ([r["toe"]] if r["toe"] is not None else [])
+
+    def check_keys(self):
+        times = self.anim.key_times
+        fps = self.side["fps"]
+        duration = self.plan["duration_s"]
+        for _, _, interp, _, _ in self.anim.channels:
+            if interp != "LINEAR":
+                self.fail(f"a channel is {interp}, not LINEAR")
+        if abs(times[0]) > 1e-6 or abs(times[-1] - duration) > 1e-4:
+            self.fail(f"keys span {times[0]}..{times[-1]} s, plan 0..{duration} s")
+        events = [t for f in self.plan["footprints"] for t in (f["lift_s"], f["land_s"])]
+        grid = [k / fps for k in range(int(math.floor(duration * fps + 1e-4)) + 1)]
+        for t in events + grid:
+            if np.min(np.abs(times - t)) > 1e-4 + 1e-6 * t:
+                self.fail(f"no key at {t:.6f} s")
+                break
+
+    def measure(self, anim, times):
+        """Per time: world matrices of the joints the checks read."""
+        return [anim.world_at(float(t)) for t in times]
+
+    def check_pinning(self, samples, times, tolerance_m, tolerance_deg, tag, plan_check):
+        worst = 0.0
+        for foot in ("left", "right"):
+            nodes = self.foot_nodes(foot)
+            for begin, end, pose in stance_windows(self.plan, foot):
+                inside = [i for i, t in enumerate(times) if begin - 1e-6 <= t <= end + 1e-6]
+                if not inside:
+                    continue
+                w0 = self.anim.world_at(begin)
+                if plan_check and self.rig[foot]["toe"] is not None:
+                    a = w0[nodes[0]][:3, 3]
+                    b = w0[nodes[1]][:3, 3]
+                    mid = 0.5 * (a + b)
+                    err = np.linalg.norm(np.array([mid[0], mid[2]]) - ground(pose))
+                    yaw = math.atan2(b[0] - a[0], b[2] - a[2])
+                    dyaw = math.degrees(abs(math.remainder(yaw - pose[2], 2 * math.pi)))
+                    if err > PIN_KEY_M or dyaw > PIN_KEY_DEG:
+                        self.fail(f"{foot} stance at {begin:.3f} s lands {err * 1e3:.3f} mm / "
+                                  f"{dyaw:.4f} deg off its planned pose")
+                for i in inside:
+                    w = samples[i]
+                    for n in nodes:
+                        d = np.linalg.norm(w[n][:3, 3] - w0[n][:3, 3])
+                        worst = max(worst, d)
+                        if d > tolerance_m:
+                            self.fail(f"{tag}: {foot} node {n} {d * 1e3:.3f} mm from its landing "
+                                      f"at {times[i]:.4f} s (stance {begin:.3f}..{end:.3f})")
+                        if tolerance_deg is not None:
+                            ang = rotation_deg(w[n], w0[n])
+                            if ang > tolerance_deg:
+                                self.fail(f"{tag}: {foot} node {n} turned {ang:.4f} deg in stance "
+                                          f"at {times[i]:.4f} s")
+        return worst
+
+    def check_body(self, samples, times):
+        foot_nodes = set()
+        for foot in ("left", "right"):
+            foot_nodes.update(descendants(self.glb, self.rig[foot]["ankle"]))
+        lowest = 1e9
+        knee = [1e9, -1e9]
+        reach = 0.0
+        speed = 0.0
+        turn = 0.0
+        for i, w in enumerate(samples):
+            for n in foot_nodes:
+                y = w[n][1, 3]
+                lowest = min(lowest, y)
+                if y < -BELOW_GROUND_M:
+                    self.fail(f"node {n} {-y * 1e3:.2f} mm below the ground at {times[i]:.4f} s")
+            for foot in ("left", "right"):
+                r = self.rig[foot]
+                h, k, a = (w[r[x]][:3, 3] for x in ("hip", "knee", "ankle"))
+                thigh, shin = k - h, a - k
+                flex = math.degrees(math.acos(np.clip(np.dot(thigh, shin) /
+                                                      (np.linalg.norm(thigh) * np.linalg.norm(shin)), -1, 1)))
+                knee = [min(knee[0], flex), max(knee[1], flex)]
+                # Which side of hip -> ankle the knee is on, against the foot's forward direction.
+                line = (a - h) / np.linalg.norm(a - h)
+                off = thigh - np.dot(thigh, line) * line
+                fwd = (w[r["toe"]][:3, 3] - a) if r["toe"] is not None else w[r["ankle"]][:3, 2]
+                fwd[1] = 0.0
+                front = np.dot(off, fwd / np.linalg.norm(fwd))
+                if not (KNEE_MIN_DEG <= flex <= KNEE_MAX_DEG) or front <= 0.0:
+                    self.fail(f"{foot} knee {flex:.2f} deg, {'front' if front > 0 else 'BEHIND'} "
+                              f"at {times[i]:.4f} s")
+                frac = np.linalg.norm(a - h) / self.leg_length[foot]
+                reach = max(reach, frac)
+                if frac > MAX_REACH:
+                    self.fail(f"{foot} leg reaches {frac * 100:.3f} % at {times[i]:.4f} s")
+            if i > 0:
+                dt = times[i] - times[i - 1]
+                prev = samples[i - 1]
+                for n in range(len(w)):
+                    v = np.linalg.norm(w[n][:3, 3] - prev[n][:3, 3]) / dt
+                    speed = max(speed, v)
+                    if v > MAX_JOINT_SPEED_MPS:
+                        self.fail(f"node {n} jumps at {v:.2f} m/s at {times[i]:.4f} s")
+                for n in self.rig["joint_nodes"]:
+                    om = rotation_deg(w[n], prev[n]) / dt
+                    turn = max(turn, om)
+                    if om > MAX_JOINT_TURN_DEGPS:
+                        self.fail(f"node {n} turns at {om:.1f} deg/s at {times[i]:.4f} s")
+        return {"lowest_foot_m": lowest, "knee_deg": knee, "max_reach": reach,
+                "max_joint_speed_mps": speed, "max_joint_turn_degps": turn}
+
+    def check_goal(self):
+        w = self.anim.world_at(self.plan["duration_s"])
+        p = w[self.rig["pelvis"]][:3, 3]
+        goal = self.plan["final"]["pelvis"]
+        err = np.linalg.norm(np.array([p[0], p[2]]) - ground(goal))
+        hl = w[self.rig["left"]["hip"]][:3, 3]
+        hr = w[self.rig["right"]["hip"]][:3, 3]
+        right = hr - hl
+        facing = np.cross([0.0, 1.0, 0.0], right)
+        yaw = math.atan2(facing[0], facing[2])
+        # The rest facing is the heading the plan's start has (0): compare turns.
+        w0 = self.anim.world_at(0.0)
+        r0 = w0[self.rig["right"]["hip"]][:3, 3] - w0[self.rig["left"]["hip"]][:3, 3]
+        f0 = np.cross([0.0, 1.0, 0.0], r0)
+        turned = math.remainder(yaw - math.atan2(f0[0], f0[2]), 2 * math.pi)
+        want = math.remainder(goal[2] - self.plan["start"]["pelvis"][2], 2 * math.pi)
+        dyaw = math.degrees(abs(math.remainder(turned - want, 2 * math.pi)))
+        if err > GOAL_M or dyaw > GOAL_DEG:
+            self.fail(f"end pelvis {err * 1e3:.3f} mm / {dyaw:.3f} deg from the goal")
+        return err, dyaw
+
+    def slide(self, anim, times, samples):
+        """Per stance window: largest horizontal distance of the ankle from its start."""
+        out = []
+        for foot in ("left", "right"):
+            n = self.rig[foot]["ankle"]
+            for begin, end, _ in stance_windows(self.plan, foot):
+                idx = [i for i, t in enumerate(times) if begin <= t <= end]
+                if len(idx) < 2:
+                    continue
+                p0 = samples[idx[0]][n][:3, 3]
+                d = max(math.hypot(samples[i][n][0, 3] - p0[0], samples[i][n][2, 3] - p0[2])
+                        for i in idx)
+                out.append(d * 1e3)
+        return out
+
+    def run(self):
+        self.check_keys()
+        keys = self.anim.key_times
+        key_samples = self.measure(self.anim, keys)
+        pin_key = self.check_pinning(key_samples, keys, PIN_KEY_M, PIN_KEY_DEG, "key", True)
+        dense = np.arange(0.0, self.plan["duration_s"], 1.0 / SAMPLE_HZ)
+        dense_samples = self.measure(self.anim, dense)
+        pin_between = self.check_pinning(dense_samples, dense, PIN_BETWEEN_M, None, "240 Hz", False)
+        body = self.check_body(dense_samples, dense)
+        goal_m, goal_deg = self.check_goal()
+        base_samples = self.measure(self.base_anim, dense)
+        base_slide = self.slide(self.base_anim, dense, base_samples)
+        own_slide = self.slide(self.anim, dense, dense_samples)
+        return {"name": self.name, "character": self.side["character"],
+                "goal": self.side["goal"]["name"], "steps": len(self.plan["footprints"]),
+                "keys": int(len(keys)), "pin_key_max_mm": pin_key * 1e3,
+                "pin_240hz_max_mm": pin_between * 1e3, "goal_error_mm": goal_m * 1e3,
+                "goal_error_deg": goal_deg, **body,
+                "holostep_slide_mm": own_slide, "baseline_slide_mm": base_slide,
+                "baseline_clip": self.side["baseline_clip"], "failures": self.failures}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("folder")
+    ap.add_argument("--json", default=None)
+    ap.add_argument("--require-character", action="append", default=[])
+    args = ap.parse_args(argv)
+    index = json.load(open(os.path.join(args.folder, "index.json")))
+    results = []
+    for side_file in index:
+        side = json.load(open(os.path.join(args.folder, side_file)))
+        results.append(Case(args.folder, side).run())
+    bad = 0
+    print(f"{'case':36} {'steps':>5} {'pin key mm':>10} {'pin 240 mm':>10} {'knee deg':>13} "
+          f"{'reach':>6} {'v m/s':>6} {'base slide mm (mean/max)':>25}")
+    for r in results:
+        bs = r["baseline_slide_mm"]
+        print(f"{r['name']:36} {r['steps']:5d} {r['pin_key_max_mm']:10.5f} "
+              f"{r['pin_240hz_max_mm']:10.4f} {r['knee_deg'][0]:6.1f}-{r['knee_deg'][1]:<6.1f} "
+              f"{r['max_reach']:6.4f} {r['max_joint_speed_mps']:6.2f} "
+              f"{(np.mean(bs) if bs else 0):12.1f} / {(np.max(bs) if bs else 0):8.1f}")
+        for f in r["failures"]:
+            print(f"    FAIL {f}")
+        bad += bool(r["failures"])
+    for name in args.require_character:
+        if not any(r["character"] == name for r in results):
+            print(f"FAIL no case for character {name}")
+            bad += 1
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(results, f, indent=1)
+    print(f"{len(results)} cases, {bad} failing")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,172 @@
+// Writes the animated files the file-based checks measure (tests/gltf/check_motion.py,
+// blender_check.py, node/validate.js): for each character (the built-in mannequin, and
+// RiggedFigure when given) and each goal of tests/support/plan_fixtures.h, the HoloStep
+// animation (NAME.glb), the naive baseline (NAME.baseline.glb) and what the checks need to know
+// of the plan and the rig (NAME.json: stance windows come from the plan, never from the solver).
+//
+//   holostep_motion_fixtures --out DIR [--rigged-figure FILE.glb] [--fps 60]
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "runtime/gltf/animation_export.h"
+#include "runtime/gltf/gltf_character.h"
+#include "runtime/gltf/mannequin.h"
+#include "tests/support/plan_fixtures.h"
+
+namespace {
+
+using holostep::runtime::Foot;
+using holostep::runtime::Plan;
+namespace gltf = holostep::runtime::gltf;
+
+nlohmann::json pose_json(const holostep::runtime::GroundPose& p) {
+  return {p.position.x, p.position.y, p.heading_rad};
+}
+
+nlohmann::json plan_json(const Plan& p) {
+  nlohmann::json j;
+  j["duration_s"] = p.duration_s;
+  j["body_height_m"] = p.body_height_m;
+  j["start"] = {{"pelvis", pose_json(p.start.pelvis)},
+                {"left", pose_json(p.start.left)},
+                {"right", pose_json(p.start.right)}};
+  j["final"] = {{"pelvis", pose_json(p.final_pose.pelvis)},
+                {"left", pose_json(p.final_pose.left)},
+                {"right", pose_json(p.final_pose.right)}};
+  j["footprints"] = nlohmann::json::array();
+  for (int i = 0; i < p.footprint_count; ++i) {
+    const auto& f = p.footprints[static_cast<std::size_t>(i)];
+    j["footprints"].push_back({{"foot", holostep::runtime::to_string(f.foot)},
+                               {"lift_s", f.lift_s},
+                               {"land_s", f.land_s},
+                               {"pivot", f.pivot == holostep::runtime::Pivot::kNone   ? "none"
+                                         : f.pivot == holostep::runtime::Pivot::kHeel ? "heel"
+                                                                                      : "toe"},
+                               {"pose", pose_json(f.pose)}});
+  }
+  return j;
+}
+
+nlohmann::json rig_json(const gltf::CharacterFile& file) {
+  const auto& c = file.character;
+  const auto node = [&file](int joint) -> nlohmann::json {
+    if (joint < 0) return nullptr;
+    return file.joint_nodes[static_cast<std::size_t>(joint)];
+  };
+  nlohmann::json j;
+  j["pelvis"] = node(c.pelvis);
+  for (int side = 0; side < 2; ++side) {
+    const auto& l = c.legs[static_cast<std::size_t>(side)].joints;
+    j[side == 0 ? "left" : "right"] = {{"hip", node(l.hip)},
+                                       {"knee", node(l.knee)},
+                                       {"ankle", node(l.ankle)},
+                                       {"toe", node(l.toe)}};
+  }
+  j["joint_nodes"] = file.joint_nodes;
+  return j;
+}
+
+bool write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return static_cast<bool>(out);
+}
+
+int write_character(const std::string& label, const std::string& out_dir, float fps,
+                    const std::string& baseline_clip, const std::function<gltf::LoadResult()>& load,
+                    nlohmann::json& index) {
+  for (const auto& goal : holostep::test::fixture_goals()) {
+    gltf::LoadResult loaded = load();
+    if (!loaded.file) {
+      std::cerr << loaded.error << "\n";
+      return 1;
+    }
+    gltf::CharacterFile& file = *loaded.file;
+    const Plan plan = holostep::test::make_fixture_plan(goal, file.character.rest_height_m);
+    const std::string name = label + "__" + goal.name;
+    gltf::ExportOptions options;
+    options.fps = fps;
+    gltf::ExportSummary summary;
+    std::string err = gltf::add_plan_animation(file, plan, holostep::runtime::MotionSettings{},
+                                               options, &summary);
+    std::string bytes;
+    if (err.empty()) err = gltf::to_glb(file, &bytes);
+    if (err.empty() && !write_bytes(out_dir + "/" + name + ".glb", bytes)) err = "cannot write";
+    // The baseline on a fresh copy (the character's own clips as they came).
+    gltf::LoadResult again = load();
+    if (err.empty() && !again.file) err = again.error;
+    std::string base_bytes;
+    if (err.empty()) {
+      gltf::ExportOptions base = options;
+      base.animation_name = "baseline";
+      base.keep_clips = false;
+      err = gltf::add_baseline_animation(*again.file, plan, baseline_clip, base);
+    }
+    if (err.empty()) err = gltf::to_glb(*again.file, &base_bytes);
+    if (err.empty() && !write_bytes(out_dir + "/" + name + ".baseline.glb", base_bytes)) {
+      err = "cannot write";
+    }
+    if (!err.empty()) {
+      std::cerr << name << ": " << err << "\n";
+      return 1;
+    }
+    nlohmann::json side;
+    side["name"] = name;
+    side["character"] = label;
+    side["goal"] = {{"name", goal.name}, {"dx_bh", goal.dx_bh}, {"dy_bh", goal.dy_bh},
+                    {"turn_deg", goal.turn_deg}, {"pivots", goal.pivots}};
+    side["file"] = name + ".glb";
+    side["baseline"] = name + ".baseline.glb";
+    side["baseline_clip"] = baseline_clip.empty() ? "rest pose" : baseline_clip;
+    side["fps"] = fps;
+    side["body_height_m"] = file.character.rest_height_m;
+    side["animation"] = options.animation_name;
+    side["rig"] = rig_json(file);
+    side["plan"] = plan_json(plan);
+    side["solver"] = {{"keys", summary.key_count},
+                      {"reach_limited_keys", summary.reach_limited_keys},
+                      {"max_reach_fraction", summary.max_reach_fraction}};
+    std::ofstream(out_dir + "/" + name + ".json") << side.dump(1) << "\n";
+    index.push_back(name + ".json");
+    std::cout << name << ": " << summary.key_count << " keys, " << summary.channel_count
+              << " channels, " << summary.duration_s << " s, max reach "
+              << summary.max_reach_fraction << ", knee " << summary.min_knee_flexion_deg << ".."
+              << summary.max_knee_flexion_deg << " deg, " << summary.reach_limited_keys
+              << " reach-limited keys\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string out_dir;
+  std::string rigged;
+  float fps = 60.0f;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--out") out_dir = argv[i + 1];
+    else if (a == "--rigged-figure") rigged = argv[i + 1];
+    else if (a == "--fps") fps = std::stof(argv[i + 1]);
+  }
+  if (out_dir.empty()) {
+    std::cerr << "usage: holostep_motion_fixtures --out DIR [--rigged-figure F.glb] [--fps 60]\n";
+    return 2;
+  }
+  nlohmann::json index = nlohmann::json::array();
+  int rc = write_character(
+      "mannequin", out_dir, fps, "",
+      [] { return gltf::load_character_model(gltf::make_mannequin(), "mannequin", {}); }, index);
+  if (rc == 0 && !rigged.empty()) {
+    rc = write_character(
+        "rigged_figure", out_dir, fps, "0",
+        [&rigged] { return gltf::load_character_file(rigged, {}); }, index);
+  }
+  std::ofstream(out_dir + "/index.json") << index.dump(1) << "\n";
+  return rc;
+}
