@@ -43,4 +43,9 @@ set_tests_properties(Robustness.MutatedCapturesNeverCrash PROPERTIES TIMEOUT 600
 
 # Every C++ source follows .clang-format.
 add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+
+# The web preview: holostep preview and the page in headless chromium (tests/viewer/).
+add_subdirectory(viewer)
+
+# Animated glTF: validator, Blender and file-measured motion checks (tests/gltf/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf_checks.cmake)
