@@ -2,5 +2,6 @@ file(GLOB HOLOSTEP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli
 add_executable(holostep ${HOLOSTEP_CLI_SOURCES})
 target_link_libraries(holostep PRIVATE holostep_analysis CLI11::CLI11 nlohmann_json::nlohmann_json
                                        Threads::Threads)
+target_link_libraries(holostep PRIVATE holostep_runtime)  # character, animate, step
 target_include_directories(holostep PRIVATE ${PROJECT_SOURCE_DIR})
 add_subdirectory(viewer)

@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libcli11-dev
   python3 python3-numpy python3-scipy python3-sklearn python3-matplotlib clang-format
-  chromium)
+  chromium
+  blender)  # blender: the headless import check of the animated glTF files (tests/gltf)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 folders=(
   samples/viewer  # three.js for the web preview (copied into build/share/holostep/viewer)
   tests/viewer    # playwright-core, which drives /usr/bin/chromium in the viewer tests
+  tests/gltf/node # the Khronos glTF validator, run on every animated file in the tests
 )
 if ! command -v npm >/dev/null; then
   echo "install-node-deps: npm not found (nodejs comes with the machine image)" >&2

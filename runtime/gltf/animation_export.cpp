@@ -234,6 +234,7 @@ std::string add_baseline_animation(CharacterFile& file, const Plan& plan,
 
 std::string to_glb(CharacterFile& file, std::string* bytes) {
   merge_buffers(file.model);
+  drop_unused_data(file.model);
   tinygltf::TinyGLTF writer;
   writer.SetImageWriter(&image_passthrough, nullptr);
   std::ostringstream os;

@@ -84,4 +84,99 @@ void merge_buffers(tinygltf::Model& model) {
   model.buffers.push_back(std::move(one));
 }
 
+void drop_unused_data(tinygltf::Model& model) {
+  if (!model.extensionsUsed.empty() || model.buffers.size() != 1) return;
+  const std::size_t na = model.accessors.size();
+  const std::size_t nv = model.bufferViews.size();
+  std::vector<char> keep_accessor(na, 0);
+  const auto use = [&keep_accessor, na](int a) {
+    if (a >= 0 && static_cast<std::size_t>(a) < na) keep_accessor[static_cast<std::size_t>(a)] = 1;
+  };
+  for (const tinygltf::Mesh& m : model.meshes) {
+    for (const tinygltf::Primitive& p : m.primitives) {
+      for (const auto& [name, a] : p.attributes) use(a);
+      use(p.indices);
+      for (const auto& target : p.targets) {
+        for (const auto& [name, a] : target) use(a);
+      }
+    }
+  }
+  for (const tinygltf::Skin& s : model.skins) use(s.inverseBindMatrices);
+  for (const tinygltf::Animation& a : model.animations) {
+    for (const tinygltf::AnimationSampler& s : a.samplers) {
+      use(s.input);
+      use(s.output);
+    }
+  }
+  std::vector<char> keep_view(nv, 0);
+  const auto use_view = [&keep_view, nv](int v) {
+    if (v >= 0 && static_cast<std::size_t>(v) < nv) keep_view[static_cast<std::size_t>(v)] = 1;
+  };
+  for (std::size_t i = 0; i < na; ++i) {
+    if (!keep_accessor[i]) continue;
+    const tinygltf::Accessor& a = model.accessors[i];
+    use_view(a.bufferView);
+    if (a.sparse.isSparse) {
+      use_view(a.sparse.indices.bufferView);
+      use_view(a.sparse.values.bufferView);
+    }
+  }
+  for (const tinygltf::Image& im : model.images) use_view(im.bufferView);
+  // New indices, then the repacked buffer.
+  std::vector<int> accessor_at(na, -1);
+  std::vector<tinygltf::Accessor> accessors;
+  for (std::size_t i = 0; i < na; ++i) {
+    if (!keep_accessor[i]) continue;
+    accessor_at[i] = static_cast<int>(accessors.size());
+    accessors.push_back(std::move(model.accessors[i]));
+  }
+  std::vector<int> view_at(nv, -1);
+  std::vector<tinygltf::BufferView> views;
+  const std::vector<unsigned char>& old = model.buffers[0].data;
+  std::vector<unsigned char> data;
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (!keep_view[v]) continue;
+    tinygltf::BufferView view = model.bufferViews[v];
+    pad_to_4(data);
+    const std::size_t begin = std::min(view.byteOffset, old.size());
+    const std::size_t end = std::min(view.byteOffset + view.byteLength, old.size());
+    view.byteOffset = data.size();
+    data.insert(data.end(), old.begin() + static_cast<std::ptrdiff_t>(begin),
+                old.begin() + static_cast<std::ptrdiff_t>(end));
+    view_at[v] = static_cast<int>(views.size());
+    views.push_back(view);
+  }
+  pad_to_4(data);
+  const auto remap = [](const std::vector<int>& at, int i) {
+    return i >= 0 && static_cast<std::size_t>(i) < at.size() ? at[static_cast<std::size_t>(i)] : i;
+  };
+  for (tinygltf::Accessor& a : accessors) {
+    a.bufferView = remap(view_at, a.bufferView);
+    if (a.sparse.isSparse) {
+      a.sparse.indices.bufferView = remap(view_at, a.sparse.indices.bufferView);
+      a.sparse.values.bufferView = remap(view_at, a.sparse.values.bufferView);
+    }
+  }
+  for (tinygltf::Image& im : model.images) im.bufferView = remap(view_at, im.bufferView);
+  for (tinygltf::Mesh& m : model.meshes) {
+    for (tinygltf::Primitive& p : m.primitives) {
+      for (auto& [name, a] : p.attributes) a = remap(accessor_at, a);
+      p.indices = remap(accessor_at, p.indices);
+      for (auto& target : p.targets) {
+        for (auto& [name, a] : target) a = remap(accessor_at, a);
+      }
+    }
+  }
+  for (tinygltf::Skin& s : model.skins) s.inverseBindMatrices = remap(accessor_at, s.inverseBindMatrices);
+  for (tinygltf::Animation& a : model.animations) {
+    for (tinygltf::AnimationSampler& s : a.samplers) {
+      s.input = remap(accessor_at, s.input);
+      s.output = remap(accessor_at, s.output);
+    }
+  }
+  model.accessors = std::move(accessors);
+  model.bufferViews = std::move(views);
+  model.buffers[0].data = std::move(data);
+}
+
 }  // namespace holostep::runtime::gltf

@@ -20,5 +20,9 @@ int append_float_accessor(tinygltf::Model& model, const std::vector<float>& valu
 // Moves every buffer's bytes into buffer 0 (no URI), rewriting the views; a .gltf loaded with
 // external or data-URI buffers then writes as one self-contained GLB.
 void merge_buffers(tinygltf::Model& model);
+// Removes the accessors and bufferViews nothing references (what dropped clips leave behind)
+// and repacks buffer 0 with the rest. Left alone when the document uses extensions (they may
+// reference data this code does not know of). Call after merge_buffers().
+void drop_unused_data(tinygltf::Model& model);
 
 }  // namespace holostep::runtime::gltf

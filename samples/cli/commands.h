@@ -12,5 +12,6 @@ void register_synth(CLI::App& app, int& exit_code);
 void register_analyze(CLI::App& app, int& exit_code);
 void register_calibrate(CLI::App& app, int& exit_code);
 void register_preview(CLI::App& app, int& exit_code);
+void register_character(CLI::App& app, int& exit_code);
 
 }  // namespace holostep::cli

@@ -94,10 +94,17 @@ class Case:
         self.failures = []
         rest = self.glb.world(self.glb.rest_locals())
         self.leg_length = {}
+        self.forward_in_ankle = {}
+        hips = rest[self.rig["right"]["hip"]][:3, 3] - rest[self.rig["left"]["hip"]][:3, 3]
+        facing = np.cross([0.0, 1.0, 0.0], hips)
+        facing /= np.linalg.norm(facing)
         for foot in ("left", "right"):
             r = self.rig[foot]
             h, k, a = (rest[r[x]][:3, 3] for x in ("hip", "knee", "ankle"))
             self.leg_length[foot] = np.linalg.norm(k - h) + np.linalg.norm(a - k)
+            # A foot's forward direction as its ankle frame carries it (rigs without a toe).
+            ra = rest[r["ankle"]][:3, :3] / np.linalg.norm(rest[r["ankle"]][:3, :3], axis=0)
+            self.forward_in_ankle[foot] = ra.T @ facing
 
     def fail(self, what):
         if len(self.failures) < 12:
@@ -186,7 +193,12 @@ class Case:
                 # Which side of hip -> ankle the knee is on, against the foot's forward direction.
                 line = (a - h) / np.linalg.norm(a - h)
                 off = thigh - np.dot(thigh, line) * line
-                fwd = (w[r["toe"]][:3, 3] - a) if r["toe"] is not None else w[r["ankle"]][:3, 2]
+                if r["toe"] is not None:
+                    fwd = w[r["toe"]][:3, 3] - a
+                else:
+                    ra = w[r["ankle"]][:3, :3] / np.linalg.norm(w[r["ankle"]][:3, :3], axis=0)
+                    fwd = ra @ self.forward_in_ankle[foot]
+                fwd = np.array(fwd, float)
                 fwd[1] = 0.0
                 front = np.dot(off, fwd / np.linalg.norm(fwd))
                 if not (KNEE_MIN_DEG <= flex <= KNEE_MAX_DEG) or front <= 0.0:

@@ -4,8 +4,17 @@
 // animation (NAME.glb), the naive baseline (NAME.baseline.glb) and what the checks need to know
 // of the plan and the rig (NAME.json: stance windows come from the plan, never from the solver).
 //
-//   holostep_motion_fixtures --out DIR [--rigged-figure FILE.glb] [--fps 60]
+//   holostep_motion_fixtures --out DIR [--shared DIR] [--fps 60]
+//
+// --shared is ../shared/data: RiggedFigure (gltf-rigged-figure/RiggedFigure.glb, baseline = its
+// own walk) and the Quaternius robot (gltf-quaternius-robot/robot.glb at 0.4 m per unit, its
+// Robot_Idle layered on the upper body, baseline = its Robot_Walking) join the mannequin when
+// present; absent, they are left out with a message, or the run fails when
+// HOLOSTEP_REQUIRE_SHARED_DATA=1.
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -146,26 +155,57 @@ int write_character(const std::string& label, const std::string& out_dir, float 
 
 int main(int argc, char** argv) {
   std::string out_dir;
-  std::string rigged;
+  std::string shared;
   float fps = 60.0f;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--out") out_dir = argv[i + 1];
-    else if (a == "--rigged-figure") rigged = argv[i + 1];
-    else if (a == "--fps") fps = std::stof(argv[i + 1]);
+    if (a == "--out") {
+      out_dir = argv[i + 1];
+    } else if (a == "--shared") {
+      shared = argv[i + 1];
+    } else if (a == "--fps") {
+      fps = std::stof(argv[i + 1]);
+    }
   }
   if (out_dir.empty()) {
-    std::cerr << "usage: holostep_motion_fixtures --out DIR [--rigged-figure F.glb] [--fps 60]\n";
+    std::cerr << "usage: holostep_motion_fixtures --out DIR [--shared DIR] [--fps 60]\n";
     return 2;
   }
+  std::filesystem::create_directories(out_dir);
+  const char* require = std::getenv("HOLOSTEP_REQUIRE_SHARED_DATA");
+  const bool required = require != nullptr && std::string(require) == "1";
+  const auto shared_file = [&shared, required](const std::string& rel, std::string* path) {
+    *path = shared + "/" + rel;
+    if (!shared.empty() && std::filesystem::is_regular_file(*path)) return true;
+    std::cerr << "shared data not present: " << rel
+              << (required ? " (HOLOSTEP_REQUIRE_SHARED_DATA=1: failing)" : " (left out)") << "\n";
+    return false;
+  };
   nlohmann::json index = nlohmann::json::array();
   int rc = write_character(
       "mannequin", out_dir, fps, "",
       [] { return gltf::load_character_model(gltf::make_mannequin(), "mannequin", {}); }, index);
-  if (rc == 0 && !rigged.empty()) {
+  std::string rigged;
+  if (rc == 0 && shared_file("gltf-rigged-figure/RiggedFigure.glb", &rigged)) {
     rc = write_character(
         "rigged_figure", out_dir, fps, "0",
         [&rigged] { return gltf::load_character_file(rigged, {}); }, index);
+  } else if (required) {
+    rc = 1;
+  }
+  std::string robot;
+  if (rc == 0 && shared_file("gltf-quaternius-robot/robot.glb", &robot)) {
+    rc = write_character(
+        "robot", out_dir, fps, "Robot_Walking",
+        [&robot] {
+          gltf::LoadOptions o;
+          o.metres_per_unit = 0.4f;
+          o.layer_clip = "Robot_Idle";
+          return gltf::load_character_file(robot, o);
+        },
+        index);
+  } else if (required) {
+    rc = 1;
   }
   std::ofstream(out_dir + "/index.json") << index.dump(1) << "\n";
   return rc;

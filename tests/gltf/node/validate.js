@@ -4,7 +4,16 @@
 'use strict';
 const fs = require('fs');
 const path = require('path');
-const validator = require('gltf-validator');
+let validator;
+try {
+  validator = require('gltf-validator');
+} catch (e) {
+  // Not installed: skip (77) with the fix, or fail when the run requires everything.
+  const required = process.env.HOLOSTEP_REQUIRE_SHARED_DATA === '1';
+  console.error('validate.js: npm gltf-validator is not installed in tests/gltf/node; run ' +
+                'bash scripts/install-node-deps.sh' + (required ? '' : ' (skipped)'));
+  process.exit(required ? 1 : 77);
+}
 
 function filesOf(args) {
   const out = [];
@@ -25,7 +34,7 @@ async function validate(file) {
   const dir = path.dirname(file);
   const report = await validator.validateBytes(bytes, {
     uri: path.basename(file),
-    maxIssues: 100,
+    maxIssues: 0,  // no limit: a truncated report would hide errors and its summary
     externalResourceFunction: (uri) =>
       new Promise((resolve, reject) => {
         fs.readFile(path.join(dir, decodeURIComponent(uri)), (err, data) =>
@@ -35,7 +44,8 @@ async function validate(file) {
   const i = report.issues;
   console.log(`${file}: validator ${report.validatorVersion}: ${i.numErrors} errors, ` +
               `${i.numWarnings} warnings, ${i.numInfos} infos, ${i.numHints} hints; ` +
-              `${report.info.animationCount} animations, skins ${report.info.hasSkins}`);
+              (report.info ? `${report.info.animationCount} animations, skins ${report.info.hasSkins}`
+                           : 'no info'));
   const names = ['error', 'warning', 'info', 'hint'];
   for (const m of i.messages) {
     if (m.severity <= 1) console.log(`  ${names[m.severity]} ${m.code} ${m.pointer || ''}: ${m.message}`);

@@ -1,0 +1,129 @@
+// `holostep character [FILE] [--skin S] [--rig-map M] [--metres-per-unit U] [--json] [--out F.glb]`:
+// what HoloStep reads of a skinned character (skin, units, rest height, the pelvis and legs it
+// found, the joint map, the assumptions it made), or of the built-in mannequin when no file is
+// given; --out writes the character as a GLB (the mannequin's only file form). Exit status 2 on
+// a character HoloStep cannot drive (the message says why), 1 when the output cannot be written.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/io/atomic_file.h"
+#include "runtime/gltf/animation_export.h"
+#include "samples/cli/character_source.h"
+#include "samples/cli/commands.h"
+
+namespace holostep::cli {
+namespace {
+
+struct CharacterCommandArgs {
+  CharacterArgs character;
+  bool json = false;
+  std::string out;
+};
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string joint_text(const runtime::gltf::CharacterFile& f, int joint) {
+  if (joint < 0) return "none";
+  const std::string& name = f.character.names[static_cast<std::size_t>(joint)];
+  return (name.empty() ? std::string("(unnamed)") : name) + " (node " +
+         std::to_string(f.joint_nodes[static_cast<std::size_t>(joint)]) + ")";
+}
+
+nlohmann::json joint_json(const runtime::gltf::CharacterFile& f, int joint) {
+  if (joint < 0) return nullptr;
+  return {{"joint", joint},
+          {"node", f.joint_nodes[static_cast<std::size_t>(joint)]},
+          {"name", f.character.names[static_cast<std::size_t>(joint)]}};
+}
+
+int run_character(const CharacterCommandArgs& args) {
+  runtime::gltf::LoadResult loaded = load_character(args.character);
+  if (!loaded.file) {
+    std::cerr << "holostep character: " << loaded.error << "\n";
+    return 2;
+  }
+  runtime::gltf::CharacterFile& f = *loaded.file;
+  const runtime::Character& c = f.character;
+  const tinygltf::Skin& skin = f.model.skins[static_cast<std::size_t>(f.skin)];
+  if (args.json) {
+    nlohmann::json j;
+    j["schema"] = "holostep.character/1";
+    j["source"] = f.source;
+    j["skin"] = {{"index", f.skin}, {"name", skin.name}, {"joints", c.joint_count()}};
+    j["metres_per_unit"] = f.metres_per_unit;
+    j["rest_height_m"] = c.rest_height_m;
+    j["rest_from"] = f.rest_from_mesh ? "skinned mesh" : "joints";
+    j["ground_height_m"] = c.ground_height_m;
+    j["rest_facing_deg"] = c.rest_facing_rad * 180.0 / 3.14159265358979323846;
+    j["pelvis"] = joint_json(f, c.pelvis);
+    j["root_motion"] = joint_json(f, c.root_motion);
+    for (int side = 0; side < 2; ++side) {
+      const runtime::LegRig& l = c.legs[static_cast<std::size_t>(side)];
+      j["legs"][side == 0 ? "left" : "right"] = {
+          {"hip", joint_json(f, l.joints.hip)},       {"knee", joint_json(f, l.joints.knee)},
+          {"ankle", joint_json(f, l.joints.ankle)},   {"toe", joint_json(f, l.joints.toe)},
+          {"thigh_m", l.thigh_length_m},              {"shin_m", l.shin_length_m},
+          {"foot_below_shin", l.ankle_below_knee}};
+    }
+    j["joint_nodes"] = f.joint_nodes;
+    j["animations"] = nlohmann::json::array();
+    for (const auto& a : f.model.animations) j["animations"].push_back(a.name);
+    j["notes"] = f.notes;
+    std::cout << j.dump(1) << "\n";
+  } else {
+    std::cout << "character " << character_label(args.character) << ": skin " << f.skin
+              << (skin.name.empty() ? "" : " '" + skin.name + "'") << " (" << c.joint_count()
+              << " joints), " << fixed(f.metres_per_unit, 4) << " m per unit, rest height "
+              << fixed(c.rest_height_m, 3) << " m (from the " << (f.rest_from_mesh ? "skinned mesh" : "joints")
+              << "), ground at y " << fixed(c.ground_height_m, 3) << " m\n";
+    std::cout << "  pelvis " << joint_text(f, c.pelvis) << "; root motion on "
+              << joint_text(f, c.root_motion) << "\n";
+    for (int side = 0; side < 2; ++side) {
+      const runtime::LegRig& l = c.legs[static_cast<std::size_t>(side)];
+      std::cout << "  " << (side == 0 ? "left " : "right") << " leg: hip " << joint_text(f, l.joints.hip)
+                << ", knee " << joint_text(f, l.joints.knee) << ", ankle " << joint_text(f, l.joints.ankle)
+                << ", toe " << joint_text(f, l.joints.toe) << "; thigh " << fixed(l.thigh_length_m, 3)
+                << " m, shin " << fixed(l.shin_length_m, 3) << " m"
+                << (l.ankle_below_knee ? "" : "; foot not below the shin (placed directly)") << "\n";
+    }
+    std::cout << "  animations: " << f.model.animations.size() << "\n";
+    for (const std::string& n : f.notes) std::cout << "  note: " << n << "\n";
+  }
+  if (!args.out.empty()) {
+    std::string bytes;
+    const std::string err = runtime::gltf::to_glb(f, &bytes);
+    if (!err.empty()) {
+      std::cerr << "holostep character: " << err << "\n";
+      return 1;
+    }
+    auto written = io::write_atomically(args.out, bytes);
+    if (!written) {
+      std::cerr << "holostep character: " << written.error().message() << "\n";
+      return 1;
+    }
+    if (!args.json) std::cout << "  written to " << args.out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_character(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<CharacterCommandArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "character", "Show how HoloStep reads a skinned glTF character (or the built-in mannequin)");
+  add_character_options(cmd, args->character, true);
+  cmd->add_flag("--json", args->json, "Print JSON (holostep.character/1)");
+  cmd->add_option("--out", args->out, "Also write the character as GLB (e.g. the mannequin)");
+  cmd->callback([args, &exit_code] { exit_code = run_character(*args); });
+}
+
+}  // namespace holostep::cli
