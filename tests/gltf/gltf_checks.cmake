@@ -27,3 +27,6 @@ add_test(NAME Gltf.BlenderImportsEveryFile
 set_tests_properties(Gltf.KhronosValidatorFindsNoError Gltf.MotionMeasuredFromTheFiles
                      Gltf.BlenderImportsEveryFile PROPERTIES FIXTURES_REQUIRED gltf_motion_files
                      SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# The CLI tests of this part run the built `holostep`.
+add_dependencies(gltf_tests holostep)
