@@ -12,9 +12,18 @@ report; bad input must end as a named error (exit status 1), never as a crash.
 --synthetic makes its own seeds (a `holostep synth` C3D, its TRC from `holostep convert`, and a small
 BVH written here), so it needs no data; --data adds real takes from ../shared/data (absent: exit 77,
 or 1 when HOLOSTEP_REQUIRE_SHARED_DATA=1). CTest runs both (Robustness.MutatedCapturesNeverCrash).
+
+glTF characters (.glb / .gltf seeds: the built-in mannequin from `holostep character --out`, its
+.gltf form with the buffer as a data URI, and RiggedFigure from --data) go through the glTF loader
+with `holostep character`, whose bad-input status is 2: there 0 and 2 are the accepted statuses.
+A GLB is mutated either as bytes or through its JSON chunk (re-packed with valid chunk lengths,
+so the mutation reaches the loader rather than the container check).
 """
 import argparse
+import base64
+import json
 import os
+import struct
 import random
 import re
 import shutil
@@ -89,13 +98,53 @@ def mutate_binary(data, rng):
     return bytes(b), "float"
 
 
+def glb_chunks(data):
+    """(json bytes, bin bytes) of a GLB, or None."""
+    if len(data) < 20 or data[:4] != b"glTF":
+        return None
+    jl = struct.unpack_from("<I", data, 12)[0]
+    body = data[20:20 + jl]
+    rest = data[20 + jl:]
+    binary = rest[8:] if len(rest) >= 8 else b""
+    return body, binary
+
+
+def pack_glb(json_bytes, binary):
+    json_bytes += b" " * (-len(json_bytes) % 4)
+    binary += b"\0" * (-len(binary) % 4)
+    out = struct.pack("<II", len(json_bytes), 0x4E4F534A) + json_bytes
+    if binary:
+        out += struct.pack("<II", len(binary), 0x004E4942) + binary
+    return struct.pack("<4sII", b"glTF", 2, 12 + len(out)) + out
+
+
+def mutate_glb(data, rng):
+    chunks = glb_chunks(data)
+    if chunks is None or rng.random() < 0.5:
+        return mutate_binary(data, rng)
+    body, binary = chunks
+    mutated, kind = mutate_text(body, rng)
+    return pack_glb(mutated, binary), "glb-json-" + kind
+
+
+def gltf_from_glb(glb):
+    """The same document as .gltf text with its buffer as a base64 data URI."""
+    body, binary = glb_chunks(glb)
+    doc = json.loads(body)
+    doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + \
+        base64.b64encode(binary).decode()
+    return json.dumps(doc, indent=1).encode()
+
+
+GLTF_EXTENSIONS = (".glb", ".gltf")
+
 # Small real-format takes of each reader: the C3D writers' integer and float storage, plates and
 # analog channels, TRC, a CMU-style and a Bandai-style BVH, a GRF table.
 DATA_SEEDS = ["c3d-org-samples/Sample02_dec_real.c3d", "c3d-org-samples/Sample02_pc_int.c3d",
               "btkdata-c3d/sub_labels.c3d", "opensim-core-gait/subject01_walk1.trc",
               "opensim-core-gait/subject01_walk1_grf.mot",
               "bandai-namco-motion-nc/dataset-1_walk-back_normal_001.bvh",
-              "100style-transitions/Neutral_TR1.bvh"]
+              "100style-transitions/Neutral_TR1.bvh", "gltf-rigged-figure/RiggedFigure.glb"]
 
 
 def small_bvh(frames=90, rate=60.0):
@@ -136,14 +185,27 @@ def synthetic_seeds(holostep, work):
         subprocess.run(cmd, check=True, capture_output=True)
     with open(bvh, "wb") as f:
         f.write(small_bvh())
-    return [c3d, trc, bvh]
+    glb = os.path.join(work, "seed-mannequin.glb")
+    gltf = os.path.join(work, "seed-mannequin.gltf")
+    subprocess.run([holostep, "character", "--out", glb], check=True, capture_output=True)
+    with open(gltf, "wb") as f:
+        f.write(gltf_from_glb(open(glb, "rb").read()))
+    return [c3d, trc, bvh, glb, gltf]
 
 
-def run(cmd):
+def run(cmd, accepted=(0, 1)):
     p = subprocess.run(cmd, capture_output=True, timeout=600)
     err = p.stderr.decode(errors="replace")
-    bad = p.returncode not in (0, 1) or "Sanitizer" in err or "runtime error" in err
+    bad = p.returncode not in accepted or "Sanitizer" in err or "runtime error" in err
     return bad, p.returncode, err
+
+
+def commands_for(holostep, work, ext):
+    """(command prefix, accepted statuses) the mutated files of one kind go through."""
+    if ext in GLTF_EXTENSIONS:
+        return [([holostep, "character"], (0, 2))]
+    return [([holostep, "inspect"], (0, 1)),
+            ([holostep, "analyze", "--quiet", "--out", os.path.join(work, "out")], (0, 1))]
 
 
 def main(argv=None):
@@ -179,7 +241,8 @@ def main(argv=None):
         ap.error("no seeds: give --seeds, --data or --synthetic")
     seeds = [(p, open(p, "rb").read()) for p in paths]
     for p, data in seeds:  # every seed itself must read cleanly
-        bad, rc, err = run([args.bin, "inspect", p])
+        ext = os.path.splitext(p)[1].lower()
+        bad, rc, err = run(commands_for(args.bin, work, ext)[0][0] + [p])
         if bad or rc != 0:
             print(f"seed {p} does not read (rc {rc}):\n{err[-2000:]}")
             shutil.rmtree(work, ignore_errors=True)
@@ -192,24 +255,32 @@ def main(argv=None):
         for i in range(min(args.batch, args.cases - done)):
             path, data = rng.choice(seeds)
             ext = os.path.splitext(path)[1].lower()
-            mutated, kind = (mutate_binary if ext == ".c3d" else mutate_text)(data, rng)
+            mutate = mutate_binary if ext == ".c3d" else mutate_glb if ext == ".glb" else mutate_text
+            mutated, kind = mutate(data, rng)
             kinds[kind] = kinds.get(kind, 0) + 1
             out = os.path.join(work, f"case{done + i:06d}{ext}")
             with open(out, "wb") as f:
                 f.write(mutated)
             batch.append(out)
         done += len(batch)
-        for cmd in ([args.bin, "inspect"] + batch,
-                    [args.bin, "analyze", "--quiet", "--out", os.path.join(work, "out")] + batch):
-            bad, rc, err = run(cmd)
+        groups = {}
+        for f in batch:
+            groups.setdefault(os.path.splitext(f)[1].lower() in GLTF_EXTENSIONS, []).append(f)
+        runs = []
+        for is_gltf, files in groups.items():
+            for prefix, accepted in commands_for(args.bin, work, ".glb" if is_gltf else ".c3d"):
+                runs.append((prefix, accepted, files))
+        for prefix, accepted, files in runs:
+            cmd = prefix + files
+            bad, rc, err = run(cmd, accepted)
             if not bad:
                 continue
             # Find the culprit one file at a time. A batch that fails while no file alone does
             # still counts: the failure is real even if it needs the batch to show.
             found = 0
-            for f in batch:
-                one = cmd[:-len(batch)] + [f]
-                b1, rc1, err1 = run(one)
+            for f in files:
+                one = prefix + [f]
+                b1, rc1, err1 = run(one, accepted)
                 if b1:
                     found += 1
                     print(f"FAIL rc={rc1} {' '.join(one[:2])} {f}\n{err1[-2000:]}", flush=True)
@@ -218,7 +289,7 @@ def main(argv=None):
                         shutil.copy(f, args.keep)
             failures += max(found, 1)
             if found == 0:
-                print(f"FAIL rc={rc} {' '.join(cmd[:2])} on a batch of {len(batch)}, no file alone:"
+                print(f"FAIL rc={rc} {' '.join(cmd[:2])} on a batch of {len(files)}, no file alone:"
                       f"\n{err[-2000:]}", flush=True)
         for f in batch:
             os.remove(f)

@@ -7,10 +7,8 @@
 
 namespace holostep::cli {
 
-void add_character_options(CLI::App* cmd, CharacterArgs& args, bool positional) {
-  if (positional) {
-    cmd->add_option("character", args.file, "Skinned glTF/GLB character (default: the built-in mannequin)");
-  } else {
+void add_character_options(CLI::App* cmd, CharacterArgs& args, bool with_file) {
+  if (with_file) {
     cmd->add_option("--character", args.file,
                     "Skinned glTF/GLB character (default: the built-in mannequin)");
   }

@@ -19,8 +19,8 @@ struct CharacterArgs {
   float metres_per_unit = 0.0f;
 };
 
-// `positional`: the file is the command's positional argument instead of --character.
-void add_character_options(CLI::App* cmd, CharacterArgs& args, bool positional);
+// `with_file`: also --character FILE (a command may take the file otherwise).
+void add_character_options(CLI::App* cmd, CharacterArgs& args, bool with_file);
 // Loads the character; on failure the error names the file (or the rig map) and the reason.
 runtime::gltf::LoadResult load_character(const CharacterArgs& args);
 // "the built-in mannequin" or the file name, for messages.

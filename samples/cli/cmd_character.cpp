@@ -1,12 +1,15 @@
-// `holostep character [FILE] [--skin S] [--rig-map M] [--metres-per-unit U] [--json] [--out F.glb]`:
-// what HoloStep reads of a skinned character (skin, units, rest height, the pelvis and legs it
-// found, the joint map, the assumptions it made), or of the built-in mannequin when no file is
-// given; --out writes the character as a GLB (the mannequin's only file form). Exit status 2 on
-// a character HoloStep cannot drive (the message says why), 1 when the output cannot be written.
+// `holostep character [FILE...] [--skin S] [--rig-map M] [--metres-per-unit U] [--json]
+// [--out F.glb]`: what HoloStep reads of each skinned character (skin, units, rest height, the
+// pelvis and legs it found, the joint map, the assumptions it made), or of the built-in
+// mannequin when no file is given; --out (one character) writes it as a GLB (the mannequin's only
+// file form). A bad file is reported and the others still are; exit status 2 when any character
+// cannot be driven (the message names the file and why), 1 when the output cannot be written.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +22,7 @@ namespace holostep::cli {
 namespace {
 
 struct CharacterCommandArgs {
+  std::vector<std::string> files;
   CharacterArgs character;
   bool json = false;
   std::string out;
@@ -44,7 +48,7 @@ nlohmann::json joint_json(const runtime::gltf::CharacterFile& f, int joint) {
           {"name", f.character.names[static_cast<std::size_t>(joint)]}};
 }
 
-int run_character(const CharacterCommandArgs& args) {
+int show_character(const CharacterCommandArgs& args) {
   runtime::gltf::LoadResult loaded = load_character(args.character);
   if (!loaded.file) {
     std::cerr << "holostep character: " << loaded.error << "\n";
@@ -114,13 +118,30 @@ int run_character(const CharacterCommandArgs& args) {
   return 0;
 }
 
+int run_character(const CharacterCommandArgs& args) {
+  if (args.files.size() > 1 && !args.out.empty()) {
+    std::cerr << "holostep character: --out takes one character, " << args.files.size()
+              << " given\n";
+    return 2;
+  }
+  if (args.files.empty()) return show_character(args);
+  int status = 0;
+  for (const std::string& f : args.files) {
+    CharacterCommandArgs one = args;
+    one.character.file = f;
+    status = std::max(status, show_character(one));
+  }
+  return status;
+}
+
 }  // namespace
 
 void register_character(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CharacterCommandArgs>();
   CLI::App* cmd = app.add_subcommand(
       "character", "Show how HoloStep reads a skinned glTF character (or the built-in mannequin)");
-  add_character_options(cmd, args->character, true);
+  cmd->add_option("files", args->files, "Skinned glTF/GLB characters (default: the built-in mannequin)");
+  add_character_options(cmd, args->character, false);
   cmd->add_flag("--json", args->json, "Print JSON (holostep.character/1)");
   cmd->add_option("--out", args->out, "Also write the character as GLB (e.g. the mannequin)");
   cmd->callback([args, &exit_code] { exit_code = run_character(*args); });
