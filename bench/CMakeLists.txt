@@ -5,4 +5,6 @@ foreach(src ${HOLOSTEP_BENCH_SOURCES})
   get_filename_component(shared "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
   target_compile_definitions(${name} PRIVATE HOLOSTEP_SHARED_DATA="${shared}")
   target_link_libraries(${name} PRIVATE holostep_analysis benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE holostep_runtime Threads::Threads)  # motion_bench
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()

@@ -46,17 +46,18 @@ void write_animation(CharacterFile& file, const std::string& name, bool keep_cli
                      const std::vector<float>& times, const std::vector<Track>& tracks) {
   tinygltf::Model& m = file.model;
   if (!keep_clips) m.animations.clear();
-  m.animations.erase(std::remove_if(m.animations.begin(), m.animations.end(),
-                                    [&name](const tinygltf::Animation& a) { return a.name == name; }),
-                     m.animations.end());
+  m.animations.erase(
+      std::remove_if(m.animations.begin(), m.animations.end(),
+                     [&name](const tinygltf::Animation& a) { return a.name == name; }),
+      m.animations.end());
   tinygltf::Animation anim;
   anim.name = name;
   const int input = append_float_accessor(m, times, TINYGLTF_TYPE_SCALAR, 0, true);
   for (const Track& t : tracks) {
     tinygltf::AnimationSampler s;
     s.input = input;
-    s.output = append_float_accessor(m, t.values, t.rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3,
-                                     0, false);
+    s.output = append_float_accessor(
+        m, t.values, t.rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, 0, false);
     s.interpolation = "LINEAR";
     anim.samplers.push_back(s);
     tinygltf::AnimationChannel ch;
@@ -87,7 +88,8 @@ std::vector<float> plan_key_times(const Plan& plan, const PlanTimeline& timeline
                                         [t](float e) { return std::abs(e - t) < kKeyMergeS; });
     if (!near_event) times.push_back(t);
   }
-  if (std::none_of(times.begin(), times.end(), [duration](float t) { return std::abs(t - duration) < kKeyMergeS; })) {
+  if (std::none_of(times.begin(), times.end(),
+                   [duration](float t) { return std::abs(t - duration) < kKeyMergeS; })) {
     times.push_back(duration);
   }
   std::sort(times.begin(), times.end());
@@ -98,8 +100,9 @@ std::vector<float> plan_key_times(const Plan& plan, const PlanTimeline& timeline
   return out;
 }
 
-std::string add_plan_animation(CharacterFile& file, const Plan& plan, const MotionSettings& settings,
-                               const ExportOptions& options, ExportSummary* summary) {
+std::string add_plan_animation(CharacterFile& file, const Plan& plan,
+                               const MotionSettings& settings, const ExportOptions& options,
+                               ExportSummary* summary) {
   if (!(options.fps >= 1.0f && options.fps <= 1000.0f)) return "--fps must be within 1..1000";
   const Character& c = file.character;
   MotionAgent agent;
@@ -113,7 +116,8 @@ std::string add_plan_animation(CharacterFile& file, const Plan& plan, const Moti
     const JointRole role = c.roles[static_cast<std::size_t>(j)];
     const int node = file.joint_nodes[static_cast<std::size_t>(j)];
     const bool loose_ankle =
-        role == JointRole::kAnkle && !c.legs[static_cast<std::size_t>(c.leg_of[static_cast<std::size_t>(j)])].ankle_below_knee;
+        role == JointRole::kAnkle &&
+        !c.legs[static_cast<std::size_t>(c.leg_of[static_cast<std::size_t>(j)])].ankle_below_knee;
     if (role == JointRole::kRootMotion || role == JointRole::kPelvis || loose_ankle) {
       tracks.push_back({node, false, {}});
       track_joint.push_back(j);
@@ -175,7 +179,8 @@ std::string add_baseline_animation(CharacterFile& file, const Plan& plan,
   const std::vector<float> times = plan_key_times(plan, timeline, options.fps);
   // The joint the engine's capsule carries: the skeleton's root above the pelvis.
   const int root = c.root_motion >= 0 ? c.root_motion : c.pelvis;
-  const ModelTransform root_placement = root == c.pelvis ? c.pelvis_in_placement : c.root_in_placement;
+  const ModelTransform root_placement =
+      root == c.pelvis ? c.pelvis_in_placement : c.root_in_placement;
   const ModelTransform rest_root = c.rest_models[static_cast<std::size_t>(root)];
   const auto n = static_cast<std::size_t>(c.joint_count());
   std::vector<bool> animated(n, false);

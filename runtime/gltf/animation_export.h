@@ -24,7 +24,7 @@ struct ExportSummary {
   int key_count = 0;
   int channel_count = 0;
   float duration_s = 0.0f;
-  int reach_limited_keys = 0;     // keys where an IK softened the reach (a foot may slip)
+  int reach_limited_keys = 0;  // keys where an IK softened the reach (a foot may slip)
   float max_reach_fraction = 0.0f;
   float min_knee_flexion_deg = 0.0f;
   float max_knee_flexion_deg = 0.0f;
@@ -37,8 +37,9 @@ std::vector<float> plan_key_times(const Plan& plan, const PlanTimeline& timeline
 
 // Adds the plan's animation (LINEAR; rotation of every driven joint, translation of the root
 // motion joint, the pelvis and any ankle that does not hang below its knee). Returns "" or why.
-std::string add_plan_animation(CharacterFile& file, const Plan& plan, const MotionSettings& settings,
-                               const ExportOptions& options, ExportSummary* summary);
+std::string add_plan_animation(CharacterFile& file, const Plan& plan,
+                               const MotionSettings& settings, const ExportOptions& options,
+                               ExportSummary* summary);
 
 // Adds the naive baseline as animation `options.animation_name`: the character's clip
 // `clip_name` looped ("" = its rest pose: an idle that does not move), its skeleton root carried

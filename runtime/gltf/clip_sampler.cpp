@@ -26,7 +26,8 @@ int find_animation(const tinygltf::Model& model, const std::string& name) {
   for (std::size_t i = 0; i < model.animations.size(); ++i) {
     if (model.animations[i].name == name) return static_cast<int>(i);
   }
-  if (!name.empty() && std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+  if (!name.empty() &&
+      std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
       name.size() < 6) {
     const int i = std::stoi(name);
     if (i < static_cast<int>(model.animations.size())) return i;
@@ -43,7 +44,8 @@ std::string read_clip(const tinygltf::Model& model, int index, const std::vector
   Clip clip;
   clip.name = a.name.empty() ? "animation " + std::to_string(index) : a.name;
   for (const tinygltf::AnimationChannel& ch : a.channels) {
-    if (ch.target_node < 0 || static_cast<std::size_t>(ch.target_node) >= node_joints.size()) continue;
+    if (ch.target_node < 0 || static_cast<std::size_t>(ch.target_node) >= node_joints.size())
+      continue;
     const int joint = node_joints[static_cast<std::size_t>(ch.target_node)];
     if (joint < 0) continue;
     ClipTrack t;
@@ -68,8 +70,8 @@ std::string read_clip(const tinygltf::Model& model, int index, const std::vector
     if (err.empty()) err = read_floats(model, s.output, width_of(t.path), &t.values);
     if (!err.empty()) return clip.name + ": " + err;
     const std::size_t per_key = t.interpolation == ClipTrack::Interpolation::kCubic ? 3 : 1;
-    if (t.times.empty() || t.values.size() != t.times.size() * per_key *
-                                                   static_cast<std::size_t>(width_of(t.path))) {
+    if (t.times.empty() ||
+        t.values.size() != t.times.size() * per_key * static_cast<std::size_t>(width_of(t.path))) {
       return clip.name + ": a sampler's input and output counts do not match";
     }
     for (std::size_t k = 0; k < t.times.size(); ++k) {
@@ -142,8 +144,12 @@ void sample_clip(const Clip& clip, float t_s, std::span<JointTransform> locals) 
     }
     JointTransform& l = locals[static_cast<std::size_t>(tr.joint)];
     switch (tr.path) {
-      case ClipTrack::Path::kTranslation: l.translation = {v[0], v[1], v[2]}; break;
-      case ClipTrack::Path::kScale: l.scale = {v[0], v[1], v[2]}; break;
+      case ClipTrack::Path::kTranslation:
+        l.translation = {v[0], v[1], v[2]};
+        break;
+      case ClipTrack::Path::kScale:
+        l.scale = {v[0], v[1], v[2]};
+        break;
       case ClipTrack::Path::kRotation: {
         const glm::quat q(v[3], v[0], v[1], v[2]);
         const float len = glm::length(q);

@@ -1,7 +1,7 @@
 #include "runtime/gltf/gltf_accessor.h"
 
-#include <cstring>
 #include <algorithm>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -10,26 +10,38 @@ namespace {
 
 int components_of(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    case TINYGLTF_TYPE_MAT2:
+      return 4;
+    case TINYGLTF_TYPE_MAT3:
+      return 9;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;
+    default:
+      return 0;
   }
 }
 
 int size_of(int component_type) {
   switch (component_type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
     case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    default:
+      return 0;
   }
 }
 
@@ -39,7 +51,8 @@ double component(const unsigned char* p, int type, bool normalized) {
       const auto v = static_cast<std::int8_t>(*p);
       return normalized ? std::max(v / 127.0, -1.0) : v;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return normalized ? *p / 255.0 : *p;
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
       std::int16_t v;
       std::memcpy(&v, p, 2);
@@ -74,11 +87,14 @@ std::string locate(const tinygltf::Model& model, int view_index, std::size_t byt
   if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
     return "bufferView " + std::to_string(view_index) + " names a missing buffer";
   }
-  const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
+  const std::vector<unsigned char>& data =
+      model.buffers[static_cast<std::size_t>(view.buffer)].data;
   *stride = view.byteStride != 0 ? view.byteStride : element_bytes;
-  if (*stride < element_bytes) return "bufferView " + std::to_string(view_index) + ": stride too small";
+  if (*stride < element_bytes)
+    return "bufferView " + std::to_string(view_index) + ": stride too small";
   const std::size_t max = std::numeric_limits<std::size_t>::max() / 4;
-  if (count > max / *stride || byte_offset > max || view.byteOffset > max || view.byteLength > max) {
+  if (count > max / *stride || byte_offset > max || view.byteOffset > max ||
+      view.byteLength > max) {
     return "accessor size overflows";
   }
   const std::size_t need = count == 0 ? 0 : byte_offset + (count - 1) * *stride + element_bytes;
@@ -112,12 +128,14 @@ std::string read_any(const tinygltf::Model& model, int accessor, int components,
     }
   }
   if (a.count > (std::size_t{1} << 28)) return label + " is implausibly large";
-  const std::size_t element = static_cast<std::size_t>(csize) * static_cast<std::size_t>(components);
+  const std::size_t element =
+      static_cast<std::size_t>(csize) * static_cast<std::size_t>(components);
   out->assign(a.count * static_cast<std::size_t>(components), T(0));
   if (a.bufferView >= 0) {
     std::size_t stride = 0;
     const unsigned char* base = nullptr;
-    const std::string err = locate(model, a.bufferView, a.byteOffset, a.count, element, &stride, &base);
+    const std::string err =
+        locate(model, a.bufferView, a.byteOffset, a.count, element, &stride, &base);
     if (!err.empty()) return label + ": " + err;
     for (std::size_t i = 0; i < a.count; ++i) {
       for (int c = 0; c < components; ++c) {

@@ -9,12 +9,18 @@ namespace {
 
 int components_of(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;
+    default:
+      return 0;
   }
 }
 
@@ -167,7 +173,8 @@ void drop_unused_data(tinygltf::Model& model) {
       }
     }
   }
-  for (tinygltf::Skin& s : model.skins) s.inverseBindMatrices = remap(accessor_at, s.inverseBindMatrices);
+  for (tinygltf::Skin& s : model.skins)
+    s.inverseBindMatrices = remap(accessor_at, s.inverseBindMatrices);
   for (tinygltf::Animation& a : model.animations) {
     for (tinygltf::AnimationSampler& s : a.samplers) {
       s.input = remap(accessor_at, s.input);

@@ -54,8 +54,9 @@ std::string node_local(const tinygltf::Model& m, int node, glm::dmat4* out) {
     return "";
   }
   if ((!n.translation.empty() && n.translation.size() != 3) ||
-      (!n.rotation.empty() && n.rotation.size() != 4) || (!n.scale.empty() && n.scale.size() != 3) ||
-      !all_finite(n.translation) || !all_finite(n.rotation) || !all_finite(n.scale)) {
+      (!n.rotation.empty() && n.rotation.size() != 4) ||
+      (!n.scale.empty() && n.scale.size() != 3) || !all_finite(n.translation) ||
+      !all_finite(n.rotation) || !all_finite(n.scale)) {
     return node_label(m, node) + " has a non-finite or malformed translation, rotation or scale";
   }
   glm::dmat4 t(1.0);
@@ -138,10 +139,12 @@ bool skinned_extent(const tinygltf::Model& m, int skin, const std::vector<glm::d
   *lo = std::numeric_limits<double>::infinity();
   *hi = -std::numeric_limits<double>::infinity();
   for (const tinygltf::Node& node : m.nodes) {
-    if (node.skin != skin || node.mesh < 0 || static_cast<std::size_t>(node.mesh) >= m.meshes.size()) {
+    if (node.skin != skin || node.mesh < 0 ||
+        static_cast<std::size_t>(node.mesh) >= m.meshes.size()) {
       continue;
     }
-    for (const tinygltf::Primitive& prim : m.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
+    for (const tinygltf::Primitive& prim :
+         m.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
       const auto pos = prim.attributes.find("POSITION");
       const auto joints = prim.attributes.find("JOINTS_0");
       const auto weights = prim.attributes.find("WEIGHTS_0");
@@ -191,7 +194,8 @@ bool skinned_extent(const tinygltf::Model& m, int skin, const std::vector<glm::d
 }
 
 std::string resolve_rig_name(const std::string& name, const std::vector<int>& node_joints,
-                             const tinygltf::Model& m, const std::vector<int>& joint_nodes, int* joint) {
+                             const tinygltf::Model& m, const std::vector<int>& joint_nodes,
+                             int* joint) {
   if (name.empty()) {
     *joint = -1;
     return "";
@@ -203,7 +207,8 @@ std::string resolve_rig_name(const std::string& name, const std::vector<int>& no
       return "'" + name + "' is not #<node index>";
     }
     const int node = std::stoi(digits);
-    if (static_cast<std::size_t>(node) >= node_joints.size() || node_joints[static_cast<std::size_t>(node)] < 0) {
+    if (static_cast<std::size_t>(node) >= node_joints.size() ||
+        node_joints[static_cast<std::size_t>(node)] < 0) {
       return "node " + digits + " is not a joint of the skin";
     }
     *joint = node_joints[static_cast<std::size_t>(node)];
@@ -246,11 +251,13 @@ std::string parse_rig_map(const std::string& json_text, RigMap* out) {
   }
   for (int side = 0; side < 2; ++side) {
     const char* key = side == 0 ? "left" : "right";
-    if (!j.contains(key) || !j[key].is_object()) return std::string("\"") + key + "\" must be an object";
+    if (!j.contains(key) || !j[key].is_object())
+      return std::string("\"") + key + "\" must be an object";
     const nlohmann::json& leg = j[key];
     RigMap::Leg& l = map.legs[static_cast<std::size_t>(side)];
     for (const auto& [field, target] : {std::pair<const char*, std::string*>{"hip", &l.hip},
-                                        {"knee", &l.knee}, {"ankle", &l.ankle}}) {
+                                        {"knee", &l.knee},
+                                        {"ankle", &l.ankle}}) {
       if (!leg.contains(field) || !name_of(leg[field], target)) {
         return std::string("\"") + key + "." + field + "\" must be a joint name or a node index";
       }
@@ -302,7 +309,9 @@ LoadResult load_character_bytes(const std::string& bytes, const std::string& sou
 LoadResult load_character_model(tinygltf::Model model, const std::string& source,
                                 const LoadOptions& options) {
   auto file = std::make_unique<CharacterFile>();
-  const auto fail = [&source](const std::string& why) { return LoadResult{nullptr, source + ": " + why}; };
+  const auto fail = [&source](const std::string& why) {
+    return LoadResult{nullptr, source + ": " + why};
+  };
   const tinygltf::Model& m = model;
   const int node_count = static_cast<int>(m.nodes.size());
 
@@ -310,9 +319,11 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   std::vector<int> parent(static_cast<std::size_t>(node_count), -1);
   for (int i = 0; i < node_count; ++i) {
     for (const int c : m.nodes[static_cast<std::size_t>(i)].children) {
-      if (c < 0 || c >= node_count) return fail(node_label(m, i) + " has a child index out of range");
+      if (c < 0 || c >= node_count)
+        return fail(node_label(m, i) + " has a child index out of range");
       if (parent[static_cast<std::size_t>(c)] >= 0 || c == i) {
-        return fail(node_label(m, c) + " has two parents (or is its own child): the node hierarchy "
+        return fail(node_label(m, c) +
+                    " has two parents (or is its own child): the node hierarchy "
                     "is not a tree (joint cycle)");
       }
       parent[static_cast<std::size_t>(c)] = i;
@@ -320,8 +331,10 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   }
   for (int i = 0; i < node_count; ++i) {
     int steps = 0;
-    for (int p = parent[static_cast<std::size_t>(i)]; p >= 0; p = parent[static_cast<std::size_t>(p)]) {
-      if (++steps > node_count) return fail(node_label(m, i) + " is part of a node cycle (joint cycle)");
+    for (int p = parent[static_cast<std::size_t>(i)]; p >= 0;
+         p = parent[static_cast<std::size_t>(p)]) {
+      if (++steps > node_count)
+        return fail(node_label(m, i) + " is part of a node cycle (joint cycle)");
     }
   }
 
@@ -333,7 +346,8 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
       if (m.skins[s].name == options.skin) skin = static_cast<int>(s);
     }
     const std::string& o = options.skin;
-    if (skin < 0 && o.size() < 6 && std::all_of(o.begin(), o.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    if (skin < 0 && o.size() < 6 &&
+        std::all_of(o.begin(), o.end(), [](char c) { return c >= '0' && c <= '9'; })) {
       skin = std::stoi(o);
       if (skin >= static_cast<int>(m.skins.size())) skin = -1;
     }
@@ -360,11 +374,13 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
       for (const int nd : m.skins[s].joints) {
         names.push_back(m.nodes[static_cast<std::size_t>(nd)].name);
         int p = parent[static_cast<std::size_t>(nd)];
-        while (p >= 0 && local[static_cast<std::size_t>(p)] < 0) p = parent[static_cast<std::size_t>(p)];
+        while (p >= 0 && local[static_cast<std::size_t>(p)] < 0)
+          p = parent[static_cast<std::size_t>(p)];
         parents.push_back(p < 0 ? -1 : local[static_cast<std::size_t>(p)]);
       }
       FoundRig rig;
-      const bool legs = options.rig_map != nullptr || find_rig_by_names(names, parents, &rig).empty();
+      const bool legs =
+          options.rig_map != nullptr || find_rig_by_names(names, parents, &rig).empty();
       const int count = static_cast<int>(m.skins[s].joints.size());
       if (legs && count > best_joints) {
         best_joints = count;
@@ -388,7 +404,8 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   std::vector<int> node_joints(static_cast<std::size_t>(node_count), -1);
   for (int j = 0; j < n; ++j) {
     const int nd = sk.joints[static_cast<std::size_t>(j)];
-    if (nd < 0 || nd >= node_count) return fail("skin joint " + std::to_string(j) + " names a missing node");
+    if (nd < 0 || nd >= node_count)
+      return fail("skin joint " + std::to_string(j) + " names a missing node");
     if (node_joints[static_cast<std::size_t>(nd)] >= 0) {
       return fail(node_label(m, nd) + " is listed twice in the skin's joints");
     }
@@ -404,8 +421,8 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
       // ancestors. Elsewhere (a camera, a prop) it is left alone.
       bool on_path = node_joints[static_cast<std::size_t>(i)] >= 0;
       for (int j = 0; j < n && !on_path; ++j) {
-        for (int p = parent[static_cast<std::size_t>(sk.joints[static_cast<std::size_t>(j)])]; p >= 0;
-             p = parent[static_cast<std::size_t>(p)]) {
+        for (int p = parent[static_cast<std::size_t>(sk.joints[static_cast<std::size_t>(j)])];
+             p >= 0; p = parent[static_cast<std::size_t>(p)]) {
           on_path = on_path || p == i;
         }
       }
@@ -417,7 +434,8 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   std::vector<char> done(static_cast<std::size_t>(node_count), 0);
   for (int i = 0; i < node_count; ++i) {
     std::vector<int> chain;
-    for (int p = i; p >= 0 && !done[static_cast<std::size_t>(p)]; p = parent[static_cast<std::size_t>(p)]) {
+    for (int p = i; p >= 0 && !done[static_cast<std::size_t>(p)];
+         p = parent[static_cast<std::size_t>(p)]) {
       chain.push_back(p);
     }
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
@@ -451,7 +469,8 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
     joint_parents[static_cast<std::size_t>(j)] = rj.parent;
     root_offset[static_cast<std::size_t>(j)] = offset;  // for a root: its ancestors' world
   }
-  if (sk.skeleton < 0) notes.push_back("the skin names no skeleton root; the joints' own hierarchy is used");
+  if (sk.skeleton < 0)
+    notes.push_back("the skin names no skeleton root; the joints' own hierarchy is used");
 
   // Inverse bind matrices (identity when absent, as the spec says).
   std::vector<glm::dmat4> inverse_bind(static_cast<std::size_t>(n), glm::dmat4(1.0));
@@ -477,7 +496,8 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   // Rest extent in file units: the skinned mesh, else the joints.
   std::vector<glm::dmat4> joint_world(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
-    joint_world[static_cast<std::size_t>(j)] = world[static_cast<std::size_t>(sk.joints[static_cast<std::size_t>(j)])];
+    joint_world[static_cast<std::size_t>(j)] =
+        world[static_cast<std::size_t>(sk.joints[static_cast<std::size_t>(j)])];
   }
   double lo = 0.0;
   double hi = 0.0;
@@ -538,7 +558,8 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
       const RigMap::Leg& l = map.legs[static_cast<std::size_t>(side)];
       LegJoints& out = rig.legs[static_cast<std::size_t>(side)];
       for (const auto& [name, target] : {std::pair<const std::string*, int*>{&l.hip, &out.hip},
-                                         {&l.knee, &out.knee}, {&l.ankle, &out.ankle},
+                                         {&l.knee, &out.knee},
+                                         {&l.ankle, &out.ankle},
                                          {&l.toe, &out.toe}}) {
         const std::string e = resolve_rig_name(*name, node_joints, m, sk.joints, target);
         if (!e.empty()) return fail("rig map: " + e);
@@ -571,7 +592,8 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
     std::vector<JointTransform> pose(static_cast<std::size_t>(n));
     raw.layer_rotations.reserve(static_cast<std::size_t>(frames * n));
     for (int f = 0; f < frames; ++f) {
-      for (int j = 0; j < n; ++j) pose[static_cast<std::size_t>(j)] = raw.joints[static_cast<std::size_t>(j)].rest;
+      for (int j = 0; j < n; ++j)
+        pose[static_cast<std::size_t>(j)] = raw.joints[static_cast<std::size_t>(j)].rest;
       sample_clip(clip, static_cast<float>(f) / kLayerRateHz, pose);
       for (const JointTransform& p : pose) raw.layer_rotations.push_back(p.rotation);
     }
@@ -586,7 +608,8 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   // The document as it will be written: joints as TRS, and a metre scale above the scene.
   if (matrix_joints > 0) {
     for (int j = 0; j < n; ++j) {
-      tinygltf::Node& node = model.nodes[static_cast<std::size_t>(sk.joints[static_cast<std::size_t>(j)])];
+      tinygltf::Node& node =
+          model.nodes[static_cast<std::size_t>(sk.joints[static_cast<std::size_t>(j)])];
       if (node.matrix.empty()) continue;
       const JointTransform& r = raw.joints[static_cast<std::size_t>(j)].rest;
       node.matrix.clear();
@@ -594,7 +617,8 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
       node.rotation = {r.rotation.x, r.rotation.y, r.rotation.z, r.rotation.w};
       node.scale = {r.scale.x, r.scale.y, r.scale.z};
     }
-    notes.push_back(std::to_string(matrix_joints) + " joint(s) given as a matrix were rewritten as TRS");
+    notes.push_back(std::to_string(matrix_joints) +
+                    " joint(s) given as a matrix were rewritten as TRS");
   }
   if (mpu != 1.0) {
     tinygltf::Node units_node;

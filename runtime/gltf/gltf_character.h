@@ -35,10 +35,10 @@ struct RigMap {
 std::string parse_rig_map(const std::string& json_text, RigMap* out);
 
 struct LoadOptions {
-  std::string skin;               // skin index or name; "" = the skin with legs (most joints)
+  std::string skin;                 // skin index or name; "" = the skin with legs (most joints)
   const RigMap* rig_map = nullptr;  // nullptr = find the legs by names
-  float metres_per_unit = 0.0f;   // 0 = from the rest height (m, cm or mm); else as given
-  std::string layer_clip;         // the file's animation (name or index) to layer on the upper body
+  float metres_per_unit = 0.0f;     // 0 = from the rest height (m, cm or mm); else as given
+  std::string layer_clip;  // the file's animation (name or index) to layer on the upper body
 };
 
 struct CharacterFile {
@@ -48,7 +48,7 @@ struct CharacterFile {
   std::vector<int> joint_nodes;  // joint index -> node index (= skin.joints)
   std::vector<int> node_joints;  // node index -> joint index, or -1
   float metres_per_unit = 1.0f;
-  int units_node = -1;  // node added above the scene to scale it to metres, or -1
+  int units_node = -1;          // node added above the scene to scale it to metres, or -1
   bool rest_from_mesh = false;  // ground and height measured on the skinned mesh (else joints)
   Character character;
   std::vector<std::string> notes;  // assumptions made while loading, for the user

@@ -19,28 +19,17 @@ struct JointSpec {
 
 // Proportions of a 1.75 m adult (hip 0.92 m, knee 0.50 m, ankle 0.09 m, shoulder 1.42 m).
 constexpr std::array<JointSpec, kMannequinJointCount> kJoints = {{
-    {"root", -1, {0.0f, 0.0f, 0.0f}},
-    {"pelvis", 0, {0.0f, 0.98f, 0.0f}},
-    {"spine_01", 1, {0.0f, 0.10f, -0.01f}},
-    {"spine_02", 2, {0.0f, 0.13f, 0.0f}},
-    {"spine_03", 3, {0.0f, 0.13f, 0.01f}},
-    {"neck_01", 4, {0.0f, 0.15f, 0.0f}},
-    {"head", 5, {0.0f, 0.08f, 0.01f}},
-    {"clavicle_l", 4, {0.03f, 0.09f, 0.0f}},
-    {"upperarm_l", 7, {0.15f, -0.01f, 0.0f}},
-    {"lowerarm_l", 8, {0.04f, -0.28f, 0.0f}},
-    {"hand_l", 9, {0.02f, -0.26f, 0.02f}},
-    {"clavicle_r", 4, {-0.03f, 0.09f, 0.0f}},
-    {"upperarm_r", 11, {-0.15f, -0.01f, 0.0f}},
-    {"lowerarm_r", 12, {-0.04f, -0.28f, 0.0f}},
-    {"hand_r", 13, {-0.02f, -0.26f, 0.02f}},
-    {"thigh_l", 1, {0.09f, -0.06f, 0.0f}},
-    {"calf_l", 15, {0.0f, -0.42f, 0.015f}},
-    {"foot_l", 16, {0.0f, -0.41f, -0.015f}},
-    {"ball_l", 17, {0.0f, -0.065f, 0.13f}},
-    {"thigh_r", 1, {-0.09f, -0.06f, 0.0f}},
-    {"calf_r", 19, {0.0f, -0.42f, 0.015f}},
-    {"foot_r", 20, {0.0f, -0.41f, -0.015f}},
+    {"root", -1, {0.0f, 0.0f, 0.0f}},           {"pelvis", 0, {0.0f, 0.98f, 0.0f}},
+    {"spine_01", 1, {0.0f, 0.10f, -0.01f}},     {"spine_02", 2, {0.0f, 0.13f, 0.0f}},
+    {"spine_03", 3, {0.0f, 0.13f, 0.01f}},      {"neck_01", 4, {0.0f, 0.15f, 0.0f}},
+    {"head", 5, {0.0f, 0.08f, 0.01f}},          {"clavicle_l", 4, {0.03f, 0.09f, 0.0f}},
+    {"upperarm_l", 7, {0.15f, -0.01f, 0.0f}},   {"lowerarm_l", 8, {0.04f, -0.28f, 0.0f}},
+    {"hand_l", 9, {0.02f, -0.26f, 0.02f}},      {"clavicle_r", 4, {-0.03f, 0.09f, 0.0f}},
+    {"upperarm_r", 11, {-0.15f, -0.01f, 0.0f}}, {"lowerarm_r", 12, {-0.04f, -0.28f, 0.0f}},
+    {"hand_r", 13, {-0.02f, -0.26f, 0.02f}},    {"thigh_l", 1, {0.09f, -0.06f, 0.0f}},
+    {"calf_l", 15, {0.0f, -0.42f, 0.015f}},     {"foot_l", 16, {0.0f, -0.41f, -0.015f}},
+    {"ball_l", 17, {0.0f, -0.065f, 0.13f}},     {"thigh_r", 1, {-0.09f, -0.06f, 0.0f}},
+    {"calf_r", 19, {0.0f, -0.42f, 0.015f}},     {"foot_r", 20, {0.0f, -0.41f, -0.015f}},
     {"ball_r", 21, {0.0f, -0.065f, 0.13f}},
 }};
 
@@ -51,27 +40,27 @@ struct BoxSpec {
 };
 
 constexpr std::array<BoxSpec, 21> kBoxes = {{
-    {1, {0.0f, 0.95f, 0.0f}, {0.14f, 0.07f, 0.09f}},         // pelvis
-    {2, {0.0f, 1.14f, -0.005f}, {0.13f, 0.06f, 0.085f}},     // belly
-    {3, {0.0f, 1.27f, 0.0f}, {0.15f, 0.07f, 0.095f}},        // chest
-    {4, {0.0f, 1.39f, 0.005f}, {0.16f, 0.06f, 0.095f}},      // upper chest
-    {5, {0.0f, 1.52f, 0.005f}, {0.04f, 0.04f, 0.04f}},       // neck
-    {6, {0.0f, 1.655f, 0.02f}, {0.08f, 0.095f, 0.10f}},      // head (top at 1.75 m)
-    {7, {0.10f, 1.43f, 0.0f}, {0.07f, 0.03f, 0.04f}},        // shoulder l
-    {8, {0.20f, 1.28f, 0.0f}, {0.04f, 0.14f, 0.045f}},       // upper arm l
-    {9, {0.23f, 1.01f, 0.01f}, {0.035f, 0.13f, 0.04f}},      // forearm l
-    {10, {0.245f, 0.82f, 0.025f}, {0.02f, 0.06f, 0.045f}},   // hand l
-    {11, {-0.10f, 1.43f, 0.0f}, {0.07f, 0.03f, 0.04f}},      // shoulder r
-    {12, {-0.20f, 1.28f, 0.0f}, {0.04f, 0.14f, 0.045f}},     // upper arm r
-    {13, {-0.23f, 1.01f, 0.01f}, {0.035f, 0.13f, 0.04f}},    // forearm r
-    {14, {-0.245f, 0.82f, 0.025f}, {0.02f, 0.06f, 0.045f}},  // hand r
-    {15, {0.09f, 0.71f, 0.0075f}, {0.065f, 0.21f, 0.07f}},   // thigh l
-    {16, {0.09f, 0.295f, 0.0075f}, {0.05f, 0.205f, 0.055f}}, // shin l
-    {17, {0.09f, 0.05f, 0.035f}, {0.045f, 0.05f, 0.095f}},   // foot l (heel -0.06 .. ball 0.13)
-    {18, {0.09f, 0.02f, 0.165f}, {0.045f, 0.02f, 0.035f}},   // toes l
-    {19, {-0.09f, 0.71f, 0.0075f}, {0.065f, 0.21f, 0.07f}},  // thigh r
-    {20, {-0.09f, 0.295f, 0.0075f}, {0.05f, 0.205f, 0.055f}},// shin r
-    {21, {-0.09f, 0.05f, 0.035f}, {0.045f, 0.05f, 0.095f}},  // foot r
+    {1, {0.0f, 0.95f, 0.0f}, {0.14f, 0.07f, 0.09f}},           // pelvis
+    {2, {0.0f, 1.14f, -0.005f}, {0.13f, 0.06f, 0.085f}},       // belly
+    {3, {0.0f, 1.27f, 0.0f}, {0.15f, 0.07f, 0.095f}},          // chest
+    {4, {0.0f, 1.39f, 0.005f}, {0.16f, 0.06f, 0.095f}},        // upper chest
+    {5, {0.0f, 1.52f, 0.005f}, {0.04f, 0.04f, 0.04f}},         // neck
+    {6, {0.0f, 1.655f, 0.02f}, {0.08f, 0.095f, 0.10f}},        // head (top at 1.75 m)
+    {7, {0.10f, 1.43f, 0.0f}, {0.07f, 0.03f, 0.04f}},          // shoulder l
+    {8, {0.20f, 1.28f, 0.0f}, {0.04f, 0.14f, 0.045f}},         // upper arm l
+    {9, {0.23f, 1.01f, 0.01f}, {0.035f, 0.13f, 0.04f}},        // forearm l
+    {10, {0.245f, 0.82f, 0.025f}, {0.02f, 0.06f, 0.045f}},     // hand l
+    {11, {-0.10f, 1.43f, 0.0f}, {0.07f, 0.03f, 0.04f}},        // shoulder r
+    {12, {-0.20f, 1.28f, 0.0f}, {0.04f, 0.14f, 0.045f}},       // upper arm r
+    {13, {-0.23f, 1.01f, 0.01f}, {0.035f, 0.13f, 0.04f}},      // forearm r
+    {14, {-0.245f, 0.82f, 0.025f}, {0.02f, 0.06f, 0.045f}},    // hand r
+    {15, {0.09f, 0.71f, 0.0075f}, {0.065f, 0.21f, 0.07f}},     // thigh l
+    {16, {0.09f, 0.295f, 0.0075f}, {0.05f, 0.205f, 0.055f}},   // shin l
+    {17, {0.09f, 0.05f, 0.035f}, {0.045f, 0.05f, 0.095f}},     // foot l (heel -0.06 .. ball 0.13)
+    {18, {0.09f, 0.02f, 0.165f}, {0.045f, 0.02f, 0.035f}},     // toes l
+    {19, {-0.09f, 0.71f, 0.0075f}, {0.065f, 0.21f, 0.07f}},    // thigh r
+    {20, {-0.09f, 0.295f, 0.0075f}, {0.05f, 0.205f, 0.055f}},  // shin r
+    {21, {-0.09f, 0.05f, 0.035f}, {0.045f, 0.05f, 0.095f}},    // foot r
 }};
 // The right toes: kept apart so the table above stays one line per box.
 constexpr BoxSpec kRightToes = {22, {-0.09f, 0.02f, 0.165f}, {0.045f, 0.02f, 0.035f}};
@@ -104,7 +93,8 @@ void add_box(const BoxSpec& b, MeshData& m) {
       m.joints.insert(m.joints.end(), {static_cast<std::uint8_t>(b.joint), 0, 0, 0});
       m.weights.insert(m.weights.end(), {1.0f, 0.0f, 0.0f, 0.0f});
     }
-    for (const int k : {0, 1, 2, 0, 2, 3}) m.indices.push_back(static_cast<std::uint16_t>(base + k));
+    for (const int k : {0, 1, 2, 0, 2, 3})
+      m.indices.push_back(static_cast<std::uint16_t>(base + k));
   }
 }
 
@@ -122,21 +112,22 @@ tinygltf::Model make_mannequin() {
 
   tinygltf::Primitive prim;
   prim.mode = TINYGLTF_MODE_TRIANGLES;
-  prim.attributes["POSITION"] =
-      append_float_accessor(model, mesh.positions, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  prim.attributes["NORMAL"] =
-      append_float_accessor(model, mesh.normals, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  prim.attributes["POSITION"] = append_float_accessor(model, mesh.positions, TINYGLTF_TYPE_VEC3,
+                                                      TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  prim.attributes["NORMAL"] = append_float_accessor(model, mesh.normals, TINYGLTF_TYPE_VEC3,
+                                                    TINYGLTF_TARGET_ARRAY_BUFFER, false);
   {
     tinygltf::Accessor a;
-    a.bufferView = append_view(model, mesh.joints.data(), mesh.joints.size(), TINYGLTF_TARGET_ARRAY_BUFFER);
+    a.bufferView =
+        append_view(model, mesh.joints.data(), mesh.joints.size(), TINYGLTF_TARGET_ARRAY_BUFFER);
     a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
     a.type = TINYGLTF_TYPE_VEC4;
     a.count = mesh.joints.size() / 4;
     model.accessors.push_back(a);
     prim.attributes["JOINTS_0"] = static_cast<int>(model.accessors.size()) - 1;
   }
-  prim.attributes["WEIGHTS_0"] =
-      append_float_accessor(model, mesh.weights, TINYGLTF_TYPE_VEC4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  prim.attributes["WEIGHTS_0"] = append_float_accessor(model, mesh.weights, TINYGLTF_TYPE_VEC4,
+                                                       TINYGLTF_TARGET_ARRAY_BUFFER, false);
   {
     tinygltf::Accessor a;
     a.bufferView = append_view(model, mesh.indices.data(), mesh.indices.size() * 2,
@@ -178,7 +169,8 @@ tinygltf::Model make_mannequin() {
     model.nodes.push_back(node);
     world[static_cast<std::size_t>(j)] =
         s.offset + (s.parent < 0 ? glm::vec3(0.0f) : world[static_cast<std::size_t>(s.parent)]);
-    if (s.parent >= 0) model.nodes[static_cast<std::size_t>(s.parent) + 1].children.push_back(j + 1);
+    if (s.parent >= 0)
+      model.nodes[static_cast<std::size_t>(s.parent) + 1].children.push_back(j + 1);
     skin.joints.push_back(j + 1);
     const glm::vec3 w = world[static_cast<std::size_t>(j)];
     const float m4[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -w.x, -w.y, -w.z, 1};

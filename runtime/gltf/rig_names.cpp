@@ -29,22 +29,23 @@ std::vector<std::string> tokens_of(const std::string& raw) {
   if (!cur.empty()) tokens.push_back(cur);
   // Rig prefixes that say nothing about the joint.
   static const char* const kPrefixes[] = {"mixamorig", "def", "org", "mch", "bip01", "bip001",
-                                          "bip", "j", "b", "bn", "bone", "jnt"};
-  while (tokens.size() > 1 &&
-         std::find(std::begin(kPrefixes), std::end(kPrefixes), tokens.front()) != std::end(kPrefixes)) {
+                                          "bip",       "j",   "b",   "bn",  "bone",  "jnt"};
+  while (tokens.size() > 1 && std::find(std::begin(kPrefixes), std::end(kPrefixes),
+                                        tokens.front()) != std::end(kPrefixes)) {
     tokens.erase(tokens.begin());
   }
   return tokens;
 }
 
 LegRole role_of(const std::string& base) {
-  static const char* const kHip[] = {"upleg", "thigh", "upperleg", "femur", "hip", "legjoint1",
-                                     "uprleg", "legupper", "thighbone"};
-  static const char* const kKnee[] = {"leg", "calf", "lowerleg", "shin", "knee", "tibia",
-                                      "legjoint2", "lowleg", "lwrleg", "leglower", "crus"};
+  static const char* const kHip[] = {"upleg",     "thigh",  "upperleg", "femur",    "hip",
+                                     "legjoint1", "uprleg", "legupper", "thighbone"};
+  static const char* const kKnee[] = {"leg",    "calf",     "lowerleg",  "shin",
+                                      "knee",   "tibia",    "legjoint2", "lowleg",
+                                      "lwrleg", "leglower", "crus"};
   static const char* const kAnkle[] = {"foot", "ankle", "legjoint3"};
-  static const char* const kToe[] = {"toebase", "toe", "toes", "ball", "toe0", "legjoint5",
-                                     "legjoint4", "toesbase", "football"};
+  static const char* const kToe[] = {"toebase",   "toe",       "toes",     "ball",    "toe0",
+                                     "legjoint5", "legjoint4", "toesbase", "football"};
   const auto in = [&base](const auto& list) {
     return std::find(std::begin(list), std::end(list), base) != std::end(list);
   };
@@ -63,7 +64,8 @@ std::string join(const std::vector<std::string>& t) {
 
 bool descends(const std::vector<int>& parents, int j, int ancestor) {
   int steps = 0;
-  for (int p = parents[static_cast<std::size_t>(j)]; p >= 0 && steps <= static_cast<int>(parents.size());
+  for (int p = parents[static_cast<std::size_t>(j)];
+       p >= 0 && steps <= static_cast<int>(parents.size());
        p = parents[static_cast<std::size_t>(p)], ++steps) {
     if (p == ancestor) return true;
   }
@@ -97,8 +99,8 @@ NameReading read_joint_name(const std::string& name) {
   }
   // A glued side: LeftUpLeg, RightFoot, lfemur, LHip.
   const std::string whole = join(t);
-  for (const auto& [prefix, side] : {std::pair<const char*, int>{"left", 0}, {"right", 1},
-                                     {"l", 0}, {"r", 1}}) {
+  for (const auto& [prefix, side] :
+       {std::pair<const char*, int>{"left", 0}, {"right", 1}, {"l", 0}, {"r", 1}}) {
     const std::string p = prefix;
     if (whole.size() > p.size() && whole.compare(0, p.size(), p) == 0) {
       const LegRole role = role_of(whole.substr(p.size()));
@@ -106,8 +108,8 @@ NameReading read_joint_name(const std::string& name) {
     }
   }
   // Suffix: UpLegLeft, thighL (tokens already split on separators only).
-  for (const auto& [suffix, side] : {std::pair<const char*, int>{"left", 0}, {"right", 1},
-                                     {"l", 0}, {"r", 1}}) {
+  for (const auto& [suffix, side] :
+       {std::pair<const char*, int>{"left", 0}, {"right", 1}, {"l", 0}, {"r", 1}}) {
     const std::string s = suffix;
     if (whole.size() > s.size() && whole.compare(whole.size() - s.size(), s.size(), s) == 0) {
       const LegRole role = role_of(whole.substr(0, whole.size() - s.size()));
@@ -153,7 +155,8 @@ std::string find_rig_by_names(const std::vector<std::string>& names,
           int toe = -1;
           for (const int t : c[static_cast<std::size_t>(LegRole::kToe)]) {
             if (descends(parents, t, ankle) &&
-                (toe < 0 || depth_between(parents, t, ankle) < depth_between(parents, toe, ankle))) {
+                (toe < 0 ||
+                 depth_between(parents, t, ankle) < depth_between(parents, toe, ankle))) {
               toe = t;
             }
           }

@@ -47,7 +47,8 @@ bool to_similarity(const glm::mat4& m, ModelTransform* out) {
   const float s2 = glm::length(axis[2]);
   const float s = (s0 + s1 + s2) / 3.0f;
   if (!(s > 1e-8f)) return false;
-  if (std::abs(s0 - s) > kUniformScaleTolerance * s || std::abs(s1 - s) > kUniformScaleTolerance * s ||
+  if (std::abs(s0 - s) > kUniformScaleTolerance * s ||
+      std::abs(s1 - s) > kUniformScaleTolerance * s ||
       std::abs(s2 - s) > kUniformScaleTolerance * s) {
     return false;
   }
@@ -213,8 +214,10 @@ std::string build_character(const RawCharacter& raw, Character* out) {
     // An IK-style rig may hang the foot elsewhere (the Quaternius robot: from the root); the
     // motion places it directly. A foot below the thigh but beside the shin is a broken chain.
     if (!descends_from(c.parents, l.ankle, l.knee) && descends_from(c.parents, l.ankle, l.hip)) {
-      return leg + ": the ankle " + joint_label(raw, l.ankle) + " hangs from the thigh but not "
-             "from the shin " + joint_label(raw, l.knee);
+      return leg + ": the ankle " + joint_label(raw, l.ankle) +
+             " hangs from the thigh but not "
+             "from the shin " +
+             joint_label(raw, l.knee);
     }
     if (descends_from(c.parents, c.pelvis, l.ankle) || descends_from(c.parents, c.pelvis, l.hip)) {
       return leg + ": the pelvis is below a leg joint";
@@ -280,7 +283,8 @@ std::string build_character(const RawCharacter& raw, Character* out) {
     rig.rest_reference = {model_to_ground(mid), foot_yaw};
     const ModelTransform placement = ground_placement(rig.rest_reference, c.ground_height_m);
     const ModelTransform to_placement = inverse(placement);
-    rig.ankle_in_placement = compose(to_placement, c.rest_models[static_cast<std::size_t>(l.ankle)]);
+    rig.ankle_in_placement =
+        compose(to_placement, c.rest_models[static_cast<std::size_t>(l.ankle)]);
     rig.heel_in_placement = apply(to_placement, a0);
     rig.heel_in_placement.y = 0.0f;
     rig.toe_in_placement = apply(to_placement, ball);
@@ -296,8 +300,8 @@ std::string build_character(const RawCharacter& raw, Character* out) {
     hinge = glm::normalize(hinge);
     const glm::quat thigh_r = c.rest_models[static_cast<std::size_t>(l.hip)].rotation;
     const glm::quat shin_r = c.rest_models[static_cast<std::size_t>(l.knee)].rotation;
-    rig.thigh_frame = frame_rotation(glm::conjugate(thigh_r) * (k0 - h0),
-                                     glm::conjugate(thigh_r) * hinge);
+    rig.thigh_frame =
+        frame_rotation(glm::conjugate(thigh_r) * (k0 - h0), glm::conjugate(thigh_r) * hinge);
     rig.shin_frame =
         frame_rotation(glm::conjugate(shin_r) * (a0 - k0), glm::conjugate(shin_r) * hinge);
     rig.hip_in_pelvis = apply(inverse(c.rest_models[static_cast<std::size_t>(c.pelvis)]), h0);
@@ -335,7 +339,8 @@ std::string build_character(const RawCharacter& raw, Character* out) {
     }
     c.layer_rotations = raw.layer_rotations;
     c.layer_rate_hz = raw.layer_rate_hz;
-    c.layer_frame_count = static_cast<int>(raw.layer_rotations.size() / static_cast<std::size_t>(n));
+    c.layer_frame_count =
+        static_cast<int>(raw.layer_rotations.size() / static_cast<std::size_t>(n));
     c.layer_name = raw.layer_name;
   }
   for (int j = 0; j < n; ++j) {

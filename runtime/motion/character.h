@@ -106,9 +106,9 @@ struct Character {
   std::vector<JointTransform> rest_locals;
   std::vector<ModelTransform> rest_models;  // rest pose, model space
   std::vector<JointRole> roles;
-  std::vector<std::int16_t> leg_of;       // Foot value of a leg joint's leg, or -1
-  std::vector<std::int16_t> eval_order;   // parents before children
-  std::vector<std::int16_t> driven;       // joints whose locals the motion changes, in eval order
+  std::vector<std::int16_t> leg_of;      // Foot value of a leg joint's leg, or -1
+  std::vector<std::int16_t> eval_order;  // parents before children
+  std::vector<std::int16_t> driven;      // joints whose locals the motion changes, in eval order
 
   int pelvis = -1;
   int root_motion = -1;  // joint carrying the ground trajectory, or -1 (pelvis is a root)

@@ -44,8 +44,10 @@ glm::quat layer_rotation(const Character& c, int joint, float t_s) {
   if (f0 < 0) f0 += count;
   const int f1 = f0 + 1 == count ? 0 : f0 + 1;
   const std::size_t n = static_cast<std::size_t>(c.joint_count());
-  const glm::quat q0 = c.layer_rotations[static_cast<std::size_t>(f0) * n + static_cast<std::size_t>(joint)];
-  glm::quat q1 = c.layer_rotations[static_cast<std::size_t>(f1) * n + static_cast<std::size_t>(joint)];
+  const glm::quat q0 =
+      c.layer_rotations[static_cast<std::size_t>(f0) * n + static_cast<std::size_t>(joint)];
+  glm::quat q1 =
+      c.layer_rotations[static_cast<std::size_t>(f1) * n + static_cast<std::size_t>(joint)];
   if (glm::dot(q0, q1) < 0.0f) q1 = -q1;
   return glm::normalize(q0 * (1.0f - alpha) + q1 * alpha);
 }
@@ -65,8 +67,8 @@ float pelvis_height_limit(const ModelTransform& pelvis, const LegRig& rig, const
 
 }  // namespace
 
-std::string start_plan(const Character& character, const Plan& plan,
-                       const MotionSettings& settings, MotionAgent* agent) {
+std::string start_plan(const Character& character, const Plan& plan, const MotionSettings& settings,
+                       MotionAgent* agent) {
   if (agent == nullptr) return "no agent";
   if (character.joint_count() == 0) return "the character is empty";
   PlanTimeline timeline;
@@ -91,7 +93,8 @@ bool EvaluatePoseJob::Run() const {
   const MotionAgent& a = *agent;
   const MotionSettings& settings = a.settings;
   const float bh = c.rest_height_m;
-  const float t = std::isfinite(a.time_s) ? std::clamp(a.time_s, 0.0f, a.timeline.duration_s) : 0.0f;
+  const float t =
+      std::isfinite(a.time_s) ? std::clamp(a.time_s, 0.0f, a.timeline.duration_s) : 0.0f;
 
   FootSample feet[2];
   for (int side = 0; side < 2; ++side) {
@@ -104,11 +107,11 @@ bool EvaluatePoseJob::Run() const {
   float height = rest_height + pm.height_offset_m;
   const float blend = settings.reach_blend_bh * bh;
   for (int side = 0; side < 2; ++side) {
-    height = smooth_min(height,
-                        pelvis_height_limit(pelvis, c.legs[static_cast<std::size_t>(side)],
-                                            feet[side].ankle.translation,
-                                            settings.stance_reach_fraction),
-                        blend);
+    height = smooth_min(
+        height,
+        pelvis_height_limit(pelvis, c.legs[static_cast<std::size_t>(side)],
+                            feet[side].ankle.translation, settings.stance_reach_fraction),
+        blend);
   }
   pelvis.translation.y = std::max(height, settings.min_pelvis_height_fraction * rest_height);
 
@@ -119,7 +122,8 @@ bool EvaluatePoseJob::Run() const {
     const auto j = static_cast<std::size_t>(j16);
     const int p = c.parents[j];
     const ModelTransform frame =
-        p < 0 ? c.parent_offsets[j] : compose(models[static_cast<std::size_t>(p)], c.parent_offsets[j]);
+        p < 0 ? c.parent_offsets[j]
+              : compose(models[static_cast<std::size_t>(p)], c.parent_offsets[j]);
     const JointTransform& rest = c.rest_locals[j];
     ModelTransform model;
     switch (c.roles[j]) {
@@ -168,8 +172,7 @@ bool EvaluatePoseJob::Run() const {
           report->stance[static_cast<std::size_t>(side)] = feet[side].stance;
           const glm::vec3 thigh = knee_at[side] - ik.hip;
           const glm::vec3 shin = ankle_at[side] - knee_at[side];
-          const float cosine =
-              glm::dot(thigh, shin) / (glm::length(thigh) * glm::length(shin));
+          const float cosine = glm::dot(thigh, shin) / (glm::length(thigh) * glm::length(shin));
           report->knee_flexion_deg[static_cast<std::size_t>(side)] =
               std::acos(std::clamp(cosine, -1.0f, 1.0f)) * kRadToDeg;
         }
@@ -229,7 +232,8 @@ bool EvaluateBatchJob::Run() const {
 
 EvaluateBatchJob EvaluateBatchJob::slice(std::size_t first, std::size_t count) const {
   EvaluateBatchJob part = *this;
-  const std::size_t n = character == nullptr ? 0 : static_cast<std::size_t>(character->joint_count());
+  const std::size_t n =
+      character == nullptr ? 0 : static_cast<std::size_t>(character->joint_count());
   first = std::min(first, agents.size());
   count = std::min(count, agents.size() - first);
   part.agents = agents.subspan(first, count);

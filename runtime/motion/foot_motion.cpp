@@ -23,7 +23,8 @@ FootSample sample_foot(const LegRig& rig, const FootTimeline& foot, float t_s,
                        const MotionSettings& settings, float body_height_m) {
   // The stance that began last (the start stance begins at -infinity).
   int k = 0;
-  while (k + 1 < foot.stance_count && foot.stances[static_cast<std::size_t>(k + 1)].begin_s <= t_s) {
+  while (k + 1 < foot.stance_count &&
+         foot.stances[static_cast<std::size_t>(k + 1)].begin_s <= t_s) {
     ++k;
   }
   const FootStance& from = foot.stances[static_cast<std::size_t>(k)];

@@ -10,9 +10,9 @@
 namespace holostep::runtime {
 
 struct FootSample {
-  ModelTransform ankle;    // the ankle joint's model transform (its whole foot follows rigidly)
-  float yaw_rad = 0.0f;    // the foot's heading (plan convention), for the knee's direction
-  bool stance = false;     // pinned at a planned pose
+  ModelTransform ankle;  // the ankle joint's model transform (its whole foot follows rigidly)
+  float yaw_rad = 0.0f;  // the foot's heading (plan convention), for the knee's direction
+  bool stance = false;   // pinned at a planned pose
 };
 
 // Shape functions on u in [0, 1], with zero velocity and acceleration at both ends.

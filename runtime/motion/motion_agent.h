@@ -21,7 +21,7 @@ struct MotionAgent {
 
 // Points `agent` at `plan` (checked, timeline built) with `settings`, at time 0. Returns "" or
 // why the plan cannot be animated; on failure the agent is left unchanged. No allocation.
-std::string start_plan(const Character& character, const Plan& plan,
-                       const MotionSettings& settings, MotionAgent* agent);
+std::string start_plan(const Character& character, const Plan& plan, const MotionSettings& settings,
+                       MotionAgent* agent);
 
 }  // namespace holostep::runtime

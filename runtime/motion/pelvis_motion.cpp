@@ -27,7 +27,7 @@ PelvisMotion sample_pelvis(const Plan& plan, const PlanTimeline& timeline, float
   for (int k = 0; k < timeline.window_count; ++k) {
     const SwayWindow& w = timeline.windows[static_cast<std::size_t>(k)];
     if (t_s <= w.rise_begin_s || t_s >= w.fall_end_s) continue;
-    const float e = t_s < w.rise_end_s     ? smooth_ramp(t_s, w.rise_begin_s, w.rise_end_s)
+    const float e = t_s < w.rise_end_s      ? smooth_ramp(t_s, w.rise_begin_s, w.rise_end_s)
                     : t_s <= w.fall_begin_s ? 1.0f
                                             : 1.0f - smooth_ramp(t_s, w.fall_begin_s, w.fall_end_s);
     sway += e * w.sway_m;

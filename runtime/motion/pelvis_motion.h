@@ -8,8 +8,8 @@
 namespace holostep::runtime {
 
 struct PelvisMotion {
-  GroundPose trajectory;  // the plan's pelvis curve (root motion)
-  GroundPose swayed;      // trajectory + weight shift: where the pelvis joint goes
+  GroundPose trajectory;         // the plan's pelvis curve (root motion)
+  GroundPose swayed;             // trajectory + weight shift: where the pelvis joint goes
   float height_offset_m = 0.0f;  // bob minus stepping crouch, added to the rest height
 };
 

@@ -24,7 +24,8 @@ std::string footprint_label(int i) { return "footprint " + std::to_string(i); }
 
 const FootStance& stance_at(const FootTimeline& foot, float t_s) {
   int k = 0;
-  while (k + 1 < foot.stance_count && foot.stances[static_cast<std::size_t>(k + 1)].begin_s <= t_s) {
+  while (k + 1 < foot.stance_count &&
+         foot.stances[static_cast<std::size_t>(k + 1)].begin_s <= t_s) {
     ++k;
   }
   return foot.stances[static_cast<std::size_t>(k)];
@@ -154,7 +155,8 @@ std::string build_timeline(const Plan& plan, const MotionSettings& settings, flo
     }
     const float mid = 0.5f * (f.lift_s + f.land_s);
     const FootStance& support = stance_at(t.feet[static_cast<std::size_t>(other(f.foot))], mid);
-    const glm::vec2 toward = support.pose.position - evaluate_pelvis(plan.pelvis, mid).pose.position;
+    const glm::vec2 toward =
+        support.pose.position - evaluate_pelvis(plan.pelvis, mid).pose.position;
     glm::vec2 sway = settings.sway_fraction * toward;
     const float len = glm::length(sway);
     if (len > sway_cap && len > 0.0f) sway *= sway_cap / len;

@@ -16,9 +16,9 @@ namespace holostep::runtime {
 
 // One stance of a foot, and the swing that ends it (if the foot moves again).
 struct FootStance {
-  GroundPose pose;            // the foot's reference point and heading (plan ground frame)
-  float begin_s = 0.0f;       // land_s of its footprint (the start stance: -infinity)
-  float end_s = 0.0f;         // lift_s of the next footprint of this foot, or +infinity
+  GroundPose pose;                  // the foot's reference point and heading (plan ground frame)
+  float begin_s = 0.0f;             // land_s of its footprint (the start stance: -infinity)
+  float end_s = 0.0f;               // lift_s of the next footprint of this foot, or +infinity
   Pivot next_pivot = Pivot::kNone;  // how the swing after this stance moves
 };
 struct FootTimeline {

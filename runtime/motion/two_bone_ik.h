@@ -15,7 +15,7 @@ namespace holostep::runtime {
 
 struct TwoBoneIkJob {
   glm::vec3 hip{0.0f};
-  glm::vec3 target{0.0f};  // where the ankle should be
+  glm::vec3 target{0.0f};            // where the ankle should be
   glm::vec3 pole{0.0f, 0.0f, 1.0f};  // direction the knee bends toward (any length > 0)
   // Used when the pole is parallel to hip -> target: the hinge axis to keep (unit).
   glm::vec3 fallback_hinge{1.0f, 0.0f, 0.0f};
@@ -25,9 +25,9 @@ struct TwoBoneIkJob {
   float max_reach_fraction = 0.995f;
 
   // Outputs (knee and ankle required, the rest optional).
-  glm::vec3* knee = nullptr;   // new knee position
-  glm::vec3* ankle = nullptr;  // where the ankle ends up (the target when reached)
-  glm::vec3* hinge = nullptr;  // unit knee axis: (hip->ankle) x pole, normalised
+  glm::vec3* knee = nullptr;        // new knee position
+  glm::vec3* ankle = nullptr;       // where the ankle ends up (the target when reached)
+  glm::vec3* hinge = nullptr;       // unit knee axis: (hip->ankle) x pole, normalised
   float* reach_fraction = nullptr;  // |hip -> ankle| / leg length, after softening
   bool* reached = nullptr;          // the ankle is at the target (not softened)
 

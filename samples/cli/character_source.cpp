@@ -12,15 +12,18 @@ void add_character_options(CLI::App* cmd, CharacterArgs& args, bool with_file) {
     cmd->add_option("--character", args.file,
                     "Skinned glTF/GLB character (default: the built-in mannequin)");
   }
-  cmd->add_option("--skin", args.skin, "Skin to drive, by index or name (default: the one with legs)");
-  cmd->add_option("--rig-map", args.rig_map,
-                  "JSON naming the pelvis and leg joints (holostep.rig-map/1), when the names are not "
-                  "common ones");
+  cmd->add_option("--skin", args.skin,
+                  "Skin to drive, by index or name (default: the one with legs)");
+  cmd->add_option(
+      "--rig-map", args.rig_map,
+      "JSON naming the pelvis and leg joints (holostep.rig-map/1), when the names are not "
+      "common ones");
   cmd->add_option("--metres-per-unit", args.metres_per_unit,
                   "Scene units in metres (default: read from the rest height: m, cm or mm)")
       ->check(CLI::Range(1e-6f, 1e6f));
-  cmd->add_option("--layer-clip", args.layer_clip,
-                  "One of the character's animations to play on the upper body (default: rest pose)");
+  cmd->add_option(
+      "--layer-clip", args.layer_clip,
+      "One of the character's animations to play on the upper body (default: rest pose)");
 }
 
 std::string character_label(const CharacterArgs& args) {
@@ -43,7 +46,8 @@ runtime::gltf::LoadResult load_character(const CharacterArgs& args) {
     if (!err.empty()) return {nullptr, args.rig_map + ": " + err};
     options.rig_map = &map;
   }
-  if (args.file.empty()) return gltf::load_character_model(gltf::make_mannequin(), "mannequin", options);
+  if (args.file.empty())
+    return gltf::load_character_model(gltf::make_mannequin(), "mannequin", options);
   return gltf::load_character_file(args.file, options);
 }
 

@@ -71,11 +71,13 @@ int show_character(const CharacterCommandArgs& args) {
     j["root_motion"] = joint_json(f, c.root_motion);
     for (int side = 0; side < 2; ++side) {
       const runtime::LegRig& l = c.legs[static_cast<std::size_t>(side)];
-      j["legs"][side == 0 ? "left" : "right"] = {
-          {"hip", joint_json(f, l.joints.hip)},       {"knee", joint_json(f, l.joints.knee)},
-          {"ankle", joint_json(f, l.joints.ankle)},   {"toe", joint_json(f, l.joints.toe)},
-          {"thigh_m", l.thigh_length_m},              {"shin_m", l.shin_length_m},
-          {"foot_below_shin", l.ankle_below_knee}};
+      j["legs"][side == 0 ? "left" : "right"] = {{"hip", joint_json(f, l.joints.hip)},
+                                                 {"knee", joint_json(f, l.joints.knee)},
+                                                 {"ankle", joint_json(f, l.joints.ankle)},
+                                                 {"toe", joint_json(f, l.joints.toe)},
+                                                 {"thigh_m", l.thigh_length_m},
+                                                 {"shin_m", l.shin_length_m},
+                                                 {"foot_below_shin", l.ankle_below_knee}};
     }
     j["joint_nodes"] = f.joint_nodes;
     j["animations"] = nlohmann::json::array();
@@ -86,17 +88,20 @@ int show_character(const CharacterCommandArgs& args) {
     std::cout << "character " << character_label(args.character) << ": skin " << f.skin
               << (skin.name.empty() ? "" : " '" + skin.name + "'") << " (" << c.joint_count()
               << " joints), " << fixed(f.metres_per_unit, 4) << " m per unit, rest height "
-              << fixed(c.rest_height_m, 3) << " m (from the " << (f.rest_from_mesh ? "skinned mesh" : "joints")
-              << "), ground at y " << fixed(c.ground_height_m, 3) << " m\n";
+              << fixed(c.rest_height_m, 3) << " m (from the "
+              << (f.rest_from_mesh ? "skinned mesh" : "joints") << "), ground at y "
+              << fixed(c.ground_height_m, 3) << " m\n";
     std::cout << "  pelvis " << joint_text(f, c.pelvis) << "; root motion on "
               << joint_text(f, c.root_motion) << "\n";
     for (int side = 0; side < 2; ++side) {
       const runtime::LegRig& l = c.legs[static_cast<std::size_t>(side)];
-      std::cout << "  " << (side == 0 ? "left " : "right") << " leg: hip " << joint_text(f, l.joints.hip)
-                << ", knee " << joint_text(f, l.joints.knee) << ", ankle " << joint_text(f, l.joints.ankle)
-                << ", toe " << joint_text(f, l.joints.toe) << "; thigh " << fixed(l.thigh_length_m, 3)
+      std::cout << "  " << (side == 0 ? "left " : "right") << " leg: hip "
+                << joint_text(f, l.joints.hip) << ", knee " << joint_text(f, l.joints.knee)
+                << ", ankle " << joint_text(f, l.joints.ankle) << ", toe "
+                << joint_text(f, l.joints.toe) << "; thigh " << fixed(l.thigh_length_m, 3)
                 << " m, shin " << fixed(l.shin_length_m, 3) << " m"
-                << (l.ankle_below_knee ? "" : "; foot not below the shin (placed directly)") << "\n";
+                << (l.ankle_below_knee ? "" : "; foot not below the shin (placed directly)")
+                << "\n";
     }
     std::cout << "  animations: " << f.model.animations.size() << "\n";
     for (const std::string& n : f.notes) std::cout << "  note: " << n << "\n";
@@ -140,7 +145,8 @@ void register_character(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CharacterCommandArgs>();
   CLI::App* cmd = app.add_subcommand(
       "character", "Show how HoloStep reads a skinned glTF character (or the built-in mannequin)");
-  cmd->add_option("files", args->files, "Skinned glTF/GLB characters (default: the built-in mannequin)");
+  cmd->add_option("files", args->files,
+                  "Skinned glTF/GLB characters (default: the built-in mannequin)");
   add_character_options(cmd, args->character, false);
   cmd->add_flag("--json", args->json, "Print JSON (holostep.character/1)");
   cmd->add_option("--out", args->out, "Also write the character as GLB (e.g. the mannequin)");

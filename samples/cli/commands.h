@@ -13,5 +13,6 @@ void register_analyze(CLI::App& app, int& exit_code);
 void register_calibrate(CLI::App& app, int& exit_code);
 void register_preview(CLI::App& app, int& exit_code);
 void register_character(CLI::App& app, int& exit_code);
+void register_animate(CLI::App& app, int& exit_code);
 
 }  // namespace holostep::cli

@@ -6,9 +6,9 @@
 #include <sstream>
 #include <string>
 
+#include <tiny_gltf.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <tiny_gltf.h>
 
 #include "runtime/gltf/gltf_accessor.h"
 #include "runtime/gltf/mannequin.h"

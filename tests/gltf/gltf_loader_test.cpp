@@ -66,7 +66,8 @@ TEST(GltfLoader, MannequinHasItsJointsLegsAndHeight) {
   for (int j = 0; j < c.joint_count(); ++j) {
     const int node = r.file->joint_nodes[static_cast<std::size_t>(j)];
     EXPECT_EQ(r.file->node_joints[static_cast<std::size_t>(node)], j);
-    EXPECT_EQ(r.file->model.nodes[static_cast<std::size_t>(node)].name, c.names[static_cast<std::size_t>(j)]);
+    EXPECT_EQ(r.file->model.nodes[static_cast<std::size_t>(node)].name,
+              c.names[static_cast<std::size_t>(j)]);
   }
   // Every node name unique.
   for (std::size_t a = 0; a < r.file->model.nodes.size(); ++a) {
@@ -83,7 +84,8 @@ TEST(GltfLoader, ZUpRootMatrixAndNoSkeletonPropertyGiveTheSameWorldMotion) {
   EXPECT_NEAR(z.file->character.rest_height_m, 1.75f, 1e-4f);
   EXPECT_NEAR(z.file->character.rest_facing_rad, 0.0f, 1e-5f);
   bool noted = false;
-  for (const std::string& n : z.file->notes) noted = noted || n.find("skeleton") != std::string::npos;
+  for (const std::string& n : z.file->notes)
+    noted = noted || n.find("skeleton") != std::string::npos;
   EXPECT_TRUE(noted);
   expect_same_motion(plain.file->character, z.file->character, 1e-5f);
 }
@@ -128,12 +130,15 @@ TEST(GltfLoader, UnnamedNodesNeedARigMapByNodeIndex) {
   RigMap map;
   ASSERT_EQ(parse_rig_map(R"({"schema": "holostep.rig-map/1",
       "left": {"hip": 16, "knee": 17, "ankle": "#18", "toe": 19},
-      "right": {"hip": 20, "knee": 21, "ankle": 22, "toe": null}})", &map), "");
+      "right": {"hip": 20, "knee": 21, "ankle": 22, "toe": null}})",
+                          &map),
+            "");
   LoadOptions o;
   o.rig_map = &map;
   const LoadResult r = load(m, o);
   ASSERT_TRUE(r.file) << r.error;
-  EXPECT_EQ(r.file->joint_nodes[static_cast<std::size_t>(r.file->character.legs[0].joints.ankle)], 18);
+  EXPECT_EQ(r.file->joint_nodes[static_cast<std::size_t>(r.file->character.legs[0].joints.ankle)],
+            18);
   EXPECT_EQ(r.file->character.legs[1].joints.toe, -1);
   EXPECT_EQ(r.file->joint_nodes[static_cast<std::size_t>(r.file->character.pelvis)], 2);
 }
@@ -146,7 +151,9 @@ TEST(GltfLoader, RigMapErrorsAreNamed) {
             std::string::npos);
   ASSERT_EQ(parse_rig_map(R"({"schema": "holostep.rig-map/1", "pelvis": "nope",
       "left": {"hip": "thigh_l", "knee": "calf_l", "ankle": "foot_l"},
-      "right": {"hip": "thigh_r", "knee": "calf_r", "ankle": "foot_r"}})", &map), "");
+      "right": {"hip": "thigh_r", "knee": "calf_r", "ankle": "foot_r"}})",
+                          &map),
+            "");
   LoadOptions o;
   o.rig_map = &map;
   const LoadResult r = load(make_mannequin(), o);
@@ -182,7 +189,8 @@ TEST(GltfLoader, SeveralSkinsChooseTheOneWithLegsOrAsTold) {
   tinygltf::Model m = make_mannequin();
   tinygltf::Skin arms;
   arms.name = "arms_only";
-  for (const char* n : {"upperarm_l", "lowerarm_l", "hand_l"}) arms.joints.push_back(test::node_named(m, n));
+  for (const char* n : {"upperarm_l", "lowerarm_l", "hand_l"})
+    arms.joints.push_back(test::node_named(m, n));
   m.skins.insert(m.skins.begin(), arms);
   m.nodes[0].skin = 1;
   const LoadResult r = load(m);
@@ -205,7 +213,8 @@ TEST(GltfLoader, JointGivenAsAMatrixIsRewrittenAsTrs) {
   pelvis.matrix = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0.98, 0, 1};
   const LoadResult r = load(m);
   ASSERT_TRUE(r.file) << r.error;
-  const tinygltf::Node& out = r.file->model.nodes[static_cast<std::size_t>(test::node_named(m, "pelvis"))];
+  const tinygltf::Node& out =
+      r.file->model.nodes[static_cast<std::size_t>(test::node_named(m, "pelvis"))];
   EXPECT_TRUE(out.matrix.empty());
   ASSERT_EQ(out.translation.size(), 3u);
   EXPECT_NEAR(out.translation[1], 0.98, 1e-6);
@@ -255,7 +264,8 @@ TEST(GltfLoader, BadDocumentsAreRefusedWithTheReason) {
     const std::string bytes = test::to_glb_bytes(make_mannequin());
     const LoadResult full = load_character_bytes(bytes, "m.glb", ".", {});
     EXPECT_TRUE(full.file) << full.error;
-    for (const std::size_t cut : {std::size_t{0}, std::size_t{11}, bytes.size() / 3, bytes.size() - 5}) {
+    for (const std::size_t cut :
+         {std::size_t{0}, std::size_t{11}, bytes.size() / 3, bytes.size() - 5}) {
       const LoadResult r = load_character_bytes(bytes.substr(0, cut), "m.glb", ".", {});
       EXPECT_FALSE(r.file) << cut;
       EXPECT_EQ(r.error.rfind("m.glb: ", 0), 0u) << r.error;

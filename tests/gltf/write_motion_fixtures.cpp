@@ -14,8 +14,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -127,8 +127,11 @@ int write_character(const std::string& label, const std::string& out_dir, float 
     nlohmann::json side;
     side["name"] = name;
     side["character"] = label;
-    side["goal"] = {{"name", goal.name}, {"dx_bh", goal.dx_bh}, {"dy_bh", goal.dy_bh},
-                    {"turn_deg", goal.turn_deg}, {"pivots", goal.pivots}};
+    side["goal"] = {{"name", goal.name},
+                    {"dx_bh", goal.dx_bh},
+                    {"dy_bh", goal.dy_bh},
+                    {"turn_deg", goal.turn_deg},
+                    {"pivots", goal.pivots}};
     side["file"] = name + ".glb";
     side["baseline"] = name + ".baseline.glb";
     side["baseline_clip"] = baseline_clip.empty() ? "rest pose" : baseline_clip;

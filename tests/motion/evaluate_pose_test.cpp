@@ -49,7 +49,8 @@ glm::mat4 expected_ankle(const Character& c, int side, const GroundPose& pose) {
     return glm::rotate(m, g.heading_rad, glm::vec3(0.0f, 1.0f, 0.0f));
   };
   const ModelTransform& rest = c.rest_models[static_cast<std::size_t>(leg.joints.ankle)];
-  glm::mat4 rest_m = glm::translate(glm::mat4(1.0f), rest.translation) * glm::mat4_cast(rest.rotation);
+  glm::mat4 rest_m =
+      glm::translate(glm::mat4(1.0f), rest.translation) * glm::mat4_cast(rest.rotation);
   return place(pose, 0.0f) * glm::inverse(place(leg.rest_reference, c.ground_height_m)) * rest_m;
 }
 
@@ -110,7 +111,8 @@ TEST(EvaluatePose, StanceFeetArePinnedAtTheirPlannedPoseAndTheModelMatchesTheLoc
         if (!stance) continue;
         EXPECT_TRUE(pose.report.reached[static_cast<std::size_t>(side)]) << g.name << " " << t;
         const glm::mat4 want = expected_ankle(c, side, planned);
-        const glm::mat4 got = to_mat(pose.models[static_cast<std::size_t>(c.legs[static_cast<std::size_t>(side)].joints.ankle)]);
+        const glm::mat4 got = to_mat(pose.models[static_cast<std::size_t>(
+            c.legs[static_cast<std::size_t>(side)].joints.ankle)]);
         for (int col = 0; col < 4; ++col) {
           worst = std::max(worst, glm::length(glm::vec3(want[col] - got[col])));
         }
@@ -120,10 +122,11 @@ TEST(EvaluatePose, StanceFeetArePinnedAtTheirPlannedPoseAndTheModelMatchesTheLoc
       for (const std::int16_t j : c.eval_order) {
         const auto u = static_cast<std::size_t>(j);
         const JointTransform& l = pose.locals[u];
-        const glm::mat4 local = glm::translate(glm::mat4(1.0f), l.translation) * glm::mat4_cast(l.rotation) *
-                                glm::scale(glm::mat4(1.0f), l.scale);
+        const glm::mat4 local = glm::translate(glm::mat4(1.0f), l.translation) *
+                                glm::mat4_cast(l.rotation) * glm::scale(glm::mat4(1.0f), l.scale);
         const glm::mat4 offset = to_mat(c.parent_offsets[u]);
-        fk[u] = (c.parents[u] < 0 ? offset : fk[static_cast<std::size_t>(c.parents[u])] * offset) * local;
+        fk[u] = (c.parents[u] < 0 ? offset : fk[static_cast<std::size_t>(c.parents[u])] * offset) *
+                local;
         EXPECT_LT(glm::length(glm::vec3(fk[u][3]) - pose.models[u].translation), 2e-5f);
       }
     }
@@ -147,7 +150,8 @@ TEST(EvaluatePose, SwingFeetLeaveAndLandSmoothlyAndNeverGoBelowTheirRestHeight) 
         const LegRig& leg = c.legs[static_cast<std::size_t>(side)];
         const glm::vec3 ankle = pose.models[static_cast<std::size_t>(leg.joints.ankle)].translation;
         const glm::vec3 toe = pose.models[static_cast<std::size_t>(leg.joints.toe)].translation;
-        const float rest_ankle = c.rest_models[static_cast<std::size_t>(leg.joints.ankle)].translation.y;
+        const float rest_ankle =
+            c.rest_models[static_cast<std::size_t>(leg.joints.ankle)].translation.y;
         EXPECT_GE(ankle.y, -1e-4f);
         EXPECT_GE(toe.y, -1e-4f) << g.name << " " << agent.time_s;
         if (!g.pivots) {
@@ -226,8 +230,12 @@ TEST(EvaluatePose, BatchEqualsSinglesBitForBitOnTwoThreadsWithoutAllocating) {
   EXPECT_LE(during, 1);
   for (std::size_t i = 0; i < agents; ++i) {
     const Pose single = evaluate(c, a[i]);
-    EXPECT_EQ(std::memcmp(single.locals.data(), locals.data() + i * n, n * sizeof(JointTransform)), 0) << i;
-    EXPECT_EQ(std::memcmp(single.models.data(), models.data() + i * n, n * sizeof(ModelTransform)), 0) << i;
+    EXPECT_EQ(std::memcmp(single.locals.data(), locals.data() + i * n, n * sizeof(JointTransform)),
+              0)
+        << i;
+    EXPECT_EQ(std::memcmp(single.models.data(), models.data() + i * n, n * sizeof(ModelTransform)),
+              0)
+        << i;
   }
   // One evaluation alone: no allocation at all.
   std::vector<JointTransform> l1(n);

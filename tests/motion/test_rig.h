@@ -25,18 +25,18 @@ inline runtime::RawCharacter make_test_rig(bool z_up_root = true) {
     float twist_rad;  // rest rotation about the bone's own axis, to scramble the frames
   };
   const Spec specs[] = {
-      {"hips", -1, {0.0f, 0.98f, 0.0f}, 0.3f},         // 0
-      {"spine", 0, {0.0f, 1.20f, -0.01f}, -0.2f},      // 1
-      {"chest", 1, {0.0f, 1.42f, 0.0f}, 0.1f},         // 2
-      {"head", 2, {0.0f, 1.60f, 0.01f}, 0.0f},         // 3
-      {"thigh_l", 0, {0.09f, 0.92f, 0.0f}, 0.7f},      // 4
-      {"calf_l", 4, {0.09f, 0.50f, 0.02f}, -0.4f},     // 5
-      {"foot_l", 5, {0.09f, 0.09f, 0.0f}, 1.1f},       // 6
-      {"ball_l", 6, {0.10f, 0.025f, 0.13f}, 0.2f},     // 7
-      {"thigh_r", 0, {-0.09f, 0.92f, 0.0f}, -0.6f},    // 8
-      {"calf_r", 8, {-0.09f, 0.50f, 0.02f}, 0.5f},     // 9
-      {"foot_r", 9, {-0.09f, 0.09f, 0.0f}, -1.0f},     // 10
-      {"ball_r", 10, {-0.10f, 0.025f, 0.13f}, 0.3f},   // 11
+      {"hips", -1, {0.0f, 0.98f, 0.0f}, 0.3f},        // 0
+      {"spine", 0, {0.0f, 1.20f, -0.01f}, -0.2f},     // 1
+      {"chest", 1, {0.0f, 1.42f, 0.0f}, 0.1f},        // 2
+      {"head", 2, {0.0f, 1.60f, 0.01f}, 0.0f},        // 3
+      {"thigh_l", 0, {0.09f, 0.92f, 0.0f}, 0.7f},     // 4
+      {"calf_l", 4, {0.09f, 0.50f, 0.02f}, -0.4f},    // 5
+      {"foot_l", 5, {0.09f, 0.09f, 0.0f}, 1.1f},      // 6
+      {"ball_l", 6, {0.10f, 0.025f, 0.13f}, 0.2f},    // 7
+      {"thigh_r", 0, {-0.09f, 0.92f, 0.0f}, -0.6f},   // 8
+      {"calf_r", 8, {-0.09f, 0.50f, 0.02f}, 0.5f},    // 9
+      {"foot_r", 9, {-0.09f, 0.09f, 0.0f}, -1.0f},    // 10
+      {"ball_r", 10, {-0.10f, 0.025f, 0.13f}, 0.3f},  // 11
   };
   // Rest model rotations: a twist about a tilted axis per joint.
   glm::quat model_rot[12];
@@ -45,8 +45,8 @@ inline runtime::RawCharacter make_test_rig(bool z_up_root = true) {
   }
   // The root's parent offset: a Z-up -> Y-up matrix (its inverse is applied to the root's
   // local so the world stays as specified).
-  const glm::mat4 offset = z_up_root ? glm::rotate(glm::mat4(1.0f), -1.5707963f, glm::vec3(1, 0, 0))
-                                     : glm::mat4(1.0f);
+  const glm::mat4 offset =
+      z_up_root ? glm::rotate(glm::mat4(1.0f), -1.5707963f, glm::vec3(1, 0, 0)) : glm::mat4(1.0f);
   const glm::quat offset_rot = glm::quat_cast(glm::mat3(offset));
   for (int j = 0; j < 12; ++j) {
     RawJoint rj;

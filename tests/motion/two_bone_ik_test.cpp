@@ -35,8 +35,8 @@ Solved solve(glm::vec3 hip, glm::vec3 target, glm::vec3 pole, float a = 0.42f, f
 
 TEST(TwoBoneIk, ReachesATargetWithinReachExactlyWithBoneLengthsKept) {
   const glm::vec3 hip(0.1f, 0.9f, 0.0f);
-  for (const glm::vec3 target : {glm::vec3(0.1f, 0.1f, 0.05f), glm::vec3(0.3f, 0.2f, -0.2f),
-                                 glm::vec3(-0.1f, 0.4f, 0.3f)}) {
+  for (const glm::vec3 target :
+       {glm::vec3(0.1f, 0.1f, 0.05f), glm::vec3(0.3f, 0.2f, -0.2f), glm::vec3(-0.1f, 0.4f, 0.3f)}) {
     const Solved s = solve(hip, target, {0.0f, 0.0f, 1.0f});
     ASSERT_TRUE(s.ok);
     EXPECT_TRUE(s.reached);
@@ -49,7 +49,8 @@ TEST(TwoBoneIk, ReachesATargetWithinReachExactlyWithBoneLengthsKept) {
 TEST(TwoBoneIk, KneeBendsTowardThePoleInThePlaneOfHipTargetAndPole) {
   const glm::vec3 hip(0.0f, 0.9f, 0.0f);
   const glm::vec3 target(0.0f, 0.15f, 0.0f);
-  for (const glm::vec3 pole : {glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), glm::vec3(-0.6f, 0, -0.8f)}) {
+  for (const glm::vec3 pole :
+       {glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), glm::vec3(-0.6f, 0, -0.8f)}) {
     const Solved s = solve(hip, target, pole);
     const glm::vec3 off = s.knee - hip;
     // In the plane: no component along the hinge; on the pole's side.
@@ -65,7 +66,7 @@ TEST(TwoBoneIk, SoftReachNeverPassesTheMaximumAndIsContinuous) {
     const Solved s = solve(hip, hip + glm::vec3(0.0f, -d, 0.0f), {0, 0, 1});
     ASSERT_TRUE(s.ok);
     EXPECT_LE(s.reach, 0.995f);
-    EXPECT_GE(s.reach, previous - 1e-6f);          // monotonic
+    EXPECT_GE(s.reach, previous - 1e-6f);            // monotonic
     EXPECT_LT(s.reach - previous, 0.0013f + 1e-4f);  // no jump (step 0.001 / 0.83)
     EXPECT_EQ(s.reached, d <= 0.992f * 0.83f + 1e-6f) << d;
     EXPECT_NEAR(glm::length(s.knee - hip), 0.42f, 1e-5f);

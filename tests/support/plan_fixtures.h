@@ -67,7 +67,8 @@ inline runtime::Plan make_fixture_plan(const FixtureGoal& g, float body_height_m
   const float turn = std::abs(goal.heading_rad);
   int pairs = 0;
   if (distance > 1e-4f || turn > 1e-4f) {
-    pairs = std::max(1, static_cast<int>(std::ceil(std::max(distance / (0.22f * bh), turn / (70.0f * kPi / 180.0f)))));
+    pairs = std::max(1, static_cast<int>(std::ceil(
+                            std::max(distance / (0.22f * bh), turn / (70.0f * kPi / 180.0f)))));
   }
   Foot first = Foot::kLeft;
   if (g.turn_deg > 5.0f) {
@@ -99,7 +100,8 @@ inline runtime::Plan make_fixture_plan(const FixtureGoal& g, float body_height_m
       const GroundPose move = runtime::relative(before, fp.pose);
       const GroundPose was = runtime::relative(before, at[static_cast<int>(f)]);
       const glm::vec2 d = move.position - was.position;
-      const float yaw = std::abs(runtime::wrap_angle(fp.pose.heading_rad - at[static_cast<int>(f)].heading_rad));
+      const float yaw =
+          std::abs(runtime::wrap_angle(fp.pose.heading_rad - at[static_cast<int>(f)].heading_rad));
       if (glm::length(d) < 0.05f * bh && yaw > 0.35f) {
         fp.kind = runtime::StepKind::kPivot;
       } else if (std::abs(d.x) > std::abs(d.y)) {
@@ -123,8 +125,10 @@ inline runtime::Plan make_fixture_plan(const FixtureGoal& g, float body_height_m
   }
   p.step_count = p.footprint_count;
   p.duration_s = (pairs > 0 ? t - double_support_s : 0.0f) + settle_s;
-  knots.push_back({p.duration_s, {goal.position, knots.back().pose.heading_rad +
-                                                     runtime::wrap_angle(goal.heading_rad - knots.back().pose.heading_rad)}});
+  knots.push_back(
+      {p.duration_s,
+       {goal.position, knots.back().pose.heading_rad +
+                           runtime::wrap_angle(goal.heading_rad - knots.back().pose.heading_rad)}});
   if (pairs > 0) {
     // The last two knots (last land and the settled end) coincide in place: keep the end only.
     knots.erase(knots.end() - 2);
