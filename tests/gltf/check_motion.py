@@ -282,11 +282,46 @@ class Case:
                 "baseline_clip": self.side["baseline_clip"], "failures": self.failures}
 
 
+def print_markdown(results):
+    """Per character: the bounds the files keep, and the baseline's slide per stance."""
+    print("\n| character | cases | stances | pin at keys, max | pin at 240 Hz, max | lowest foot joint "
+          "| knee flexion | reach, max | joint speed, max | turn rate, max | end pelvis error, max |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    chars = sorted({r["character"] for r in results}, key=lambda c: [r["character"] for r in results].index(c))
+    for c in chars:
+        rs = [r for r in results if r["character"] == c]
+        stances = sum(len(r["holostep_slide_mm"]) for r in rs)
+        print(f"| {c} | {len(rs)} | {stances} | {max(r['pin_key_max_mm'] for r in rs) * 1000:.2f} µm "
+              f"| {max(r['pin_240hz_max_mm'] for r in rs):.3f} mm "
+              f"| {min(r['lowest_foot_m'] for r in rs) * 1000:.1f} mm "
+              f"| {min(r['knee_deg'][0] for r in rs):.1f}°..{max(r['knee_deg'][1] for r in rs):.1f}° "
+              f"| {max(r['max_reach'] for r in rs) * 100:.2f} % "
+              f"| {max(r['max_joint_speed_mps'] for r in rs):.2f} m/s "
+              f"| {max(r['max_joint_turn_degps'] for r in rs):.0f} °/s "
+              f"| {max(r['goal_error_mm'] for r in rs):.4f} mm / {max(r['goal_error_deg'] for r in rs):.4f}° |")
+    print("\nFoot slide per planned stance (largest horizontal distance of the stance ankle from "
+          "where the stance began), mm: HoloStep | naive baseline (clip)")
+    print("\n| case | stances | HoloStep max | baseline mean | baseline median | baseline max |")
+    print("|---|---|---|---|---|---|")
+    for r in results:
+        b = r["baseline_slide_mm"]
+        if not b:
+            continue
+        print(f"| {r['name']} ({r['baseline_clip']}) | {len(b)} | {max(r['holostep_slide_mm']):.3f} "
+              f"| {np.mean(b):.1f} | {np.median(b):.1f} | {np.max(b):.1f} |")
+    for c in chars:
+        b = [x for r in results if r["character"] == c for x in r["baseline_slide_mm"]]
+        h = [x for r in results if r["character"] == c for x in r["holostep_slide_mm"]]
+        print(f"| **all {c}** | {len(b)} | {max(h):.3f} | {np.mean(b):.1f} | {np.median(b):.1f} "
+              f"| {np.max(b):.1f} |")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("folder")
     ap.add_argument("--json", default=None)
     ap.add_argument("--require-character", action="append", default=[])
+    ap.add_argument("--markdown", action="store_true", help="also print the docs/validation.md tables")
     args = ap.parse_args(argv)
     index = json.load(open(os.path.join(args.folder, "index.json")))
     results = []
@@ -312,6 +347,8 @@ def main(argv=None):
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=1)
+    if args.markdown:
+        print_markdown(results)
     print(f"{len(results)} cases, {bad} failing")
     return 1 if bad else 0
 
