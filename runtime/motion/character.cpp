@@ -167,6 +167,15 @@ std::string build_character(const RawCharacter& raw, Character* out) {
     }
   }
   c.rest_models.resize(static_cast<std::size_t>(n));
+  c.rest_in_parent.resize(static_cast<std::size_t>(n));
+  c.offset_is_identity.resize(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    const ModelTransform& o = c.parent_offsets[u];
+    c.rest_in_parent[u] = compose(o, to_model(c.rest_locals[u]));
+    c.offset_is_identity[u] = o.translation == glm::vec3(0.0f) && o.scale == 1.0f &&
+                              o.rotation == glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+  }
   for (const std::int16_t j : c.eval_order) {
     const auto u = static_cast<std::size_t>(j);
     const int p = c.parents[u];

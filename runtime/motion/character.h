@@ -105,6 +105,10 @@ struct Character {
   std::vector<ModelTransform> parent_offsets;  // RawJoint::parent_offset as a similarity
   std::vector<JointTransform> rest_locals;
   std::vector<ModelTransform> rest_models;  // rest pose, model space
+  // parent_offset composed with the rest local: a rest joint's model is its parent's model
+  // composed with this (one composition per joint per frame instead of two).
+  std::vector<ModelTransform> rest_in_parent;
+  std::vector<std::uint8_t> offset_is_identity;  // 1 when parent_offset is the identity
   std::vector<JointRole> roles;
   std::vector<std::int16_t> leg_of;      // Foot value of a leg joint's leg, or -1
   std::vector<std::int16_t> eval_order;  // parents before children

@@ -121,16 +121,23 @@ bool EvaluatePoseJob::Run() const {
   for (const std::int16_t j16 : c.eval_order) {
     const auto j = static_cast<std::size_t>(j16);
     const int p = c.parents[j];
-    const ModelTransform frame =
-        p < 0 ? c.parent_offsets[j]
-              : compose(models[static_cast<std::size_t>(p)], c.parent_offsets[j]);
     const JointTransform& rest = c.rest_locals[j];
+    const JointRole role = c.roles[j];
+    if (role == JointRole::kRest) {  // most joints: one composition
+      locals[j] = rest;
+      models[j] =
+          p < 0 ? c.rest_in_parent[j] : compose(models[static_cast<std::size_t>(p)], c.rest_in_parent[j]);
+      continue;
+    }
+    // The frame the joint's local lives in: its parent's model and the fixed offset between.
+    const ModelTransform frame = p < 0                   ? c.parent_offsets[j]
+                                 : c.offset_is_identity[j] ? models[static_cast<std::size_t>(p)]
+                                                           : compose(models[static_cast<std::size_t>(p)],
+                                                                     c.parent_offsets[j]);
     ModelTransform model;
-    switch (c.roles[j]) {
+    switch (role) {
       case JointRole::kRest:
-        locals[j] = rest;
-        models[j] = compose(frame, to_model(rest));
-        continue;
+        break;
       case JointRole::kLayered: {
         JointTransform l = rest;
         l.rotation = layer_rotation(c, j16, t);
