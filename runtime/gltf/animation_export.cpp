@@ -173,7 +173,7 @@ std::string add_baseline_animation(CharacterFile& file, const Plan& plan,
   if (!clip_name.empty()) {
     const int a = find_animation(file.model, clip_name);
     if (a < 0) return "no animation named '" + clip_name + "' for the baseline";
-    const std::string e = read_clip(file.model, a, file.node_joints, &clip);
+    std::string e = read_clip(file.model, a, file.node_joints, &clip);
     if (!e.empty()) return e;
   }
   const std::vector<float> times = plan_key_times(plan, timeline, options.fps);

@@ -590,7 +590,7 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
     if (!e.empty()) return fail(e);
     const int frames = std::max(1, static_cast<int>(std::lround(clip.duration_s * kLayerRateHz)));
     std::vector<JointTransform> pose(static_cast<std::size_t>(n));
-    raw.layer_rotations.reserve(static_cast<std::size_t>(frames * n));
+    raw.layer_rotations.reserve(static_cast<std::size_t>(frames) * static_cast<std::size_t>(n));
     for (int f = 0; f < frames; ++f) {
       for (int j = 0; j < n; ++j)
         pose[static_cast<std::size_t>(j)] = raw.joints[static_cast<std::size_t>(j)].rest;

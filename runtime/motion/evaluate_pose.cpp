@@ -125,15 +125,16 @@ bool EvaluatePoseJob::Run() const {
     const JointRole role = c.roles[j];
     if (role == JointRole::kRest) {  // most joints: one composition
       locals[j] = rest;
-      models[j] =
-          p < 0 ? c.rest_in_parent[j] : compose(models[static_cast<std::size_t>(p)], c.rest_in_parent[j]);
+      models[j] = p < 0 ? c.rest_in_parent[j]
+                        : compose(models[static_cast<std::size_t>(p)], c.rest_in_parent[j]);
       continue;
     }
     // The frame the joint's local lives in: its parent's model and the fixed offset between.
-    const ModelTransform frame = p < 0                   ? c.parent_offsets[j]
-                                 : c.offset_is_identity[j] ? models[static_cast<std::size_t>(p)]
-                                                           : compose(models[static_cast<std::size_t>(p)],
-                                                                     c.parent_offsets[j]);
+    const ModelTransform frame =
+        p < 0 ? c.parent_offsets[j]
+        : c.offset_is_identity[j]
+            ? models[static_cast<std::size_t>(p)]
+            : compose(models[static_cast<std::size_t>(p)], c.parent_offsets[j]);
     ModelTransform model;
     switch (role) {
       case JointRole::kRest:

@@ -24,7 +24,7 @@ FootSample sample_foot(const LegRig& rig, const FootTimeline& foot, float t_s,
   // The stance that began last (the start stance begins at -infinity).
   int k = 0;
   while (k + 1 < foot.stance_count &&
-         foot.stances[static_cast<std::size_t>(k + 1)].begin_s <= t_s) {
+         foot.stances[static_cast<std::size_t>(k) + 1].begin_s <= t_s) {
     ++k;
   }
   const FootStance& from = foot.stances[static_cast<std::size_t>(k)];
@@ -36,7 +36,7 @@ FootSample sample_foot(const LegRig& rig, const FootTimeline& foot, float t_s,
     s.stance = true;
     return s;
   }
-  const FootStance& to = foot.stances[static_cast<std::size_t>(k + 1)];
+  const FootStance& to = foot.stances[static_cast<std::size_t>(k) + 1];
   const float u = (t_s - from.end_s) / (to.begin_s - from.end_s);
   const float progress = min_jerk(u);
   const float turn = wrap_angle(to.pose.heading_rad - from.pose.heading_rad);

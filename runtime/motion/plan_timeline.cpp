@@ -25,7 +25,7 @@ std::string footprint_label(int i) { return "footprint " + std::to_string(i); }
 const FootStance& stance_at(const FootTimeline& foot, float t_s) {
   int k = 0;
   while (k + 1 < foot.stance_count &&
-         foot.stances[static_cast<std::size_t>(k + 1)].begin_s <= t_s) {
+         foot.stances[static_cast<std::size_t>(k) + 1].begin_s <= t_s) {
     ++k;
   }
   return foot.stances[static_cast<std::size_t>(k)];

@@ -80,6 +80,13 @@ nlohmann::json rig_json(const gltf::CharacterFile& file) {
   return j;
 }
 
+std::string in_dir(const std::string& dir, const std::string& file) {
+  std::string path = dir;
+  path += '/';
+  path += file;
+  return path;
+}
+
 bool write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -105,7 +112,7 @@ int write_character(const std::string& label, const std::string& out_dir, float 
                                                options, &summary);
     std::string bytes;
     if (err.empty()) err = gltf::to_glb(file, &bytes);
-    if (err.empty() && !write_bytes(out_dir + "/" + name + ".glb", bytes)) err = "cannot write";
+    if (err.empty() && !write_bytes(in_dir(out_dir, name + ".glb"), bytes)) err = "cannot write";
     // The baseline on a fresh copy (the character's own clips as they came).
     gltf::LoadResult again = load();
     if (err.empty() && !again.file) err = again.error;
@@ -117,7 +124,7 @@ int write_character(const std::string& label, const std::string& out_dir, float 
       err = gltf::add_baseline_animation(*again.file, plan, baseline_clip, base);
     }
     if (err.empty()) err = gltf::to_glb(*again.file, &base_bytes);
-    if (err.empty() && !write_bytes(out_dir + "/" + name + ".baseline.glb", base_bytes)) {
+    if (err.empty() && !write_bytes(in_dir(out_dir, name + ".baseline.glb"), base_bytes)) {
       err = "cannot write";
     }
     if (!err.empty()) {
@@ -143,7 +150,7 @@ int write_character(const std::string& label, const std::string& out_dir, float 
     side["solver"] = {{"keys", summary.key_count},
                       {"reach_limited_keys", summary.reach_limited_keys},
                       {"max_reach_fraction", summary.max_reach_fraction}};
-    std::ofstream(out_dir + "/" + name + ".json") << side.dump(1) << "\n";
+    std::ofstream(in_dir(out_dir, name + ".json")) << side.dump(1) << "\n";
     index.push_back(name + ".json");
     std::cout << name << ": " << summary.key_count << " keys, " << summary.channel_count
               << " channels, " << summary.duration_s << " s, max reach "
@@ -154,9 +161,7 @@ int write_character(const std::string& label, const std::string& out_dir, float 
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   std::string out_dir;
   std::string shared;
   float fps = 60.0f;
@@ -212,4 +217,15 @@ int main(int argc, char** argv) {
   }
   std::ofstream(out_dir + "/index.json") << index.dump(1) << "\n";
   return rc;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "holostep_motion_fixtures: " << e.what() << "\n";
+    return 1;
+  }
 }

@@ -74,7 +74,7 @@ TEST(CharacterBuilder, KeepsTheCallersJointOrderAndEvaluatesParentsFirst) {
   }
 }
 
-std::string build_error(RawCharacter raw) {
+std::string build_error(const RawCharacter& raw) {
   Character c;
   return build_character(raw, &c);
 }

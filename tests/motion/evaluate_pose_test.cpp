@@ -206,6 +206,7 @@ TEST(EvaluatePose, BatchEqualsSinglesBitForBitOnTwoThreadsWithoutAllocating) {
   const Character c = rig();
   const auto goals = test::fixture_goals();
   std::vector<Plan> plans;
+  plans.reserve(goals.size());
   for (const auto& g : goals) plans.push_back(test::make_fixture_plan(g, c.rest_height_m));
   const std::size_t agents = 64;
   std::vector<MotionAgent> a(agents);
