@@ -11,7 +11,9 @@ struct MotionSettings {
 
   // Pelvis: the weight shift toward the stance foot, its bob and the knee bend while stepping.
   float weight_shift_s = 0.35f;       // longest ramp of the sway before a lift and after a land
-  float sway_fraction = 0.35f;        // share of the pelvis -> stance-foot offset it sways
+  // While a foot swings the pelvis is brought this share of the way from the feet's midpoint
+  // to the stance foot (what the plan's curve already does counts).
+  float sway_fraction = 0.4f;
   float sway_max_bh = 0.02f;          // cap on the sway (3.5 cm at 1.75 m)
   float bob_height_bh = 0.005f;       // rise of the pelvis in single support
   float stepping_crouch_bh = 0.008f;  // extra lowering while stepping (softer knees)

@@ -153,13 +153,21 @@ std::string build_timeline(const Plan& plan, const MotionSettings& settings, flo
         w.fall_end_s = mid + 0.5f * kMinSwayRampS;
       }
     }
+    // Sideways (across the pelvis's heading), the weight goes `sway_fraction` of the way from
+    // the feet's midpoint (at the lift) to the stance foot; a plan whose curve already shifts
+    // toward it (the planner's does) gets only the rest, never a push back. Forward and back
+    // travel is the curve's alone.
     const float mid = 0.5f * (f.lift_s + f.land_s);
     const FootStance& support = stance_at(t.feet[static_cast<std::size_t>(other(f.foot))], mid);
-    const glm::vec2 toward =
-        support.pose.position - evaluate_pelvis(plan.pelvis, mid).pose.position;
-    glm::vec2 sway = settings.sway_fraction * toward;
-    const float len = glm::length(sway);
-    if (len > sway_cap && len > 0.0f) sway *= sway_cap / len;
+    const FootStance& leaving = stance_at(t.feet[static_cast<std::size_t>(f.foot)], f.lift_s);
+    const GroundPose curve = evaluate_pelvis(plan.pelvis, mid).pose;
+    const glm::vec2 right(std::cos(curve.heading_rad), std::sin(curve.heading_rad));
+    const glm::vec2 feet_mid = 0.5f * (support.pose.position + leaving.pose.position);
+    const float stance_side = glm::dot(support.pose.position - feet_mid, right);
+    const float side = stance_side >= 0.0f ? 1.0f : -1.0f;
+    const float missing =
+        side * (settings.sway_fraction * stance_side - glm::dot(curve.position - feet_mid, right));
+    const glm::vec2 sway = side * std::clamp(missing, 0.0f, sway_cap) * right;
     w.sway_m = sway;
   }
   *out = t;

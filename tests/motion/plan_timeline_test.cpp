@@ -87,7 +87,13 @@ TEST(PlanTimeline, WeightShiftIsCompleteAtLiftTowardTheStanceFootAndNeverDoubles
           stance = p.footprints[static_cast<std::size_t>(i)].pose.position;
         }
       }
-      EXPECT_GT(glm::dot(away, stance - m.trajectory.position), 0.0f) << g.name << " step " << k;
+      // Never away from it; strictly toward it where the curve itself stays between the feet
+      // (turns in place; a curve travelling past the target already carries the weight).
+      const float toward = glm::dot(away, stance - m.trajectory.position);
+      EXPECT_GE(toward, 0.0f) << g.name << " step " << k;
+      if (g.dx_bh == 0.0f && g.dy_bh == 0.0f) {
+        EXPECT_GT(toward, 0.0f) << g.name << " step " << k;
+      }
     }
     // The sway sums to at most one full shift at any time, and is gone at the end.
     float previous = 0.0f;
