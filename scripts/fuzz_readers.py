@@ -21,12 +21,21 @@ model and one fitted here on the synthetic scenarios, with exemplars) as text an
 replaced by odd ones, fields dropped, arrays emptied or grown) and runs `holostep predict --model`
 on each: a bad model must end as a named error (exit status 2, "field ..." or "not valid JSON"),
 never as a crash.
+
+glTF characters (.glb / .gltf seeds: the built-in mannequin from `holostep character --out`, its
+.gltf form with the buffer as a data URI, and RiggedFigure from --data) go through the glTF loader
+with `holostep character`, whose bad-input status is 2: there 0 and 2 are the accepted statuses.
+A GLB is mutated either as bytes or through its JSON chunk (re-packed with valid chunk lengths,
+so the mutation reaches the loader rather than the container check).
 """
 import argparse
+import base64
+import json
 import os
 import random
 import re
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
@@ -104,7 +113,48 @@ DATA_SEEDS = ["c3d-org-samples/Sample02_dec_real.c3d", "c3d-org-samples/Sample02
               "btkdata-c3d/sub_labels.c3d", "opensim-core-gait/subject01_walk1.trc",
               "opensim-core-gait/subject01_walk1_grf.mot",
               "bandai-namco-motion-nc/dataset-1_walk-back_normal_001.bvh",
-              "100style-transitions/Neutral_TR1.bvh"]
+              "100style-transitions/Neutral_TR1.bvh", "gltf-rigged-figure/RiggedFigure.glb"]
+
+
+def glb_chunks(data):
+    """(json bytes, bin bytes) of a GLB, or None."""
+    if len(data) < 20 or data[:4] != b"glTF":
+        return None
+    jl = struct.unpack_from("<I", data, 12)[0]
+    body = data[20:20 + jl]
+    rest = data[20 + jl:]
+    binary = rest[8:] if len(rest) >= 8 else b""
+    return body, binary
+
+
+def pack_glb(json_bytes, binary):
+    json_bytes += b" " * (-len(json_bytes) % 4)
+    binary += b"\0" * (-len(binary) % 4)
+    out = struct.pack("<II", len(json_bytes), 0x4E4F534A) + json_bytes
+    if binary:
+        out += struct.pack("<II", len(binary), 0x004E4942) + binary
+    return struct.pack("<4sII", b"glTF", 2, 12 + len(out)) + out
+
+
+def mutate_glb(data, rng):
+    chunks = glb_chunks(data)
+    if chunks is None or rng.random() < 0.5:
+        return mutate_binary(data, rng)
+    body, binary = chunks
+    mutated, kind = mutate_text(body, rng)
+    return pack_glb(mutated, binary), "glb-json-" + kind
+
+
+def gltf_from_glb(glb):
+    """The same document as .gltf text with its buffer as a base64 data URI."""
+    body, binary = glb_chunks(glb)
+    doc = json.loads(body)
+    doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + \
+        base64.b64encode(binary).decode()
+    return json.dumps(doc, indent=1).encode()
+
+
+GLTF_EXTENSIONS = (".glb", ".gltf")
 
 
 def small_bvh(frames=90, rate=60.0):
@@ -145,7 +195,12 @@ def synthetic_seeds(holostep, work):
         subprocess.run(cmd, check=True, capture_output=True)
     with open(bvh, "wb") as f:
         f.write(small_bvh())
-    return [c3d, trc, bvh]
+    glb = os.path.join(work, "seed-mannequin.glb")
+    gltf = os.path.join(work, "seed-mannequin.gltf")
+    subprocess.run([holostep, "character", "--out", glb], check=True, capture_output=True)
+    with open(gltf, "wb") as f:
+        f.write(gltf_from_glb(open(glb, "rb").read()))
+    return [c3d, trc, bvh, glb, gltf]
 
 
 ODD_JSON = [None, -1, 0, 1e308, -1e308, 1e-320, 2**63, -(2**63), 17, 3.5, "x", "", [], {}, [[]],
@@ -274,13 +329,16 @@ def plan_seeds(holostep, work):
 # What reads each kind of seed, and whether one process can take a batch of files.
 def commands_for(path, work):
     if path.endswith(".request.json"):
-        return [([None, "plan", "--request"], True)]
+        return [([None, "plan", "--request"], True, (0, 1))]
     if path.endswith(".plan.jsonl"):
-        return [([None, "plan", "--check-plan"], True)]
+        return [([None, "plan", "--check-plan"], True, (0, 1))]
     if path.endswith(".csv"):
-        return [([None, "plan", "--out", os.path.join(work, "plans.jsonl"), "--requests"], False)]
-    return [([None, "inspect"], True),
-            ([None, "analyze", "--quiet", "--out", os.path.join(work, "out")], True)]
+        return [([None, "plan", "--out", os.path.join(work, "plans.jsonl"), "--requests"], False,
+                 (0, 1))]
+    if os.path.splitext(path)[1].lower() in GLTF_EXTENSIONS:  # the glTF loader's bad input is 2
+        return [([None, "character"], True, (0, 2))]
+    return [([None, "inspect"], True, (0, 1)),
+            ([None, "analyze", "--quiet", "--out", os.path.join(work, "out")], True, (0, 1))]
 
 
 def seed_extension(path):
@@ -336,8 +394,8 @@ def main(argv=None):
         ap.error("no seeds: give --seeds, --data, --synthetic or --plans")
     seeds = [(p, open(p, "rb").read()) for p in paths]
     for p, data in seeds:  # every seed itself must read cleanly (by its first reader)
-        for template, _ in commands_for(p, work)[:1]:
-            bad, rc, err = run([args.bin] + template[1:] + [p])
+        for template, _, accepted in commands_for(p, work)[:1]:
+            bad, rc, err = run([args.bin] + template[1:] + [p], accepted)
             if bad or rc != 0:
                 print(f"seed {p} does not read (rc {rc}):\n{err[-2000:]}")
                 shutil.rmtree(work, ignore_errors=True)
@@ -350,7 +408,8 @@ def main(argv=None):
         for i in range(min(args.batch, args.cases - done)):
             path, data = rng.choice(seeds)
             ext = seed_extension(path)
-            mutated, kind = (mutate_binary if ext == ".c3d" else mutate_text)(data, rng)
+            mutate = mutate_binary if ext == ".c3d" else mutate_glb if ext == ".glb" else mutate_text
+            mutated, kind = mutate(data, rng)
             kinds[kind] = kinds.get(kind, 0) + 1
             out = os.path.join(work, f"case{done + i:06d}{ext}")
             with open(out, "wb") as f:
@@ -358,11 +417,11 @@ def main(argv=None):
             batch.setdefault(ext, []).append(out)
         done += sum(len(b) for b in batch.values())
         for ext, files in batch.items():
-            for template, batched in commands_for(files[0], work):
+            for template, batched, accepted in commands_for(files[0], work):
                 groups = [files] if batched else [[f] for f in files]
                 for group in groups:
                     cmd = [args.bin] + template[1:] + group
-                    bad, rc, err = run(cmd)
+                    bad, rc, err = run(cmd, accepted)
                     if not bad:
                         continue
                     # Find the culprit one file at a time. A batch that fails while no file
@@ -370,7 +429,7 @@ def main(argv=None):
                     found = 0
                     for f in group:
                         one = [args.bin] + template[1:] + [f]
-                        b1, rc1, err1 = run(one)
+                        b1, rc1, err1 = run(one, accepted)
                         if b1:
                             found += 1
                             print(f"FAIL rc={rc1} {' '.join(one[1:3])} {f}\n{err1[-2000:]}",

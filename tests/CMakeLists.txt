@@ -84,3 +84,5 @@ add_test(NAME PlannerValidation.EpflTrialsAgainstPeople
                  --c3d ${HOLOSTEP_SHARED_DATA}/epfl-stepping-subject12 --check)
 set_tests_properties(PlannerValidation.EpflTrialsAgainstPeople PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 1500)
+# Animated glTF: validator, Blender and file-measured motion checks (tests/gltf/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf_checks.cmake)
