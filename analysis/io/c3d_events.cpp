@@ -46,7 +46,15 @@ std::vector<Event> read_c3d_events(const Parameters& params, const Header& heade
       e.time_s = t - t0;
       events.push_back(std::move(e));
     }
-    if (used > 0 || used_param) return sorted_by_time(std::move(events));
+    // A group that claims events but holds no times (sample18: EVENT:USED 6, no TIMES) says
+    // nothing; the header's table, when there is one, still does.
+    const bool claims_without_times = used_param && *used_param > 0 && times.empty();
+    if (!claims_without_times || header.events.empty()) {
+      if (used > 0 || used_param) return sorted_by_time(std::move(events));
+    } else {
+      warnings.push_back("EVENT group holds no TIMES; read the " +
+                         std::to_string(header.events.size()) + " events of the header");
+    }
   }
   // The header table: times in seconds on the same clock as EVENT:TIMES.
   for (const auto& h : header.events) {

@@ -174,17 +174,21 @@ Result<DataLayout> resolve_c3d_layout(const Header& header, const Parameters& pa
   if (!point_frames) return point_frames.error();
   const Parameter* frames_param = params.find("POINT", "FRAMES");
   std::uint64_t frames = 0;
+  const char* frames_source = "the header's frame range";
   if (long_frames.value()) {
     frames = *long_frames.value();
+    frames_source = "POINT:LONG_FRAMES";
   } else if (point_frames.value() && *point_frames.value() != 65535 &&
              (frames_param->type == ParamType::kFloat ||
               available < *point_frames.value() + 65536)) {
     // A float POINT:FRAMES holds any count; an int16 one is believed unless the data holds
     // 65536 more frames than it says (a count that wrapped).
     frames = *point_frames.value();
+    frames_source = "POINT:FRAMES";
   } else if (point_frames.value() || trial_ok) {
     if (trial_ok) {
       frames = *trial_end - *trial_start + 1;
+      frames_source = "TRIAL:ACTUAL_START_FIELD/END_FIELD";
     } else {
       frames = available;
       warnings.push_back("POINT:FRAMES is " + std::to_string(*point_frames.value()) +
@@ -195,6 +199,22 @@ Result<DataLayout> resolve_c3d_layout(const Header& header, const Parameters& pa
     frames = header.last_frame >= header.first_frame
                  ? static_cast<std::uint64_t>(header.last_frame) - header.first_frame + 1
                  : 0;
+  }
+  // Counts that disagree (PhoeniX's sample13_Dance: POINT:FRAMES 500, header range and data 499):
+  // when the parameters claim more frames than the data holds but the header's range fits, the
+  // file holds what the header says.
+  const std::uint64_t header_frames =
+      header.last_frame >= header.first_frame
+          ? static_cast<std::uint64_t>(header.last_frame) - header.first_frame + 1
+          : 0;
+  if (frame_bytes > 0 && frames > available && header_frames > 0 && header_frames < frames &&
+      header_frames <= available) {
+    warnings.push_back(std::string(frames_source) + " says " + std::to_string(frames) +
+                       " frames but the data section holds " + std::to_string(available) +
+                       " whole frames; read the " + std::to_string(header_frames) +
+                       " of the header's frame range (" + std::to_string(header.first_frame) + "-" +
+                       std::to_string(header.last_frame) + ")");
+    frames = header_frames;
   }
   if (trial_ok && *trial_end - *trial_start + 1 == frames) {
     L.first_frame = static_cast<long>(*trial_start);  // also right past 65535

@@ -53,10 +53,14 @@ struct Parameters {
 };
 
 // Parses the section at `offset` up to its terminator (name length 0 or next-record offset 0).
-// A block count that disagrees with where the terminator lies is only a warning.
+// A block count that disagrees with where the terminator lies is only a warning. Records beyond
+// the declared blocks (or past `data_offset`, the header's data start) are read while they are
+// valid; the first invalid one there ends the section with a warning, and a record that would
+// start in the data section (when that lies after the declared blocks) is not read at all.
+// Inside the declared blocks a damaged record is an error.
 Result<Parameters> parse_c3d_parameters(const std::uint8_t* file, std::size_t size,
                                         std::size_t offset, C3dProcessor processor,
-                                        const std::string& path,
+                                        std::size_t data_offset, const std::string& path,
                                         std::vector<std::string>& warnings);
 
 }  // namespace holostep::io::c3d

@@ -2,6 +2,8 @@
 // a read-only mapping of the file.
 #include <algorithm>
 #include <map>
+#include <string_view>
+#include <utility>
 
 #include "analysis/io/ascii_case.h"
 #include "analysis/io/c3d_analog.h"
@@ -18,13 +20,28 @@
 namespace holostep::io {
 namespace {
 
-// Metres per POINT:UNITS unit; unknown units are read as mm with a warning.
+// Metres per POINT:UNITS unit; unknown units are read as mm with a warning. A unit name cut short
+// (Peak writes "mete" for meters into a 4-character parameter) is the unit it begins.
 float metres_per_unit(const std::string& units, std::vector<std::string>& warnings) {
   const std::string u = ascii_lower(units);
   if (u == "mm" || u.empty()) return 0.001f;
   if (u == "cm") return 0.01f;
   if (u == "dm") return 0.1f;
   if (u == "m") return 1.0f;
+  static const std::pair<const char*, float> kNames[] = {
+      {"millimeters", 0.001f}, {"millimetres", 0.001f}, {"centimeters", 0.01f},
+      {"centimetres", 0.01f},  {"decimeters", 0.1f},    {"decimetres", 0.1f},
+      {"meters", 1.0f},        {"metres", 1.0f}};
+  constexpr std::size_t kMinPrefix = 3;  // "met", "mil", "cen": no two unit names share one
+  for (const auto& [name, factor] : kNames) {
+    if (u.size() >= kMinPrefix && std::string_view(name).starts_with(u)) {
+      if (u != name) {
+        warnings.push_back("POINT:UNITS '" + units + "' read as " + name +
+                           " (a unit name cut short)");
+      }
+      return factor;
+    }
+  }
   warnings.push_back("unknown POINT:UNITS '" + units + "'; read as mm");
   return 0.001f;
 }
@@ -92,8 +109,11 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
   if (!pre) return pre.error();
   const C3dProcessor proc = pre->processor;
   const c3d::Header header = c3d::decode_c3d_header(file, proc);
-  auto params =
-      c3d::parse_c3d_parameters(file, size, pre->parameter_offset, proc, path, cap.warnings);
+  const std::size_t header_data_offset =
+      header.data_start > 0 ? (static_cast<std::size_t>(header.data_start) - 1) * c3d::kBlockBytes
+                            : 0;
+  auto params = c3d::parse_c3d_parameters(file, size, pre->parameter_offset, proc,
+                                          header_data_offset, path, cap.warnings);
   if (!params) return params.error();
   auto layout = c3d::resolve_c3d_layout(header, *params, size, path, cap.warnings);
   if (!layout) return layout.error();
