@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -60,12 +61,9 @@ double float_tolerance(double absolute, double value) {
   return absolute + std::abs(value) * 1.2e-7;
 }
 
-double metres_per_unit(const std::string& units) {
-  if (units == "mm") return 1e-3;
-  if (units == "cm") return 1e-2;
-  if (units == "dm") return 1e-1;
-  if (units == "m") return 1.0;
-  return 1e-3;
+bool has_warning(const Capture& c, const std::string& fragment) {
+  return std::any_of(c.warnings.begin(), c.warnings.end(),
+                     [&](const std::string& w) { return w.find(fragment) != std::string::npos; });
 }
 
 void expect_samples(const std::vector<Trajectory>& tracks, const json& samples, double tolerance,
@@ -112,6 +110,14 @@ TEST_P(C3dCrossCheck, MatchesIndependentNumpyReader) {
   const json& ref = entry_for(rel);
   ASSERT_FALSE(ref.is_null());
   auto cap = read_c3d(path);
+  if (ref.contains("refused")) {
+    // Broken beyond repair (SOURCE.md): both readers refuse it, the C++ one naming the file.
+    ASSERT_FALSE(cap.ok()) << rel << " read, but the numpy reader refuses it: " << ref["refused"];
+    EXPECT_EQ(cap.error().file, path);
+    std::printf("crosscheck %s: refused by both (%s)\n", rel.c_str(),
+                cap.error().message().c_str());
+    return;
+  }
   ASSERT_TRUE(cap.ok()) << cap.error().message();
 
   EXPECT_EQ(cap->format, "c3d");
@@ -132,7 +138,14 @@ TEST_P(C3dCrossCheck, MatchesIndependentNumpyReader) {
   }
   for (const auto& m : cap->markers) ASSERT_EQ(m.frames(), cap->frames) << m.label;
 
-  const double unit = metres_per_unit(ref["units"].get<std::string>());
+  const double unit = ref["metres_per_unit"].get<double>();
+  // Where the file disagrees with itself, the C++ reader says what it read instead.
+  if (!ref["notes"]["parameter_section"].empty()) {
+    EXPECT_TRUE(has_warning(*cap, "parameter section ends at byte")) << rel;
+  }
+  if (!ref["notes"]["frames"].get<std::string>().empty()) {
+    EXPECT_TRUE(has_warning(*cap, "frames but the data section holds")) << rel;
+  }
   Deviation dev;
   expect_samples(cap->markers, ref["marker_samples"], kMetreTolerance, unit, rel + " marker", dev);
   const double marker_dev = dev.xyz;
@@ -179,9 +192,13 @@ TEST_P(C3dCrossCheck, MatchesIndependentNumpyReader) {
     dev.time =
         std::max(dev.time, std::abs(cap->events[i].time_s - events[i]["time_s"].get<double>()));
   }
+  // One scale step: the resolution of the stored coordinates (|POINT:SCALE| in the file's unit).
+  const double step_m = std::abs(ref["point_scale"].get<double>()) * unit;
   std::printf(
-      "crosscheck %s: %zu coordinates, max |dxyz| %.2g m; max |danalog| %.2g; max |dt| %.2g s\n",
-      rel.c_str(), dev.samples, dev.xyz, dev.analog, dev.time);
+      "crosscheck %s: %zu coordinates, max |dxyz| %.2g m (%.2g scale steps); max |danalog| %.2g; "
+      "max |dt| %.2g s\n",
+      rel.c_str(), dev.samples, dev.xyz, step_m > 0 ? dev.xyz / step_m : 0.0, dev.analog,
+      dev.time);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, C3dCrossCheck, ::testing::ValuesIn(reference_paths()),
@@ -199,11 +216,31 @@ TEST(C3dCrossCheckFixture, CoversEveryReferenceFolder) {
   ASSERT_GE(paths.size(), 20u) << "tests/fixtures/c3d_reference.json missing or short";
   std::vector<std::string> seen;
   for (const auto& f : reference()["files"]) {
+    if (f.contains("refused")) continue;
     seen.push_back(f["processor"].get<std::string>() + "/" + f["point_storage"].get<std::string>());
   }
-  for (const char* variant : {"intel/float", "intel/integer", "dec/float", "dec/integer"}) {
+  for (const char* variant : {"intel/float", "intel/integer", "dec/float", "dec/integer",
+                              "mips/float", "mips/integer"}) {
     EXPECT_NE(std::find(seen.begin(), seen.end(), variant), seen.end()) << variant;
   }
+}
+
+TEST(C3dCrossCheckFixture, CoversEveryFileOfTheVendorCorpus) {
+  // A file added to the corpus without regenerating the fixture would go unchecked.
+  HOLOSTEP_SHARED_FILE(source, "c3d-vendor-corpus/SOURCE.md");
+  const auto paths = reference_paths();
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(
+           std::filesystem::path(source).parent_path())) {
+    std::string ext = e.path().extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".c3d") continue;
+    ++files;
+    const std::string rel = "c3d-vendor-corpus/" + e.path().filename().string();
+    EXPECT_NE(std::find(paths.begin(), paths.end(), rel), paths.end())
+        << rel << " is not in tests/fixtures/c3d_reference.json (run make_c3d_reference.py)";
+  }
+  EXPECT_EQ(files, 27u) << "SOURCE.md lists 27 C3D files";
 }
 
 }  // namespace

@@ -29,6 +29,20 @@ BLOCK = 512
 PROCESSORS = {84: "intel", 85: "dec", 86: "mips"}
 COMPUTED_GROUPS = ("ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS", "REACTIONS")
 UNIT_TO_METRES = {"mm": 1e-3, "cm": 1e-2, "dm": 1e-1, "m": 1.0}
+UNIT_NAMES = {"millimeters": 1e-3, "millimetres": 1e-3, "centimeters": 1e-2, "centimetres": 1e-2,
+              "decimeters": 1e-1, "decimetres": 1e-1, "meters": 1.0, "metres": 1.0}
+
+
+def metres_per_unit(units):
+    """Metres per POINT:UNITS unit. A unit name cut to fit its parameter (Peak's 'mete') is the
+    unit whose name it begins (three letters at least); anything else unknown is read as mm."""
+    u = units.strip().lower()
+    if u in UNIT_TO_METRES:
+        return UNIT_TO_METRES[u]
+    for name, factor in UNIT_NAMES.items():
+        if len(u) >= 3 and name.startswith(u):
+            return factor
+    return 1e-3
 CORTEX_OCCLUDED = 9999999.0
 
 
@@ -119,31 +133,82 @@ class C3d:
     """Everything decoded from one file; see read()."""
 
 
-def _parse_parameters(path, data, start, decoder):
+def _record_problem(data, pos, name_len, group_id, decoder, strict):
+    """Why the record at pos is not a well-formed record, or None. strict: names must be printable
+    ASCII (beyond the declared section, where non-parameter bytes may sit)."""
+    name_end = pos + 2 + name_len
+    if name_end + 2 > len(data):
+        return "record runs past the end of the file"
+    if strict and not all(0x20 <= int(b) < 0x7F for b in data[pos + 2 : name_end]):
+        return "name is not printable ASCII"
+    if group_id == 0:
+        return "group id 0"
+    offset = int(decoder.int16(data[name_end : name_end + 2])[0])
+    if offset < 0 or name_end + offset > len(data):
+        return f"next-record offset {offset} leaves the file"
+    if group_id > 0:
+        body = name_end + 2
+        if body + 2 > len(data):
+            return "no type byte"
+        elem_type = int(np.int8(data[body]))
+        ndims = int(data[body + 1])
+        if elem_type not in (-1, 1, 2, 4):
+            return f"element type {elem_type}"
+        if ndims > 7 or body + 2 + ndims > len(data):
+            return f"{ndims} dimensions"
+        dims = [int(d) for d in data[body + 2 : body + 2 + ndims]]
+        if body + 2 + ndims + abs(elem_type) * int(np.prod(dims)) > len(data):
+            return "data runs past the end of the file"
+    return None
+
+
+def _parse_parameters(path, data, start, decoder, data_start):
+    """Groups and parameters, read record by record from the section at `start`.
+
+    The spec only promises well-formed records inside the blocks the section header declares
+    (byte 3). Writers differ beyond them: valid records after the declared blocks (sample15_FP1,
+    parameterOverflow) are kept; the first malformed record there ends the section; a record that
+    would start in the data section (header word 9, when it lies after the declared blocks) is not
+    read. `notes` says where and why the section ended early.
+    """
     groups = {}  # id -> name
     params = {}  # (group id, name) -> Parameter
+    notes = []
+    declared_end = start + BLOCK * int(data[start + 2])
+    data_at = data_start if data_start > start else None
+    promised_end = min(declared_end, data_at) if data_at is not None else declared_end
     pos = start + 4
-    while pos + 2 <= len(data):
+    while True:
+        if data_at is not None and data_at >= declared_end and pos >= data_at:
+            notes.append(f"record at byte {pos} would be in the data section")
+            break
+        if pos + 2 > len(data):
+            if pos >= promised_end:
+                notes.append(f"record at byte {pos} is past the end of the file")
+                break
+            raise C3dError(path, pos, "parameter section runs past the end of the file")
         name_len = abs(int(np.int8(data[pos])))
         group_id = int(np.int8(data[pos + 1]))
         if name_len == 0:
             break
+        problem = _record_problem(data, pos, name_len, group_id, decoder, pos >= promised_end)
+        if problem is not None:
+            if pos >= promised_end:
+                notes.append(f"record at byte {pos}: {problem}")
+                break
+            raise C3dError(path, pos, f"parameter record: {problem}")
         name_end = pos + 2 + name_len
-        if name_end + 2 > len(data):
-            raise C3dError(path, pos, "parameter record runs past the end of the file")
-        name = data[pos + 2 : name_end].tobytes().decode("latin-1").upper()
+        name = data[pos + 2 : name_end].tobytes().decode("latin-1").upper().rstrip(" \x00")
         offset = int(decoder.int16(data[name_end : name_end + 2])[0])
         body = name_end + 2
         if group_id < 0:
             groups[-group_id] = name
-        elif group_id > 0:
+        else:
             elem_type = int(np.int8(data[body]))
             ndims = int(data[body + 1])
             dims = [int(d) for d in data[body + 2 : body + 2 + ndims]]
             first = body + 2 + ndims
             nbytes = abs(elem_type) * (int(np.prod(dims)) if dims else 1)
-            if first + nbytes > len(data):
-                raise C3dError(path, first, f"parameter {name} data runs past the end of the file")
             raw = data[first : first + nbytes].copy()
             params[(group_id, name)] = Parameter(name, elem_type, dims, raw, decoder)
         if offset == 0:
@@ -152,7 +217,7 @@ def _parse_parameters(path, data, start, decoder):
     by_group = {}
     for (gid, name), p in params.items():
         by_group.setdefault(groups.get(gid, f"#{gid}"), {})[name] = p
-    return by_group
+    return by_group, notes
 
 
 def read(path):
@@ -189,7 +254,8 @@ def read(path):
         "analog_per_channel": hword(10),
         "rate": hfloat(11),
     }
-    c.params = _parse_parameters(path, data, param_start, dec)
+    c.params, c.parameter_notes = _parse_parameters(path, data, param_start, dec,
+                                                    (c.header["data_start"] - 1) * BLOCK)
     P = c.params
 
     def get(group, name):
@@ -205,13 +271,14 @@ def read(path):
     if not c.rate_hz > 0:
         c.rate_hz = c.header["rate"]
     c.first_frame = c.header["first_frame"]
+    header_frames = max(0, c.header["last_frame"] - c.header["first_frame"] + 1)
     frames_param = get("POINT", "FRAMES")
     if frames_param is not None and frames_param.elem_type == 4:
         c.frames = int(frames_param.scalar())
     elif frames_param is not None:
         c.frames = frames_param.scalar(unsigned=True)
     else:
-        c.frames = c.header["last_frame"] - c.header["first_frame"] + 1
+        c.frames = header_frames
     data_start = num("POINT", "DATA_START", 0, unsigned=True) or c.header["data_start"]
     c.point_storage = "float" if scale < 0 else "integer"
     c.point_scale = scale
@@ -222,7 +289,8 @@ def read(path):
         if p is None:
             break
         labels += p.strings()
-    labels = labels[:n_points] + [f"POINT{i + 1}" for i in range(len(labels), n_points)]
+    # A point without a label is named *<1-based index>, the convention BTK and HoloStep share.
+    labels = labels[:n_points] + [f"*{i + 1}" for i in range(len(labels), n_points)]
     c.point_labels = labels
     computed_kind = {}
     for kind_group in COMPUTED_GROUPS:
@@ -235,19 +303,35 @@ def read(path):
     c.point_kinds = [computed_kind.get(lab, "marker") for lab in labels]
     units = get("POINT", "UNITS")
     c.units = units.strings()[0].strip() if units is not None else "mm"
-    metres = UNIT_TO_METRES.get(c.units.lower(), 1e-3)
+    c.metres_per_unit = metres_per_unit(c.units)
+    metres = c.metres_per_unit
 
-    # Analog layout: ANALOG:RATE / POINT:RATE samples of every channel after each frame's points.
-    n_analog = num("ANALOG", "USED", 0, unsigned=True)
-    c.analog_rate_hz = num("ANALOG", "RATE", 0.0) if n_analog else 0.0
-    per_frame = int(round(c.analog_rate_hz / c.rate_hz)) if n_analog and c.rate_hz > 0 else 0
+    # Analog layout: per frame, ANALOG:RATE / POINT:RATE samples of every channel after the points.
+    # Without ANALOG:USED or ANALOG:RATE the header says it: word 3 is the analog words per frame,
+    # word 10 the samples per channel per frame.
+    n_analog = num("ANALOG", "USED", None, unsigned=True)
+    if n_analog is None:
+        n_analog = (c.header["analog_per_frame"] // c.header["analog_per_channel"]
+                    if c.header["analog_per_channel"] else 0)
+    stated_rate = num("ANALOG", "RATE", 0.0)
+    if n_analog and stated_rate > 0 and c.rate_hz > 0:
+        per_frame = int(round(stated_rate / c.rate_hz))
+    else:
+        per_frame = c.header["analog_per_channel"] if n_analog else 0
+    c.analog_rate_hz = c.rate_hz * per_frame if n_analog else 0.0
     analog_words = n_analog * per_frame
     if analog_words != c.header["analog_per_frame"]:
         c.analog_note = f"header says {c.header['analog_per_frame']} analog words per frame"
     word_bytes = 4 if c.point_storage == "float" else 2
     frame_words = 4 * n_points + analog_words
     begin = (data_start - 1) * BLOCK
-    need = c.frames * frame_words * word_bytes
+    frame_bytes = frame_words * word_bytes
+    whole_frames = (len(data) - begin) // frame_bytes if frame_bytes else 0
+    if frame_bytes and c.frames > whole_frames and 0 < header_frames <= whole_frames:
+        # POINT:FRAMES claims frames the file does not hold, the header's range fits (sample13).
+        c.frames_note = f"POINT:FRAMES {c.frames}, header range {header_frames}"
+        c.frames = header_frames
+    need = c.frames * frame_bytes
     if begin + need > len(data):
         raise C3dError(path, len(data), f"data section needs {need} bytes from byte {begin}")
     block = data[begin : begin + need]
@@ -289,12 +373,18 @@ def read(path):
     c.analogs = np.zeros((n_analog, c.frames * per_frame))
     if n_analog:
         raw = analog_raw.reshape(c.frames * per_frame, n_analog).T.astype(np.float64)
+        # Lists shorter than the channels (sample06_MACsample): the missing offsets are 0, the
+        # missing scales 1.
+        offset = np.zeros(n_analog)
         offs = get("ANALOG", "OFFSET")
-        offset = (offs.numbers(unsigned=unsigned_analog).reshape(-1)[:n_analog].astype(np.float64)
-                  if offs is not None else np.zeros(n_analog))
+        if offs is not None and offs.elem_type != -1:
+            v = offs.numbers(unsigned=unsigned_analog).reshape(-1)[:n_analog].astype(np.float64)
+            offset[: len(v)] = v
+        ch_scale = np.ones(n_analog)
         scl = get("ANALOG", "SCALE")
-        ch_scale = (scl.numbers().reshape(-1)[:n_analog].astype(np.float64) if scl is not None
-                    else np.ones(n_analog))
+        if scl is not None and scl.elem_type != -1:
+            v = scl.numbers().reshape(-1)[:n_analog].astype(np.float64)
+            ch_scale[: len(v)] = v
         gen = num("ANALOG", "GEN_SCALE", 1.0)
         c.analogs = (raw - offset[:, None]) * ch_scale[:, None] * gen
         lab = get("ANALOG", "LABELS")
@@ -321,6 +411,8 @@ def read(path):
     # EVENT group; TIMES holds (minutes, seconds) pairs counted from capture frame 1.
     c.events = []
     n_events = num("EVENT", "USED", 0)
+    if n_events > 0 and get("EVENT", "TIMES") is None:
+        n_events = 0  # sample18: EVENT:USED 6 but no TIMES
     if n_events > 0:
         times = get("EVENT", "TIMES").numbers().reshape(-1, 2)
         ev_labels = get("EVENT", "LABELS").strings()
@@ -341,6 +433,7 @@ def read(path):
         for i in range(n_hev):
             c.header_events.append({"label": names[4 * i : 4 * i + 4].strip(" \x00"),
                                     "time_s": float(times[i])})
+        c.header_events.sort(key=lambda e: e["time_s"])  # on the time line, like EVENT events
     return c
 
 

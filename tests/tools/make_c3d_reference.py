@@ -114,7 +114,11 @@ def analog_samples(c):
 
 
 def describe(data_dir, rel):
-    c = c3d_numpy.read(os.path.join(data_dir, rel))
+    try:
+        c = c3d_numpy.read(os.path.join(data_dir, rel))
+    except c3d_numpy.C3dError as e:
+        # A file this reader refuses (others_Empty.c3d: 0 bytes): the C++ reader must refuse it too.
+        return {"path": rel.replace(os.sep, "/"), "refused": str(e)}
     markers = [lab for lab, k in zip(c.point_labels, c.point_kinds) if k == "marker"]
     computed = [{"label": lab, "kind": k} for lab, k in zip(c.point_labels, c.point_kinds)
                 if k != "marker"]
@@ -123,6 +127,8 @@ def describe(data_dir, rel):
         "processor": c.processor,
         "point_storage": c.point_storage,
         "units": c.units,
+        "metres_per_unit": c.metres_per_unit,
+        "point_scale": c.point_scale,
         "rate_hz": c.rate_hz,
         "frames": c.frames,
         "first_frame": c.first_frame,
@@ -136,6 +142,10 @@ def describe(data_dir, rel):
         "plates": [{k: p[k] for k in ("type", "channels", "vertical_channel")} for p in c.plates],
         "events": c.events,
         "header_events": c.header_events,
+        # Where the file disagreed with itself and what was read instead (the C++ reader must say
+        # so in a warning): a parameter section that ended early, a frame count that did not fit.
+        "notes": {"parameter_section": c.parameter_notes,
+                  "frames": getattr(c, "frames_note", "")},
     }
 
 
