@@ -1,6 +1,6 @@
 // OpenSim / Motion Analysis TRC marker tables (v3 and v4): five header lines, then one
-// tab-separated row per frame. Empty fields are missing samples; everything else must be a finite
-// number.
+// tab-separated row per frame. Empty fields and NaN (any letter case) are missing samples;
+// everything else must be a finite number.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -55,6 +55,21 @@ Result<TrcHeader> parse_rates_line(const std::string& path, const Line& keys, co
   auto value_fields = text::split_on(values.text, '\t');
   drop_trailing_empty(key_fields, 0);
   drop_trailing_empty(value_fields, 0);
+  // Runs of tabs between the fields (some exporters pad either row): when both rows hold as many
+  // non-empty fields, those pair up in order; otherwise fields pair by position, so an empty value
+  // under its key stays empty.
+  const auto non_empty = [](const std::vector<Field>& f) {
+    std::vector<Field> out;
+    for (const Field& x : f) {
+      if (!text::is_blank(x.text)) out.push_back(x);
+    }
+    return out;
+  };
+  if (auto k = non_empty(key_fields), v = non_empty(value_fields);
+      k.size() == v.size() && (k.size() != key_fields.size() || v.size() != value_fields.size())) {
+    key_fields = std::move(k);
+    value_fields = std::move(v);
+  }
   std::map<std::string, Field> by_key;
   const char* const required[] = {"DataRate", "NumFrames", "NumMarkers", "Units"};
   for (std::size_t i = 0; i < key_fields.size(); ++i) {
@@ -112,27 +127,24 @@ Result<TrcHeader> parse_rates_line(const std::string& path, const Line& keys, co
   return h;
 }
 
-// Line 4: "Frame# Time NAME<tab><tab><tab>NAME..." — each name heads its three coordinate columns.
+// Line 4: "Frame# Time NAME<tab><tab><tab>NAME...". Writers space the names differently (three
+// columns per marker, OpenSim's shifted row with a name every second column, or none), so the
+// names are read in order, whatever the empty fields between them; the coordinate row and the data
+// rows then say whether the count is right.
 Result<bool> parse_names_line(const std::string& path, const Line& line, TrcHeader& h) {
   auto fields = text::split_on(line.text, '\t');
   if (fields.empty() || text::trim(fields[0].text) != "Frame#") {
     return missing_line(path, line.number, "the marker name row starting with 'Frame#'");
   }
-  drop_trailing_empty(fields, 2);
-  for (std::size_t i = 2; i < fields.size(); ++i) {
+  bool time_seen = false;  // the second label (Time) heads no marker
+  for (std::size_t i = 1; i < fields.size(); ++i) {
     const std::string_view name = text::trim(fields[i].text);
-    const bool name_column = (i - 2) % 3 == 0;
-    if (name_column && name.empty()) {
-      return ReadError{path, text::at_line_column(line.number, fields[i].column),
-                       "marker " + std::to_string((i - 2) / 3 + 1) + " has no name"};
+    if (name.empty()) continue;
+    if (!time_seen) {
+      time_seen = true;
+      continue;
     }
-    if (!name_column && !name.empty()) {
-      return ReadError{path, text::at_line_column(line.number, fields[i].column),
-                       "marker name " + text::quote(name) +
-                           " is not in a name column (names sit in every third column from "
-                           "column 3)"};
-    }
-    if (name_column) h.names.emplace_back(name);
+    h.names.emplace_back(name);
   }
   if (static_cast<long>(h.names.size()) != h.num_markers) {
     return ReadError{path, text::at_line(line.number),
@@ -142,14 +154,22 @@ Result<bool> parse_names_line(const std::string& path, const Line& line, TrcHead
   return true;
 }
 
-// Line 5: "<tab><tab>X1<tab>Y1<tab>Z1..." — only its presence matters; a data row here means the
-// writer skipped it and every later line would be off by one.
-Result<bool> check_axis_line(const std::string& path, const Line& line, std::size_t markers) {
+// Line 5: "<tab><tab>X1<tab>Y1<tab>Z1..." (leading tabs or not). A data row here means the writer
+// skipped it and every later line would be off by one. Its labels are only a check: the data rows
+// decide how many columns there are, so a row that labels another count is a warning.
+Result<bool> check_axis_line(const std::string& path, const Line& line, std::size_t markers,
+                             std::vector<std::string>& warnings) {
   const auto fields = text::split_whitespace(line.text);
   const bool looks_like_axes =
       !fields.empty() && std::isalpha(static_cast<unsigned char>(fields[0].text[0]));
   if (!looks_like_axes && markers > 0) {
     return missing_line(path, line.number, "the coordinate label row (X1 Y1 Z1 ...)");
+  }
+  if (looks_like_axes && fields.size() != 3 * markers) {
+    warnings.push_back(text::at_line(line.number) + ": the coordinate row labels " +
+                       std::to_string(fields.size()) + " columns, the name row names " +
+                       std::to_string(markers) + " markers (" + std::to_string(3 * markers) +
+                       " columns); the data rows decide");
   }
   return true;
 }
@@ -260,7 +280,9 @@ Result<bool> parse_checked_row(const Line& line, const RowLayout& layout,
     for (std::size_t a = 0; a < 3; ++a) {
       const Field& f = fields[2 + 3 * m + a];
       const text::Number v = text::parse_number(f.text);
-      if (v.status == NumberStatus::kEmpty) {
+      // OpenSim's missing sample: an empty field, or NaN in any letter case (NaN, nan, NAN...).
+      if (v.status == NumberStatus::kEmpty ||
+          (v.status == NumberStatus::kNotFinite && std::isnan(v.value))) {
         row.missing[k] = 1;
         continue;
       }
@@ -301,9 +323,10 @@ Result<Capture> read_trc(const std::string& path, const TrcReadOptions& options)
   if (!parsed) return parsed.error();
   TrcHeader& h = *parsed;
   if (auto ok = parse_names_line(path, header[3], h); !ok) return ok.error();
-  if (auto ok = check_axis_line(path, header[4], h.names.size()); !ok) return ok.error();
-
   Capture c;
+  if (auto ok = check_axis_line(path, header[4], h.names.size(), c.warnings); !ok) {
+    return ok.error();
+  }
   c.source_path = path;
   c.format = "trc";
   c.rate_hz = h.rate_hz;
@@ -341,10 +364,6 @@ Result<Capture> read_trc(const std::string& path, const TrcReadOptions& options)
     if (!parse_plain_row(line.text, layout, row)) {
       if (auto ok = parse_checked_row(line, layout, fields, row); !ok) return ok.error();
     }
-    if (static_cast<long>(rows) >= h.num_frames) {
-      return ReadError{path, text::at_line(line.number),
-                       "more data rows than NumFrames (" + std::to_string(h.num_frames) + ")"};
-    }
     if (rows == 0) {
       c.first_frame = row.frame;
       first_time = row.time;
@@ -373,10 +392,12 @@ Result<Capture> read_trc(const std::string& path, const TrcReadOptions& options)
     ++rows;
     last_row_line = line.number;
   }
+  // Writers leave NumFrames at what they meant to write (abdbonepin.trc: 3514 for 1991 rows, every
+  // row whole): the rows are what the file holds. A row cut short is still an error above.
   if (static_cast<long>(rows) != h.num_frames) {
-    return ReadError{path, text::at_line(last_row_line),
-                     "NumFrames says " + std::to_string(h.num_frames) + " but the file has " +
-                         std::to_string(rows) + " data rows (file ends after this line)"};
+    c.warnings.push_back("NumFrames says " + std::to_string(h.num_frames) + " but the file has " +
+                         std::to_string(rows) + " data rows (the last at line " +
+                         std::to_string(last_row_line) + "); read " + std::to_string(rows));
   }
   c.frames = rows;
   return c;

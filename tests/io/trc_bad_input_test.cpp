@@ -1,4 +1,6 @@
-// Malformed TRC files: each must fail with its own reason, naming the file and the line.
+// Malformed TRC files: each must fail with its own reason, naming the file and the line. (What
+// other writers do that is not malformed, NaN samples, NumFrames off, names spaced differently, is
+// in trc_opensim_layouts_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -52,10 +54,6 @@ TEST(TrcBadInput, EachMalformationHasItsOwnMessage) {
        "missing header line: expected the header field names"},
       {"missing_axis_row", without(5), "line 5",
        "missing header line: expected the coordinate label row (X1 Y1 Z1 ...)"},
-      {"numframes_too_large", with(3, "100\t100\t4\t2\tmm\t100\t1\t4"), "line 9",
-       "NumFrames says 4 but the file has 3 data rows"},
-      {"numframes_too_small", with(3, "100\t100\t2\t2\tmm\t100\t1\t2"), "line 9",
-       "more data rows than NumFrames (2)"},
       {"nummarkers_mismatch", with(3, "100\t100\t3\t3\tmm\t100\t1\t3"), "line 4",
        "NumMarkers says 3 but the marker name row names 2"},
       {"non_numeric_field", with(8, "2\t0.01\t1.5\t2.5\t3.5\t4.5\t5.5x\t6.5\t"),
@@ -64,8 +62,8 @@ TEST(TrcBadInput, EachMalformationHasItsOwnMessage) {
        "non-numeric text '1,5' where x of marker Heel should be a number"},
       {"inf_coordinate", with(7, "1\t0.00\tinf\t2\t3\t4\t5\t6\t"), "line 7, column 8",
        "x of marker Heel is not a finite number ('inf')"},
-      {"nan_coordinate", with(9, "3\t0.02\t1\tNaN\t3\t\t\t\t"), "line 9, column 10",
-       "y of marker Heel is not a finite number ('NaN')"},
+      {"names_fewer_than_nummarkers", with(4, "Frame#\tTime\tHeel\t\t\t\t\t\t"), "line 4",
+       "NumMarkers says 2 but the marker name row names 1"},
       {"zero_data_rate", with(3, "0\t100\t3\t2\tmm\t100\t1\t3"), "line 3, column 1",
        "DataRate must be positive, found '0'"},
       {"negative_data_rate", with(3, "-60\t100\t3\t2\tmm\t100\t1\t3"), "line 3, column 1",
@@ -80,8 +78,6 @@ TEST(TrcBadInput, EachMalformationHasItsOwnMessage) {
        "row has 9 fields, more than the 8 that NumMarkers 2 allows"},
       {"bad_frame_number", with(8, "two\t0.01\t1.5\t2.5\t3.5\t4.5\t5.5\t6.5"), "line 8, column 1",
        "non-numeric text 'two' where Frame# (an integer) should be a number"},
-      {"name_off_column", with(4, "Frame#\tTime\tHeel\tToe\t\t\t\t"), "line 4, column 18",
-       "marker name 'Toe' is not in a name column"},
       {"empty_file", {}, "line 1", "missing header line: expected 'PathFileType ...'"},
   };
   const std::string dir = test::temp_dir("trc_bad");

@@ -35,10 +35,19 @@ TRC_CASES = [
     ("opensim-core-gait/subject01_walk1.trc",
      [("L.Heel", [0, 75, 150]), ("R.Toe.Tip", [30, 120]), ("Top.Head", [10])]),
 ]
+# Every TRC of the OpenSim layout corpus, with markers and frames picked by rule (trc_picks).
+TRC_CORPUS = "opensim-trc-corpus"
 
 MOT_CASES = [
     ("opensim-core-gait/subject01_walk1_grf.mot",
      [("ground_force_vy", [0, 700, 1500]), ("1_ground_force_pz", [300]), ("time", [1, 1500])]),
+    # Old Storage header, right-aligned labels, 18 trailing tabs per header line (SOURCE.md).
+    ("opensim-trc-corpus/runningModel_GRF_data.mot",
+     [("R_ground_force_vy", [0, 8, 245, 690]), ("L_ground_force_vy", [353, 594]),
+      ("L_ground_torque_z", [100]), ("time", [1, 690])]),
+    # 28-character right-aligned fields with 20 decimals; the dev GRF cropped to 0.5-1.5 s.
+    ("opensim-trc-corpus/leg69_stance_grf.mot",
+     [("ground_force_vy", [0, 300, 600]), ("1_ground_force_vy", [450]), ("time", [1, 600])]),
 ]
 
 
@@ -136,20 +145,71 @@ def bvh_reference(root, rel, scale, picks):
             "channels": int(data.shape[1]), "rate_hz": 1.0 / frame_time, "points": points}
 
 
-def trc_reference(root, rel, picks):
-    with open(os.path.join(root, rel)) as f:
+def read_trc(path):
+    """A TRC table the way OpenSim's TRCFileAdapter reads one, written apart from HoloStep: the
+    header keys and values, the marker names and the X/Y/Z labels are the non-empty tab-separated
+    tokens of their lines (whatever the runs of tabs between them); data rows are tab-separated,
+    the first two fields Frame# and Time; an empty field or a NaN (any letter case) makes the
+    marker's sample missing; every row up to the end of the file counts, whatever NumFrames says.
+    Returns (names, rate_hz, xyz in metres as a frames x markers x 3 array with NaN)."""
+    with open(path) as f:
         lines = f.read().splitlines()
-    names = lines[3].split("\t")
-    units = dict(zip(lines[1].split("\t"), lines[2].split("\t")))["Units"].strip()
-    scale = {"mm": 0.001, "cm": 0.01, "m": 1.0}[units]
-    rows = [l.split("\t") for l in lines[5:] if l.strip()]
+    assert lines[0].split()[0] == "PathFileType", path
+    tokens = lambda line: [t.strip() for t in line.split("\t") if t.strip()]
+    header = dict(zip(tokens(lines[1]), tokens(lines[2])))
+    scale = {"mm": 0.001, "cm": 0.01, "m": 1.0}[header["Units"]]
+    names = tokens(lines[3])
+    assert names[0] == "Frame#", path
+    names = names[2:]
+    axes = tokens(lines[4])
+    assert axes[:3] == ["X1", "Y1", "Z1"] and len(axes) == 3 * len(names), (path, axes[:6])
+    width = 3 * len(names)
+    rows = []
+    for line in lines[5:]:
+        if not line.strip():
+            continue
+        fields = line.split("\t")
+        while len(fields) > 2 + width and not fields[-1].strip():
+            fields.pop()
+        assert len(fields) == 2 + width, (path, line[:40], len(fields))
+        rows.append([float(v) if v.strip() else math.nan for v in fields[2:]])
+    xyz = np.array(rows, dtype=float).reshape(len(rows), len(names), 3) * scale
+    xyz[np.isnan(xyz).any(axis=2)] = np.nan
+    return names, float(header["DataRate"]), xyz
+
+
+def spread(n, k):
+    """k indices spread evenly over range(n), first and last included."""
+    if n <= k:
+        return list(range(n))
+    return sorted({round(i * (n - 1) / (k - 1)) for i in range(k)})
+
+
+def trc_picks(names, xyz):
+    """Five markers spread over the file, four frames each; a marker with missing samples brings
+    one of them, so both states are checked."""
+    picks = [(names[m], spread(xyz.shape[0], 4)) for m in spread(len(names), 5)]
+    missing = np.isnan(xyz[:, :, 0])
+    for m in range(len(names)):
+        if missing[:, m].any():
+            gaps = np.flatnonzero(missing[:, m])
+            picks.append((names[m], [int(gaps[len(gaps) // 2])] + spread(xyz.shape[0], 2)))
+            break
+    return picks
+
+
+def trc_reference(root, rel, picks=None):
+    names, rate, xyz = read_trc(os.path.join(root, rel))
     points = []
-    for marker, frames in picks:
+    for marker, frames in (picks or trc_picks(names, xyz)):
         col = names.index(marker)
         for f in frames:
+            p = xyz[f, col]
             points.append({"marker": marker, "frame": f,
-                           "position_m": [round(float(rows[f][col + k]) * scale, 9) for k in range(3)]})
-    return {"file": rel, "frames": len(rows), "points": points}
+                           "position_m": None if np.isnan(p).any()
+                           else [round(float(v), 9) for v in p]})
+    return {"file": rel, "frames": int(xyz.shape[0]), "rate_hz": rate, "markers": names,
+            "missing_samples": int(np.isnan(xyz[:, :, 0]).sum()), "points": points}
 
 
 def mot_reference(root, rel, picks):
@@ -173,7 +233,10 @@ def main():
     out = {
         "generator": "tests/tools/text_reference.py (numpy " + np.__version__ + ")",
         "bvh": [bvh_reference(root, rel, scale, picks) for rel, scale, picks in BVH_CASES],
-        "trc": [trc_reference(root, rel, picks) for rel, picks in TRC_CASES],
+        "trc": [trc_reference(root, rel, picks) for rel, picks in TRC_CASES] +
+               [trc_reference(root, TRC_CORPUS + "/" + name)
+                for name in sorted(os.listdir(os.path.join(root, TRC_CORPUS)))
+                if name.endswith(".trc")],
         "mot": [mot_reference(root, rel, picks) for rel, picks in MOT_CASES],
     }
     json.dump(out, sys.stdout, indent=1)
