@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "analysis/io/atomic_file.h"
+#include "analysis/io/json_text.h"
 
 namespace holostep::stance {
 namespace {
@@ -69,7 +70,7 @@ json take_to_json(const Take& t) {
 }
 
 io::Result<bool> write_take_json(const Take& take, const std::string& path) {
-  return io::write_atomically(path, take_to_json(take).dump(1) + "\n");
+  return io::write_atomically(path, io::json_text(take_to_json(take), 1) + "\n");
 }
 
 }  // namespace holostep::stance

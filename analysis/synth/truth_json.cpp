@@ -1,6 +1,7 @@
 #include "analysis/synth/truth_json.h"
 
 #include "analysis/io/atomic_file.h"
+#include "analysis/io/json_text.h"
 #include "analysis/synth/body_model.h"
 
 namespace holostep::synth {
@@ -81,7 +82,7 @@ nlohmann::json truth_to_json(const TakeTruth& t, const TakeOptions& options) {
 
 io::Result<bool> write_truth_json(const TakeTruth& truth, const TakeOptions& options,
                                   const std::string& path) {
-  return io::write_atomically(path, truth_to_json(truth, options).dump(2) + "\n");
+  return io::write_atomically(path, io::json_text(truth_to_json(truth, options), 2) + "\n");
 }
 
 }  // namespace holostep::synth

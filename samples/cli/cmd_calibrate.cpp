@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/io/json_text.h"
 #include "analysis/io/readers.h"
 #include "analysis/stance/analyze_take.h"
 #include "analysis/stance/stance_scoring.h"
@@ -136,7 +137,7 @@ int run(const CalibrateArgs& args) {
                   total.contained, total.reference, total.spanning, total.f1(), ms, me);
     }
   }
-  if (args.json) std::cout << rows.dump(1) << "\n";
+  if (args.json) std::cout << io::json_text(rows, 1) << "\n";
   return status;
 }
 

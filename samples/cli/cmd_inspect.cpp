@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/io/json_text.h"
 #include "samples/cli/commands.h"
 #include "samples/cli/inspect_report.h"
 
@@ -46,7 +47,7 @@ int run_inspect(const InspectArgs& args) {
     }
   }
   if (args.json) {
-    std::cout << all.dump(2) << "\n";
+    std::cout << io::json_text(all, 2) << "\n";
   }
   return status;
 }

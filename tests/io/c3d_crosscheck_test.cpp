@@ -197,8 +197,7 @@ TEST_P(C3dCrossCheck, MatchesIndependentNumpyReader) {
   std::printf(
       "crosscheck %s: %zu coordinates, max |dxyz| %.2g m (%.2g scale steps); max |danalog| %.2g; "
       "max |dt| %.2g s\n",
-      rel.c_str(), dev.samples, dev.xyz, step_m > 0 ? dev.xyz / step_m : 0.0, dev.analog,
-      dev.time);
+      rel.c_str(), dev.samples, dev.xyz, step_m > 0 ? dev.xyz / step_m : 0.0, dev.analog, dev.time);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, C3dCrossCheck, ::testing::ValuesIn(reference_paths()),
@@ -219,8 +218,8 @@ TEST(C3dCrossCheckFixture, CoversEveryReferenceFolder) {
     if (f.contains("refused")) continue;
     seen.push_back(f["processor"].get<std::string>() + "/" + f["point_storage"].get<std::string>());
   }
-  for (const char* variant : {"intel/float", "intel/integer", "dec/float", "dec/integer",
-                              "mips/float", "mips/integer"}) {
+  for (const char* variant :
+       {"intel/float", "intel/integer", "dec/float", "dec/integer", "mips/float", "mips/integer"}) {
     EXPECT_NE(std::find(seen.begin(), seen.end(), variant), seen.end()) << variant;
   }
 }
@@ -230,8 +229,8 @@ TEST(C3dCrossCheckFixture, CoversEveryFileOfTheVendorCorpus) {
   HOLOSTEP_SHARED_FILE(source, "c3d-vendor-corpus/SOURCE.md");
   const auto paths = reference_paths();
   std::size_t files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(
-           std::filesystem::path(source).parent_path())) {
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::path(source).parent_path())) {
     std::string ext = e.path().extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext != ".c3d") continue;
