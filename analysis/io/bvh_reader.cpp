@@ -29,11 +29,13 @@ Result<Capture> read_bvh(const std::string& path, const BvhReadOptions& options)
   std::vector<char> needed;
   if (options.keep_joint) {
     needed.assign(joints, 0);
+    std::vector<std::string> names(joints);
+    for (std::size_t j = 0; j < joints; ++j) names[j] = hierarchy->joints[j].name;
+    const std::vector<char> chosen = options.keep_joint.select(names);
     for (std::size_t j = 0; j < joints; ++j) {
       const bvh::Joint& joint = hierarchy->joints[j];
-      keep[j] = joint.end_site && joint.parent >= 0
-                    ? keep[static_cast<std::size_t>(joint.parent)]
-                    : static_cast<char>(options.keep_joint(joint.name) ? 1 : 0);
+      keep[j] = joint.end_site && joint.parent >= 0 ? keep[static_cast<std::size_t>(joint.parent)]
+                                                    : chosen[j];
       for (int a = static_cast<int>(j);
            keep[j] != 0 && a >= 0 && needed[static_cast<std::size_t>(a)] == 0;
            a = hierarchy->joints[static_cast<std::size_t>(a)].parent) {

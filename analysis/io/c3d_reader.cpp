@@ -1,7 +1,9 @@
 // read_c3d: header → parameters → layout → points, analog, events, plates, decoded straight from
 // a read-only mapping of the file.
 #include <algorithm>
+#include <cstdio>
 #include <map>
+#include <optional>
 #include <string_view>
 #include <utility>
 
@@ -46,14 +48,76 @@ float metres_per_unit(const std::string& units, std::vector<std::string>& warnin
   return 0.001f;
 }
 
-UpAxis up_axis(const c3d::Parameters& params) {
+// POINT:Y_SCREEN, the axis shown upwards; nullopt when the file has none.
+std::optional<UpAxis> declared_up_axis(const c3d::Parameters& params) {
   const auto y_screen = params.strings("POINT", "Y_SCREEN");
-  if (!y_screen.empty()) {
-    const std::string s = ascii_lower(y_screen.front());
-    if (s.find('x') != std::string::npos) return UpAxis::kX;
-    if (s.find('y') != std::string::npos) return UpAxis::kY;
-  }
+  if (y_screen.empty()) return std::nullopt;
+  const std::string s = ascii_lower(y_screen.front());
+  if (s.find('x') != std::string::npos) return UpAxis::kX;
+  if (s.find('y') != std::string::npos) return UpAxis::kY;
   return UpAxis::kZ;
+}
+
+// Without POINT:Y_SCREEN (BTS, Codamotion, Peak, Phasespace writers) the up axis is Z by
+// convention, but BTS labs record Y up. A body's markers spread furthest along its long axis:
+// when, over up to 100 frames spread through the take, the median per-frame extent of every
+// marker along x or y exceeds the one along z by kUpExtentRatio, that axis is up. All markers
+// take part, whatever `keep` reads, so an analysis read and a full read agree.
+constexpr double kUpExtentRatio = 1.25;
+constexpr std::size_t kUpSampleFrames = 100;
+constexpr int kUpMinMarkers = 4;  // valid in a frame: fewer do not make a body (BKIN's two hands)
+
+UpAxis up_from_marker_spread(const std::uint8_t* file, const c3d::DataLayout& L, C3dProcessor proc,
+                             const std::vector<const std::string*>& kinds, const std::string& path,
+                             std::vector<std::string>& warnings) {
+  std::vector<Trajectory> points;
+  std::vector<c3d::PointTarget> targets(L.points);
+  points.reserve(L.points);
+  for (std::size_t j = 0; j < L.points; ++j) {
+    if (kinds[j] != nullptr) continue;  // model outputs are not positions
+    points.emplace_back();
+    points.back().xyz.resize(3);
+    points.back().residual.resize(1);
+    targets[j] = {&points.back(), 1.0f};
+  }
+  if (points.size() < 2 || L.frames == 0) return UpAxis::kZ;
+  std::vector<double> extent[3];
+  const std::size_t step = std::max<std::size_t>(1, L.frames / kUpSampleFrames);
+  for (std::size_t f = 0; f < L.frames; f += step) {
+    c3d::DataLayout one = L;
+    one.data_offset = L.data_offset + f * L.frame_bytes;
+    one.frames = 1;
+    std::size_t at_origin = 0;
+    if (!c3d::decode_c3d_points(file, one, proc, targets, 0, 1, path, &at_origin)) continue;
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    int n = 0;
+    for (const Trajectory& t : points) {
+      if (!t.valid(0)) continue;
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], static_cast<double>(t.xyz[static_cast<std::size_t>(a)]));
+        hi[a] = std::max(hi[a], static_cast<double>(t.xyz[static_cast<std::size_t>(a)]));
+      }
+      ++n;
+    }
+    if (n < kUpMinMarkers) continue;
+    for (int a = 0; a < 3; ++a) extent[a].push_back(hi[a] - lo[a]);
+  }
+  if (extent[2].empty()) return UpAxis::kZ;
+  double med[3];
+  for (int a = 0; a < 3; ++a) {
+    auto mid = extent[a].begin() + static_cast<long>(extent[a].size() / 2);
+    std::nth_element(extent[a].begin(), mid, extent[a].end());
+    med[a] = *mid;
+  }
+  const int widest = med[0] > med[1] ? 0 : 1;
+  if (!(med[widest] > kUpExtentRatio * med[2])) return UpAxis::kZ;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "no POINT:Y_SCREEN; the markers spread furthest along %s (median %.2f of the "
+                "file's units per frame, %.2f along z): %s taken as up",
+                widest == 0 ? "x" : "y", med[widest], med[2], widest == 0 ? "x" : "y");
+  warnings.emplace_back(text);
+  return widest == 0 ? UpAxis::kX : UpAxis::kY;
 }
 
 // Kind of each label listed in POINT:ANGLES, FORCES, ...: those points are model outputs, not
@@ -124,7 +188,7 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
   cap.rate_hz = L.rate;
   cap.frames = L.frames;
   cap.first_frame = L.first_frame;
-  cap.up = up_axis(*params);
+  const std::optional<UpAxis> declared_up = declared_up_axis(*params);
   const auto units = params->strings("POINT", "UNITS");
   cap.source_units = units.empty() ? "mm" : units.front();
   if (units.empty() && L.points > 0) cap.warnings.push_back("no POINT:UNITS; read as mm");
@@ -141,10 +205,13 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
   std::vector<char> keep(L.points, 1);
   std::size_t n_computed = 0;
   std::size_t n_markers = 0;
+  for (std::size_t j = labels.size(); j < L.points; ++j) {
+    labels.push_back("*" + std::to_string(j + 1));
+  }
+  labels.resize(L.points);
+  if (options.keep_point) keep = options.keep_point.select(labels);
   for (std::size_t j = 0; j < L.points; ++j) {
-    if (j >= labels.size()) labels.push_back("*" + std::to_string(j + 1));
     point_kind[j] = find_kind(kinds, labels[j]);
-    if (options.keep_point && !options.keep_point(labels[j])) keep[j] = 0;
     if (!keep[j]) continue;
     if (point_kind[j] != nullptr) {
       ++n_computed;
@@ -166,6 +233,8 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
     if (point_kind[j]) t->kind = *point_kind[j];
     targets.push_back({t, point_kind[j] ? 1.0f : unit});
   }
+  cap.up = declared_up ? *declared_up
+                       : up_from_marker_spread(file, L, proc, point_kind, path, cap.warnings);
   c3d::size_c3d_points(L, targets);
   c3d::AnalogScaling scaling;
   if (options.read_analog) {

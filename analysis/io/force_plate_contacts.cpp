@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "analysis/io/ascii_case.h"
+#include "analysis/io/marker_set.h"
 
 namespace holostep::io {
 namespace {
@@ -39,14 +40,34 @@ std::vector<double> sample_times(const Capture& capture, std::size_t samples) {
 
 // --- Which foot ------------------------------------------------------------------------------
 
+// An event's kind ("foot strike" / "foot off") and side: from its label and context (EVENT
+// group: "Foot Strike", "Left"), or from a header event's abbreviation, side letter first
+// (c3d.org sample18: LHS, RIC = strikes, RFO, LTO = offs).
+struct EventSide {
+  std::string kind, side;
+};
+EventSide event_side(const Event& e) {
+  const std::string label = ascii_lower(e.label);
+  const std::string context = ascii_lower(e.context);
+  if (!context.empty()) return {label, context};
+  if (label.size() == 3 && (label[0] == 'l' || label[0] == 'r')) {
+    const std::string what = label.substr(1);
+    const std::string side = label[0] == 'l' ? kLeft : kRight;
+    if (what == "hs" || what == "ic" || what == "fs") return {"foot strike", side};
+    if (what == "to" || what == "fo") return {"foot off", side};
+  }
+  return {label, context};
+}
+
 // The nearest event `label` of either side within window_s of `t`.
 std::optional<std::string> nearest_side(const Capture& capture, std::string_view label, double t,
                                         double window_s) {
   std::optional<std::string> best;
   double best_gap = window_s;
   for (const auto& e : capture.events) {
-    if (ascii_lower(e.label) != label) continue;
-    const std::string side = ascii_lower(e.context);
+    const EventSide es = event_side(e);
+    if (es.kind != label) continue;
+    const std::string& side = es.side;
     if (side != kLeft && side != kRight) continue;
     const double gap = std::abs(e.time_s - t);
     if (gap <= best_gap) {
@@ -165,6 +186,40 @@ void foot_from_markers(const Capture& capture, const ForcePlate& plate, PlateCon
                           std::min(static_cast<std::size_t>(last), capture.frames - 1)};
   if (frames.first > frames.last) return;
   const Axes ax = axes_of(capture.up);
+  const auto decide = [&](const Trajectory& left, const Trajectory& right, const std::string& how) {
+    const FootEvidence l = evidence(left, plate, ax, frames);
+    const FootEvidence r = evidence(right, plate, ax, frames);
+    if (std::abs(l.over_fraction - r.over_fraction) >= 0.5) {
+      contact.foot = l.over_fraction > r.over_fraction ? kLeft : kRight;
+      contact.foot_rule = "markers over plate" + how;
+    } else {
+      contact.foot = l.mean_height < r.mean_height ? kLeft : kRight;
+      contact.foot_rule = "lowest heel" + how;
+    }
+  };
+  bool named = false;
+  for (const auto& kind : foot_marker_labels()) {
+    if (foot_marker(capture, kind[0], frames) || foot_marker(capture, kind[1], frames)) {
+      named = true;
+    }
+  }
+  if (!named) {
+    // Labels of other protocols (or none): the marker-set rules say which markers are the feet;
+    // each foot's back marker stands for its heel.
+    auto match = match_marker_set(capture);
+    if (!match.ok() || match->left_back < 0 || match->right_back < 0) return;
+    const Trajectory& left = capture.markers[static_cast<std::size_t>(match->left_back)];
+    const Trajectory& right = capture.markers[static_cast<std::size_t>(match->right_back)];
+    const auto seen = [&](const Trajectory& m) {
+      std::size_t valid = 0;
+      for (std::size_t f = frames.first; f <= frames.last && f < m.frames(); ++f) {
+        valid += m.valid(f) ? 1 : 0;
+      }
+      return 2 * valid >= frames.size();
+    };
+    if (seen(left) && seen(right)) decide(left, right, " (marker set " + match->preset + ")");
+    return;
+  }
   for (const auto& kind : foot_marker_labels()) {
     const Trajectory* left = foot_marker(capture, kind[0], frames);
     const Trajectory* right = foot_marker(capture, kind[1], frames);

@@ -96,17 +96,142 @@ MarkerSet bvh_skeleton() {
   return s;
 }
 
+// The lower-body models of other labs. They come after the presets above, so a file those fit
+// keeps its preset (ties go to the earlier one). Each slot lists the spellings the model's
+// writers use; the label rule (marker_label_classifier.h) catches other spellings.
+
+MarkerSet helen_hayes() {
+  // Helen Hayes (Kadaba 1990, Davis 1991) as Motion Analysis writes it: heel, toe (second
+  // metatarsal head), lateral malleolus; ASIS and sacrum. Short (MAC EVa: RHEE, VSAC) and dotted
+  // (OrthoTrak: R.Heel, V.Sacral) names.
+  MarkerSet s;
+  s.name = "helen-hayes";
+  s.left_foot = {MarkerSlot{{"LHEE", "L.Heel", "LHEEL"}}, MarkerSlot{{"LTOE", "L.Toe"}},
+                 MarkerSlot{{"LANK", "L.Ankle"}}};
+  s.right_foot = {MarkerSlot{{"RHEE", "R.Heel", "RHEEL"}}, MarkerSlot{{"RTOE", "R.Toe"}},
+                  MarkerSlot{{"RANK", "R.Ankle"}}};
+  s.pelvis = {MarkerSlot{{"LASI", "L.ASIS"}}, MarkerSlot{{"RASI", "R.ASIS"}},
+              MarkerSlot{{"SACR", "VSAC", "V.Sacral", "SACRUM"}}};
+  s.left_back = {"LHEE", "L.Heel", "LHEEL", "LANK", "L.Ankle"};
+  s.right_back = {"RHEE", "R.Heel", "RHEEL", "RANK", "R.Ankle"};
+  return s;
+}
+
+MarkerSet qualisys_gait() {
+  // Qualisys' gait models (PAF Gait, the IOR/CAST landmarks): calcaneus FCC, metatarsal heads
+  // FM1/FM2/FM5, lateral malleolus FAL, medial malleolus TAM; iliac spines IAS/IPS, sacrum.
+  MarkerSet s;
+  s.name = "qualisys-gait";
+  s.left_foot = slots({"L_FCC", "L_FM1", "L_FM2", "L_FM5", "L_FAL", "L_TAM"});
+  s.right_foot = slots({"R_FCC", "R_FM1", "R_FM2", "R_FM5", "R_FAL", "R_TAM"});
+  s.pelvis = slots({"L_IAS", "R_IAS", "L_IPS", "R_IPS", "SACR"});
+  s.left_back = {"L_FCC", "L_FAL"};
+  s.right_back = {"R_FCC", "R_FAL"};
+  return s;
+}
+
+MarkerSet qualisys_sports() {
+  // Qualisys' sports / animation marker set: heel, forefoot (2nd and 5th), outer ankle, toe tip;
+  // four waist markers; head.
+  MarkerSet s;
+  s.name = "qualisys-sports";
+  s.left_foot = slots({"LHeelBack", "LForefoot2", "LForefoot5", "LAnkleOut", "LToeTip"});
+  s.right_foot = slots({"RHeelBack", "RForefoot2", "RForefoot5", "RAnkleOut", "RToeTip"});
+  s.pelvis = slots({"WaistLFront", "WaistRFront", "WaistLBack", "WaistRBack", "WaistBack"});
+  s.head = slots({"HeadTop", "HeadFront", "HeadL", "HeadR"});
+  s.left_back = {"LHeelBack", "LAnkleOut"};
+  s.right_back = {"RHeelBack", "RAnkleOut"};
+  return s;
+}
+
+MarkerSet visual3d_cast() {
+  // Visual3D's CAST model (Cappozzo 1995 as C-Motion's tutorials label it): calcaneus, first,
+  // second and fifth metatarsal heads, malleoli, toe; ASIS and PSIS (or IAS/IPS).
+  MarkerSet s;
+  s.name = "visual3d-cast";
+  s.left_foot = {MarkerSlot{{"LCAL", "LHEE"}},  MarkerSlot{{"LMT1", "LMH1"}},
+                 MarkerSlot{{"LMT2", "LMH2"}},  MarkerSlot{{"LMT5", "LMH5"}},
+                 MarkerSlot{{"LLMAL", "LLAN"}}, MarkerSlot{{"LMMAL", "LMAN"}}};
+  s.right_foot = {MarkerSlot{{"RCAL", "RHEE"}},  MarkerSlot{{"RMT1", "RMH1"}},
+                  MarkerSlot{{"RMT2", "RMH2"}},  MarkerSlot{{"RMT5", "RMH5"}},
+                  MarkerSlot{{"RLMAL", "RLAN"}}, MarkerSlot{{"RMMAL", "RMAN"}}};
+  s.pelvis = {MarkerSlot{{"LASI", "LIAS"}}, MarkerSlot{{"RASI", "RIAS"}},
+              MarkerSlot{{"LPSI", "LIPS"}}, MarkerSlot{{"RPSI", "RIPS"}}};
+  s.left_back = {"LCAL", "LHEE", "LLMAL", "LLAN"};
+  s.right_back = {"RCAL", "RHEE", "RLMAL", "RLAN"};
+  return s;
+}
+
+MarkerSet opensim_gait2392() {
+  // OpenSim's gait2392 marker sets: the gait2354 foot markers plus the malleoli and metatarsal
+  // heads of its scaling and IK examples (R.Ankle.Lat, R.MT1...; constraintTest.trc writes
+  // R.Ankle, R.MT1, R.MT5), and the sacrum as V.Sacral or S2.
+  MarkerSet s;
+  s.name = "opensim-gait2392";
+  s.left_foot = {MarkerSlot{{"L.Heel"}},
+                 MarkerSlot{{"L.Toe.Tip"}},
+                 MarkerSlot{{"L.Toe.Lat"}},
+                 MarkerSlot{{"L.Toe.Med"}},
+                 MarkerSlot{{"L.Midfoot.Sup"}},
+                 MarkerSlot{{"L.Midfoot.Lat"}},
+                 MarkerSlot{{"L.Ankle.Lat", "L.Ankle"}},
+                 MarkerSlot{{"L.Ankle.Med"}},
+                 MarkerSlot{{"L.MT1"}},
+                 MarkerSlot{{"L.MT5"}}};
+  s.right_foot = {MarkerSlot{{"R.Heel"}},
+                  MarkerSlot{{"R.Toe.Tip"}},
+                  MarkerSlot{{"R.Toe.Lat"}},
+                  MarkerSlot{{"R.Toe.Med"}},
+                  MarkerSlot{{"R.Midfoot.Sup"}},
+                  MarkerSlot{{"R.Midfoot.Lat"}},
+                  MarkerSlot{{"R.Ankle.Lat", "R.Ankle"}},
+                  MarkerSlot{{"R.Ankle.Med"}},
+                  MarkerSlot{{"R.MT1"}},
+                  MarkerSlot{{"R.MT5"}}};
+  s.pelvis = {MarkerSlot{{"R.ASIS"}}, MarkerSlot{{"L.ASIS"}}, MarkerSlot{{"V.Sacral", "S2"}},
+              MarkerSlot{{"R.PSIS"}}, MarkerSlot{{"L.PSIS"}}};
+  s.head = slots({"Top.Head", "R.Temple", "L.Temple"});
+  s.left_back = {"L.Heel", "L.Ankle.Lat", "L.Ankle"};
+  s.right_back = {"R.Heel", "R.Ankle.Lat", "R.Ankle"};
+  return s;
+}
+
+MarkerSet camarc() {
+  // CAMARC-style anatomical landmarks as European (BTS) labs label them, spaced lower case or
+  // upper case: calcaneus (heel, CA), fifth and first metatarsal heads (met, VM, FM), lateral
+  // malleolus (mall, LM); ASIS and sacrum.
+  MarkerSet s;
+  s.name = "camarc";
+  s.left_foot = {MarkerSlot{{"l heel", "l ca", "LCA", "LHEEL"}},
+                 MarkerSlot{{"l met", "l vm", "l 5mt", "LVM", "LMET"}},
+                 MarkerSlot{{"l mall", "l lm", "LLM", "LMALL"}},
+                 MarkerSlot{{"l fm", "l 1mt", "LFM"}}};
+  s.right_foot = {MarkerSlot{{"r heel", "r ca", "RCA", "RHEEL"}},
+                  MarkerSlot{{"r met", "r vm", "r 5mt", "RVM", "RMET"}},
+                  MarkerSlot{{"r mall", "r lm", "RLM", "RMALL"}},
+                  MarkerSlot{{"r fm", "r 1mt", "RFM"}}};
+  s.pelvis = {MarkerSlot{{"l asis", "LASIS", "LASI"}}, MarkerSlot{{"r asis", "RASIS", "RASI"}},
+              MarkerSlot{{"sacrum", "SACR", "S2"}}};
+  s.left_back = {"l heel", "l ca", "LCA", "LHEEL", "l mall", "l lm", "LLM", "LMALL"};
+  s.right_back = {"r heel", "r ca", "RCA", "RHEEL", "r mall", "r lm", "RLM", "RMALL"};
+  return s;
+}
+
 }  // namespace
 
 const std::vector<MarkerSet>& marker_presets() {
-  static const std::vector<MarkerSet> presets{phasespace_epfl(), vicon_pig(), opensim_gait2354(),
-                                              isb(), bvh_skeleton()};
+  static const std::vector<MarkerSet> presets{
+      phasespace_epfl(), vicon_pig(),     opensim_gait2354(), isb(),           bvh_skeleton(),
+      helen_hayes(),     qualisys_gait(), qualisys_sports(),  visual3d_cast(), opensim_gait2392(),
+      camarc()};
   return presets;
 }
 
 const MarkerSet* find_marker_preset(const std::string& name) {
+  // Vicon's Plug-in Gait is the vicon-pig preset.
+  const std::string& wanted = name == "plug-in-gait" ? std::string("vicon-pig") : name;
   for (const auto& p : marker_presets()) {
-    if (p.name == name) {
+    if (p.name == wanted) {
       return &p;
     }
   }

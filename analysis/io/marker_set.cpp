@@ -5,10 +5,13 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
 #include "analysis/io/ascii_case.h"
+#include "analysis/io/marker_label_classifier.h"
+#include "analysis/io/marker_position_rule.h"
 
 namespace holostep::io {
 namespace {
@@ -299,6 +302,17 @@ Attempt best_attempt(const Capture& capture, const MarkerIndex& index, const Mar
   return Resolver(capture, index, set, "").run();
 }
 
+// "preset vicon-pig (LHEE, LTOE, LANK)" for each segment of a preset's match.
+void set_preset_rules(const Capture& capture, MarkerMatch& m) {
+  const auto rule = [&](const std::vector<int>& idx) {
+    if (idx.empty()) return std::string("none");
+    std::string labels;
+    for (const auto& l : marker_labels(capture, idx)) labels += (labels.empty() ? "" : ", ") + l;
+    return "preset " + m.preset + " (" + labels + ")";
+  };
+  m.rules = {rule(m.left_foot), rule(m.right_foot), rule(m.pelvis), rule(m.head)};
+}
+
 Result<MarkerMatch> finish(const Capture& capture, Attempt a) {
   if (a.hard_error) {
     return *a.hard_error;
@@ -306,7 +320,21 @@ Result<MarkerMatch> finish(const Capture& capture, Attempt a) {
   if (!a.failure.empty()) {
     return ReadError{capture.source_path, "", "marker set '" + a.match.preset + "': " + a.failure};
   }
+  set_preset_rules(capture, a.match);
   return std::move(a.match);
+}
+
+// The pelvis markers the label rule names, with their sides: the position rule tells the feet
+// apart by them.
+std::vector<NamedPelvisMarker> named_pelvis(const Capture& capture) {
+  std::vector<NamedPelvisMarker> out;
+  for (std::size_t i = 0; i < capture.markers.size(); ++i) {
+    const LabelClass k = classify_marker_label(capture.markers[i].label);
+    if (segment_of(k.landmark) != BodySegment::kPelvis) continue;
+    if (count_valid(capture.markers[i]) == 0) continue;
+    out.push_back({static_cast<int>(i), k.side});
+  }
+  return out;
 }
 
 }  // namespace
@@ -336,8 +364,15 @@ Result<MarkerMatch> match_marker_set(const Capture& capture,
       }
     }
     if (best) {
+      set_preset_rules(capture, *best);
       return *best;
     }
+    // Labels of other protocols: side and landmark tokens; then, where names say nothing, the
+    // feet by position.
+    auto by_labels = match_markers_by_labels(capture);
+    if (by_labels) return by_labels;
+    auto by_position = match_markers_by_position(capture, named_pelvis(capture));
+    if (by_position) return by_position;
     std::string reason = "no marker-set preset fits the " + std::to_string(capture.markers.size()) +
                          " marker labels";
     for (std::size_t i = 0; i < reasons.size(); ++i) {
@@ -346,8 +381,13 @@ Result<MarkerMatch> match_marker_set(const Capture& capture,
     if (!reasons.empty()) {
       reason += "]";
     }
+    reason += "; " + by_labels.error().reason + "; " + by_position.error().reason;
     reason += "; pass --markers with a preset (" + marker_preset_names() + ") or a JSON file";
     return ReadError{capture.source_path, "", reason};
+  }
+  if (preset_or_json_path == "labels") return match_markers_by_labels(capture);
+  if (preset_or_json_path == "position") {
+    return match_markers_by_position(capture, named_pelvis(capture));
   }
   if (ends_with_json(preset_or_json_path)) {
     auto set = load_marker_set_json(preset_or_json_path);
@@ -360,8 +400,8 @@ Result<MarkerMatch> match_marker_set(const Capture& capture,
     return apply_marker_set(capture, *preset);
   }
   return ReadError{preset_or_json_path, "",
-                   "unknown marker set: expected auto, one of " + marker_preset_names() +
-                       ", or a path ending in .json"};
+                   "unknown marker set: expected auto, labels, position, one of " +
+                       marker_preset_names() + ", or a path ending in .json"};
 }
 
 std::vector<std::string> marker_labels(const Capture& capture, const std::vector<int>& indices) {
@@ -375,11 +415,97 @@ std::vector<std::string> marker_labels(const Capture& capture, const std::vector
   return out;
 }
 
-std::function<bool(const std::string& label)> marker_set_label_filter(
-    const std::string& preset_or_json_path, bool with_head) {
+namespace {
+
+// `wanted` holds lower-case labels, sorted. True when `label`, or its part after a subject
+// prefix, is one of them; the key is folded character by character as it is compared (a reader
+// asks once per point, 146 times on FunctionalWalk: no string per question).
+bool wanted_label(const std::vector<std::string>& wanted, const std::string& label) {
+  const auto before = [](std::string_view a, std::string_view b) {
+    const std::size_t n = std::min(a.size(), b.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto ca = static_cast<unsigned char>(ascii_lower(a[i]));
+      const auto cb = static_cast<unsigned char>(ascii_lower(b[i]));
+      if (ca != cb) return ca < cb;
+    }
+    return a.size() < b.size();
+  };
+  const auto known = [&](std::string_view key) {
+    const auto it =
+        std::lower_bound(wanted.begin(), wanted.end(), key,
+                         [&](const std::string& w, std::string_view k) { return before(w, k); });
+    return it != wanted.end() && !before(key, *it);
+  };
+  const std::size_t colon = label.rfind(':');
+  return known(label) ||
+         (colon != std::string::npos && known(std::string_view(label).substr(colon + 1)));
+}
+
+// Whether the label rule may use `label` (a foot landmark with a side, a pelvis landmark, a head
+// landmark when `with_head`).
+bool classified_label(const std::string& label, bool with_head) {
+  const LabelClass k = classify_marker_label(label);
+  switch (segment_of(k.landmark)) {
+    case BodySegment::kFoot:
+      return k.side != LabelSide::kNone;
+    case BodySegment::kPelvis:
+      return true;
+    case BodySegment::kHead:
+      return with_head;
+    case BodySegment::kNone:
+      break;
+  }
+  return false;
+}
+
+// Whether some preset finds its minimum counts among `keys` (labels after their subject prefix,
+// lower case), valid samples aside.
+bool some_preset_fits(const std::vector<std::string>& keys) {
+  const auto present = [&](const std::string& label) {
+    const std::string l = ascii_lower(label);
+    const auto colon = l.rfind(':');
+    return std::find(keys.begin(), keys.end(),
+                     colon == std::string::npos ? l : l.substr(colon + 1)) != keys.end();
+  };
+  const auto slots_found = [&](const std::vector<MarkerSlot>& slots) {
+    std::size_t n = 0;
+    for (const MarkerSlot& slot : slots) {
+      n += std::any_of(slot.labels.begin(), slot.labels.end(), present) ? 1 : 0;
+    }
+    return n;
+  };
+  return std::any_of(marker_presets().begin(), marker_presets().end(), [&](const MarkerSet& p) {
+    return slots_found(p.left_foot) >= kMinFootMarkers &&
+           slots_found(p.right_foot) >= kMinFootMarkers &&
+           slots_found(p.pelvis) >= kMinPelvisMarkers;
+  });
+}
+
+// Whether the label rule finds its minimum counts among `labels`, valid samples aside.
+bool labels_fit(const std::vector<std::string>& labels) {
+  std::size_t left = 0, right = 0, pelvis = 0;
+  for (const std::string& label : labels) {
+    const LabelClass k = classify_marker_label(label);
+    const BodySegment seg = segment_of(k.landmark);
+    if (seg == BodySegment::kFoot && k.side == LabelSide::kLeft) ++left;
+    if (seg == BodySegment::kFoot && k.side == LabelSide::kRight) ++right;
+    if (seg == BodySegment::kPelvis) ++pelvis;
+  }
+  return left >= kMinFootMarkers && right >= kMinFootMarkers && pelvis >= kMinPelvisMarkers;
+}
+
+}  // namespace
+
+LabelFilter marker_set_label_filter(const std::string& preset_or_json_path, bool with_head) {
+  const bool automatic = preset_or_json_path.empty() || preset_or_json_path == "auto";
+  if (preset_or_json_path == "position") return {};  // every point
+  if (preset_or_json_path == "labels") {
+    return LabelFilter(
+        [with_head](const std::string& label) { return classified_label(label, with_head); });
+  }
   std::vector<const MarkerSet*> sets;
   std::optional<MarkerSet> loaded;
-  if (preset_or_json_path.empty() || preset_or_json_path == "auto") {
+  if (automatic) {
     for (const auto& preset : marker_presets()) sets.push_back(&preset);
   } else if (const MarkerSet* preset = find_marker_preset(preset_or_json_path)) {
     sets.push_back(preset);
@@ -400,28 +526,31 @@ std::function<bool(const std::string& label)> marker_set_label_filter(
   }
   std::sort(wanted.begin(), wanted.end());
   wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
-  return [wanted = std::move(wanted)](const std::string& label) {
-    // `wanted` is sorted lower case; the key is folded character by character as it is compared
-    // (a reader asks once per point, 146 times on FunctionalWalk: no string per question).
-    const auto before = [](std::string_view a, std::string_view b) {
-      const std::size_t n = std::min(a.size(), b.size());
-      for (std::size_t i = 0; i < n; ++i) {
-        const auto ca = static_cast<unsigned char>(ascii_lower(a[i]));
-        const auto cb = static_cast<unsigned char>(ascii_lower(b[i]));
-        if (ca != cb) return ca < cb;
-      }
-      return a.size() < b.size();
-    };
-    const auto known = [&](std::string_view key) {
-      const auto it =
-          std::lower_bound(wanted.begin(), wanted.end(), key,
-                           [&](const std::string& w, std::string_view k) { return before(w, k); });
-      return it != wanted.end() && !before(key, *it);
-    };
-    const std::size_t colon = label.rfind(':');
-    return known(label) ||
-           (colon != std::string::npos && known(std::string_view(label).substr(colon + 1)));
+  LabelFilter::PerLabel per_label = [wanted = std::move(wanted)](const std::string& label) {
+    return wanted_label(wanted, label);
   };
+  if (!automatic) return LabelFilter(std::move(per_label));
+  // "auto" follows match_marker_set's order: presets, labels, position.
+  LabelFilter::PerFile per_file = [per_label, with_head](const std::vector<std::string>& labels) {
+    std::vector<char> keep(labels.size(), 0);
+    for (std::size_t i = 0; i < labels.size(); ++i) keep[i] = per_label(labels[i]) ? 1 : 0;
+    std::vector<std::string> keys;
+    keys.reserve(labels.size());
+    for (const std::string& l : labels) {
+      const std::string lower = ascii_lower(l);
+      const auto colon = lower.rfind(':');
+      keys.push_back(colon == std::string::npos ? lower : lower.substr(colon + 1));
+    }
+    if (some_preset_fits(keys)) return keep;
+    if (labels_fit(labels)) {
+      for (std::size_t i = 0; i < labels.size(); ++i) {
+        if (classified_label(labels[i], with_head)) keep[i] = 1;
+      }
+      return keep;
+    }
+    return std::vector<char>(labels.size(), 1);
+  };
+  return LabelFilter::whole_file(std::move(per_label), std::move(per_file));
 }
 
 }  // namespace holostep::io

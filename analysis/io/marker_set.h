@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/io/capture.h"
+#include "analysis/io/label_filter.h"
 #include "analysis/io/read_error.h"
 
 namespace holostep::io {
@@ -39,6 +40,13 @@ struct MarkerSet {
   std::string source;  // file the set was loaded from; empty for presets
 };
 
+// How each segment of a match was found, for reports (`holostep inspect`): the rule and what it
+// matched on, e.g. "preset vicon-pig (LHEE, LTOE, LANK)" or "labels: side + landmark tokens
+// (L.Heel: l+heel, ...)".
+struct SegmentRules {
+  std::string left_foot, right_foot, pelvis, head;
+};
+
 // A marker set resolved against one capture.
 struct MarkerMatch {
   std::string preset;  // MarkerSet::name
@@ -49,11 +57,14 @@ struct MarkerMatch {
   std::string prefix;       // subject prefix that was stripped, e.g. "Matt:" (empty if none)
   std::size_t matched = 0;  // markers found over all segments: the auto choice's score
   std::vector<std::string> warnings;
+  SegmentRules rules;
 };
 
-// The built-in presets: phasespace-epfl, vicon-pig, opensim-gait2354, isb, bvh-skeleton.
+// The built-in presets, in the order the automatic choice breaks ties: phasespace-epfl,
+// vicon-pig, opensim-gait2354, isb, bvh-skeleton, then the lower-body models of other labs
+// (helen-hayes, qualisys-gait, qualisys-sports, visual3d-cast, opensim-gait2392, camarc).
 const std::vector<MarkerSet>& marker_presets();
-// nullptr when `name` is not a preset.
+// nullptr when `name` is not a preset. "plug-in-gait" names vicon-pig (Vicon's Plug-in Gait).
 const MarkerSet* find_marker_preset(const std::string& name);
 // "phasespace-epfl, vicon-pig, ..." for messages and --help.
 std::string marker_preset_names();
@@ -69,17 +80,28 @@ Result<MarkerSet> load_marker_set_json(const std::string& path);
 Result<MarkerMatch> apply_marker_set(const Capture& capture, const MarkerSet& set);
 
 // "auto": scores every preset and keeps the one that satisfies the minimum counts with the most
-// markers (ties go to the earlier preset). Otherwise a preset name, or a path to a marker-set JSON
+// markers (ties go to the earlier preset). When none fits, the label rule (side and landmark
+// tokens, marker_label_classifier.h), then the position rule (marker_position_rule.h) are tried.
+// Otherwise a preset name, "labels" or "position" (one rule alone), or a path to a marker-set JSON
 // file (recognised by a ".json" ending).
 Result<MarkerMatch> match_marker_set(const Capture& capture,
                                      const std::string& preset_or_json_path = "auto");
 
-// Whether a capture label (with or without a subject prefix) is one that `preset_or_json_path`
-// could match: any preset's label for "auto". Readers use it to skip the points an analysis never
-// reads. A JSON set that cannot be loaded keeps every label (matching then reports its error).
-// Without `with_head` the head group's labels are left out.
-std::function<bool(const std::string& label)> marker_set_label_filter(
-    const std::string& preset_or_json_path = "auto", bool with_head = true);
+// The label rule alone: each foot is the markers whose labels carry its side and a foot landmark,
+// the pelvis those with a pelvis landmark, the head those with a head landmark; ordered heel, toe,
+// ankle, metatarsal, midfoot, other foot markers; the back marker is the heel (else the ankle).
+// Markers valid in no frame are dropped with a warning. The match is named "labels".
+Result<MarkerMatch> match_markers_by_labels(const Capture& capture);
+
+// The labels a file's marker set could use, so readers skip the points an analysis never reads.
+// Asked per label: whether `preset_or_json_path` could match it (any preset's label for "auto").
+// Given a file's labels (LabelFilter::select), "auto" keeps what the rules match would use: the
+// preset labels when a preset can fit them, else also the labels the label rule classifies, else
+// (when no label-based set can fit) every label, for the position rule. A JSON set that cannot be
+// loaded keeps every label (matching then reports its error). Without `with_head` the head
+// group's labels are left out.
+LabelFilter marker_set_label_filter(const std::string& preset_or_json_path = "auto",
+                                    bool with_head = true);
 
 // Labels of `indices` in `capture.markers`, for reports.
 std::vector<std::string> marker_labels(const Capture& capture, const std::vector<int>& indices);

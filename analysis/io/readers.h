@@ -6,16 +6,17 @@
 #include <string>
 
 #include "analysis/io/capture.h"
+#include "analysis/io/label_filter.h"
 #include "analysis/io/read_error.h"
 
 namespace holostep::io {
 
 struct C3dReadOptions {
   bool read_analog = true;  // analog channels and force plates
-  // Points whose label this returns false for are neither decoded nor put in the Capture (nor
-  // checked for corrupt samples): a gait-lab file holds 100+ points of which an analysis uses a
-  // dozen. Empty: every point.
-  std::function<bool(const std::string& label)> keep_point;
+  // Points this filter leaves out are neither decoded nor put in the Capture (nor checked for
+  // corrupt samples): a gait-lab file holds 100+ points of which an analysis uses a dozen. It
+  // sees every label of the file at once (LabelFilter::select). Empty: every point.
+  LabelFilter keep_point;
 };
 
 struct BvhReadOptions {
@@ -27,14 +28,14 @@ struct BvhReadOptions {
   // The motion channels of joints that need no world pose are not parsed (so not checked for bad
   // numbers either; each row's token count still is). An analysis needs the legs and the hips of
   // a 30-60 joint rig. Empty: every joint.
-  std::function<bool(const std::string& label)> keep_joint;
+  LabelFilter keep_joint;
 };
 
 struct TrcReadOptions {
   // Markers whose label this returns false for are not put in the Capture and their columns are
   // not parsed (so not checked for bad numbers either; the row's field count still is). Empty:
   // every marker.
-  std::function<bool(const std::string& label)> keep_marker;
+  LabelFilter keep_marker;
 };
 
 Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options = {});

@@ -338,8 +338,10 @@ Result<Capture> read_trc(const std::string& path, const TrcReadOptions& options)
       std::min<std::size_t>(static_cast<std::size_t>(h.num_frames), bytes->size() / 4 + 1);
   // File marker m goes to c.markers[slot[m]], or nowhere (kSkipped) when the options leave it out.
   std::vector<std::size_t> slot(markers, kSkipped);
+  const std::vector<char> keep =
+      options.keep_marker ? options.keep_marker.select(h.names) : std::vector<char>(markers, 1);
   for (std::size_t m = 0; m < markers; ++m) {
-    if (options.keep_marker && !options.keep_marker(h.names[m])) continue;
+    if (!keep[m]) continue;
     slot[m] = c.markers.size();
     c.markers.emplace_back();
     c.markers.back().label = h.names[m];

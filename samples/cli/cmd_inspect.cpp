@@ -62,7 +62,7 @@ void register_inspect(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", args->json, "Print a JSON array, one object per file");
   cmd->add_option("--markers", args->markers,
                   "Marker set: auto (default), a preset (" + io::marker_preset_names() +
-                      "), or a marker-set .json file");
+                      "), labels or position (one rule of auto), or a marker-set .json file");
   cmd->callback([args, &exit_code] { exit_code = run_inspect(*args); });
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/io/readers.h"
@@ -49,6 +50,11 @@ void add_match(json& r, const io::Capture& c, const io::MarkerMatch& m) {
     }
   }
   r["valid_percent"] = pct;
+  // Which rule found each segment: a preset, the label tokens, or position.
+  r["segment_rules"] = {{"left_foot", m.rules.left_foot},
+                        {"right_foot", m.rules.right_foot},
+                        {"pelvis", m.rules.pelvis},
+                        {"head", m.rules.head}};
   for (const auto& w : m.warnings) {
     r["warnings"].push_back(w);
   }
@@ -62,6 +68,7 @@ void add_no_match(json& r) {
   r["pelvis"] = json::array();
   r["head"] = json::array();
   r["valid_percent"] = json::object();
+  r["segment_rules"] = nullptr;
 }
 
 std::string fixed(double v, int decimals) {
@@ -120,9 +127,13 @@ io::Result<MarkerChoice> parse_marker_choice(const std::string& arg) {
     choice.set = *preset;
     return choice;
   }
+  if (arg == "labels" || arg == "position") {  // one rule of the automatic choice alone
+    choice.rule = arg;
+    return choice;
+  }
   return io::ReadError{arg, "",
-                       "unknown marker set: expected auto, one of " + io::marker_preset_names() +
-                           ", or a path ending in .json"};
+                       "unknown marker set: expected auto, labels, position, one of " +
+                           io::marker_preset_names() + ", or a path ending in .json"};
 }
 
 json inspect_report(const io::Capture& c, const MarkerChoice& choice) {
@@ -149,8 +160,9 @@ json inspect_report(const io::Capture& c, const MarkerChoice& choice) {
     r["warnings"].push_back(w);
   }
 
-  const auto match =
-      choice.automatic ? io::match_marker_set(c) : io::apply_marker_set(c, choice.set);
+  const auto match = choice.automatic       ? io::match_marker_set(c)
+                     : !choice.rule.empty() ? io::match_marker_set(c, choice.rule)
+                                            : io::apply_marker_set(c, choice.set);
   if (match) {
     add_match(r, c, match.value());
   } else {
@@ -224,6 +236,14 @@ std::string inspect_text(const json& r) {
     field("right foot", segment_line(r, r["feet"]["right"], r["feet_back"]["right"]));
     field("pelvis", segment_line(r, r["pelvis"], nullptr));
     field("head", segment_line(r, r["head"], nullptr));
+    const auto& rules = r["segment_rules"];
+    for (const auto& [key, name] :
+         {std::pair{"left_foot", "left foot"}, std::pair{"right_foot", "right foot"},
+          std::pair{"pelvis", "pelvis"}, std::pair{"head", "head"}}) {
+      if (rules.is_object() && rules.contains(key)) {
+        field("rule", cat(name, ": ", str(rules[key])));
+      }
+    }
   } else {
     field("marker set", "none");
   }

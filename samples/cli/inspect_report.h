@@ -16,8 +16,10 @@ namespace holostep::cli {
 struct MarkerChoice {
   bool automatic = true;
   io::MarkerSet set;
+  std::string rule;  // "labels" or "position": one rule of the automatic choice alone
 };
-// "auto", a preset name, or a path ending in .json (loaded once here, not once per file).
+// "auto", a preset name, "labels", "position", or a path ending in .json (loaded once here, not
+// once per file).
 io::Result<MarkerChoice> parse_marker_choice(const std::string& arg);
 
 // An automatic choice that finds no preset is a warning (the file is still described); a set the
