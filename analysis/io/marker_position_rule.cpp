@@ -190,6 +190,94 @@ int hindmost(const Capture& c, const std::vector<int>& foot, const std::vector<V
   return back;
 }
 
+// The mean of unit vectors, as a unit vector, when they agree (the mean is at least half a unit
+// long); NaN otherwise, or when there are none.
+Vec3 mean_direction(const std::vector<Vec3>& units, int up) {
+  Vec3 sum{0, 0, 0};
+  std::size_t n = 0;
+  for (const Vec3& v : units) {
+    if (!valid(v)) continue;
+    for (std::size_t a = 0; a < 3; ++a) sum[a] += v[a];
+    ++n;
+  }
+  constexpr double kMinAgreement = 0.5;
+  if (n == 0 || std::hypot(sum[0], sum[1], sum[2]) / static_cast<double>(n) < kMinAgreement) {
+    return {std::nan(""), std::nan(""), std::nan("")};
+  }
+  return unit_horizontal(sum, up);
+}
+
+// Per frame, the direction the feet face: from each foot's highest marker (an ankle or the back
+// of the heel) towards its marker farthest from it (a toe), the two feet's vectors summed so their
+// medial parts cancel. Empty when a foot has no marker facing_min_rise_m above the mean of its
+// others (flat marker clusters), or when the two feet disagree: the two unit vectors' mean has a
+// mean length below 0.5 (feet 120 degrees apart), where a lateral top marker only turns each
+// vector its own way.
+std::vector<Vec3> facing_from_feet(const Capture& c, const std::vector<int>& foot_a,
+                                   const std::vector<int>& foot_b,
+                                   const std::vector<double>& height, int up,
+                                   const PositionRuleSettings& s) {
+  struct Axis {
+    int top = -1, tip = -1;
+  };
+  const auto axis_of = [&](const std::vector<int>& foot) {
+    Axis a;
+    double top_h = -1e300, rest = 0.0;
+    for (int m : foot) {
+      if (height[static_cast<std::size_t>(m)] > top_h) {
+        top_h = height[static_cast<std::size_t>(m)];
+        a.top = m;
+      }
+    }
+    for (int m : foot) {
+      if (m != a.top) rest += height[static_cast<std::size_t>(m)];
+    }
+    rest /= static_cast<double>(foot.size() - 1);
+    if (top_h - rest < s.facing_min_rise_m) return Axis{};
+    double far = -1.0;
+    const Trajectory& top = c.markers[static_cast<std::size_t>(a.top)];
+    for (int m : foot) {
+      if (m == a.top) continue;
+      const Trajectory& t = c.markers[static_cast<std::size_t>(m)];
+      double sum = 0.0;
+      std::size_t n = 0;
+      for (std::size_t f = 0; f < c.frames; ++f) {
+        if (!t.valid(f) || !top.valid(f)) continue;
+        Vec3 d{t.x(f) - top.x(f), t.y(f) - top.y(f), t.z(f) - top.z(f)};
+        d[static_cast<std::size_t>(up)] = 0.0;
+        sum += std::hypot(d[0], d[1], d[2]);
+        ++n;
+      }
+      if (n > 0 && sum / static_cast<double>(n) > far) {
+        far = sum / static_cast<double>(n);
+        a.tip = m;
+      }
+    }
+    return a;
+  };
+  const Axis a = axis_of(foot_a), b = axis_of(foot_b);
+  if (a.tip < 0 || b.tip < 0) return {};
+  const auto horizontal = [&](const Axis& x, std::size_t f) {
+    const Trajectory& top = c.markers[static_cast<std::size_t>(x.top)];
+    const Trajectory& tip = c.markers[static_cast<std::size_t>(x.tip)];
+    if (!top.valid(f) || !tip.valid(f)) return Vec3{std::nan(""), std::nan(""), std::nan("")};
+    return unit_horizontal({tip.x(f) - top.x(f), tip.y(f) - top.y(f), tip.z(f) - top.z(f)}, up);
+  };
+  std::vector<Vec3> out(c.frames, Vec3{std::nan(""), std::nan(""), std::nan("")});
+  double agreement = 0.0;
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < c.frames; ++f) {
+    const Vec3 va = horizontal(a, f), vb = horizontal(b, f);
+    if (!valid(va) || !valid(vb)) continue;
+    agreement += std::hypot(va[0] + vb[0], va[1] + vb[1], va[2] + vb[2]) / 2.0;
+    ++n;
+    out[f] = unit_horizontal({va[0] + vb[0], va[1] + vb[1], va[2] + vb[2]}, up);
+  }
+  constexpr double kMinAgreement = 0.5;
+  if (n == 0 || agreement / static_cast<double>(n) < kMinAgreement) return {};
+  return out;
+}
+
 }  // namespace
 
 int hindmost_by_travel(const Capture& c, const std::vector<int>& foot, const std::vector<int>& body,
@@ -315,35 +403,50 @@ Result<MarkerMatch> match_markers_by_position(const Capture& c,
                 labels_of(c, right_pelvis) + " right)";
     match.rules.pelvis = "labels: pelvis landmarks (" + labels_of(c, pelvis) + ")";
   } else {
-    // Forward from the body's travel.
     std::vector<int> body;
     for (int m : seen) {
       if (std::find(low.begin(), low.end(), m) == low.end()) body.push_back(m);
     }
     if (body.empty()) return fail(c, "every marker is a foot candidate: no body above the feet");
-    double distance = 0.0;
-    const Vec3 fwd = travel_direction(c, body, up, s.min_travel_m, distance);
-    if (!valid(fwd)) {
-      return fail(c, "the body travels " + metres(distance) + " (at least " +
-                         metres(s.min_travel_m) +
-                         " are needed to tell forward, and so left from right, with no side "
-                         "named on the pelvis)");
-    }
-    const Vec3 between = unit_horizontal(
-        {mean_offset(foot_b, foot_a, {Vec3{1, 0, 0}}), mean_offset(foot_b, foot_a, {Vec3{0, 1, 0}}),
-         mean_offset(foot_b, foot_a, {Vec3{0, 0, 1}})},
-        up);
-    const double cosine =
-        valid(between) ? std::abs(fwd[0] * between[0] + fwd[1] * between[1] + fwd[2] * between[2])
-                       : 1.0;
-    if (cosine > s.max_travel_cosine) {
-      return fail(c,
-                  "the body travels along the line between the feet (sideways), so forward, "
-                  "and left from right, cannot be told");
+    // Forward from the feet themselves when they show it, else from the body's travel. One
+    // direction for the take: per frame the feet's vectors turn with every swing, and a lateral
+    // axis that turns with them would mix each step's length into the sides.
+    std::string facing_rule;
+    const Vec3 facing = mean_direction(facing_from_feet(c, feet[0], feet[1], height, up, s), up);
+    if (valid(facing)) {
+      forward = {facing};
+      facing_rule = "the way the feet point (each foot's highest marker towards its farthest)";
+    } else {
+      double distance = 0.0;
+      const Vec3 fwd = travel_direction(c, body, up, s.min_travel_m, distance);
+      if (!valid(fwd)) {
+        return fail(c, "the feet do not show which way they face (no marker of each stands " +
+                           metres(s.facing_min_rise_m) +
+                           " above the others) and the body travels " + metres(distance) +
+                           " (at least " + metres(s.min_travel_m) +
+                           " are needed to take forward from it); with no side named on the "
+                           "pelvis, left cannot be told from right");
+      }
+      const Vec3 between = unit_horizontal({mean_offset(foot_b, foot_a, {Vec3{1, 0, 0}}),
+                                            mean_offset(foot_b, foot_a, {Vec3{0, 1, 0}}),
+                                            mean_offset(foot_b, foot_a, {Vec3{0, 0, 1}})},
+                                           up);
+      const double cosine =
+          valid(between) ? std::abs(fwd[0] * between[0] + fwd[1] * between[1] + fwd[2] * between[2])
+                         : 1.0;
+      if (cosine > s.max_travel_cosine) {
+        return fail(c,
+                    "the feet do not show which way they face and the body travels along the "
+                    "line between them (sideways), so left cannot be told from right");
+      }
+      forward = {fwd};
+      facing_rule = "the direction of travel";
     }
     const Vec3 up_vec{up == 0 ? 1.0 : 0.0, up == 1 ? 1.0 : 0.0, up == 2 ? 1.0 : 0.0};
-    lateral = {cross(up_vec, fwd)};
-    forward = {fwd};
+    lateral.resize(forward.size());
+    for (std::size_t f = 0; f < forward.size(); ++f) {
+      lateral[f] = valid(forward[f]) ? cross(up_vec, forward[f]) : forward[f];
+    }
     // The pelvis, unless named: the lowest group of markers above the knees that stays midway
     // between the feet.
     if (pelvis.empty()) {
@@ -390,7 +493,7 @@ Result<MarkerMatch> match_markers_by_position(const Capture& c,
       match.rules.pelvis = "labels: pelvis landmarks (" + labels_of(c, pelvis) + ")";
     }
     pelvis_track = centroid_track(c, pelvis);
-    side_rule = "of the pelvis, facing the direction of travel";
+    side_rule = "of the pelvis, facing " + facing_rule;
   }
   const double side_a = mean_offset(foot_a, pelvis_track, lateral);
   const double side_b = mean_offset(foot_b, pelvis_track, lateral);

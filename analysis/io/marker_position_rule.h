@@ -13,10 +13,14 @@
 //    so they never pass that test together in a walking or stepping take. (A low shank marker
 //    that moves rigidly with its foot may join it.)
 // 4. Left and right: with pelvis markers named by side (LASI/RASI...), by the side of the pelvis
-//    each foot stays on. Otherwise forward is the direction the body travels (at least
-//    min_travel_m, and across the line between the feet, not along it), left is up x forward,
-//    and the pelvis is the lowest group of non-foot markers above pelvis_min_height_m whose
-//    centre stays within pelvis_max_offset_m of the midpoint of the feet (sideways).
+//    each foot stays on. Otherwise forward (one direction for the take) comes from the feet when
+//    each has a marker facing_min_rise_m above its others (an ankle or the back of the heel):
+//    from it towards the foot's farthest marker (a toe), both feet summed and averaged over the
+//    frames; else from the direction the body travels (at least min_travel_m, and across the
+//    line between the feet, not along it). A take that turns by much has no one forward.
+//    Left is up x forward, and the pelvis is the lowest group of non-foot markers above
+//    pelvis_min_height_m whose centre stays within pelvis_max_offset_m of the midpoint of the
+//    feet (sideways).
 // 5. Each foot's back marker is its hindmost along forward.
 #pragma once
 
@@ -34,6 +38,7 @@ struct PositionRuleSettings {
   double foot_max_height_m = 0.15;
   double same_foot_spread_m = 0.03;
   double same_foot_distance_m = 0.35;
+  double facing_min_rise_m = 0.02;  // a foot's highest marker above its others: it shows facing
   double min_travel_m = 0.3;
   double max_travel_cosine = 0.7071;  // |cos| between travel and the feet's axis: within 45 deg
                                       // of perpendicular

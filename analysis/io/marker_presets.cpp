@@ -110,8 +110,11 @@ MarkerSet helen_hayes() {
                  MarkerSlot{{"LANK", "L.Ankle"}}};
   s.right_foot = {MarkerSlot{{"RHEE", "R.Heel", "RHEEL"}}, MarkerSlot{{"RTOE", "R.Toe"}},
                   MarkerSlot{{"RANK", "R.Ankle"}}};
+  // The PSIS are not Helen Hayes markers, but labs that add them (Codamotion's ADemo1) give the
+  // pelvis its orientation with them.
   s.pelvis = {MarkerSlot{{"LASI", "L.ASIS"}}, MarkerSlot{{"RASI", "R.ASIS"}},
-              MarkerSlot{{"SACR", "VSAC", "V.Sacral", "SACRUM"}}};
+              MarkerSlot{{"SACR", "VSAC", "V.Sacral", "SACRUM"}}, MarkerSlot{{"LPSI", "L.PSIS"}},
+              MarkerSlot{{"RPSI", "R.PSIS"}}};
   s.left_back = {"LHEE", "L.Heel", "LHEEL", "LANK", "L.Ankle"};
   s.right_back = {"RHEE", "R.Heel", "RHEEL", "RANK", "R.Ankle"};
   return s;
@@ -211,7 +214,8 @@ MarkerSet camarc() {
                   MarkerSlot{{"r mall", "r lm", "RLM", "RMALL"}},
                   MarkerSlot{{"r fm", "r 1mt", "RFM"}}};
   s.pelvis = {MarkerSlot{{"l asis", "LASIS", "LASI"}}, MarkerSlot{{"r asis", "RASIS", "RASI"}},
-              MarkerSlot{{"sacrum", "SACR", "S2"}}};
+              MarkerSlot{{"sacrum", "SACR", "S2"}}, MarkerSlot{{"l psis", "LPSIS", "LPSI"}},
+              MarkerSlot{{"r psis", "RPSIS", "RPSI"}}};
   s.left_back = {"l heel", "l ca", "LCA", "LHEEL", "l mall", "l lm", "LLM", "LMALL"};
   s.right_back = {"r heel", "r ca", "RCA", "RHEEL", "r mall", "r lm", "RLM", "RMALL"};
   return s;
