@@ -63,7 +63,13 @@ struct Expected {
   std::vector<std::string> left{}, right{};  // leading labels of each foot
   int events = -1;
   int force_plates = -1;
+  std::string up{};  // "" = not checked
 };
+
+// c3d.org's Sample01/02/08: foot triads (DIST/LAT FOOT, INSTEP, PROX LAT FOOT), found by the label
+// rule since no preset names them.
+const std::vector<std::string> kLeftTriad = {"LFT1", "LFT2", "LFT3"};
+const std::vector<std::string> kRightTriad = {"RFT1", "RFT2", "RFT3"};
 
 const std::map<std::string, Expected>& expected_files() {
   static const std::map<std::string, Expected> e{
@@ -121,18 +127,30 @@ const std::map<std::string, Expected>& expected_files() {
         {"L.Heel", "L.Toe.Tip", "L.Toe.Lat", "L.Toe.Med", "L.Midfoot.Sup", "L.Midfoot.Lat"},
         {"R.Heel", "R.Toe.Tip", "R.Toe.Lat", "R.Toe.Med", "R.Midfoot.Sup", "R.Midfoot.Lat"}}},
       {"opensim-core-gait/subject01_walk1_grf.mot", {"mot", "", 600, 1501, -1, ""}},
-      {"c3d-org-samples/Sample01_Eb015pi.c3d", {"c3d", "intel", 50, 450, -1, ""}},
-      {"c3d-org-samples/Sample01_Eb015pr.c3d", {"c3d", "intel", 50, 450, -1, ""}},
-      {"c3d-org-samples/Sample01_Eb015vi.c3d", {"c3d", "dec", 50, 450, -1, ""}},
-      {"c3d-org-samples/Sample01_Eb015vr.c3d", {"c3d", "dec", 50, 450, -1, ""}},
-      {"c3d-org-samples/Sample02_pc_int.c3d", {"c3d", "intel", 50, 89, 1, ""}},
-      {"c3d-org-samples/Sample02_pc_real.c3d", {"c3d", "intel", 50, 89, 1, ""}},
-      {"c3d-org-samples/Sample02_dec_int.c3d", {"c3d", "dec", 50, 89, 1, ""}},
-      {"c3d-org-samples/Sample02_dec_real.c3d", {"c3d", "dec", 50, 89, 1, ""}},
-      {"c3d-org-samples/Sample08_TESTAPI.c3d", {"c3d", "intel", 50, 450, -1, ""}},
-      {"c3d-org-samples/Sample08_TESTBPI.c3d", {"c3d", "intel", 50, 450, -1, ""}},
-      {"c3d-org-samples/Sample08_TESTCPI.c3d", {"c3d", "intel", 50, 450, -1, ""}},
-      {"c3d-org-samples/Sample08_TESTDPI.c3d", {"c3d", "intel", 50, 450, -1, ""}},
+      {"c3d-org-samples/Sample01_Eb015pi.c3d",
+       {"c3d", "intel", 50, 450, -1, "labels", kLeftTriad, kRightTriad}},
+      {"c3d-org-samples/Sample01_Eb015pr.c3d",
+       {"c3d", "intel", 50, 450, -1, "labels", kLeftTriad, kRightTriad}},
+      {"c3d-org-samples/Sample01_Eb015vi.c3d",
+       {"c3d", "dec", 50, 450, -1, "labels", kLeftTriad, kRightTriad}},
+      {"c3d-org-samples/Sample01_Eb015vr.c3d",
+       {"c3d", "dec", 50, 450, -1, "labels", kLeftTriad, kRightTriad}},
+      {"c3d-org-samples/Sample02_pc_int.c3d",
+       {"c3d", "intel", 50, 89, 1, "labels", kLeftTriad, kRightTriad}},
+      {"c3d-org-samples/Sample02_pc_real.c3d",
+       {"c3d", "intel", 50, 89, 1, "labels", kLeftTriad, kRightTriad}},
+      {"c3d-org-samples/Sample02_dec_int.c3d",
+       {"c3d", "dec", 50, 89, 1, "labels", kLeftTriad, kRightTriad}},
+      {"c3d-org-samples/Sample02_dec_real.c3d",
+       {"c3d", "dec", 50, 89, 1, "labels", kLeftTriad, kRightTriad}},
+      {"c3d-org-samples/Sample08_TESTAPI.c3d",
+       {"c3d", "intel", 50, 450, -1, "labels", kLeftTriad, kRightTriad}},
+      {"c3d-org-samples/Sample08_TESTBPI.c3d",
+       {"c3d", "intel", 50, 450, -1, "labels", kLeftTriad, kRightTriad}},
+      {"c3d-org-samples/Sample08_TESTCPI.c3d",
+       {"c3d", "intel", 50, 450, -1, "labels", kLeftTriad, kRightTriad}},
+      {"c3d-org-samples/Sample08_TESTDPI.c3d",
+       {"c3d", "intel", 50, 450, -1, "labels", kLeftTriad, kRightTriad}},
       {"100style-transitions/Neutral_TR1.bvh",
        {"bvh",
         "",
@@ -160,8 +178,191 @@ const std::map<std::string, Expected>& expected_files() {
         "bvh-skeleton",
         {"LeftAnkle", "LeftToe"},
         {"RightAnkle", "RightToe"}}},
+      // c3d-vendor-corpus: processor, rate, frames (first..last), plates and events from its
+      // SOURCE.md; the marker set is the rule its labels call for (Helen Hayes' MAC and
+      // Codamotion names, BTS' CAMARC landmarks, ISB/French abbreviations through the label
+      // rule, labels that say nothing through the position rule).
+      {"c3d-vendor-corpus/sample01_Eb015si.c3d",
+       {"c3d", "mips", 50, 450, 1, "labels", kLeftTriad, kRightTriad, 3, 2}},
+      {"c3d-vendor-corpus/sample01_Eb015sr.c3d",
+       {"c3d", "mips", 50, 450, 1, "labels", kLeftTriad, kRightTriad, 3, 2}},
+      {"c3d-vendor-corpus/sample06_MACsample.c3d",
+       {"c3d", "mips", 60, 180, 1, "helen-hayes", {"LHEE", "LTOE"}, {"RHEE", "RTOE"}, 0, 0}},
+      {"c3d-vendor-corpus/sample10_TYPE-2.C3D",
+       {"c3d", "dec", 60, 199, 1, "position", {}, {}, 0, 1}},
+      {"c3d-vendor-corpus/sample10_TYPE-4.C3D",
+       {"c3d", "dec", 60, 199, 1, "position", {}, {}, 0, 1}},
+      {"c3d-vendor-corpus/sample10_type-2a.c3d",
+       {"c3d",
+        "dec",
+        60,
+        360,
+        1,
+        "helen-hayes",
+        {"LHEE", "LTOE", "LANK"},
+        {"RHEE", "RTOE", "RANK"},
+        0,
+        2}},
+      {"c3d-vendor-corpus/sample10_type-4a.c3d",
+       {"c3d",
+        "dec",
+        60,
+        360,
+        1,
+        "helen-hayes",
+        {"LHEE", "LTOE", "LANK"},
+        {"RHEE", "RTOE", "RANK"},
+        0,
+        2}},
+      // POINT:FRAMES 500, header range and data 499.
+      {"c3d-vendor-corpus/sample13_Dance.c3d", {"c3d", "intel", 65.053, 499, 1, "", {}, {}, 0, 0}},
+      {"c3d-vendor-corpus/sample15_FP1.C3D", {"c3d", "intel", 60, 480, 1, "", {}, {}, 4, 1}},
+      {"c3d-vendor-corpus/sample18_bad_parameter_section.c3d",
+       {"c3d", "intel", 120, 332, 1, "position", {}, {}, 7, 2}},
+      {"c3d-vendor-corpus/sample20_phasespace_sample.c3d",
+       {"c3d", "intel", 30, 701, 1, "", {}, {}, 0, 0}},
+      // Only the right leg is marked: no set has two feet.
+      {"c3d-vendor-corpus/sample21_sample21.c3d", {"c3d", "dec", 60, 574, 1, "", {}, {}, 0, 2}},
+      {"c3d-vendor-corpus/sample22_BKINtechnologies.c3d",
+       {"c3d", "intel", 1000, 5065, 1, "", {}, {}, 0, 0}},
+      // No POINT:Y_SCREEN, Y up (the markers' spread says so).
+      {"c3d-vendor-corpus/sample28_dynamic.C3D",
+       {"c3d",
+        "intel",
+        100,
+        296,
+        1,
+        "camarc",
+        {"l met", "l mall"},
+        {"r met", "r mall"},
+        0,
+        1,
+        "y"}},
+      {"c3d-vendor-corpus/sample28_type1.C3D",
+       {"c3d", "intel", 100, 296, 1, "camarc", {"LMET", "LMALL"}, {"RMET", "RMALL"}, 0, 1, "y"}},
+      {"c3d-vendor-corpus/others_1123x01EMG.c3d",
+       {"c3d", "intel", 1000, 4564, 1, "", {}, {}, 0, 0}},
+      {"c3d-vendor-corpus/others_ADemo1_rewrite_c3d_pc_float.c3d",
+       {"c3d",
+        "intel",
+        200,
+        512,
+        1,
+        "helen-hayes",
+        {"L.Heel", "L.Toe", "L.Ankle"},
+        {"R.Heel", "R.Toe", "R.Ankle"},
+        0,
+        1,
+        "z"}},
+      {"c3d-vendor-corpus/others_ADemo1_rewrite_c3d_pc_integer.c3d",
+       {"c3d",
+        "intel",
+        200,
+        512,
+        1,
+        "helen-hayes",
+        {"L.Heel", "L.Toe", "L.Ankle"},
+        {"R.Heel", "R.Toe", "R.Ankle"},
+        0,
+        1,
+        "z"}},
+      {"c3d-vendor-corpus/others_Analysis.c3d", {"c3d", "dec", 100, 101, 1, "", {}, {}, 6, 0}},
+      {"c3d-vendor-corpus/others_FunctionalStatic.c3d",
+       {"c3d",
+        "dec",
+        120,
+        655,
+        16,
+        "vicon-pig",
+        {"LHEE", "LTOE", "LANK"},
+        {"RHEE", "RTOE", "RANK"},
+        0,
+        3}},
+      {"c3d-vendor-corpus/others_Gait.c3d",
+       {"c3d",
+        "dec",
+        100,
+        487,
+        1,
+        "helen-hayes",
+        {"LHEE", "LTOE", "LANK"},
+        {"RHEE", "RTOE", "RANK"},
+        0,
+        2}},
+      {"c3d-vendor-corpus/others_MyCube.c3d", {"c3d", "intel", 50, 1, 1, "", {}, {}, 0, 0}},
+      // ISB-style abbreviations (CAL, HAL, MM/ML, MT1/MT5; French EAS/EPS for the iliac spines).
+      {"c3d-vendor-corpus/others_Res16bits.c3d",
+       {"c3d", "intel", 100, 100, 1, "labels", {"LCAL", "LHAL"}, {"RCAL", "RHAL"}, 0, 6}},
+      {"c3d-vendor-corpus/others_badParameterOffset.c3d",
+       {"c3d", "intel", 250, 111, 1, "", {}, {}, 0, 0}},
+      {"c3d-vendor-corpus/others_parameterOverflow.c3d",
+       {"c3d",
+        "dec",
+        100,
+        101,
+        1,
+        "vicon-pig",
+        {"LHEE", "LTOE", "LANK"},
+        {"RHEE", "RTOE", "RANK"},
+        6,
+        3}},
+      {"c3d-vendor-corpus/PiG_Calibration-FlatFoot-One.c3d",
+       {"c3d",
+        "intel",
+        100,
+        1,
+        140,
+        "vicon-pig",
+        {"LHEE", "LTOE", "LANK"},
+        {"RHEE", "RTOE", "RANK"},
+        0,
+        2}},
+      // opensim-trc-corpus (its SOURCE.md): rows as the files hold them, whatever NumFrames says.
+      {"opensim-trc-corpus/subject01_synthetic_marker_data.trc",
+       {"trc",
+        "",
+        60,
+        73,
+        1,
+        "opensim-gait2354",
+        {"L.Heel", "L.Toe.Tip"},
+        {"R.Heel", "R.Toe.Tip"}}},
+      {"opensim-trc-corpus/constraintTest.trc",
+       {"trc",
+        "",
+        200,
+        2105,
+        1,
+        "opensim-gait2392",
+        {"L.Heel", "L.Ankle", "L.MT1", "L.MT5"},
+        {"R.Heel", "R.Ankle", "R.MT1", "R.MT5"}}},
+      {"opensim-trc-corpus/abdbonepin.trc", {"trc", "", 100, 1991, 0, ""}},
+      {"opensim-trc-corpus/init100.trc",
+       {"trc",
+        "",
+        120,
+        120,
+        101,
+        "helen-hayes",
+        {"L.Heel", "L.Toe", "L.Ankle"},
+        {"R.Heel", "R.Toe", "R.Ankle"}}},
+      {"opensim-trc-corpus/dataWithEformat.trc", {"trc", "", 119.88012, 5, 1, ""}},
+      {"opensim-trc-corpus/dataWithNaNsOfDifferentCases.trc", {"trc", "", 250, 5, 1, ""}},
+      {"opensim-trc-corpus/exampleFormat.trc", {"trc", "", 100, 5, 1, ""}},
+      {"opensim-trc-corpus/futureOrientationInverseKinematics.trc", {"trc", "", 60, 1202, 1, ""}},
+      {"opensim-trc-corpus/runningModel_GRF_data.mot",
+       {"mot", "", 1000, 691, -1, "", {}, {}, -1, 2}},
+      {"opensim-trc-corpus/leg69_stance_grf.mot", {"mot", "", 600, 601, -1, "", {}, {}, -1, 2}},
   };
   return e;
+}
+
+// Files SOURCE.md calls broken beyond repair: refused, with this in the reason.
+const std::map<std::string, std::string>& refused_files() {
+  static const std::map<std::string, std::string> r{
+      {"c3d-vendor-corpus/others_Empty.c3d", "file has 0 bytes"},
+  };
+  return r;
 }
 
 // Bandai Namco BVH files: frames per file from SOURCE.md, 30 Hz, Foot_L/Toes_L.
@@ -214,6 +415,9 @@ void check_known(const std::string& path, const std::string& rel, const json& r)
     }
     if (e.force_plates >= 0) {
       EXPECT_EQ(r["force_plates"].get<int>(), e.force_plates) << rel;
+    }
+    if (!e.up.empty()) {
+      EXPECT_EQ(r["up"], e.up) << rel;
     }
     return;
   }
@@ -268,15 +472,24 @@ TEST(InspectCliTest, ReportsEveryCaptureInSharedData) {
   std::vector<std::string> args{"inspect", "--json"};
   args.insert(args.end(), files.begin(), files.end());
   const CliRun run = run_holostep(args, temp_dir("inspect_all"));
-  EXPECT_EQ(run.status, 0) << run.err;
+  // Exit status 1: a file was refused (others_Empty.c3d, 0 bytes), the others all read.
+  EXPECT_EQ(run.status, refused_files().empty() ? 0 : 1) << run.err;
   const json reports = json::parse(run.out);
   ASSERT_TRUE(reports.is_array());
   ASSERT_EQ(reports.size(), files.size());
   int epfl_trials = 0;
+  std::size_t refused = 0;
   for (std::size_t i = 0; i < files.size(); ++i) {
     const json& r = reports[i];
     const std::string rel = fs::relative(files[i], data).string();
     ASSERT_EQ(r["file"], files[i]);
+    if (const auto it = refused_files().find(rel); it != refused_files().end()) {
+      ASSERT_TRUE(r.contains("error")) << rel << " read, but SOURCE.md says it is broken";
+      EXPECT_NE(r["error"].get<std::string>().find(it->second), std::string::npos) << r["error"];
+      EXPECT_NE(r["error"].get<std::string>().find(files[i]), std::string::npos) << r["error"];
+      ++refused;
+      continue;
+    }
     ASSERT_FALSE(r.contains("error")) << rel << ": " << r["error"];
     // Schema: every documented key is present.
     for (const char* key :
@@ -300,6 +513,7 @@ TEST(InspectCliTest, ReportsEveryCaptureInSharedData) {
     }
   }
   EXPECT_EQ(epfl_trials, 195);  // SOURCE.md: 195 trial captures
+  EXPECT_EQ(refused, refused_files().size());
 }
 
 TEST(InspectCliTest, SubLabelsDropsEmptyHeelsWithAWarning) {
@@ -417,6 +631,53 @@ TEST(InspectCliTest, ExplicitMarkerSetOverridesAutoAndFailsWhenItDoesNotFit) {
   const CliRun unknown = run_holostep({"inspect", "--markers", "vicon", epfl}, dir);
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.err.find("unknown marker set"), std::string::npos) << unknown.err;
+}
+
+// Which rule found each segment, in JSON (segment_rules) and text ("rule" lines): a preset, the
+// label rule with the tokens it read, or the position rule.
+TEST(InspectCliTest, SaysWhichRuleFoundEachSegment) {
+  HOLOSTEP_SHARED_FILE(walk, "btkdata-c3d/FunctionalWalk.c3d");
+  HOLOSTEP_SHARED_FILE(bts, "c3d-vendor-corpus/sample28_dynamic.C3D");
+  HOLOSTEP_SHARED_FILE(isb, "c3d-vendor-corpus/others_Res16bits.c3d");
+  HOLOSTEP_SHARED_FILE(anonymous, "c3d-vendor-corpus/sample18_bad_parameter_section.c3d");
+  const std::string dir = temp_dir("inspect_rules");
+  const CliRun run = run_holostep({"inspect", "--json", walk, bts, isb, anonymous}, dir);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json reports = json::parse(run.out);
+  ASSERT_EQ(reports.size(), 4u);
+  const auto rules = [&](std::size_t i) { return reports[i]["segment_rules"]; };
+  EXPECT_EQ(rules(0)["left_foot"], "preset vicon-pig (LHEE, LTOE, LANK)");
+  EXPECT_EQ(rules(1)["right_foot"], "preset camarc (r met, r mall)");
+  EXPECT_EQ(rules(1)["pelvis"], "preset camarc (l asis, r asis, sacrum)");
+  EXPECT_EQ(rules(2)["left_foot"].get<std::string>().rfind(
+                "labels: side + landmark tokens (LCAL: l+cal, LHAL: l+hal, LMM: l+mm, LML: l+ml, "
+                "LMT1: l+mt, LMT5: l+mt)",
+                0),
+            0u)
+      << rules(2);
+  EXPECT_EQ(rules(2)["pelvis"],
+            "labels: pelvis landmark tokens (REAS: r+eas, LEAS: l+eas, REPS: "
+            "r+eps, LEPS: l+eps)");
+  EXPECT_EQ(rules(3)["left_foot"].get<std::string>().rfind("position: the lowest markers", 0), 0u)
+      << rules(3);
+  EXPECT_EQ(rules(3)["pelvis"].get<std::string>().rfind("position: the lowest group", 0), 0u)
+      << rules(3);
+
+  const CliRun text = run_holostep({"inspect", anonymous}, dir);
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("  marker set    position\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("  rule          left foot: position: the lowest markers"),
+            std::string::npos)
+      << text.out;
+
+  // One rule alone, by name: the label rule finds nothing in sample18's P1..P45.
+  const CliRun labels = run_holostep({"inspect", "--json", "--markers", "labels", anonymous}, dir);
+  EXPECT_EQ(labels.status, 1);
+  const json r = json::parse(labels.out).at(0);
+  ASSERT_TRUE(r.contains("error"));
+  EXPECT_NE(r["error"].get<std::string>().find("label rule: left foot has 0 marker(s)"),
+            std::string::npos)
+      << r["error"];
 }
 
 TEST(InspectCliTest, UnknownExtensionIsAFileError) {

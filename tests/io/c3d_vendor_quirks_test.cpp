@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/io/readers.h"
@@ -245,6 +246,51 @@ TEST_F(C3dVendorQuirks, AnEventGroupWithoutTimesFallsBackToTheHeaderEvents) {
   EXPECT_EQ(r->events[0].label, "LHS");
   EXPECT_NEAR(r->events[1].time_s, 0.12, 1e-6);
   EXPECT_TRUE(has_warning(*r, "read the 2 events of the header")) << all_warnings(*r);
+}
+
+TEST_F(C3dVendorQuirks, WithoutYScreenTheUpAxisIsTheBodysLongAxis) {
+  // BTS (sample28_dynamic) writes no POINT:Y_SCREEN and records Y up. A "body" of 6 markers 1.7 m
+  // tall along y and 0.4 m wide: with Y_SCREEN gone, y is up; with it, the file's word stands.
+  Capture body;
+  body.rate_hz = 100;
+  body.frames = 10;
+  const float ys[] = {0.02f, 0.05f, 0.5f, 0.95f, 1.4f, 1.72f};
+  for (int m = 0; m < 6; ++m) {
+    Trajectory t;
+    t.label = "P" + std::to_string(m + 1);
+    for (std::size_t f = 0; f < body.frames; ++f) {
+      t.xyz.insert(t.xyz.end(), {0.4f * static_cast<float>(m % 2) + 0.01f * static_cast<float>(f),
+                                 ys[m], 0.1f * static_cast<float>(m % 3)});
+    }
+    body.markers.push_back(std::move(t));
+  }
+  const std::string path = dir_ + "/y_up.c3d";
+  ASSERT_TRUE(write_c3d(body, path).ok());
+  Bytes b = test::read_bytes(path);
+  {
+    auto r = read(b);
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    EXPECT_EQ(r->up, UpAxis::kZ);  // the writer's Y_SCREEN says +Z
+  }
+  const test::Record y_screen = find_record(b, "POINT", "Y_SCREEN");
+  b[y_screen.start + 2] = 'W';  // "Y_SCREEN" -> "W_SCREEN": the parameter is gone
+  auto r = read(b);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  EXPECT_EQ(r->up, UpAxis::kY);
+  EXPECT_TRUE(has_warning(*r, "no POINT:Y_SCREEN; the markers spread furthest along y"))
+      << all_warnings(*r);
+  // The same body standing along z keeps Z without Y_SCREEN, and without a warning.
+  for (Trajectory& t : body.markers) {
+    for (std::size_t fr = 0; fr < body.frames; ++fr)
+      std::swap(t.xyz[3 * fr + 1], t.xyz[3 * fr + 2]);
+  }
+  ASSERT_TRUE(write_c3d(body, path).ok());
+  Bytes z_up = test::read_bytes(path);
+  z_up[find_record(z_up, "POINT", "Y_SCREEN").start + 2] = 'W';
+  auto z = read(z_up);
+  ASSERT_TRUE(z.ok()) << z.error().message();
+  EXPECT_EQ(z->up, UpAxis::kZ);
+  EXPECT_FALSE(has_warning(*z, "Y_SCREEN")) << all_warnings(*z);
 }
 
 }  // namespace
