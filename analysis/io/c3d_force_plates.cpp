@@ -1,5 +1,6 @@
 #include "analysis/io/c3d_force_plates.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace holostep::io::c3d {
@@ -33,8 +34,13 @@ std::vector<ForcePlate> read_c3d_force_plates(const Parameters& params, std::siz
         plate.channels.push_back(-1);
       }
     }
-    if (plate.type >= 1 && plate.type <= 4 && plate.channels.size() >= 3) {
+    if ((plate.type == 1 || plate.type == 2 || plate.type == 4) && plate.channels.size() >= 3) {
       plate.vertical_channel = plate.channels[2];
+    }
+    if (plate.type == 3 && plate.channels.size() >= 8 &&
+        std::all_of(plate.channels.begin() + 4, plate.channels.begin() + 8,
+                    [](int c) { return c >= 0; })) {
+      plate.vertical_sum_channels.assign(plate.channels.begin() + 4, plate.channels.begin() + 8);
     }
     if ((p + 1) * 12 <= corners.size()) {
       for (std::size_t k = 0; k < 12; ++k) {

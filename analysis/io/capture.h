@@ -48,8 +48,11 @@ struct AnalogChannel {
 // A force platform as described by FORCE_PLATFORM; channels index Capture::analogs (0-based).
 struct ForcePlate {
   int type = 0;
-  std::vector<int> channels;   // 0-based indices into Capture::analogs, in the plate type's order
-  int vertical_channel = -1;   // 0-based index of Fz (type 1-4: third channel), -1 if unknown
+  std::vector<int> channels;  // 0-based indices into Capture::analogs, in the plate type's order
+  int vertical_channel = -1;  // 0-based index of Fz (types 1, 2, 4: third channel), -1 if unknown
+  // Type 3 (Kistler, four vertical sensors: fx12 fx34 fy14 fy23 fz1 fz2 fz3 fz4) has no single Fz
+  // channel: the vertical force is the sum of these four. Empty for the other types.
+  std::vector<int> vertical_sum_channels;
   std::vector<float> corners;  // 4 corners * 3, metres, lab frame (empty when absent)
   std::vector<float> origin;   // 3 values as stored (plate frame), empty when absent
 };

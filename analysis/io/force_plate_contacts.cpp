@@ -250,10 +250,20 @@ void foot_from_markers(const Capture& capture, const ForcePlate& plate, PlateCon
 void contacts_of_plate(const Capture& capture, int plate_index, const PlateContactSettings& s,
                        std::vector<PlateContact>& out) {
   const ForcePlate& plate = capture.force_plates[plate_index];
-  if (plate.vertical_channel < 0 ||
-      static_cast<std::size_t>(plate.vertical_channel) >= capture.analogs.size())
+  std::vector<float> summed;  // type 3: the four vertical sensors
+  for (int ch : plate.vertical_sum_channels) {
+    if (ch < 0 || static_cast<std::size_t>(ch) >= capture.analogs.size()) return;
+    const std::vector<float>& v = capture.analogs[static_cast<std::size_t>(ch)].values;
+    if (summed.empty()) summed.assign(v.size(), 0.0f);
+    if (v.size() != summed.size()) return;
+    for (std::size_t k = 0; k < v.size(); ++k) summed[k] += v[k];
+  }
+  if (summed.empty() &&
+      (plate.vertical_channel < 0 ||
+       static_cast<std::size_t>(plate.vertical_channel) >= capture.analogs.size()))
     return;
-  const std::vector<float>& fz = capture.analogs[plate.vertical_channel].values;
+  const std::vector<float>& fz =
+      summed.empty() ? capture.analogs[plate.vertical_channel].values : summed;
   if (fz.empty() || !(capture.analog_rate_hz > 0)) return;
   const double baseline = plate_baseline(fz, s.threshold_n);
   const std::vector<double> t = sample_times(capture, fz.size());

@@ -30,9 +30,10 @@ struct PlateContact {
   std::string foot_rule;    // "events", "markers over plate", "lowest heel", or ""
 };
 
-// Contacts of every plate, ordered by start time. Plates whose vertical channel is missing are
-// skipped. Time base: analog sample k is at k / analog_rate_hz, except for OpenSim tables
-// (format "mot"/"sto") with a "time" channel, whose own (rounded) time column is used.
+// Contacts of every plate, ordered by start time, from its vertical force (the vertical channel,
+// or for type 3 the sum of its four vertical sensors). Plates without one are skipped. Time base:
+// analog sample k is at k / analog_rate_hz, except for OpenSim tables (format "mot"/"sto") with a
+// "time" channel, whose own (rounded) time column is used.
 std::vector<PlateContact> plate_contacts(const Capture& capture,
                                          const PlateContactSettings& settings = {});
 

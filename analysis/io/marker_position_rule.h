@@ -34,7 +34,7 @@
 namespace holostep::io {
 
 struct PositionRuleSettings {
-  double min_valid_fraction = 0.5;
+  double min_valid_fraction = 0.4;
   double foot_max_height_m = 0.15;
   double same_foot_spread_m = 0.03;
   double same_foot_distance_m = 0.35;

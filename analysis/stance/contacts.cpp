@@ -8,6 +8,7 @@
 #include <span>
 
 #include "analysis/io/ascii_case.h"
+#include "analysis/io/marker_label_classifier.h"
 #include "analysis/stance/butterworth.h"
 #include "analysis/stance/filtfilt.h"
 #include "analysis/stance/order_statistic.h"
@@ -156,7 +157,8 @@ bool is_heel_marker(const std::string& label) {
       return true;
     }
   }
-  return false;
+  // Heels of other protocols, as the marker-set label rule reads them (calcaneus, talon, FCC).
+  return io::classify_marker_label(label).landmark == io::Landmark::kHeel;
 }
 
 VirtualHeel fit_virtual_heel(const Segment& foot, const GroundAxes& axes, std::size_t first,

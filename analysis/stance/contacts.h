@@ -31,7 +31,8 @@ struct VirtualHeel {
 };
 
 // True for the heel markers of the built-in marker sets (labels ending in HEE, HEEL or CAL after
-// any "Subject:" prefix, case-insensitive): vicon-pig, opensim-gait2354, isb.
+// any "Subject:" prefix, case-insensitive: vicon-pig, opensim-gait2354, isb), and for the labels
+// the marker-set label rule reads as a heel (io::classify_marker_label: G.Talon, L_FCC...).
 bool is_heel_marker(const std::string& label);
 
 // The virtual heel of `foot` from its pose during frames [first, last] (a seed stance: the foot is

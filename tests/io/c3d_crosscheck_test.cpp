@@ -176,6 +176,8 @@ TEST_P(C3dCrossCheck, MatchesIndependentNumpyReader) {
     EXPECT_EQ(cap->force_plates[p].type, want["type"].get<int>());
     EXPECT_EQ(cap->force_plates[p].channels, want["channels"].get<std::vector<int>>());
     EXPECT_EQ(cap->force_plates[p].vertical_channel, want["vertical_channel"].get<int>());
+    EXPECT_EQ(cap->force_plates[p].vertical_sum_channels,
+              want["vertical_sum_channels"].get<std::vector<int>>());
   }
 
   // EVENT-group events are required; a reader may add header events only for files without them.

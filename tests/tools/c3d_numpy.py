@@ -402,8 +402,11 @@ def read(path):
         corners = corners.numbers() if corners is not None else None
         for i in range(n_plates):
             ch = [int(v) - 1 for v in chans[i]]
+            # Types 1, 2, 4 store Fz third; type 3 stores fx12 fx34 fy14 fy23 fz1..fz4, whose
+            # vertical force is the sum of the last four.
             plate = {"type": int(types[i]), "channels": ch,
-                     "vertical_channel": ch[2] if 1 <= types[i] <= 4 else -1}
+                     "vertical_channel": ch[2] if int(types[i]) in (1, 2, 4) else -1,
+                     "vertical_sum_channels": ch[4:8] if int(types[i]) == 3 else []}
             if corners is not None:
                 plate["corners_m"] = (corners[i] * metres).tolist()
             c.plates.append(plate)

@@ -139,7 +139,8 @@ def describe(data_dir, rel):
         "analog_rate_hz": c.analog_rate_hz,
         "analog_labels": list(c.analog_labels),
         "analog_samples": analog_samples(c),
-        "plates": [{k: p[k] for k in ("type", "channels", "vertical_channel")} for p in c.plates],
+        "plates": [{k: p[k] for k in ("type", "channels", "vertical_channel",
+                                      "vertical_sum_channels")} for p in c.plates],
         "events": c.events,
         "header_events": c.header_events,
         # Where the file disagreed with itself and what was read instead (the C++ reader must say
