@@ -9,8 +9,10 @@ report; bad input must end as a named error (exit status 1), never as a crash.
   scripts/fuzz_readers.py --bin BUILD/bin/holostep [--seeds FILE...] [--data DIR] [--synthetic]
                           [--cases 2000] [--seed 1] [--keep DIR]
 
---synthetic makes its own seeds (a `holostep synth` C3D, its TRC from `holostep convert`, and a small
-BVH written here), so it needs no data; --data adds real takes from ../shared/data (absent: exit 77,
+--synthetic makes its own seeds (a `holostep synth` C3D, its TRC from `holostep convert`, a small BVH
+written here, and a Plug-in Gait walk turned into other writers' forms: a C3D with labels that say
+nothing, records past its declared parameter blocks and no Y_SCREEN, a TRC with BTS labels, and one
+in OpenSim's layouts), so it needs no data; --data adds real takes from ../shared/data (absent: exit 77,
 or 1 when HOLOSTEP_REQUIRE_SHARED_DATA=1). CTest runs both (Robustness.MutatedCapturesNeverCrash).
 """
 import argparse
@@ -95,7 +97,19 @@ DATA_SEEDS = ["c3d-org-samples/Sample02_dec_real.c3d", "c3d-org-samples/Sample02
               "btkdata-c3d/sub_labels.c3d", "opensim-core-gait/subject01_walk1.trc",
               "opensim-core-gait/subject01_walk1_grf.mot",
               "bandai-namco-motion-nc/dataset-1_walk-back_normal_001.bvh",
-              "100style-transitions/Neutral_TR1.bvh"]
+              "100style-transitions/Neutral_TR1.bvh",
+              # Other writers (issue 10): a parameter section ending in the point data and labels
+              # that say nothing (position rule); records past the declared blocks, 'mete' units
+              # and a type-3 plate; POINT:FRAMES past the data; BTS labels without Y_SCREEN
+              # (label presets, up axis from the data); Codamotion labels; OpenSim's shifted name
+              # row, NaN in every case, and an old Storage header.
+              "c3d-vendor-corpus/sample18_bad_parameter_section.c3d",
+              "c3d-vendor-corpus/sample15_FP1.C3D", "c3d-vendor-corpus/sample13_Dance.c3d",
+              "c3d-vendor-corpus/sample28_dynamic.C3D",
+              "c3d-vendor-corpus/others_ADemo1_rewrite_c3d_pc_integer.c3d",
+              "opensim-trc-corpus/subject01_synthetic_marker_data.trc",
+              "opensim-trc-corpus/dataWithNaNsOfDifferentCases.trc",
+              "opensim-trc-corpus/runningModel_GRF_data.mot"]
 
 
 def small_bvh(frames=90, rate=60.0):
@@ -127,16 +141,78 @@ def small_bvh(frames=90, rate=60.0):
     return text.encode()
 
 
+PIG = [b"LHEE", b"LTOE", b"LANK", b"RHEE", b"RTOE", b"RANK", b"LASI", b"RASI", b"LPSI", b"RPSI"]
+BTS = [b"l heel", b"l met", b"l mall", b"r heel", b"r met", b"r mall", b"l asis", b"r asis",
+       b"l psis", b"r psis"]
+
+
+def opensim_layout(trc):
+    """A TRC in OpenSim's forms (opensim-trc-corpus): header rows padded with tab runs, the name
+    row shifted (an empty third column, a name every second column), NaN in several cases and
+    empty fields for missing samples."""
+    lines = trc.split(b"\n")
+    lines[1] += b"\t\t\t"
+    lines[2] += b"\t\t\t"
+    names = [f for f in lines[3].split(b"\t") if f.strip()]
+    lines[3] = b"\t".join(names[:2] + [b""] + [x for n in names[2:] for x in (n, b"")])
+    lines[4] = b"\t" + lines[4]
+    rng = random.Random(5)
+    for i in range(6, len(lines)):
+        fields = lines[i].split(b"\t")
+        if len(fields) > 5 and rng.random() < 0.1:
+            k = 2 + 3 * rng.randrange((len(fields) - 2) // 3)
+            fields[k:k + 3] = rng.choice([[b"NaN", b"nan", b"NAN"], [b"", b"", b""],
+                                          [b" Nan ", b"0", b"0"]])
+            lines[i] = b"\t".join(fields)
+    return b"\n".join(lines)
+
+
+def relabel(data, old, new, width=None):
+    """Marker labels replaced in a TRC name row, or (width: C3D POINT:LABELS' fixed width) in
+    place in a C3D parameter section."""
+    for o, n in zip(old, new):
+        if width is None:
+            data = data.replace(b"\t" + o + b"\t", b"\t" + n + b"\t", 1)
+        else:
+            data = data.replace(o, n.ljust(width)[:width], 1)
+    return data
+
+
 def synthetic_seeds(holostep, work):
     c3d = os.path.join(work, "seed-synth.c3d")
     trc = os.path.join(work, "seed-synth.trc")
     bvh = os.path.join(work, "seed-synth.bvh")
+    pig = os.path.join(work, "seed-pig.c3d")
+    pig_trc = os.path.join(work, "seed-pig.trc")
     for cmd in ([holostep, "synth", "--out", c3d, "--rate", "120", "--noise-mm", "0.5"],
-                [holostep, "convert", c3d, trc]):
+                [holostep, "convert", c3d, trc],
+                [holostep, "synth", "--out", pig, "--rate", "120", "--noise-mm", "0.5",
+                 "--scenario", "forward-3-steps", "--layout", "plug-in-gait"],
+                [holostep, "convert", pig, pig_trc]):
         subprocess.run(cmd, check=True, capture_output=True)
     with open(bvh, "wb") as f:
         f.write(small_bvh())
-    return [c3d, trc, bvh]
+    seeds = [c3d, trc, bvh]
+    # The paths of other writers, without their files: parameter records past the declared
+    # blocks and no POINT:Y_SCREEN (C3D), labels that say nothing (position rule) and of another
+    # protocol (label presets), OpenSim's TRC layouts.
+    with open(pig, "rb") as f:
+        pig_bytes = bytearray(f.read())
+    pig_bytes[(pig_bytes[0] - 1) * 512 + 2] = 0
+    pig_bytes = bytes(pig_bytes).replace(b"Y_SCREEN", b"W_SCREEN", 1)
+    anonymous = relabel(pig_bytes, PIG, [b"P%02d" % i for i in range(1, 11)], width=4)
+    with open(pig_trc, "rb") as f:
+        pig_text = f.read()
+    variants = {"seed-anonymous.c3d": anonymous,
+                "seed-bts.trc": relabel(pig_text, PIG, BTS),
+                "seed-opensim.trc": opensim_layout(relabel(pig_text, PIG,
+                                                           [b"P%d" % i for i in range(1, 11)]))}
+    for name, data in variants.items():
+        path = os.path.join(work, name)
+        with open(path, "wb") as f:
+            f.write(data)
+        seeds.append(path)
+    return seeds
 
 
 def run(cmd):

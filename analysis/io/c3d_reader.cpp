@@ -18,6 +18,7 @@
 #include "analysis/io/c3d_points.h"
 #include "analysis/io/mapped_file.h"
 #include "analysis/io/readers.h"
+#include "analysis/io/up_axis.h"
 
 namespace holostep::io {
 namespace {
@@ -59,17 +60,12 @@ std::optional<UpAxis> declared_up_axis(const c3d::Parameters& params) {
 }
 
 // Without POINT:Y_SCREEN (BTS, Codamotion, Peak, Phasespace writers) the up axis is Z by
-// convention, but BTS labs record Y up. A body's markers spread furthest along its long axis:
-// when, over up to 100 frames spread through the take, the median per-frame extent of every
-// marker along x or y exceeds the one along z by kUpExtentRatio, that axis is up. All markers
-// take part, whatever `keep` reads, so an analysis read and a full read agree.
-constexpr double kUpExtentRatio = 1.25;
-constexpr std::size_t kUpSampleFrames = 100;
-constexpr int kUpMinMarkers = 4;  // valid in a frame: fewer do not make a body (BKIN's two hands)
-
+// convention, but BTS labs record Y up: up_axis.h decides from the markers' spread over up to
+// kUpSampleFrames frames. Every marker takes part, whatever `keep` reads, so an analysis read and
+// a full read agree.
 UpAxis up_from_marker_spread(const std::uint8_t* file, const c3d::DataLayout& L, C3dProcessor proc,
-                             const std::vector<const std::string*>& kinds, const std::string& path,
-                             std::vector<std::string>& warnings) {
+                             const std::vector<const std::string*>& kinds, float metres_per_unit,
+                             const std::string& path, std::vector<std::string>& warnings) {
   std::vector<Trajectory> points;
   std::vector<c3d::PointTarget> targets(L.points);
   points.reserve(L.points);
@@ -78,46 +74,24 @@ UpAxis up_from_marker_spread(const std::uint8_t* file, const c3d::DataLayout& L,
     points.emplace_back();
     points.back().xyz.resize(3);
     points.back().residual.resize(1);
-    targets[j] = {&points.back(), 1.0f};
+    targets[j] = {&points.back(), metres_per_unit};
   }
+  AxisExtents extents;
   if (points.size() < 2 || L.frames == 0) return UpAxis::kZ;
-  std::vector<double> extent[3];
   const std::size_t step = std::max<std::size_t>(1, L.frames / kUpSampleFrames);
+  std::vector<std::array<float, 3>> frame(points.size());
   for (std::size_t f = 0; f < L.frames; f += step) {
     c3d::DataLayout one = L;
     one.data_offset = L.data_offset + f * L.frame_bytes;
     one.frames = 1;
     std::size_t at_origin = 0;
     if (!c3d::decode_c3d_points(file, one, proc, targets, 0, 1, path, &at_origin)) continue;
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    int n = 0;
-    for (const Trajectory& t : points) {
-      if (!t.valid(0)) continue;
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], static_cast<double>(t.xyz[static_cast<std::size_t>(a)]));
-        hi[a] = std::max(hi[a], static_cast<double>(t.xyz[static_cast<std::size_t>(a)]));
-      }
-      ++n;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      frame[i] = {points[i].xyz[0], points[i].xyz[1], points[i].xyz[2]};
     }
-    if (n < kUpMinMarkers) continue;
-    for (int a = 0; a < 3; ++a) extent[a].push_back(hi[a] - lo[a]);
+    add_frame_extents(frame, extents);
   }
-  if (extent[2].empty()) return UpAxis::kZ;
-  double med[3];
-  for (int a = 0; a < 3; ++a) {
-    auto mid = extent[a].begin() + static_cast<long>(extent[a].size() / 2);
-    std::nth_element(extent[a].begin(), mid, extent[a].end());
-    med[a] = *mid;
-  }
-  const int widest = med[0] > med[1] ? 0 : 1;
-  if (!(med[widest] > kUpExtentRatio * med[2])) return UpAxis::kZ;
-  char text[200];
-  std::snprintf(text, sizeof text,
-                "no POINT:Y_SCREEN; the markers spread furthest along %s (median %.2f of the "
-                "file's units per frame, %.2f along z): %s taken as up",
-                widest == 0 ? "x" : "y", med[widest], med[2], widest == 0 ? "x" : "y");
-  warnings.emplace_back(text);
-  return widest == 0 ? UpAxis::kX : UpAxis::kY;
+  return choose_up_axis(std::move(extents), UpAxis::kZ, "no POINT:Y_SCREEN", warnings);
 }
 
 // Kind of each label listed in POINT:ANGLES, FORCES, ...: those points are model outputs, not
@@ -234,7 +208,7 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
     targets.push_back({t, point_kind[j] ? 1.0f : unit});
   }
   cap.up = declared_up ? *declared_up
-                       : up_from_marker_spread(file, L, proc, point_kind, path, cap.warnings);
+                       : up_from_marker_spread(file, L, proc, point_kind, unit, path, cap.warnings);
   c3d::size_c3d_points(L, targets);
   c3d::AnalogScaling scaling;
   if (options.read_analog) {

@@ -2,6 +2,7 @@
 // tab-separated row per frame. Empty fields and NaN (any letter case) are missing samples;
 // everything else must be a finite number.
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include "analysis/io/ascii_case.h"
 #include "analysis/io/readers.h"
 #include "analysis/io/text_scan.h"
+#include "analysis/io/up_axis.h"
 
 namespace holostep::io {
 namespace {
@@ -402,6 +404,18 @@ Result<Capture> read_trc(const std::string& path, const TrcReadOptions& options)
                          std::to_string(last_row_line) + "); read " + std::to_string(rows));
   }
   c.frames = rows;
+  // OpenSim writes Y up; Vicon and Cortex exports keep their lab's Z up (the file says neither).
+  AxisExtents extents;
+  const std::size_t step = std::max<std::size_t>(1, rows / kUpSampleFrames);
+  std::vector<std::array<float, 3>> frame(c.markers.size());
+  for (std::size_t f = 0; f < rows; f += step) {
+    for (std::size_t k = 0; k < c.markers.size(); ++k) {
+      frame[k] = {c.markers[k].x(f), c.markers[k].y(f), c.markers[k].z(f)};
+    }
+    add_frame_extents(frame, extents);
+  }
+  c.up = choose_up_axis(std::move(extents), UpAxis::kY, "a TRC file does not say which axis is up",
+                        c.warnings);
   return c;
 }
 

@@ -155,5 +155,38 @@ TEST(TrcOpenSimLayouts, ACoordinateRowOfAnotherCountIsAWarning) {
       has_warning(r.value(), "the coordinate row labels 9 columns, the name row names 2 markers"));
 }
 
+TEST(TrcOpenSimLayouts, AZUpExportKeepsItsUpAxis) {
+  // TRC says nothing of its axes: OpenSim writes Y up, Vicon and Cortex exports keep Z up. Five
+  // markers of a 1.7 m body standing along z read as Z up (with a warning saying why); the same
+  // along y keep OpenSim's Y; a layout that is no body (6 m wide) keeps Y too.
+  const auto body = [](int up_axis, float height_m) {
+    std::string text = std::string("PathFileType\t4\t(X/Y/Z)\tbody.trc\n") + kKeys +
+                       "\n100\t100\t3\t5\tm\t100\t1\t3\n" +
+                       "Frame#\tTime\tA\t\t\tB\t\t\tC\t\t\tD\t\t\tE\t\t\t\n"
+                       "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\tX3\tY3\tZ3\tX4\tY4\tZ4\tX5\tY5\tZ5\n\n";
+    for (int f = 1; f <= 3; ++f) {
+      text += std::to_string(f) + "\t" + std::to_string(0.01 * (f - 1));
+      for (int m = 0; m < 5; ++m) {
+        float p[3] = {0.1f * static_cast<float>(m % 2), 0.05f * static_cast<float>(m % 3), 0.0f};
+        p[up_axis] = height_m * static_cast<float>(m) / 4.0f;
+        for (float v : p) text += "\t" + std::to_string(v);
+      }
+      text += "\n";
+    }
+    return text;
+  };
+  const auto z = read_trc(write_text("z_up.trc", body(2, 1.7f)));
+  ASSERT_TRUE(z.ok()) << z.error().message();
+  EXPECT_EQ(z->up, UpAxis::kZ);
+  EXPECT_TRUE(has_warning(z.value(), "the markers spread furthest along z"));
+  const auto y = read_trc(write_text("y_up.trc", body(1, 1.7f)));
+  ASSERT_TRUE(y.ok()) << y.error().message();
+  EXPECT_EQ(y->up, UpAxis::kY);
+  EXPECT_TRUE(y->warnings.empty());
+  const auto wide = read_trc(write_text("wide.trc", body(0, 6.0f)));
+  ASSERT_TRUE(wide.ok()) << wide.error().message();
+  EXPECT_EQ(wide->up, UpAxis::kY);
+}
+
 }  // namespace
 }  // namespace holostep::io
