@@ -363,10 +363,29 @@ Result<Capture> read_trc(const std::string& path, const TrcReadOptions& options)
   Row row;
   row.xyz.resize(3 * layout.kept);
   row.missing.resize(layout.kept);
+  // The up axis is judged on every marker of up to kUpSampleFrames rows spread over the declared
+  // frames, whatever the options keep, so an analysis read and a full read agree.
+  AxisExtents extents;
+  const std::size_t up_step =
+      std::max<std::size_t>(1, static_cast<std::size_t>(h.num_frames) / kUpSampleFrames);
+  std::vector<std::array<float, 3>> up_frame(markers);
   while (cursor.next(line)) {
     if (text::is_blank(line.text)) continue;
     if (!parse_plain_row(line.text, layout, row)) {
       if (auto ok = parse_checked_row(line, layout, fields, row); !ok) return ok.error();
+    }
+    if (rows % up_step == 0) {
+      text::split_on_into(line.text, '\t', fields);
+      for (std::size_t m = 0; m < markers; ++m) {
+        for (std::size_t a = 0; a < 3; ++a) {
+          const std::size_t k = 2 + 3 * m + a;
+          const text::Number v =
+              k < fields.size() ? text::parse_number(fields[k].text) : text::Number{};
+          up_frame[m][a] =
+              v.status == NumberStatus::kOk ? static_cast<float>(v.value * h.metres_per_unit) : nan;
+        }
+      }
+      add_frame_extents(up_frame, extents);
     }
     if (rows == 0) {
       c.first_frame = row.frame;
@@ -405,15 +424,6 @@ Result<Capture> read_trc(const std::string& path, const TrcReadOptions& options)
   }
   c.frames = rows;
   // OpenSim writes Y up; Vicon and Cortex exports keep their lab's Z up (the file says neither).
-  AxisExtents extents;
-  const std::size_t step = std::max<std::size_t>(1, rows / kUpSampleFrames);
-  std::vector<std::array<float, 3>> frame(c.markers.size());
-  for (std::size_t f = 0; f < rows; f += step) {
-    for (std::size_t k = 0; k < c.markers.size(); ++k) {
-      frame[k] = {c.markers[k].x(f), c.markers[k].y(f), c.markers[k].z(f)};
-    }
-    add_frame_extents(frame, extents);
-  }
   c.up = choose_up_axis(std::move(extents), UpAxis::kY, "a TRC file does not say which axis is up",
                         c.warnings);
   return c;
