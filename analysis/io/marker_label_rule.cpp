@@ -81,6 +81,7 @@ Attempt attempt(const Capture& c, const std::string& prefix) {
   order_foot(right);
   const auto indices = [](const std::vector<Classified>& g) {
     std::vector<int> out;
+    out.reserve(g.size());
     for (const Classified& m : g) out.push_back(m.index);
     return out;
   };

@@ -317,7 +317,8 @@ TEST(AnalyzeCorpus, RenamedLabelsGiveTheSameStances) {
   for (const auto& [name, labels] : schemes) {
     io::Capture c = cap.value();
     for (io::Trajectory& t : c.markers) t.label = labels.at(t.label);
-    files.push_back(dir + "/" + name + ".c3d");
+    files.push_back(dir);
+    files.back().append("/").append(name).append(".c3d");
     ASSERT_TRUE(io::write_c3d(c, files.back()).ok());
   }
   std::vector<std::string> args{"analyze", "--quiet", "--out", dir + "/out"};
@@ -329,7 +330,9 @@ TEST(AnalyzeCorpus, RenamedLabelsGiveTheSameStances) {
   EXPECT_EQ(reference["preset"], "vicon-pig");
   for (const auto& [name, labels] : schemes) {
     SCOPED_TRACE(name);
-    const json take = json::parse(slurp(dir + "/out/" + name + ".take.json"));
+    std::string take_file = dir;
+    take_file.append("/out/").append(name).append(".take.json");
+    const json take = json::parse(slurp(take_file));
     EXPECT_EQ(take["preset"], name == "walk_anonymous" ? "position"
                               : name == "walk_bts"     ? "camarc"
                                                        : "labels");

@@ -69,8 +69,8 @@ class C3dVendorQuirks : public ::testing::Test {
     const std::string good = dir_ + "/good.c3d";
     ASSERT_TRUE(write_c3d(small_capture(), good).ok());
     good_ = test::read_bytes(good);
-    param_offset_ = (good_[0] - 1) * 512u;
-    data_offset_ = (u16(good_, 16) - 1) * 512u;
+    param_offset_ = (std::size_t{good_[0]} - 1) * 512;
+    data_offset_ = (std::size_t{u16(good_, 16)} - 1) * 512;
   }
 
   Result<Capture> read(const Bytes& b) {
@@ -234,12 +234,13 @@ TEST_F(C3dVendorQuirks, AnEventGroupWithoutTimesFallsBackToTheHeaderEvents) {
   // Rename TIMES so the group no longer has it, and write two header events.
   Bytes b = good_;
   const test::Record times = find_record(b, "EVENT", "TIMES");
-  b[times.start + 2] = 'X';    // "TIMES" -> "XIMES"
-  put_u16(b, 2 * 149, 12345);  // word 150: events present
-  put_u16(b, 2 * 150, 2);      // word 151: two events
-  test::put_f32(b, 2 * 152, 0.07f);
-  test::put_f32(b, 2 * 152 + 4, 0.12f);
-  std::copy_n("LHS RTO ", 8, b.begin() + 2 * 198);
+  b[times.start + 2] = 'X';         // "TIMES" -> "XIMES"
+  constexpr std::size_t kWord = 2;  // header word n is at byte 2 (n - 1)
+  put_u16(b, kWord * 149, 12345);   // word 150: events present
+  put_u16(b, kWord * 150, 2);       // word 151: two events
+  test::put_f32(b, kWord * 152, 0.07f);
+  test::put_f32(b, kWord * 152 + 4, 0.12f);
+  std::copy_n("LHS RTO ", 8, b.begin() + static_cast<long>(kWord * 198));
   auto r = read(b);
   ASSERT_TRUE(r.ok()) << r.error().message();
   ASSERT_EQ(r->events.size(), 2u) << all_warnings(*r);

@@ -22,7 +22,7 @@ const char* const kKeys =
     "OrigNumFrames";
 
 std::string write_text(const std::string& name, const std::string& content) {
-  const std::string path = test::temp_dir("trc_layouts") + "/" + name;
+  std::string path = test::temp_dir("trc_layouts") + "/" + name;
   std::ofstream(path, std::ios::binary) << content;
   return path;
 }
