@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/io/json_text.h"
 #include "samples/cli/commands.h"
 #include "samples/cli/inspect_report.h"
 
@@ -46,7 +47,7 @@ int run_inspect(const InspectArgs& args) {
     }
   }
   if (args.json) {
-    std::cout << all.dump(2) << "\n";
+    std::cout << io::json_text(all, 2) << "\n";
   }
   return status;
 }
@@ -61,7 +62,7 @@ void register_inspect(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", args->json, "Print a JSON array, one object per file");
   cmd->add_option("--markers", args->markers,
                   "Marker set: auto (default), a preset (" + io::marker_preset_names() +
-                      "), or a marker-set .json file");
+                      "), labels or position (one rule of auto), or a marker-set .json file");
   cmd->callback([args, &exit_code] { exit_code = run_inspect(*args); });
 }
 
