@@ -43,3 +43,6 @@ set_tests_properties(Robustness.MutatedCapturesNeverCrash PROPERTIES TIMEOUT 600
 
 # Every C++ source follows .clang-format.
 add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+
+# The C ABI (plugin/): header, exports, install + consumers, clients, fuzzing.
+add_subdirectory(plugin)
