@@ -53,7 +53,10 @@ int holostep_agents_evaluate(const holostep_agent* const* agents, size_t agent_c
     require_range(thread_count, 0, kMaxBatchThreads, "thread_count");
     // Every agent is checked before anything is written. The references live in this thread's
     // list (grown once, then reused: no allocation per frame on the calling thread).
-    thread_local std::vector<AgentRef> objects;
+    thread_local std::vector<AgentRef> this_threads_list;
+    // A named reference: a lambda on a worker thread that named the thread_local itself would
+    // see that worker's own (empty) list.
+    std::vector<AgentRef>& objects = this_threads_list;
     objects.clear();
     struct Clear {
       std::vector<AgentRef>& v;
