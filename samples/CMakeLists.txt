@@ -3,3 +3,4 @@ add_executable(holostep ${HOLOSTEP_CLI_SOURCES})
 target_link_libraries(holostep PRIVATE holostep_analysis holostep_runtime CLI11::CLI11 nlohmann_json::nlohmann_json
                                        Threads::Threads)
 target_include_directories(holostep PRIVATE ${PROJECT_SOURCE_DIR})
+add_subdirectory(c_api)

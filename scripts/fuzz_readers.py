@@ -139,16 +139,70 @@ def synthetic_seeds(holostep, work):
     return [c3d, trc, bvh]
 
 
-def run(cmd):
+# Plan requests every option of holostep_plan_json appears in (docs/c-api.md).
+PLAN_REQUEST_SEEDS = [
+    b'{"to": [0.3, 0.2, 90]}',
+    b'{"to": [-0.25, 0.1, -135], "foot": "right", "strategy": "line_of_sight", '
+    b'"body_height_m": 1.62}',
+    b'{"to": [0, 0.4, 180], "steps": 5, "seed": 42, "variability": 0.8, "placement": "rule"}',
+    b'{"to_world": [1.2, 3.1, 30], "from": {"pelvis": [1, 3, 0], "left": [0.88, 3, 0], '
+    b'"right": [1.12, 3, 0]}, "subject": "population", "foot": "auto", "steps": "auto"}',
+    b'{"to": [0.1, -0.3, 45], "strategy": "shortest_path", "seed": 18446744073709551615}',
+]
+
+
+def fuzz_plan_requests(driver, cases, rng, batch_size, keep):
+    """Mutated requests through holostep_plan_json: a status or a plan, never a crash."""
+    work = tempfile.mkdtemp(prefix="holostep-fuzz-plan-")
+    failures, done = 0, 0
+    outcomes = {}
+    while done < cases:
+        batch = []
+        for i in range(min(batch_size, cases - done)):
+            data = rng.choice(PLAN_REQUEST_SEEDS)
+            for _ in range(rng.randint(1, 3)):
+                data, _kind = mutate_text(data, rng)
+            path = os.path.join(work, f"request{done + i:06d}.json")
+            with open(path, "wb") as f:
+                f.write(data)
+            batch.append(path)
+        done += len(batch)
+        bad, rc, err, out = run([driver] + batch, with_stdout=True)
+        for line in out.splitlines():  # "FILE: ok, N bytes" or "FILE: <status name>"
+            status = line.rsplit(": ", 1)[-1].split(",")[0]
+            outcomes[status] = outcomes.get(status, 0) + 1
+        if bad:
+            found = 0
+            for f in batch:
+                b1, rc1, err1 = run([driver, f])[:3]
+                if b1:
+                    found += 1
+                    print(f"FAIL rc={rc1} {f}\n{err1[-2000:]}", flush=True)
+                    if keep:
+                        os.makedirs(keep, exist_ok=True)
+                        shutil.copy(f, keep)
+            failures += max(found, 1)
+        for f in batch:
+            os.remove(f)
+    shutil.rmtree(work, ignore_errors=True)
+    print(f"{done} mutated plan requests "
+          f"({', '.join(f'{k} {v}' for k, v in sorted(outcomes.items()))}): {failures} failures")
+    return 1 if failures else 0
+
+
+def run(cmd, with_stdout=False):
     p = subprocess.run(cmd, capture_output=True, timeout=600)
     err = p.stderr.decode(errors="replace")
     bad = p.returncode not in (0, 1) or "Sanitizer" in err or "runtime error" in err
+    if with_stdout:
+        return bad, p.returncode, err, p.stdout.decode(errors="replace")
     return bad, p.returncode, err
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--bin", required=True)
+    ap.add_argument("--bin", help="the holostep CLI (capture readers)")
+    ap.add_argument("--plan-json", help="plan request mode: the holostep_plan_json driver")
     ap.add_argument("--seeds", nargs="+", default=[])
     ap.add_argument("--data", default=None, help="shared data directory: adds its small takes")
     ap.add_argument("--synthetic", action="store_true", help="add seeds made here")
@@ -158,6 +212,10 @@ def main(argv=None):
     ap.add_argument("--keep", default=None, help="directory for the files that failed")
     args = ap.parse_args(argv)
     rng = random.Random(args.seed)
+    if args.plan_json:
+        return fuzz_plan_requests(args.plan_json, args.cases, rng, args.batch, args.keep)
+    if not args.bin:
+        ap.error("--bin is required (or --plan-json)")
     work = tempfile.mkdtemp(prefix="holostep-fuzz-")
     paths = list(args.seeds)
     if args.data is not None:

@@ -151,8 +151,8 @@ TEST_F(AgentApi, StateFollowsTheFootprints) {
     ci.size = sizeof ci;
     ASSERT_OK(holostep_character_info_get(character, &ci));
     std::vector<float> models(static_cast<std::size_t>(joints) * HOLOSTEP_MATRIX_FLOATS);
-    ASSERT_OK(holostep_agent_evaluate(agent, t, nullptr, models.data(),
-                                      static_cast<size_t>(joints)));
+    ASSERT_OK(
+        holostep_agent_evaluate(agent, t, nullptr, models.data(), static_cast<size_t>(joints)));
     const int ankle = ci.legs[fp[i].foot][2];
     EXPECT_EQ(s.feet[fp[i].foot].ankle_m[0], models[static_cast<std::size_t>(ankle) * 16 + 12]);
     EXPECT_EQ(s.feet[fp[i].foot].ankle_m[1], models[static_cast<std::size_t>(ankle) * 16 + 13]);

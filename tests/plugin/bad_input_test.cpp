@@ -111,8 +111,8 @@ TEST_F(BadInput, CharacterFunctions) {
   EXPECT_STATUS(holostep_character_load_file("a.glb", &wrong, &c), kSize, "options->size is 8");
   EXPECT_STATUS(holostep_character_load_file("a.glb", &nan_units, &c), kFinite,
                 "options->metres_per_unit: not a finite number (nan)");
-  EXPECT_STATUS(holostep_character_load_file("/nonexistent/a.glb", nullptr, &c),
-                HOLOSTEP_ERROR_IO, "/nonexistent/a.glb: cannot be opened");
+  EXPECT_STATUS(holostep_character_load_file("/nonexistent/a.glb", nullptr, &c), HOLOSTEP_ERROR_IO,
+                "/nonexistent/a.glb: cannot be opened");
   holostep_character_options bad_map = o;
   bad_map.rig_map_json = "{not json";
   EXPECT_STATUS(holostep_character_load_file("a.glb", &bad_map, &c), HOLOSTEP_ERROR_BAD_DATA,
@@ -166,8 +166,7 @@ TEST_F(BadInput, CharacterFunctions) {
   EXPECT_STATUS(holostep_character_find_joint(dead_character, "pelvis", &index), kHandle,
                 "destroyed");
   EXPECT_STATUS(holostep_character_find_joint(character, nullptr, &index), kNull, "name: NULL");
-  EXPECT_STATUS(holostep_character_find_joint(character, "pelvis", nullptr), kNull,
-                "index: NULL");
+  EXPECT_STATUS(holostep_character_find_joint(character, "pelvis", nullptr), kNull, "index: NULL");
   EXPECT_STATUS(holostep_character_find_joint(character, "tail_01", &index),
                 HOLOSTEP_ERROR_NOT_FOUND, "mannequin has no joint named 'tail_01'");
 
@@ -175,8 +174,8 @@ TEST_F(BadInput, CharacterFunctions) {
   EXPECT_STATUS(holostep_character_parents(nullptr, parents.data(), parents.size(), &written),
                 kNull, "character: NULL");
   EXPECT_STATUS(
-      holostep_character_parents(dead_character, parents.data(), parents.size(), &written),
-      kHandle, "destroyed");
+      holostep_character_parents(dead_character, parents.data(), parents.size(), &written), kHandle,
+      "destroyed");
   EXPECT_STATUS(holostep_character_parents(character, parents.data(), parents.size(), nullptr),
                 kNull, "written: NULL");
   EXPECT_STATUS(holostep_character_parents(character, nullptr, parents.size(), &written), kNull,
@@ -187,11 +186,10 @@ TEST_F(BadInput, CharacterFunctions) {
   EXPECT_EQ(parents[0], 99) << "nothing is written when the array is too small";
 
   std::vector<holostep_joint_transform> locals(static_cast<std::size_t>(joints));
-  EXPECT_STATUS(holostep_character_rest_pose(nullptr, locals.data(), nullptr, locals.size()),
-                kNull, "character: NULL");
-  EXPECT_STATUS(
-      holostep_character_rest_pose(dead_character, locals.data(), nullptr, locals.size()),
-      kHandle, "destroyed");
+  EXPECT_STATUS(holostep_character_rest_pose(nullptr, locals.data(), nullptr, locals.size()), kNull,
+                "character: NULL");
+  EXPECT_STATUS(holostep_character_rest_pose(dead_character, locals.data(), nullptr, locals.size()),
+                kHandle, "destroyed");
   EXPECT_STATUS(holostep_character_rest_pose(character, nullptr, nullptr, locals.size()), kNull,
                 "both NULL");
   EXPECT_STATUS(holostep_character_rest_pose(character, locals.data(), nullptr, 2),
@@ -319,17 +317,17 @@ TEST_F(BadInput, PlanJsonFunctions) {
                 HOLOSTEP_PLAN_BAD_REQUEST_JSON, "to[1]: not a finite number");
   EXPECT_STREQ(out, "") << "a failure leaves an empty string";
   EXPECT_EQ(written, 0u);
-  EXPECT_STATUS(holostep_plan_json(R"({"to": [0.3, 0.2, 90], "colour": 1})", out, sizeof out,
-                                   &written),
-                HOLOSTEP_PLAN_BAD_REQUEST_JSON, "colour: unknown key");
+  EXPECT_STATUS(
+      holostep_plan_json(R"({"to": [0.3, 0.2, 90], "colour": 1})", out, sizeof out, &written),
+      HOLOSTEP_PLAN_BAD_REQUEST_JSON, "colour: unknown key");
   EXPECT_STATUS(holostep_plan_json(R"({"to": [9, 0, 0]})", out, sizeof out, &written),
                 HOLOSTEP_PLAN_GOAL_TOO_FAR, "goal_too_far");
 
   EXPECT_STATUS(holostep_model_plan_json(dead_model, good, out, sizeof out, &written), kHandle,
                 "model: a destroyed");
-  EXPECT_STATUS(holostep_model_plan_json(foreign<holostep_model>(), good, out, sizeof out,
-                                         &written),
-                kHandle, "not a handle");
+  EXPECT_STATUS(
+      holostep_model_plan_json(foreign<holostep_model>(), good, out, sizeof out, &written), kHandle,
+      "not a handle");
   EXPECT_STATUS(holostep_model_plan_json(model, nullptr, out, sizeof out, &written), kNull,
                 "request_json: NULL");
   EXPECT_STATUS(holostep_model_plan_json(model, good, out, sizeof out, nullptr), kNull,
@@ -404,8 +402,8 @@ TEST_F(BadInput, AgentFunctions) {
   EXPECT_STATUS(holostep_agent_footprints(dead_agent, fp, 16, &written), kHandle, "destroyed");
   EXPECT_STATUS(holostep_agent_footprints(agent, fp, 16, nullptr), kNull, "written: NULL");
   EXPECT_STATUS(holostep_agent_footprints(agent, nullptr, 16, &written), kNull, "out: NULL");
-  EXPECT_STATUS(holostep_agent_footprints(agent, fp, 0, &written),
-                HOLOSTEP_ERROR_BUFFER_TOO_SMALL, "capacity 0");
+  EXPECT_STATUS(holostep_agent_footprints(agent, fp, 0, &written), HOLOSTEP_ERROR_BUFFER_TOO_SMALL,
+                "capacity 0");
 
   EXPECT_STATUS(holostep_agent_destroy(nullptr), kNull, "agent: NULL");
   EXPECT_STATUS(holostep_agent_destroy(dead_agent), kHandle, "destroyed");
@@ -425,13 +423,14 @@ TEST_F(BadInput, BatchFunction) {
   float times[2] = {0.1f, 0.2f};
   EXPECT_STATUS(holostep_agents_evaluate(nullptr, 2, times, locals.data(), models.data(), 2 * n, 1),
                 kNull, "agents: NULL");
-  EXPECT_STATUS(holostep_agents_evaluate(agents, 2, nullptr, locals.data(), models.data(), 2 * n, 1),
-                kNull, "times_s: NULL");
+  EXPECT_STATUS(
+      holostep_agents_evaluate(agents, 2, nullptr, locals.data(), models.data(), 2 * n, 1), kNull,
+      "times_s: NULL");
   EXPECT_STATUS(holostep_agents_evaluate(agents, 2, times, nullptr, nullptr, 2 * n, 1), kNull,
                 "both NULL");
-  EXPECT_STATUS(holostep_agents_evaluate(agents, 2, times, locals.data(), models.data(), 2 * n - 1,
-                                         1),
-                HOLOSTEP_ERROR_BUFFER_TOO_SMALL, "joint_capacity");
+  EXPECT_STATUS(
+      holostep_agents_evaluate(agents, 2, times, locals.data(), models.data(), 2 * n - 1, 1),
+      HOLOSTEP_ERROR_BUFFER_TOO_SMALL, "joint_capacity");
   EXPECT_STATUS(holostep_agents_evaluate(agents, 2, times, locals.data(), models.data(), 2 * n, -1),
                 HOLOSTEP_ERROR_INVALID_ARGUMENT, "thread_count: -1");
   times[1] = kNaN;

@@ -71,8 +71,8 @@ TEST_F(BatchApi, SameAsOneByOneOnAnyThreadCount) {
     EXPECT_EQ(only, one_models);
   }
   // An empty batch is nothing to do.
-  EXPECT_OK(holostep_agents_evaluate(agents.data(), 0, times.data(), nullptr, one_models.data(),
-                                     0, 2));
+  EXPECT_OK(
+      holostep_agents_evaluate(agents.data(), 0, times.data(), nullptr, one_models.data(), 0, 2));
 }
 
 // Four threads evaluate one agent while the main thread destroys it: every call either finishes

@@ -33,7 +33,7 @@ std::string plan_json_of(const holostep_plan* plan) {
 // strategies, and seeded variability.
 std::vector<holostep_plan_request> request_grid() {
   std::vector<holostep_plan_request> out;
-  const float goals[][3] = {{0.0f, 0.0f, 90.0f},   {0.3f, 0.0f, 0.0f},   {-0.25f, 0.3f, 45.0f},
+  const float goals[][3] = {{0.0f, 0.0f, 90.0f},    {0.3f, 0.0f, 0.0f},   {-0.25f, 0.3f, 45.0f},
                             {0.2f, -0.3f, -120.0f}, {0.0f, 0.5f, 180.0f}, {-0.4f, -0.2f, 170.0f}};
   int k = 0;
   for (const auto& g : goals) {

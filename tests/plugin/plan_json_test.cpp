@@ -61,8 +61,7 @@ TEST(PlanJson, BufferContract) {
   EXPECT_OK(holostep_plan_json(request, buf.data(), needed + 1, &written));
   EXPECT_EQ(buf[needed], '\0');
   EXPECT_EQ(std::string(buf.data()).size(), needed);
-  EXPECT_EQ(std::string(buf.data()).rfind("{\"schema\":\"holostep.plan/1\"", 0), 0u)
-      << buf.data();
+  EXPECT_EQ(std::string(buf.data()).rfind("{\"schema\":\"holostep.plan/1\"", 0), 0u) << buf.data();
 }
 
 // Requests as `holostep plan` options and as the JSON object the C call takes.
@@ -75,8 +74,8 @@ TEST(PlanJson, SameBytesAsHolostepPlan) {
   const std::string dir = temp_dir("plugin_plan_json");
   const std::vector<CliCase> cases = {
       {{"--to", "0.3,0.2,90"}, R"({"to": [0.3, 0.2, 90]})"},
-      {{"--to", "-0.25,0.1,-135", "--foot", "right", "--strategy", "line_of_sight",
-        "--body-height", "1.62"},
+      {{"--to", "-0.25,0.1,-135", "--foot", "right", "--strategy", "line_of_sight", "--body-height",
+        "1.62"},
        R"({"to": [-0.25, 0.1, -135], "foot": "right", "strategy": "line_of_sight",
            "body_height_m": 1.62})"},
       {{"--to", "0,0.4,180", "--steps", "5", "--seed", "42", "--variability", "0.8"},
@@ -120,9 +119,10 @@ TEST(PlanJson, SameAsPlanCreate) {
   holostep_plan_to_json(plan, nullptr, 0, &n);
   std::string from_struct(n, '\0');
   ASSERT_OK(holostep_plan_to_json(plan, from_struct.data(), n, &n));
-  EXPECT_EQ(model_plan_json(
-                model, R"({"to": [-0.2, 0.25, 120], "foot": "left", "seed": 9, "variability": 0.5})"),
-            from_struct);
+  EXPECT_EQ(
+      model_plan_json(
+          model, R"({"to": [-0.2, 0.25, 120], "foot": "left", "seed": 9, "variability": 0.5})"),
+      from_struct);
   holostep_plan_destroy(plan);
   holostep_model_destroy(model);
 }

@@ -11,27 +11,27 @@
 namespace holostep::test {
 
 // The call returned `status` and holostep_last_error() mentions `needle`.
-#define EXPECT_STATUS(call, status, needle)                                            \
-  do {                                                                                 \
-    const int holostep_got_ = (call);                                                  \
-    const std::string holostep_msg_ = holostep_last_error();                           \
-    EXPECT_EQ(holostep_got_, (status))                                                 \
+#define EXPECT_STATUS(call, status, needle)                                                 \
+  do {                                                                                      \
+    const int holostep_got_ = (call);                                                       \
+    const std::string holostep_msg_ = holostep_last_error();                                \
+    EXPECT_EQ(holostep_got_, (status))                                                      \
         << #call << " -> " << holostep_status_name(holostep_got_) << ": " << holostep_msg_; \
-    EXPECT_NE(holostep_msg_.find(needle), std::string::npos)                           \
-        << #call << ": message '" << holostep_msg_ << "' lacks '" << (needle) << "'";  \
+    EXPECT_NE(holostep_msg_.find(needle), std::string::npos)                                \
+        << #call << ": message '" << holostep_msg_ << "' lacks '" << (needle) << "'";       \
   } while (0)
 
-#define EXPECT_OK(call)                                                                \
-  do {                                                                                 \
-    const int holostep_got_ = (call);                                                  \
-    EXPECT_EQ(holostep_got_, HOLOSTEP_OK) << #call << ": " << holostep_last_error();   \
-    EXPECT_STREQ(holostep_last_error(), "") << #call;                                  \
+#define EXPECT_OK(call)                                                              \
+  do {                                                                               \
+    const int holostep_got_ = (call);                                                \
+    EXPECT_EQ(holostep_got_, HOLOSTEP_OK) << #call << ": " << holostep_last_error(); \
+    EXPECT_STREQ(holostep_last_error(), "") << #call;                                \
   } while (0)
 
-#define ASSERT_OK(call)                                                                \
-  do {                                                                                 \
-    const int holostep_got_ = (call);                                                  \
-    ASSERT_EQ(holostep_got_, HOLOSTEP_OK) << #call << ": " << holostep_last_error();   \
+#define ASSERT_OK(call)                                                              \
+  do {                                                                               \
+    const int holostep_got_ = (call);                                                \
+    ASSERT_EQ(holostep_got_, HOLOSTEP_OK) << #call << ": " << holostep_last_error(); \
   } while (0)
 
 // A request 0.3 m to the right and 0.2 m forward, turned 90 degrees left.
