@@ -40,8 +40,7 @@ static void require(int ok, const char* what) {
 /* The request as the JSON object holostep_plan_json takes. */
 static void request_json(char* out, size_t size, double dx, double dy, double gamma_deg,
                          const char* foot) {
-  snprintf(out, size, "{\"to\": [%.17g, %.17g, %.17g], \"foot\": \"%s\"}", dx, dy, gamma_deg,
-           foot);
+  snprintf(out, size, "{\"to\": [%.17g, %.17g, %.17g], \"foot\": \"%s\"}", dx, dy, gamma_deg, foot);
 }
 
 int main(int argc, char** argv) {

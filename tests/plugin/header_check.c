@@ -6,12 +6,12 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#define LAYOUT(expr)                                   \
-  do {                                                 \
-    if (!(expr)) {                                     \
+#define LAYOUT(expr)                                       \
+  do {                                                     \
+    if (!(expr)) {                                         \
       fprintf(stderr, "layout check failed: %s\n", #expr); \
-      return 1;                                        \
-    }                                                  \
+      return 1;                                            \
+    }                                                      \
   } while (0)
 
 int main(void) {
@@ -45,8 +45,8 @@ int main(void) {
   LAYOUT(sizeof(holostep_agent_state) == 100);
   LAYOUT(offsetof(holostep_agent_state, feet) == 36);
   LAYOUT(offsetof(holostep_character_options, skin) == sizeof(void*));
-  LAYOUT(offsetof(holostep_plan_override, limit) == sizeof(void*) * ((12 + sizeof(void*) - 1) /
-                                                                     sizeof(void*)));
+  LAYOUT(offsetof(holostep_plan_override, limit) ==
+         sizeof(void*) * ((12 + sizeof(void*) - 1) / sizeof(void*)));
 
   if (holostep_plan_request_init(&request) != HOLOSTEP_OK) return 1;
   LAYOUT(request.size == sizeof request);
@@ -54,7 +54,6 @@ int main(void) {
   if (holostep_live_handle_count(&live) != HOLOSTEP_OK || live != 1) return 1;
   if (holostep_model_destroy(model) != HOLOSTEP_OK) return 1;
   if (holostep_model_destroy(model) != HOLOSTEP_ERROR_INVALID_HANDLE) return 1;
-  printf("holostep.h: ABI %u, library %u.%u.%u, layouts as documented\n", abi, major, minor,
-         patch);
+  printf("holostep.h: ABI %u, library %u.%u.%u, layouts as documented\n", abi, major, minor, patch);
   return 0;
 }
