@@ -41,7 +41,8 @@ std::shared_ptr<const typename HandleTraits<Handle>::Object> lookup(const Handle
 template <class Handle>
 void issue(std::shared_ptr<const typename HandleTraits<Handle>::Object> object, Handle** out) {
   const std::uintptr_t h = register_object(HandleTraits<Handle>::kKind, std::move(object));
-  *out = reinterpret_cast<Handle*>(h);
+  // A handle is an issued id, never an address: the library never dereferences it.
+  *out = reinterpret_cast<Handle*>(h);  // NOLINT(performance-no-int-to-ptr)
 }
 
 // Unregisters a handle; its object is freed when the last call using it returns.
