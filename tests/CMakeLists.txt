@@ -47,5 +47,8 @@ add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check
 # The web preview: holostep preview and the page in headless chromium (tests/viewer/).
 add_subdirectory(viewer)
 
+# Animated glTF: validator, Blender and file-measured motion checks (tests/gltf/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf_checks.cmake)
+
 # The C ABI (plugin/): header, exports, install + consumers, clients, fuzzing.
 add_subdirectory(plugin)

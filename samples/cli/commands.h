@@ -16,5 +16,6 @@ void register_fit(CLI::App& app, int& exit_code);
 void register_predict(CLI::App& app, int& exit_code);
 void register_evaluate(CLI::App& app, int& exit_code);
 void register_preview(CLI::App& app, int& exit_code);
+void register_character(CLI::App& app, int& exit_code);
 
 }  // namespace holostep::cli
