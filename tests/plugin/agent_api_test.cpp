@@ -196,13 +196,17 @@ TEST_F(AgentApi, SettingsChangeTheMotion) {
   holostep_footprint fp[HOLOSTEP_MAX_FOOTPRINTS];
   size_t count = 0;
   ASSERT_OK(holostep_plan_footprints(plan, fp, HOLOSTEP_MAX_FOOTPRINTS, &count));
-  ASSERT_GT(count, 0u);
-  const float t = 0.5f * (fp[0].lift_s + fp[0].land_s);
+  // The first move that lifts its foot (a pivot turns on the ground).
+  size_t lifted = 0;
+  while (lifted < count && fp[lifted].pivot != HOLOSTEP_PIVOT_NONE) ++lifted;
+  ASSERT_LT(lifted, count);
+  const float t = 0.5f * (fp[lifted].lift_s + fp[lifted].land_s);
   holostep_agent_state lo, hi;
   lo.size = hi.size = sizeof lo;
   ASSERT_OK(holostep_agent_state_get(agent, t, &lo));
   ASSERT_OK(holostep_agent_state_get(high, t, &hi));
-  EXPECT_GT(hi.feet[fp[0].foot].ankle_m[1], lo.feet[fp[0].foot].ankle_m[1] + 0.02f);
+  const int32_t foot = fp[lifted].foot;
+  EXPECT_GT(hi.feet[foot].ankle_m[1], lo.feet[foot].ankle_m[1] + 0.02f);
   holostep_agent_destroy(high);
 }
 

@@ -134,6 +134,9 @@ TEST_F(PlanApi, InitWritesTheDefaultStart) {
 TEST_F(PlanApi, StartAndGoalFrames) {
   holostep_plan_request here = sample_request();
   here.has_start = 1;
+  // Away from the planner's thresholds (90 degrees is rule_step_turn_deg): a rotated frame
+  // changes the last bits of every coordinate.
+  here.goal = {0.25f, 0.15f, 1.2f};
   holostep_plan_request there = here;
   const float yaw = 0.6f, dx = 2.0f, dy = -1.0f;
   const auto move = [&](holostep_ground_pose p) {
@@ -159,12 +162,9 @@ TEST_F(PlanApi, StartAndGoalFrames) {
     EXPECT_NEAR(std::remainder(fb[i].pose.heading_rad - m.heading_rad, 2 * kPi), 0.0, 1e-4) << i;
   }
   // The same goal given in the world frame plans the same.
-  holostep_plan_info info;
-  info.size = sizeof info;
-  ASSERT_OK(holostep_plan_info_get(b, &info));
   holostep_plan_request world = there;
   world.goal_frame = HOLOSTEP_GOAL_IN_WORLD_FRAME;
-  world.goal = info.final_pose.pelvis;
+  world.goal = move(here.goal);  // the start pelvis of `here` is the origin
   holostep_plan* c = nullptr;
   ASSERT_OK(holostep_plan_create(model, &world, &c));
   holostep_footprint fc[HOLOSTEP_MAX_FOOTPRINTS];
