@@ -80,6 +80,7 @@ int holostep_agents_evaluate(const holostep_agent* const* agents, size_t agent_c
       return;
     }
     const auto joints = static_cast<std::size_t>(objects[0]->character->character.joint_count());
+    if (joints == 0) fail(HOLOSTEP_ERROR_INTERNAL, "agents[0]: its character has no joint");
     if (agent_count > std::numeric_limits<std::size_t>::max() / joints / HOLOSTEP_MATRIX_FLOATS) {
       fail(HOLOSTEP_ERROR_INVALID_ARGUMENT, "agent_count: too many agents for this address space");
     }
