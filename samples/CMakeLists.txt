@@ -5,3 +5,4 @@ target_link_libraries(holostep PRIVATE holostep_analysis holostep_runtime CLI11:
 target_include_directories(holostep PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(holostep PRIVATE HOLOSTEP_VERSION="${PROJECT_VERSION}")
 add_subdirectory(viewer)
+add_subdirectory(c_api)

@@ -86,3 +86,6 @@ set_tests_properties(PlannerValidation.EpflTrialsAgainstPeople PROPERTIES SKIP_R
                      TIMEOUT 1500)
 # Animated glTF: validator, Blender and file-measured motion checks (tests/gltf/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf_checks.cmake)
+
+# The C ABI (plugin/): header, exports, install + consumers, clients, fuzzing.
+add_subdirectory(plugin)
