@@ -35,10 +35,11 @@ bool triple(const json& j, const std::string& field, GroundPose& p, RequestParse
   return true;
 }
 
+// A finite number that fits a float (a larger double converted to float is undefined).
 bool finite_number(const json& j, const std::string& field, double& v, RequestParseResult& r) {
   if (!j.is_number()) return fail(r, field, "expected a number");
   v = j.get<double>();
-  if (!std::isfinite(v)) return fail(r, field, "not a finite number");
+  if (!std::isfinite(v) || std::abs(v) > 3.0e38) return fail(r, field, "not a finite number");
   return true;
 }
 

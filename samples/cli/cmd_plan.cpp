@@ -3,6 +3,7 @@
 // object and plans it through runtime::plan_json_for_request, the function the C plugin's
 // holostep_plan_json() calls, so the bytes are the same for the same request.
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -95,7 +96,8 @@ bool numbers(const std::string& text, std::size_t n, json& out, std::string& err
 // A step count option: "auto" or an integer as JSON.
 json steps_value(const std::string& s) {
   double v = 0.0;
-  if (s != "auto" && parse_number(s, v) && v == static_cast<double>(static_cast<long long>(v))) {
+  // Only a whole number in range becomes a count (a cast of inf or 1e300 would be undefined).
+  if (s != "auto" && parse_number(s, v) && v >= -1e6 && v <= 1e6 && v == std::floor(v)) {
     return static_cast<long long>(v);
   }
   return s;  // the request parser names it if it is neither
