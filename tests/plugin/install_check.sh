@@ -12,6 +12,18 @@
 # FLAGS: extra compile and link flags (the sanitizer build passes its -fsanitize=...).
 set -euo pipefail
 mode=$1
+
+# The program runs on the installed library, not the build tree's. (ldd's output is captured
+# first: `ldd | grep -q` under pipefail fails when grep stops reading before ldd ends.)
+runs_on_installed_library() {
+  local deps
+  deps=$(ldd "$1")
+  if ! grep -q "$work/prefix/.*libholostep.so.1" <<<"$deps"; then
+    echo "$1 does not load the installed libholostep.so.1:"
+    echo "$deps"
+    exit 1
+  fi
+}
 case "$mode" in
   install)
     build=$2 work=$3 libdir=$4
@@ -28,10 +40,10 @@ case "$mode" in
     done
     soname=$(readelf -d "$prefix/$libdir/libholostep.so" | sed -n 's/.*SONAME.*\[\(.*\)\]/\1/p')
     [ "$soname" = "libholostep.so.1" ] || { echo "SONAME is '$soname'"; exit 1; }
-    # Nothing of the build tree leaks into the installed package.
-    if grep -rl "$build" "$prefix" >/dev/null; then
-      echo "the install refers to the build tree:"
-      grep -rl "$build" "$prefix"
+    # No path of the build tree leaks into the package's text (headers, CMake files, holostep.pc;
+    # a library's debug info may name its build folder).
+    if grep -rl --include='*.h' --include='*.cmake' --include='*.pc' "$build" "$prefix"; then
+      echo "the install refers to the build tree (above)"
       exit 1
     fi
     echo "installed to $prefix"
@@ -48,8 +60,7 @@ case "$mode" in
       exit 1
     }
     exe=$work/cmake-consumer/holostep_c_sample
-    # The program runs on the installed library, not the build tree's.
-    ldd "$exe" | grep -q "$work/prefix/.*libholostep.so.1" || { ldd "$exe"; exit 1; }
+    runs_on_installed_library "$exe"
     /usr/bin/python3 "$src/tests/plugin/compare_feet.py" --reference "$reference" \
       --request 0.3 0.2 90 left -- "$exe"
     ;;
@@ -62,7 +73,7 @@ case "$mode" in
     # shellcheck disable=SC2046,SC2086
     cc -std=c99 -Wall -Wextra -Werror -pedantic $flags "$src/samples/c_api/main.c" \
       $(pkg-config --cflags --libs holostep) -lm -Wl,-rpath,"$libdir" -o "$exe"
-    ldd "$exe" | grep -q "$work/prefix/.*libholostep.so.1" || { ldd "$exe"; exit 1; }
+    runs_on_installed_library "$exe"
     /usr/bin/python3 "$src/tests/plugin/compare_feet.py" --reference "$reference" \
       --request -0.2 0.25 -135 right -- "$exe"
     ;;
