@@ -11,7 +11,7 @@ target_compile_definitions(holostep_test_support PUBLIC ${HOLOSTEP_TEST_DEFS})
 target_link_libraries(holostep_test_support PUBLIC GTest::gtest)
 
 # One test binary per part, so a part's tests build without the others.
-foreach(part io stance synth cli runtime model planner motion gltf plugin)
+foreach(part io stance synth cli runtime model planner motion gltf plugin figures)
   file(GLOB part_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*_test.cpp)
   if(part_sources)
     add_executable(${part}_tests ${part_sources})
@@ -24,6 +24,9 @@ endforeach()
 # The CLI tests run the built `holostep` binary.
 if(TARGET cli_tests)
   add_dependencies(cli_tests holostep)
+endif()
+if(TARGET model_tests)
+  add_dependencies(model_tests holostep)
 endif()
 
 # The independent SciPy peer (bench/python) and holostep analyze must find the same stances.
@@ -44,9 +47,43 @@ set_tests_properties(Robustness.MutatedCapturesNeverCrash PROPERTIES TIMEOUT 600
 # Every C++ source follows .clang-format.
 add_test(NAME Style.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 
+# holostep figures (docs/figures.md): every SVG parses, rasterises with rsvg-convert and matches
+# the take files it draws; on a synthetic corpus always, on the seed's trials when present
+# (required in CI).
+add_test(NAME Figures.SyntheticCorpusFiguresMatchTheData
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/figures/check_figures.py
+                 --holostep $<TARGET_FILE:holostep> --source ${PROJECT_SOURCE_DIR}
+                 --work ${PROJECT_BINARY_DIR}/figures-check --mode synthetic)
+add_test(NAME Figures.EpflTrialsFiguresMatchTheData
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/figures/check_figures.py
+                 --holostep $<TARGET_FILE:holostep> --source ${PROJECT_SOURCE_DIR}
+                 --work ${PROJECT_BINARY_DIR}/figures-check --mode epfl
+                 --data ${HOLOSTEP_SHARED_DATA})
+set_tests_properties(Figures.SyntheticCorpusFiguresMatchTheData Figures.EpflTrialsFiguresMatchTheData
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 # The web preview: holostep preview and the page in headless chromium (tests/viewer/).
 add_subdirectory(viewer)
 
+# The planner tests fit a model from the shared EPFL trials with the built `holostep`.
+if(TARGET planner_tests)
+  add_dependencies(planner_tests holostep)
+endif()
+
+# The planner's readers (plan files, plan requests, request CSVs) under mutation: a named error or
+# a plan, never a crash.
+add_test(NAME Robustness.MutatedPlansAndRequestsNeverCrash
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/fuzz_readers.py
+                 --bin $<TARGET_FILE:holostep> --plans --cases 2000 --seed 1)
+set_tests_properties(Robustness.MutatedPlansAndRequestsNeverCrash PROPERTIES TIMEOUT 600)
+
+# Plans of the EPFL development trials against the captured footprints, models fitted on the
+# other folds (docs/validation.md): the issue's targets must hold.
+add_test(NAME PlannerValidation.EpflTrialsAgainstPeople
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/planner/validate_planner.py
+                 --bin $<TARGET_FILE:holostep>
+                 --c3d ${HOLOSTEP_SHARED_DATA}/epfl-stepping-subject12 --check)
+set_tests_properties(PlannerValidation.EpflTrialsAgainstPeople PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 1500)
 # Animated glTF: validator, Blender and file-measured motion checks (tests/gltf/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf_checks.cmake)
 

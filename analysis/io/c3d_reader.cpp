@@ -1,7 +1,11 @@
 // read_c3d: header → parameters → layout → points, analog, events, plates, decoded straight from
 // a read-only mapping of the file.
 #include <algorithm>
+#include <cstdio>
 #include <map>
+#include <optional>
+#include <string_view>
+#include <utility>
 
 #include "analysis/io/ascii_case.h"
 #include "analysis/io/c3d_analog.h"
@@ -14,29 +18,80 @@
 #include "analysis/io/c3d_points.h"
 #include "analysis/io/mapped_file.h"
 #include "analysis/io/readers.h"
+#include "analysis/io/up_axis.h"
 
 namespace holostep::io {
 namespace {
 
-// Metres per POINT:UNITS unit; unknown units are read as mm with a warning.
+// Metres per POINT:UNITS unit; unknown units are read as mm with a warning. A unit name cut short
+// (Peak writes "mete" for meters into a 4-character parameter) is the unit it begins.
 float metres_per_unit(const std::string& units, std::vector<std::string>& warnings) {
   const std::string u = ascii_lower(units);
   if (u == "mm" || u.empty()) return 0.001f;
   if (u == "cm") return 0.01f;
   if (u == "dm") return 0.1f;
   if (u == "m") return 1.0f;
+  static const std::pair<const char*, float> kNames[] = {
+      {"millimeters", 0.001f}, {"millimetres", 0.001f}, {"centimeters", 0.01f},
+      {"centimetres", 0.01f},  {"decimeters", 0.1f},    {"decimetres", 0.1f},
+      {"meters", 1.0f},        {"metres", 1.0f}};
+  constexpr std::size_t kMinPrefix = 3;  // "met", "mil", "cen": no two unit names share one
+  for (const auto& [name, factor] : kNames) {
+    if (u.size() >= kMinPrefix && std::string_view(name).starts_with(u)) {
+      if (u != name) {
+        warnings.push_back("POINT:UNITS '" + units + "' read as " + name +
+                           " (a unit name cut short)");
+      }
+      return factor;
+    }
+  }
   warnings.push_back("unknown POINT:UNITS '" + units + "'; read as mm");
   return 0.001f;
 }
 
-UpAxis up_axis(const c3d::Parameters& params) {
+// POINT:Y_SCREEN, the axis shown upwards; nullopt when the file has none.
+std::optional<UpAxis> declared_up_axis(const c3d::Parameters& params) {
   const auto y_screen = params.strings("POINT", "Y_SCREEN");
-  if (!y_screen.empty()) {
-    const std::string s = ascii_lower(y_screen.front());
-    if (s.find('x') != std::string::npos) return UpAxis::kX;
-    if (s.find('y') != std::string::npos) return UpAxis::kY;
-  }
+  if (y_screen.empty()) return std::nullopt;
+  const std::string s = ascii_lower(y_screen.front());
+  if (s.find('x') != std::string::npos) return UpAxis::kX;
+  if (s.find('y') != std::string::npos) return UpAxis::kY;
   return UpAxis::kZ;
+}
+
+// Without POINT:Y_SCREEN (BTS, Codamotion, Peak, Phasespace writers) the up axis is Z by
+// convention, but BTS labs record Y up: up_axis.h decides from the markers' spread over up to
+// kUpSampleFrames frames. Every marker takes part, whatever `keep` reads, so an analysis read and
+// a full read agree.
+UpAxis up_from_marker_spread(const std::uint8_t* file, const c3d::DataLayout& L, C3dProcessor proc,
+                             const std::vector<const std::string*>& kinds, float metres_per_unit,
+                             const std::string& path, std::vector<std::string>& warnings) {
+  std::vector<Trajectory> points;
+  std::vector<c3d::PointTarget> targets(L.points);
+  points.reserve(L.points);
+  for (std::size_t j = 0; j < L.points; ++j) {
+    if (kinds[j] != nullptr) continue;  // model outputs are not positions
+    points.emplace_back();
+    points.back().xyz.resize(3);
+    points.back().residual.resize(1);
+    targets[j] = {&points.back(), metres_per_unit};
+  }
+  AxisExtents extents;
+  if (points.size() < 2 || L.frames == 0) return UpAxis::kZ;
+  const std::size_t step = std::max<std::size_t>(1, L.frames / kUpSampleFrames);
+  std::vector<std::array<float, 3>> frame(points.size());
+  for (std::size_t f = 0; f < L.frames; f += step) {
+    c3d::DataLayout one = L;
+    one.data_offset = L.data_offset + f * L.frame_bytes;
+    one.frames = 1;
+    std::size_t at_origin = 0;
+    if (!c3d::decode_c3d_points(file, one, proc, targets, 0, 1, path, &at_origin)) continue;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      frame[i] = {points[i].xyz[0], points[i].xyz[1], points[i].xyz[2]};
+    }
+    add_frame_extents(frame, extents);
+  }
+  return choose_up_axis(std::move(extents), UpAxis::kZ, "no POINT:Y_SCREEN", warnings);
 }
 
 // Kind of each label listed in POINT:ANGLES, FORCES, ...: those points are model outputs, not
@@ -92,8 +147,11 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
   if (!pre) return pre.error();
   const C3dProcessor proc = pre->processor;
   const c3d::Header header = c3d::decode_c3d_header(file, proc);
-  auto params =
-      c3d::parse_c3d_parameters(file, size, pre->parameter_offset, proc, path, cap.warnings);
+  const std::size_t header_data_offset =
+      header.data_start > 0 ? (static_cast<std::size_t>(header.data_start) - 1) * c3d::kBlockBytes
+                            : 0;
+  auto params = c3d::parse_c3d_parameters(file, size, pre->parameter_offset, proc,
+                                          header_data_offset, path, cap.warnings);
   if (!params) return params.error();
   auto layout = c3d::resolve_c3d_layout(header, *params, size, path, cap.warnings);
   if (!layout) return layout.error();
@@ -104,7 +162,7 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
   cap.rate_hz = L.rate;
   cap.frames = L.frames;
   cap.first_frame = L.first_frame;
-  cap.up = up_axis(*params);
+  const std::optional<UpAxis> declared_up = declared_up_axis(*params);
   const auto units = params->strings("POINT", "UNITS");
   cap.source_units = units.empty() ? "mm" : units.front();
   if (units.empty() && L.points > 0) cap.warnings.push_back("no POINT:UNITS; read as mm");
@@ -121,10 +179,13 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
   std::vector<char> keep(L.points, 1);
   std::size_t n_computed = 0;
   std::size_t n_markers = 0;
+  for (std::size_t j = labels.size(); j < L.points; ++j) {
+    labels.push_back("*" + std::to_string(j + 1));
+  }
+  labels.resize(L.points);
+  if (options.keep_point) keep = options.keep_point.select(labels);
   for (std::size_t j = 0; j < L.points; ++j) {
-    if (j >= labels.size()) labels.push_back("*" + std::to_string(j + 1));
     point_kind[j] = find_kind(kinds, labels[j]);
-    if (options.keep_point && !options.keep_point(labels[j])) keep[j] = 0;
     if (!keep[j]) continue;
     if (point_kind[j] != nullptr) {
       ++n_computed;
@@ -146,6 +207,8 @@ Result<Capture> read_c3d(const std::string& path, const C3dReadOptions& options)
     if (point_kind[j]) t->kind = *point_kind[j];
     targets.push_back({t, point_kind[j] ? 1.0f : unit});
   }
+  cap.up = declared_up ? *declared_up
+                       : up_from_marker_spread(file, L, proc, point_kind, unit, path, cap.warnings);
   c3d::size_c3d_points(L, targets);
   c3d::AnalogScaling scaling;
   if (options.read_analog) {

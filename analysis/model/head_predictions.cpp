@@ -34,13 +34,12 @@ int gamma_bin_of(double gamma_deg) {
   return static_cast<int>(m < 0.0 ? m + 8.0 : m);
 }
 
-int median_count(const CountProbabilities& p) {
-  double c = 0.0;
-  for (int i = 0; i <= kMaxCount; ++i) {
-    c += p[i];
-    if (c >= 0.5 - 1e-12) return i;
+int most_likely_count(const CountProbabilities& p) {
+  int best = 0;
+  for (int c = 1; c <= kMaxCount; ++c) {
+    if (p[c] > p[best]) best = c;
   }
-  return kMaxCount;
+  return best;
 }
 
 double prior_logit_left(double dx, double gamma_deg) {
@@ -48,7 +47,7 @@ double prior_logit_left(double dx, double gamma_deg) {
 }
 
 CountProbabilities prior_count(double dx, double dy, double gamma_deg) {
-  const double mu = 1.6 + 5.0 * std::sqrt(dx * dx + dy * dy) +
+  const double mu = 1.6 + 3.0 * std::sqrt(dx * dx + dy * dy) +
                     1.8 * std::fabs(std::sin(0.5 * gamma_deg * kDegToRad));
   CountProbabilities p{};
   double sum = 0.0;
@@ -89,18 +88,20 @@ CountProbabilities head_count(const CountHead& h, double dx, double dy, double g
     case CountHead::Kind::kPerBin:
       return h.per_bin[gamma_bin_of(gamma_deg)];
     case CountHead::Kind::kKnn: {
+      // As runtime/model: points decoded as integer * unit, gamma * pi / 180.
       const double g = gamma_deg * kDegToRad;
       const double s2 = h.knn_gamma_scale_bh * h.knn_gamma_scale_bh;
       std::vector<std::pair<double, int>> d;
       d.reserve(h.knn_points.size());
       for (std::size_t i = 0; i < h.knn_points.size(); ++i) {
         const auto& q = h.knn_points[i];
-        const double pg = q[2] * kDegToRad;
+        const double px = q[0] * kKnnPositionUnit_bh;
+        const double py = q[1] * kKnnPositionUnit_bh;
+        const double pg = q[2] * kKnnHeadingUnit_deg * kPi / 180.0;
         const double dc = std::cos(g) - std::cos(pg);
         const double ds = std::sin(g) - std::sin(pg);
-        d.push_back(
-            {(dx - q[0]) * (dx - q[0]) + (dy - q[1]) * (dy - q[1]) + s2 * (dc * dc + ds * ds),
-             static_cast<int>(i)});
+        d.push_back({(dx - px) * (dx - px) + (dy - py) * (dy - py) + s2 * (dc * dc + ds * ds),
+                     static_cast<int>(i)});
       }
       const int k = std::min<int>(h.knn_k, static_cast<int>(d.size()));
       std::partial_sort(d.begin(), d.begin() + k, d.end());

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "analysis/io/atomic_file.h"
+#include "analysis/io/json_text.h"
 
 namespace holostep::stance {
 namespace {
@@ -49,6 +50,7 @@ json take_to_json(const Take& t) {
           {"preset", t.preset},
           {"body_height_m", t.body_height_m},
           {"body_height_source", t.body_height_source},
+          {"analysed_frames", {{"first", t.analysed_first_frame}, {"last", t.analysed_last_frame}}},
           {"calibration",
            {{"first_frame", t.calibration_first},
             {"last_frame", t.calibration_last},
@@ -69,7 +71,7 @@ json take_to_json(const Take& t) {
 }
 
 io::Result<bool> write_take_json(const Take& take, const std::string& path) {
-  return io::write_atomically(path, take_to_json(take).dump(1) + "\n");
+  return io::write_atomically(path, io::json_text(take_to_json(take), 1) + "\n");
 }
 
 }  // namespace holostep::stance

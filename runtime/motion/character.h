@@ -105,10 +105,14 @@ struct Character {
   std::vector<ModelTransform> parent_offsets;  // RawJoint::parent_offset as a similarity
   std::vector<JointTransform> rest_locals;
   std::vector<ModelTransform> rest_models;  // rest pose, model space
+  // parent_offset composed with the rest local: a rest joint's model is its parent's model
+  // composed with this (one composition per joint per frame instead of two).
+  std::vector<ModelTransform> rest_in_parent;
+  std::vector<std::uint8_t> offset_is_identity;  // 1 when parent_offset is the identity
   std::vector<JointRole> roles;
-  std::vector<std::int16_t> leg_of;       // Foot value of a leg joint's leg, or -1
-  std::vector<std::int16_t> eval_order;   // parents before children
-  std::vector<std::int16_t> driven;       // joints whose locals the motion changes, in eval order
+  std::vector<std::int16_t> leg_of;      // Foot value of a leg joint's leg, or -1
+  std::vector<std::int16_t> eval_order;  // parents before children
+  std::vector<std::int16_t> driven;      // joints whose locals the motion changes, in eval order
 
   int pelvis = -1;
   int root_motion = -1;  // joint carrying the ground trajectory, or -1 (pelvis is a root)

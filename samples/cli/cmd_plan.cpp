@@ -15,6 +15,9 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/io/atomic_file.h"
+#include "analysis/model/take_reader.h"
+#include "runtime/model/model_loader.h"
+#include "runtime/planner/plan_json.h"
 #include "runtime/planner/plan_service.h"
 #include "samples/cli/commands.h"
 
@@ -28,6 +31,8 @@ struct PlanArgs {
   std::string to_world;
   std::string from;
   std::vector<std::string> like;
+  std::vector<std::string> request;
+  std::vector<std::string> check_plan;
   std::string requests;
   std::string out;
   std::string model;
@@ -107,48 +112,35 @@ void add_options(const PlanArgs& a, json& req) {
   if (!a.subject.empty()) req["subject"] = a.subject;
 }
 
-json triple_of(const json& pose) {
-  return json::array({pose.at("x_m").get<double>(), pose.at("y_m").get<double>(),
-                      pose.at("heading_deg").get<double>()});
+json triple_of(const stance::GroundPose& p) {
+  return json::array({p.x_m, p.y_m, p.heading_rad * (180.0 / 3.14159265358979323846)});
 }
 
-// The request that replans a captured take (holostep.take/1): its first stance of each foot and
-// its initial pelvis to its final pelvis, at its body height.
+// The request that replans a captured take (holostep.take/1, read by analysis/model's take
+// reader): its first stance of each foot and its initial pelvis to its final pelvis, at its body
+// height.
 bool request_like(const std::string& path, const PlanArgs& a, json& req, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open";
+  const auto record = model::read_take_json(path);
+  if (!record) {
+    error = record.error().message();
     return false;
   }
-  json take;
-  try {
-    take = json::parse(in);
-    if (take.value("schema", std::string()) != "holostep.take/1") {
-      error = "not a holostep.take/1 file";
-      return false;
-    }
-    const json* first[2] = {nullptr, nullptr};
-    for (const json& s : take.at("stances")) {
-      const int f = s.at("foot").get<std::string>() == "left" ? 0 : 1;
-      if (first[f] == nullptr ||
-          s.at("start_s").get<double>() < first[f]->at("start_s").get<double>()) {
-        first[f] = &s;
-      }
-    }
-    if (first[0] == nullptr || first[1] == nullptr) {
-      error = "the take has no stance of each foot";
-      return false;
-    }
-    req = json::object();
-    req["from"] = {{"pelvis", triple_of(take.at("initial_pelvis"))},
-                   {"left", triple_of(*first[0])},
-                   {"right", triple_of(*first[1])}};
-    req["to_world"] = triple_of(take.at("final_pelvis"));
-    req["body_height_m"] = take.at("body_height_m").get<double>();
-  } catch (const std::exception& e) {
-    error = std::string("not a readable take: ") + e.what();
+  const stance::Take& take = record->take;
+  const stance::Stance* first[2] = {nullptr, nullptr};
+  for (const stance::Stance& s : take.stances) {
+    const int f = s.foot == stance::Foot::kLeft ? 0 : 1;
+    if (first[f] == nullptr || s.start_s < first[f]->start_s) first[f] = &s;
+  }
+  if (first[0] == nullptr || first[1] == nullptr) {
+    error = "the take has no stance of each foot";
     return false;
   }
+  req = json::object();
+  req["from"] = {{"pelvis", triple_of(take.initial_pelvis)},
+                 {"left", triple_of(first[0]->pose)},
+                 {"right", triple_of(first[1]->pose)}};
+  req["to_world"] = triple_of(take.final_pelvis);
+  req["body_height_m"] = take.body_height_m;
   add_options(a, req);
   return true;
 }
@@ -206,7 +198,8 @@ bool request_of_row(const std::vector<std::string>& header, const std::vector<st
     }
     double x = 0.0;
     if (!parse_number(v, x)) {
-      error = c + ": '" + v + "' is not a number";
+      error = c;
+      error += ": '" + v + "' is not a number";
       return false;
     }
     if (c == "dx_m" || c == "dy_m" || c == "gamma_deg") {
@@ -246,7 +239,8 @@ bool request_of_row(const std::vector<std::string>& header, const std::vector<st
 
 std::string error_line(const std::string& source, const std::string& error) {
   json e = {{"schema", "holostep.plan-error/1"}, {"source", source}, {"error", error}};
-  return e.dump() + "\n";
+  // A parse error may quote the bad bytes of the input: invalid UTF-8 becomes U+FFFD.
+  return e.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 int write_output(const PlanArgs& a, const std::string& text) {
@@ -262,21 +256,87 @@ int write_output(const PlanArgs& a, const std::string& text) {
   return 0;
 }
 
+bool read_file(const std::string& path, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream s;
+  s << in.rdbuf();
+  text = s.str();
+  return static_cast<bool>(in) || in.eof();
+}
+
+// --check-plan: every plan (one JSON per line, or one JSON document) read back with the parser
+// the motion stage uses; each error names the file, the line and the field.
+int check_plans(const std::vector<std::string>& files) {
+  int bad = 0;
+  int plans = 0;
+  for (const std::string& path : files) {
+    std::string text;
+    if (!read_file(path, text)) {
+      std::cerr << "holostep plan: " << path << ": cannot open\n";
+      ++bad;
+      continue;
+    }
+    // JSON lines when the first line is a whole object ({...}), else one document.
+    std::vector<std::string> docs = split(text, '\n');
+    const std::string first = docs.empty() ? std::string() : trim(docs.front());
+    if (first.size() < 2 || first.front() != '{' || first.back() != '}') docs = {text};
+    int line = 0;
+    for (const std::string& d : docs) {
+      ++line;
+      if (trim(d).empty()) continue;
+      runtime::Plan plan;
+      const runtime::PlanParseResult r = runtime::parse_plan_json(d, plan);
+      ++plans;
+      if (!r.ok) {
+        ++bad;
+        std::cerr << "holostep plan: " << path << ":" << line << ": " << r.error << "\n";
+      }
+    }
+  }
+  std::cout << plans << " plans read, " << bad << " refused\n";
+  return bad > 0 ? 1 : 0;
+}
+
 int run_plan(const PlanArgs& a) {
+  if (!a.check_plan.empty()) return check_plans(a.check_plan);
   const int modes = (!a.to.empty() || !a.to_world.empty() ? 1 : 0) + (a.like.empty() ? 0 : 1) +
-                    (a.requests.empty() ? 0 : 1);
+                    (a.requests.empty() ? 0 : 1) + (a.request.empty() ? 0 : 1);
   if (modes != 1) {
-    std::cerr << "holostep plan: give one of --to/--to-world, --like TAKE.json... or --requests "
-                 "FILE.csv\n";
+    std::cerr << "holostep plan: give one of --to/--to-world, --request FILE.json, --like "
+                 "TAKE.json... or --requests FILE.csv\n";
     return 2;
   }
-  if (!a.model.empty()) {
-    std::cerr << "holostep plan: --model: model files cannot be read yet (runtime/model has no "
-                 "loader in this build); use --no-model\n";
+  if (!a.model.empty() && a.no_model) {
+    std::cerr << "holostep plan: give --model or --no-model, not both\n";
     return 2;
   }
-  const runtime::SteppingModel* model = nullptr;
+  runtime::ModelPtr loaded;
+  if (!a.no_model) {
+    auto m = a.model.empty() ? runtime::load_default_model() : runtime::load_model_file(a.model);
+    if (!m.ok()) {
+      std::cerr << "holostep plan: " << m.error().message() << "\n";
+      return 1;
+    }
+    loaded = m.value();
+  }
+  const runtime::SteppingModel* model = loaded.get();
   const runtime::PlannerSettings settings;
+
+  if (a.request.size() == 1) {
+    // The request as the C plugin's holostep_plan_json() takes it, byte for byte.
+    std::string text;
+    if (!read_file(a.request[0], text)) {
+      std::cerr << "holostep plan: " << a.request[0] << ": cannot open\n";
+      return 1;
+    }
+    const runtime::JsonPlanOutcome r = runtime::plan_json_for_request(text, model, settings);
+    if (!r.ok) {
+      std::cerr << "holostep plan: " << a.request[0] << ": " << r.error << "\n";
+      return 1;
+    }
+    return write_output(a, r.json);
+  }
 
   if (!a.to.empty() || !a.to_world.empty()) {
     json req = json::object();
@@ -324,7 +384,26 @@ int run_plan(const PlanArgs& a) {
     }
   };
 
-  if (!a.like.empty()) {
+  if (a.request.size() > 1) {
+    for (const std::string& path : a.request) {
+      ++total;
+      std::string text;
+      if (!read_file(path, text)) {
+        ++failed;
+        std::cerr << "holostep plan: " << path << ": cannot open\n";
+        lines += error_line(path, "cannot open");
+        continue;
+      }
+      const runtime::JsonPlanOutcome r = runtime::plan_json_for_request(text, model, settings);
+      if (r.ok) {
+        lines += r.json;
+      } else {
+        ++failed;
+        std::cerr << "holostep plan: " << path << ": " << r.error << "\n";
+        lines += error_line(path, r.error);
+      }
+    }
+  } else if (!a.like.empty()) {
     for (const std::string& path : a.like) {
       ++total;
       json req;
@@ -409,7 +488,12 @@ void register_plan(CLI::App& app, int& exit_code) {
   cmd->add_option("--like", a->like,
                   "Replan captured takes (holostep.take/1): start = first stances and initial "
                   "pelvis, goal = final pelvis; one JSON line per take");
+  cmd->add_option("--request", a->request,
+                  "Plan request JSON files (docs/formats.md), as the C plugin takes them; one "
+                  "JSON line per file when several");
   cmd->add_option("--requests", a->requests, "CSV of requests, one per row (docs/formats.md)");
+  cmd->add_option("--check-plan", a->check_plan,
+                  "Read plans (holostep.plan/1, JSON or JSON lines) back and report any error");
   cmd->add_option("--out", a->out, "Write here (atomically) instead of standard output");
   cmd->add_option("--model", a->model, "Stepping model (holostep.model/1); default: built in");
   cmd->add_flag("--no-model", a->no_model, "Rule-only planning (no model)");

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "runtime/model/model_loader.h"
+#include "tests/model/prior_model_doc.h"
 #include "tests/support/shared_data.h"
 
 namespace holostep::runtime {
@@ -15,7 +16,7 @@ namespace {
 
 using nlohmann::json;
 
-json default_doc() { return json::parse(default_model_json()); }
+json default_doc() { return test::prior_model_doc(); }
 
 ModelError load_error(const json& doc) {
   auto m = load_model_buffer(doc.dump(), "test.json");
@@ -35,6 +36,7 @@ TEST(ModelLoader, FileAndBufferGiveTheSameModel) {
   const std::string dir = test::temp_dir("model_loader");
   const std::string path = dir + "/m.json";
   std::ofstream(path) << default_model_json();
+  // (the built-in default model, whatever it holds)
   auto a = load_model_file(path);
   ASSERT_TRUE(a.ok()) << a.error().message();
   auto b = load_model_buffer(default_model_json());
@@ -164,15 +166,19 @@ TEST(ModelLoader, SubjectsInheritMissingHeads) {
 
 TEST(ModelLoader, ExemplarsAreDecodedInTheirUnits) {
   json d = default_doc();
-  d["exemplars"]["items"] = json::array({{{"take", "t1"},
-                                          {"subject", "s"},
-                                          {"target", {100, 200, 900}},
-                                          {"foot", "right"},
-                                          {"strategy", "shortest_path"},
-                                          {"rest", {{-80, 0, 0}, {80, 0, 0}}},
-                                          {"moves", {{1, 100, 150, 450, 400, 800}}},
-                                          {"first_lift", 350},
-                                          {"settle", 300}}});
+  d["exemplars"]["subjects"] = {"s"};
+  // take, subject, dx, dy, gamma, foot, strategy, rest, moves, first_lift, settle
+  d["exemplars"]["items"] = json::array({{"t1",
+                                          0,
+                                          100,
+                                          200,
+                                          900,
+                                          1,
+                                          1,
+                                          {-80, 0, 0, 80, 0, 0},
+                                          {{1, 100, 150, 450, 40, 80}},
+                                          35,
+                                          30}});
   auto m = load_model_buffer(d.dump());
   ASSERT_TRUE(m.ok()) << m.error().message();
   ASSERT_EQ(exemplars(*m.value()).size(), 1u);
@@ -185,10 +191,15 @@ TEST(ModelLoader, ExemplarsAreDecodedInTheirUnits) {
   EXPECT_NEAR(e.footprints[0].land_s, 0.8f, 1e-6);
   EXPECT_NEAR(e.first_lift_s, 0.35f, 1e-6);
   EXPECT_EQ(m.value()->exemplar_take(0), "t1");
-  d["exemplars"]["items"][0]["moves"][0][5] = 300;  // lands before it lifts
-  EXPECT_EQ(load_error(d).field, "exemplars.items[0].moves[0][5]");
-  d["exemplars"]["items"][0]["moves"] = json::array();
-  EXPECT_EQ(load_error(d).field, "exemplars.items[0].moves");
+  EXPECT_EQ(m.value()->exemplar_subject(0), "s");
+  d["exemplars"]["items"][0][8][0][5] = 30;  // lands before it lifts
+  EXPECT_EQ(load_error(d).field, "exemplars.items[0][8][0][5]");
+  d["exemplars"]["items"][0][8] = json::array();
+  EXPECT_EQ(load_error(d).field, "exemplars.items[0][8]");
+  d["exemplars"]["items"][0][1] = 3;  // no such subject
+  EXPECT_EQ(load_error(d).field, "exemplars.items[0][1]");
+  d["exemplars"]["layout"] = "take, foot";
+  EXPECT_EQ(load_error(d).field, "exemplars.layout");
 }
 
 TEST(ModelLoader, GarbageNeverThrows) {

@@ -14,6 +14,7 @@
 #include "runtime/model/gamma_bins.h"
 #include "runtime/model/model_loader.h"
 #include "runtime/model/model_priors.h"
+#include "tests/model/prior_model_doc.h"
 
 // Allocations made so far by this test binary (allocation_counter_test.cpp).
 long allocations_so_far();
@@ -24,7 +25,7 @@ namespace {
 using nlohmann::json;
 constexpr double kPi = 3.14159265358979323846;
 
-json default_doc() { return json::parse(default_model_json()); }
+json default_doc() { return test::prior_model_doc(); }
 
 // Every cell counted: the whole space within the outer ring is covered.
 void cover_everything(json& sub) {
@@ -69,22 +70,22 @@ TEST(Quantiles, LinearBetweenLevels) {
   EXPECT_FLOAT_EQ(quantile_at(q, std::nanf("")), 4.0f);
 }
 
-TEST(StepCountMedian, LowerMedian) {
+TEST(MostLikelyStepCount, TheMostProbableAndTheSmallerOfEquals) {
   std::array<double, kMaxStepCount + 1> p{};
   p[2] = 0.5;
   p[3] = 0.5;
-  EXPECT_EQ(step_count_median(p), 2);
-  p[2] = 0.2;
+  EXPECT_EQ(most_likely_step_count(p), 2);
+  p[2] = 0.3;
   p[3] = 0.25;
-  p[4] = 0.55;
-  EXPECT_EQ(step_count_median(p), 4);
+  p[4] = 0.45;
+  EXPECT_EQ(most_likely_step_count(p), 4);
 }
 
 TEST(ModelQueries, PriorOnlyModelAnswersThePriors) {
-  auto m = load_default_model();
+  auto m = load_model_buffer(default_doc().dump());
   ASSERT_TRUE(m.ok());
   const SteppingModel& model = *m.value();
-  // The placeholder default covers nothing: every answer is the documented prior.
+  // A model of no data covers nothing: every answer is the documented prior.
   const ModelTarget right{0.2, 0.1, 0.0};
   EXPECT_LT(predict_p_left(model, kPopulation, right), 0.1);  // same side
   const ModelTarget turn_left{0.0, 0.0, 90.0};
@@ -93,11 +94,11 @@ TEST(ModelQueries, PriorOnlyModelAnswersThePriors) {
   // A half turn in place: at most 4 steps (stepping.md item 4) and no fewer than a quarter turn.
   predict_step_count(model, kPopulation, {0.0, 0.0, 180.0}, p);
   EXPECT_NEAR(std::accumulate(p.begin(), p.end(), 0.0), 1.0, 1e-12);
-  const int half = step_count_median(p);
+  const int half = most_likely_step_count(p);
   EXPECT_GE(half, 2);
   EXPECT_LE(half, 4);
   predict_step_count(model, kPopulation, {0.0, 0.0, 90.0}, p);
-  EXPECT_LE(step_count_median(p), half);
+  EXPECT_LE(most_likely_step_count(p), half);
   const auto s = predict_strategy(model, kPopulation, {0.0, 0.0, 90.0});
   EXPECT_EQ(s[2], 1.0);  // a turn in place is "other" by the label's definition
   EXPECT_EQ(step_statistics(model, kPopulation).swing_s.count, 0);
@@ -201,12 +202,16 @@ TEST(ModelQueries, KnnCountsTheNearestPoints) {
   };
   std::vector<P> ps;
   for (int i = 0; i < 150; ++i) {
-    P p{u(rng), u(rng), u(rng) * 449.0, count(rng)};
+    P p{std::round(u(rng) * 1000) / 1000, std::round(u(rng) * 1000) / 1000,
+        std::round(u(rng) * 4490.0) / 10, count(rng)};
     ps.push_back(p);
-    points.push_back({p.x, p.y, p.g, p.c});
+    points.push_back(
+        {std::lround(p.x * 1000), std::lround(p.y * 1000), std::lround(p.g * 10), p.c});
   }
   d["population"]["step_count"]["predictor"] = {
-      {"kind", "knn"}, {"k", 7}, {"gamma_scale_bh", 0.25}, {"points", points}};
+      {"kind", "knn"},           {"k", 7},
+      {"gamma_scale_bh", 0.25},  {"position_unit_bh", 0.001},
+      {"heading_unit_deg", 0.1}, {"points", points}};
   auto m = load(d);
   ASSERT_NE(m, nullptr);
   for (int trial = 0; trial < 50; ++trial) {
@@ -297,10 +302,13 @@ TEST(ModelQueries, CoverageUsesTheNeighbourhood) {
 
 json exemplar(double dx, double dy, double g, const char* foot, int moves) {
   json mv = json::array();
-  for (int i = 0; i < moves; ++i) mv.push_back({i % 2, 10 * i, 20 * i, 0, 100 * i, 100 * i + 50});
-  return {{"take", "t"},  {"subject", "s"},      {"target", {dx * 1000, dy * 1000, g * 10}},
-          {"foot", foot}, {"strategy", "other"}, {"rest", {{-80, 0, 0}, {80, 0, 0}}},
-          {"moves", mv},  {"first_lift", 300},   {"settle", 200}};
+  for (int i = 0; i < moves; ++i) mv.push_back({i % 2, 10 * i, 20 * i, 0, 10 * i, 10 * i + 5});
+  return {"t",       0,
+          dx * 1000, dy * 1000,
+          g * 10,    std::string(foot) == "left" ? 0 : 1,
+          2,         {-80, 0, 0, 80, 0, 0},
+          mv,        30,
+          20};
 }
 
 TEST(ModelQueries, NearestExemplarsByBruteForce) {
@@ -323,6 +331,7 @@ TEST(ModelQueries, NearestExemplarsByBruteForce) {
     items.push_back(exemplar(e.x, e.y, e.g, e.f == Foot::kLeft ? "left" : "right", e.n));
   }
   d["exemplars"]["items"] = items;
+  d["exemplars"]["subjects"] = {"s"};
   d["exemplars"]["gamma_scale_bh"] = 0.3;
   auto m = load(d);
   ASSERT_NE(m, nullptr);
@@ -358,13 +367,15 @@ TEST(ModelQueries, QueriesDoNotAllocateAndAgreeAcrossThreads) {
   json d = default_doc();
   cover_everything(d["population"]);
   json points = json::array();
-  for (int i = 0; i < 40; ++i)
-    points.push_back({0.01 * i, 0.2 - 0.01 * i, 9.0 * i - 180.0, 2 + i % 3});
+  for (int i = 0; i < 40; ++i) points.push_back({10 * i, 200 - 10 * i, 90 * i - 1790, 2 + i % 3});
   d["population"]["step_count"]["predictor"] = {
-      {"kind", "knn"}, {"k", 5}, {"gamma_scale_bh", 0.2}, {"points", points}};
+      {"kind", "knn"},           {"k", 5},
+      {"gamma_scale_bh", 0.2},   {"position_unit_bh", 0.001},
+      {"heading_unit_deg", 0.1}, {"points", points}};
   d["population"]["starting_foot"]["predictor"] = {
       {"kind", "logistic"}, {"terms", {"1", "dx", "sin_g"}}, {"coef", {0.1, -9.0, 1.2}}};
   d["exemplars"]["items"] = json::array({exemplar(0.1, 0.1, 45, "left", 3)});
+  d["exemplars"]["subjects"] = {"s"};
   auto m = load(d);
   ASSERT_NE(m, nullptr);
   auto run_all = [&](double& sum) {
