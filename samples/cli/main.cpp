@@ -24,6 +24,7 @@ int run(int argc, char** argv) {
   holostep::cli::register_preview(app, exit_code);
   holostep::cli::register_character(app, exit_code);
   holostep::cli::register_animate(app, exit_code);
+  holostep::cli::register_step(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

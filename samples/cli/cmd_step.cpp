@@ -1,0 +1,155 @@
+// `holostep step --to DX,DY,GAMMA_DEG [the plan options] [--character F.glb] --out OUT.glb
+// [--plan-out PLAN.json]`: plans the repositioning (the planner of `holostep plan`, with the
+// character's own rest height as the body height unless --body-height) and animates it on the
+// character in one go (docs/motion.md). Exit status 2 on a bad request, character or plan
+// (nothing written), 1 when an output cannot be written.
+#include <cerrno>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/io/atomic_file.h"
+#include "samples/cli/animate_output.h"
+#include "samples/cli/commands.h"
+
+#if __has_include("runtime/planner/plan_service.h") && __has_include("runtime/planner/plan_json.h")
+#include "runtime/model/model_loader.h"
+#include "runtime/planner/plan_json.h"
+#include "runtime/planner/plan_service.h"
+#define HOLOSTEP_HAVE_PLANNER 1
+#endif
+
+namespace holostep::cli {
+namespace {
+
+struct StepArgs {
+  std::string to;
+  std::string plan_out;
+  std::string model;
+  bool no_model = false;
+  double body_height_m = 0.0;  // 0: the character's rest height
+  std::string foot = "auto";
+  std::string steps = "auto";
+  std::string strategy = "auto";
+  std::string placement = "auto";
+  std::string subject;
+  std::uint64_t seed = 0;
+  double variability = 0.0;
+  AnimateOutputArgs output;
+};
+
+// "DX,DY,GAMMA" -> three numbers, or false.
+bool parse_triple(const std::string& text, double out[3]) {
+  std::stringstream in(text);
+  std::string part;
+  int k = 0;
+  while (std::getline(in, part, ',')) {
+    if (k == 3 || part.empty()) return false;
+    errno = 0;
+    char* end = nullptr;
+    out[k] = std::strtod(part.c_str(), &end);
+    if (errno != 0 || end != part.c_str() + part.size()) return false;
+    ++k;
+  }
+  return k == 3;
+}
+
+int run_step(const StepArgs& args) {
+  double to[3];
+  if (!parse_triple(args.to, to)) {
+    std::cerr << "holostep step: --to '" << args.to << "' is not DX_M,DY_M,GAMMA_DEG\n";
+    return 2;
+  }
+  runtime::gltf::LoadResult loaded;
+  const std::string err = load_for_animation(args.output, &loaded);
+  if (!err.empty()) {
+    std::cerr << "holostep step: " << err << "\n";
+    return 2;
+  }
+#ifdef HOLOSTEP_HAVE_PLANNER
+  nlohmann::json req;
+  req["to"] = {to[0], to[1], to[2]};
+  req["body_height_m"] =
+      args.body_height_m > 0.0 ? args.body_height_m : loaded.file->character.rest_height_m;
+  req["foot"] = args.foot;
+  if (args.steps == "auto") {
+    req["steps"] = "auto";
+  } else {
+    char* end = nullptr;
+    const long n = std::strtol(args.steps.c_str(), &end, 10);
+    if (end != args.steps.c_str() + args.steps.size() || args.steps.empty()) {
+      std::cerr << "holostep step: --steps '" << args.steps << "' is not auto or a count\n";
+      return 2;
+    }
+    req["steps"] = n;
+  }
+  req["strategy"] = args.strategy;
+  req["placement"] = args.placement;
+  req["seed"] = args.seed;
+  req["variability"] = args.variability;
+  if (!args.subject.empty()) req["subject"] = args.subject;
+  runtime::ModelPtr model;
+  if (!args.no_model) {
+    auto m =
+        args.model.empty() ? runtime::load_default_model() : runtime::load_model_file(args.model);
+    if (!m.ok()) {
+      std::cerr << "holostep step: " << m.error().message() << "\n";
+      return 2;
+    }
+    model = std::move(m.value());
+  }
+  const runtime::JsonPlanOutcome planned = runtime::plan_json_for_request(req.dump(), model.get());
+  if (!planned.ok) {
+    std::cerr << "holostep step: " << planned.error << "\n";
+    return 2;
+  }
+  auto plan = std::make_unique<runtime::Plan>();
+  const runtime::PlanParseResult parsed = runtime::parse_plan_json(planned.json, *plan);
+  if (!parsed.ok) {
+    std::cerr << "holostep step: the planner's plan does not read back: " << parsed.error << "\n";
+    return 2;
+  }
+  if (!args.plan_out.empty()) {
+    auto written = io::write_atomically(args.plan_out, planned.json);
+    if (!written) {
+      std::cerr << "holostep step: " << written.error().message() << "\n";
+      return 1;
+    }
+  }
+  return write_animation_files("holostep step", *plan, args.output, loaded);
+#else
+  std::cerr << "holostep step: this build has no planner (runtime/planner/plan_service.h)\n";
+  return 2;
+#endif
+}
+
+}  // namespace
+
+void register_step(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<StepArgs>();
+  CLI::App* cmd = app.add_subcommand("step", "Plan a repositioning and animate it on a character");
+  cmd->add_option("--to", a->to, "Goal pelvis DX_M,DY_M,GAMMA_DEG in the start pelvis frame")
+      ->required();
+  cmd->add_option("--plan-out", a->plan_out, "Also write the plan (holostep.plan/1)");
+  cmd->add_option("--model", a->model, "Stepping model (holostep.model/1); default: built in");
+  cmd->add_flag("--no-model", a->no_model, "Rule-only planning (no model)");
+  cmd->add_option("--body-height", a->body_height_m,
+                  "Body height in metres (default: the character's rest height)");
+  cmd->add_option("--foot", a->foot, "Starting foot: auto (default), left, right");
+  cmd->add_option("--steps", a->steps, "Step count (foot moves): auto (default) or 0..16");
+  cmd->add_option("--strategy", a->strategy, "auto (default), line_of_sight, shortest_path");
+  cmd->add_option("--placement", a->placement, "auto (default) or rule");
+  cmd->add_option("--subject", a->subject, "Subject id of the model (default: the population)");
+  cmd->add_option("--seed", a->seed, "Seed of the variability draws (default 0)");
+  cmd->add_option("--variability", a->variability,
+                  "0 (default): most likely choices; 1: drawn from the model's distributions");
+  add_animate_output_options(cmd, a->output);
+  cmd->callback([a, &exit_code] { exit_code = run_step(*a); });
+}
+
+}  // namespace holostep::cli
