@@ -87,8 +87,8 @@ int holostep_plan_request_init(holostep_plan_request* request) noexcept {
     r.variability = defaults.options.variability;
     r.body_height_m = defaults.body_height_m;
     r.goal = to_c(defaults.goal);
-    // The start the planner takes when has_start is 0, so that setting has_start alone plans
-    // the same.
+    // The start the planner takes when has_start is 0 and no model is given (init knows no
+    // model; with one, the planner uses the model's median rest gap instead).
     const holostep::runtime::PlannerSettings planner;
     r.start = to_c(holostep::runtime::side_by_side_start(
         holostep::runtime::GroundPose{}, planner.prior_rest_gap_bh * defaults.body_height_m));

@@ -10,7 +10,7 @@ struct MotionSettings {
   float pivot_pitch_deg = 8.0f;    // peak pitch of a pivoting foot about its heel or toe
 
   // Pelvis: the weight shift toward the stance foot, its bob and the knee bend while stepping.
-  float weight_shift_s = 0.35f;       // longest ramp of the sway before a lift and after a land
+  float weight_shift_s = 0.35f;  // longest ramp of the sway before a lift and after a land
   // While a foot swings the pelvis is brought this share of the way from the feet's midpoint
   // to the stance foot (what the plan's curve already does counts).
   float sway_fraction = 0.4f;

@@ -9,6 +9,7 @@
 
 #include "runtime/model/model_loader.h"
 #include "runtime/planner/pelvis_curve.h"
+#include "runtime/planner/plan_footsteps_job.h"
 #include "runtime/planner/plan_json.h"
 #include "runtime/planner/plan_service.h"
 #include "tests/plugin/plugin_fixture.h"
@@ -51,6 +52,13 @@ std::vector<holostep_plan_request> request_grid() {
     }
   }
   return out;
+}
+
+holostep_ground_pose to_c_pose(const rt::GroundPose& p) {
+  return {p.position.x, p.position.y, p.heading_rad};
+}
+holostep_rest_pose rt_to_c_rest(const rt::RestPose& r) {
+  return {to_c_pose(r.pelvis), to_c_pose(r.left), to_c_pose(r.right)};
 }
 
 class PlanApi : public PluginObjects {};
@@ -115,18 +123,31 @@ TEST_F(PlanApi, PlansAreTheRuntimesPlans) {
   }
 }
 
-// has_start = 0 plans from the start holostep_plan_request_init() writes into `start`.
-TEST_F(PlanApi, InitWritesTheDefaultStart) {
+// has_start = 0 plans from the feet side by side at the model's median rest gap (the prior's
+// gap without a model); holostep_plan_request_init(), which knows no model, writes the prior's
+// start, so setting has_start alone plans the same as no model would.
+TEST_F(PlanApi, NoStartIsSideBySideAtTheModelsRestGap) {
+  const rt::ModelPtr runtime_model = rt::load_default_model().value();
+  const rt::PlannerSettings settings;
   holostep_plan_request a = sample_request();
-  holostep_plan_request b = a;
-  b.has_start = 1;
-  holostep_plan *pa = nullptr, *pb = nullptr;
-  ASSERT_OK(holostep_plan_create(model, &a, &pa));
-  ASSERT_OK(holostep_plan_create(model, &b, &pb));
-  EXPECT_EQ(plan_json_of(pa), plan_json_of(pb));
+  for (const bool with_model : {true, false}) {
+    const rt::SteppingModel* m = with_model ? runtime_model.get() : nullptr;
+    holostep_plan_request b = a;
+    b.has_start = 1;
+    b.start = rt_to_c_rest(rt::side_by_side_start(
+        rt::GroundPose{},
+        rt::default_rest_gap_m(m, rt::kPopulationSubject, a.body_height_m, settings)));
+    holostep_plan *pa = nullptr, *pb = nullptr;
+    ASSERT_OK(holostep_plan_create(with_model ? model : nullptr, &a, &pa));
+    ASSERT_OK(holostep_plan_create(with_model ? model : nullptr, &b, &pb));
+    EXPECT_EQ(plan_json_of(pa), plan_json_of(pb)) << "with model: " << with_model;
+    holostep_plan_destroy(pa);
+    holostep_plan_destroy(pb);
+  }
+  // The start init writes is the prior's gap, right foot on +x.
   EXPECT_LT(a.start.left.x_m, a.start.right.x_m) << "x is the character's right";
-  holostep_plan_destroy(pa);
-  holostep_plan_destroy(pb);
+  EXPECT_NEAR(a.start.right.x_m - a.start.left.x_m, settings.prior_rest_gap_bh * a.body_height_m,
+              1e-6);
 }
 
 // The same repositioning from a start elsewhere in the world: a goal given in the start pelvis

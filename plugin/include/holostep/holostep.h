@@ -172,7 +172,9 @@ typedef struct holostep_plan_request {
   int32_t placement;     /* HOLOSTEP_PLACEMENT_OPTION_* */
   int32_t subject;       /* HOLOSTEP_POPULATION or a subject index of the model */
   int32_t goal_frame;    /* HOLOSTEP_GOAL_IN_* */
-  int32_t has_start;     /* 0: pelvis at the origin facing +y, feet side by side; 1: `start` */
+  int32_t has_start;     /* 0: pelvis at the origin facing +y, feet side by side at the model's
+                          * median rest gap (the prior's 0.136 body heights without a model);
+                          * 1: `start` */
   uint64_t seed;         /* of the variability draws */
   float variability;     /* 0: the most likely choices; 1: drawn from the model (0..1) */
   float body_height_m;   /* the character's standing height */
