@@ -89,3 +89,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf_checks.cmake)
 
 # The C ABI (plugin/): header, exports, install + consumers, clients, fuzzing.
 add_subdirectory(plugin)
+
+# holostep demo, README command 1's folder (tests/demo/).
+add_subdirectory(demo)

@@ -126,4 +126,26 @@ io::Result<CriteriaTable> read_criteria_csv(const std::string& path) {
   return parse_criteria_csv(s.str(), path);
 }
 
+namespace {
+
+const char* state_name(stance::FootState s) {
+  return s == stance::FootState::kStance  ? "stance"
+         : s == stance::FootState::kSwing ? "swing"
+                                          : "unknown";
+}
+
+}  // namespace
+
+std::string criteria_csv_text(const stance::FrameCriteria& c, double rate_hz) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "frame,time_s,v_left,v_right,c_left,c_right,state_left,state_right\n";
+  for (std::size_t f = 0; f < c.v_left.size(); ++f) {
+    o << f << ',' << static_cast<double>(f) / rate_hz << ',' << c.v_left[f] << ',' << c.v_right[f]
+      << ',' << c.c_left[f] << ',' << c.c_right[f] << ',' << state_name(c.state_left[f]) << ','
+      << state_name(c.state_right[f]) << '\n';
+  }
+  return o.str();
+}
+
 }  // namespace holostep::figures

@@ -1,6 +1,7 @@
-// Reading `<take>.criteria.csv` (`holostep analyze --dump-criteria`, docs/formats.md §6): the
-// per-frame criterion of each foot and the automaton's state, for the per-take figure. Rows are
-// the frames of the take's analysed range; `time_s` counts from the first of them.
+// `<take>.criteria.csv` (`holostep analyze --dump-criteria`, docs/formats.md §6): the per-frame
+// criterion of each foot and the automaton's state, for the per-take figure; written by `analyze`
+// and `demo`, read by `figures` and `demo`. Rows are the frames of the take's analysed range;
+// `time_s` counts from the first of them.
 #pragma once
 
 #include <string>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "analysis/io/read_error.h"
+#include "analysis/stance/analyze_take.h"
 #include "analysis/stance/stance_automaton.h"
 
 namespace holostep::figures {
@@ -24,5 +26,8 @@ struct CriteriaTable {
 // state_right); errors name the file, the line and the column.
 io::Result<CriteriaTable> parse_criteria_csv(std::string_view text, const std::string& path);
 io::Result<CriteriaTable> read_criteria_csv(const std::string& path);
+
+// The file's text for an analysis's criteria (`rate_hz`: the take's frame rate).
+std::string criteria_csv_text(const stance::FrameCriteria& criteria, double rate_hz);
 
 }  // namespace holostep::figures

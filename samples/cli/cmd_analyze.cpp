@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include "analysis/figures/criteria_csv.h"
 #include "analysis/io/atomic_file.h"
 #include "analysis/io/readers.h"
 #include "analysis/model/episodes.h"
@@ -91,24 +92,6 @@ bool write_episodes(const stance::Take& take, const stance::PelvisPath& path, do
   }
   summary += o.str();
   return true;
-}
-
-const char* state_name(stance::FootState s) {
-  return s == stance::FootState::kStance  ? "stance"
-         : s == stance::FootState::kSwing ? "swing"
-                                          : "unknown";
-}
-
-std::string criteria_csv(const stance::FrameCriteria& c, double rate_hz) {
-  std::ostringstream o;
-  o.precision(9);
-  o << "frame,time_s,v_left,v_right,c_left,c_right,state_left,state_right\n";
-  for (std::size_t f = 0; f < c.v_left.size(); ++f) {
-    o << f << ',' << static_cast<double>(f) / rate_hz << ',' << c.v_left[f] << ',' << c.v_right[f]
-      << ',' << c.c_left[f] << ',' << c.c_right[f] << ',' << state_name(c.state_left[f]) << ','
-      << state_name(c.state_right[f]) << '\n';
-  }
-  return o.str();
 }
 
 std::string summary(const stance::Take& t) {
@@ -208,8 +191,8 @@ int run(const AnalyzeArgs& args) {
         auto written = args.episodes ? io::Result<bool>(true)
                                      : stance::write_take_json(take.value(), base + ".take.json");
         if (written.ok() && args.dump_criteria) {
-          written =
-              io::write_atomically(base + ".criteria.csv", criteria_csv(criteria, take->rate_hz));
+          written = io::write_atomically(base + ".criteria.csv",
+                                         figures::criteria_csv_text(criteria, take->rate_hz));
         }
         if (!written.ok()) {
           err = written.error().message();

@@ -13,6 +13,7 @@
 
 #include "analysis/figures/criteria_csv.h"
 #include "analysis/figures/figure_data.h"
+#include "analysis/figures/figure_model_info.h"
 #include "analysis/figures/figures.h"
 #include "analysis/io/atomic_file.h"
 #include "analysis/model/take_reader.h"
@@ -62,28 +63,6 @@ std::string figure_name(const std::string& stem, std::set<std::string>& used) {
   for (int k = 2; used.count(name) > 0; ++k) name = base + "-" + std::to_string(k);
   used.insert(name);
   return name;
-}
-
-// Why each bin's QDA is not fitted, as the model file says (the runtime model keeps only the
-// flag); best effort: a file the loader accepted is valid JSON.
-std::array<std::string, 8> qda_reasons(const std::string& json_text) {
-  std::array<std::string, 8> notes;
-  const nlohmann::json j = nlohmann::json::parse(json_text, nullptr, false);
-  if (j.is_discarded()) return notes;
-  const nlohmann::json* bins = nullptr;
-  if (j.contains("population") && j["population"].contains("starting_foot") &&
-      j["population"]["starting_foot"].contains("qda") &&
-      j["population"]["starting_foot"]["qda"].contains("bins")) {
-    bins = &j["population"]["starting_foot"]["qda"]["bins"];
-  }
-  if (bins == nullptr || !bins->is_array()) return notes;
-  for (std::size_t b = 0; b < notes.size() && b < bins->size(); ++b) {
-    const nlohmann::json& bin = (*bins)[b];
-    if (bin.is_object() && bin.contains("reason") && bin["reason"].is_string()) {
-      notes[b] = bin["reason"].get<std::string>();
-    }
-  }
-  return notes;
 }
 
 struct CriteriaLookup {
@@ -145,19 +124,17 @@ int run(const FiguresArgs& args) {
     return 2;
   }
   const runtime::SteppingModel& model = *loaded.value();
-  figures::ModelInfo info;
-  info.source = args.model == "default" ? "the built-in default model" : args.model;
-  info.starting_foot = &model.sub_model(runtime::kPopulation).starting_foot;
-  info.provenance = model.provenance().created_by + ", " +
-                    std::to_string(model.provenance().episode_count) + " episodes fitted";
+  std::string model_json;
   if (args.model == "default") {
-    info.bin_notes = qda_reasons(std::string(runtime::default_model_json()));
+    model_json = std::string(runtime::default_model_json());
   } else {
     std::ifstream in(args.model, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
-    info.bin_notes = qda_reasons(text.str());
+    model_json = text.str();
   }
+  const figures::ModelInfo info = figures::model_info(
+      model, args.model == "default" ? "the built-in default model" : args.model, model_json);
 
   std::vector<std::string> errors;
   const std::vector<std::string> files = model::list_take_files(args.inputs, errors);

@@ -15,11 +15,11 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/io/atomic_file.h"
-#include "analysis/model/take_reader.h"
 #include "runtime/model/model_loader.h"
 #include "runtime/planner/plan_json.h"
 #include "runtime/planner/plan_service.h"
 #include "samples/cli/commands.h"
+#include "samples/cli/like_request.h"
 
 namespace holostep::cli {
 namespace {
@@ -112,35 +112,9 @@ void add_options(const PlanArgs& a, json& req) {
   if (!a.subject.empty()) req["subject"] = a.subject;
 }
 
-json triple_of(const stance::GroundPose& p) {
-  return json::array({p.x_m, p.y_m, p.heading_rad * (180.0 / 3.14159265358979323846)});
-}
-
-// The request that replans a captured take (holostep.take/1, read by analysis/model's take
-// reader): its first stance of each foot and its initial pelvis to its final pelvis, at its body
-// height.
+// The request that replans a captured take (like_request.h), with the options.
 bool request_like(const std::string& path, const PlanArgs& a, json& req, std::string& error) {
-  const auto record = model::read_take_json(path);
-  if (!record) {
-    error = record.error().message();
-    return false;
-  }
-  const stance::Take& take = record->take;
-  const stance::Stance* first[2] = {nullptr, nullptr};
-  for (const stance::Stance& s : take.stances) {
-    const int f = s.foot == stance::Foot::kLeft ? 0 : 1;
-    if (first[f] == nullptr || s.start_s < first[f]->start_s) first[f] = &s;
-  }
-  if (first[0] == nullptr || first[1] == nullptr) {
-    error = "the take has no stance of each foot";
-    return false;
-  }
-  req = json::object();
-  req["from"] = {{"pelvis", triple_of(take.initial_pelvis)},
-                 {"left", triple_of(first[0]->pose)},
-                 {"right", triple_of(first[1]->pose)}};
-  req["to_world"] = triple_of(take.final_pelvis);
-  req["body_height_m"] = take.body_height_m;
+  if (!like_request(path, req, error)) return false;
   add_options(a, req);
   return true;
 }

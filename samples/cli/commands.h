@@ -19,5 +19,6 @@ void register_evaluate(CLI::App& app, int& exit_code);
 void register_preview(CLI::App& app, int& exit_code);
 void register_character(CLI::App& app, int& exit_code);
 void register_animate(CLI::App& app, int& exit_code);
+void register_demo(CLI::App& app, int& exit_code);
 
 }  // namespace holostep::cli

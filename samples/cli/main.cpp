@@ -26,6 +26,7 @@ int run(int argc, char** argv) {
   holostep::cli::register_preview(app, exit_code);
   holostep::cli::register_character(app, exit_code);
   holostep::cli::register_animate(app, exit_code);
+  holostep::cli::register_demo(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
