@@ -20,5 +20,6 @@ void register_preview(CLI::App& app, int& exit_code);
 void register_character(CLI::App& app, int& exit_code);
 void register_animate(CLI::App& app, int& exit_code);
 void register_step(CLI::App& app, int& exit_code);
+void register_demo(CLI::App& app, int& exit_code);
 
 }  // namespace holostep::cli
