@@ -1,8 +1,11 @@
 // Writes the animated files the file-based checks measure (tests/gltf/check_motion.py,
 // blender_check.py, node/validate.js): for each character (the built-in mannequin, and
-// RiggedFigure when given) and each goal of tests/support/plan_fixtures.h, the HoloStep
-// animation (NAME.glb), the naive baseline (NAME.baseline.glb) and what the checks need to know
-// of the plan and the rig (NAME.json: stance windows come from the plan, never from the solver).
+// RiggedFigure when given) and each goal of tests/support/plan_fixtures.h (hand-made plans) and
+// of planner_goals() below (plans of the planner with the default model, as `holostep step`
+// makes them: both starting feet, both strategies, distances and turns to 180 degrees), the
+// HoloStep animation (NAME.glb), the naive baseline (NAME.baseline.glb) and what the checks need to
+// know of the plan and the rig (NAME.json: stance windows come from the plan, never from the
+// solver).
 //
 //   holostep_motion_fixtures --out DIR [--shared DIR] [--fps 60]
 //
@@ -25,6 +28,9 @@
 #include "runtime/gltf/animation_export.h"
 #include "runtime/gltf/gltf_character.h"
 #include "runtime/gltf/mannequin.h"
+#include "runtime/model/model_loader.h"
+#include "runtime/planner/plan_service.h"
+#include "runtime/planner/request_json.h"
 #include "tests/support/plan_fixtures.h"
 
 namespace {
@@ -93,18 +99,93 @@ bool write_bytes(const std::string& path, const std::string& bytes) {
   return static_cast<bool>(out);
 }
 
+// A goal for the planner: the pelvis's goal in body heights and degrees, and the options forced.
+struct PlannerGoal {
+  std::string name;
+  float dx_bh, dy_bh, gamma_deg;
+  const char* foot;      // "auto", "left", "right"
+  const char* strategy;  // "auto", "line_of_sight", "shortest_path"
+};
+
+std::vector<PlannerGoal> planner_goals() {
+  return {
+      {"plan_side_left_auto", -0.2f, 0.0f, 0.0f, "auto", "auto"},
+      {"plan_forward_right_foot", 0.0f, 0.3f, 0.0f, "right", "auto"},
+      {"plan_back_left_45", 0.1f, -0.15f, 45.0f, "left", "auto"},
+      {"plan_turn_90_in_place", 0.0f, 0.0f, 90.0f, "auto", "auto"},
+      {"plan_diag_135_line_of_sight", 0.2f, 0.25f, -135.0f, "auto", "line_of_sight"},
+      {"plan_diag_135_shortest_path", 0.2f, 0.25f, -135.0f, "auto", "shortest_path"},
+      {"plan_left_180_right_foot", -0.25f, 0.1f, 180.0f, "right", "shortest_path"},
+      {"plan_far_forward_line_of_sight", -0.1f, 0.38f, 90.0f, "left", "line_of_sight"},
+  };
+}
+
+// One animation to write: its name, what the checks log of its goal, and its plan for a body
+// height (empty error) or why there is none.
+struct Item {
+  std::string name;
+  nlohmann::json goal;
+  std::function<std::string(float body_height_m, Plan& plan)> make;
+};
+
+std::vector<Item> items() {
+  std::vector<Item> out;
+  for (const auto& g : holostep::test::fixture_goals()) {
+    out.push_back({g.name,
+                   {{"name", g.name},
+                    {"source", "fixture"},
+                    {"dx_bh", g.dx_bh},
+                    {"dy_bh", g.dy_bh},
+                    {"turn_deg", g.turn_deg},
+                    {"pivots", g.pivots}},
+                   [g](float bh, Plan& plan) {
+                     plan = holostep::test::make_fixture_plan(g, bh);
+                     return std::string();
+                   }});
+  }
+  static const holostep::runtime::ModelPtr model = holostep::runtime::load_default_model().value();
+  for (const auto& g : planner_goals()) {
+    out.push_back(
+        {g.name,
+         {{"name", g.name},
+          {"source", "planner"},
+          {"dx_bh", g.dx_bh},
+          {"dy_bh", g.dy_bh},
+          {"turn_deg", g.gamma_deg},
+          {"foot", g.foot},
+          {"strategy", g.strategy}},
+         [g](float bh, Plan& plan) {
+           const nlohmann::json request = {{"to", {g.dx_bh * bh, g.dy_bh * bh, g.gamma_deg}},
+                                           {"body_height_m", bh},
+                                           {"foot", g.foot},
+                                           {"strategy", g.strategy}};
+           holostep::runtime::PlanRequestSpec spec;
+           const auto parsed = holostep::runtime::parse_plan_request_json(request.dump(), spec);
+           if (!parsed.ok) return parsed.error;
+           std::string error;
+           holostep::runtime::plan_from_spec(spec, model.get(), {}, plan, error);
+           return error;
+         }});
+  }
+  return out;
+}
+
 int write_character(const std::string& label, const std::string& out_dir, float fps,
                     const std::string& baseline_clip, const std::function<gltf::LoadResult()>& load,
                     nlohmann::json& index) {
-  for (const auto& goal : holostep::test::fixture_goals()) {
+  for (const auto& item : items()) {
     gltf::LoadResult loaded = load();
     if (!loaded.file) {
       std::cerr << loaded.error << "\n";
       return 1;
     }
     gltf::CharacterFile& file = *loaded.file;
-    const Plan plan = holostep::test::make_fixture_plan(goal, file.character.rest_height_m);
-    const std::string name = label + "__" + goal.name;
+    const std::string name = label + "__" + item.name;
+    Plan plan;
+    if (const std::string why = item.make(file.character.rest_height_m, plan); !why.empty()) {
+      std::cerr << name << ": cannot plan: " << why << "\n";
+      return 1;
+    }
     gltf::ExportOptions options;
     options.fps = fps;
     gltf::ExportSummary summary;
@@ -134,11 +215,7 @@ int write_character(const std::string& label, const std::string& out_dir, float 
     nlohmann::json side;
     side["name"] = name;
     side["character"] = label;
-    side["goal"] = {{"name", goal.name},
-                    {"dx_bh", goal.dx_bh},
-                    {"dy_bh", goal.dy_bh},
-                    {"turn_deg", goal.turn_deg},
-                    {"pivots", goal.pivots}};
+    side["goal"] = item.goal;
     side["file"] = name + ".glb";
     side["baseline"] = name + ".baseline.glb";
     side["baseline_clip"] = baseline_clip.empty() ? "rest pose" : baseline_clip;
