@@ -274,6 +274,8 @@ def check_takes(folder, items):
 
 def check_figures(folder, manifest):
     rsvg = shutil.which("rsvg-convert")
+    check(rsvg is not None or os.environ.get("HOLOSTEP_REQUIRE_SHARED_DATA") != "1",
+          "rsvg-convert (librsvg2-bin, scripts/install-deps.sh) is missing")
     stances = {}
     for i in manifest["items"]:
         if i["source"] == "take":
@@ -284,8 +286,14 @@ def check_figures(folder, manifest):
         root = ET.parse(path).getroot()
         check(root.tag == NS + "svg", f"{rel}: root {root.tag}")
         if rsvg:
-            r = subprocess.run([rsvg, path, "-o", os.devnull], capture_output=True)
-            check(r.returncode == 0, f"{rel}: rsvg-convert: {r.stderr.decode()[:200]}")
+            # rsvg-convert writes only regular files (not /dev/null): a PNG in a temp folder.
+            with tempfile.TemporaryDirectory() as tmp:
+                png = os.path.join(tmp, "figure.png")
+                r = subprocess.run([rsvg, path, "-o", png], capture_output=True)
+                check(r.returncode == 0, f"{rel}: rsvg-convert: {r.stderr.decode()[:200]}")
+                if r.returncode == 0:
+                    with open(png, "rb") as f:
+                        check(f.read(8) == b"\x89PNG\r\n\x1a\n", f"{rel}: rsvg-convert wrote no PNG")
         if rel.startswith("figures/takes/"):
             stem = os.path.basename(rel)[:-4]
             drawn = len([e for e in root.iter() if "data-x-m" in e.attrib])
