@@ -63,6 +63,22 @@ void StagedFolder::discard() {
   partial_.clear();
 }
 
+namespace {
+
+// ".<name>.<pid>.<what>" beside `out`: hidden, and this process's own. Appended piece by piece:
+// GCC 12 warns (-Wrestrict, a known false positive) on "." + std::string + ... chains.
+fs::path hidden_sibling(const fs::path& out, const char* what) {
+  std::string name = ".";
+  name += out.filename().string();
+  name += '.';
+  name += std::to_string(::getpid());
+  name += '.';
+  name += what;
+  return out.parent_path() / name;
+}
+
+}  // namespace
+
 Result<StagedFolder> StagedFolder::begin(const std::string& target, const std::string& marker) {
   if (target.empty()) return ReadError{target, "", "no output folder given"};
   std::error_code ec;
@@ -74,8 +90,7 @@ Result<StagedFolder> StagedFolder::begin(const std::string& target, const std::s
   if (!replaceable) return replaceable.error();
   fs::create_directories(out.parent_path(), ec);
   if (ec) return ReadError{out.parent_path().string(), "", "cannot create: " + ec.message()};
-  const fs::path partial = out.parent_path() / ("." + out.filename().string() + "." +
-                                                std::to_string(::getpid()) + ".partial");
+  const fs::path partial = hidden_sibling(out, "partial");
   fs::remove_all(partial, ec);
   if (!fs::create_directory(partial, ec)) {
     return ReadError{partial.string(), "", "cannot create: " + ec.message()};
@@ -91,8 +106,7 @@ Result<bool> StagedFolder::commit() {
   if (!replaceable) return replaceable.error();
   const bool exists = *replaceable;
   std::error_code ec;
-  const fs::path old = out.parent_path() /
-                       ("." + out.filename().string() + "." + std::to_string(::getpid()) + ".old");
+  const fs::path old = hidden_sibling(out, "old");
   if (exists) {
     fs::remove_all(old, ec);
     fs::rename(out, old, ec);

@@ -170,7 +170,9 @@ void expect_gait_stances(const json& take, std::size_t min_stances, const std::s
     const json& s = stances[i];
     EXPECT_LE(s["contact_start_s"].get<double>(), s["start_s"].get<double>() + 1e-9) << name;
     EXPECT_GE(s["contact_end_s"].get<double>(), s["end_s"].get<double>() - 1e-9) << name;
-    if (i > 0) EXPECT_NE(s["foot"], stances[i - 1]["foot"]) << name << " stance " << i;
+    if (i > 0) {
+      EXPECT_NE(s["foot"], stances[i - 1]["foot"]) << name << " stance " << i;
+    }
   }
 }
 
