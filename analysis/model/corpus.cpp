@@ -1,5 +1,7 @@
 #include "analysis/model/corpus.h"
 
+#include <utility>
+
 #include "analysis/model/take_reader.h"
 
 namespace holostep::model {
@@ -17,7 +19,9 @@ Corpus load_corpus(const std::vector<std::string>& inputs, const CorpusOptions& 
     std::string why;
     auto sample = make_sample(record.value(), options.sample, why);
     if (!sample) {
-      c.skipped.push_back(record->take.name + " (" + f + "): " + why);
+      std::string note = record->take.name;
+      note.append(" (").append(f).append("): ").append(why);
+      c.skipped.push_back(std::move(note));
       ++c.skipped_by_reason[why.substr(0, why.find(':'))];
       continue;
     }

@@ -133,10 +133,11 @@ bool evaluate(const std::vector<EpisodeSample>& samples, const EvaluationSetting
                             fit.population.strategy.chosen);
     const std::string text = model_to_json(fit, FitProvenance{});
     std::vector<const EpisodeSample*> test;
+    test.reserve(test_index.size());
     for (int i : test_index) test.push_back(&samples[i]);
     std::vector<Prediction> pred;
     if (!predict(text, test, pred, error)) {
-      error = names[k] + ": " + error;
+      error.insert(0, names[k] + ": ");
       return false;
     }
     if (pred.size() != test.size()) {

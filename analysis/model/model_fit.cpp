@@ -101,10 +101,10 @@ ModelFit fit_model(std::vector<EpisodeSample> samples, const FitSettings& settin
     const bool agg = std::any_of(list.begin(), list.end(),
                                  [](const EpisodeSample* e) { return e->aggregate_only; });
     SubModelFit sub;
-    if (list.size() == all.size()) {
-      // Every episode is this subject's: its answers are the population's.
-      sub.has_heads = false;
-    } else if (static_cast<int>(list.size()) < settings.min_subject_episodes) {
+    // No heads of its own when every episode is this subject's (its answers are the
+    // population's) or when it has too few episodes to fit them.
+    if (list.size() == all.size() ||
+        static_cast<int>(list.size()) < settings.min_subject_episodes) {
       sub.has_heads = false;
     } else {
       sub = fit_sub_model(list, settings, agg);

@@ -62,6 +62,7 @@ void predict_fold(const Candidate& c, const Samples& s, const Eigen::MatrixXd& t
     return;
   }
   std::vector<int> y;
+  y.reserve(train.size());
   for (int i : train) y.push_back(s[i]->starting_foot);
   const SoftmaxFit f = fit_softmax(design(terms, train, c.terms), y, 2, c.penalty, warm);
   const Eigen::MatrixXd xt = design(terms, test, c.terms);
@@ -123,6 +124,7 @@ FootHead fit_foot_head(const Samples& s, const Eigen::MatrixXd& terms, const Fit
   };
   FootHead head;
   std::vector<CandidateScore> scores;
+  scores.reserve(cands.size());
   for (const Candidate& c : cands) scores.push_back(score(c));
   // The plain QDA's reg_param: the best of the QDA candidates; then its shrunk versions.
   int best_qda = -1;
@@ -165,6 +167,7 @@ FootHead fit_foot_head(const Samples& s, const Eigen::MatrixXd& terms, const Fit
     default: {
       head.kind = FootHead::Kind::kLogistic;
       std::vector<int> y;
+      y.reserve(all.size());
       for (int i : all) y.push_back(s[i]->starting_foot);
       const SoftmaxFit f = fit_softmax(design(terms, all, c.terms), y, 2, c.penalty);
       head.terms = c.terms;

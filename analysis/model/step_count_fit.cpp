@@ -74,6 +74,7 @@ CountHead fit_on(const Candidate& c, const Samples& s, const Eigen::MatrixXd& te
       h.classes.push_back(count);
     }
     std::vector<int> y;
+    y.reserve(train.size());
     for (int i : train) y.push_back(index[s[i]->step_count]);
     h.terms = even_terms();
     const SoftmaxFit f = fit_softmax(design(terms, train, h.terms), y,

@@ -58,6 +58,7 @@ StrategyHead fit_on(const Candidate& c, const Samples& s, const Eigen::MatrixXd&
     }
     if (present.size() >= 2) {
       std::vector<int> y;
+      y.reserve(moved.size());
       for (int i : moved) y.push_back(index[s[i]->strategy]);
       const SoftmaxFit f = fit_softmax(design(terms, moved, h.terms), y,
                                        static_cast<int>(present.size()), c.penalty, warm);

@@ -110,6 +110,10 @@ struct ItemOutcome {
 };
 
 // One repositioning of the folder, as demo.json lists it.
+// The NOLINT: a false positive of clang-tidy 14. The implicit default constructor is noexcept and
+// calls nlohmann::json's noexcept null constructor, whose body clang-tidy inspects and finds a
+// throw reachable only for non-null types (the library carries the same NOLINT there).
+// NOLINTNEXTLINE(bugprone-exception-escape)
 struct DemoItem {
   std::string name;
   std::string source;  // "goal" or "take"
