@@ -49,6 +49,8 @@ const char* invalid_limit(const HumanLimits& l) {
   if (!in(l.max_back_step_length_bh, 0.01f, 2.0f)) return "max_back_step_length_bh";
   if (!in(l.max_step_width_bh, 0.01f, 2.0f)) return "max_step_width_bh";
   if (!in(l.max_step_turn_deg, 1.0f, 180.0f)) return "max_step_turn_deg";
+  if (!in(l.min_move_m, 0.0f, 0.1f)) return "min_move_m";
+  if (!in(l.min_move_turn_deg, 0.0f, 10.0f)) return "min_move_turn_deg";
   if (!in(l.min_feet_gap_m, -1.0f, 1.0f)) return "min_feet_gap_m";
   if (!in(l.max_feet_distance_bh, 0.01f, 2.0f)) return "max_feet_distance_bh";
   if (!in(l.max_feet_yaw_deg, 0.0f, 180.0f)) return "max_feet_yaw_deg";

@@ -16,6 +16,10 @@ struct HumanLimits {
   float max_back_step_length_bh = 0.5f;  // backward part of a move
   float max_step_width_bh = 0.5f;        // sideways part of a move
   float max_step_turn_deg = 180.0f;      // heading change of one move
+  // A move moves its foot farther than min_move_m or turns it more than min_move_turn_deg: a
+  // footprint that leaves the foot where it stood is no step (docs/planner.md: the one exception).
+  float min_move_m = 0.001f;
+  float min_move_turn_deg = 0.5f;
 
   // Both feet on the ground (after every move). The feet are capsules foot_length_bh long and
   // foot_width_bh wide about their reference points; "body frame" is the feet's mean heading.

@@ -27,6 +27,8 @@ StepLimits step_limits(const HumanLimits& limits, float body_height_m, const Gro
   s.max_back_m = limits.max_back_step_length_bh * bh - kInsideM;
   s.max_width_m = limits.max_step_width_bh * bh - kInsideM;
   s.max_turn_rad = limits.max_step_turn_deg * rad - kInsideRad;
+  s.min_move_m = limits.min_move_m + kInsideM;
+  s.min_move_turn_rad = limits.min_move_turn_deg * rad + kInsideRad;
   s.foot_length_m = limits.foot_length_bh * bh;
   s.foot_width_m = limits.foot_width_bh * bh;
   // The start's own relation is admitted (it is also the end's).
@@ -53,8 +55,11 @@ const char* check_move(const StepLimits& limits, Foot moving, const GroundPose& 
   if (!(d.y <= limits.max_length_m)) return "max_step_length_bh";
   if (!(-d.y <= limits.max_back_m)) return "max_back_step_length_bh";
   if (!(std::abs(d.x) <= limits.max_width_m)) return "max_step_width_bh";
-  if (!(std::abs(wrap_angle(to.heading_rad - from.heading_rad)) <= limits.max_turn_rad)) {
-    return "max_step_turn_deg";
+  const float turn = std::abs(wrap_angle(to.heading_rad - from.heading_rad));
+  if (!(turn <= limits.max_turn_rad)) return "max_step_turn_deg";
+  if (!(glm::length(to.position - from.position) > limits.min_move_m ||
+        turn > limits.min_move_turn_rad)) {
+    return "min_move_m";
   }
   const GroundPose& left = moving == Foot::kLeft ? to : other;
   const GroundPose& right = moving == Foot::kLeft ? other : to;

@@ -200,6 +200,7 @@ constexpr const char* kLimitNames[] = {
     "max_back_step_length_bh",
     "max_step_width_bh",
     "max_step_turn_deg",
+    "min_move_m",
     "max_feet_yaw_deg",
     "max_feet_toe_in_deg",
     "max_feet_distance_bh",

@@ -21,6 +21,8 @@ struct StepLimits {
   float max_back_m = 0.0f;
   float max_width_m = 0.0f;
   float max_turn_rad = 0.0f;
+  float min_move_m = 0.0f;
+  float min_move_turn_rad = 0.0f;
   float min_gap_m = 0.0f;
   float max_feet_distance_m = 0.0f;
   float max_feet_yaw_rad = 0.0f;

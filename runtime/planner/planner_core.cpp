@@ -305,25 +305,37 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
   }
 
   // The lowest count from the chosen one that respects every limit; then the other foot, then
-  // the other strategy, each change reported.
-  const Search search{&ctx, &a,    &o,          strategy_forced,
-                      {},   false, Foot::kLeft, Strategy::kShortestPath};
+  // the other strategy, each change reported. Should nothing place (a goal whose own final
+  // footprints lie within min_move of the start, or a forced count more than the goal has moves
+  // for), the same search again admitting null moves: the one documented exception.
   Attempt attempt;
-  const char* broken = nullptr;
-  int used = search.lowest_count(foot, count, strategy, attempt, broken);
+  int used = kMaxFootprints + 1;
   Foot used_foot = foot;
   Strategy used_strategy = strategy;
-  const char* why = broken;
-  if (used > kMaxFootprints) {
-    const Strategy alt =
-        strategy == Strategy::kLineOfSight ? Strategy::kShortestPath : Strategy::kLineOfSight;
-    const Foot feet[3] = {other(foot), foot, other(foot)};
-    const Strategy strategies[3] = {strategy, alt, alt};
-    for (int k = 0; k < 3 && used > kMaxFootprints; ++k) {
-      const char* ignored = nullptr;
-      used = search.lowest_count(feet[k], count, strategies[k], attempt, ignored);
-      used_foot = feet[k];
-      used_strategy = strategies[k];
+  const char* why = nullptr;
+  PlanContext relaxed = ctx;
+  relaxed.limits.min_move_m = 0.0f;
+  relaxed.limits.min_move_turn_rad = -1.0f;
+  const PlanContext* contexts[2] = {&ctx, &relaxed};
+  for (int pass = 0; pass < 2 && used > kMaxFootprints; ++pass) {
+    const Search search{contexts[pass],         &a, &o, strategy_forced, {}, false, Foot::kLeft,
+                        Strategy::kShortestPath};
+    const char* broken = nullptr;
+    used = search.lowest_count(foot, count, strategy, attempt, broken);
+    used_foot = foot;
+    used_strategy = strategy;
+    if (pass == 0) why = broken;
+    if (used > kMaxFootprints) {
+      const Strategy alt =
+          strategy == Strategy::kLineOfSight ? Strategy::kShortestPath : Strategy::kLineOfSight;
+      const Foot feet[3] = {other(foot), foot, other(foot)};
+      const Strategy strategies[3] = {strategy, alt, alt};
+      for (int k = 0; k < 3 && used > kMaxFootprints; ++k) {
+        const char* ignored = nullptr;
+        used = search.lowest_count(feet[k], count, strategies[k], attempt, ignored);
+        used_foot = feet[k];
+        used_strategy = strategies[k];
+      }
     }
   }
   if (used > kMaxFootprints) return fail(PlanStatus::kNoFeasiblePlan, why != nullptr ? why : "");

@@ -10,10 +10,13 @@ struct PlannerSettings {
   // of the way (the last two moves close at s = 1): p > 1 front-loads the repositioning, as
   // people do (their first move turns about half of a 180 degree turn).
   float progress_exponent = 1.6f;
-  // line_of_sight: the share of the progress spent turning toward the target's bearing (and the
-  // same share at the end turning to the goal heading); below los_min_distance_bh the bearing is
-  // undefined and the geometry is that of shortest_path.
-  float los_turn_share = 0.3f;
+  // line_of_sight: the progress is shared between the turn toward the target's bearing, the walk
+  // and the turn to the goal heading in proportion to each one's effort (metres walked, and
+  // turn_travel_bh_per_rad body heights per radian turned: the exchange rate the candidates'
+  // nearness uses too), so a phase with nothing to do gets no moves and raising the count adds
+  // moves where the work is. Below los_min_distance_bh the bearing is undefined and the geometry
+  // is that of shortest_path.
+  float turn_travel_bh_per_rad = 0.11f;
   float los_min_distance_bh = 0.05f;
   // A turn wider than this (either way) goes toward the starting foot's side: people turning
   // about 180 degrees open with the foot on the side they turn to.

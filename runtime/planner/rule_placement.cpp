@@ -22,7 +22,8 @@ struct CentrePath {
   float turn_rad = 0.0f;     // shortest_path: the whole turn
   float bearing_rad = 0.0f;  // line_of_sight: first turn (toward the bearing) ...
   float rest_rad = 0.0f;     // ... then the rest to the goal heading
-  float turn_share = 0.3f;
+  float head_share = 0.0f;   // line_of_sight: progress spent on the first turn ...
+  float tail_share = 0.0f;   // ... and on the last (the walk has the rest)
 
   GroundPose at(float s) const {
     GroundPose p;
@@ -31,13 +32,14 @@ struct CentrePath {
       p.heading_rad = turn_rad * s;
       return p;
     }
-    const float a = turn_share;
-    const float b = 1.0f - turn_share;
+    const float a = head_share;
+    const float b = 1.0f - tail_share;
     p.heading_rad = s < a   ? bearing_rad * (s / a)
                     : s < b ? bearing_rad
-                            : bearing_rad + rest_rad * ((s - b) / (1.0f - b));
-    // Walking starts halfway through the first turn and ends halfway through the last.
-    const float t = std::clamp((s - 0.5f * a) / (1.0f - a), 0.0f, 1.0f);
+                            : bearing_rad + rest_rad * std::min((s - b) / tail_share, 1.0f);
+    // Walking starts halfway through the first turn and ends halfway through the last (the
+    // divisor is at least the walk's share, which los_min_distance_bh keeps above zero).
+    const float t = std::clamp((s - 0.5f * a) / (1.0f - 0.5f * (a + tail_share)), 0.0f, 1.0f);
     p.position = from + (to - from) * t;
     return p;
   }
@@ -59,15 +61,42 @@ CentrePath make_path(const PlanContext& ctx, const Centre& centre, Foot first, S
   CentrePath path;
   path.from = centre.start.position;
   path.to = compose(ctx.goal, centre.start).position;
-  path.turn_share = ctx.settings->los_turn_share;
   path.turn_rad = planned_turn_rad(ctx, first);
   const glm::vec2 d = path.to - path.from;
-  if (strategy == Strategy::kLineOfSight &&
-      glm::length(d) >= ctx.settings->los_min_distance_bh * ctx.body_height_m) {
-    path.line_of_sight = true;
-    path.bearing_rad = std::atan2(-d.x, d.y);
-    path.rest_rad = wrap_angle(ctx.goal.heading_rad - path.bearing_rad);
+  const float walk_m = glm::length(d);
+  if (strategy != Strategy::kLineOfSight ||
+      walk_m < ctx.settings->los_min_distance_bh * ctx.body_height_m) {
+    return path;
   }
+  path.line_of_sight = true;
+  // A bearing wider than wide_turn_deg goes round on the starting foot's side, as a wide turn
+  // does (planned_turn_rad). This also settles a target straight behind, whose atan2 sign is
+  // only the sign of a zero: turning away from the starting foot's side, that foot must toe in
+  // to turn at all and the turn took three times the moves.
+  const float wide = ctx.settings->wide_turn_deg / kDegPerRad;
+  float bearing = std::atan2(-d.x, d.y);
+  if (std::abs(bearing) > wide) {
+    if (first == Foot::kLeft && bearing < 0.0f) bearing += 2.0f * kPi;
+    if (first == Foot::kRight && bearing > 0.0f) bearing -= 2.0f * kPi;
+  }
+  // The rest the short way; a near half turn goes the way that brings the whole turn nearest
+  // the one shortest_path would make (unwinding the first turn rather than going on round).
+  float rest = wrap_angle(ctx.goal.heading_rad - bearing);
+  if (std::abs(rest) > wide) {
+    const float flipped = rest > 0.0f ? rest - 2.0f * kPi : rest + 2.0f * kPi;
+    if (std::abs(bearing + flipped - path.turn_rad) < std::abs(bearing + rest - path.turn_rad)) {
+      rest = flipped;
+    }
+  }
+  path.bearing_rad = bearing;
+  path.rest_rad = rest;
+  // Each phase's share of the progress is its share of the effort.
+  const float per_rad_m = ctx.settings->turn_travel_bh_per_rad * ctx.body_height_m;
+  const float head_m = per_rad_m * std::abs(bearing);
+  const float tail_m = per_rad_m * std::abs(rest);
+  const float total_m = head_m + walk_m + tail_m;
+  path.head_share = head_m / total_m;
+  path.tail_share = tail_m / total_m;
   return path;
 }
 
@@ -130,7 +159,7 @@ const char* place_by_rule(const PlanContext& ctx, Foot first, int count, Strateg
 
   const Centre centre = stance_centre(ctx);
   const CentrePath path = make_path(ctx, centre, first, strategy);
-  const float turn_travel_m = 0.11f * ctx.body_height_m;  // per radian, as the stance criterion
+  const float turn_travel_m = ctx.settings->turn_travel_bh_per_rad * ctx.body_height_m;
   std::array<GroundPose, 2> feet = ctx.start;
   std::array<float, 2> reached = {0.0f, 0.0f};  // progress of each foot's last placement
   for (int j = 0; j < count; ++j) {
