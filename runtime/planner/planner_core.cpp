@@ -44,6 +44,19 @@ PlanContext make_context(const PlanRequest& request, const HumanLimits& limits,
   ctx.goal.heading_rad = wrap_angle(ctx.goal.heading_rad);
   for (int f = 0; f < 2; ++f) ctx.final_pose[f] = compose(ctx.goal, ctx.offset[f]);
   ctx.limits = step_limits(limits, request.body_height_m, ctx.start[0], ctx.start[1]);
+  // A goal so near that a foot's own final footprint is within min_move of where it stands (a
+  // turn of less than about half a degree): that foot's move is all of the repositioning there
+  // is, null or not. Shuffling out and back instead would take two moves for nothing.
+  for (int f = 0; f < 2; ++f) {
+    const bool near =
+        glm::length(ctx.final_pose[f].position - ctx.start[f].position) <= ctx.limits.min_move_m &&
+        std::abs(wrap_angle(ctx.final_pose[f].heading_rad - ctx.start[f].heading_rad)) <=
+            ctx.limits.min_move_turn_rad;
+    if (near) {
+      ctx.limits.min_move_m = 0.0f;
+      ctx.limits.min_move_turn_rad = -1.0f;
+    }
+  }
   return ctx;
 }
 
