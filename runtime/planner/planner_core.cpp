@@ -44,6 +44,19 @@ PlanContext make_context(const PlanRequest& request, const HumanLimits& limits,
   ctx.goal.heading_rad = wrap_angle(ctx.goal.heading_rad);
   for (int f = 0; f < 2; ++f) ctx.final_pose[f] = compose(ctx.goal, ctx.offset[f]);
   ctx.limits = step_limits(limits, request.body_height_m, ctx.start[0], ctx.start[1]);
+  // A goal so near that a foot's own final footprint is within min_move of where it stands (a
+  // turn of less than about half a degree): that foot's move is all of the repositioning there
+  // is, null or not. Shuffling out and back instead would take two moves for nothing.
+  for (int f = 0; f < 2; ++f) {
+    const bool near =
+        glm::length(ctx.final_pose[f].position - ctx.start[f].position) <= ctx.limits.min_move_m &&
+        std::abs(wrap_angle(ctx.final_pose[f].heading_rad - ctx.start[f].heading_rad)) <=
+            ctx.limits.min_move_turn_rad;
+    if (near) {
+      ctx.limits.min_move_m = 0.0f;
+      ctx.limits.min_move_turn_rad = -1.0f;
+    }
+  }
   return ctx;
 }
 
@@ -305,25 +318,37 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
   }
 
   // The lowest count from the chosen one that respects every limit; then the other foot, then
-  // the other strategy, each change reported.
-  const Search search{&ctx, &a,    &o,          strategy_forced,
-                      {},   false, Foot::kLeft, Strategy::kShortestPath};
+  // the other strategy, each change reported. Should nothing place (a goal whose own final
+  // footprints lie within min_move of the start, or a forced count more than the goal has moves
+  // for), the same search again admitting null moves: the one documented exception.
   Attempt attempt;
-  const char* broken = nullptr;
-  int used = search.lowest_count(foot, count, strategy, attempt, broken);
+  int used = kMaxFootprints + 1;
   Foot used_foot = foot;
   Strategy used_strategy = strategy;
-  const char* why = broken;
-  if (used > kMaxFootprints) {
-    const Strategy alt =
-        strategy == Strategy::kLineOfSight ? Strategy::kShortestPath : Strategy::kLineOfSight;
-    const Foot feet[3] = {other(foot), foot, other(foot)};
-    const Strategy strategies[3] = {strategy, alt, alt};
-    for (int k = 0; k < 3 && used > kMaxFootprints; ++k) {
-      const char* ignored = nullptr;
-      used = search.lowest_count(feet[k], count, strategies[k], attempt, ignored);
-      used_foot = feet[k];
-      used_strategy = strategies[k];
+  const char* why = nullptr;
+  PlanContext relaxed = ctx;
+  relaxed.limits.min_move_m = 0.0f;
+  relaxed.limits.min_move_turn_rad = -1.0f;
+  const PlanContext* contexts[2] = {&ctx, &relaxed};
+  for (int pass = 0; pass < 2 && used > kMaxFootprints; ++pass) {
+    const Search search{contexts[pass],         &a, &o, strategy_forced, {}, false, Foot::kLeft,
+                        Strategy::kShortestPath};
+    const char* broken = nullptr;
+    used = search.lowest_count(foot, count, strategy, attempt, broken);
+    used_foot = foot;
+    used_strategy = strategy;
+    if (pass == 0) why = broken;
+    if (used > kMaxFootprints) {
+      const Strategy alt =
+          strategy == Strategy::kLineOfSight ? Strategy::kShortestPath : Strategy::kLineOfSight;
+      const Foot feet[3] = {other(foot), foot, other(foot)};
+      const Strategy strategies[3] = {strategy, alt, alt};
+      for (int k = 0; k < 3 && used > kMaxFootprints; ++k) {
+        const char* ignored = nullptr;
+        used = search.lowest_count(feet[k], count, strategies[k], attempt, ignored);
+        used_foot = feet[k];
+        used_strategy = strategies[k];
+      }
     }
   }
   if (used > kMaxFootprints) return fail(PlanStatus::kNoFeasiblePlan, why != nullptr ? why : "");
