@@ -3,6 +3,8 @@
 // query). Results in docs/performance.md.
 #include <benchmark/benchmark.h>
 
+#include "tests/support/counting_operator_new.h"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -18,17 +20,8 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-// GCC 12 warns that free() meets memory from operator new: here operator new is malloc.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+// Every form of new counted (tests/support/counting_operator_new.h).
+HOLOSTEP_COUNT_GLOBAL_NEW(g_allocations)
 
 namespace {
 

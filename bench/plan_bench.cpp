@@ -11,6 +11,8 @@
 // Every benchmark here plans and its name says "plan"; no other benchmark of bench/ does.
 #include <benchmark/benchmark.h>
 
+#include "tests/support/counting_operator_new.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -29,17 +31,8 @@ std::atomic<long> g_allocations{0};
 
 }  // namespace
 
-// GCC warns that free() meets memory from operator new: here they are the same malloc.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+// Every form of new counted (tests/support/counting_operator_new.h).
+HOLOSTEP_COUNT_GLOBAL_NEW(g_allocations)
 
 namespace {
 

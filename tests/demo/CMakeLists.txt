@@ -21,3 +21,7 @@ add_test(NAME Demo.UserCaptureOnRiggedFigure
          COMMAND ${DEMO_CHECK} --case user-take --data ${HOLOSTEP_SHARED_DATA})
 set_tests_properties(Demo.BadInputNamesTheFileAndWritesNothing Demo.UserCaptureOnRiggedFigure
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# Read by other programs only (node, chromium): left out of the sanitizer lane
+# (scripts/sanitize.sh), which still runs the demo itself.
+set_tests_properties(Demo.KhronosValidatorOnTheDemoAnimations Demo.PreviewPlaysInChromium
+                     PROPERTIES LABELS third_party_reader)

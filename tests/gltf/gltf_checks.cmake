@@ -28,5 +28,10 @@ set_tests_properties(Gltf.KhronosValidatorFindsNoError Gltf.MotionMeasuredFromTh
                      Gltf.BlenderImportsEveryFile PROPERTIES FIXTURES_REQUIRED gltf_motion_files
                      SKIP_RETURN_CODE 77 TIMEOUT 900)
 
+# The checks read the files with other programs (node, numpy, Blender); the sanitizer lane
+# leaves them out (label third_party_reader, scripts/sanitize.sh) and keeps the writer.
+set_tests_properties(Gltf.KhronosValidatorFindsNoError Gltf.MotionMeasuredFromTheFiles
+                     Gltf.BlenderImportsEveryFile PROPERTIES LABELS third_party_reader)
+
 # The CLI tests of this part run the built `holostep`.
 add_dependencies(gltf_tests holostep)

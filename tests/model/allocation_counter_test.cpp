@@ -3,6 +3,8 @@
 // inlined beside the code it counts.
 #include <gtest/gtest.h>
 
+#include "tests/support/counting_operator_new.h"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -14,13 +16,7 @@ std::atomic<long> g_allocations{0};
 
 long allocations_so_far() { return g_allocations.load(); }
 
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+HOLOSTEP_COUNT_GLOBAL_NEW(g_allocations)
 
 TEST(AllocationCounter, SeesAnAllocation) {
   const long before = allocations_so_far();

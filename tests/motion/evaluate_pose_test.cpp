@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/counting_operator_new.h"
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -22,13 +24,7 @@
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+HOLOSTEP_COUNT_GLOBAL_NEW(g_allocations)
 
 namespace holostep::runtime {
 namespace {

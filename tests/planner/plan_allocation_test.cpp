@@ -2,6 +2,8 @@
 // replacement lives in this file alone, so the code it counts cannot inline around it).
 #include <gtest/gtest.h>
 
+#include "tests/support/counting_operator_new.h"
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -16,16 +18,7 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+HOLOSTEP_COUNT_GLOBAL_NEW(g_allocations)
 
 namespace holostep::runtime {
 namespace {

@@ -21,6 +21,7 @@ foreach(case planned epfl bad-page)
                    --holostep $<TARGET_FILE:holostep> --viewer ${VIEWER_STAGE}
                    --data ${HOLOSTEP_SHARED_DATA} --out ${VIEWER_SHOTS})
   # One browser at a time: two SwiftShader renderers on two cores starve the other tests.
+  # Label third_party_reader: the sanitizer lane leaves it out (scripts/sanitize.sh).
   set_tests_properties(${name_${case}} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240
-                       RESOURCE_LOCK chromium)
+                       RESOURCE_LOCK chromium LABELS third_party_reader)
 endforeach()
