@@ -8,26 +8,6 @@
 namespace holostep::runtime::gltf {
 namespace {
 
-int components_of(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return 1;
-    case TINYGLTF_TYPE_VEC2:
-      return 2;
-    case TINYGLTF_TYPE_VEC3:
-      return 3;
-    case TINYGLTF_TYPE_VEC4:
-    case TINYGLTF_TYPE_MAT2:
-      return 4;
-    case TINYGLTF_TYPE_MAT3:
-      return 9;
-    case TINYGLTF_TYPE_MAT4:
-      return 16;
-    default:
-      return 0;
-  }
-}
-
 int size_of(int component_type) {
   switch (component_type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
@@ -113,9 +93,10 @@ std::string read_any(const tinygltf::Model& model, int accessor, int components,
   }
   const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(accessor)];
   const std::string label = "accessor " + std::to_string(accessor);
-  if (components_of(a.type) != components) {
-    return label + " has " + std::to_string(components_of(a.type)) + " components, expected " +
-           std::to_string(components);
+  if (tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)) != components) {
+    return label + " has " +
+           std::to_string(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type))) +
+           " components, expected " + std::to_string(components);
   }
   const int csize = size_of(a.componentType);
   if (csize == 0) return label + " has an unknown component type";

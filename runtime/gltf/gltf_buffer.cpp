@@ -7,23 +7,6 @@
 namespace holostep::runtime::gltf {
 namespace {
 
-int components_of(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return 1;
-    case TINYGLTF_TYPE_VEC2:
-      return 2;
-    case TINYGLTF_TYPE_VEC3:
-      return 3;
-    case TINYGLTF_TYPE_VEC4:
-      return 4;
-    case TINYGLTF_TYPE_MAT4:
-      return 16;
-    default:
-      return 0;
-  }
-}
-
 void pad_to_4(std::vector<unsigned char>& data) {
   while (data.size() % 4 != 0) data.push_back(0);
 }
@@ -48,7 +31,7 @@ int append_view(tinygltf::Model& model, const void* bytes, std::size_t size, int
 
 int append_float_accessor(tinygltf::Model& model, const std::vector<float>& values, int type,
                           int target, bool bounds) {
-  const int c = components_of(type);
+  const int c = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type));
   tinygltf::Accessor a;
   a.bufferView = append_view(model, values.data(), values.size() * sizeof(float), target);
   a.byteOffset = 0;
