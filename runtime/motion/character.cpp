@@ -332,6 +332,21 @@ std::string build_character(const RawCharacter& raw, Character* out) {
         compose(to_rest_placement, c.rest_models[static_cast<std::size_t>(c.root_motion)]);
   }
 
+  // The upper body (optional: a joint the loader did not find is -1).
+  const auto valid_or_absent = [n](int j) { return j == -1 || (j >= 0 && j < n); };
+  for (const ArmJoints& a : raw.body.arms) {
+    for (const int j : {a.clavicle, a.upper, a.lower, a.hand}) {
+      if (!valid_or_absent(j)) return "an arm joint index is out of range";
+    }
+  }
+  for (const int j : raw.body.spine) {
+    if (!valid(j)) return "a spine joint index is out of range";
+  }
+  if (!valid_or_absent(raw.body.neck) || !valid_or_absent(raw.body.head)) {
+    return "the neck or head joint index is out of range";
+  }
+  c.body = raw.body;
+
   // Roles. Layered: below the pelvis, outside the legs and off the pelvis -> hip paths.
   c.roles.assign(static_cast<std::size_t>(n), JointRole::kRest);
   c.leg_of.assign(static_cast<std::size_t>(n), -1);

@@ -36,6 +36,25 @@ struct LegJoints {
   int toe = -1;    // ball / toe joint, or -1
 };
 
+// Joints of one arm; any may be -1 when the rig has none (a robot without clavicles).
+struct ArmJoints {
+  int clavicle = -1;  // shoulder / clavicle joint, the parent side of the upper arm
+  int upper = -1;     // upper arm, at the shoulder
+  int lower = -1;     // forearm, at the elbow
+  int hand = -1;      // hand, at the wrist
+};
+
+// The upper body the motion poses beside the legs: arms (index = Foot value: 0 left, 1 right),
+// the spine from the pelvis up (pelvis excluded, lowest first), the neck and the head. The
+// loader fills it (VRM humanoid map, rig map, names, then structure); a joint it cannot find is
+// -1 and the motion then leaves that part at its rest pose or layer.
+struct BodyJoints {
+  std::array<ArmJoints, 2> arms{};
+  std::vector<int> spine;  // e.g. spine_01, spine_02, spine_03 (chest last)
+  int neck = -1;
+  int head = -1;
+};
+
 struct RawJoint {
   std::string name;
   int parent = -1;  // joint index, or -1 for a root of the joint forest
@@ -52,6 +71,7 @@ struct RawCharacter {
   std::vector<RawJoint> joints;
   int pelvis = -1;
   std::array<LegJoints, 2> legs{};  // index = Foot value (left 0, right 1)
+  BodyJoints body;                  // arms, spine, neck, head (optional, see BodyJoints)
   // Height of the ground under the rest pose in model space (the lowest skinned vertex, or the
   // loader's estimate), and the standing height above it (top of the head).
   float ground_height_m = 0.0f;
@@ -117,6 +137,7 @@ struct Character {
   int pelvis = -1;
   int root_motion = -1;  // joint carrying the ground trajectory, or -1 (pelvis is a root)
   std::array<LegRig, 2> legs{};
+  BodyJoints body;  // RawCharacter::body, checked (every index valid or -1)
 
   float ground_height_m = 0.0f;
   float rest_height_m = 0.0f;
