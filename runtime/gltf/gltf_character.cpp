@@ -13,7 +13,11 @@
 
 #include "runtime/gltf/clip_sampler.h"
 #include "runtime/gltf/gltf_accessor.h"
+#include "runtime/gltf/rig_finding.h"
 #include "runtime/gltf/rig_names.h"
+#include "runtime/gltf/rig_structure.h"
+#include "runtime/gltf/rig_tree.h"
+#include "runtime/gltf/vrm_humanoid.h"
 
 namespace holostep::runtime::gltf {
 namespace {
@@ -226,6 +230,63 @@ std::string resolve_rig_name(const std::string& name, const std::vector<int>& no
   return "";
 }
 
+// The rig map's joints as a candidate of rig_finding.h (legs only when the map has them).
+std::string resolve_rig_map(const RigMap& map, const std::vector<int>& node_joints,
+                            const tinygltf::Model& m, const std::vector<int>& joint_nodes,
+                            const std::vector<int>& joint_parents, RigCandidate* out) {
+  RigCandidate c;
+  c.label = "rig map";
+  const auto resolve = [&](const std::string& name, int* target) {
+    return resolve_rig_name(name, node_joints, m, joint_nodes, target);
+  };
+  c.has_legs = map.has_legs;
+  if (map.has_legs) {
+    for (int side = 0; side < 2; ++side) {
+      const RigMap::Leg& l = map.legs[static_cast<std::size_t>(side)];
+      LegJoints& leg = c.rig.legs[static_cast<std::size_t>(side)];
+      for (const auto& [name, target] : {std::pair<const std::string*, int*>{&l.hip, &leg.hip},
+                                         {&l.knee, &leg.knee},
+                                         {&l.ankle, &leg.ankle},
+                                         {&l.toe, &leg.toe}}) {
+        std::string e = resolve(*name, target);
+        if (!e.empty()) return e;
+      }
+    }
+    if (!map.pelvis.empty()) {
+      std::string e = resolve(map.pelvis, &c.rig.pelvis);
+      if (!e.empty()) return e;
+    } else {
+      c.rig.pelvis = common_ancestor(joint_parents, c.rig.legs[0].hip, c.rig.legs[1].hip);
+      if (c.rig.pelvis < 0) return "the two hips have no common ancestor joint";
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    const RigMap::Arm& a = map.arms[static_cast<std::size_t>(side)];
+    ArmJoints& arm = c.body.arms[static_cast<std::size_t>(side)];
+    for (const auto& [name, target] :
+         {std::pair<const std::string*, int*>{&a.clavicle, &arm.clavicle},
+          {&a.upper, &arm.upper},
+          {&a.lower, &arm.lower},
+          {&a.hand, &arm.hand}}) {
+      std::string e = resolve(*name, target);
+      if (!e.empty()) return e;
+    }
+  }
+  for (const std::string& name : map.spine) {
+    int j = -1;
+    std::string e = resolve(name, &j);
+    if (!e.empty()) return e;
+    c.body.spine.push_back(j);
+  }
+  for (const auto& [name, target] :
+       {std::pair<const std::string*, int*>{&map.neck, &c.body.neck}, {&map.head, &c.body.head}}) {
+    std::string e = resolve(*name, target);
+    if (!e.empty()) return e;
+  }
+  *out = c;
+  return "";
+}
+
 }  // namespace
 
 std::string parse_rig_map(const std::string& json_text, RigMap* out) {
@@ -249,7 +310,15 @@ std::string parse_rig_map(const std::string& json_text, RigMap* out) {
   if (j.contains("pelvis") && !j["pelvis"].is_null() && !name_of(j["pelvis"], &map.pelvis)) {
     return "\"pelvis\" must be a joint name or a node index";
   }
-  for (int side = 0; side < 2; ++side) {
+  const auto optional_name = [&name_of](const nlohmann::json& obj, const char* field,
+                                        std::string* target) {
+    return !obj.contains(field) || obj[field].is_null() || name_of(obj[field], target);
+  };
+  const bool upper_body =
+      j.contains("arms") || j.contains("spine") || j.contains("neck") || j.contains("head");
+  // Legs: both or (with an upper-body part) neither, so a map naming only the arms is valid.
+  map.has_legs = j.contains("left") || j.contains("right") || !upper_body;
+  for (int side = 0; side < 2 && map.has_legs; ++side) {
     const char* key = side == 0 ? "left" : "right";
     if (!j.contains(key) || !j[key].is_object())
       return std::string("\"") + key + "\" must be an object";
@@ -262,10 +331,43 @@ std::string parse_rig_map(const std::string& json_text, RigMap* out) {
         return std::string("\"") + key + "." + field + "\" must be a joint name or a node index";
       }
     }
-    if (leg.contains("toe") && !leg["toe"].is_null() && !name_of(leg["toe"], &l.toe)) {
+    if (!optional_name(leg, "toe", &l.toe)) {
       return std::string("\"") + key + ".toe\" must be a joint name, a node index or null";
     }
   }
+  if (j.contains("arms")) {
+    const nlohmann::json& arms = j["arms"];
+    if (!arms.is_object()) return "\"arms\" must be an object with \"left\" and/or \"right\"";
+    for (int side = 0; side < 2; ++side) {
+      const char* key = side == 0 ? "left" : "right";
+      if (!arms.contains(key) || arms[key].is_null()) continue;
+      if (!arms[key].is_object()) return std::string("\"arms.") + key + "\" must be an object";
+      RigMap::Arm& a = map.arms[static_cast<std::size_t>(side)];
+      for (const auto& [field, target] :
+           {std::pair<const char*, std::string*>{"clavicle", &a.clavicle},
+            {"upper", &a.upper},
+            {"lower", &a.lower},
+            {"hand", &a.hand}}) {
+        if (!optional_name(arms[key], field, target)) {
+          return std::string("\"arms.") + key + "." + field +
+                 "\" must be a joint name, a node index or null";
+        }
+      }
+      if (a.upper.empty() && (!a.lower.empty() || !a.hand.empty() || !a.clavicle.empty())) {
+        return std::string("\"arms.") + key + ".upper\" is needed with the other arm joints";
+      }
+    }
+  }
+  if (j.contains("spine") && !j["spine"].is_null()) {
+    if (!j["spine"].is_array()) return "\"spine\" must be an array of joints, lowest first";
+    for (const nlohmann::json& v : j["spine"]) {
+      std::string s;
+      if (!name_of(v, &s)) return "\"spine\" must hold joint names or node indices";
+      map.spine.push_back(s);
+    }
+  }
+  if (!optional_name(j, "neck", &map.neck)) return "\"neck\" must be a joint name or a node index";
+  if (!optional_name(j, "head", &map.head)) return "\"head\" must be a joint name or a node index";
   *out = map;
   return "";
 }
@@ -338,6 +440,34 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
     }
   }
 
+  // World transforms of every node (double precision); a node whose transform is broken counts
+  // as the identity until the skin is known (below: refused if a joint depends on it).
+  std::vector<glm::dmat4> local(static_cast<std::size_t>(node_count));
+  std::vector<std::string> local_error(static_cast<std::size_t>(node_count));
+  for (int i = 0; i < node_count; ++i) {
+    local_error[static_cast<std::size_t>(i)] =
+        node_local(m, i, &local[static_cast<std::size_t>(i)]);
+    if (!local_error[static_cast<std::size_t>(i)].empty()) {
+      local[static_cast<std::size_t>(i)] = glm::dmat4(1.0);
+    }
+  }
+  std::vector<glm::dmat4> world(static_cast<std::size_t>(node_count));
+  std::vector<char> done(static_cast<std::size_t>(node_count), 0);
+  for (int i = 0; i < node_count; ++i) {
+    std::vector<int> chain;
+    for (int p = i; p >= 0 && !done[static_cast<std::size_t>(p)];
+         p = parent[static_cast<std::size_t>(p)]) {
+      chain.push_back(p);
+    }
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      const int p = parent[static_cast<std::size_t>(*it)];
+      world[static_cast<std::size_t>(*it)] =
+          p < 0 ? local[static_cast<std::size_t>(*it)]
+                : world[static_cast<std::size_t>(p)] * local[static_cast<std::size_t>(*it)];
+      done[static_cast<std::size_t>(*it)] = 1;
+    }
+  }
+
   // The skin.
   if (m.skins.empty()) return fail("the file has no skin (no skinned character to drive)");
   int skin = -1;
@@ -354,8 +484,11 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
     if (skin < 0) return fail("no skin named or numbered '" + options.skin + "'");
   }
   std::vector<std::string> notes;
+  const VrmHumanoid vrm = read_vrm_humanoid(m);
+  notes.insert(notes.end(), vrm.notes.begin(), vrm.notes.end());
   if (skin < 0) {
-    // The skin whose joint names give two legs; among those the one with the most joints.
+    // The skin that has two legs (a rig map or VRM map given, by joint names, else by shape);
+    // among those the one with the most joints.
     int best_joints = -1;
     for (std::size_t s = 0; s < m.skins.size(); ++s) {
       std::vector<std::string> names;
@@ -379,15 +512,25 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
         parents.push_back(p < 0 ? -1 : local[static_cast<std::size_t>(p)]);
       }
       FoundRig rig;
-      const bool legs =
-          options.rig_map != nullptr || find_rig_by_names(names, parents, &rig).empty();
+      const int vrm_hips = vrm_bone_node(vrm, "hips");
+      bool legs = options.rig_map != nullptr ||
+                  (vrm_hips >= 0 && vrm_hips < node_count &&
+                   local[static_cast<std::size_t>(vrm_hips)] >= 0) ||
+                  find_rig_by_names(names, parents, &rig).empty();
+      if (!legs) {
+        std::vector<glm::dvec3> positions;
+        for (const int nd : m.skins[s].joints)
+          positions.emplace_back(world[static_cast<std::size_t>(nd)][3]);
+        StructureRig shape;
+        legs = find_legs_by_structure(parents, positions, &shape).empty();
+      }
       const int count = static_cast<int>(m.skins[s].joints.size());
       if (legs && count > best_joints) {
         best_joints = count;
         skin = static_cast<int>(s);
       }
     }
-    if (skin < 0) skin = 0;  // none has named legs: the first, and the rig step says why
+    if (skin < 0) skin = 0;  // none has legs: the first, and the rig step says why
     if (m.skins.size() > 1) {
       notes.push_back("the file has " + std::to_string(m.skins.size()) + " skins; using skin " +
                       std::to_string(skin) +
@@ -412,39 +555,19 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
     node_joints[static_cast<std::size_t>(nd)] = j;
   }
 
-  // World transforms of every node (double precision) and the joints' raw description.
-  std::vector<glm::dmat4> local(static_cast<std::size_t>(node_count));
+  // A broken transform matters only on the way to a joint: the skin's joints and their
+  // ancestors. Elsewhere (a camera, a prop) it is left alone.
   for (int i = 0; i < node_count; ++i) {
-    const std::string e = node_local(m, i, &local[static_cast<std::size_t>(i)]);
-    if (!e.empty()) {
-      // A broken transform matters only on the way to a joint: the skin's joints and their
-      // ancestors. Elsewhere (a camera, a prop) it is left alone.
-      bool on_path = node_joints[static_cast<std::size_t>(i)] >= 0;
-      for (int j = 0; j < n && !on_path; ++j) {
-        for (int p = parent[static_cast<std::size_t>(sk.joints[static_cast<std::size_t>(j)])];
-             p >= 0; p = parent[static_cast<std::size_t>(p)]) {
-          on_path = on_path || p == i;
-        }
+    const std::string& e = local_error[static_cast<std::size_t>(i)];
+    if (e.empty()) continue;
+    bool on_path = node_joints[static_cast<std::size_t>(i)] >= 0;
+    for (int j = 0; j < n && !on_path; ++j) {
+      for (int p = parent[static_cast<std::size_t>(sk.joints[static_cast<std::size_t>(j)])]; p >= 0;
+           p = parent[static_cast<std::size_t>(p)]) {
+        on_path = on_path || p == i;
       }
-      if (on_path) return fail(e);
-      local[static_cast<std::size_t>(i)] = glm::dmat4(1.0);
     }
-  }
-  std::vector<glm::dmat4> world(static_cast<std::size_t>(node_count));
-  std::vector<char> done(static_cast<std::size_t>(node_count), 0);
-  for (int i = 0; i < node_count; ++i) {
-    std::vector<int> chain;
-    for (int p = i; p >= 0 && !done[static_cast<std::size_t>(p)];
-         p = parent[static_cast<std::size_t>(p)]) {
-      chain.push_back(p);
-    }
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-      const int p = parent[static_cast<std::size_t>(*it)];
-      world[static_cast<std::size_t>(*it)] =
-          p < 0 ? local[static_cast<std::size_t>(*it)]
-                : world[static_cast<std::size_t>(p)] * local[static_cast<std::size_t>(*it)];
-      done[static_cast<std::size_t>(*it)] = 1;
-    }
+    if (on_path) return fail(e);
   }
   RawCharacter raw;
   raw.joints.resize(static_cast<std::size_t>(n));
@@ -550,36 +673,38 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   raw.ground_height_m = static_cast<float>(lo * mpu);
   raw.rest_height_m = static_cast<float>(height_units * mpu);
 
-  // Pelvis and legs.
-  FoundRig rig;
+  // Pelvis, legs and upper body (rig_finding.h): the rig map, the VRM map, names, the shape.
+  std::vector<RigCandidate> given;
   if (options.rig_map != nullptr) {
-    const RigMap& map = *options.rig_map;
-    for (int side = 0; side < 2; ++side) {
-      const RigMap::Leg& l = map.legs[static_cast<std::size_t>(side)];
-      LegJoints& out = rig.legs[static_cast<std::size_t>(side)];
-      for (const auto& [name, target] : {std::pair<const std::string*, int*>{&l.hip, &out.hip},
-                                         {&l.knee, &out.knee},
-                                         {&l.ankle, &out.ankle},
-                                         {&l.toe, &out.toe}}) {
-        const std::string e = resolve_rig_name(*name, node_joints, m, sk.joints, target);
-        if (!e.empty()) return fail("rig map: " + e);
-      }
-    }
-    if (!map.pelvis.empty()) {
-      const std::string e = resolve_rig_name(map.pelvis, node_joints, m, sk.joints, &rig.pelvis);
-      if (!e.empty()) return fail("rig map: " + e);
-    } else {
-      rig.pelvis = common_ancestor(joint_parents, rig.legs[0].hip, rig.legs[1].hip);
-      if (rig.pelvis < 0) return fail("rig map: the two hips have no common ancestor joint");
-    }
-  } else {
+    RigCandidate c;
+    const std::string e =
+        resolve_rig_map(*options.rig_map, node_joints, m, sk.joints, joint_parents, &c);
+    if (!e.empty()) return fail("rig map: " + e);
+    given.push_back(c);
+  }
+  if (!vrm.extension.empty()) {
+    const VrmRig v = vrm_rig(vrm, node_joints, &notes);
+    RigCandidate c;
+    c.label = "VRM humanoid (" + vrm.extension + ")";
+    c.has_legs = v.legs_ok;
+    c.rig = v.rig;
+    c.body = v.body;
+    given.push_back(c);
+  }
+  RigFinding found;
+  {
     std::vector<std::string> names;
+    std::vector<glm::dvec3> positions;
+    names.reserve(raw.joints.size());
+    positions.reserve(joint_world.size());
     for (const RawJoint& rj : raw.joints) names.push_back(rj.name);
-    const std::string e = find_rig_by_names(names, joint_parents, &rig);
+    for (const glm::dmat4& w : joint_world) positions.emplace_back(w[3]);
+    const std::string e = find_rig(names, joint_parents, positions, given, &found, &notes);
     if (!e.empty()) return fail(e);
   }
-  raw.pelvis = rig.pelvis;
-  raw.legs = rig.legs;
+  raw.pelvis = found.rig.pelvis;
+  raw.legs = found.rig.legs;
+  raw.body = found.body;
 
   // The layered clip.
   if (!options.layer_clip.empty()) {
@@ -647,6 +772,10 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   file->node_joints.resize(model.nodes.size(), -1);
   file->metres_per_unit = static_cast<float>(mpu);
   file->rest_from_mesh = from_mesh;
+  file->legs_from = found.legs_from;
+  file->arms_from = found.arms_from;
+  file->spine_from = found.spine_from;
+  file->head_from = found.head_from;
   file->character = std::move(character);
   file->notes = std::move(notes);
   file->model = std::move(model);

@@ -22,14 +22,22 @@
 
 namespace holostep::runtime::gltf {
 
-// Which joints are the pelvis and the legs, by node name or "#N" for node N (schema
-// holostep.rig-map/1, docs/formats.md).
+// Which joints are the pelvis, the legs and (optionally) the arms, spine, neck and head, by node
+// name or "#N" for node N (schema holostep.rig-map/1, docs/formats.md). A map may name only the
+// upper body: the legs then come from the file's VRM map, the names or the shape.
 struct RigMap {
   std::string pelvis;  // "" = the lowest common ancestor of the two hips
   struct Leg {
     std::string hip, knee, ankle, toe;  // toe may be ""
   };
+  bool has_legs = true;
   std::array<Leg, 2> legs{};  // index = Foot value
+  struct Arm {
+    std::string clavicle, upper, lower, hand;  // any may be ""
+  };
+  std::array<Arm, 2> arms{};
+  std::vector<std::string> spine;  // lowest first; empty = the joints between pelvis and neck
+  std::string neck, head;
 };
 // Parses holostep.rig-map/1 JSON. Returns "" or the reason.
 std::string parse_rig_map(const std::string& json_text, RigMap* out);
@@ -50,6 +58,9 @@ struct CharacterFile {
   float metres_per_unit = 1.0f;
   int units_node = -1;          // node added above the scene to scale it to metres, or -1
   bool rest_from_mesh = false;  // ground and height measured on the skinned mesh (else joints)
+  // Where the legs, arms, spine and head were found: "rig map", "VRM humanoid (VRMC_vrm)",
+  // "joint names", "the skeleton's shape ...", "not found".
+  std::string legs_from, arms_from, spine_from, head_from;
   Character character;
   std::vector<std::string> notes;  // assumptions made while loading, for the user
 };

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cctype>
 
-namespace holostep::runtime::gltf {
-namespace {
+#include "runtime/gltf/rig_tree.h"
 
-std::vector<std::string> tokens_of(const std::string& raw) {
+namespace holostep::runtime::gltf {
+
+std::vector<std::string> name_tokens(const std::string& raw) {
   std::string s = raw;
   // Namespaces and paths: "mixamorig:LeftUpLeg", "Armature|thigh_l".
   const auto cut = s.find_last_of(":|");
@@ -37,6 +38,8 @@ std::vector<std::string> tokens_of(const std::string& raw) {
   return tokens;
 }
 
+namespace {
+
 LegRole role_of(const std::string& base) {
   static const char* const kHip[] = {"upleg",     "thigh",  "upperleg", "femur",    "hip",
                                      "legjoint1", "uprleg", "legupper", "thighbone"};
@@ -62,31 +65,12 @@ std::string join(const std::vector<std::string>& t) {
   return s;
 }
 
-bool descends(const std::vector<int>& parents, int j, int ancestor) {
-  int steps = 0;
-  for (int p = parents[static_cast<std::size_t>(j)];
-       p >= 0 && steps <= static_cast<int>(parents.size());
-       p = parents[static_cast<std::size_t>(p)], ++steps) {
-    if (p == ancestor) return true;
-  }
-  return false;
-}
-
-int depth_between(const std::vector<int>& parents, int j, int ancestor) {
-  int d = 0;
-  for (int p = j; p >= 0 && p != ancestor && d <= static_cast<int>(parents.size());
-       p = parents[static_cast<std::size_t>(p)]) {
-    ++d;
-  }
-  return d;
-}
-
 }  // namespace
 
-NameReading read_joint_name(const std::string& name) {
-  std::vector<std::string> t = tokens_of(name);
-  NameReading r;
-  if (t.empty()) return r;
+int read_side_and_role(const std::vector<std::string>& t, int (*role_of)(const std::string&),
+                       int* role) {
+  *role = 0;
+  if (t.empty()) return -1;
   // A whole side token anywhere: thigh_l, UpperLeg.L, leg_joint_L_1, Bip01 L Thigh.
   for (std::size_t i = 0; i < t.size(); ++i) {
     const std::string& w = t[i];
@@ -94,8 +78,8 @@ NameReading read_joint_name(const std::string& name) {
     if (side < 0) continue;
     std::vector<std::string> rest = t;
     rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
-    const LegRole role = role_of(join(rest));
-    if (role != LegRole::kNone) return {side, role};
+    *role = role_of(join(rest));
+    if (*role != 0) return side;
   }
   // A glued side: LeftUpLeg, RightFoot, lfemur, LHip.
   const std::string whole = join(t);
@@ -103,8 +87,8 @@ NameReading read_joint_name(const std::string& name) {
        {std::pair<const char*, int>{"left", 0}, {"right", 1}, {"l", 0}, {"r", 1}}) {
     const std::string p = prefix;
     if (whole.size() > p.size() && whole.compare(0, p.size(), p) == 0) {
-      const LegRole role = role_of(whole.substr(p.size()));
-      if (role != LegRole::kNone) return {side, role};
+      *role = role_of(whole.substr(p.size()));
+      if (*role != 0) return side;
     }
   }
   // Suffix: UpLegLeft, thighL (tokens already split on separators only).
@@ -112,18 +96,21 @@ NameReading read_joint_name(const std::string& name) {
        {std::pair<const char*, int>{"left", 0}, {"right", 1}, {"l", 0}, {"r", 1}}) {
     const std::string s = suffix;
     if (whole.size() > s.size() && whole.compare(whole.size() - s.size(), s.size(), s) == 0) {
-      const LegRole role = role_of(whole.substr(0, whole.size() - s.size()));
-      if (role != LegRole::kNone) return {side, role};
+      *role = role_of(whole.substr(0, whole.size() - s.size()));
+      if (*role != 0) return side;
     }
   }
-  return r;
+  *role = 0;
+  return -1;
 }
 
-int common_ancestor(const std::vector<int>& parents, int a, int b) {
-  for (int x = a; x >= 0; x = parents[static_cast<std::size_t>(x)]) {
-    if (x == b || descends(parents, b, x)) return x;
-  }
-  return -1;
+NameReading read_joint_name(const std::string& name) {
+  int role = 0;
+  const int side = read_side_and_role(
+      name_tokens(name), [](const std::string& base) { return static_cast<int>(role_of(base)); },
+      &role);
+  if (role == 0) return {};
+  return {side, static_cast<LegRole>(role)};
 }
 
 std::string find_rig_by_names(const std::vector<std::string>& names,

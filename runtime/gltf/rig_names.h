@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/gltf/rig_tree.h"
 #include "runtime/motion/character.h"
 
 namespace holostep::runtime::gltf {
@@ -24,6 +25,18 @@ struct NameReading {
 };
 NameReading read_joint_name(const std::string& name);
 
+// A joint name as lower-case alphanumeric tokens, namespaces ("mixamorig:", "Armature|") and rig
+// prefixes (DEF-, ORG-, MCH-, Bip01, J_Bip ...) dropped: "mixamorig:LeftUpLeg" -> {"leftupleg"},
+// "J_Bip_L_UpperArm" -> {"l", "upperarm"}.
+std::vector<std::string> name_tokens(const std::string& name);
+
+// The side a joint name carries (-1 none, 0 left, 1 right) and the role `role_of` reads in the
+// rest of it (0 = none): a whole l/r/left/right token anywhere (thigh_l, UpperArm.L, Bip01 L
+// Thigh), else a glued prefix (LeftUpLeg, lfemur), else a glued suffix (thighL). Returns the side
+// and sets *role (0 when nothing matched).
+int read_side_and_role(const std::vector<std::string>& tokens, int (*role_of)(const std::string&),
+                       int* role);
+
 struct FoundRig {
   int pelvis = -1;
   std::array<LegJoints, 2> legs{};
@@ -34,8 +47,5 @@ struct FoundRig {
 // two hips. `parents` are joint indices (-1 root). Returns "" or what could not be found.
 std::string find_rig_by_names(const std::vector<std::string>& names,
                               const std::vector<int>& parents, FoundRig* out);
-
-// Lowest common ancestor of two joints, or -1.
-int common_ancestor(const std::vector<int>& parents, int a, int b);
 
 }  // namespace holostep::runtime::gltf

@@ -79,6 +79,23 @@ int show_character(const CharacterCommandArgs& args) {
                                                  {"shin_m", l.shin_length_m},
                                                  {"foot_below_shin", l.ankle_below_knee}};
     }
+    nlohmann::json body;
+    for (int side = 0; side < 2; ++side) {
+      const runtime::ArmJoints& a = c.body.arms[static_cast<std::size_t>(side)];
+      body["arms"][side == 0 ? "left" : "right"] = {{"clavicle", joint_json(f, a.clavicle)},
+                                                    {"upper", joint_json(f, a.upper)},
+                                                    {"lower", joint_json(f, a.lower)},
+                                                    {"hand", joint_json(f, a.hand)}};
+    }
+    body["spine"] = nlohmann::json::array();
+    for (const int s : c.body.spine) body["spine"].push_back(joint_json(f, s));
+    body["neck"] = joint_json(f, c.body.neck);
+    body["head"] = joint_json(f, c.body.head);
+    j["body"] = body;
+    j["found_from"] = {{"legs", f.legs_from},
+                       {"arms", f.arms_from},
+                       {"spine", f.spine_from},
+                       {"head", f.head_from}};
     j["joint_nodes"] = f.joint_nodes;
     j["animations"] = nlohmann::json::array();
     for (const auto& a : f.model.animations) j["animations"].push_back(a.name);
@@ -103,6 +120,22 @@ int show_character(const CharacterCommandArgs& args) {
                 << (l.ankle_below_knee ? "" : "; foot not below the shin (placed directly)")
                 << "\n";
     }
+    std::cout << "  legs from " << f.legs_from << "\n";
+    for (int side = 0; side < 2; ++side) {
+      const runtime::ArmJoints& a = c.body.arms[static_cast<std::size_t>(side)];
+      std::cout << "  " << (side == 0 ? "left " : "right") << " arm: clavicle "
+                << joint_text(f, a.clavicle) << ", upper " << joint_text(f, a.upper) << ", lower "
+                << joint_text(f, a.lower) << ", hand " << joint_text(f, a.hand) << "\n";
+    }
+    std::cout << "  arms from " << f.arms_from << "\n";
+    std::cout << "  spine:";
+    if (c.body.spine.empty()) std::cout << " none";
+    for (std::size_t i = 0; i < c.body.spine.size(); ++i) {
+      std::cout << (i == 0 ? " " : ", ") << joint_text(f, c.body.spine[i]);
+    }
+    std::cout << " (from " << f.spine_from << ")\n";
+    std::cout << "  neck " << joint_text(f, c.body.neck) << ", head " << joint_text(f, c.body.head)
+              << " (from " << f.head_from << ")\n";
     std::cout << "  animations: " << f.model.animations.size() << "\n";
     for (const std::string& n : f.notes) std::cout << "  note: " << n << "\n";
   }

@@ -24,6 +24,16 @@ TEST(CharacterCli, MannequinIsWrittenAndReadBack) {
   const CliRun a = run_holostep({"character", "--out", out}, dir);
   ASSERT_EQ(a.status, 0) << a.err;
   EXPECT_NE(a.out.find("pelvis pelvis"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("left  arm: clavicle clavicle_l (node 8), upper upperarm_l (node 9), "
+                       "lower lowerarm_l (node 10), hand hand_l (node 11)"),
+            std::string::npos)
+      << a.out;
+  EXPECT_NE(a.out.find("spine: spine_01 (node 3), spine_02 (node 4), spine_03 (node 5)"),
+            std::string::npos)
+      << a.out;
+  EXPECT_NE(a.out.find("neck neck_01 (node 6), head head (node 7) (from joint names)"),
+            std::string::npos)
+      << a.out;
   const CliRun b = run_holostep({"character", out, "--json"}, dir);
   ASSERT_EQ(b.status, 0) << b.err;
   const nlohmann::json j = nlohmann::json::parse(b.out);
@@ -31,6 +41,12 @@ TEST(CharacterCli, MannequinIsWrittenAndReadBack) {
   EXPECT_EQ(j["skin"]["joints"], 23);
   EXPECT_NEAR(j["rest_height_m"].get<double>(), 1.75, 1e-4);
   EXPECT_EQ(j["legs"]["left"]["ankle"]["name"], "foot_l");
+  EXPECT_EQ(j["body"]["arms"]["right"]["upper"]["name"], "upperarm_r");
+  EXPECT_EQ(j["body"]["arms"]["right"]["hand"]["node"], 15);
+  EXPECT_EQ(j["body"]["spine"].size(), 3u);
+  EXPECT_EQ(j["body"]["head"]["name"], "head");
+  EXPECT_EQ(j["found_from"]["legs"], "joint names");
+  EXPECT_EQ(j["found_from"]["arms"], "joint names");
 }
 
 TEST(CharacterCli, BadFilesExitTwoNamingTheFileAndLeaveNoOutput) {
@@ -39,7 +55,9 @@ TEST(CharacterCli, BadFilesExitTwoNamingTheFileAndLeaveNoOutput) {
   no_skin.skins.clear();
   no_skin.nodes[0].skin = -1;
   tinygltf::Model no_leg = runtime::gltf::make_mannequin();
+  // Renamed and folded up (turned 180 degrees): neither its name nor its shape reads as a leg.
   no_leg.nodes[static_cast<std::size_t>(node_named(no_leg, "thigh_r"))].name = "bone_7";
+  no_leg.nodes[static_cast<std::size_t>(node_named(no_leg, "bone_7"))].rotation = {1, 0, 0, 0};
   const std::string good = to_glb_bytes(runtime::gltf::make_mannequin());
   struct Bad {
     std::string file;

@@ -121,12 +121,23 @@ TEST(GltfLoader, CentimetresAreReadFromTheRestHeightAndScaledToMetres) {
   EXPECT_NE(bad.error.find("--metres-per-unit"), std::string::npos) << bad.error;
 }
 
-TEST(GltfLoader, UnnamedNodesNeedARigMapByNodeIndex) {
+TEST(GltfLoader, UnnamedNodesAreFoundByShapeOrARigMapByNodeIndex) {
   tinygltf::Model m = make_mannequin();
   for (tinygltf::Node& n : m.nodes) n.name.clear();
-  const LoadResult by_name = load(m);
-  ASSERT_FALSE(by_name.file);
-  EXPECT_NE(by_name.error.find("--rig-map"), std::string::npos) << by_name.error;
+  const LoadResult by_shape = load(m);
+  ASSERT_TRUE(by_shape.file) << by_shape.error;
+  EXPECT_EQ(
+      by_shape.file
+          ->joint_nodes[static_cast<std::size_t>(by_shape.file->character.legs[0].joints.ankle)],
+      18);
+  // The legs folded up (hips turned 180 degrees): neither names nor shape find them.
+  tinygltf::Model folded = m;
+  for (const int hip : {16, 20})
+    folded.nodes[static_cast<std::size_t>(hip)].rotation = {1, 0, 0, 0};
+  const LoadResult none = load(folded);
+  ASSERT_FALSE(none.file);
+  EXPECT_NE(none.error.find("--rig-map"), std::string::npos) << none.error;
+  EXPECT_NE(none.error.find("by the skeleton's shape"), std::string::npos) << none.error;
   RigMap map;
   ASSERT_EQ(parse_rig_map(R"({"schema": "holostep.rig-map/1",
       "left": {"hip": 16, "knee": 17, "ankle": "#18", "toe": 19},
@@ -252,6 +263,9 @@ TEST(GltfLoader, BadDocumentsAreRefusedWithTheReason) {
     for (const char* n : {"thigh_l", "calf_l", "foot_l", "ball_l"}) {
       m.nodes[static_cast<std::size_t>(test::node_named(m, n))].name = std::string("bone_") + n[0];
     }
+    // Renamed, the leg is still found by its shape; folded up as well, it is not.
+    EXPECT_TRUE(load(m).file);
+    m.nodes[static_cast<std::size_t>(test::node_named(m, "bone_t"))].rotation = {1, 0, 0, 0};
     const std::string e = load(m).error;
     EXPECT_NE(e.find("no left leg"), std::string::npos) << e;
   }
