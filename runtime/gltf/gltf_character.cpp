@@ -11,8 +11,11 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
+#include "runtime/gltf/bind_pose.h"
 #include "runtime/gltf/clip_sampler.h"
 #include "runtime/gltf/gltf_accessor.h"
+#include "runtime/gltf/gltf_refusals.h"
+#include "runtime/gltf/rest_extent.h"
 #include "runtime/gltf/rig_finding.h"
 #include "runtime/gltf/rig_names.h"
 #include "runtime/gltf/rig_structure.h"
@@ -30,6 +33,8 @@ constexpr double kHeadJointHeightShare = 0.94;
 // Rest heights that read as a human in metres, centimetres or millimetres.
 constexpr double kMinHumanM = 0.3;
 constexpr double kMaxHumanM = 3.0;
+// A character whose height reads as no human's in m, cm or mm is driven as a body this tall.
+constexpr double kAssumedBodyHeightM = 1.75;
 // The layered clip is resampled at this rate.
 constexpr float kLayerRateHz = 30.0f;
 
@@ -122,6 +127,28 @@ std::string joint_rest(const tinygltf::Model& m, int node, JointTransform* out, 
   return "";
 }
 
+// World transforms of every node from its local (parents must form a forest: checked before).
+std::vector<glm::dmat4> world_of(const std::vector<int>& parent,
+                                 const std::vector<glm::dmat4>& local) {
+  const std::size_t count = parent.size();
+  std::vector<glm::dmat4> world(count);
+  std::vector<char> done(count, 0);
+  for (std::size_t i = 0; i < count; ++i) {
+    std::vector<int> chain;
+    for (int p = static_cast<int>(i); p >= 0 && !done[static_cast<std::size_t>(p)];
+         p = parent[static_cast<std::size_t>(p)]) {
+      chain.push_back(p);
+    }
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      const auto u = static_cast<std::size_t>(*it);
+      const int p = parent[u];
+      world[u] = p < 0 ? local[u] : world[static_cast<std::size_t>(p)] * local[u];
+      done[u] = 1;
+    }
+  }
+  return world;
+}
+
 std::string read_file(const std::string& path, std::string* bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "cannot open the file";
@@ -133,68 +160,6 @@ std::string read_file(const std::string& path, std::string* bytes) {
   bytes->resize(static_cast<std::size_t>(size));
   if (size > 0 && !in.read(bytes->data(), size)) return "cannot read the file";
   return "";
-}
-
-// Skinned-mesh extent of the rest pose in world units: lowest and highest vertex.
-bool skinned_extent(const tinygltf::Model& m, int skin, const std::vector<glm::dmat4>& joint_world,
-                    const std::vector<glm::dmat4>& inverse_bind, double* lo, double* hi,
-                    std::string* error) {
-  bool any = false;
-  *lo = std::numeric_limits<double>::infinity();
-  *hi = -std::numeric_limits<double>::infinity();
-  for (const tinygltf::Node& node : m.nodes) {
-    if (node.skin != skin || node.mesh < 0 ||
-        static_cast<std::size_t>(node.mesh) >= m.meshes.size()) {
-      continue;
-    }
-    for (const tinygltf::Primitive& prim :
-         m.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
-      const auto pos = prim.attributes.find("POSITION");
-      const auto joints = prim.attributes.find("JOINTS_0");
-      const auto weights = prim.attributes.find("WEIGHTS_0");
-      if (pos == prim.attributes.end() || joints == prim.attributes.end() ||
-          weights == prim.attributes.end()) {
-        continue;
-      }
-      std::vector<float> p;
-      std::vector<float> w;
-      std::vector<std::uint32_t> j;
-      std::string err = read_floats(m, pos->second, 3, &p);
-      if (err.empty()) err = read_floats(m, weights->second, 4, &w);
-      if (err.empty()) err = read_uints(m, joints->second, 4, &j);
-      if (err.empty() && (w.size() != p.size() / 3 * 4 || j.size() != w.size())) {
-        err = "POSITION, JOINTS_0 and WEIGHTS_0 have different counts";
-      }
-      if (!err.empty()) {
-        *error = "mesh " + std::to_string(node.mesh) + ": " + err;
-        return false;
-      }
-      for (std::size_t v = 0; v < p.size() / 3; ++v) {
-        const glm::dvec4 x(p[3 * v], p[3 * v + 1], p[3 * v + 2], 1.0);
-        glm::dvec4 world(0.0);
-        double total = 0.0;
-        for (int k = 0; k < 4; ++k) {
-          const std::uint32_t ji = j[4 * v + static_cast<std::size_t>(k)];
-          const double wk = w[4 * v + static_cast<std::size_t>(k)];
-          if (wk == 0.0) continue;
-          if (ji >= joint_world.size()) {
-            *error = "mesh " + std::to_string(node.mesh) + ": a vertex names joint " +
-                     std::to_string(ji) + " of a " + std::to_string(joint_world.size()) +
-                     "-joint skin";
-            return false;
-          }
-          world += wk * (joint_world[ji] * (inverse_bind[ji] * x));
-          total += wk;
-        }
-        if (!(total > 0.0) || !std::isfinite(world.y)) continue;
-        const double y = world.y / total;
-        *lo = std::min(*lo, y);
-        *hi = std::max(*hi, y);
-        any = true;
-      }
-    }
-  }
-  return any;
 }
 
 std::string resolve_rig_name(const std::string& name, const std::vector<int>& node_joints,
@@ -373,6 +338,7 @@ std::string parse_rig_map(const std::string& json_text, RigMap* out) {
 }
 
 LoadResult load_character_file(const std::string& path, const LoadOptions& options) {
+  if (const std::string why = refuse_path(path); !why.empty()) return {nullptr, path + ": " + why};
   std::string bytes;
   const std::string err = read_file(path, &bytes);
   if (!err.empty()) return {nullptr, path + ": " + err};
@@ -384,7 +350,9 @@ LoadResult load_character_file(const std::string& path, const LoadOptions& optio
 LoadResult load_character_bytes(const std::string& bytes, const std::string& source,
                                 const std::string& base_dir, const LoadOptions& options) {
   if (bytes.size() > kMaxFileBytes) return {nullptr, source + ": the file is larger than 1 GiB"};
-  if (bytes.empty()) return {nullptr, source + ": the file is empty"};
+  if (const std::string why = refuse_bytes(bytes); !why.empty()) {
+    return {nullptr, source + ": " + why};
+  }
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&no_image_decoding, nullptr);
   tinygltf::Model model;
@@ -451,25 +419,18 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
       local[static_cast<std::size_t>(i)] = glm::dmat4(1.0);
     }
   }
-  std::vector<glm::dmat4> world(static_cast<std::size_t>(node_count));
-  std::vector<char> done(static_cast<std::size_t>(node_count), 0);
-  for (int i = 0; i < node_count; ++i) {
-    std::vector<int> chain;
-    for (int p = i; p >= 0 && !done[static_cast<std::size_t>(p)];
-         p = parent[static_cast<std::size_t>(p)]) {
-      chain.push_back(p);
-    }
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-      const int p = parent[static_cast<std::size_t>(*it)];
-      world[static_cast<std::size_t>(*it)] =
-          p < 0 ? local[static_cast<std::size_t>(*it)]
-                : world[static_cast<std::size_t>(p)] * local[static_cast<std::size_t>(*it)];
-      done[static_cast<std::size_t>(*it)] = 1;
-    }
-  }
+  const std::vector<glm::dmat4> world = world_of(parent, local);
 
   // The skin.
-  if (m.skins.empty()) return fail("the file has no skin (no skinned character to drive)");
+  if (m.skins.empty()) {
+    bool morphs = false;
+    for (const tinygltf::Mesh& mesh : m.meshes) {
+      for (const tinygltf::Primitive& p : mesh.primitives) morphs = morphs || !p.targets.empty();
+    }
+    return fail(morphs ? "the file has no skin: its meshes move by morph targets, not joints "
+                         "(no skinned character to drive)"
+                       : "the file has no skin (no skinned character to drive)");
+  }
   int skin = -1;
   if (!options.skin.empty()) {
     for (std::size_t s = 0; s < m.skins.size(); ++s) {
@@ -616,62 +577,26 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
     notes.push_back("the skin has no inverse bind matrices (identity, per the glTF spec)");
   }
 
-  // Rest extent in file units: the skinned mesh, else the joints.
-  std::vector<glm::dmat4> joint_world(static_cast<std::size_t>(n));
+  // The node pose and the bind pose (bind_pose.h), as joint locals and worlds.
+  std::vector<JointTransform> node_rest(static_cast<std::size_t>(n));
+  std::vector<glm::dmat4> node_world(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
-    joint_world[static_cast<std::size_t>(j)] =
+    node_rest[static_cast<std::size_t>(j)] = raw.joints[static_cast<std::size_t>(j)].rest;
+    node_world[static_cast<std::size_t>(j)] =
         world[static_cast<std::size_t>(sk.joints[static_cast<std::size_t>(j)])];
   }
-  double lo = 0.0;
-  double hi = 0.0;
-  std::string mesh_error;
-  const bool from_mesh = skinned_extent(m, skin, joint_world, inverse_bind, &lo, &hi, &mesh_error);
-  if (!mesh_error.empty()) return fail(mesh_error);
-  if (!from_mesh) {
-    lo = std::numeric_limits<double>::infinity();
-    hi = -lo;
-    for (const glm::dmat4& w : joint_world) {
-      lo = std::min(lo, w[3].y);
-      hi = std::max(hi, w[3].y);
-    }
-    hi = lo + (hi - lo) / kHeadJointHeightShare;
-    notes.push_back("no mesh is skinned to the skin: ground and height estimated from the joints");
+  BindLocals bind;
+  std::vector<glm::dmat4> bind_world;
+  if (sk.inverseBindMatrices >= 0) {
+    bind = bind_locals(joint_parents, root_offset, inverse_bind, node_rest);
+    if (bind.ok) bind_world = joint_worlds(joint_parents, root_offset, bind.locals);
   }
-  const double height_units = hi - lo;
-  if (!(height_units > 0.0) || !std::isfinite(height_units)) {
-    return fail("the character has no height in its rest pose");
-  }
-  double mpu = options.metres_per_unit;
-  if (mpu == 0.0) {
-    if (height_units >= kMinHumanM && height_units <= kMaxHumanM) {
-      mpu = 1.0;
-    } else if (height_units >= 100 * kMinHumanM && height_units <= 100 * kMaxHumanM) {
-      mpu = 0.01;
-    } else if (height_units >= 1000 * kMinHumanM && height_units <= 1000 * kMaxHumanM) {
-      mpu = 0.001;
-    } else {
-      std::ostringstream os;
-      os << "the rest height is " << height_units
-         << " units, not a human height in metres, centimetres or millimetres; give "
-            "--metres-per-unit";
-      return fail(os.str());
-    }
-    if (mpu != 1.0) {
-      notes.push_back("rest height " + std::to_string(height_units) + " units: read as " +
-                      (mpu == 0.01 ? "centimetres" : "millimetres"));
-    }
-  } else if (!(mpu > 0.0) || !std::isfinite(mpu)) {
-    return fail("--metres-per-unit must be a positive number");
-  }
-  const glm::dmat4 units = glm::scale(glm::dmat4(1.0), glm::dvec3(mpu));
-  for (int j = 0; j < n; ++j) {
-    RawJoint& rj = raw.joints[static_cast<std::size_t>(j)];
-    const glm::dmat4 offset = rj.parent < 0 ? units * root_offset[static_cast<std::size_t>(j)]
-                                            : root_offset[static_cast<std::size_t>(j)];
-    rj.parent_offset = glm::mat4(offset);
-  }
-  raw.ground_height_m = static_cast<float>(lo * mpu);
-  raw.rest_height_m = static_cast<float>(height_units * mpu);
+  const auto positions_of = [](const std::vector<glm::dmat4>& w) {
+    std::vector<glm::dvec3> p;
+    p.reserve(w.size());
+    for (const glm::dmat4& x : w) p.emplace_back(x[3]);
+    return p;
+  };
 
   // Pelvis, legs and upper body (rig_finding.h): the rig map, the VRM map, names, the shape.
   std::vector<RigCandidate> given;
@@ -694,17 +619,187 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   RigFinding found;
   {
     std::vector<std::string> names;
-    std::vector<glm::dvec3> positions;
     names.reserve(raw.joints.size());
-    positions.reserve(joint_world.size());
     for (const RawJoint& rj : raw.joints) names.push_back(rj.name);
-    for (const glm::dmat4& w : joint_world) positions.emplace_back(w[3]);
-    const std::string e = find_rig(names, joint_parents, positions, given, &found, &notes);
+    std::string e = find_rig(names, joint_parents, positions_of(node_world), given, &found, &notes);
+    if (!e.empty() && bind.ok) {
+      // A node pose that does not stand may hide the legs' shape; the bind pose may show it.
+      RigFinding on_bind;
+      std::vector<std::string> bind_notes;
+      if (find_rig(names, joint_parents, positions_of(bind_world), given, &on_bind, &bind_notes)
+              .empty()) {
+        e.clear();
+        found = on_bind;
+        notes.insert(notes.end(), bind_notes.begin(), bind_notes.end());
+        notes.push_back("the rig was found on the bind pose (the node pose hides it)");
+      }
+    }
     if (!e.empty()) return fail(e);
   }
   raw.pelvis = found.rig.pelvis;
   raw.legs = found.rig.legs;
   raw.body = found.body;
+
+  // The rest pose: the nodes when they stand and agree with the bind pose, else the bind pose;
+  // joints outside the body (IK targets, poles) keep their nodes either way.
+  std::vector<glm::dmat4> joint_world = node_world;
+  {
+    const std::vector<char> body = body_mask(joint_parents, found.rig);
+    const std::string node_stands = standing_problem(positions_of(node_world), found.rig);
+    double extent_lo = std::numeric_limits<double>::infinity();
+    double extent_hi = -extent_lo;
+    for (const glm::dmat4& w : node_world) {
+      extent_lo = std::min(extent_lo, w[3].y);
+      extent_hi = std::max(extent_hi, w[3].y);
+    }
+    const double joints_height = extent_hi - extent_lo;
+    std::string why;
+    if (bind.ok) {
+      const PoseDifference d = pose_difference(node_rest, bind.locals, body);
+      const auto label = [&](int j) {
+        const std::string& nm = raw.joints[static_cast<std::size_t>(j)].name;
+        return nm.empty() ? "joint " + std::to_string(j) : "'" + nm + "'";
+      };
+      if (!node_stands.empty()) {
+        why = "the node pose does not stand (" + node_stands + ")";
+      } else if (d.rotation_deg > kBindAgreesDeg) {
+        std::ostringstream os;
+        os << "the node pose differs from the bind pose by up to " << std::lround(d.rotation_deg)
+           << " deg (" << label(d.rotation_joint) << ")";
+        why = os.str();
+      } else if (d.translation > kBindAgreesShare * joints_height) {
+        std::ostringstream os;
+        os << "the node pose differs from the bind pose by up to "
+           << d.translation / joints_height * 100.0 << "% of the height ("
+           << label(d.translation_joint) << ")";
+        why = os.str();
+      }
+      if (!why.empty()) {
+        std::vector<JointTransform> mixed = node_rest;
+        for (int j = 0; j < n; ++j) {
+          if (body[static_cast<std::size_t>(j)] != 0)
+            mixed[static_cast<std::size_t>(j)] = bind.locals[static_cast<std::size_t>(j)];
+        }
+        const std::vector<glm::dmat4> mixed_world = joint_worlds(joint_parents, root_offset, mixed);
+        const std::string bind_stands = standing_problem(positions_of(mixed_world), found.rig);
+        if (bind_stands.empty()) {
+          for (int j = 0; j < n; ++j) {
+            raw.joints[static_cast<std::size_t>(j)].rest = mixed[static_cast<std::size_t>(j)];
+          }
+          joint_world = mixed_world;
+          file->rest_pose = "bind pose (inverse bind matrices)";
+          file->rest_pose_why = why;
+        } else {
+          notes.push_back(why + ", but the bind pose does not stand either (" + bind_stands +
+                          "): the node pose is used");
+        }
+      }
+    } else if (sk.inverseBindMatrices >= 0) {
+      notes.push_back("no bind pose: " + bind.why_not + "; the node pose is used");
+    }
+    if (file->rest_pose.empty()) {
+      file->rest_pose = "node pose";
+      file->rest_pose_why = !bind.ok      ? "the skin gives no usable bind pose"
+                            : why.empty() ? "it stands and agrees with the bind pose"
+                                          : why + "; the bind pose does not stand";
+    }
+  }
+
+  // Rest extent in file units: the meshes of the character (skinned, or rigid under a joint),
+  // else the joints.
+  std::vector<glm::dmat4> rest_local = local;
+  for (int j = 0; j < n; ++j) {
+    rest_local[static_cast<std::size_t>(sk.joints[static_cast<std::size_t>(j)])] =
+        local_matrix(raw.joints[static_cast<std::size_t>(j)].rest);
+  }
+  const std::vector<glm::dmat4> rest_node_world = world_of(parent, rest_local);
+  double lo = 0.0;
+  double hi = 0.0;
+  std::string mesh_error;
+  RestExtent extent;
+  const bool from_mesh = rest_extent(m, skin, parent, node_joints, rest_node_world, joint_world,
+                                     inverse_bind, &extent, &mesh_error);
+  if (!mesh_error.empty()) return fail(mesh_error);
+  if (from_mesh) {
+    lo = extent.lo;
+    hi = extent.hi;
+    if (extent.rigid_meshes > 0) {
+      notes.push_back(std::to_string(extent.rigid_meshes) +
+                      " mesh(es) hung rigidly below joints count toward the rest height");
+    }
+  } else {
+    lo = std::numeric_limits<double>::infinity();
+    hi = -lo;
+    for (const glm::dmat4& w : joint_world) {
+      lo = std::min(lo, w[3].y);
+      hi = std::max(hi, w[3].y);
+    }
+    hi = lo + (hi - lo) / kHeadJointHeightShare;
+    notes.push_back("no mesh is skinned to the skin: ground and height estimated from the joints");
+  }
+  const double height_units = hi - lo;
+  if (!(height_units > 0.0) || !std::isfinite(height_units)) {
+    return fail("the character has no height in its rest pose");
+  }
+  // Units (docs/motion.md, "Units"): as given; else m, cm or mm when the height reads as a
+  // human's; else (or with --body-height) the file keeps its own units and is driven as a body of
+  // that height (the plan is in body heights), no scale node added.
+  double mpu = options.metres_per_unit;
+  bool keep_units = false;
+  const auto height_text = [](double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  };
+  if (mpu != 0.0 && options.body_height_m != 0.0f) {
+    return fail("give --metres-per-unit or --body-height, not both");
+  }
+  if (options.body_height_m != 0.0f) {
+    if (!(options.body_height_m > 0.0f) || !std::isfinite(options.body_height_m)) {
+      return fail("--body-height must be a positive number of metres");
+    }
+    mpu = options.body_height_m / height_units;
+    keep_units = true;
+    file->units_from = "--body-height " + height_text(options.body_height_m) + " m";
+  } else if (mpu == 0.0) {
+    if (height_units >= kMinHumanM && height_units <= kMaxHumanM) {
+      mpu = 1.0;
+      file->units_from = "metres (a human height)";
+    } else if (height_units >= 100 * kMinHumanM && height_units <= 100 * kMaxHumanM) {
+      mpu = 0.01;
+      file->units_from = "centimetres (read from the height)";
+    } else if (height_units >= 1000 * kMinHumanM && height_units <= 1000 * kMaxHumanM) {
+      mpu = 0.001;
+      file->units_from = "millimetres (read from the height)";
+    } else {
+      mpu = kAssumedBodyHeightM / height_units;
+      keep_units = true;
+      file->units_from = "assumed body height " + height_text(kAssumedBodyHeightM) + " m";
+      notes.push_back("the rest height is " + height_text(height_units) +
+                      " units, not a human height in metres, centimetres or millimetres: driven "
+                      "as a body " +
+                      height_text(kAssumedBodyHeightM) +
+                      " m tall (the plan is in body heights; the file keeps its own units); set "
+                      "the height with --body-height or the unit with --metres-per-unit");
+    }
+    if (mpu == 0.01 || mpu == 0.001) {
+      notes.push_back("rest height " + height_text(height_units) + " units: read as " +
+                      (mpu == 0.01 ? "centimetres" : "millimetres"));
+    }
+  } else if (!(mpu > 0.0) || !std::isfinite(mpu)) {
+    return fail("--metres-per-unit must be a positive number");
+  } else {
+    file->units_from = "--metres-per-unit";
+  }
+  const glm::dmat4 units = glm::scale(glm::dmat4(1.0), glm::dvec3(mpu));
+  for (int j = 0; j < n; ++j) {
+    RawJoint& rj = raw.joints[static_cast<std::size_t>(j)];
+    const glm::dmat4 offset = rj.parent < 0 ? units * root_offset[static_cast<std::size_t>(j)]
+                                            : root_offset[static_cast<std::size_t>(j)];
+    rj.parent_offset = glm::mat4(offset);
+  }
+  raw.ground_height_m = static_cast<float>(lo * mpu);
+  raw.rest_height_m = static_cast<float>(height_units * mpu);
 
   // The layered clip.
   if (!options.layer_clip.empty()) {
@@ -730,22 +825,38 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   const std::string e = build_character(raw, &character);
   if (!e.empty()) return fail(e);
 
-  // The document as it will be written: joints as TRS, and a metre scale above the scene.
-  if (matrix_joints > 0) {
+  // The document as it will be written: joints as TRS (and at the bind pose when that is the
+  // rest), and a metre scale above the scene.
+  const bool bind_rest = file->rest_pose != "node pose";
+  if (matrix_joints > 0 || bind_rest) {
+    int moved = 0;
     for (int j = 0; j < n; ++j) {
       tinygltf::Node& node =
           model.nodes[static_cast<std::size_t>(sk.joints[static_cast<std::size_t>(j)])];
-      if (node.matrix.empty()) continue;
+      const JointTransform& was = node_rest[static_cast<std::size_t>(j)];
+      const JointTransform& now = raw.joints[static_cast<std::size_t>(j)].rest;
+      // Exporters' float noise aside (1e-5 of a unit quaternion, 1e-6 of a unit).
+      const bool to_bind = bind_rest && (glm::length(was.rotation - now.rotation) > 1e-5f ||
+                                         glm::length(was.translation - now.translation) >
+                                             1e-6f * std::max(1.0f, glm::length(was.translation)));
+      moved += to_bind ? 1 : 0;
+      if (node.matrix.empty() && !to_bind) continue;
       const JointTransform& r = raw.joints[static_cast<std::size_t>(j)].rest;
       node.matrix.clear();
       node.translation = {r.translation.x, r.translation.y, r.translation.z};
       node.rotation = {r.rotation.x, r.rotation.y, r.rotation.z, r.rotation.w};
       node.scale = {r.scale.x, r.scale.y, r.scale.z};
     }
-    notes.push_back(std::to_string(matrix_joints) +
-                    " joint(s) given as a matrix were rewritten as TRS");
+    if (matrix_joints > 0) {
+      notes.push_back(std::to_string(matrix_joints) +
+                      " joint(s) given as a matrix were rewritten as TRS");
+    }
+    if (moved > 0) {
+      notes.push_back(std::to_string(moved) +
+                      " joint node(s) set to the bind pose in the written file (the rest pose)");
+    }
   }
-  if (mpu != 1.0) {
+  if (mpu != 1.0 && !keep_units) {
     tinygltf::Node units_node;
     units_node.name = "holostep_metres";
     units_node.scale = {mpu, mpu, mpu};

@@ -46,6 +46,10 @@ struct LoadOptions {
   std::string skin;                 // skin index or name; "" = the skin with legs (most joints)
   const RigMap* rig_map = nullptr;  // nullptr = find the legs by names
   float metres_per_unit = 0.0f;     // 0 = from the rest height (m, cm or mm); else as given
+  // The character's height in metres: metres_per_unit = this / the rest height in file units,
+  // and the file keeps its own units (0 = read the units, or assume 1.75 m when the height is
+  // no human's in m, cm or mm).
+  float body_height_m = 0.0f;
   std::string layer_clip;  // the file's animation (name or index) to layer on the upper body
 };
 
@@ -55,9 +59,14 @@ struct CharacterFile {
   int skin = -1;
   std::vector<int> joint_nodes;  // joint index -> node index (= skin.joints)
   std::vector<int> node_joints;  // node index -> joint index, or -1
+  // From the file's world units (what a viewer shows, every node transform applied) to metres.
   float metres_per_unit = 1.0f;
-  int units_node = -1;          // node added above the scene to scale it to metres, or -1
+  std::string units_from;  // "metres (a human height)", "--metres-per-unit", "assumed ...", ...
+  int units_node = -1;     // node added above the scene to scale it to metres, or -1 (the file
+                           // keeps its own units: --body-height or an assumed body height)
   bool rest_from_mesh = false;  // ground and height measured on the skinned mesh (else joints)
+  // "node pose" or "bind pose (inverse bind matrices)", and why (docs/motion.md, "Rest pose").
+  std::string rest_pose, rest_pose_why;
   // Where the legs, arms, spine and head were found: "rig map", "VRM humanoid (VRMC_vrm)",
   // "joint names", "the skeleton's shape ...", "not found".
   std::string legs_from, arms_from, spine_from, head_from;

@@ -21,6 +21,13 @@ void add_character_options(CLI::App* cmd, CharacterArgs& args, bool with_file) {
   cmd->add_option("--metres-per-unit", args.metres_per_unit,
                   "Scene units in metres (default: read from the rest height: m, cm or mm)")
       ->check(CLI::Range(1e-6f, 1e6f));
+  // `holostep step` has its own --body-height (the plan's); elsewhere it sets the character's.
+  if (cmd->get_option_no_throw("--body-height") == nullptr) {
+    cmd->add_option("--body-height", args.body_height_m,
+                    "The character's height in metres: read as that tall, in its own units "
+                    "(default: m, cm or mm from its height, else 1.75 m assumed)")
+        ->check(CLI::Range(0.05f, 100.0f));
+  }
   cmd->add_option(
       "--layer-clip", args.layer_clip,
       "One of the character's animations to play on the upper body (default: rest pose)");
@@ -36,6 +43,7 @@ runtime::gltf::LoadResult load_character(const CharacterArgs& args) {
   gltf::LoadOptions options;
   options.skin = args.skin;
   options.metres_per_unit = args.metres_per_unit;
+  options.body_height_m = args.body_height_m;
   options.layer_clip = args.layer_clip;
   if (!args.rig_map.empty()) {
     std::ifstream in(args.rig_map, std::ios::binary);

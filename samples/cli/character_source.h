@@ -17,6 +17,7 @@ struct CharacterArgs {
   std::string rig_map;
   std::string layer_clip;
   float metres_per_unit = 0.0f;
+  float body_height_m = 0.0f;  // 0: read from the file
 };
 
 // `with_file`: also --character FILE (a command may take the file otherwise).

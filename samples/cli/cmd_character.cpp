@@ -63,8 +63,11 @@ int show_character(const CharacterCommandArgs& args) {
     j["source"] = f.source;
     j["skin"] = {{"index", f.skin}, {"name", skin.name}, {"joints", c.joint_count()}};
     j["metres_per_unit"] = f.metres_per_unit;
+    j["units_from"] = f.units_from;
+    j["scale_node"] = f.units_node >= 0 ? nlohmann::json(f.units_node) : nlohmann::json(nullptr);
     j["rest_height_m"] = c.rest_height_m;
     j["rest_from"] = f.rest_from_mesh ? "skinned mesh" : "joints";
+    j["rest_pose"] = {{"source", f.rest_pose}, {"why", f.rest_pose_why}};
     j["ground_height_m"] = c.ground_height_m;
     j["rest_facing_deg"] = c.rest_facing_rad * 180.0 / 3.14159265358979323846;
     j["pelvis"] = joint_json(f, c.pelvis);
@@ -104,10 +107,11 @@ int show_character(const CharacterCommandArgs& args) {
   } else {
     std::cout << "character " << character_label(args.character) << ": skin " << f.skin
               << (skin.name.empty() ? "" : " '" + skin.name + "'") << " (" << c.joint_count()
-              << " joints), " << fixed(f.metres_per_unit, 4) << " m per unit, rest height "
-              << fixed(c.rest_height_m, 3) << " m (from the "
+              << " joints), " << fixed(f.metres_per_unit, 4) << " m per unit (" << f.units_from
+              << "), rest height " << fixed(c.rest_height_m, 3) << " m (from the "
               << (f.rest_from_mesh ? "skinned mesh" : "joints") << "), ground at y "
               << fixed(c.ground_height_m, 3) << " m\n";
+    std::cout << "  rest pose: " << f.rest_pose << " (" << f.rest_pose_why << ")\n";
     std::cout << "  pelvis " << joint_text(f, c.pelvis) << "; root motion on "
               << joint_text(f, c.root_motion) << "\n";
     for (int side = 0; side < 2; ++side) {

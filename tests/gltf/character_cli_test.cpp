@@ -54,8 +54,9 @@ TEST(CharacterCli, BadFilesExitTwoNamingTheFileAndLeaveNoOutput) {
   tinygltf::Model no_skin = runtime::gltf::make_mannequin();
   no_skin.skins.clear();
   no_skin.nodes[0].skin = -1;
-  tinygltf::Model no_leg = runtime::gltf::make_mannequin();
-  // Renamed and folded up (turned 180 degrees): neither its name nor its shape reads as a leg.
+  // Renamed and folded up (turned 180 degrees), without a bind pose to fall back on: neither its
+  // name nor its shape reads as a leg.
+  tinygltf::Model no_leg = mannequin_without_ibms();
   no_leg.nodes[static_cast<std::size_t>(node_named(no_leg, "thigh_r"))].name = "bone_7";
   no_leg.nodes[static_cast<std::size_t>(node_named(no_leg, "bone_7"))].rotation = {1, 0, 0, 0};
   const std::string good = to_glb_bytes(runtime::gltf::make_mannequin());
@@ -96,12 +97,51 @@ TEST(CharacterCli, BadFilesExitTwoNamingTheFileAndLeaveNoOutput) {
 TEST(CharacterCli, RobotWithItsUnits) {
   HOLOSTEP_SHARED_FILE(path, "gltf-quaternius-robot/robot.glb");
   const std::string dir = temp_dir("character_cli_robot");
-  const CliRun bare = run_holostep({"character", path}, dir);
-  EXPECT_EQ(bare.status, 2);
-  EXPECT_NE(bare.err.find("--metres-per-unit"), std::string::npos) << bare.err;
+  const CliRun bare = run_holostep({"character", path, "--json"}, dir);
+  ASSERT_EQ(bare.status, 0) << bare.err;
+  const nlohmann::json j = nlohmann::json::parse(bare.out);
+  EXPECT_NEAR(j["metres_per_unit"].get<double>(), 1.75 / 4.5594, 1e-4);
+  EXPECT_EQ(j["units_from"], "assumed body height 1.75 m");
+  EXPECT_TRUE(j["scale_node"].is_null());
+  const CliRun text = run_holostep({"character", path}, dir);
+  EXPECT_NE(text.out.find("--body-height"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("--metres-per-unit"), std::string::npos) << text.out;
   const CliRun r = run_holostep({"character", path, "--metres-per-unit", "0.4"}, dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("foot not below the shin"), std::string::npos) << r.out;
+}
+
+TEST(CharacterCli, CorpusFilesToRefuseEachSayWhy) {
+  // SOURCE.md: a quadruped, a Draco-only robot, a morph-only bird; and a folder, an empty file
+  // and a text file given as characters. Exit status 2, the file named, nothing written.
+  HOLOSTEP_SHARED_FILE(fox, "gltf-rig-corpus/Fox.glb");
+  HOLOSTEP_SHARED_FILE(draco, "gltf-rig-corpus/BrainStem_draco.glb");
+  HOLOSTEP_SHARED_FILE(bird, "gltf-rig-corpus/Flamingo.glb");
+  HOLOSTEP_SHARED_FILE(text, "gltf-rig-corpus/SOURCE.md");
+  const std::string dir = temp_dir("character_cli_refusals");
+  const std::string folder = text.substr(0, text.find_last_of('/'));
+  const std::string empty = dir + "/empty.glb";
+  write(empty, "");
+  const std::pair<std::string, std::string> cases[] = {
+      {fox, "not a humanoid"},
+      {draco, "the file requires the glTF extension KHR_draco_mesh_compression"},
+      {bird, "the file has no skin: its meshes move by morph targets"},
+      {text, "not a glTF file"},
+      {folder, "is a directory"},
+      {empty, "the file is empty"},
+  };
+  for (const auto& [path, reason] : cases) {
+    const std::string out = dir + "/out.glb";
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"character", path, "--out", out},
+          std::vector<std::string>{"step", "--to", "0.1,0.2,30", "--character", path, "--out",
+                                   out}}) {
+      const CliRun r = run_holostep(args, dir);
+      EXPECT_EQ(r.status, 2) << path << ": " << r.err;
+      EXPECT_NE(r.err.find(path + ": " + reason), std::string::npos) << r.err;
+      EXPECT_FALSE(std::filesystem::exists(out)) << path;
+    }
+  }
 }
 
 }  // namespace

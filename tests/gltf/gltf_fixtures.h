@@ -47,27 +47,31 @@ inline tinygltf::Model z_up_mannequin() {
   return m;
 }
 
-// Everything in centimetres: joint offsets, vertices and inverse bind matrices x 100.
-inline tinygltf::Model centimetre_mannequin() {
+// Everything `factor` times larger: joint offsets, vertices and inverse bind matrices.
+inline tinygltf::Model scaled_mannequin(double factor) {
   tinygltf::Model m = runtime::gltf::make_mannequin();
   for (tinygltf::Node& n : m.nodes) {
-    for (double& t : n.translation) t *= 100.0;
+    for (double& t : n.translation) t *= factor;
   }
   const int pos = m.meshes[0].primitives[0].attributes.at("POSITION");
   std::vector<float> p;
   runtime::gltf::read_floats(m, pos, 3, &p);
-  for (float& v : p) v *= 100.0f;
+  for (float& v : p) v *= static_cast<float>(factor);
   set_floats(m, pos, p);
-  for (double& v : m.accessors[static_cast<std::size_t>(pos)].minValues) v *= 100.0;
-  for (double& v : m.accessors[static_cast<std::size_t>(pos)].maxValues) v *= 100.0;
+  for (double& v : m.accessors[static_cast<std::size_t>(pos)].minValues) v *= factor;
+  for (double& v : m.accessors[static_cast<std::size_t>(pos)].maxValues) v *= factor;
   std::vector<float> ibm;
   runtime::gltf::read_floats(m, m.skins[0].inverseBindMatrices, 16, &ibm);
   for (std::size_t k = 0; k < ibm.size(); k += 16) {
-    for (int c = 12; c < 15; ++c) ibm[k + static_cast<std::size_t>(c)] *= 100.0f;
+    for (int c = 12; c < 15; ++c)
+      ibm[k + static_cast<std::size_t>(c)] *= static_cast<float>(factor);
   }
   set_floats(m, m.skins[0].inverseBindMatrices, ibm);
   return m;
 }
+
+// Everything in centimetres.
+inline tinygltf::Model centimetre_mannequin() { return scaled_mannequin(100.0); }
 
 // No inverse bind matrices: the vertices are moved into their (rigid) joint's space instead, as
 // an exporter that omits them must do.

@@ -111,14 +111,31 @@ TEST(GltfLoader, CentimetresAreReadFromTheRestHeightAndScaledToMetres) {
   LoadOptions o;
   o.metres_per_unit = 0.01f;
   EXPECT_TRUE(load(test::centimetre_mannequin(), o).file);
-  // A size that is no human in m, cm or mm (an 8.75 m mannequin) is refused, naming the fix.
-  tinygltf::Model giant = make_mannequin();
-  for (tinygltf::Node& n : giant.nodes) {
-    for (double& t : n.translation) t *= 5.0;
+  // A size that is no human in m, cm or mm (the mannequin 8.75 units tall) is driven as a body
+  // 1.75 m tall in its own units (no scale node), the note naming both overrides.
+  const tinygltf::Model giant = test::scaled_mannequin(5.0);
+  const LoadResult big = load(giant);
+  ASSERT_TRUE(big.file) << big.error;
+  EXPECT_NEAR(big.file->metres_per_unit, 0.2f, 1e-5f);
+  EXPECT_NEAR(big.file->character.rest_height_m, 1.75f, 1e-4f);
+  EXPECT_EQ(big.file->units_node, -1);
+  EXPECT_EQ(big.file->units_from, "assumed body height 1.75 m");
+  bool noted = false;
+  for (const std::string& n : big.file->notes) {
+    noted = noted || (n.find("--body-height") != n.npos && n.find("--metres-per-unit") != n.npos);
   }
-  const LoadResult bad = load(giant);
-  ASSERT_FALSE(bad.file);
-  EXPECT_NE(bad.error.find("--metres-per-unit"), std::string::npos) << bad.error;
+  EXPECT_TRUE(noted);
+  // --body-height reads it as that tall, still in its own units; with --metres-per-unit too it
+  // is refused.
+  LoadOptions tall;
+  tall.body_height_m = 1.9f;
+  const LoadResult t = load(giant, tall);
+  ASSERT_TRUE(t.file) << t.error;
+  EXPECT_NEAR(t.file->character.rest_height_m, 1.9f, 1e-4f);
+  EXPECT_NEAR(t.file->metres_per_unit, 1.9f / 8.75f, 1e-5f);
+  EXPECT_EQ(t.file->units_node, -1);
+  tall.metres_per_unit = 0.2f;
+  EXPECT_NE(load(giant, tall).error.find("not both"), std::string::npos);
 }
 
 TEST(GltfLoader, UnnamedNodesAreFoundByShapeOrARigMapByNodeIndex) {
@@ -130,8 +147,10 @@ TEST(GltfLoader, UnnamedNodesAreFoundByShapeOrARigMapByNodeIndex) {
       by_shape.file
           ->joint_nodes[static_cast<std::size_t>(by_shape.file->character.legs[0].joints.ankle)],
       18);
-  // The legs folded up (hips turned 180 degrees): neither names nor shape find them.
-  tinygltf::Model folded = m;
+  // The legs folded up (hips turned 180 degrees, no bind pose to fall back on): neither names nor
+  // shape find them.
+  tinygltf::Model folded = test::mannequin_without_ibms();
+  for (tinygltf::Node& n : folded.nodes) n.name.clear();
   for (const int hip : {16, 20})
     folded.nodes[static_cast<std::size_t>(hip)].rotation = {1, 0, 0, 0};
   const LoadResult none = load(folded);
@@ -259,11 +278,12 @@ TEST(GltfLoader, BadDocumentsAreRefusedWithTheReason) {
     EXPECT_NE(load(m).error.find("not finite"), std::string::npos) << load(m).error;
   }
   {
-    tinygltf::Model m = make_mannequin();
+    tinygltf::Model m = test::mannequin_without_ibms();
     for (const char* n : {"thigh_l", "calf_l", "foot_l", "ball_l"}) {
       m.nodes[static_cast<std::size_t>(test::node_named(m, n))].name = std::string("bone_") + n[0];
     }
-    // Renamed, the leg is still found by its shape; folded up as well, it is not.
+    // Renamed, the leg is still found by its shape; folded up as well (and no bind pose to fall
+    // back on), it is not.
     EXPECT_TRUE(load(m).file);
     m.nodes[static_cast<std::size_t>(test::node_named(m, "bone_t"))].rotation = {1, 0, 0, 0};
     const std::string e = load(m).error;
@@ -303,11 +323,14 @@ TEST(GltfLoader, RiggedFigureFromSharedData) {
   EXPECT_FLOAT_EQ(r.file->metres_per_unit, 1.0f);
 }
 
-TEST(GltfLoader, QuaterniusRobotNeedsItsUnitsAndDrivesItsLooseFeet) {
+TEST(GltfLoader, QuaterniusRobotTakesItsUnitsAndDrivesItsLooseFeet) {
   HOLOSTEP_SHARED_FILE(path, "gltf-quaternius-robot/robot.glb");
+  // 4.56 units tall: no human height in m, cm or mm, so driven as 1.75 m in its own units.
   const LoadResult bare = load_character_file(path, {});
-  ASSERT_FALSE(bare.file);
-  EXPECT_NE(bare.error.find("--metres-per-unit"), std::string::npos) << bare.error;
+  ASSERT_TRUE(bare.file) << bare.error;
+  EXPECT_NEAR(bare.file->metres_per_unit, 1.75f / 4.5594f, 1e-4f);
+  EXPECT_EQ(bare.file->units_node, -1);
+  EXPECT_EQ(bare.file->rest_pose, "node pose");  // it agrees with its bind pose
   LoadOptions o;
   o.metres_per_unit = 0.4f;
   o.layer_clip = "Robot_Idle";
