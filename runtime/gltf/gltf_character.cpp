@@ -15,6 +15,7 @@
 #include "runtime/gltf/clip_sampler.h"
 #include "runtime/gltf/gltf_accessor.h"
 #include "runtime/gltf/gltf_refusals.h"
+#include "runtime/gltf/gltf_repack.h"
 #include "runtime/gltf/rest_extent.h"
 #include "runtime/gltf/rig_finding.h"
 #include "runtime/gltf/rig_names.h"
@@ -38,9 +39,15 @@ constexpr double kAssumedBodyHeightM = 1.75;
 // The layered clip is resampled at this rate.
 constexpr float kLayerRateHz = 30.0f;
 
-bool no_image_decoding(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                       const unsigned char*, int, void*) {
-  return true;  // images are passed through untouched: the motion never needs their pixels
+// Images are passed through undecoded: the motion never needs their pixels. A data: URI's bytes
+// are all that is left of such an image once parsed, so they are kept to be written back
+// (gltf_repack.h embeds them).
+bool keep_images_undecoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                           const unsigned char* bytes, int size, void*) {
+  if (image->bufferView < 0 && image->uri.empty() && bytes != nullptr && size > 0) {
+    image->image.assign(bytes, bytes + size);
+  }
+  return true;
 }
 
 bool all_finite(const std::vector<double>& v) {
@@ -354,7 +361,7 @@ LoadResult load_character_bytes(const std::string& bytes, const std::string& sou
     return {nullptr, source + ": " + why};
   }
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&no_image_decoding, nullptr);
+  loader.SetImageLoader(&keep_images_undecoded, nullptr);
   tinygltf::Model model;
   std::string err;
   std::string warn;
@@ -876,6 +883,10 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
       model.defaultScene = 0;
     }
   }
+  // What is written back of the input passes the validator (gltf_repack.h).
+  RepackReport repack;
+  repack_for_validator(model, &repack);
+  for (const std::string& note : repack_notes(repack)) notes.push_back(note);
   file->source = source;
   file->skin = skin;
   file->joint_nodes = sk.joints;
