@@ -1,6 +1,7 @@
 #include "runtime/gltf/clip_sampler.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "runtime/gltf/gltf_accessor.h"
@@ -31,6 +32,35 @@ int find_animation(const tinygltf::Model& model, const std::string& name) {
       name.size() < 6) {
     const int i = std::stoi(name);
     if (i < static_cast<int>(model.animations.size())) return i;
+  }
+  return -1;
+}
+
+int find_idle_animation(const tinygltf::Model& model) {
+  for (std::size_t i = 0; i < model.animations.size(); ++i) {
+    // Words: split on anything not a letter, and at lower -> upper case steps (RobotIdle).
+    const std::string& name = model.animations[i].name;
+    std::vector<std::string> words;
+    std::string cur;
+    for (std::size_t k = 0; k < name.size(); ++k) {
+      const auto c = static_cast<unsigned char>(name[k]);
+      const bool letter = std::isalpha(c) != 0;
+      const bool step = letter && std::isupper(c) != 0 && k > 0 &&
+                        std::islower(static_cast<unsigned char>(name[k - 1])) != 0;
+      if (!letter || step) {
+        if (!cur.empty()) words.push_back(cur);
+        cur.clear();
+      }
+      if (letter) cur.push_back(static_cast<char>(std::tolower(c)));
+    }
+    if (!cur.empty()) words.push_back(cur);
+    const bool idle = std::any_of(words.begin(), words.end(), [](const std::string& w) {
+      return w == "idle" || w == "breathing";
+    });
+    const bool transition = std::any_of(words.begin(), words.end(), [](const std::string& w) {
+      return w == "to" || w == "walk" || w == "run" || w == "turn";
+    });
+    if (idle && !transition) return static_cast<int>(i);
   }
   return -1;
 }

@@ -35,5 +35,9 @@ std::string read_clip(const tinygltf::Model& model, int index, const std::vector
 void sample_clip(const Clip& clip, float t_s, std::span<JointTransform> locals);
 // Index of the animation named `name` (or given as a decimal index), or -1.
 int find_animation(const tinygltf::Model& model, const std::string& name);
+// Index of the character's idle clip: the first animation whose name holds "idle" or
+// "breathing" as a word (idle, Idle, Robot_Idle, "Breathing Idle"; not "IdleToRun"-style
+// transitions, which hold more), or -1.
+int find_idle_animation(const tinygltf::Model& model);
 
 }  // namespace holostep::runtime::gltf

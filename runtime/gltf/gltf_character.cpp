@@ -808,10 +808,23 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   raw.ground_height_m = static_cast<float>(lo * mpu);
   raw.rest_height_m = static_cast<float>(height_units * mpu);
 
-  // The layered clip.
-  if (!options.layer_clip.empty()) {
-    const int a = find_animation(m, options.layer_clip);
-    if (a < 0) return fail("no animation named '" + options.layer_clip + "' to layer");
+  // The layered clip: as named, or the idle clip by default (kLayerIdleClip).
+  int layer = -1;
+  if (options.layer_clip == kLayerIdleClip) {
+    layer = find_idle_animation(m);
+    if (layer >= 0) {
+      notes.push_back("upper body: the idle clip '" +
+                      m.animations[static_cast<std::size_t>(layer)].name +
+                      "' is layered (the default; --layer-clip none keeps the rest pose)");
+    } else if (!m.animations.empty()) {
+      notes.push_back("upper body: the rest pose (none of the file's clips is an idle)");
+    }
+  } else if (!options.layer_clip.empty()) {
+    layer = find_animation(m, options.layer_clip);
+    if (layer < 0) return fail("no animation named '" + options.layer_clip + "' to layer");
+  }
+  if (layer >= 0) {
+    const int a = layer;
     Clip clip;
     const std::string e = read_clip(m, a, node_joints, &clip);
     if (!e.empty()) return fail(e);

@@ -42,6 +42,8 @@ struct RigMap {
 // Parses holostep.rig-map/1 JSON. Returns "" or the reason.
 std::string parse_rig_map(const std::string& json_text, RigMap* out);
 
+inline constexpr const char* kLayerIdleClip = "auto";
+
 struct LoadOptions {
   std::string skin;                 // skin index or name; "" = the skin with legs (most joints)
   const RigMap* rig_map = nullptr;  // nullptr = find the legs by names
@@ -50,7 +52,9 @@ struct LoadOptions {
   // and the file keeps its own units (0 = read the units, or assume 1.75 m when the height is
   // no human's in m, cm or mm).
   float body_height_m = 0.0f;
-  std::string layer_clip;  // the file's animation (name or index) to layer on the upper body
+  // The file's animation (name or index) to layer on the upper body; "" none; kLayerIdleClip
+  // the character's idle clip when it has one (find_idle_animation), else none.
+  std::string layer_clip;
 };
 
 struct CharacterFile {

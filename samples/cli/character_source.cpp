@@ -28,9 +28,9 @@ void add_character_options(CLI::App* cmd, CharacterArgs& args, bool with_file) {
                     "(default: m, cm or mm from its height, else 1.75 m assumed)")
         ->check(CLI::Range(0.05f, 100.0f));
   }
-  cmd->add_option(
-      "--layer-clip", args.layer_clip,
-      "One of the character's animations to play on the upper body (default: rest pose)");
+  cmd->add_option("--layer-clip", args.layer_clip,
+                  "One of the character's animations to play on the upper body, or none (default: "
+                  "its idle clip when it has one, else the rest pose)");
 }
 
 std::string character_label(const CharacterArgs& args) {
@@ -44,7 +44,7 @@ runtime::gltf::LoadResult load_character(const CharacterArgs& args) {
   options.skin = args.skin;
   options.metres_per_unit = args.metres_per_unit;
   options.body_height_m = args.body_height_m;
-  options.layer_clip = args.layer_clip;
+  options.layer_clip = args.layer_clip == "none" ? std::string() : args.layer_clip;
   if (!args.rig_map.empty()) {
     std::ifstream in(args.rig_map, std::ios::binary);
     if (!in) return {nullptr, args.rig_map + ": cannot open the rig map"};

@@ -15,7 +15,7 @@ struct CharacterArgs {
   std::string file;  // "" = the built-in mannequin
   std::string skin;
   std::string rig_map;
-  std::string layer_clip;
+  std::string layer_clip = runtime::gltf::kLayerIdleClip;  // "none": the rest pose
   float metres_per_unit = 0.0f;
   float body_height_m = 0.0f;  // 0: read from the file
 };

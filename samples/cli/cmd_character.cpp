@@ -99,6 +99,8 @@ int show_character(const CharacterCommandArgs& args) {
                        {"arms", f.arms_from},
                        {"spine", f.spine_from},
                        {"head", f.head_from}};
+    j["layered_clip"] =
+        c.layer_name.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.layer_name);
     j["joint_nodes"] = f.joint_nodes;
     j["animations"] = nlohmann::json::array();
     for (const auto& a : f.model.animations) j["animations"].push_back(a.name);
@@ -140,6 +142,10 @@ int show_character(const CharacterCommandArgs& args) {
     std::cout << " (from " << f.spine_from << ")\n";
     std::cout << "  neck " << joint_text(f, c.body.neck) << ", head " << joint_text(f, c.body.head)
               << " (from " << f.head_from << ")\n";
+    std::cout << "  upper body: "
+              << (c.layer_name.empty() ? std::string("the rest pose")
+                                       : "the clip '" + c.layer_name + "' layered")
+              << "\n";
     std::cout << "  animations: " << f.model.animations.size() << "\n";
     for (const std::string& n : f.notes) std::cout << "  note: " << n << "\n";
   }

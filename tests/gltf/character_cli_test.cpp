@@ -111,6 +111,24 @@ TEST(CharacterCli, RobotWithItsUnits) {
   EXPECT_NE(r.out.find("foot not below the shin"), std::string::npos) << r.out;
 }
 
+TEST(CharacterCli, TheIdleClipIsLayeredByDefaultAndNoneKeepsTheRestPose) {
+  HOLOSTEP_SHARED_FILE(xbot, "gltf-rig-corpus/Xbot.glb");
+  const std::string dir = temp_dir("character_cli_idle");
+  const CliRun d = run_holostep({"character", xbot, "--json"}, dir);
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_EQ(nlohmann::json::parse(d.out)["layered_clip"], "idle");
+  const CliRun none = run_holostep({"character", xbot, "--json", "--layer-clip", "none"}, dir);
+  ASSERT_EQ(none.status, 0) << none.err;
+  EXPECT_TRUE(nlohmann::json::parse(none.out)["layered_clip"].is_null());
+  const CliRun walk = run_holostep({"character", xbot, "--layer-clip", "walk"}, dir);
+  EXPECT_NE(walk.out.find("upper body: the clip 'walk' layered"), std::string::npos) << walk.out;
+  // animate / step say it too.
+  const CliRun step =
+      run_holostep({"step", "--to", "0,0.3,0", "--character", xbot, "--out", dir + "/x.glb"}, dir);
+  ASSERT_EQ(step.status, 0) << step.err;
+  EXPECT_NE(step.out.find("the idle clip 'idle' is layered"), std::string::npos) << step.out;
+}
+
 TEST(CharacterCli, CorpusFilesToRefuseEachSayWhy) {
   // SOURCE.md: a quadruped, a Draco-only robot, a morph-only bird; and a folder, an empty file
   // and a text file given as characters. Exit status 2, the file named, nothing written.
