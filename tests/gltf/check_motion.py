@@ -85,9 +85,10 @@ class Case:
     def __init__(self, folder, side):
         self.side = side
         self.name = side["name"]
-        self.glb = Glb(os.path.join(folder, side["file"]))
+        unit = side.get("metres_per_world_unit", 1.0)  # a file in the character's own units
+        self.glb = Glb(os.path.join(folder, side["file"]), unit)
         self.anim = self.glb.animation(side["animation"])
-        self.base = Glb(os.path.join(folder, side["baseline"]))
+        self.base = Glb(os.path.join(folder, side["baseline"]), unit)
         self.base_anim = self.base.animation("baseline")
         self.plan = side["plan"]
         self.rig = side["rig"]

@@ -12,7 +12,10 @@ DTYPES = {5120: "<i1", 5121: "<u1", 5122: "<i2", 5123: "<u2", 5125: "<u4", 5126:
 
 
 class Glb:
-    def __init__(self, path):
+    def __init__(self, path, scale=1.0):
+        """scale: metres per world unit, applied above the scene (a file HoloStep wrote in the
+        character's own units; 1 for files in metres)."""
+        self.scale = np.diag([scale, scale, scale, 1.0])
         data = open(path, "rb").read()
         magic, version, length = struct.unpack_from("<4sII", data, 0)
         if magic != b"glTF" or version != 2 or length != len(data):
@@ -78,7 +81,7 @@ class Glb:
         w = [None] * len(self.nodes)
         for i in self.order:
             p = self.parent[i]
-            w[i] = locals_[i] if p < 0 else w[p] @ locals_[i]
+            w[i] = self.scale @ locals_[i] if p < 0 else w[p] @ locals_[i]
         return w
 
 

@@ -58,9 +58,14 @@ def main():
                 problems.append(f"action ends at frame {end:.2f}, plan {frames:.2f}")
             pelvis = glb.nodes[side["rig"]["pelvis"]].get("name")
             head = rec["heads_at_end"].get(pelvis)
+            unit = side.get("metres_per_world_unit", 1.0)  # a file in the character's own units
+            if head is not None:
+                head = [unit * x for x in head]
             goal = side["plan"]["final"]["pelvis"]
             # plan (x, y) -> glTF (-x, ., y) -> Blender (-x, -y, .)
-            if head is None:
+            if head is None and not pelvis:
+                pass  # an unnamed pelvis (CesiumMan): Blender names it itself; not comparable
+            elif head is None:
                 problems.append(f"no bone for the pelvis {pelvis}")
             else:
                 # Blender samples the last whole frame: allow the pelvis its last frame of travel.

@@ -10,10 +10,11 @@
 //   holostep_motion_fixtures --out DIR [--shared DIR] [--fps 60]
 //
 // --shared is ../shared/data: RiggedFigure (gltf-rigged-figure/RiggedFigure.glb, baseline = its
-// own walk) and the Quaternius robot (gltf-quaternius-robot/robot.glb at 0.4 m per unit, its
-// Robot_Idle layered on the upper body, baseline = its Robot_Walking) join the mannequin when
-// present; absent, they are left out with a message, or the run fails when
-// HOLOSTEP_REQUIRE_SHARED_DATA=1.
+// own walk), the Quaternius robot (gltf-quaternius-robot/robot.glb at 0.4 m per unit, its
+// Robot_Idle layered on the upper body, baseline = its Robot_Walking) and every humanoid of
+// gltf-rig-corpus (loaded with the defaults, on two goals each) join the mannequin when present;
+// absent, they are left out with a message, or the run fails when HOLOSTEP_REQUIRE_SHARED_DATA=1.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -170,10 +171,12 @@ std::vector<Item> items() {
   return out;
 }
 
+// `only`: the goals to write (empty = all of them).
 int write_character(const std::string& label, const std::string& out_dir, float fps,
                     const std::string& baseline_clip, const std::function<gltf::LoadResult()>& load,
-                    nlohmann::json& index) {
+                    nlohmann::json& index, const std::vector<std::string>& only = {}) {
   for (const auto& item : items()) {
+    if (!only.empty() && std::find(only.begin(), only.end(), item.name) == only.end()) continue;
     gltf::LoadResult loaded = load();
     if (!loaded.file) {
       std::cerr << loaded.error << "\n";
@@ -221,6 +224,10 @@ int write_character(const std::string& label, const std::string& out_dir, float 
     side["baseline_clip"] = baseline_clip.empty() ? "rest pose" : baseline_clip;
     side["fps"] = fps;
     side["body_height_m"] = file.character.rest_height_m;
+    // A file left in the character's own units (no scale node): metres per world unit.
+    side["metres_per_world_unit"] = file.units_node < 0 ? file.metres_per_unit : 1.0f;
+    side["rest_pose"] = file.rest_pose;
+    side["layered_clip"] = file.character.layer_name;
     side["animation"] = options.animation_name;
     side["rig"] = rig_json(file);
     side["plan"] = plan_json(plan);
@@ -291,6 +298,38 @@ int run(int argc, char** argv) {
         index);
   } else if (required) {
     rc = 1;
+  }
+  // The developer corpus (gltf-rig-corpus/SOURCE.md): every humanoid, each as a user loads it
+  // (defaults: units read or assumed, the idle clip layered), on two goals to keep CI lean.
+  struct Corpus {
+    const char* label;
+    const char* file;
+    const char* baseline;  // its walk, or "" (rest pose)
+  };
+  const Corpus corpus[] = {
+      {"xbot", "gltf-rig-corpus/Xbot.glb", "walk"},
+      {"soldier", "gltf-rig-corpus/Soldier.glb", "Walk"},
+      {"readyplayerme", "gltf-rig-corpus/readyplayer.me.glb", ""},
+      {"robot_expressive", "gltf-rig-corpus/RobotExpressive.glb", "Walking"},
+      {"cesium_man", "gltf-rig-corpus/CesiumMan.gltf", "0"},
+      {"vrm1", "gltf-rig-corpus/Example_vrm1.vrm", ""},
+  };
+  const std::vector<std::string> corpus_goals = {"forward_left_45", "plan_diag_135_shortest_path"};
+  for (const Corpus& c : corpus) {
+    std::string path;
+    if (rc != 0) break;
+    if (!shared_file(c.file, &path)) {
+      if (required) rc = 1;
+      continue;
+    }
+    rc = write_character(
+        c.label, out_dir, fps, c.baseline,
+        [path] {
+          gltf::LoadOptions o;
+          o.layer_clip = gltf::kLayerIdleClip;
+          return gltf::load_character_file(path, o);
+        },
+        index, corpus_goals);
   }
   std::ofstream(out_dir + "/index.json") << index.dump(1) << "\n";
   return rc;
