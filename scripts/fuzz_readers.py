@@ -24,9 +24,11 @@ replaced by odd ones, fields dropped, arrays emptied or grown) and runs `holoste
 on each: a bad model must end as a named error (exit status 2, "field ..." or "not valid JSON"),
 never as a crash.
 
-glTF characters (.glb / .gltf seeds: the built-in mannequin from `holostep character --out`, its
-.gltf form with the buffer as a data URI, and RiggedFigure from --data) go through the glTF loader
-with `holostep character`, whose bad-input status is 2: there 0 and 2 are the accepted statuses.
+glTF characters (.glb / .gltf / .vrm seeds: the built-in mannequin from `holostep character --out`,
+its .gltf form with the buffer as a data URI, its variants that reach the loader's VRM maps (1.0 and
+0.x), shape finding (no names) and bind-pose rest (nodes moved), and from --data RiggedFigure,
+Example_vrm1.vrm, CesiumMan.gltf and RobotExpressive.glb) go through the glTF loader with
+`holostep character`, whose bad-input status is 2: there 0 and 2 are the accepted statuses.
 A GLB is mutated either as bytes or through its JSON chunk (re-packed with valid chunk lengths,
 so the mutation reaches the loader rather than the container check).
 """
@@ -128,7 +130,11 @@ DATA_SEEDS = ["c3d-org-samples/Sample02_dec_real.c3d", "c3d-org-samples/Sample02
               "opensim-trc-corpus/subject01_synthetic_marker_data.trc",
               "opensim-trc-corpus/dataWithNaNsOfDifferentCases.trc",
               "opensim-trc-corpus/runningModel_GRF_data.mot",
-              "gltf-rigged-figure/RiggedFigure.glb"]
+              "gltf-rigged-figure/RiggedFigure.glb",
+              # The rig corpus (issue 17): a VRM 1.0 humanoid map, unnamed joints found by shape
+              # in a Z-up .gltf with a data-URI image, a node pose unlike the bind pose.
+              "gltf-rig-corpus/Example_vrm1.vrm", "gltf-rig-corpus/CesiumMan.gltf",
+              "gltf-rig-corpus/RobotExpressive.glb"]
 
 
 def glb_chunks(data):
@@ -169,7 +175,49 @@ def gltf_from_glb(glb):
     return json.dumps(doc, indent=1).encode()
 
 
-GLTF_EXTENSIONS = (".glb", ".gltf")
+GLTF_EXTENSIONS = (".glb", ".gltf", ".vrm")
+
+
+def character_variants(glb_path, work):
+    """The mannequin GLB rewritten to reach the loader's other paths (issue 17): a VRM 1.0 and a
+    VRM 0.x humanoid map over joint names that say nothing, no names at all (the shape finder),
+    and a node pose unlike the bind pose (the rest from the inverse bind matrices)."""
+    body, binary = glb_chunks(open(glb_path, "rb").read())
+    base = json.loads(body)
+    joints = base["skins"][0]["joints"]
+    node_of = {base["nodes"][n]["name"]: n for n in joints}
+    bones = {"hips": "pelvis", "spine": "spine_01", "chest": "spine_03", "neck": "neck_01",
+             "head": "head"}
+    for side, s in (("left", "l"), ("right", "r")):
+        for bone, joint in (("UpperLeg", "thigh"), ("LowerLeg", "calf"), ("Foot", "foot"),
+                            ("Toes", "ball"), ("Shoulder", "clavicle"), ("UpperArm", "upperarm"),
+                            ("LowerArm", "lowerarm"), ("Hand", "hand")):
+            bones[side + bone] = f"{joint}_{s}"
+
+    def renamed(doc, blank=False):
+        for n in joints:
+            doc["nodes"][n]["name"] = "" if blank else f"bone_{n}"
+        return doc
+    out = []
+    vrm1 = renamed(json.loads(body))
+    vrm1["extensionsUsed"] = ["VRMC_vrm"]
+    vrm1.setdefault("extensions", {})["VRMC_vrm"] = {
+        "specVersion": "1.0", "humanoid": {"humanBones": {
+            b: {"node": node_of[j]} for b, j in bones.items()}}}
+    vrm0 = renamed(json.loads(body))
+    vrm0["extensionsUsed"] = ["VRM"]
+    vrm0.setdefault("extensions", {})["VRM"] = {"humanoid": {"humanBones": [
+        {"bone": b, "node": node_of[j]} for b, j in bones.items()]}}
+    unnamed = renamed(json.loads(body), blank=True)
+    posed = json.loads(body)
+    for name, q in (("upperarm_l", [0.0, 0.0, 0.5, 0.8660254]), ("calf_r", [0.2588, 0.0, 0.0, 0.9659])):
+        posed["nodes"][node_of[name]]["rotation"] = q
+    for tag, doc in (("vrm1", vrm1), ("vrm0", vrm0), ("unnamed", unnamed), ("posed", posed)):
+        path = os.path.join(work, f"seed-mannequin-{tag}.glb")
+        with open(path, "wb") as f:
+            f.write(pack_glb(json.dumps(doc).encode(), binary))
+        out.append(path)
+    return out
 
 
 def small_bvh(frames=90, rate=60.0):
@@ -257,7 +305,7 @@ def synthetic_seeds(holostep, work):
     subprocess.run([holostep, "character", "--out", glb], check=True, capture_output=True)
     with open(gltf, "wb") as f:
         f.write(gltf_from_glb(open(glb, "rb").read()))
-    seeds = [c3d, trc, bvh, glb, gltf]
+    seeds = [c3d, trc, bvh, glb, gltf] + character_variants(glb, work)
     # The paths of other writers, without their files: parameter records past the declared
     # blocks and no POINT:Y_SCREEN (C3D), labels that say nothing (position rule) and of another
     # protocol (label presets), OpenSim's TRC layouts.
@@ -543,7 +591,8 @@ def main(argv=None):
         for i in range(min(args.batch, args.cases - done)):
             path, data = rng.choice(seeds)
             ext = seed_extension(path)
-            mutate = mutate_binary if ext == ".c3d" else mutate_glb if ext == ".glb" else mutate_text
+            mutate = (mutate_binary if ext == ".c3d" else
+                      mutate_glb if ext in (".glb", ".vrm") else mutate_text)
             mutated, kind = mutate(data, rng)
             kinds[kind] = kinds.get(kind, 0) + 1
             out = os.path.join(work, f"case{done + i:06d}{ext}")
