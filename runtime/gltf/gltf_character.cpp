@@ -730,6 +730,9 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
   if (from_mesh) {
     lo = extent.lo;
     hi = extent.hi;
+    file->rest_from = extent.rigid_meshes == 0     ? "skinned mesh"
+                      : extent.skinned_meshes == 0 ? "rigid meshes under joints"
+                                                   : "skinned and rigid meshes";
     if (extent.rigid_meshes > 0) {
       notes.push_back(std::to_string(extent.rigid_meshes) +
                       " mesh(es) hung rigidly below joints count toward the rest height");

@@ -68,7 +68,9 @@ struct CharacterFile {
   std::string units_from;  // "metres (a human height)", "--metres-per-unit", "assumed ...", ...
   int units_node = -1;     // node added above the scene to scale it to metres, or -1 (the file
                            // keeps its own units: --body-height or an assumed body height)
-  bool rest_from_mesh = false;  // ground and height measured on the skinned mesh (else joints)
+  bool rest_from_mesh = false;  // ground and height measured on the meshes (else joints)
+  // "skinned mesh", "rigid meshes under joints", "skinned and rigid meshes" or "joints".
+  std::string rest_from = "joints";
   // "node pose" or "bind pose (inverse bind matrices)", and why (docs/motion.md, "Rest pose").
   std::string rest_pose, rest_pose_why;
   // Where the legs, arms, spine and head were found: "rig map", "VRM humanoid (VRMC_vrm)",

@@ -66,7 +66,7 @@ int show_character(const CharacterCommandArgs& args) {
     j["units_from"] = f.units_from;
     j["scale_node"] = f.units_node >= 0 ? nlohmann::json(f.units_node) : nlohmann::json(nullptr);
     j["rest_height_m"] = c.rest_height_m;
-    j["rest_from"] = f.rest_from_mesh ? "skinned mesh" : "joints";
+    j["rest_from"] = f.rest_from;
     j["rest_pose"] = {{"source", f.rest_pose}, {"why", f.rest_pose_why}};
     j["ground_height_m"] = c.ground_height_m;
     j["rest_facing_deg"] = c.rest_facing_rad * 180.0 / 3.14159265358979323846;
@@ -110,9 +110,8 @@ int show_character(const CharacterCommandArgs& args) {
     std::cout << "character " << character_label(args.character) << ": skin " << f.skin
               << (skin.name.empty() ? "" : " '" + skin.name + "'") << " (" << c.joint_count()
               << " joints), " << fixed(f.metres_per_unit, 4) << " m per unit (" << f.units_from
-              << "), rest height " << fixed(c.rest_height_m, 3) << " m (from the "
-              << (f.rest_from_mesh ? "skinned mesh" : "joints") << "), ground at y "
-              << fixed(c.ground_height_m, 3) << " m\n";
+              << "), rest height " << fixed(c.rest_height_m, 3) << " m (from the " << f.rest_from
+              << "), ground at y " << fixed(c.ground_height_m, 3) << " m\n";
     std::cout << "  rest pose: " << f.rest_pose << " (" << f.rest_pose_why << ")\n";
     std::cout << "  pelvis " << joint_text(f, c.pelvis) << "; root motion on "
               << joint_text(f, c.root_motion) << "\n";
