@@ -89,6 +89,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf_checks.cmake)
 
 # The C ABI (plugin/): header, exports, install + consumers, clients, fuzzing.
 add_subdirectory(plugin)
+# The C# binding under Mono (plugin/bindings/csharp, samples/csharp).
+add_subdirectory(csharp)
 
 # holostep demo, README command 1's folder (tests/demo/).
 add_subdirectory(demo)
