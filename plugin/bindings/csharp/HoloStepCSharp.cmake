@@ -27,22 +27,28 @@ endif()
 set(HOLOSTEP_CSHARP_BINDING_DIR ${CMAKE_CURRENT_LIST_DIR})
 file(GLOB HOLOSTEP_CSHARP_BINDING CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/*.cs)
 
-# holostep_csharp_program(TARGET <target> OUTPUT <dir>/<name>.exe SOURCES <file.cs>...)
+# holostep_csharp_program(TARGET <target> OUTPUT <dir>/<name>.exe [LIBRARY] SOURCES <file.cs>...)
 # Compiles the binding and SOURCES into one assembly with mcs (C# 7.2, the newest mcs speaks;
 # every warning an error) and writes <name>.exe.config beside it: a <dllmap> from "holostep" to
 # libholostep's SONAME in the build's lib/, relative to the assembly's folder (Mono resolves a
 # relative target against it), so the program runs from anywhere without LD_LIBRARY_PATH.
+# LIBRARY: a .dll, compiled only (the Unity component against its stub).
 function(holostep_csharp_program)
-  cmake_parse_arguments(arg "" "TARGET;OUTPUT" "SOURCES" ${ARGN})
+  cmake_parse_arguments(arg "LIBRARY" "TARGET;OUTPUT" "SOURCES" ${ARGN})
+  set(kind exe)
+  if(arg_LIBRARY)
+    set(kind library)
+  endif()
   get_filename_component(dir ${arg_OUTPUT} DIRECTORY)
   file(RELATIVE_PATH to_lib ${dir} ${PROJECT_BINARY_DIR}/lib)
-  set(config ${arg_OUTPUT}.config)
-  file(GENERATE OUTPUT ${config}
-       CONTENT "<configuration>\n  <dllmap dll=\"holostep\" target=\"${to_lib}/$<TARGET_SONAME_FILE_NAME:holostep_plugin>\"/>\n</configuration>\n")
+  if(NOT arg_LIBRARY)
+    file(GENERATE OUTPUT ${arg_OUTPUT}.config
+         CONTENT "<configuration>\n  <dllmap dll=\"holostep\" target=\"${to_lib}/$<TARGET_SONAME_FILE_NAME:holostep_plugin>\"/>\n</configuration>\n")
+  endif()
   add_custom_command(
     OUTPUT ${arg_OUTPUT}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
-    COMMAND ${HOLOSTEP_MCS} -nologo -langversion:7.2 -warn:4 -warnaserror+ -target:exe
+    COMMAND ${HOLOSTEP_MCS} -nologo -langversion:7.2 -warn:4 -warnaserror+ -target:${kind}
             -out:${arg_OUTPUT} ${HOLOSTEP_CSHARP_BINDING} ${arg_SOURCES}
     DEPENDS ${HOLOSTEP_CSHARP_BINDING} ${arg_SOURCES}
     COMMENT "mcs ${arg_OUTPUT}"
