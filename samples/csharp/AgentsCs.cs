@@ -29,7 +29,7 @@ static class AgentsCs {
       Console.Error.WriteLine("usage: holostep-agents-cs [DX_M DY_M GAMMA_DEG auto|left|right]...");
       return 2;
     }
-    if (args.Length == 0) args = new[] {"0.3", "0.2", "90", "auto"};
+    if (args.Length == 0) args = new[] { "0.3", "0.2", "90", "auto" };
     LibraryVersion version = Library.Version;
     if (version.abi != Library.BindingAbiVersion) {
       Console.Error.WriteLine("holostep-agents-cs: the library speaks ABI " + version.abi +
@@ -66,15 +66,15 @@ static class AgentsCs {
   static void Run(GroundPose[] goals, FootOption[] feet, string[] args) {
     int n = goals.Length;
     var agents = new Agent[n];
-    using (Model model = Model.LoadDefault())
-    using (Character character = Character.LoadMannequin()) {
+    using (Model model = Model.LoadDefault()) using (Character character =
+                                                         Character.LoadMannequin()) {
       try {
         for (int i = 0; i < n; ++i) {
           PlanRequest request = PlanRequest.Defaults();  // the defaults and the struct's size
           request.goal = goals[i];
           request.starting_foot = feet[i];
           using (Plan plan = Plan.Create(model, request)) {  // HoloStepException if refused
-            agents[i] = Agent.Create(character, plan);  // the agent keeps its own copy
+            agents[i] = Agent.Create(character, plan);       // the agent keeps its own copy
           }
         }
         // Agent i's joints at [i * joints, (i + 1) * joints), 16 floats (a 4x4 matrix) each.
@@ -92,8 +92,8 @@ static class AgentsCs {
             int l = (i * joints + info.legs.left.ankle) * Limits.MatrixFloats;
             int r = (i * joints + info.legs.right.ankle) * Limits.MatrixFloats;
             rows[i].Add("pose " + G9(times[i]) + " " + G9(models[l + 12]) + " " +
-                        G9(models[l + 13]) + " " + G9(models[l + 14]) + " " +
-                        G9(models[r + 12]) + " " + G9(models[r + 13]) + " " + G9(models[r + 14]));
+                        G9(models[l + 13]) + " " + G9(models[l + 14]) + " " + G9(models[r + 12]) +
+                        " " + G9(models[r + 13]) + " " + G9(models[r + 14]));
           }
         }
         for (int i = 0; i < n; ++i) {
@@ -115,7 +115,8 @@ static class AgentsCs {
   // A foot's ground pose in Unity's axes: its position on the ground and its yaw in degrees.
   static string Unity(GroundPose p) {
     Vec3 at = UnityAxes.GroundPoint(p);
-    return G9(at.x) + " " + G9(at.y) + " " + G9(at.z) + " " + G9(UnityAxes.YawDegrees(p.heading_rad));
+    return G9(at.x) + " " + G9(at.y) + " " + G9(at.z) + " " +
+           G9(UnityAxes.YawDegrees(p.heading_rad));
   }
   // [docs:end]
 

@@ -31,10 +31,12 @@ static class PlanCs {
           Console.Error.WriteLine("holostep-plan-cs: " + path + ": " + e.Message);
           ++failed;
         } catch (IOException e) {
-          Console.Error.WriteLine("holostep-plan-cs: " + path + ": cannot read (" + e.Message + ")");
+          Console.Error.WriteLine("holostep-plan-cs: " + path + ": cannot read (" + e.Message +
+                                  ")");
           ++failed;
         } catch (UnauthorizedAccessException e) {
-          Console.Error.WriteLine("holostep-plan-cs: " + path + ": cannot read (" + e.Message + ")");
+          Console.Error.WriteLine("holostep-plan-cs: " + path + ": cannot read (" + e.Message +
+                                  ")");
           ++failed;
         }
       }

@@ -45,12 +45,14 @@ static class EveryEntryPointTest {
                 parts.All(p => e.Message.Contains(p));
       if (!ok) {
         ++failures;
-        Console.Error.WriteLine("FAILED: expected " + what + ", got " + e.Status + ": " + e.Message);
+        Console.Error.WriteLine("FAILED: expected " + what + ", got " + e.Status + ": " +
+                                e.Message);
       }
     }
   }
 
-  static void Throws<E>(Action call, string what, string contains = null) where E : Exception {
+  static void Throws<E>(Action call, string what, string contains = null)
+      where E : Exception {
     ++checks;
     try {
       call();
@@ -78,11 +80,17 @@ static class EveryEntryPointTest {
     data_dir = args[1];
     long live_at_start = Library.LiveHandleCount;
     var sections = new KeyValuePair<string, Action>[] {
-      Section("library", LibraryCalls), Section("model", ModelCalls),
-      Section("character", CharacterCalls), Section("rigged figure", RiggedFigure),
-      Section("plan", PlanCalls), Section("agent", AgentCalls), Section("batch", BatchCalls),
-      Section("destroyed handles", DestroyedHandles), Section("forgotten Dispose", Finalizers),
-      Section("no allocation per frame", NoAllocationPerFrame), Section("unity axes", UnityAxesCalls),
+      Section("library", LibraryCalls),
+      Section("model", ModelCalls),
+      Section("character", CharacterCalls),
+      Section("rigged figure", RiggedFigure),
+      Section("plan", PlanCalls),
+      Section("agent", AgentCalls),
+      Section("batch", BatchCalls),
+      Section("destroyed handles", DestroyedHandles),
+      Section("forgotten Dispose", Finalizers),
+      Section("no allocation per frame", NoAllocationPerFrame),
+      Section("unity axes", UnityAxesCalls),
     };
     foreach (KeyValuePair<string, Action> s in sections) {
       int before = failures;
@@ -94,9 +102,9 @@ static class EveryEntryPointTest {
       }
       Console.WriteLine((failures == before ? "ok    " : "FAILED") + " " + s.Key);
     }
-    Expect(Library.LiveHandleCount == live_at_start,
-           "every handle freed at the end (" + Library.LiveHandleCount + " live, " + live_at_start +
-               " at the start)");
+    Expect(Library.LiveHandleCount == live_at_start, "every handle freed at the end (" +
+                                                         Library.LiveHandleCount + " live, " +
+                                                         live_at_start + " at the start)");
     Console.WriteLine(checks + " checks, " + failures + " failed");
     return failures == 0 ? 0 : 1;
   }
@@ -132,11 +140,14 @@ static class EveryEntryPointTest {
     Expect(r.size == 96 && r.step_count == Limits.AutoStepCount && r.subject == Limits.Population &&
                r.body_height_m == 1.75f && r.has_start == 0 && r.starting_foot == FootOption.Auto,
            "PlanRequest.Defaults");
-    Expect(r.start.left.x_m < 0 && r.start.right.x_m > 0, "the default start has the left foot left");
+    Expect(r.start.left.x_m < 0 && r.start.right.x_m > 0,
+           "the default start has the left foot left");
     CharacterOptions o = CharacterOptions.Defaults();
-    Expect(o.size == 40 && o.metres_per_unit == 0 && o.skin == IntPtr.Zero, "CharacterOptions.Defaults");
+    Expect(o.size == 40 && o.metres_per_unit == 0 && o.skin == IntPtr.Zero,
+           "CharacterOptions.Defaults");
     MotionSettings m = MotionSettings.Defaults();
-    Expect(m.size == 52 && m.swing_height_bh > 0 && m.max_reach_fraction > 0, "MotionSettings.Defaults");
+    Expect(m.size == 52 && m.swing_height_bh > 0 && m.max_reach_fraction > 0,
+           "MotionSettings.Defaults");
 
     // The JSON entry points.
     string plan = Library.PlanJson("{\"to\": [0.3, 0.2, 90], \"foot\": \"left\"}");
@@ -147,19 +158,21 @@ static class EveryEntryPointTest {
     Expect(rules.Contains("\"model_used\":false"), "PlanJsonWithRulesOnly plans with the rules");
     byte[] utf8 = Encoding.UTF8.GetBytes("{\"to\": [0.3, 0.2, 90], \"foot\": \"left\"}");
     Expect(Encoding.UTF8.GetString(Library.PlanJsonUtf8(utf8)) == plan, "PlanJsonUtf8 = PlanJson");
-    byte[] with_nul = utf8.Concat(new byte[] {0}).ToArray();
+    byte[] with_nul = utf8.Concat(new byte[] { 0 }).ToArray();
     Expect(Encoding.UTF8.GetString(Library.PlanJsonUtf8(with_nul)) == plan, "a final NUL is fine");
-    Refused(() => Library.PlanJson(null), Status.NullPointer, "holostep_plan_json", "request_json: NULL");
+    Refused(() => Library.PlanJson(null), Status.NullPointer, "holostep_plan_json",
+            "request_json: NULL");
     Refused(() => Library.PlanJsonUtf8(null), Status.NullPointer, "request_json: NULL");
     Refused(() => Library.PlanJson("{\"to\": [0.3,"), Status.PlanBadRequestJson, "not JSON");
     Refused(() => Library.PlanJson("{\"to\": [0.3, 0.2, 90], \"steps\": 99}"),
             Status.PlanBadRequestJson, "steps");
     Refused(() => Library.PlanJson("{\"to\": [1e999, 0, 0]}"), Status.PlanBadRequestJson, "1e999");
     Refused(() => Library.PlanJson("{\"to\": [5, 0, 0]}"), Status.PlanGoalTooFar, "goal_too_far");
-    Refused(() => Library.PlanJsonWithRulesOnly("[]"), Status.PlanBadRequestJson, "holostep_model_plan_json");
+    Refused(() => Library.PlanJsonWithRulesOnly("[]"), Status.PlanBadRequestJson,
+            "holostep_model_plan_json");
     Throws<ArgumentException>(() => Library.PlanJson("{\"to\": [0.3, 0.2, 90]}\0junk"),
                               "a NUL inside a request string", "NUL");
-    Throws<ArgumentException>(() => Library.PlanJsonUtf8(new byte[] {(byte)'{', 0, (byte)'}'}),
+    Throws<ArgumentException>(() => Library.PlanJsonUtf8(new byte[] { (byte)'{', 0, (byte)'}' }),
                               "a NUL inside request bytes", "offset 1");
     // A long answer through the retry: a plan longer than the first scratch buffer is not
     // possible with 16 footprints, so check the text contract on a known length instead.
@@ -172,13 +185,15 @@ static class EveryEntryPointTest {
   static void ModelCalls() {
     string path = Path.Combine(source_dir, "runtime/model/default_model.json");
     byte[] bytes = File.ReadAllBytes(path);
-    string first_subject = Regex.Match(Encoding.UTF8.GetString(bytes),
-                                       "\"subjects\"\\s*:\\s*\\[\\s*\\{\\s*\"id\"\\s*:\\s*\"([^\"]+)\"")
-                               .Groups[1].Value;
+    string first_subject =
+        Regex
+            .Match(Encoding.UTF8.GetString(bytes),
+                   "\"subjects\"\\s*:\\s*\\[\\s*\\{\\s*\"id\"\\s*:\\s*\"([^\"]+)\"")
+            .Groups[1]
+            .Value;
     const string request = "{\"to\": [0.2, 0.3, -100], \"seed\": 5, \"variability\": 1}";
-    using (Model builtin = Model.LoadDefault())
-    using (Model file = Model.LoadFile(path))
-    using (Model memory = Model.LoadMemory(bytes, "default")) {
+    using (Model builtin = Model.LoadDefault()) using (Model file = Model.LoadFile(path)) using (
+        Model memory = Model.LoadMemory(bytes, "default")) {
       int subjects = builtin.SubjectCount;
       Expect(subjects >= 1, "the built-in model has subjects (" + subjects + ")");
       Expect(file.SubjectCount == subjects && memory.SubjectCount == subjects,
@@ -188,9 +203,11 @@ static class EveryEntryPointTest {
       string answer = builtin.PlanJson(request);
       Expect(answer == file.PlanJson(request) && answer == memory.PlanJson(request),
              "file, memory and built-in models plan alike");
-      Expect(answer == Library.PlanJson(request), "Model.PlanJson of the built-in = Library.PlanJson");
-      Expect(Encoding.UTF8.GetString(builtin.PlanJsonUtf8(Encoding.UTF8.GetBytes(request))) == answer,
-             "Model.PlanJsonUtf8");
+      Expect(answer == Library.PlanJson(request),
+             "Model.PlanJson of the built-in = Library.PlanJson");
+      Expect(
+          Encoding.UTF8.GetString(builtin.PlanJsonUtf8(Encoding.UTF8.GetBytes(request))) == answer,
+          "Model.PlanJsonUtf8");
       Refused(() => builtin.FindSubject("no-such-subject"), Status.NotFound,
               "no subject 'no-such-subject'");
       Refused(() => builtin.FindSubject(null), Status.NullPointer, "id: NULL");
@@ -198,7 +215,8 @@ static class EveryEntryPointTest {
       Refused(() => builtin.PlanJson("{\"to\": [0, 0, 0], \"subject\": \"nobody\"}"),
               Status.PlanBadOption, "the model has no subject nobody");
     }
-    Refused(() => Model.LoadFile(null), Status.NullPointer, "holostep_model_load_file", "path: NULL");
+    Refused(() => Model.LoadFile(null), Status.NullPointer, "holostep_model_load_file",
+            "path: NULL");
     Refused(() => Model.LoadFile("/nonexistent/model.json"), Status.IO,
             "/nonexistent/model.json: cannot be opened");
     string bad = Path.Combine(Path.GetTempPath(), "holostep-cs-" + Guid.NewGuid() + ".model.json");
@@ -259,9 +277,10 @@ static class EveryEntryPointTest {
   // The largest difference between the library's model matrices and the product of its locals
   // down the hierarchy (parents come before children in neither file order nor here: recursion).
   static double ForwardKinematicsError(int[] parents, JointTransform[] locals, float[] models) {
-    var world = new double[parents.Length][];
+    var world = new double [parents.Length][];
     Func<int, double[]> of = null;
-    of = j => world[j] ?? (world[j] = parents[j] < 0 ? Trs(locals[j]) : Mul(of(parents[j]), Trs(locals[j])));
+    of = j => world[j] ??
+              (world[j] = parents[j] < 0 ? Trs(locals[j]) : Mul(of(parents[j]), Trs(locals[j])));
     double worst = 0;
     for (int j = 0; j < parents.Length; ++j) {
       double[] m = of(j);
@@ -295,7 +314,8 @@ static class EveryEntryPointTest {
       c.RestPose(locals, models);
       double fk = ForwardKinematicsError(parents, locals, models);
       Expect(fk < 1e-5, "rest models are the product of the rest locals (" + fk + ")");
-      Expect(models[info.legs.left.ankle * 16 + 13] > info.ground_height_m, "ankles above the ground");
+      Expect(models[info.legs.left.ankle * 16 + 13] > info.ground_height_m,
+             "ankles above the ground");
       var only_locals = new JointTransform[n];
       c.RestPose(only_locals, Span<float>.Empty);
       Expect(only_locals.SequenceEqual(locals), "RestPose into locals alone");
@@ -314,24 +334,30 @@ static class EveryEntryPointTest {
               Status.BufferTooSmall, "holostep_character_rest_pose");
     }
     Refused(() => Character.LoadFile(null), Status.NullPointer, "path: NULL");
-    Refused(() => Character.LoadFile("/nonexistent/a.glb"), Status.IO, "/nonexistent/a.glb: cannot be opened");
-    Refused(() => Character.LoadFile("a.glb", new CharacterLoadOptions {MetresPerUnit = float.NaN}),
-            Status.NonFinite, "options->metres_per_unit: not a finite number (nan)");
-    Refused(() => Character.LoadFile("a.glb", new CharacterLoadOptions {MetresPerUnit = float.PositiveInfinity}),
+    Refused(() => Character.LoadFile("/nonexistent/a.glb"), Status.IO,
+            "/nonexistent/a.glb: cannot be opened");
+    Refused(
+        () => Character.LoadFile("a.glb", new CharacterLoadOptions { MetresPerUnit = float.NaN }),
+        Status.NonFinite, "options->metres_per_unit: not a finite number (nan)");
+    Refused(() => Character.LoadFile(
+                "a.glb", new CharacterLoadOptions { MetresPerUnit = float.PositiveInfinity }),
             Status.NonFinite, "metres_per_unit");
-    Refused(() => Character.LoadFile("a.glb", new CharacterLoadOptions {RigMapJson = "{not json"}),
-            Status.BadData, "options->rig_map_json");
+    Refused(
+        () => Character.LoadFile("a.glb", new CharacterLoadOptions { RigMapJson = "{not json" }),
+        Status.BadData, "options->rig_map_json");
     byte[] junk = Encoding.ASCII.GetBytes("glTF\x02\0\0\0garbage");
     Refused(() => Character.LoadMemory(junk, "junk.glb"), Status.BadData, "junk.glb");
-    Refused(() => Character.LoadMemory(junk, "junk.glb", new CharacterLoadOptions()), Status.BadData,
-            "junk.glb");
+    Refused(() => Character.LoadMemory(junk, "junk.glb", new CharacterLoadOptions()),
+            Status.BadData, "junk.glb");
     Refused(() => Character.LoadMemory(new byte[0], "empty.glb"), Status.NullPointer, "data: NULL");
-    Throws<ArgumentException>(() => Character.LoadFile("a.glb", new CharacterLoadOptions {Skin = "a\0"}),
-                              "a skin name with a NUL", "Skin");
+    Throws<ArgumentException>(
+        () => Character.LoadFile("a.glb", new CharacterLoadOptions { Skin = "a\0" }),
+        "a skin name with a NUL", "Skin");
 
     Character gone = Character.LoadMannequin();
     gone.Dispose();
-    Throws<ObjectDisposedException>(() => { CharacterInfo i = gone.Info; }, "Info of a disposed character");
+    Throws<ObjectDisposedException>(() => { CharacterInfo i = gone.Info; },
+                                    "Info of a disposed character");
     Throws<ObjectDisposedException>(() => { int j = gone.JointCount; }, "JointCount, disposed");
     Throws<ObjectDisposedException>(() => gone.JointName(0), "JointName, disposed");
     Throws<ObjectDisposedException>(() => gone.FindJoint("pelvis"), "FindJoint, disposed");
@@ -362,10 +388,19 @@ static class EveryEntryPointTest {
                        " \"ankle\": \"leg_joint_L_3\", \"toe\": \"leg_joint_L_5\"}," +
                        " \"right\": {\"hip\": \"leg_joint_R_1\", \"knee\": \"leg_joint_R_2\"," +
                        " \"ankle\": \"leg_joint_R_3\", \"toe\": \"leg_joint_R_5\"}}";
-    using (Character file = Character.LoadFile(path))
-    using (Character memory = Character.LoadMemory(File.ReadAllBytes(path), "RiggedFigure.glb"))
-    using (Character mapped = Character.LoadFile(path, new CharacterLoadOptions {RigMapJson = map}))
-    using (Character scaled = Character.LoadFile(path, new CharacterLoadOptions {MetresPerUnit = 1.0f})) {
+    using (Character file = Character.LoadFile(path)) using (
+        Character memory = Character.LoadMemory(
+            File.ReadAllBytes(path),
+            "RiggedFigure.glb")) using (Character mapped =
+                                            Character.LoadFile(
+                                                path,
+                                                new CharacterLoadOptions {
+                                                  RigMapJson = map
+                                                })) using (Character scaled =
+                                                               Character.LoadFile(
+                                                                   path, new CharacterLoadOptions {
+                                                                     MetresPerUnit = 1.0f
+                                                                   })) {
       CharacterInfo a = file.Info, b = memory.Info, c = mapped.Info;
       Expect(a.joint_count == 19, "RiggedFigure has 19 joints (" + a.joint_count + ")");
       Expect(file.JointName(a.legs.left.ankle) == "leg_joint_L_3" &&
@@ -381,8 +416,7 @@ static class EveryEntryPointTest {
       PlanRequest r = PlanRequest.Defaults();
       r.body_height_m = a.rest_height_m;
       r.goal = new GroundPose(0.15f, 0.1f, 1.2f);
-      using (Plan plan = Plan.Create(null, r))
-      using (Agent agent = Agent.Create(memory, plan)) {
+      using (Plan plan = Plan.Create(null, r)) using (Agent agent = Agent.Create(memory, plan)) {
         FeetOnLastFootprints(agent, plan, 2e-3f, "RiggedFigure");
       }
     }
@@ -402,18 +436,22 @@ static class EveryEntryPointTest {
         double p = 0;
         for (int i = 0; i < StepCountProbabilities.Length; ++i) p += info.p_step_count[i];
         Expect(Math.Abs(p - 1) < 1e-4, "P(step count) sums to 1 (" + p + ")");
-        Expect(Math.Abs(info.p_strategy[Strategy.LineOfSight] + info.p_strategy[Strategy.ShortestPath] +
-                        info.p_strategy[Strategy.Other] - 1) < 1e-4,
+        Expect(Math.Abs(info.p_strategy[Strategy.LineOfSight] +
+                        info.p_strategy[Strategy.ShortestPath] + info.p_strategy[Strategy.Other] -
+                        1) < 1e-4,
                "P(strategy) sums to 1");
         Expect(info.p_left > 0 && info.p_left < 1 && info.duration_s > 0.5f, "P(left), duration");
         Expect(Math.Abs(info.final_pose.pelvis.x_m - 0.3f) < 1e-4f &&
                    Math.Abs(info.final_pose.pelvis.heading_rad - r.goal.heading_rad) < 1e-4f,
                "the plan ends at the goal");
         Footprint[] fps = plan.Footprints();
-        Expect(fps.Length == info.footprint_count && fps[0].foot == Foot.Left, "footprints, left first");
-        Expect(fps.Zip(fps.Skip(1), (x, y) => y.lift_s >= x.lift_s).All(ok => ok), "footprints in order");
+        Expect(fps.Length == info.footprint_count && fps[0].foot == Foot.Left,
+               "footprints, left first");
+        Expect(fps.Zip(fps.Skip(1), (x, y) => y.lift_s >= x.lift_s).All(ok => ok),
+               "footprints in order");
         var exact = new Footprint[fps.Length];
-        Expect(plan.Footprints(exact) == fps.Length && exact.SequenceEqual(fps), "Footprints(span)");
+        Expect(plan.Footprints(exact) == fps.Length && exact.SequenceEqual(fps),
+               "Footprints(span)");
         Refused(() => plan.Footprints(new Footprint[fps.Length - 1]), Status.BufferTooSmall,
                 "holostep_plan_footprints");
         Refused(() => plan.Footprints(Span<Footprint>.Empty), Status.BufferTooSmall);
@@ -439,10 +477,12 @@ static class EveryEntryPointTest {
           // within that rounding.
           Footprint[] read = back.Footprints();
           Expect(back.ToJson() == json && read.Length == fps.Length &&
-                     read.Zip(fps, (x, y) => x.foot == y.foot && x.kind == y.kind &&
-                                             Math.Abs(x.pose.x_m - y.pose.x_m) < 1e-5f &&
-                                             Math.Abs(x.pose.heading_rad - y.pose.heading_rad) < 1e-5f &&
-                                             Math.Abs(x.land_s - y.land_s) < 1e-5f).All(ok => ok),
+                     read.Zip(fps,
+                              (x, y) => x.foot == y.foot && x.kind == y.kind &&
+                                        Math.Abs(x.pose.x_m - y.pose.x_m) < 1e-5f &&
+                                        Math.Abs(x.pose.heading_rad - y.pose.heading_rad) < 1e-5f &&
+                                        Math.Abs(x.land_s - y.land_s) < 1e-5f)
+                         .All(ok => ok),
                  "Plan.FromJson(ToJson()) is the plan");
         }
       }
@@ -463,8 +503,8 @@ static class EveryEntryPointTest {
         Expect(rules.Info.model_used == 0, "a null model plans with the rules alone");
       }
       // Bad requests.
-      Refused(() => Plan.Create(model, new PlanRequest()), Status.BadSize,
-              "request->size is 0", "set size = sizeof(holostep_plan_request)");
+      Refused(() => Plan.Create(model, new PlanRequest()), Status.BadSize, "request->size is 0",
+              "set size = sizeof(holostep_plan_request)");
       PlanRequest bad = Request(float.NaN, 0, 0);
       Refused(() => Plan.Create(model, bad), Status.NonFinite, "goal");
       bad = Request(0.3f, 0.2f, 0);
@@ -486,8 +526,8 @@ static class EveryEntryPointTest {
       bad = Request(0.3f, 0.2f, 0);
       bad.subject = 1000;
       Refused(() => Plan.Create(model, bad), Status.PlanBadOption, "subject");
-      Refused(() => Plan.Create(model, Request(5, 0, 0)), Status.PlanGoalTooFar,
-              "goal_too_far", "locomotion");
+      Refused(() => Plan.Create(model, Request(5, 0, 0)), Status.PlanGoalTooFar, "goal_too_far",
+              "locomotion");
       bad = Request(0.3f, 0.2f, 0);
       bad.body_height_m = -1;
       Refused(() => Plan.Create(model, bad), Status.PlanBodyHeightNotPositive, "body_height");
@@ -520,7 +560,7 @@ static class EveryEntryPointTest {
     AgentState s = agent.State(agent.Duration);
     Expect(s.finished == 1 && s.footprints_landed == fps.Length && s.swinging_footprint == -1,
            what + ": finished at the end");
-    foreach (Foot f in new[] {Foot.Left, Foot.Right}) {
+    foreach (Foot f in new[] { Foot.Left, Foot.Right }) {
       GroundPose last = f == Foot.Left ? info.start.left : info.start.right;
       foreach (Footprint fp in fps) {
         if (fp.foot == f) last = fp.pose;
@@ -533,8 +573,7 @@ static class EveryEntryPointTest {
   }
 
   static void AgentCalls() {
-    using (Model model = Model.LoadDefault())
-    using (Character c = Character.LoadMannequin()) {
+    using (Model model = Model.LoadDefault()) using (Character c = Character.LoadMannequin()) {
       int n = c.JointCount;
       int[] parents = c.Parents();
       Agent agent;
@@ -543,7 +582,8 @@ static class EveryEntryPointTest {
         info = plan.Info;
         agent = Agent.Create(c, plan);
         FeetOnLastFootprints(agent, plan, 1e-3f, "mannequin");
-        Expect(agent.Footprints().SequenceEqual(plan.Footprints()), "the agent's footprints are the plan's");
+        Expect(agent.Footprints().SequenceEqual(plan.Footprints()),
+               "the agent's footprints are the plan's");
       }
       using (agent) {
         // The plan is disposed: the agent has its copy.
@@ -552,7 +592,7 @@ static class EveryEntryPointTest {
         var locals = new JointTransform[n];
         var models = new float[n * 16];
         var only = new float[n * 16];
-        float[] ts = {0, info.duration_s * 0.37f, info.duration_s * 0.71f, info.duration_s};
+        float[] ts = { 0, info.duration_s * 0.37f, info.duration_s * 0.71f, info.duration_s };
         foreach (float t in ts) {
           agent.Evaluate(t, locals, models);
           double fk = ForwardKinematicsError(parents, locals, models);
@@ -572,7 +612,8 @@ static class EveryEntryPointTest {
         Expect(agent.State(info.duration_s * 0.5f).swinging_footprint >= -1, "State mid-plan");
         Refused(() => agent.Evaluate(float.NaN, locals, models), Status.NonFinite,
                 "holostep_agent_evaluate: t_s: not a finite number (nan)");
-        Refused(() => agent.Evaluate(float.PositiveInfinity, locals, models), Status.NonFinite, "t_s");
+        Refused(() => agent.Evaluate(float.PositiveInfinity, locals, models), Status.NonFinite,
+                "t_s");
         Refused(() => agent.Evaluate(0, Span<JointTransform>.Empty, Span<float>.Empty),
                 Status.NullPointer, "holostep_agent_evaluate");
         Refused(() => agent.Evaluate(0, new JointTransform[n - 1], Span<float>.Empty),
@@ -582,8 +623,9 @@ static class EveryEntryPointTest {
         Refused(() => agent.Footprints(new Footprint[1]), Status.BufferTooSmall,
                 "holostep_agent_footprints");
       }
-      Throws<ObjectDisposedException>(() => agent.Evaluate(0, new JointTransform[n], Span<float>.Empty),
-                                      "Evaluate on a disposed agent", "disposed");
+      Throws<ObjectDisposedException>(
+          () => agent.Evaluate(0, new JointTransform[n], Span<float>.Empty),
+          "Evaluate on a disposed agent", "disposed");
       Throws<ObjectDisposedException>(() => { float d = agent.Duration; }, "Duration, disposed");
       Throws<ObjectDisposedException>(() => { int j = agent.JointCount; }, "JointCount, disposed");
       Throws<ObjectDisposedException>(() => agent.State(0), "State, disposed");
@@ -594,14 +636,15 @@ static class EveryEntryPointTest {
         Refused(() => Agent.Create(null, plan), Status.NullPointer, "holostep_agent_create",
                 "character: NULL");
         Refused(() => Agent.Create(c, null), Status.NullPointer, "plan: NULL");
-        Refused(() => Agent.Create(c, plan, new MotionSettings()), Status.BadSize, "settings->size is 0");
+        Refused(() => Agent.Create(c, plan, new MotionSettings()), Status.BadSize,
+                "settings->size is 0");
         MotionSettings s = MotionSettings.Defaults();
         s.swing_height_bh = float.NaN;
         Refused(() => Agent.Create(c, plan, s), Status.NonFinite, "swing_height_bh");
         s = MotionSettings.Defaults();
         s.swing_height_bh *= 1.5f;
-        using (Agent high = Agent.Create(c, plan, s))
-        using (Agent normal = Agent.Create(c, plan, MotionSettings.Defaults())) {
+        using (Agent high = Agent.Create(c, plan, s)) using (
+            Agent normal = Agent.Create(c, plan, MotionSettings.Defaults())) {
           Expect(SwingApex(high, c) > SwingApex(normal, c) + 0.005f,
                  "a higher swing_height_bh lifts the foot higher (" + SwingApex(high, c) + " vs " +
                      SwingApex(normal, c) + ")");
@@ -615,9 +658,11 @@ static class EveryEntryPointTest {
           gone_c.Dispose();
           var locals = new JointTransform[n];
           keeps.Evaluate(0.5f, locals, Span<float>.Empty);
-          Expect(locals[0].rotation.w != 0 || locals[0].rotation.x != 0, "an agent outlives its character");
+          Expect(locals[0].rotation.w != 0 || locals[0].rotation.x != 0,
+                 "an agent outlives its character");
         }
-        Throws<ObjectDisposedException>(() => Agent.Create(gone_c, plan), "an agent of a disposed character");
+        Throws<ObjectDisposedException>(() => Agent.Create(gone_c, plan),
+                                        "an agent of a disposed character");
       }
     }
   }
@@ -635,11 +680,12 @@ static class EveryEntryPointTest {
   }
 
   static void BatchCalls() {
-    using (Model model = Model.LoadDefault())
-    using (Character c = Character.LoadMannequin())
-    using (Character other = Character.LoadMannequin()) {
+    using (Model model = Model.LoadDefault()) using (
+        Character c = Character.LoadMannequin()) using (Character other =
+                                                            Character.LoadMannequin()) {
       int n = c.JointCount;
-      float[][] goals = {new[] {0.3f, 0.2f, 90f}, new[] {0.5f, 0f, 0f}, new[] {-0.2f, -0.3f, -45f}};
+      float[][] goals = { new[] { 0.3f, 0.2f, 90f }, new[] { 0.5f, 0f, 0f },
+                          new[] { -0.2f, -0.3f, -45f } };
       var agents = new Agent[goals.Length];
       for (int i = 0; i < goals.Length; ++i) {
         using (Plan p = Plan.Create(model, Request(goals[i][0], goals[i][1], goals[i][2]))) {
@@ -647,7 +693,7 @@ static class EveryEntryPointTest {
         }
       }
       var times = agents.Select(a => a.Duration * 0.4f).ToArray();
-      foreach (int threads in new[] {1, 2, 0}) {
+      foreach (int threads in new[] { 1, 2, 0 }) {
         var locals = new JointTransform[agents.Length * n];
         var models = new float[agents.Length * n * 16];
         Agent.EvaluateBatch(agents, times, locals, models, threads);
@@ -662,24 +708,28 @@ static class EveryEntryPointTest {
         Expect(same, "a batch on " + threads + " thread(s) poses as one-by-one calls");
       }
       var m = new float[agents.Length * n * 16];
-      Throws<ArgumentException>(() => Agent.EvaluateBatch(agents, new float[2], Span<JointTransform>.Empty, m),
-                                "fewer times than agents", "2 times for 3 agents");
-      Refused(() => Agent.EvaluateBatch(agents, new[] {0f, float.NaN, 0f}, Span<JointTransform>.Empty, m),
+      Throws<ArgumentException>(
+          () => Agent.EvaluateBatch(agents, new float[2], Span<JointTransform>.Empty, m),
+          "fewer times than agents", "2 times for 3 agents");
+      Refused(() => Agent.EvaluateBatch(agents, new[] { 0f, float.NaN, 0f },
+                                        Span<JointTransform>.Empty, m),
               Status.NonFinite, "holostep_agents_evaluate", "times_s[1]");
-      Refused(() => Agent.EvaluateBatch(new[] {agents[0], null, agents[2]}, times,
+      Refused(() => Agent.EvaluateBatch(new[] { agents[0], null, agents[2] }, times,
                                         Span<JointTransform>.Empty, m),
               Status.NullPointer, "agents[1]");
-      Refused(() => Agent.EvaluateBatch(null, times, Span<JointTransform>.Empty, m), Status.NullPointer,
-              "agents: NULL");
-      Refused(() => Agent.EvaluateBatch(agents, ReadOnlySpan<float>.Empty, Span<JointTransform>.Empty, m),
+      Refused(() => Agent.EvaluateBatch(null, times, Span<JointTransform>.Empty, m),
+              Status.NullPointer, "agents: NULL");
+      Refused(() => Agent.EvaluateBatch(agents, ReadOnlySpan<float>.Empty,
+                                        Span<JointTransform>.Empty, m),
               Status.NullPointer, "times_s: NULL");
-      Refused(() => Agent.EvaluateBatch(agents, times, Span<JointTransform>.Empty, new float[16 * n]),
-              Status.BufferTooSmall, "holostep_agents_evaluate");
+      Refused(
+          () => Agent.EvaluateBatch(agents, times, Span<JointTransform>.Empty, new float[16 * n]),
+          Status.BufferTooSmall, "holostep_agents_evaluate");
       Refused(() => Agent.EvaluateBatch(agents, times, Span<JointTransform>.Empty, m, 999),
               Status.InvalidArgument, "thread_count");
-      using (Plan p = Plan.Create(model, Request(0.3f, 0.2f, 0)))
-      using (Agent stranger = Agent.Create(other, p)) {
-        Refused(() => Agent.EvaluateBatch(new[] {agents[0], stranger}, new[] {0f, 0f},
+      using (Plan p = Plan.Create(model, Request(0.3f, 0.2f, 0))) using (
+          Agent stranger = Agent.Create(other, p)) {
+        Refused(() => Agent.EvaluateBatch(new[] { agents[0], stranger }, new[] { 0f, 0f },
                                           Span<JointTransform>.Empty, m),
                 Status.InvalidArgument, "holostep_agents_evaluate");
       }
@@ -688,9 +738,10 @@ static class EveryEntryPointTest {
       using (Plan p = Plan.Create(model, Request(0.3f, 0.2f, 0))) gone = Agent.Create(c, p);
       gone.Dispose();
       long live = Library.LiveHandleCount;
-      Throws<ObjectDisposedException>(() => Agent.EvaluateBatch(new[] {agents[0], gone, agents[1]}, times,
-                                                               Span<JointTransform>.Empty, m),
-                                      "a disposed agent in a batch");
+      Throws<ObjectDisposedException>(
+          () => Agent.EvaluateBatch(new[] { agents[0], gone, agents[1] }, times,
+                                    Span<JointTransform>.Empty, m),
+          "a disposed agent in a batch");
       foreach (Agent a in agents) a.Dispose();
       Expect(Library.LiveHandleCount == live - agents.Length,
              "the batch's references were released: disposing frees at once");
@@ -707,28 +758,33 @@ static class EveryEntryPointTest {
     // A handle of another kind given to a raw entry point.
     int count;
     Expect(NativeMethods.holostep_model_subject_count(plan.DangerousGetHandle(), out count) ==
-               (int)Status.InvalidHandle &&
+                   (int)Status.InvalidHandle &&
                Library.LastError().Contains("a holostep_plan handle, not a holostep_model"),
            "a plan handle where a model is expected: " + Library.LastError());
     Expect(NativeMethods.holostep_model_subject_count((IntPtr)0x7fff0000, out count) ==
-               (int)Status.InvalidHandle && Library.LastError().Contains("not a handle of this library"),
+                   (int)Status.InvalidHandle &&
+               Library.LastError().Contains("not a handle of this library"),
            "a value the library never issued: " + Library.LastError());
     Expect(NativeMethods.holostep_model_destroy(IntPtr.Zero) == (int)Status.NullPointer,
            "destroying NULL");
 
-    Expect(NativeMethods.holostep_agent_destroy(agent.DangerousGetHandle()) == 0, "raw agent destroy");
+    Expect(NativeMethods.holostep_agent_destroy(agent.DangerousGetHandle()) == 0,
+           "raw agent destroy");
     Expect(NativeMethods.holostep_plan_destroy(plan.DangerousGetHandle()) == 0, "raw plan destroy");
-    Expect(NativeMethods.holostep_character_destroy(c.DangerousGetHandle()) == 0, "raw character destroy");
-    Expect(NativeMethods.holostep_model_destroy(model.DangerousGetHandle()) == 0, "raw model destroy");
+    Expect(NativeMethods.holostep_character_destroy(c.DangerousGetHandle()) == 0,
+           "raw character destroy");
+    Expect(NativeMethods.holostep_model_destroy(model.DangerousGetHandle()) == 0,
+           "raw model destroy");
     Refused(() => { int n = model.SubjectCount; }, Status.InvalidHandle,
             "holostep_model_subject_count", "destroyed");
     Refused(() => { CharacterInfo i = c.Info; }, Status.InvalidHandle, "character", "destroyed");
     Refused(() => c.JointName(0), Status.InvalidHandle, "destroyed");
     Refused(() => { PlanInfo i = plan.Info; }, Status.InvalidHandle, "plan", "destroyed");
     Refused(() => plan.ToJson(), Status.InvalidHandle, "destroyed");
-    Refused(() => agent.Evaluate(0, new JointTransform[23], Span<float>.Empty), Status.InvalidHandle,
-            "agent", "destroyed");
-    Refused(() => Agent.EvaluateBatch(new[] {agent}, new[] {0f}, new JointTransform[23], Span<float>.Empty),
+    Refused(() => agent.Evaluate(0, new JointTransform[23], Span<float>.Empty),
+            Status.InvalidHandle, "agent", "destroyed");
+    Refused(() => Agent.EvaluateBatch(new[] { agent }, new[] { 0f }, new JointTransform[23],
+                                      Span<float>.Empty),
             Status.InvalidHandle, "agents[0]");
     using (Plan fresh = Plan.Create(null, Request(0.3f, 0.2f, 0))) {
       Refused(() => Agent.Create(c, fresh), Status.InvalidHandle, "character");
@@ -739,7 +795,8 @@ static class EveryEntryPointTest {
     plan.Dispose();
     c.Dispose();
     model.Dispose();
-    Expect(Library.LastError().Contains("destroyed"), "the binding's destroy was refused as destroyed");
+    Expect(Library.LastError().Contains("destroyed"),
+           "the binding's destroy was refused as destroyed");
   }
 
   // ---- a caller that forgets Dispose ----
@@ -754,130 +811,133 @@ static class EveryEntryPointTest {
     var t = new Thread(() => {
       for (int i = 0; i < 3; ++i) {
         Model m = Model.LoadDefault();
-        Character c = Character.LoadMannequin();
-        Plan p = Plan.Create(m, Request(0.3f, 0.2f, 30 * i));
-        Agent a = Agent.Create(c, p);
-        a.Evaluate(0.5f, new JointTransform[23], Span<float>.Empty);
-      }
-    });
-    t.Start();
-    t.Join();
-    long made = Library.LiveHandleCount - before;
-    Expect(made == 12, "12 handles made and not disposed (" + made + ")");
-    for (int round = 0; round < 5 && Library.LiveHandleCount != before; ++round) {
-      GC.Collect();
-      GC.WaitForPendingFinalizers();
-    }
-    Expect(Library.LiveHandleCount == before,
-           "the finalizers freed what was not disposed (" + (Library.LiveHandleCount - before) +
-               " left)");
+    Character c = Character.LoadMannequin();
+    Plan p = Plan.Create(m, Request(0.3f, 0.2f, 30 * i));
+    Agent a = Agent.Create(c, p);
+    a.Evaluate(0.5f, new JointTransform[23], Span<float>.Empty);
   }
+});
+t.Start();
+t.Join();
+long made = Library.LiveHandleCount - before;
+Expect(made == 12, "12 handles made and not disposed (" + made + ")");
+for (int round = 0; round < 5 && Library.LiveHandleCount != before; ++round) {
+  GC.Collect();
+  GC.WaitForPendingFinalizers();
+}
+Expect(Library.LiveHandleCount == before, "the finalizers freed what was not disposed (" +
+                                              (Library.LiveHandleCount - before) + " left)");
+}
 
-  // ---- per frame ----
+// ---- per frame ----
 
-  static void NoAllocationPerFrame() {
-    using (Model model = Model.LoadDefault())
-    using (Character c = Character.LoadMannequin())
-    using (Plan plan = Plan.Create(model, Request(0.3f, 0.2f, 90)))
-    using (Agent agent = Agent.Create(c, plan))
-    using (Agent second = Agent.Create(c, plan)) {
-      var locals = new JointTransform[c.JointCount * 2];
-      var models = new float[c.JointCount * 2 * 16];
-      var batch = new[] {agent, second};
-      var times = new float[2];
-      agent.Evaluate(0, locals, models);  // the first call of a thread may allocate (native)
+static void NoAllocationPerFrame() {
+  using (Model model = Model.LoadDefault()) using (Character c = Character.LoadMannequin()) using (
+      Plan plan = Plan.Create(
+          model, Request(0.3f, 0.2f,
+                         90))) using (Agent agent =
+                                          Agent.Create(c, plan)) using (Agent second =
+                                                                            Agent.Create(c, plan)) {
+    var locals = new JointTransform[c.JointCount * 2];
+    var models = new float[c.JointCount * 2 * 16];
+    var batch = new[] { agent, second };
+    var times = new float[2];
+    agent.Evaluate(0, locals, models);  // the first call of a thread may allocate (native)
+    Agent.EvaluateBatch(batch, times, locals, models);
+    long before = GC.GetAllocatedBytesForCurrentThread();
+    for (int k = 0; k < 200; ++k) {
+      float t = k / 60.0f;
+      agent.Evaluate(t, locals, models);
+      times[0] = t;
+      times[1] = t * 0.5f;
       Agent.EvaluateBatch(batch, times, locals, models);
-      long before = GC.GetAllocatedBytesForCurrentThread();
-      for (int k = 0; k < 200; ++k) {
-        float t = k / 60.0f;
-        agent.Evaluate(t, locals, models);
-        times[0] = t;
-        times[1] = t * 0.5f;
-        Agent.EvaluateBatch(batch, times, locals, models);
-      }
-      long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
-      Expect(bytes == 0, "200 frames of Evaluate and EvaluateBatch allocate " + bytes + " managed bytes");
+    }
+    long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
+    Expect(bytes == 0,
+           "200 frames of Evaluate and EvaluateBatch allocate " + bytes + " managed bytes");
+  }
+}
+
+// ---- Unity axes ----
+
+static Vec3 Rotate(Quat q, Vec3 v) {
+  // v' = v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z)
+  double ux = q.x, uy = q.y, uz = q.z, w = q.w;
+  double cx = uy * v.z - uz * v.y, cy = uz * v.x - ux * v.z, cz = ux * v.y - uy * v.x;
+  double dx = uy * cz - uz * cy, dy = uz * cx - ux * cz, dz = ux * cy - uy * cx;
+  return new Vec3((float)(v.x + 2 * (w * cx + dx)), (float)(v.y + 2 * (w * cy + dy)),
+                  (float)(v.z + 2 * (w * cz + dz)));
+}
+
+static double Distance(Vec3 a, Vec3 b) {
+  return Math.Sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                   (a.z - b.z) * (a.z - b.z));
+}
+
+static double AngleDifferenceDeg(double a, double b) {
+  double d = (a - b) % 360.0;
+  if (d > 180) d -= 360;
+  if (d < -180) d += 360;
+  return Math.Abs(d);
+}
+
+static void UnityAxesCalls() {
+  // A converted rotation turns a converted vector where the original turns the original.
+  var random = new Random(19);
+  double worst = 0;
+  for (int i = 0; i < 1000; ++i) {
+    double x = random.NextDouble() * 2 - 1, y = random.NextDouble() * 2 - 1,
+           z = random.NextDouble() * 2 - 1, w = random.NextDouble() * 2 - 1;
+    double len = Math.Sqrt(x * x + y * y + z * z + w * w);
+    var q = new Quat((float)(x / len), (float)(y / len), (float)(z / len), (float)(w / len));
+    var v = new Vec3((float)random.NextDouble(), (float)random.NextDouble() - 0.5f,
+                     (float)random.NextDouble() * 2);
+    worst = Math.Max(worst, Distance(Rotate(UnityAxes.Rotation(q), UnityAxes.Position(v)),
+                                     UnityAxes.Position(Rotate(q, v))));
+  }
+  Expect(worst < 1e-5, "Rotation(q) turns Position(v) to Position(q v) (" + worst + ")");
+  // Unity's yaw: a left turn of 90 degrees faces -X; a plan heading converts to it.
+  var left_turn = new Quat(0, (float)Math.Sin(Math.PI / 4), 0, (float)Math.Cos(Math.PI / 4));
+  Vec3 faces = Rotate(UnityAxes.Rotation(left_turn), new Vec3(0, 0, 1));
+  Expect(Distance(faces, new Vec3(-1, 0, 0)) < 1e-6 &&
+             UnityAxes.YawDegrees((float)(Math.PI / 2)) == -90f,
+         "a left turn faces Unity's -X (yaw -90)");
+  Expect(UnityAxes.GroundPoint(new GroundPose(0.3f, 0.2f, 0)).x == 0.3f &&
+             UnityAxes.GroundPoint(new GroundPose(0.3f, 0.2f, 0)).z == 0.2f,
+         "a ground point right and ahead is Unity +X, +Z");
+  Throws<ArgumentException>(() => UnityAxes.Matrices(new float[15]), "Matrices of 15 floats");
+
+  using (Model model = Model.LoadDefault()) using (Character c = Character.LoadMannequin()) using (
+      Plan plan = Plan.Create(model, Request(0.3f, 0.2f, 90))) using (Agent agent =
+                                                                          Agent.Create(c, plan)) {
+    int n = c.JointCount;
+    int[] parents = c.Parents();
+    CharacterInfo info = c.Info;
+    var locals = new JointTransform[n];
+    var models = new float[n * 16];
+    // A converted matrix is the product of the converted locals.
+    agent.Evaluate(agent.Duration * 0.6f, locals, models);
+    UnityAxes.Locals(locals);
+    UnityAxes.Matrices(models);
+    double fk = ForwardKinematicsError(parents, locals, models);
+    Expect(fk < 1e-5, "Matrices(models) = product of Locals(locals) (" + fk + ")");
+    // At the end, each foot's reference point (the ground projection of the midpoint of ankle
+    // and toe) and heading (ankle -> toe), from the converted pose, are the footprint's
+    // GroundPoint and YawDegrees.
+    agent.Evaluate(agent.Duration, Span<JointTransform>.Empty, models);
+    UnityAxes.Matrices(models);
+    AgentState s = agent.State(agent.Duration);
+    foreach (Foot f in new[] { Foot.Left, Foot.Right }) {
+      LegJoints leg = info.legs[f];
+      var ankle = new Vec3(models[leg.ankle * 16 + 12], 0, models[leg.ankle * 16 + 14]);
+      var toe = new Vec3(models[leg.toe * 16 + 12], 0, models[leg.toe * 16 + 14]);
+      var mid = new Vec3((ankle.x + toe.x) / 2, 0, (ankle.z + toe.z) / 2);
+      double d = Distance(mid, UnityAxes.GroundPoint(s.feet[f].pose));
+      double yaw = Math.Atan2(toe.x - ankle.x, toe.z - ankle.z) * 180 / Math.PI;
+      double dyaw = AngleDifferenceDeg(yaw, UnityAxes.YawDegrees(s.feet[f].pose.heading_rad));
+      Expect(d < 1e-3, f + " foot: Unity reference point on GroundPoint of its pose (" + d + " m)");
+      Expect(dyaw < 0.5, f + " foot: Unity yaw of ankle->toe is YawDegrees (" + dyaw + " deg off)");
     }
   }
-
-  // ---- Unity axes ----
-
-  static Vec3 Rotate(Quat q, Vec3 v) {
-    // v' = v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z)
-    double ux = q.x, uy = q.y, uz = q.z, w = q.w;
-    double cx = uy * v.z - uz * v.y, cy = uz * v.x - ux * v.z, cz = ux * v.y - uy * v.x;
-    double dx = uy * cz - uz * cy, dy = uz * cx - ux * cz, dz = ux * cy - uy * cx;
-    return new Vec3((float)(v.x + 2 * (w * cx + dx)), (float)(v.y + 2 * (w * cy + dy)),
-                    (float)(v.z + 2 * (w * cz + dz)));
-  }
-
-  static double Distance(Vec3 a, Vec3 b) {
-    return Math.Sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
-  }
-
-  static double AngleDifferenceDeg(double a, double b) {
-    double d = (a - b) % 360.0;
-    if (d > 180) d -= 360;
-    if (d < -180) d += 360;
-    return Math.Abs(d);
-  }
-
-  static void UnityAxesCalls() {
-    // A converted rotation turns a converted vector where the original turns the original.
-    var random = new Random(19);
-    double worst = 0;
-    for (int i = 0; i < 1000; ++i) {
-      double x = random.NextDouble() * 2 - 1, y = random.NextDouble() * 2 - 1,
-             z = random.NextDouble() * 2 - 1, w = random.NextDouble() * 2 - 1;
-      double len = Math.Sqrt(x * x + y * y + z * z + w * w);
-      var q = new Quat((float)(x / len), (float)(y / len), (float)(z / len), (float)(w / len));
-      var v = new Vec3((float)random.NextDouble(), (float)random.NextDouble() - 0.5f, (float)random.NextDouble() * 2);
-      worst = Math.Max(worst, Distance(Rotate(UnityAxes.Rotation(q), UnityAxes.Position(v)),
-                                       UnityAxes.Position(Rotate(q, v))));
-    }
-    Expect(worst < 1e-5, "Rotation(q) turns Position(v) to Position(q v) (" + worst + ")");
-    // Unity's yaw: a left turn of 90 degrees faces -X; a plan heading converts to it.
-    var left_turn = new Quat(0, (float)Math.Sin(Math.PI / 4), 0, (float)Math.Cos(Math.PI / 4));
-    Vec3 faces = Rotate(UnityAxes.Rotation(left_turn), new Vec3(0, 0, 1));
-    Expect(Distance(faces, new Vec3(-1, 0, 0)) < 1e-6 && UnityAxes.YawDegrees((float)(Math.PI / 2)) == -90f,
-           "a left turn faces Unity's -X (yaw -90)");
-    Expect(UnityAxes.GroundPoint(new GroundPose(0.3f, 0.2f, 0)).x == 0.3f &&
-               UnityAxes.GroundPoint(new GroundPose(0.3f, 0.2f, 0)).z == 0.2f,
-           "a ground point right and ahead is Unity +X, +Z");
-    Throws<ArgumentException>(() => UnityAxes.Matrices(new float[15]), "Matrices of 15 floats");
-
-    using (Model model = Model.LoadDefault())
-    using (Character c = Character.LoadMannequin())
-    using (Plan plan = Plan.Create(model, Request(0.3f, 0.2f, 90)))
-    using (Agent agent = Agent.Create(c, plan)) {
-      int n = c.JointCount;
-      int[] parents = c.Parents();
-      CharacterInfo info = c.Info;
-      var locals = new JointTransform[n];
-      var models = new float[n * 16];
-      // A converted matrix is the product of the converted locals.
-      agent.Evaluate(agent.Duration * 0.6f, locals, models);
-      UnityAxes.Locals(locals);
-      UnityAxes.Matrices(models);
-      double fk = ForwardKinematicsError(parents, locals, models);
-      Expect(fk < 1e-5, "Matrices(models) = product of Locals(locals) (" + fk + ")");
-      // At the end, each foot's reference point (the ground projection of the midpoint of ankle
-      // and toe) and heading (ankle -> toe), from the converted pose, are the footprint's
-      // GroundPoint and YawDegrees.
-      agent.Evaluate(agent.Duration, Span<JointTransform>.Empty, models);
-      UnityAxes.Matrices(models);
-      AgentState s = agent.State(agent.Duration);
-      foreach (Foot f in new[] {Foot.Left, Foot.Right}) {
-        LegJoints leg = info.legs[f];
-        var ankle = new Vec3(models[leg.ankle * 16 + 12], 0, models[leg.ankle * 16 + 14]);
-        var toe = new Vec3(models[leg.toe * 16 + 12], 0, models[leg.toe * 16 + 14]);
-        var mid = new Vec3((ankle.x + toe.x) / 2, 0, (ankle.z + toe.z) / 2);
-        double d = Distance(mid, UnityAxes.GroundPoint(s.feet[f].pose));
-        double yaw = Math.Atan2(toe.x - ankle.x, toe.z - ankle.z) * 180 / Math.PI;
-        double dyaw = AngleDifferenceDeg(yaw, UnityAxes.YawDegrees(s.feet[f].pose.heading_rad));
-        Expect(d < 1e-3, f + " foot: Unity reference point on GroundPoint of its pose (" + d + " m)");
-        Expect(dyaw < 0.5, f + " foot: Unity yaw of ankle->toe is YawDegrees (" + dyaw + " deg off)");
-      }
-    }
-  }
+}
 }

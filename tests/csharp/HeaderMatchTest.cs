@@ -32,25 +32,29 @@ static class HeaderMatchTest {
 
   // The binding's struct for each C struct.
   static readonly Dictionary<string, Type> Structs = new Dictionary<string, Type> {
-    {"holostep_ground_pose", typeof(GroundPose)},
-    {"holostep_rest_pose", typeof(RestPose)},
-    {"holostep_plan_request", typeof(PlanRequest)},
-    {"holostep_plan_info", typeof(PlanInfo)},
-    {"holostep_footprint", typeof(Footprint)},
-    {"holostep_plan_override", typeof(PlanOverride)},
-    {"holostep_joint_transform", typeof(JointTransform)},
-    {"holostep_character_options", typeof(CharacterOptions)},
-    {"holostep_character_info", typeof(CharacterInfo)},
-    {"holostep_motion_settings", typeof(MotionSettings)},
-    {"holostep_foot_state", typeof(FootState)},
-    {"holostep_agent_state", typeof(AgentState)},
+    { "holostep_ground_pose", typeof(GroundPose) },
+    { "holostep_rest_pose", typeof(RestPose) },
+    { "holostep_plan_request", typeof(PlanRequest) },
+    { "holostep_plan_info", typeof(PlanInfo) },
+    { "holostep_footprint", typeof(Footprint) },
+    { "holostep_plan_override", typeof(PlanOverride) },
+    { "holostep_joint_transform", typeof(JointTransform) },
+    { "holostep_character_options", typeof(CharacterOptions) },
+    { "holostep_character_info", typeof(CharacterInfo) },
+    { "holostep_motion_settings", typeof(MotionSettings) },
+    { "holostep_foot_state", typeof(FootState) },
+    { "holostep_agent_state", typeof(AgentState) },
   };
   // Structs standing for a fixed C array inside one of the above (their size is the field's).
-  static readonly Type[] ArrayStructs = {typeof(Vec3), typeof(Quat), typeof(StepCountProbabilities),
-                                         typeof(StrategyProbabilities), typeof(LegJoints),
-                                         typeof(LegJointsPair), typeof(FootStatePair)};
-  static readonly string[] Handles = {"holostep_model", "holostep_character", "holostep_plan",
-                                      "holostep_agent"};
+  static readonly Type[] ArrayStructs = { typeof(Vec3),
+                                          typeof(Quat),
+                                          typeof(StepCountProbabilities),
+                                          typeof(StrategyProbabilities),
+                                          typeof(LegJoints),
+                                          typeof(LegJointsPair),
+                                          typeof(FootStatePair) };
+  static readonly string[] Handles = { "holostep_model", "holostep_character", "holostep_plan",
+                                       "holostep_agent" };
 
   static int Main(string[] args) {
     if (args.Length != 2) {
@@ -70,12 +74,13 @@ static class HeaderMatchTest {
   }
 
   static List<string> RunLayoutDump(string path) {
-    var start = new ProcessStartInfo(path) {RedirectStandardOutput = true, UseShellExecute = false};
+    var start =
+        new ProcessStartInfo(path) { RedirectStandardOutput = true, UseShellExecute = false };
     using (Process p = Process.Start(start)) {
       string output = p.StandardOutput.ReadToEnd();
       p.WaitForExit();
       if (p.ExitCode != 0) throw new Exception(path + " exited " + p.ExitCode);
-      return output.Split(new[] {'\n'}, StringSplitOptions.RemoveEmptyEntries).ToList();
+      return output.Split(new[] { '\n' }, StringSplitOptions.RemoveEmptyEntries).ToList();
     }
   }
 
@@ -94,7 +99,7 @@ static class HeaderMatchTest {
         c_fields[w[1]] = new List<string[]>();
       } else {
         string[] name = w[1].Split('.');
-        c_fields[name[0]].Add(new[] {name[1], w[2], w[3]});
+        c_fields[name[0]].Add(new[] { name[1], w[2], w[3] });
       }
     }
     // Every struct of the header is in the dump and bound.
@@ -110,20 +115,21 @@ static class HeaderMatchTest {
         continue;
       }
       Expect(t.IsLayoutSequential, t.Name + " is LayoutKind.Sequential");
-      Expect(Marshal.SizeOf(t) == c_sizes[s.Key],
-             "Marshal.SizeOf(" + t.Name + ") = " + Marshal.SizeOf(t) + ", sizeof(" + s.Key +
-                 ") = " + c_sizes[s.Key]);
-      FieldInfo[] fields = t.GetFields(BindingFlags.Public | BindingFlags.NonPublic |
-                                       BindingFlags.Instance);
+      Expect(Marshal.SizeOf(t) == c_sizes[s.Key], "Marshal.SizeOf(" + t.Name +
+                                                      ") = " + Marshal.SizeOf(t) + ", sizeof(" +
+                                                      s.Key + ") = " + c_sizes[s.Key]);
+      FieldInfo[] fields =
+          t.GetFields(BindingFlags.Public | BindingFlags.NonPublic | BindingFlags.Instance);
       string cs_names = string.Join(" ", fields.Select(f => f.Name));
       string c_names = string.Join(" ", c_fields[s.Key].Select(f => f[0]));
-      Expect(cs_names == c_names, t.Name + " fields [" + cs_names + "] are " + s.Key + "'s [" +
-                                      c_names + "] in order");
+      Expect(cs_names == c_names,
+             t.Name + " fields [" + cs_names + "] are " + s.Key + "'s [" + c_names + "] in order");
       foreach (string[] cf in c_fields[s.Key]) {
         FieldInfo f = fields.FirstOrDefault(x => x.Name == cf[0]);
         if (f == null) continue;
         int offset = (int)Marshal.OffsetOf(t, f.Name);
-        Expect(offset == int.Parse(cf[1]), t.Name + "." + f.Name + " at " + offset + ", C at " + cf[1]);
+        Expect(offset == int.Parse(cf[1]),
+               t.Name + "." + f.Name + " at " + offset + ", C at " + cf[1]);
         Expect(SizeOf(f.FieldType) == int.Parse(cf[2]),
                t.Name + "." + f.Name + " is " + SizeOf(f.FieldType) + " bytes, C " + cf[2]);
       }
@@ -170,12 +176,16 @@ static class HeaderMatchTest {
     }
     var cs = new Dictionary<string, long>();
     var prefixes = new Dictionary<Type, string> {
-      {typeof(Foot), "HOLOSTEP_FOOT_"}, {typeof(Strategy), "HOLOSTEP_STRATEGY_"},
-      {typeof(StepKind), "HOLOSTEP_STEP_"}, {typeof(Pivot), "HOLOSTEP_PIVOT_"},
-      {typeof(Placement), "HOLOSTEP_PLACEMENT_"}, {typeof(OverrideKind), "HOLOSTEP_OVERRIDE_"},
-      {typeof(FootOption), "HOLOSTEP_FOOT_OPTION_"},
-      {typeof(StrategyOption), "HOLOSTEP_STRATEGY_OPTION_"},
-      {typeof(PlacementOption), "HOLOSTEP_PLACEMENT_OPTION_"}, {typeof(GoalFrame), "HOLOSTEP_GOAL_"},
+      { typeof(Foot), "HOLOSTEP_FOOT_" },
+      { typeof(Strategy), "HOLOSTEP_STRATEGY_" },
+      { typeof(StepKind), "HOLOSTEP_STEP_" },
+      { typeof(Pivot), "HOLOSTEP_PIVOT_" },
+      { typeof(Placement), "HOLOSTEP_PLACEMENT_" },
+      { typeof(OverrideKind), "HOLOSTEP_OVERRIDE_" },
+      { typeof(FootOption), "HOLOSTEP_FOOT_OPTION_" },
+      { typeof(StrategyOption), "HOLOSTEP_STRATEGY_OPTION_" },
+      { typeof(PlacementOption), "HOLOSTEP_PLACEMENT_OPTION_" },
+      { typeof(GoalFrame), "HOLOSTEP_GOAL_" },
     };
     foreach (KeyValuePair<Type, string> p in prefixes) {
       foreach (object v in Enum.GetValues(p.Key)) {
@@ -194,7 +204,8 @@ static class HeaderMatchTest {
     c["HOLOSTEP_ABI_VERSION"] = Library.Version.abi;  // generated header: the library's
     foreach (KeyValuePair<string, long> k in c) {
       Expect(cs.ContainsKey(k.Key) && cs[k.Key] == k.Value,
-             k.Key + " = " + k.Value + " in C#" + (cs.ContainsKey(k.Key) ? " (is " + cs[k.Key] + ")" : " (missing)"));
+             k.Key + " = " + k.Value + " in C#" +
+                 (cs.ContainsKey(k.Key) ? " (is " + cs[k.Key] + ")" : " (missing)"));
     }
     foreach (KeyValuePair<string, long> k in cs) {
       Expect(c.ContainsKey(k.Key), "C# constant " + k.Key + " is in the header");
@@ -234,10 +245,12 @@ static class HeaderMatchTest {
 
   static void Functions(string header) {
     var declared = new SortedSet<string>();
-    var natives = typeof(NativeMethods).GetMethods(BindingFlags.Public | BindingFlags.Static)
+    var natives = typeof(NativeMethods)
+                      .GetMethods(BindingFlags.Public | BindingFlags.Static)
                       .Where(m => m.GetCustomAttributes(typeof(DllImportAttribute), false).Any())
                       .ToList();
-    var rx = new Regex(@"HOLOSTEP_API\s+([^;()]*?)\b(holostep_\w+)\s*\(([^)]*)\)\s*HOLOSTEP_NOEXCEPT\s*;");
+    var rx = new Regex(
+        @"HOLOSTEP_API\s+([^;()]*?)\b(holostep_\w+)\s*\(([^)]*)\)\s*HOLOSTEP_NOEXCEPT\s*;");
     foreach (Match m in rx.Matches(header)) {
       string name = m.Groups[2].Value;
       declared.Add(name);

@@ -6,13 +6,20 @@ namespace UnityEngine {
 
 public struct Vector3 {
   public float x, y, z;
-  public Vector3(float x, float y, float z) { this.x = x; this.y = y; this.z = z; }
+  public Vector3(float x, float y, float z) {
+    this.x = x;
+    this.y = y;
+    this.z = z;
+  }
 }
 
 public struct Quaternion {
   public float x, y, z, w;
   public Quaternion(float x, float y, float z, float w) {
-    this.x = x; this.y = y; this.z = z; this.w = w;
+    this.x = x;
+    this.y = y;
+    this.z = z;
+    this.w = w;
   }
 }
 
@@ -21,7 +28,9 @@ public class Object {
 }
 
 public class Component : Object {
-  public Transform transform { get { return null; } }
+  public Transform transform {
+    get { return null; }
+  }
   public T[] GetComponentsInChildren<T>() { return new T[0]; }
 }
 
@@ -35,19 +44,21 @@ public class Behaviour : Component {}
 public class MonoBehaviour : Behaviour {}
 
 public static class Time {
-  public static float time { get { return 0f; } }
+  public static float time {
+    get { return 0f; }
+  }
 }
 
-public static class Mathf {
-  public const float Deg2Rad = 0.0174532924f;
-}
+public static class Mathf { public const float Deg2Rad = 0.0174532924f; }
 
 public static class Debug {
   public static void LogWarning(object message) {}
 }
 
 public static class Application {
-  public static string streamingAssetsPath { get { return ""; } }
+  public static string streamingAssetsPath {
+    get { return ""; }
+  }
 }
 
 }  // namespace UnityEngine

@@ -89,8 +89,9 @@ public static class Library {
   // holostep_model_plan_json(NULL, ...): the rules alone (`holostep plan --no-model`).
   public static string PlanJsonWithRulesOnly(string requestJson) {
     byte[] request = Z(requestJson, "requestJson");
-    return Encoding.UTF8.GetString(Text((ref byte o, UIntPtr n, out UIntPtr w) =>
-        NativeMethods.holostep_model_plan_json(IntPtr.Zero, request, ref o, n, out w)));
+    return Encoding.UTF8.GetString(
+        Text((ref byte o, UIntPtr n, out UIntPtr w) =>
+                 NativeMethods.holostep_model_plan_json(IntPtr.Zero, request, ref o, n, out w)));
   }
 
   // Throws the library's status and message unless `status` is Ok. Call it right after the call,
@@ -118,8 +119,8 @@ public static class Library {
     int nul = Array.IndexOf(bytes, (byte)0);
     if (nul == bytes.Length - 1) return bytes;
     if (nul >= 0) {
-      throw new ArgumentException(what + ": a NUL byte at offset " + nul + " (C strings end at one)",
-                                  what);
+      throw new ArgumentException(
+          what + ": a NUL byte at offset " + nul + " (C strings end at one)", what);
     }
     byte[] z = new byte[bytes.Length + 1];
     Buffer.BlockCopy(bytes, 0, z, 0, bytes.Length);
@@ -137,7 +138,8 @@ public static class Library {
 
   internal delegate int TextCall(ref byte output, UIntPtr size, out UIntPtr written);
 
-  [ThreadStatic] static byte[] text_scratch;
+  [ThreadStatic]
+  static byte[] text_scratch;
 
   // The strings contract (docs/c-api.md): a first call into this thread's scratch buffer; when it
   // is too small, one more with the length the library asked for. The text without its NUL.
@@ -208,8 +210,8 @@ public sealed class CharacterLoadOptions {
       return p;
     }
     public void Dispose() {
-      foreach (IntPtr p in new[] {options.skin, options.rig_map_json, options.layer_clip,
-                                  options.base_dir}) {
+      foreach (IntPtr p in new[] { options.skin, options.rig_map_json, options.layer_clip,
+                                   options.base_dir }) {
         if (p != IntPtr.Zero) Marshal.FreeHGlobal(p);
       }
       options.skin = options.rig_map_json = options.layer_clip = options.base_dir = IntPtr.Zero;
@@ -221,7 +223,9 @@ public sealed class CharacterLoadOptions {
 public abstract class HoloStepHandle : SafeHandle {
   protected HoloStepHandle() : base(IntPtr.Zero, true) {}
 
-  public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+  public override bool IsInvalid {
+    get { return handle == IntPtr.Zero; }
+  }
 
   // holostep_*_destroy of this kind.
   protected abstract int Destroy(IntPtr raw);
@@ -306,8 +310,8 @@ public sealed class Model : HoloStepHandle {
     bool entered = false;
     try {
       int index;
-      Library.Check(
-          NativeMethods.holostep_model_find_subject(Enter(ref entered), Library.Z(id, "id"), out index));
+      Library.Check(NativeMethods.holostep_model_find_subject(Enter(ref entered),
+                                                              Library.Z(id, "id"), out index));
       return index;
     } finally {
       Leave(entered);
@@ -324,8 +328,9 @@ public sealed class Model : HoloStepHandle {
     bool entered = false;
     try {
       IntPtr self = Enter(ref entered);
-      return Library.Text((ref byte o, UIntPtr n, out UIntPtr w) =>
-                              NativeMethods.holostep_model_plan_json(self, request, ref o, n, out w));
+      return Library.Text(
+          (ref byte o, UIntPtr n, out UIntPtr w) =>
+              NativeMethods.holostep_model_plan_json(self, request, ref o, n, out w));
     } finally {
       Leave(entered);
     }
@@ -335,7 +340,9 @@ public sealed class Model : HoloStepHandle {
 // A rigged character (a skinned glTF, or the built-in mannequin).
 public sealed class Character : HoloStepHandle {
   Character() {}
-  protected override int Destroy(IntPtr raw) { return NativeMethods.holostep_character_destroy(raw); }
+  protected override int Destroy(IntPtr raw) {
+    return NativeMethods.holostep_character_destroy(raw);
+  }
 
   // A .gltf / .glb file; `options` null: the defaults (legs found by joint names).
   public static Character LoadFile(string path, CharacterLoadOptions options = null) {
@@ -413,8 +420,9 @@ public sealed class Character : HoloStepHandle {
     bool entered = false;
     try {
       IntPtr self = Enter(ref entered);
-      return Encoding.UTF8.GetString(Library.Text((ref byte o, UIntPtr n, out UIntPtr w) =>
-          NativeMethods.holostep_character_joint_name(self, index, ref o, n, out w)));
+      return Encoding.UTF8.GetString(Library.Text(
+          (ref byte o, UIntPtr n, out UIntPtr w) =>
+              NativeMethods.holostep_character_joint_name(self, index, ref o, n, out w)));
     } finally {
       Leave(entered);
     }
@@ -425,8 +433,8 @@ public sealed class Character : HoloStepHandle {
     bool entered = false;
     try {
       int index;
-      Library.Check(NativeMethods.holostep_character_find_joint(Enter(ref entered),
-                                                                Library.Z(name, "name"), out index));
+      Library.Check(NativeMethods.holostep_character_find_joint(
+          Enter(ref entered), Library.Z(name, "name"), out index));
       return index;
     } finally {
       Leave(entered);
@@ -675,7 +683,8 @@ public sealed class Agent : HoloStepHandle {
     return all;
   }
 
-  [ThreadStatic] static IntPtr[] batch_scratch;
+  [ThreadStatic]
+  static IntPtr[] batch_scratch;
 
   // Many agents of one character: agents[i] at times_s[i] into joints
   // [i * joint_count, (i + 1) * joint_count) of `locals` and/or `models`. threadCount: 1 the
@@ -695,11 +704,13 @@ public sealed class Agent : HoloStepHandle {
     try {
       if (agents != null) {
         raw = batch_scratch;
-        if (raw == null || raw.Length < Math.Max(count, 1)) raw = batch_scratch = new IntPtr[Math.Max(count, 1)];
+        if (raw == null || raw.Length < Math.Max(count, 1)) {
+          raw = batch_scratch = new IntPtr[Math.Max(count, 1)];
+        }
+        // A disposed agent throws here; those entered before it are left in `finally`.
         for (; entered < count; ++entered) {
           bool ok = false;
           raw[entered] = HoloStepHandle.Enter(agents[entered], ref ok);
-          if (!ok && agents[entered] != null) break;  // DangerousAddRef threw or refused
         }
       }
       Library.Check(NativeMethods.holostep_agents_evaluate(

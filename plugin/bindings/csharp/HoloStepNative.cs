@@ -22,30 +22,38 @@ public static class NativeMethods {
   public const string Library = "holostep";
 
   // ---- status and version ----
-  [DllImport(Library)] public static extern IntPtr holostep_last_error();
-  [DllImport(Library)] public static extern IntPtr holostep_status_name(int status);
+  [DllImport(Library)]
+  public static extern IntPtr holostep_last_error();
+  [DllImport(Library)]
+  public static extern IntPtr holostep_status_name(int status);
   [DllImport(Library)]
   public static extern int holostep_version(out uint abi_version, out uint major, out uint minor,
                                             out uint patch);
-  [DllImport(Library)] public static extern int holostep_live_handle_count(out UIntPtr count);
+  [DllImport(Library)]
+  public static extern int holostep_live_handle_count(out UIntPtr count);
 
   // ---- defaults ----
-  [DllImport(Library)] public static extern int holostep_plan_request_init(out PlanRequest request);
+  [DllImport(Library)]
+  public static extern int holostep_plan_request_init(out PlanRequest request);
   [DllImport(Library)]
   public static extern int holostep_character_options_init(out CharacterOptions options);
   [DllImport(Library)]
   public static extern int holostep_motion_settings_init(out MotionSettings settings);
 
   // ---- stepping model ----
-  [DllImport(Library)] public static extern int holostep_model_load_file(byte[] path, out IntPtr model);
+  [DllImport(Library)]
+  public static extern int holostep_model_load_file(byte[] path, out IntPtr model);
   [DllImport(Library)]
   public static extern int holostep_model_load_memory(ref byte data, UIntPtr size, byte[] name,
                                                       out IntPtr model);
-  [DllImport(Library)] public static extern int holostep_model_load_default(out IntPtr model);
-  [DllImport(Library)] public static extern int holostep_model_subject_count(IntPtr model, out int count);
+  [DllImport(Library)]
+  public static extern int holostep_model_load_default(out IntPtr model);
+  [DllImport(Library)]
+  public static extern int holostep_model_subject_count(IntPtr model, out int count);
   [DllImport(Library)]
   public static extern int holostep_model_find_subject(IntPtr model, byte[] id, out int index);
-  [DllImport(Library)] public static extern int holostep_model_destroy(IntPtr model);
+  [DllImport(Library)]
+  public static extern int holostep_model_destroy(IntPtr model);
 
   // ---- character ----
   [DllImport(Library)]
@@ -61,29 +69,36 @@ public static class NativeMethods {
   [DllImport(Library, EntryPoint = "holostep_character_load_memory")]
   public static extern int holostep_character_load_memory(ref byte data, UIntPtr size, byte[] name,
                                                           IntPtr options, out IntPtr character);
-  [DllImport(Library)] public static extern int holostep_character_load_mannequin(out IntPtr character);
+  [DllImport(Library)]
+  public static extern int holostep_character_load_mannequin(out IntPtr character);
   [DllImport(Library)]
   public static extern int holostep_character_info_get(IntPtr character, ref CharacterInfo info);
   [DllImport(Library)]
   public static extern int holostep_character_joint_count(IntPtr character, out int count);
   [DllImport(Library)]
-  public static extern int holostep_character_joint_name(IntPtr character, int index, ref byte output,
-                                                         UIntPtr output_size, out UIntPtr written);
+  public static extern int holostep_character_joint_name(IntPtr character, int index,
+                                                         ref byte output, UIntPtr output_size,
+                                                         out UIntPtr written);
   [DllImport(Library)]
-  public static extern int holostep_character_find_joint(IntPtr character, byte[] name, out int index);
+  public static extern int holostep_character_find_joint(IntPtr character, byte[] name,
+                                                         out int index);
   [DllImport(Library)]
   public static extern int holostep_character_parents(IntPtr character, ref int output,
                                                       UIntPtr capacity, out UIntPtr written);
   [DllImport(Library)]
   public static extern int holostep_character_rest_pose(IntPtr character, ref JointTransform locals,
                                                         ref float models, UIntPtr joint_capacity);
-  [DllImport(Library)] public static extern int holostep_character_destroy(IntPtr character);
+  [DllImport(Library)]
+  public static extern int holostep_character_destroy(IntPtr character);
 
   // ---- plan ----
   [DllImport(Library)]
-  public static extern int holostep_plan_create(IntPtr model, ref PlanRequest request, out IntPtr plan);
-  [DllImport(Library)] public static extern int holostep_plan_from_json(byte[] plan_json, out IntPtr plan);
-  [DllImport(Library)] public static extern int holostep_plan_info_get(IntPtr plan, ref PlanInfo info);
+  public static extern int holostep_plan_create(IntPtr model, ref PlanRequest request,
+                                                out IntPtr plan);
+  [DllImport(Library)]
+  public static extern int holostep_plan_from_json(byte[] plan_json, out IntPtr plan);
+  [DllImport(Library)]
+  public static extern int holostep_plan_info_get(IntPtr plan, ref PlanInfo info);
   [DllImport(Library)]
   public static extern int holostep_plan_footprints(IntPtr plan, ref Footprint output,
                                                     UIntPtr capacity, out UIntPtr written);
@@ -95,15 +110,17 @@ public static class NativeMethods {
   [DllImport(Library)]
   public static extern int holostep_plan_to_json(IntPtr plan, ref byte output, UIntPtr output_size,
                                                  out UIntPtr written);
-  [DllImport(Library)] public static extern int holostep_plan_destroy(IntPtr plan);
+  [DllImport(Library)]
+  public static extern int holostep_plan_destroy(IntPtr plan);
 
   // ---- plan JSON ----
   [DllImport(Library)]
   public static extern int holostep_plan_json(byte[] request_json, ref byte output,
                                               UIntPtr output_size, out UIntPtr written);
   [DllImport(Library)]
-  public static extern int holostep_model_plan_json(IntPtr model, byte[] request_json, ref byte output,
-                                                    UIntPtr output_size, out UIntPtr written);
+  public static extern int holostep_model_plan_json(IntPtr model, byte[] request_json,
+                                                    ref byte output, UIntPtr output_size,
+                                                    out UIntPtr written);
 
   // ---- agent ----
   [DllImport(Library)]
@@ -112,17 +129,21 @@ public static class NativeMethods {
   [DllImport(Library, EntryPoint = "holostep_agent_create")]
   public static extern int holostep_agent_create(IntPtr character, IntPtr plan, IntPtr settings,
                                                  out IntPtr agent);
-  [DllImport(Library)] public static extern int holostep_agent_duration(IntPtr agent, out float duration_s);
-  [DllImport(Library)] public static extern int holostep_agent_joint_count(IntPtr agent, out int count);
   [DllImport(Library)]
-  public static extern int holostep_agent_evaluate(IntPtr agent, float t_s, ref JointTransform locals,
-                                                   ref float models, UIntPtr joint_capacity);
+  public static extern int holostep_agent_duration(IntPtr agent, out float duration_s);
+  [DllImport(Library)]
+  public static extern int holostep_agent_joint_count(IntPtr agent, out int count);
+  [DllImport(Library)]
+  public static extern int holostep_agent_evaluate(IntPtr agent, float t_s,
+                                                   ref JointTransform locals, ref float models,
+                                                   UIntPtr joint_capacity);
   [DllImport(Library)]
   public static extern int holostep_agent_state_get(IntPtr agent, float t_s, ref AgentState state);
   [DllImport(Library)]
   public static extern int holostep_agent_footprints(IntPtr agent, ref Footprint output,
                                                      UIntPtr capacity, out UIntPtr written);
-  [DllImport(Library)] public static extern int holostep_agent_destroy(IntPtr agent);
+  [DllImport(Library)]
+  public static extern int holostep_agent_destroy(IntPtr agent);
   [DllImport(Library)]
   public static extern int holostep_agents_evaluate(IntPtr[] agents, UIntPtr agent_count,
                                                     ref float times_s, ref JointTransform locals,

@@ -69,7 +69,11 @@ public static class Limits {
 [StructLayout(LayoutKind.Sequential)]
 public struct Vec3 {
   public float x, y, z;
-  public Vec3(float x, float y, float z) { this.x = x; this.y = y; this.z = z; }
+  public Vec3(float x, float y, float z) {
+    this.x = x;
+    this.y = y;
+    this.z = z;
+  }
   public override string ToString() { return "(" + x + ", " + y + ", " + z + ")"; }
 }
 
@@ -77,7 +81,12 @@ public struct Vec3 {
 [StructLayout(LayoutKind.Sequential)]
 public struct Quat {
   public float x, y, z, w;
-  public Quat(float x, float y, float z, float w) { this.x = x; this.y = y; this.z = z; this.w = w; }
+  public Quat(float x, float y, float z, float w) {
+    this.x = x;
+    this.y = y;
+    this.z = z;
+    this.w = w;
+  }
   public override string ToString() { return "(" + x + ", " + y + ", " + z + ", " + w + ")"; }
 }
 
@@ -89,7 +98,9 @@ public struct Quat {
 public struct GroundPose {
   public float x_m, y_m, heading_rad;
   public GroundPose(float x_m, float y_m, float heading_rad) {
-    this.x_m = x_m; this.y_m = y_m; this.heading_rad = heading_rad;
+    this.x_m = x_m;
+    this.y_m = y_m;
+    this.heading_rad = heading_rad;
   }
 }
 
@@ -134,10 +145,22 @@ public struct StepCountProbabilities {
   public float this[int count] {
     get {
       switch (count) {
-        case 0: return p0; case 1: return p1; case 2: return p2; case 3: return p3;
-        case 4: return p4; case 5: return p5; case 6: return p6; case 7: return p7;
-        case 8: return p8; case 9: return p9; case 10: return p10; case 11: return p11;
-        case 12: return p12; case 13: return p13; case 14: return p14; case 15: return p15;
+        case 0: return p0;
+        case 1: return p1;
+        case 2: return p2;
+        case 3: return p3;
+        case 4: return p4;
+        case 5: return p5;
+        case 6: return p6;
+        case 7: return p7;
+        case 8: return p8;
+        case 9: return p9;
+        case 10: return p10;
+        case 11: return p11;
+        case 12: return p12;
+        case 13: return p13;
+        case 14: return p14;
+        case 15: return p15;
         case 16: return p16;
         default: throw new ArgumentOutOfRangeException("count", count, "a step count is 0..16");
       }
@@ -202,7 +225,9 @@ public struct PlanOverride {
   public int requested;  // a count, or a Foot / Strategy value
   public int used;
   public IntPtr limit;
-  public string Limit { get { return Library.Utf8String(limit); } }
+  public string Limit {
+    get { return Library.Utf8String(limit); }
+  }
 }
 
 // ---- characters and poses ----
@@ -244,7 +269,9 @@ public struct LegJoints {
 [StructLayout(LayoutKind.Sequential)]
 public struct LegJointsPair {
   public LegJoints left, right;
-  public LegJoints this[Foot f] { get { return f == Foot.Left ? left : right; } }
+  public LegJoints this[Foot f] {
+    get { return f == Foot.Left ? left : right; }
+  }
 }
 
 // What the motion knows about a character (Character.Info). Joint indices follow the file.
@@ -294,7 +321,9 @@ public struct FootState {
 [StructLayout(LayoutKind.Sequential)]
 public struct FootStatePair {
   public FootState left, right;
-  public FootState this[Foot f] { get { return f == Foot.Left ? left : right; } }
+  public FootState this[Foot f] {
+    get { return f == Foot.Left ? left : right; }
+  }
 }
 
 // Where an agent is in its plan at a time (Agent.State).
@@ -313,7 +342,9 @@ public struct AgentState {
 // The library's version (Library.Version).
 public struct LibraryVersion {
   public uint abi, major, minor, patch;
-  public override string ToString() { return major + "." + minor + "." + patch + " (ABI " + abi + ")"; }
+  public override string ToString() {
+    return major + "." + minor + "." + patch + " (ABI " + abi + ")";
+  }
 }
 
 }  // namespace HoloStep

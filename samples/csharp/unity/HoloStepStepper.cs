@@ -16,19 +16,21 @@ public sealed class HoloStepStepper : MonoBehaviour {
   Model model;
   Character character;
   Agent agent;
-  Transform[] bones;         // the Unity bone of each library joint (null: none of that name)
-  JointTransform[] locals;   // the pose, written each frame: no allocation per frame
+  Transform[] bones;        // the Unity bone of each library joint (null: none of that name)
+  JointTransform[] locals;  // the pose, written each frame: no allocation per frame
   float started_s;
 
   void Start() {
     model = Model.LoadDefault();
-    character = characterFile.Length == 0
-                    ? Character.LoadMannequin()
-                    : Character.LoadFile(Path.Combine(Application.streamingAssetsPath, characterFile));
+    character =
+        characterFile.Length == 0
+            ? Character.LoadMannequin()
+            : Character.LoadFile(Path.Combine(Application.streamingAssetsPath, characterFile));
     var by_name = new Dictionary<string, Transform>();
     foreach (Transform t in GetComponentsInChildren<Transform>()) by_name[t.name] = t;
     bones = new Transform[character.JointCount];
-    for (int j = 0; j < bones.Length; ++j) by_name.TryGetValue(character.JointName(j), out bones[j]);
+    for (int j = 0; j < bones.Length; ++j)
+      by_name.TryGetValue(character.JointName(j), out bones[j]);
     locals = new JointTransform[bones.Length];
     Go(goal);
   }
@@ -57,7 +59,8 @@ public sealed class HoloStepStepper : MonoBehaviour {
       if (bones[j] == null) continue;
       JointTransform l = UnityAxes.Local(locals[j]);  // glTF's right-handed axes to Unity's
       bones[j].localPosition = new Vector3(l.translation.x, l.translation.y, l.translation.z);
-      bones[j].localRotation = new Quaternion(l.rotation.x, l.rotation.y, l.rotation.z, l.rotation.w);
+      bones[j].localRotation =
+          new Quaternion(l.rotation.x, l.rotation.y, l.rotation.z, l.rotation.w);
     }
   }
 
