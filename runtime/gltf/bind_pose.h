@@ -20,8 +20,9 @@
 
 namespace holostep::runtime::gltf {
 
-// The node pose is taken as it is when no body joint turns more than this, or moves more than
-// this share of the joints' height extent, against the bind pose.
+// The node pose is taken as it is when no body joint turns more than this against the bind pose
+// (local rotations), or stands further than this share of the joints' height extent from where
+// the bind pose puts it (world positions).
 inline constexpr double kBindAgreesDeg = 1.0;
 inline constexpr double kBindAgreesShare = 0.002;
 
@@ -46,7 +47,7 @@ glm::dmat4 local_matrix(const JointTransform& t);
 struct PoseDifference {
   double rotation_deg = 0.0;
   int rotation_joint = -1;
-  double translation = 0.0;  // in the file's units
+  double translation = 0.0;  // of the local translations, in each parent's units
   int translation_joint = -1;
 };
 PoseDifference pose_difference(const std::vector<JointTransform>& a,

@@ -663,6 +663,25 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
     std::string why;
     if (bind.ok) {
       const PoseDifference d = pose_difference(node_rest, bind.locals, body);
+      std::vector<JointTransform> mixed = node_rest;
+      for (int j = 0; j < n; ++j) {
+        if (body[static_cast<std::size_t>(j)] != 0)
+          mixed[static_cast<std::size_t>(j)] = bind.locals[static_cast<std::size_t>(j)];
+      }
+      const std::vector<glm::dmat4> mixed_world = joint_worlds(joint_parents, root_offset, mixed);
+      // Where the two poses put each body joint in the world (local translations are in each
+      // parent's units, which an Armature scale makes unlike the world's).
+      double moved = 0.0;
+      int moved_joint = -1;
+      for (int j = 0; j < n; ++j) {
+        if (body[static_cast<std::size_t>(j)] == 0) continue;
+        const double t = glm::length(glm::dvec3(node_world[static_cast<std::size_t>(j)][3]) -
+                                     glm::dvec3(mixed_world[static_cast<std::size_t>(j)][3]));
+        if (t > moved) {
+          moved = t;
+          moved_joint = j;
+        }
+      }
       const auto label = [&](int j) {
         const std::string& nm = raw.joints[static_cast<std::size_t>(j)].name;
         return nm.empty() ? "joint " + std::to_string(j) : "'" + nm + "'";
@@ -674,20 +693,13 @@ LoadResult load_character_model(tinygltf::Model model, const std::string& source
         os << "the node pose differs from the bind pose by up to " << std::lround(d.rotation_deg)
            << " deg (" << label(d.rotation_joint) << ")";
         why = os.str();
-      } else if (d.translation > kBindAgreesShare * joints_height) {
+      } else if (moved > kBindAgreesShare * joints_height) {
         std::ostringstream os;
-        os << "the node pose differs from the bind pose by up to "
-           << d.translation / joints_height * 100.0 << "% of the height ("
-           << label(d.translation_joint) << ")";
+        os << "the node pose differs from the bind pose by up to " << moved / joints_height * 100.0
+           << "% of the height (" << label(moved_joint) << ")";
         why = os.str();
       }
       if (!why.empty()) {
-        std::vector<JointTransform> mixed = node_rest;
-        for (int j = 0; j < n; ++j) {
-          if (body[static_cast<std::size_t>(j)] != 0)
-            mixed[static_cast<std::size_t>(j)] = bind.locals[static_cast<std::size_t>(j)];
-        }
-        const std::vector<glm::dmat4> mixed_world = joint_worlds(joint_parents, root_offset, mixed);
         const std::string bind_stands = standing_problem(positions_of(mixed_world), found.rig);
         if (bind_stands.empty()) {
           for (int j = 0; j < n; ++j) {

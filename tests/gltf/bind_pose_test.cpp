@@ -54,6 +54,31 @@ TEST(BindPose, NodesThatDisagreeWithTheBindPoseGiveWayToIt) {
   EXPECT_NEAR(std::abs(arm.rotation[3]), 1.0, 1e-5);
 }
 
+TEST(BindPose, ANodeMovedOffItsBindPlaceGivesWayToTheBindPose) {
+  const LoadResult plain = load_character_model(make_mannequin(), "plain", {});
+  tinygltf::Model m = make_mannequin();
+  // 2 cm sideways (1.3 % of the joints' 1.57 m extent; the arm below moves as much), no
+  // rotation; 0.5 mm stays within the agreement.
+  std::vector<double>& t =
+      m.nodes[static_cast<std::size_t>(test::node_named(m, "clavicle_l"))].translation;
+  tinygltf::Model nudged = m;
+  t[0] += 0.02;
+  std::vector<double>& n =
+      nudged.nodes[static_cast<std::size_t>(test::node_named(nudged, "clavicle_l"))].translation;
+  n[0] += 0.0005;
+  const LoadResult r = load_character_model(std::move(m), "moved", {});
+  ASSERT_TRUE(r.file) << r.error;
+  EXPECT_EQ(r.file->rest_pose, "bind pose (inverse bind matrices)");
+  EXPECT_NE(r.file->rest_pose_why.find("by up to 1.27"), std::string::npos)
+      << r.file->rest_pose_why;
+  EXPECT_NE(r.file->rest_pose_why.find("% of the height"), std::string::npos)
+      << r.file->rest_pose_why;
+  expect_same_rest(plain.file->character, r.file->character, 1e-5f);
+  const LoadResult small = load_character_model(std::move(nudged), "nudged", {});
+  ASSERT_TRUE(small.file) << small.error;
+  EXPECT_EQ(small.file->rest_pose, "node pose");
+}
+
 TEST(BindPose, ANodePoseThatDoesNotStandGivesWayToTheBindPose) {
   const LoadResult plain = load_character_model(make_mannequin(), "plain", {});
   tinygltf::Model m = make_mannequin();
