@@ -7,6 +7,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "runtime/motion/foot_motion.h"
+#include "runtime/motion/pelvis_height.h"
 #include "runtime/motion/pelvis_motion.h"
 #include "runtime/motion/two_bone_ik.h"
 
@@ -52,19 +53,6 @@ glm::quat layer_rotation(const Character& c, int joint, float t_s) {
   return glm::normalize(q0 * (1.0f - alpha) + q1 * alpha);
 }
 
-// The highest pelvis for which a leg reaches its ankle target with at most `reach` of its
-// length; the hip at the target's height when even that cannot.
-float pelvis_height_limit(const ModelTransform& pelvis, const LegRig& rig, const glm::vec3& target,
-                          float reach) {
-  const glm::vec3 o = pelvis.scale * (pelvis.rotation * rig.hip_in_pelvis);
-  const float dx = pelvis.translation.x + o.x - target.x;
-  const float dz = pelvis.translation.z + o.z - target.z;
-  const float r = reach * (rig.thigh_length_m + rig.shin_length_m);
-  const float horizontal2 = dx * dx + dz * dz;
-  const float vertical = horizontal2 < r * r ? std::sqrt(r * r - horizontal2) : 0.0f;
-  return target.y - o.y + vertical;
-}
-
 }  // namespace
 
 std::string start_plan(const Character& character, const Plan& plan, const MotionSettings& settings,
@@ -77,6 +65,7 @@ std::string start_plan(const Character& character, const Plan& plan, const Motio
   agent->plan = &plan;
   agent->settings = settings;
   agent->timeline = timeline;
+  build_height_schedule(character, plan, timeline, settings, &agent->height);
   agent->time_s = 0.0f;
   return "";
 }
@@ -104,8 +93,11 @@ bool EvaluatePoseJob::Run() const {
   const PelvisMotion pm = sample_pelvis(*a.plan, a.timeline, t, settings, bh);
   ModelTransform pelvis = compose(ground_placement(pm.swayed), c.pelvis_in_placement);
   const float rest_height = c.pelvis_in_placement.translation.y;
-  float height = rest_height + pm.height_offset_m;
   const float blend = settings.reach_blend_bh * bh;
+  // The nominal height under the plan's smooth schedule, then the exact limits (which the
+  // schedule keeps clear of by one blend width, so they change nothing unless it cannot).
+  float height = rest_height + pm.height_offset_m;
+  if (a.height.count > 0) height = smooth_min(height, schedule_at(a.height, t), blend);
   for (int side = 0; side < 2; ++side) {
     height = smooth_min(
         height,

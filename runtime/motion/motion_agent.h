@@ -1,5 +1,5 @@
 // The small per-agent state: which plan one character follows, its motion style, the plan's
-// precomputed timeline, and the time to evaluate. Plain data (copyable, no heap, about 1.5 KB);
+// precomputed timeline, and the time to evaluate. Plain data (copyable, no heap, about 2.5 KB);
 // one per character, owned by the caller. The Plan it points to is caller-owned too and must
 // outlive the agent's use (an engine keeps it beside the agent).
 #pragma once
@@ -8,6 +8,7 @@
 
 #include "runtime/motion/character.h"
 #include "runtime/motion/motion_settings.h"
+#include "runtime/motion/pelvis_height.h"
 #include "runtime/motion/plan_timeline.h"
 
 namespace holostep::runtime {
@@ -16,7 +17,8 @@ struct MotionAgent {
   const Plan* plan = nullptr;
   MotionSettings settings;
   PlanTimeline timeline;
-  float time_s = 0.0f;  // plan time to evaluate (clamped to [0, duration])
+  HeightSchedule height;  // the pelvis height's smooth limit along the plan
+  float time_s = 0.0f;    // plan time to evaluate (clamped to [0, duration])
 };
 
 // Points `agent` at `plan` (checked, timeline built) with `settings`, at time 0. Returns "" or

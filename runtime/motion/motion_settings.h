@@ -22,6 +22,11 @@ struct MotionSettings {
   // ...through a smooth minimum this wide (no kink when a leg's limit takes over).
   float reach_blend_bh = 0.008f;
   float min_pelvis_height_fraction = 0.5f;  // of its rest height: lowest the limit may take it
+  // The pelvis lowers this long before a leg's reach needs it and rises as long after (the
+  // window of the plan's height schedule, pelvis_height.h): a person sinks into a wide stance
+  // and rises out of it, where the exact limit would lift the pelvis by centimetres within a
+  // tenth of a second when a rear foot leaves the ground.
+  float height_window_s = 0.25f;
 
   // Legs: the IK's soft reach limit. Beyond `soften_start_fraction` of the leg's length the
   // reach approaches `max_reach_fraction` asymptotically (never reaches it, never beyond).

@@ -13,8 +13,6 @@ namespace {
 
 // A swing shorter than this is a teleport, not a step.
 constexpr float kMinSwingS = 0.01f;
-// Shortest ramp of the weight shift (a faster one would jerk the pelvis).
-constexpr float kMinSwayRampS = 0.1f;
 
 bool finite(const GroundPose& p) {
   return std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.heading_rad);
@@ -112,63 +110,36 @@ std::string build_timeline(const Plan& plan, const MotionSettings& settings, flo
   }
   t.duration_s = std::max(plan.duration_s, last_land);
 
-  // Weight-shift windows: the ramps of neighbouring swings share the double support between
-  // them, so the sway never sums past one full shift; a ramp is never shorter than
-  // kMinSwayRampS (a shorter double support cross-fades around its middle).
-  t.window_count = n;
+  // The weight shift toward each stance foot. Sideways (across the pelvis's heading), the weight
+  // goes `sway_fraction` of the way from the feet's midpoint (at the lift) to the stance foot; a
+  // plan whose curve already shifts toward it (the planner's does) gets only the rest, never a
+  // push back. Forward and back travel is the curve's alone.
+  t.swing_count = n;
   const float sway_cap = settings.sway_max_bh * body_height_m;
-  const float ramp_max = std::max(settings.weight_shift_s, kMinSwayRampS);
+  const float ramp = std::max(settings.weight_shift_s, 0.0f);
+  if (n > 0) {
+    const Footprint& first = plan.footprints[static_cast<std::size_t>(order[0])];
+    const Footprint& last = plan.footprints[static_cast<std::size_t>(order[n - 1])];
+    t.sway_begin_s = std::max(0.0f, first.lift_s - ramp);
+    t.sway_end_s = std::min(t.duration_s, last.land_s + ramp);
+  }
   for (int k = 0; k < n; ++k) {
     const Footprint& f = plan.footprints[static_cast<std::size_t>(order[k])];
-    SwayWindow& w = t.windows[static_cast<std::size_t>(k)];
+    SwingSway& w = t.swings[static_cast<std::size_t>(k)];
     w.lift_s = f.lift_s;
     w.land_s = f.land_s;
-    if (k == 0) {
-      w.rise_begin_s = f.lift_s - std::min(f.lift_s, ramp_max);
-      w.rise_end_s = std::max(f.lift_s, w.rise_begin_s + kMinSwayRampS);
-    } else {
-      const float prev_land = plan.footprints[static_cast<std::size_t>(order[k - 1])].land_s;
-      const float half = 0.5f * (f.lift_s - prev_land);
-      if (half >= 0.5f * kMinSwayRampS) {
-        w.rise_begin_s = f.lift_s - std::min(half, ramp_max);
-        w.rise_end_s = f.lift_s;
-      } else {
-        const float mid = prev_land + half;
-        w.rise_begin_s = mid - 0.5f * kMinSwayRampS;
-        w.rise_end_s = mid + 0.5f * kMinSwayRampS;
-      }
-    }
-    if (k + 1 == n) {
-      w.fall_end_s = f.land_s + std::min(t.duration_s - f.land_s, ramp_max);
-      w.fall_begin_s = std::min(f.land_s, w.fall_end_s - kMinSwayRampS);
-    } else {
-      const float next_lift = plan.footprints[static_cast<std::size_t>(order[k + 1])].lift_s;
-      const float half = 0.5f * (next_lift - f.land_s);
-      if (half >= 0.5f * kMinSwayRampS) {
-        w.fall_begin_s = f.land_s;
-        w.fall_end_s = f.land_s + std::min(half, ramp_max);
-      } else {
-        const float mid = f.land_s + half;
-        w.fall_begin_s = mid - 0.5f * kMinSwayRampS;
-        w.fall_end_s = mid + 0.5f * kMinSwayRampS;
-      }
-    }
-    // Sideways (across the pelvis's heading), the weight goes `sway_fraction` of the way from
-    // the feet's midpoint (at the lift) to the stance foot; a plan whose curve already shifts
-    // toward it (the planner's does) gets only the rest, never a push back. Forward and back
-    // travel is the curve's alone.
-    const float mid = 0.5f * (f.lift_s + f.land_s);
-    const FootStance& support = stance_at(t.feet[static_cast<std::size_t>(other(f.foot))], mid);
+    w.peak_s = 0.5f * (f.lift_s + f.land_s);
+    const FootStance& support =
+        stance_at(t.feet[static_cast<std::size_t>(other(f.foot))], w.peak_s);
     const FootStance& leaving = stance_at(t.feet[static_cast<std::size_t>(f.foot)], f.lift_s);
-    const GroundPose curve = evaluate_pelvis(plan.pelvis, mid).pose;
+    const GroundPose curve = evaluate_pelvis(plan.pelvis, w.peak_s).pose;
     const glm::vec2 right(std::cos(curve.heading_rad), std::sin(curve.heading_rad));
     const glm::vec2 feet_mid = 0.5f * (support.pose.position + leaving.pose.position);
     const float stance_side = glm::dot(support.pose.position - feet_mid, right);
     const float side = stance_side >= 0.0f ? 1.0f : -1.0f;
     const float missing =
         side * (settings.sway_fraction * stance_side - glm::dot(curve.position - feet_mid, right));
-    const glm::vec2 sway = side * std::clamp(missing, 0.0f, sway_cap) * right;
-    w.sway_m = sway;
+    w.sway_m = side * std::clamp(missing, 0.0f, sway_cap) * right;
   }
   *out = t;
   return "";

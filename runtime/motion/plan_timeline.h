@@ -26,24 +26,25 @@ struct FootTimeline {
   std::array<FootStance, kMaxFootprints + 1> stances{};
 };
 
-// The pelvis sways toward the stance foot while the other foot swings: ramps in over
-// [rise_begin_s, rise_end_s] (normally ending at lift_s), holds, ramps out over
-// [fall_begin_s, fall_end_s] (normally starting at land_s). When the plan leaves (almost) no
-// double support, neighbouring ramps cross-fade around the hand-over instead of jumping.
-struct SwayWindow {
-  float rise_begin_s = 0.0f;
-  float rise_end_s = 0.0f;
+// The weight shift the motion adds to the plan's curve, per swing: at its fullest (`sway_m`) in
+// the middle of the swing, where the pelvis is farthest over the stance foot and at rest
+// sideways. Between consecutive swings it moves by smoothstep (C1, no velocity step at any lift or
+// land); it rises from zero at PlanTimeline::sway_begin_s and falls back to zero at sway_end_s.
+struct SwingSway {
   float lift_s = 0.0f;
   float land_s = 0.0f;
-  float fall_begin_s = 0.0f;
-  float fall_end_s = 0.0f;
-  glm::vec2 sway_m{0.0f, 0.0f};  // offset of the pelvis at full weight shift (plan ground frame)
+  float peak_s = 0.0f;           // middle of the swing
+  glm::vec2 sway_m{0.0f, 0.0f};  // offset of the pelvis at the peak (plan ground frame)
 };
 
 struct PlanTimeline {
   std::array<FootTimeline, 2> feet{};  // index = Foot value
-  int window_count = 0;
-  std::array<SwayWindow, kMaxFootprints> windows{};
+  int swing_count = 0;                 // swings in lift order
+  std::array<SwingSway, kMaxFootprints> swings{};
+  // The stepping (the sway and the knees' crouch) begins `weight_shift_s` before the first lift
+  // (at t = 0 at the earliest) and ends as long after the last land (at the end at the latest).
+  float sway_begin_s = 0.0f;
+  float sway_end_s = 0.0f;
   float duration_s = 0.0f;  // plan duration (at least the last land_s)
 };
 

@@ -8,6 +8,7 @@
 #include "runtime/planner/choice_draws.h"
 #include "runtime/planner/foot_geometry.h"
 #include "runtime/planner/limit_check.h"
+#include "runtime/planner/pelvis_keys.h"
 
 namespace holostep::runtime::detail {
 namespace {
@@ -55,77 +56,6 @@ void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimi
     const float ds = draw_or(st ? &st->double_support_s : nullptr, s.prior_double_support_s, timing,
                              kStreamDoubleSupport + 2 * static_cast<std::uint32_t>(j));
     t = land + std::max(ds, limits.min_double_support_s);
-  }
-}
-
-// Piecewise cubic Hermite slopes that keep each coordinate monotone between knots (Fritsch and
-// Butland): no overshoot past a knot, zero at the ends (rest).
-void monotone_slopes(const std::array<float, kMaxPelvisKeys>& t,
-                     const std::array<float, kMaxPelvisKeys>& v, int n,
-                     std::array<float, kMaxPelvisKeys>& m) {
-  m.fill(0.0f);
-  for (int k = 1; k + 1 < n; ++k) {
-    const float h0 = t[k] - t[k - 1];
-    const float h1 = t[k + 1] - t[k];
-    if (!(h0 > 0.0f && h1 > 0.0f)) continue;
-    const float d0 = (v[k] - v[k - 1]) / h0;
-    const float d1 = (v[k + 1] - v[k]) / h1;
-    if (!(d0 * d1 > 0.0f)) continue;
-    const float w0 = 2.0f * h1 + h0;
-    const float w1 = h1 + 2.0f * h0;
-    m[k] = (w0 + w1) / (w0 / d0 + w1 / d1);
-  }
-}
-
-void pelvis_curve(const PlanContext& ctx, const MoveSequence& seq,
-                  const std::array<GroundPose, kMaxFootprints + 1>& pelvis,
-                  const GroundPose& origin, float duration_s, Plan& plan) {
-  const PlannerSettings& s = *ctx.settings;
-  std::array<float, kMaxPelvisKeys> t{};
-  std::array<GroundPose, kMaxPelvisKeys> pose{};  // start pelvis frame, heading unwrapped
-  int n = 0;
-  t[n] = 0.0f;
-  pose[n++] = pelvis[0];
-  std::array<GroundPose, 2> feet = ctx.start;
-  for (int j = 0; j < seq.count; ++j) {
-    const int moving = index(foot_of_move(seq.first, j));
-    const GroundPose& stance = feet[1 - moving];
-    // Weight over the stance foot, across the pelvis's front only (the feet's reference points
-    // sit ahead of the pelvis by the markers' placement, not by the weight).
-    const glm::vec2 to_stance =
-        rotate(stance.position - pelvis[j].position, -pelvis[j].heading_rad);
-    GroundPose lift = pelvis[j];
-    lift.position += rotate({s.weight_shift_fraction * to_stance.x, 0.0f}, pelvis[j].heading_rad);
-    lift.heading_rad +=
-        s.pelvis_yaw_lead_fraction * (pelvis[j + 1].heading_rad - pelvis[j].heading_rad);
-    t[n] = plan.footprints[j].lift_s;
-    pose[n++] = lift;
-    t[n] = plan.footprints[j].land_s;
-    pose[n++] = pelvis[j + 1];
-    feet[moving] = seq.pose[j];
-  }
-  if (seq.count > 0) {
-    t[n] = duration_s;
-    pose[n++] = pelvis[seq.count];
-  }
-  std::array<float, kMaxPelvisKeys> vx{}, vy{}, vh{};
-  std::array<float, kMaxPelvisKeys> px{}, py{}, ph{};
-  for (int k = 0; k < n; ++k) {
-    px[k] = pose[k].position.x;
-    py[k] = pose[k].position.y;
-    ph[k] = pose[k].heading_rad;
-  }
-  monotone_slopes(t, px, n, vx);
-  monotone_slopes(t, py, n, vy);
-  monotone_slopes(t, ph, n, vh);
-  plan.pelvis.key_count = n;
-  for (int k = 0; k < n; ++k) {
-    PelvisKey& key = plan.pelvis.keys[k];
-    key.t_s = t[k];
-    key.pose.position = origin.position + rotate(pose[k].position, origin.heading_rad);
-    key.pose.heading_rad = origin.heading_rad + pose[k].heading_rad;
-    key.velocity_mps = rotate({vx[k], vy[k]}, origin.heading_rad);
-    key.yaw_rate_radps = vh[k];
   }
 }
 
@@ -189,7 +119,7 @@ void assemble_plan(const PlanContext& ctx, const MoveSequence& seq, const RestPo
   for (int j = seq.count; j < kMaxFootprints; ++j) plan.footprints[j] = Footprint{};
 
   plan.duration_s = seq.count > 0 ? plan.footprints[seq.count - 1].land_s + settle_s : 0.0f;
-  pelvis_curve(ctx, seq, pelvis, origin, plan.duration_s, plan);
+  plan_pelvis_curve(ctx, seq, pelvis, origin, plan.duration_s, plan);
   if (seq.count > 0) end_at_goal(goal_world, plan);
 
   plan.final_pose.pelvis = goal_world;

@@ -49,11 +49,11 @@ struct PlannerSettings {
   // the heel or the toe, whichever moves less.
   float pivot_max_move_bh = 0.07f;
 
-  // Pelvis curve: at each lift-off the pelvis has moved weight_shift_fraction of the way (across
-  // its front) toward the stance foot, and its heading has turned pelvis_yaw_lead_fraction of the
-  // coming move's turn (the pelvis turns before the foot leaves: top-down order).
+  // Pelvis curve (pelvis_keys.h): in the middle of each swing the pelvis is weight_shift_fraction
+  // of the way (across its front) from the stance pelvis toward the stance foot. Its heading needs
+  // no lead of its own: the curve turns smoothly from one stance to the next, so it has begun to
+  // turn before each foot leaves (top-down order).
   float weight_shift_fraction = 0.3f;
-  float pelvis_yaw_lead_fraction = 0.25f;
 
   // A goal this close to the start needs no move (auto step count 0).
   float rest_tolerance_m = 0.001f;

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include "runtime/motion/pelvis_motion.h"
 #include "tests/support/plan_fixtures.h"
@@ -66,21 +68,49 @@ TEST(PlanTimeline, RefusesPlansThatCannotBeWalked) {
   EXPECT_NE(error(q).find("not later"), std::string::npos);
 }
 
-TEST(PlanTimeline, WeightShiftIsCompleteAtLiftTowardTheStanceFootAndNeverDoubles) {
+// Second differences of the sway and height offset over `h` seconds: the acceleration the
+// motion adds to the plan's curve.
+struct Added {
+  float sway_mps2 = 0.0f;
+  float height_mps2 = 0.0f;
+};
+Added added_acceleration(const Plan& p, const PlanTimeline& t, const MotionSettings& s, float h) {
+  Added a;
+  const auto at = [&](float time) {
+    const PelvisMotion m = sample_pelvis(p, t, time, s, kBh);
+    return glm::vec3(m.swayed.position - m.trajectory.position, m.height_offset_m);
+  };
+  for (float time = h; time + h <= t.duration_s; time += h) {
+    const glm::vec3 d2 = (at(time + h) - 2.0f * at(time) + at(time - h)) / (h * h);
+    a.sway_mps2 = std::max(a.sway_mps2, glm::length(glm::vec2(d2)));
+    a.height_mps2 = std::max(a.height_mps2, std::abs(d2.z));
+  }
+  return a;
+}
+
+TEST(PlanTimeline, WeightShiftPeaksMidSwingTowardTheStanceFootAndMovesSmoothly) {
   for (const auto& g : test::fixture_goals()) {
     const Plan p = test::make_fixture_plan(g, kBh);
     PlanTimeline t;
     const MotionSettings s;
     ASSERT_EQ(build_timeline(p, s, kBh, &t), "");
-    for (int k = 0; k < t.window_count; ++k) {
-      const SwayWindow& w = t.windows[static_cast<std::size_t>(k)];
-      EXPECT_LE(w.rise_end_s, w.lift_s + 1e-6f) << g.name;  // shifted by foot-off
-      EXPECT_GE(w.fall_begin_s, w.land_s - 1e-6f) << g.name;
+    ASSERT_EQ(t.swing_count, p.footprint_count);
+    EXPECT_NEAR(t.sway_begin_s, std::max(0.0f, p.footprints[0].lift_s - s.weight_shift_s), 1e-6f);
+    for (int k = 0; k < t.swing_count; ++k) {
+      const SwingSway& w = t.swings[static_cast<std::size_t>(k)];
+      EXPECT_FLOAT_EQ(w.peak_s, 0.5f * (w.lift_s + w.land_s));
       EXPECT_LE(glm::length(w.sway_m), s.sway_max_bh * kBh + 1e-6f);
-      // Toward the foot that stays: the other foot of the swinging footprint.
+      // At the peak the pelvis is offset by exactly sway_m, at rest sideways.
       const Footprint& f = p.footprints[static_cast<std::size_t>(k)];
-      const PelvisMotion m = sample_pelvis(p, t, 0.5f * (f.lift_s + f.land_s), s, kBh);
+      const PelvisMotion m = sample_pelvis(p, t, w.peak_s, s, kBh);
       const glm::vec2 away = m.swayed.position - m.trajectory.position;
+      EXPECT_LT(glm::length(away - w.sway_m), 1e-6f) << g.name << " step " << k;
+      const PelvisMotion before = sample_pelvis(p, t, w.peak_s - 1e-3f, s, kBh);
+      const PelvisMotion after = sample_pelvis(p, t, w.peak_s + 1e-3f, s, kBh);
+      const glm::vec2 da = before.swayed.position - before.trajectory.position - away;
+      const glm::vec2 db = after.swayed.position - after.trajectory.position - away;
+      EXPECT_LT(glm::length(da) + glm::length(db), 2e-6f) << "at rest at the peak";
+      // Toward the foot that stays: the other foot of the swinging footprint.
       glm::vec2 stance = (f.foot == Foot::kLeft ? p.start.right : p.start.left).position;
       for (int i = 0; i < k; ++i) {
         if (p.footprints[static_cast<std::size_t>(i)].foot != f.foot) {
@@ -95,22 +125,24 @@ TEST(PlanTimeline, WeightShiftIsCompleteAtLiftTowardTheStanceFootAndNeverDoubles
         EXPECT_GT(toward, 0.0f) << g.name << " step " << k;
       }
     }
-    // The sway sums to at most one full shift at any time, and is gone at the end.
-    float previous = 0.0f;
+    // Bounded, gone at the end, and smooth: the added acceleration stays far below the 4.5 m/s2
+    // of the whole pelvis (smoothstep between rest points a swing apart; the former hold with
+    // ramps inside the double support added up to 10 m/s2 here).
     for (float time = 0.0f; time <= t.duration_s; time += 0.005f) {
       const PelvisMotion m = sample_pelvis(p, t, time, s, kBh);
-      const float len = glm::length(m.swayed.position - m.trajectory.position);
-      EXPECT_LE(len, s.sway_max_bh * kBh + 1e-5f);
-      EXPECT_LT(std::abs(len - previous), 0.0035f) << g.name << " at " << time;  // no jump
-      previous = len;
+      EXPECT_LE(glm::length(m.swayed.position - m.trajectory.position),
+                s.sway_max_bh * kBh + 1e-5f);
     }
     const PelvisMotion end = sample_pelvis(p, t, t.duration_s, s, kBh);
     EXPECT_LT(glm::length(end.swayed.position - end.trajectory.position), 1e-6f) << g.name;
     EXPECT_NEAR(end.height_offset_m, 0.0f, 1e-6f);
+    const Added a = added_acceleration(p, t, s, 1.0f / 240.0f);
+    EXPECT_LT(a.sway_mps2, 1.5f) << g.name;
+    EXPECT_LT(a.height_mps2, 2.0f) << g.name;
   }
 }
 
-TEST(PlanTimeline, BackToBackSwingsCrossFadeInsteadOfJumping) {
+TEST(PlanTimeline, BackToBackSwingsStaySmooth) {
   Plan p = fixture("side_right");
   // Remove the double support: each lift at the previous land.
   for (int i = 1; i < p.footprint_count; ++i) {
@@ -130,6 +162,11 @@ TEST(PlanTimeline, BackToBackSwingsCrossFadeInsteadOfJumping) {
     EXPECT_LT(glm::length(now - previous), 0.002f) << time;
     previous = now;
   }
+  // Peaks a swing apart (0.55 s) instead of a swing and a double support: a faster shift, still
+  // without a step in velocity (unfiltered 2.4 m/s2).
+  const Added a = added_acceleration(p, t, s, 1.0f / 240.0f);
+  EXPECT_LT(a.sway_mps2, 3.0f);
+  EXPECT_LT(a.height_mps2, 2.0f);
 }
 
 }  // namespace
