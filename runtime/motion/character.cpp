@@ -8,6 +8,9 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "runtime/motion/arm_pose.h"
+#include "runtime/motion/trunk_lead.h"
+
 namespace holostep::runtime {
 namespace {
 
@@ -346,6 +349,11 @@ std::string build_character(const RawCharacter& raw, Character* out) {
     return "the neck or head joint index is out of range";
   }
   c.body = raw.body;
+  for (int side = 0; side < 2; ++side) {
+    build_arm_rig(c, side, raw.body.arms[static_cast<std::size_t>(side)],
+                  &c.arms[static_cast<std::size_t>(side)]);
+  }
+  yaw_lead_shares(raw.body, n, &c.trunk_yaw_share, &c.head_yaw_share);
 
   // Roles. Layered: below the pelvis, outside the legs and off the pelvis -> hip paths.
   c.roles.assign(static_cast<std::size_t>(n), JointRole::kRest);
@@ -376,6 +384,34 @@ std::string build_character(const RawCharacter& raw, Character* out) {
                descends_from(c.parents, j, rig.joints.ankle);
     }
     if (!in_leg) c.roles[static_cast<std::size_t>(j)] = JointRole::kLayered;
+  }
+  // The upper body the motion poses (over the layer where there is one): the spine, neck and
+  // head turn ahead of the pelvis; the arms hang, swing and clear the thighs. Only joints above
+  // the legs and below the pelvis (a rig map naming a leg joint as an arm changes nothing).
+  const auto upper_body = [&c, &raw](int j) {
+    if (j < 0 || !descends_from(c.parents, j, c.pelvis)) return false;
+    for (const LegJoints& l : raw.legs) {
+      if (j == l.hip || descends_from(c.parents, j, l.hip) || descends_from(c.parents, l.hip, j) ||
+          j == l.ankle || descends_from(c.parents, j, l.ankle)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  for (int j = 0; j < n; ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    if ((c.trunk_yaw_share[u] != 0.0f || c.head_yaw_share[u] != 0.0f) && upper_body(j)) {
+      c.roles[u] = JointRole::kTwist;
+    }
+  }
+  for (ArmRig& arm : c.arms) {
+    if (!arm.posed || !upper_body(arm.joints.upper) || !upper_body(arm.joints.lower) ||
+        c.roles[static_cast<std::size_t>(arm.joints.upper)] == JointRole::kTwist) {
+      arm.posed = false;
+      continue;
+    }
+    c.roles[static_cast<std::size_t>(arm.joints.upper)] = JointRole::kUpperArm;
+    if (!layered) c.roles[static_cast<std::size_t>(arm.joints.lower)] = JointRole::kLowerArm;
   }
   if (c.root_motion >= 0) c.roles[static_cast<std::size_t>(c.root_motion)] = JointRole::kRootMotion;
   c.roles[static_cast<std::size_t>(c.pelvis)] = JointRole::kPelvis;

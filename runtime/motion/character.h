@@ -92,6 +92,9 @@ enum class JointRole : std::uint8_t {
   kHip = 4,
   kKnee = 5,
   kAnkle = 6,
+  kTwist = 7,     // spine, neck, head: the rest or layer local turned by its share of the lead
+  kUpperArm = 8,  // the hang (or the layer), the counter-swing and the thigh clearance
+  kLowerArm = 9,  // the hang's bent elbow (a layer's forearm stays kLayered)
 };
 
 // One leg, precomputed.
@@ -118,6 +121,37 @@ struct LegRig {
   bool ankle_below_knee = true;
 };
 
+// One arm, precomputed for arm_pose.h (settings-free geometry; model space = rest pose).
+struct ArmRig {
+  ArmJoints joints;
+  bool posed = false;  // upper and lower joints found, the forearm hanging below the upper arm
+  glm::quat upper_frame_rest{1.0f, 0.0f, 0.0f, 0.0f};  // the upper arm's parent frame, rest
+  glm::quat lower_frame_rest{1.0f, 0.0f, 0.0f, 0.0f};  // the forearm's parent frame, rest
+  glm::quat upper_model_rest{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::quat lower_model_rest{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::vec3 shoulder_rest{0.0f};  // upper arm joint
+  glm::vec3 elbow_rest{0.0f};     // forearm joint
+  glm::vec3 wrist_rest{0.0f};     // hand joint (or estimated: 0.9 of the upper arm past the elbow)
+  // The body's axes at rest: forward (the rest facing), lateral (to the character's right) and
+  // this arm's outward side.
+  glm::vec3 forward{0.0f, 0.0f, 1.0f};
+  glm::vec3 right{-1.0f, 0.0f, 0.0f};
+  glm::vec3 outward{1.0f, 0.0f, 0.0f};
+  // The swing axis (the body's lateral axis: + brings the hand forward) and the abduction axis
+  // (+ takes the arm outward), both in the upper arm's parent frame.
+  glm::vec3 swing_axis_local{1.0f, 0.0f, 0.0f};
+  glm::vec3 abduction_axis_local{0.0f, 0.0f, 1.0f};
+  // The chain below the upper arm (rigid between the two joints), for the hand's position: the
+  // forearm's frame in the upper arm's joint frame, the elbow there, and the wrist and the end
+  // of the hand in the forearm joint's frame.
+  glm::quat lower_frame_in_upper{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::vec3 elbow_in_upper{0.0f};
+  glm::vec3 wrist_in_lower{0.0f};
+  glm::vec3 tip_in_lower{0.0f};
+  float upper_scale = 1.0f;  // rest model scales (the motion never scales)
+  float lower_scale = 1.0f;
+};
+
 struct Character {
   // Per joint, in joint index order.
   std::vector<std::string> names;
@@ -137,7 +171,12 @@ struct Character {
   int pelvis = -1;
   int root_motion = -1;  // joint carrying the ground trajectory, or -1 (pelvis is a root)
   std::array<LegRig, 2> legs{};
-  BodyJoints body;  // RawCharacter::body, checked (every index valid or -1)
+  BodyJoints body;               // RawCharacter::body, checked (every index valid or -1)
+  std::array<ArmRig, 2> arms{};  // index = Foot value (left 0, right 1)
+  // Per joint: its share of the trunk's and of the head's yaw lead over the pelvis (trunk_lead.h;
+  // spine joints share the trunk's, the neck and head the rest of the head's). 0 elsewhere.
+  std::vector<float> trunk_yaw_share;
+  std::vector<float> head_yaw_share;
 
   float ground_height_m = 0.0f;
   float rest_height_m = 0.0f;

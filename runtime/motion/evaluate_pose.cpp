@@ -6,9 +6,11 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "runtime/motion/arm_pose.h"
 #include "runtime/motion/foot_motion.h"
 #include "runtime/motion/pelvis_height.h"
 #include "runtime/motion/pelvis_motion.h"
+#include "runtime/motion/trunk_lead.h"
 #include "runtime/motion/two_bone_ik.h"
 
 namespace holostep::runtime {
@@ -66,6 +68,9 @@ std::string start_plan(const Character& character, const Plan& plan, const Motio
   agent->settings = settings;
   agent->timeline = timeline;
   build_height_schedule(character, plan, timeline, settings, &agent->height);
+  for (std::size_t side = 0; side < 2; ++side) {
+    agent->arm_hang[side] = hang_arm(character.arms[side], settings);
+  }
   agent->time_s = 0.0f;
   return "";
 }
@@ -107,9 +112,48 @@ bool EvaluatePoseJob::Run() const {
   }
   pelvis.translation.y = std::max(height, settings.min_pelvis_height_fraction * rest_height);
 
+  // Both legs first (the arms' thigh clearance needs them wherever the arms come in the joint
+  // order): each hip is rigid to the pelvis.
+  glm::vec3 hip_at[2];
   glm::vec3 knee_at[2];
   glm::vec3 ankle_at[2];
   glm::vec3 hinge_at[2];
+  for (int side = 0; side < 2; ++side) {
+    const auto u = static_cast<std::size_t>(side);
+    const LegRig& rig = c.legs[u];
+    const float yaw = feet[side].yaw_rad;
+    hip_at[side] = apply(pelvis, rig.hip_in_pelvis);
+    TwoBoneIkJob ik;
+    ik.hip = hip_at[side];
+    ik.target = feet[side].ankle.translation;
+    ik.pole = {std::sin(yaw), 0.0f, std::cos(yaw)};
+    ik.fallback_hinge = {-std::cos(yaw), 0.0f, std::sin(yaw)};
+    ik.thigh_length_m = rig.thigh_length_m;
+    ik.shin_length_m = rig.shin_length_m;
+    ik.soften_start_fraction = settings.soften_start_fraction;
+    ik.max_reach_fraction = settings.max_reach_fraction;
+    float reach = 0.0f;
+    bool reached = false;
+    ik.knee = &knee_at[side];
+    ik.ankle = &ankle_at[side];
+    ik.hinge = &hinge_at[side];
+    ik.reach_fraction = &reach;
+    ik.reached = &reached;
+    if (!ik.Run()) return false;
+    if (report != nullptr) {
+      report->reach_fraction[u] = reach;
+      report->reached[u] = reached;
+      report->stance[u] = feet[side].stance;
+      const glm::vec3 thigh = knee_at[side] - ik.hip;
+      const glm::vec3 shin = ankle_at[side] - knee_at[side];
+      const float cosine = glm::dot(thigh, shin) / (glm::length(thigh) * glm::length(shin));
+      report->knee_flexion_deg[u] = std::acos(std::clamp(cosine, -1.0f, 1.0f)) * kRadToDeg;
+    }
+  }
+  const YawLead lead = sample_yaw_lead(*a.plan, t, settings);
+  const bool layered = c.layer_frame_count > 0;
+  const glm::vec3 up(0.0f, 1.0f, 0.0f);
+
   for (const std::int16_t j16 : c.eval_order) {
     const auto j = static_cast<std::size_t>(j16);
     const int p = c.parents[j];
@@ -131,9 +175,39 @@ bool EvaluatePoseJob::Run() const {
     switch (role) {
       case JointRole::kRest:
         break;
-      case JointRole::kLayered: {
+      case JointRole::kLayered:
+      case JointRole::kTwist:
+      case JointRole::kUpperArm:
+      case JointRole::kLowerArm: {
         JointTransform l = rest;
-        l.rotation = layer_rotation(c, j16, t);
+        if (layered) l.rotation = layer_rotation(c, j16, t);
+        if (role == JointRole::kTwist) {
+          // Turned about the vertical at the joint by its share of the lead: in the joint's
+          // frame, conj(F) Y F.
+          const float yaw = c.trunk_yaw_share[j] * lead.trunk_rad +
+                            c.head_yaw_share[j] * (lead.head_rad - lead.trunk_rad);
+          l.rotation = glm::normalize(glm::conjugate(frame.rotation) * glm::angleAxis(yaw, up) *
+                                      frame.rotation * l.rotation);
+        } else if (role == JointRole::kUpperArm || role == JointRole::kLowerArm) {
+          const int side = j16 == c.arms[0].joints.upper || j16 == c.arms[0].joints.lower ? 0 : 1;
+          const auto u = static_cast<std::size_t>(side);
+          const ArmRig& arm = c.arms[u];
+          if (role == JointRole::kLowerArm) {
+            l.rotation = a.arm_hang[u].lower_local;
+          } else {
+            ArmFrame f;
+            f.frame = frame;
+            f.upper_base = layered ? l.rotation : a.arm_hang[u].upper_local;
+            f.lower_base =
+                layered ? layer_rotation(c, arm.joints.lower, t) : a.arm_hang[u].lower_local;
+            f.swing_rad = arm_swing_rad(side, feet[0].ankle.translation, feet[1].ankle.translation,
+                                        pm.trajectory.heading_rad, settings, bh);
+            f.hip = hip_at[side];
+            f.knee = knee_at[side];
+            f.clearance_m = (settings.thigh_radius_bh + settings.hand_radius_bh) * bh;
+            l.rotation = pose_upper_arm(arm, f, rest);
+          }
+        }
         locals[j] = l;
         models[j] = compose(frame, to_model(l));
         continue;
@@ -148,37 +222,9 @@ bool EvaluatePoseJob::Run() const {
         const int side = c.leg_of[j];
         const LegRig& rig = c.legs[static_cast<std::size_t>(side)];
         const ModelTransform fk = compose(frame, to_model(rest));
-        const float yaw = feet[side].yaw_rad;
-        TwoBoneIkJob ik;
-        ik.hip = fk.translation;
-        ik.target = feet[side].ankle.translation;
-        ik.pole = {std::sin(yaw), 0.0f, std::cos(yaw)};
-        ik.fallback_hinge = {-std::cos(yaw), 0.0f, std::sin(yaw)};
-        ik.thigh_length_m = rig.thigh_length_m;
-        ik.shin_length_m = rig.shin_length_m;
-        ik.soften_start_fraction = settings.soften_start_fraction;
-        ik.max_reach_fraction = settings.max_reach_fraction;
-        float reach = 0.0f;
-        bool reached = false;
-        ik.knee = &knee_at[side];
-        ik.ankle = &ankle_at[side];
-        ik.hinge = &hinge_at[side];
-        ik.reach_fraction = &reach;
-        ik.reached = &reached;
-        if (!ik.Run()) return false;
-        if (report != nullptr) {
-          report->reach_fraction[static_cast<std::size_t>(side)] = reach;
-          report->reached[static_cast<std::size_t>(side)] = reached;
-          report->stance[static_cast<std::size_t>(side)] = feet[side].stance;
-          const glm::vec3 thigh = knee_at[side] - ik.hip;
-          const glm::vec3 shin = ankle_at[side] - knee_at[side];
-          const float cosine = glm::dot(thigh, shin) / (glm::length(thigh) * glm::length(shin));
-          report->knee_flexion_deg[static_cast<std::size_t>(side)] =
-              std::acos(std::clamp(cosine, -1.0f, 1.0f)) * kRadToDeg;
-        }
-        model = {frame_rotation(knee_at[side] - ik.hip, hinge_at[side]) *
+        model = {frame_rotation(knee_at[side] - hip_at[side], hinge_at[side]) *
                      glm::conjugate(rig.thigh_frame),
-                 ik.hip, fk.scale};
+                 fk.translation, fk.scale};
         break;
       }
       case JointRole::kKnee: {

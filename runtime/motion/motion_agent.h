@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "runtime/motion/arm_pose.h"
 #include "runtime/motion/character.h"
 #include "runtime/motion/motion_settings.h"
 #include "runtime/motion/pelvis_height.h"
@@ -17,8 +18,9 @@ struct MotionAgent {
   const Plan* plan = nullptr;
   MotionSettings settings;
   PlanTimeline timeline;
-  HeightSchedule height;  // the pelvis height's smooth limit along the plan
-  float time_s = 0.0f;    // plan time to evaluate (clamped to [0, duration])
+  HeightSchedule height;              // the pelvis height's smooth limit along the plan
+  std::array<ArmHang, 2> arm_hang{};  // the arms' hanging locals for these settings
+  float time_s = 0.0f;                // plan time to evaluate (clamped to [0, duration])
 };
 
 // Points `agent` at `plan` (checked, timeline built) with `settings`, at time 0. Returns "" or

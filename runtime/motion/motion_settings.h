@@ -28,6 +28,26 @@ struct MotionSettings {
   // tenth of a second when a rear foot leaves the ground.
   float height_window_s = 0.25f;
 
+  // Arms (arm_pose.h): from any rest pose each upper arm hangs straight down turned out by
+  // arm_abduction_deg and forward by arm_forward_deg, the elbow bent by elbow_flexion_deg (a
+  // relaxed standing arm); it swings forward arm_swing_deg_per_bh per body height that the other
+  // foot is ahead of its own (against the stepping leg), smoothly limited to arm_swing_max_deg;
+  // and it turns out further where the hand would come nearer the thigh's axis than
+  // thigh_radius_bh + hand_radius_bh.
+  float arm_forward_deg = 8.0f;
+  float arm_abduction_deg = 6.0f;
+  float elbow_flexion_deg = 15.0f;
+  float arm_swing_deg_per_bh = 40.0f;  // 0.3 bh ahead: 10 degrees before the limit
+  float arm_swing_max_deg = 10.0f;
+  float thigh_radius_bh = 0.05f;  // 8.8 cm at 1.75 m (a thigh's girth of 55 cm)
+  float hand_radius_bh = 0.015f;  // half a hand's thickness
+  // Trunk and head (trunk_lead.h): each takes the pelvis heading the plan reaches this much
+  // later (the seed trials' medians, captured_body_figures.py), each lead limited smoothly to
+  // max_head_yaw_lead_deg (the neck's range).
+  float trunk_yaw_lead_s = 0.01f;
+  float head_yaw_lead_s = 0.5f;
+  float max_head_yaw_lead_deg = 80.0f;
+
   // Legs: the IK's soft reach limit. Beyond `soften_start_fraction` of the leg's length the
   // reach approaches `max_reach_fraction` asymptotically (never reaches it, never beyond).
   float soften_start_fraction = 0.992f;

@@ -29,9 +29,10 @@ HOLOSTEP_COUNT_GLOBAL_NEW(g_allocations)
 namespace holostep::runtime {
 namespace {
 
-Character rig(bool z_up = true) {
+// The rig with arms in a T pose (and its spine and head posed) unless `arms` is false.
+Character rig(bool z_up = true, bool arms = true) {
   Character c;
-  const std::string err = build_character(test::make_test_rig(z_up), &c);
+  const std::string err = build_character(test::make_test_rig(z_up, arms ? 90.0f : -1.0f), &c);
   EXPECT_EQ(err, "");
   return c;
 }

@@ -1,0 +1,238 @@
+#include "runtime/motion/arm_pose.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace holostep::runtime {
+namespace {
+
+constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
+// Most a thigh may push the arm out: a hand that would need more is left where it is (a plan
+// whose thigh reaches that far out is not one a person stands in).
+constexpr float kMaxAbductionRad = 35.0f * kDegToRad;
+
+// The shortest rotation taking direction a to direction b (both non-zero).
+glm::quat arc(const glm::vec3& a, const glm::vec3& b) {
+  const glm::vec3 u = glm::normalize(a);
+  const glm::vec3 v = glm::normalize(b);
+  const float d = glm::dot(u, v);
+  if (d < -0.999999f) {  // opposite: half a turn about any axis across them
+    glm::vec3 axis = glm::cross(glm::vec3(1.0f, 0.0f, 0.0f), u);
+    if (glm::length(axis) < 1e-3f) axis = glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), u);
+    return glm::angleAxis(3.14159265358979323846f, glm::normalize(axis));
+  }
+  const glm::vec3 c = glm::cross(u, v);
+  return glm::normalize(glm::quat(1.0f + d, c.x, c.y, c.z));
+}
+
+glm::quat frame_rotation_of(const Character& c, int joint) {
+  const int p = c.parents[static_cast<std::size_t>(joint)];
+  const ModelTransform& o = c.parent_offsets[static_cast<std::size_t>(joint)];
+  return p < 0 ? o.rotation : c.rest_models[static_cast<std::size_t>(p)].rotation * o.rotation;
+}
+
+bool descends(const Character& c, int joint, int ancestor) {
+  for (int j = c.parents[static_cast<std::size_t>(joint)]; j >= 0;
+       j = c.parents[static_cast<std::size_t>(j)]) {
+    if (j == ancestor) return true;
+  }
+  return false;
+}
+
+// Closest points of segments [p0, p1] and [q0, q1] (Ericson, Real-Time Collision Detection 5.1.9).
+void closest_points(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& q0,
+                    const glm::vec3& q1, glm::vec3* on_p, glm::vec3* on_q) {
+  const glm::vec3 d1 = p1 - p0;
+  const glm::vec3 d2 = q1 - q0;
+  const glm::vec3 r = p0 - q0;
+  const float a = glm::dot(d1, d1);
+  const float e = glm::dot(d2, d2);
+  const float f = glm::dot(d2, r);
+  float s = 0.0f;
+  float t = 0.0f;
+  if (a <= 1e-12f && e <= 1e-12f) {
+  } else if (a <= 1e-12f) {
+    t = std::clamp(f / e, 0.0f, 1.0f);
+  } else {
+    const float c = glm::dot(d1, r);
+    if (e <= 1e-12f) {
+      s = std::clamp(-c / a, 0.0f, 1.0f);
+    } else {
+      const float b = glm::dot(d1, d2);
+      const float denom = a * e - b * b;
+      s = denom > 1e-12f ? std::clamp((b * f - c * e) / denom, 0.0f, 1.0f) : 0.0f;
+      t = (b * s + f) / e;
+      if (t < 0.0f) {
+        t = 0.0f;
+        s = std::clamp(-c / a, 0.0f, 1.0f);
+      } else if (t > 1.0f) {
+        t = 1.0f;
+        s = std::clamp((b - c) / a, 0.0f, 1.0f);
+      }
+    }
+  }
+  *on_p = p0 + s * d1;
+  *on_q = q0 + t * d2;
+}
+
+// max(0, x) with its corner rounded over [-w, w] (C1).
+float soft_positive(float x, float w) {
+  if (x <= -w) return 0.0f;
+  if (x >= w) return x;
+  return (x + w) * (x + w) / (4.0f * w);
+}
+
+}  // namespace
+
+void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig* rig) {
+  ArmRig r;
+  r.joints = joints;
+  const int n = c.joint_count();
+  const auto valid = [n](int j) { return j >= 0 && j < n; };
+  if (!valid(joints.upper) || !valid(joints.lower) || !descends(c, joints.lower, joints.upper)) {
+    *rig = r;
+    return;
+  }
+  const auto model = [&c](int j) -> const ModelTransform& {
+    return c.rest_models[static_cast<std::size_t>(j)];
+  };
+  r.shoulder_rest = model(joints.upper).translation;
+  r.elbow_rest = model(joints.lower).translation;
+  const float upper_length = glm::length(r.elbow_rest - r.shoulder_rest);
+  if (!(upper_length > 1e-4f * c.rest_height_m)) {
+    *rig = r;
+    return;
+  }
+  const bool hand = valid(joints.hand) && descends(c, joints.hand, joints.lower);
+  r.wrist_rest = hand ? model(joints.hand).translation
+                      : r.elbow_rest + 0.9f * (r.elbow_rest - r.shoulder_rest);
+  if (!(glm::length(r.wrist_rest - r.elbow_rest) > 1e-4f * c.rest_height_m)) {
+    r.wrist_rest = r.elbow_rest + 0.9f * (r.elbow_rest - r.shoulder_rest);
+  }
+  // The end of the hand: its farthest descendant (a fingertip), else a hand's length (0.1 body
+  // heights) on along the forearm.
+  glm::vec3 tip =
+      r.wrist_rest + 0.1f * c.rest_height_m * glm::normalize(r.wrist_rest - r.elbow_rest);
+  if (hand) {
+    float far = 0.0f;
+    for (int j = 0; j < n; ++j) {
+      if (!descends(c, j, joints.hand)) continue;
+      const float d = glm::length(model(j).translation - r.wrist_rest);
+      if (d > far) {
+        far = d;
+        tip = model(j).translation;
+      }
+    }
+  }
+  r.forward = {std::sin(c.rest_facing_rad), 0.0f, std::cos(c.rest_facing_rad)};
+  r.right = glm::cross(r.forward, glm::vec3(0.0f, 1.0f, 0.0f));
+  r.outward = side == 0 ? -r.right : r.right;
+  r.upper_frame_rest = frame_rotation_of(c, joints.upper);
+  r.lower_frame_rest = frame_rotation_of(c, joints.lower);
+  r.upper_model_rest = model(joints.upper).rotation;
+  r.lower_model_rest = model(joints.lower).rotation;
+  r.upper_scale = model(joints.upper).scale;
+  r.lower_scale = model(joints.lower).scale;
+  // Abduction turns about the forward axis; for the left arm (+outward = -right) that is
+  // +forward, for the right arm -forward.
+  const glm::vec3 abduction_axis = side == 0 ? r.forward : -r.forward;
+  r.swing_axis_local = glm::conjugate(r.upper_frame_rest) * r.right;
+  r.abduction_axis_local = glm::conjugate(r.upper_frame_rest) * abduction_axis;
+  const ModelTransform to_upper = inverse(model(joints.upper));
+  const ModelTransform to_lower = inverse(model(joints.lower));
+  r.lower_frame_in_upper = glm::conjugate(r.upper_model_rest) * r.lower_frame_rest;
+  r.elbow_in_upper = apply(to_upper, r.elbow_rest);
+  r.wrist_in_lower = apply(to_lower, r.wrist_rest);
+  r.tip_in_lower = apply(to_lower, tip);
+  r.posed = true;
+  *rig = r;
+}
+
+ArmHang hang_arm(const ArmRig& r, const MotionSettings& s) {
+  ArmHang h;
+  if (!r.posed) return h;
+  const glm::vec3 up(0.0f, 1.0f, 0.0f);
+  const bool left = glm::dot(r.outward, r.right) < 0.0f;
+  const glm::vec3 abduction_axis = left ? r.forward : -r.forward;
+  // Straight down, out by arm_abduction_deg, then forward by arm_forward_deg.
+  const glm::vec3 upper_dir =
+      glm::angleAxis(s.arm_forward_deg * kDegToRad, r.right) *
+      (glm::angleAxis(s.arm_abduction_deg * kDegToRad, abduction_axis) * -up);
+  const glm::quat q1 = arc(r.elbow_rest - r.shoulder_rest, upper_dir);
+  // The forearm: the upper arm's direction turned toward the front by the elbow's flexion.
+  glm::vec3 hinge = glm::cross(upper_dir, r.forward);
+  hinge = glm::length(hinge) > 1e-6f ? glm::normalize(hinge) : r.right;
+  const glm::vec3 lower_dir = glm::angleAxis(s.elbow_flexion_deg * kDegToRad, hinge) * upper_dir;
+  const glm::quat q2 = arc(q1 * (r.wrist_rest - r.elbow_rest), lower_dir);
+  // Locals: the upper arm's in its (rest) parent frame; the forearm's in its frame carried by q1
+  // (the chain between the two is rigid).
+  h.upper_local = glm::normalize(glm::conjugate(r.upper_frame_rest) * q1 * r.upper_model_rest);
+  h.lower_local =
+      glm::normalize(glm::conjugate(q1 * r.lower_frame_rest) * q2 * q1 * r.lower_model_rest);
+  return h;
+}
+
+glm::quat pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransform& upper_rest) {
+  const glm::quat swung =
+      glm::normalize(glm::angleAxis(f.swing_rad, r.swing_axis_local) * f.upper_base);
+  if (!(f.clearance_m > 0.0f)) return swung;
+  // Where the hand is with that rotation: the chain from the shoulder is rigid but for the
+  // forearm's own local.
+  const glm::vec3 shoulder = apply(f.frame, upper_rest.translation);
+  const auto hand_segment = [&](const glm::quat& upper_local, glm::vec3* wrist, glm::vec3* tip) {
+    const ModelTransform upper{f.frame.rotation * upper_local, shoulder, r.upper_scale};
+    const glm::vec3 elbow = apply(upper, r.elbow_in_upper);
+    const ModelTransform lower{upper.rotation * r.lower_frame_in_upper * f.lower_base, elbow,
+                               r.lower_scale};
+    *wrist = apply(lower, r.wrist_in_lower);
+    *tip = apply(lower, r.tip_in_lower);
+  };
+  const glm::vec3 axis = f.frame.rotation * r.abduction_axis_local;
+  // The hand's distance from the thigh's axis at abduction `angle`, and how fast abduction
+  // moves the hand's nearest point away from it (per radian; the point turns about the
+  // shoulder; never taken below a fifth of its lever).
+  const auto distance_at = [&](float angle, float* rate) {
+    glm::vec3 wrist;
+    glm::vec3 tip;
+    hand_segment(glm::angleAxis(angle, r.abduction_axis_local) * swung, &wrist, &tip);
+    glm::vec3 on_hand;
+    glm::vec3 on_thigh;
+    closest_points(wrist, tip, f.hip, f.knee, &on_hand, &on_thigh);
+    const glm::vec3 gap = on_hand - on_thigh;
+    const float d = glm::length(gap);
+    const glm::vec3 lever = on_hand - shoulder;
+    const glm::vec3 away = d > 1e-6f ? gap / d : glm::normalize(glm::cross(axis, lever));
+    *rate = std::max(glm::dot(glm::cross(axis, lever), away), 0.2f * glm::length(lever));
+    return d;
+  };
+  float rate = 0.0f;
+  const float distance = distance_at(0.0f, &rate);
+  // Rounded over a quarter of the clearance, so the arm starts to move before contact and with
+  // no corner in its angle.
+  const float deficit = soft_positive(f.clearance_m - distance, 0.25f * f.clearance_m);
+  if (!(deficit > 0.0f)) return swung;
+  float angle = deficit / std::max(rate, 1e-6f);
+  // Two Newton steps on what the linearisation left (the hand moves on an arc, and its
+  // nearest point slides along the thigh).
+  for (int k = 0; k < 2; ++k) {
+    const float d = distance_at(angle, &rate);
+    angle += std::max(f.clearance_m - d, 0.0f) / std::max(rate, 1e-6f);
+  }
+  angle = std::min(angle, kMaxAbductionRad);
+  return glm::normalize(glm::angleAxis(angle, r.abduction_axis_local) * swung);
+}
+
+float arm_swing_rad(int side, const glm::vec3& left_ankle, const glm::vec3& right_ankle,
+                    float pelvis_heading_rad, const MotionSettings& s, float body_height_m) {
+  const glm::vec3 forward(std::sin(pelvis_heading_rad), 0.0f, std::cos(pelvis_heading_rad));
+  // How far the other foot is ahead of this side's foot.
+  const glm::vec3 ahead = side == 0 ? right_ankle - left_ankle : left_ankle - right_ankle;
+  const float raw = s.arm_swing_deg_per_bh * glm::dot(ahead, forward) / body_height_m;
+  const float limit = s.arm_swing_max_deg;
+  if (!(limit > 0.0f)) return 0.0f;
+  return limit * std::tanh(raw / limit) * kDegToRad;  // smooth limit, slope 1 at 0
+}
+
+}  // namespace holostep::runtime

@@ -1,0 +1,54 @@
+// The arms while the legs step: from a T- or A-pose rest (or the layered clip's pose) each upper
+// arm hangs at the side, slightly forward and out, the elbow a little bent; it swings a little
+// against the stepping leg; and it moves out of the way when the hand would reach into the thigh
+// (docs/motion.md, "Upper body").
+//
+//  * build_arm_rig (Character build): the settings-free geometry of one arm.
+//  * hang_arm (start_plan): the hanging locals for the agent's MotionSettings.
+//  * pose_upper_arm (per frame): the upper arm's local with the swing and the thigh clearance.
+#pragma once
+
+#include <string>
+
+#include "runtime/motion/character.h"
+#include "runtime/motion/motion_settings.h"
+
+namespace holostep::runtime {
+
+// The arm's hanging pose for one MotionSettings (plain data, in the MotionAgent).
+struct ArmHang {
+  glm::quat upper_local{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::quat lower_local{1.0f, 0.0f, 0.0f, 0.0f};
+};
+
+// Fills `rig` for arm `side` of a character whose rest models, parents, offsets and facing are
+// built. An arm without an upper or lower joint, or whose forearm does not hang below its upper
+// arm, is left unposed (rig.posed false: its joints keep the rest pose or the layer).
+void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig* rig);
+
+// The locals that make arm `rig` hang as `settings` say, from its rest pose.
+ArmHang hang_arm(const ArmRig& rig, const MotionSettings& settings);
+
+// What one frame's arm pose depends on beyond the rig.
+struct ArmFrame {
+  ModelTransform frame;    // the upper arm's parent frame now (parent model and fixed offset)
+  glm::quat upper_base;    // the upper arm's local before the swing: the hang, or the layer's
+  glm::quat lower_base;    // the forearm's local: the hang, or the layer's
+  float swing_rad = 0.0f;  // + brings the hand forward
+  glm::vec3 hip{0.0f};     // the thigh of the same side now: hip and knee (model space)
+  glm::vec3 knee{0.0f};
+  float clearance_m = 0.0f;  // thigh radius + hand radius: the least hand-to-thigh-axis distance
+};
+
+// The upper arm's local rotation for this frame: the base turned by the swing about the body's
+// lateral axis, then out (abducted) just enough to keep the hand segment `clearance_m` from the
+// thigh's axis (a smooth function of the pose: no corner where the clearance starts to act).
+glm::quat pose_upper_arm(const ArmRig& rig, const ArmFrame& f, const JointTransform& upper_rest);
+
+// The counter-swing angle (radians, + = hand forward) of the arm on `side` from where the feet
+// are: proportional to how far the other foot is ahead of this side's foot along the pelvis's
+// heading, limited smoothly to arm_swing_max_deg.
+float arm_swing_rad(int side, const glm::vec3& left_ankle, const glm::vec3& right_ankle,
+                    float pelvis_heading_rad, const MotionSettings& settings, float body_height_m);
+
+}  // namespace holostep::runtime
