@@ -9,8 +9,8 @@ namespace holostep::runtime {
 namespace {
 
 constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
-// Most a thigh may push the arm out: a hand that would need more is left where it is (a plan
-// whose thigh reaches that far out is not one a person stands in).
+// Most a thigh may push the arm aside: a hand that would need more is left where it is (a plan
+// whose thigh reaches that far is not one a person stands in).
 constexpr float kMaxAbductionRad = 35.0f * kDegToRad;
 
 // The shortest rotation taking direction a to direction b (both non-zero).
@@ -189,39 +189,49 @@ glm::quat pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransfor
     *wrist = apply(lower, r.wrist_in_lower);
     *tip = apply(lower, r.tip_in_lower);
   };
-  const glm::vec3 axis = f.frame.rotation * r.abduction_axis_local;
-  // The hand's distance from the thigh's axis at abduction `angle`, and how fast abduction
-  // moves the hand's nearest point away from it (per radian; the point turns about the
-  // shoulder; never taken below a fifth of its lever).
-  const auto distance_at = [&](float angle, float* rate) {
+  // The hand's nearest point to the thigh's axis, and the gap between them.
+  const auto nearest = [&](const glm::quat& upper_local, glm::vec3* on_hand, glm::vec3* gap) {
     glm::vec3 wrist;
     glm::vec3 tip;
-    hand_segment(glm::angleAxis(angle, r.abduction_axis_local) * swung, &wrist, &tip);
-    glm::vec3 on_hand;
+    hand_segment(upper_local, &wrist, &tip);
     glm::vec3 on_thigh;
-    closest_points(wrist, tip, f.hip, f.knee, &on_hand, &on_thigh);
-    const glm::vec3 gap = on_hand - on_thigh;
-    const float d = glm::length(gap);
-    const glm::vec3 lever = on_hand - shoulder;
-    const glm::vec3 away = d > 1e-6f ? gap / d : glm::normalize(glm::cross(axis, lever));
-    *rate = std::max(glm::dot(glm::cross(axis, lever), away), 0.2f * glm::length(lever));
-    return d;
+    closest_points(wrist, tip, f.hip, f.knee, on_hand, &on_thigh);
+    *gap = *on_hand - on_thigh;
+    return glm::length(*gap);
   };
-  float rate = 0.0f;
-  const float distance = distance_at(0.0f, &rate);
+  glm::vec3 on_hand;
+  glm::vec3 gap;
+  const float distance = nearest(swung, &on_hand, &gap);
   // Rounded over a quarter of the clearance, so the arm starts to move before contact and with
   // no corner in its angle.
   const float deficit = soft_positive(f.clearance_m - distance, 0.25f * f.clearance_m);
   if (!(deficit > 0.0f)) return swung;
-  float angle = deficit / std::max(rate, 1e-6f);
-  // Two Newton steps on what the linearisation left (the hand moves on an arc, and its
-  // nearest point slides along the thigh).
+  // Turn the arm about the shoulder so that the hand's nearest point moves straight away from
+  // the thigh (out past a hanging thigh, back or forward past one swinging across): the axis
+  // lever x away, the hand point moving |lever x away| per radian. Without a gap direction (the
+  // axis through the hand), out to the side.
+  const glm::vec3 lever = on_hand - shoulder;
+  const glm::vec3 out_axis = f.frame.rotation * r.abduction_axis_local;
+  glm::vec3 axis = distance > 1e-6f ? glm::cross(lever, gap / distance) : out_axis;
+  float rate = glm::length(axis);
+  if (!(rate > 0.2f * glm::length(lever))) {  // the gap along the lever: swinging cannot help
+    axis = out_axis;
+    rate = std::max(glm::length(glm::cross(out_axis, lever)), 1e-6f);
+  } else {
+    axis /= rate;
+  }
+  const glm::vec3 axis_local = glm::conjugate(f.frame.rotation) * axis;
+  float angle = deficit / rate;
+  // Two Newton steps on what the linearisation left (the hand moves on an arc, and its nearest
+  // point slides along the thigh), about the same axis.
   for (int k = 0; k < 2; ++k) {
-    const float d = distance_at(angle, &rate);
-    angle += std::max(f.clearance_m - d, 0.0f) / std::max(rate, 1e-6f);
+    glm::vec3 p;
+    glm::vec3 g;
+    const float d = nearest(glm::angleAxis(angle, axis_local) * swung, &p, &g);
+    angle += std::max(f.clearance_m - d, 0.0f) / rate;
   }
   angle = std::min(angle, kMaxAbductionRad);
-  return glm::normalize(glm::angleAxis(angle, r.abduction_axis_local) * swung);
+  return glm::normalize(glm::angleAxis(angle, axis_local) * swung);
 }
 
 float arm_swing_rad(int side, const glm::vec3& left_ankle, const glm::vec3& right_ankle,
