@@ -146,32 +146,82 @@ void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig
   r.elbow_in_upper = apply(to_upper, r.elbow_rest);
   r.wrist_in_lower = apply(to_lower, r.wrist_rest);
   r.tip_in_lower = apply(to_lower, tip);
+  r.tip_rest = tip;
+  const LegJoints& leg = c.legs[static_cast<std::size_t>(side)].joints;
+  r.hip_rest = model(leg.hip).translation;
+  r.knee_rest = model(leg.knee).translation;
   r.posed = true;
   *rig = r;
 }
 
-ArmHang hang_arm(const ArmRig& r, const MotionSettings& s) {
-  ArmHang h;
-  if (!r.posed) return h;
+namespace {
+
+// The hanging rotations (model space, about the shoulder and the elbow) for an abduction.
+struct HangRotations {
+  glm::quat upper{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::quat lower{1.0f, 0.0f, 0.0f, 0.0f};
+};
+
+HangRotations hang_rotations(const ArmRig& r, const MotionSettings& s, float abduction_rad) {
   const glm::vec3 up(0.0f, 1.0f, 0.0f);
   const bool left = glm::dot(r.outward, r.right) < 0.0f;
   const glm::vec3 abduction_axis = left ? r.forward : -r.forward;
-  // Straight down, out by arm_abduction_deg, then forward by arm_forward_deg.
-  const glm::vec3 upper_dir =
-      glm::angleAxis(s.arm_forward_deg * kDegToRad, r.right) *
-      (glm::angleAxis(s.arm_abduction_deg * kDegToRad, abduction_axis) * -up);
-  const glm::quat q1 = arc(r.elbow_rest - r.shoulder_rest, upper_dir);
+  // Straight down, out by the abduction, then forward by arm_forward_deg.
+  const glm::vec3 upper_dir = glm::angleAxis(s.arm_forward_deg * kDegToRad, r.right) *
+                              (glm::angleAxis(abduction_rad, abduction_axis) * -up);
+  HangRotations h;
+  h.upper = arc(r.elbow_rest - r.shoulder_rest, upper_dir);
   // The forearm: the upper arm's direction turned toward the front by the elbow's flexion.
   glm::vec3 hinge = glm::cross(upper_dir, r.forward);
   hinge = glm::length(hinge) > 1e-6f ? glm::normalize(hinge) : r.right;
   const glm::vec3 lower_dir = glm::angleAxis(s.elbow_flexion_deg * kDegToRad, hinge) * upper_dir;
-  const glm::quat q2 = arc(q1 * (r.wrist_rest - r.elbow_rest), lower_dir);
-  // Locals: the upper arm's in its (rest) parent frame; the forearm's in its frame carried by q1
-  // (the chain between the two is rigid).
-  h.upper_local = glm::normalize(glm::conjugate(r.upper_frame_rest) * q1 * r.upper_model_rest);
-  h.lower_local =
-      glm::normalize(glm::conjugate(q1 * r.lower_frame_rest) * q2 * q1 * r.lower_model_rest);
+  h.lower = arc(h.upper * (r.wrist_rest - r.elbow_rest), lower_dir) * h.upper;
   return h;
+}
+
+// Distance of the hanging hand (wrist -> end) from the rest thigh's axis.
+float hang_clearance(const ArmRig& r, const HangRotations& h) {
+  const glm::vec3 elbow = r.shoulder_rest + h.upper * (r.elbow_rest - r.shoulder_rest);
+  const glm::vec3 wrist = elbow + h.lower * (r.wrist_rest - r.elbow_rest);
+  const glm::vec3 tip = elbow + h.lower * (r.tip_rest - r.elbow_rest);
+  glm::vec3 on_hand;
+  glm::vec3 on_thigh;
+  closest_points(wrist, tip, r.hip_rest, r.knee_rest, &on_hand, &on_thigh);
+  return glm::length(on_hand - on_thigh);
+}
+
+}  // namespace
+
+ArmHang hang_arm(const ArmRig& r, const MotionSettings& s, float body_height_m) {
+  ArmHang out;
+  if (!r.posed) return out;
+  float abduction = s.arm_abduction_deg * kDegToRad;
+  HangRotations h = hang_rotations(r, s, abduction);
+  // A standing hand keeps the clearance with room to spare (a quarter more), so that the
+  // per-frame push only answers the thighs' motion: wider hips or a narrower chest than a
+  // person's (the Quaternius robot) get a wider hang, found by bisection.
+  const float wanted = 1.25f * (s.thigh_radius_bh + s.hand_radius_bh) * body_height_m;
+  if (wanted > 0.0f && hang_clearance(r, h) < wanted) {
+    float lo = abduction;
+    float hi = abduction + kMaxAbductionRad;
+    if (hang_clearance(r, hang_rotations(r, s, hi)) < wanted) {
+      abduction = hi;
+    } else {
+      for (int k = 0; k < 24; ++k) {
+        const float mid = 0.5f * (lo + hi);
+        (hang_clearance(r, hang_rotations(r, s, mid)) < wanted ? lo : hi) = mid;
+      }
+      abduction = hi;
+    }
+    h = hang_rotations(r, s, abduction);
+  }
+  // Locals: the upper arm's in its (rest) parent frame; the forearm's in its frame carried by
+  // the upper arm's turn (the chain between the two is rigid).
+  out.upper_local =
+      glm::normalize(glm::conjugate(r.upper_frame_rest) * h.upper * r.upper_model_rest);
+  out.lower_local =
+      glm::normalize(glm::conjugate(h.upper * r.lower_frame_rest) * h.lower * r.lower_model_rest);
+  return out;
 }
 
 glm::quat pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransform& upper_rest) {
@@ -212,7 +262,18 @@ glm::quat pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransfor
   // axis through the hand), out to the side.
   const glm::vec3 lever = on_hand - shoulder;
   const glm::vec3 out_axis = f.frame.rotation * r.abduction_axis_local;
-  glm::vec3 axis = distance > 1e-6f ? glm::cross(lever, gap / distance) : out_axis;
+  // Away from the thigh: the gap's direction, leaning outward (the arm's outward side now, made
+  // perpendicular to the thigh) by half the clearance, so that the direction stays defined and
+  // continuous when the hand's nearest point comes to the thigh's axis itself.
+  const glm::vec3 thigh = f.knee - f.hip;
+  const float thigh2 = glm::dot(thigh, thigh);
+  glm::vec3 outward = glm::cross(out_axis, lever);  // where abduction takes the hand
+  if (thigh2 > 1e-12f) outward -= (glm::dot(outward, thigh) / thigh2) * thigh;
+  const float outward_length = glm::length(outward);
+  const glm::vec3 away =
+      gap + (outward_length > 1e-9f ? 0.5f * f.clearance_m / outward_length : 0.0f) * outward;
+  const float away_length = glm::length(away);
+  glm::vec3 axis = away_length > 1e-9f ? glm::cross(lever, away / away_length) : out_axis;
   float rate = glm::length(axis);
   if (!(rate > 0.2f * glm::length(lever))) {  // the gap along the lever: swinging cannot help
     axis = out_axis;

@@ -26,8 +26,10 @@ struct ArmHang {
 // arm, is left unposed (rig.posed false: its joints keep the rest pose or the layer).
 void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig* rig);
 
-// The locals that make arm `rig` hang as `settings` say, from its rest pose.
-ArmHang hang_arm(const ArmRig& rig, const MotionSettings& settings);
+// The locals that make arm `rig` hang as `settings` say, from its rest pose: out by
+// arm_abduction_deg, or further where the standing hand would come within 1.25 times the thigh
+// clearance of the rest thigh's axis.
+ArmHang hang_arm(const ArmRig& rig, const MotionSettings& settings, float body_height_m);
 
 // What one frame's arm pose depends on beyond the rig.
 struct ArmFrame {

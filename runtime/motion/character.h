@@ -132,6 +132,9 @@ struct ArmRig {
   glm::vec3 shoulder_rest{0.0f};  // upper arm joint
   glm::vec3 elbow_rest{0.0f};     // forearm joint
   glm::vec3 wrist_rest{0.0f};     // hand joint (or estimated: 0.9 of the upper arm past the elbow)
+  glm::vec3 tip_rest{0.0f};       // end of the hand: its farthest descendant, or 0.1 bh on
+  glm::vec3 hip_rest{0.0f};       // the thigh of the same side: hip and knee joints
+  glm::vec3 knee_rest{0.0f};
   // The body's axes at rest: forward (the rest facing), lateral (to the character's right) and
   // this arm's outward side.
   glm::vec3 forward{0.0f, 0.0f, 1.0f};

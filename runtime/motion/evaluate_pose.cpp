@@ -69,7 +69,7 @@ std::string start_plan(const Character& character, const Plan& plan, const Motio
   agent->timeline = timeline;
   build_height_schedule(character, plan, timeline, settings, &agent->height);
   for (std::size_t side = 0; side < 2; ++side) {
-    agent->arm_hang[side] = hang_arm(character.arms[side], settings);
+    agent->arm_hang[side] = hang_arm(character.arms[side], settings, character.rest_height_m);
   }
   agent->time_s = 0.0f;
   return "";
