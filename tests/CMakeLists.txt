@@ -86,6 +86,8 @@ set_tests_properties(PlannerValidation.EpflTrialsAgainstPeople PROPERTIES SKIP_R
                      TIMEOUT 1500)
 # Animated glTF: validator, Blender and file-measured motion checks (tests/gltf/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf_checks.cmake)
+# The body's figures: captured trials and the demo's animations (tests/motion/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/motion/body_figures.cmake)
 
 # The C ABI (plugin/): header, exports, install + consumers, clients, fuzzing.
 add_subdirectory(plugin)

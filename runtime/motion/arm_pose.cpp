@@ -115,6 +115,11 @@ void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig
   // heights) on along the forearm.
   glm::vec3 tip =
       r.wrist_rest + 0.1f * c.rest_height_m * glm::normalize(r.wrist_rest - r.elbow_rest);
+  // The hand's breadth: the descendant farthest from the wrist -> tip line (a flat T-pose hand's
+  // thumb ends up toward the thigh once the arm hangs: 6 to 9 cm off that line on Mixamo hands)
+  // and the farthest on the other side. The hand is the three segments from the wrist.
+  glm::vec3 thumb = tip;
+  glm::vec3 edge = tip;
   if (hand) {
     float far = 0.0f;
     for (int j = 0; j < n; ++j) {
@@ -123,6 +128,32 @@ void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig
       if (d > far) {
         far = d;
         tip = model(j).translation;
+      }
+    }
+    const glm::vec3 along = tip - r.wrist_rest;
+    const float length2 = glm::dot(along, along);
+    const auto offset = [&](int j) {
+      const glm::vec3 p = model(j).translation - r.wrist_rest;
+      return p - (length2 > 0.0f ? glm::dot(p, along) / length2 : 0.0f) * along;
+    };
+    float off = 0.0f;
+    int thumb_joint = -1;
+    for (int j = 0; j < n; ++j) {
+      if (!descends(c, j, joints.hand) || !(glm::length(offset(j)) > off)) continue;
+      off = glm::length(offset(j));
+      thumb = model(j).translation;
+      thumb_joint = j;
+    }
+    // And the other edge of the palm: the farthest off the line on the far side from the thumb
+    // (a flat hand's little finger).
+    off = 0.0f;
+    for (int j = 0; thumb_joint >= 0 && j < n; ++j) {
+      if (!descends(c, j, joints.hand)) continue;
+      const glm::vec3 o = offset(j);
+      const float d = -glm::dot(o, glm::normalize(offset(thumb_joint)));
+      if (d > off) {
+        off = d;
+        edge = model(j).translation;
       }
     }
   }
@@ -147,6 +178,10 @@ void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig
   r.wrist_in_lower = apply(to_lower, r.wrist_rest);
   r.tip_in_lower = apply(to_lower, tip);
   r.tip_rest = tip;
+  r.thumb_in_lower = apply(to_lower, thumb);
+  r.thumb_rest = thumb;
+  r.edge_in_lower = apply(to_lower, edge);
+  r.edge_rest = edge;
   const LegJoints& leg = c.legs[static_cast<std::size_t>(side)].joints;
   r.hip_rest = model(leg.hip).translation;
   r.knee_rest = model(leg.knee).translation;
@@ -183,11 +218,15 @@ HangRotations hang_rotations(const ArmRig& r, const MotionSettings& s, float abd
 float hang_clearance(const ArmRig& r, const HangRotations& h) {
   const glm::vec3 elbow = r.shoulder_rest + h.upper * (r.elbow_rest - r.shoulder_rest);
   const glm::vec3 wrist = elbow + h.lower * (r.wrist_rest - r.elbow_rest);
-  const glm::vec3 tip = elbow + h.lower * (r.tip_rest - r.elbow_rest);
-  glm::vec3 on_hand;
-  glm::vec3 on_thigh;
-  closest_points(wrist, tip, r.hip_rest, r.knee_rest, &on_hand, &on_thigh);
-  return glm::length(on_hand - on_thigh);
+  float nearest = 1e30f;
+  for (const glm::vec3& end : {r.tip_rest, r.thumb_rest, r.edge_rest}) {
+    glm::vec3 on_hand;
+    glm::vec3 on_thigh;
+    closest_points(wrist, elbow + h.lower * (end - r.elbow_rest), r.hip_rest, r.knee_rest, &on_hand,
+                   &on_thigh);
+    nearest = std::min(nearest, glm::length(on_hand - on_thigh));
+  }
+  return nearest;
 }
 
 }  // namespace
@@ -200,7 +239,7 @@ ArmHang hang_arm(const ArmRig& r, const MotionSettings& s, float body_height_m) 
   // A standing hand keeps the clearance with room to spare (a quarter more), so that the
   // per-frame push only answers the thighs' motion: wider hips or a narrower chest than a
   // person's (the Quaternius robot) get a wider hang, found by bisection.
-  const float wanted = 1.25f * (s.thigh_radius_bh + s.hand_radius_bh) * body_height_m;
+  const float wanted = 1.15f * (s.thigh_radius_bh + s.hand_radius_bh) * body_height_m;
   if (wanted > 0.0f && hang_clearance(r, h) < wanted) {
     float lo = abduction;
     float hi = abduction + kMaxAbductionRad;
@@ -231,23 +270,27 @@ glm::quat pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransfor
   // Where the hand is with that rotation: the chain from the shoulder is rigid but for the
   // forearm's own local.
   const glm::vec3 shoulder = apply(f.frame, upper_rest.translation);
-  const auto hand_segment = [&](const glm::quat& upper_local, glm::vec3* wrist, glm::vec3* tip) {
+  // The hand's nearest point to the thigh's axis (on its three segments from the wrist), and
+  // the gap between them.
+  const auto nearest = [&](const glm::quat& upper_local, glm::vec3* on_hand, glm::vec3* gap) {
     const ModelTransform upper{f.frame.rotation * upper_local, shoulder, r.upper_scale};
     const glm::vec3 elbow = apply(upper, r.elbow_in_upper);
     const ModelTransform lower{upper.rotation * r.lower_frame_in_upper * f.lower_base, elbow,
                                r.lower_scale};
-    *wrist = apply(lower, r.wrist_in_lower);
-    *tip = apply(lower, r.tip_in_lower);
-  };
-  // The hand's nearest point to the thigh's axis, and the gap between them.
-  const auto nearest = [&](const glm::quat& upper_local, glm::vec3* on_hand, glm::vec3* gap) {
-    glm::vec3 wrist;
-    glm::vec3 tip;
-    hand_segment(upper_local, &wrist, &tip);
-    glm::vec3 on_thigh;
-    closest_points(wrist, tip, f.hip, f.knee, on_hand, &on_thigh);
-    *gap = *on_hand - on_thigh;
-    return glm::length(*gap);
+    const glm::vec3 wrist = apply(lower, r.wrist_in_lower);
+    float best = 1e30f;
+    for (const glm::vec3& end : {r.tip_in_lower, r.thumb_in_lower, r.edge_in_lower}) {
+      glm::vec3 p;
+      glm::vec3 q;
+      closest_points(wrist, apply(lower, end), f.hip, f.knee, &p, &q);
+      const float d = glm::length(p - q);
+      if (d < best) {
+        best = d;
+        *on_hand = p;
+        *gap = p - q;
+      }
+    }
+    return best;
   };
   glm::vec3 on_hand;
   glm::vec3 gap;
@@ -293,6 +336,25 @@ glm::quat pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransfor
   }
   angle = std::min(angle, kMaxAbductionRad);
   return glm::normalize(glm::angleAxis(angle, axis_local) * swung);
+}
+
+glm::quat limit_from_hanging(const ArmRig& r, const glm::quat& frame_rotation,
+                             const glm::quat& upper_local, const MotionSettings& s) {
+  const float cap = s.arm_max_from_hanging_deg * kDegToRad;
+  if (!(cap > 0.0f)) return upper_local;
+  const glm::vec3 dir = glm::normalize(frame_rotation * upper_local * r.elbow_in_upper);
+  const glm::vec3 down(0.0f, -1.0f, 0.0f);
+  const float angle = std::acos(std::clamp(glm::dot(dir, down), -1.0f, 1.0f));
+  // Smooth minimum of the angle and the cap (polynomial, 4 degrees wide): untouched below
+  // cap - 4 degrees, never above the cap, no corner.
+  const float k = 4.0f * kDegToRad;
+  const float h = std::max(k - std::abs(angle - cap), 0.0f) / k;
+  const float limited = std::min(angle, cap) - 0.25f * h * h * k;
+  const glm::vec3 axis = glm::cross(dir, down);
+  const float length = glm::length(axis);
+  if (!(angle - limited > 0.0f) || !(length > 1e-6f)) return upper_local;
+  const glm::vec3 axis_local = glm::conjugate(frame_rotation) * (axis / length);
+  return glm::normalize(glm::angleAxis(angle - limited, axis_local) * upper_local);
 }
 
 float arm_swing_rad(int side, const glm::vec3& left_ankle, const glm::vec3& right_ankle,

@@ -47,6 +47,12 @@ struct ArmFrame {
 // thigh's axis (a smooth function of the pose: no corner where the clearance starts to act).
 glm::quat pose_upper_arm(const ArmRig& rig, const ArmFrame& f, const JointTransform& upper_rest);
 
+// The upper arm's local turned back toward hanging so that it is never more than
+// arm_max_from_hanging_deg from straight down (a smooth limit: untouched 4 degrees below it):
+// however the clearance, the swing or a layered clip pose it, the arms stay at the sides.
+glm::quat limit_from_hanging(const ArmRig& rig, const glm::quat& frame_rotation,
+                             const glm::quat& upper_local, const MotionSettings& settings);
+
 // The counter-swing angle (radians, + = hand forward) of the arm on `side` from where the feet
 // are: proportional to how far the other foot is ahead of this side's foot along the pelvis's
 // heading, limited smoothly to arm_swing_max_deg.

@@ -133,6 +133,8 @@ struct ArmRig {
   glm::vec3 elbow_rest{0.0f};     // forearm joint
   glm::vec3 wrist_rest{0.0f};     // hand joint (or estimated: 0.9 of the upper arm past the elbow)
   glm::vec3 tip_rest{0.0f};       // end of the hand: its farthest descendant, or 0.1 bh on
+  glm::vec3 thumb_rest{0.0f};     // the hand's descendant farthest from wrist -> tip (or tip)
+  glm::vec3 edge_rest{0.0f};      // the farthest on the other side (or tip)
   glm::vec3 hip_rest{0.0f};       // the thigh of the same side: hip and knee joints
   glm::vec3 knee_rest{0.0f};
   // The body's axes at rest: forward (the rest facing), lateral (to the character's right) and
@@ -145,12 +147,14 @@ struct ArmRig {
   glm::vec3 swing_axis_local{1.0f, 0.0f, 0.0f};
   glm::vec3 abduction_axis_local{0.0f, 0.0f, 1.0f};
   // The chain below the upper arm (rigid between the two joints), for the hand's position: the
-  // forearm's frame in the upper arm's joint frame, the elbow there, and the wrist and the end
-  // of the hand in the forearm joint's frame.
+  // forearm's frame in the upper arm's joint frame, the elbow there, and the wrist, the end of
+  // the hand and its two edges in the forearm joint's frame.
   glm::quat lower_frame_in_upper{1.0f, 0.0f, 0.0f, 0.0f};
   glm::vec3 elbow_in_upper{0.0f};
   glm::vec3 wrist_in_lower{0.0f};
   glm::vec3 tip_in_lower{0.0f};
+  glm::vec3 thumb_in_lower{0.0f};
+  glm::vec3 edge_in_lower{0.0f};
   float upper_scale = 1.0f;  // rest model scales (the motion never scales)
   float lower_scale = 1.0f;
 };

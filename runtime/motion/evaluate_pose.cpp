@@ -205,7 +205,8 @@ bool EvaluatePoseJob::Run() const {
             f.hip = hip_at[side];
             f.knee = knee_at[side];
             f.clearance_m = (settings.thigh_radius_bh + settings.hand_radius_bh) * bh;
-            l.rotation = pose_upper_arm(arm, f, rest);
+            l.rotation =
+                limit_from_hanging(arm, frame.rotation, pose_upper_arm(arm, f, rest), settings);
           }
         }
         locals[j] = l;

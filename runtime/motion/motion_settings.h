@@ -39,8 +39,13 @@ struct MotionSettings {
   float elbow_flexion_deg = 15.0f;
   float arm_swing_deg_per_bh = 40.0f;  // 0.3 bh ahead: 10 degrees before the limit
   float arm_swing_max_deg = 10.0f;
-  float thigh_radius_bh = 0.05f;  // 8.8 cm at 1.75 m (a thigh's girth of 55 cm)
+  // The thighs of the corpus meshes reach 0.067 (Mixamo Xbot) to 0.086 (Ready Player Me) body
+  // heights from the hip -> knee axis at their widest, a human thigh's girth of 55 to 60 cm.
+  float thigh_radius_bh = 0.07f;
   float hand_radius_bh = 0.015f;  // half a hand's thickness
+  // Whatever the swing, the clearance or a layered clip do, an upper arm stays this close to
+  // hanging straight down (a smooth limit).
+  float arm_max_from_hanging_deg = 24.0f;
   // Trunk and head (trunk_lead.h): each takes the pelvis heading the plan reaches this much
   // later (the seed trials' medians, captured_body_figures.py), each lead limited smoothly to
   // max_head_yaw_lead_deg (the neck's range).

@@ -3,6 +3,7 @@
 code) against what issue 13 demands, and the naive baseline's foot slide beside them.
 
   check_motion.py DIR [--json OUT.json] [--require-character NAME]...
+  check_motion.py --demo DEMO_DIR --holostep BIN   (the body figures of a `holostep demo` folder)
 
 DIR holds holostep_motion_fixtures output (index.json, NAME.json, NAME.glb, NAME.baseline.glb).
 For every case, with the plan's stance windows (a footprint's land_s to that foot's next lift_s;
@@ -18,7 +19,12 @@ the start stance from 0 to the first lift):
   * no joint moves faster than MAX_JOINT_SPEED_MPS or turns faster than MAX_JOINT_TURN_DEGPS
     between consecutive 240 Hz samples (no jump);
   * the animation is LINEAR, keyed on the 1/fps grid and at every lift_s and land_s, from 0 to
-    the plan's duration.
+    the plan's duration;
+  * the body of issue 17 (body_figures.py, hand_thigh.py): the pelvis joint's peak acceleration
+    (240 Hz, 6 Hz zero-phase low-pass, second differences at 60 Hz) at most PELVIS_PEAK_MPS2;
+    each upper arm within ARM_FROM_HANGING_DEG of hanging straight down at every sample; no hand
+    more than HAND_IN_THIGH_M into the thigh (the skinned mesh, 30 Hz); in a turn of 60 degrees or
+    more the head's yaw running at least HEAD_LEAD_MIN_S ahead of the pelvis's.
 The baseline's slide per stance (the largest horizontal distance of the stance ankle from where
 the stance began) is reported, as is HoloStep's on the same measure. Exit 1 on any violation.
 """
@@ -26,11 +32,14 @@ import argparse
 import json
 import math
 import os
+import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import body_figures  # noqa: E402
+import hand_thigh  # noqa: E402
 from glb_numpy import Glb  # noqa: E402
 
 PIN_KEY_M = 1e-4
@@ -45,6 +54,14 @@ MAX_REACH = 0.995
 MAX_JOINT_SPEED_MPS = 4.0
 MAX_JOINT_TURN_DEGPS = 720.0
 SAMPLE_HZ = 240.0
+PELVIS_PEAK_MPS2 = 4.5
+ARM_FROM_HANGING_DEG = 25.0
+# A hand resting against a thigh presses into the hull of the thigh's vertices by up to about a
+# finger's thickness (the hull also bridges the thigh's concave inner side); deeper is through.
+HAND_IN_THIGH_M = 0.03
+HAND_THIGH_HZ = 30.0
+HEAD_LEAD_MIN_S = 0.2
+HEAD_LEAD_MIN_TURN_DEG = 60.0
 
 
 def ground(p):
@@ -81,7 +98,88 @@ def stance_windows(plan, foot):
     return windows
 
 
-class Case:
+class BodyChecks:
+    """The figures of issue 17, for anything with `glb`, `rig` (check_motion's rig layout),
+    `plan` (start / final pelvis [x, y, heading rad]), `side["body_height_m"]` and `fail()`."""
+
+    def check_upper_body(self, samples, times):
+        """The figures of issue 17 from the dense samples: pelvis, arms, hands, head."""
+        out = {}
+        pelvis = np.array([w[self.rig["pelvis"]][:3, 3] for w in samples])
+        out["pelvis_peak_mps2"], out["pelvis_peak_s"] = body_figures.pelvis_peak_acceleration(pelvis)
+        if out["pelvis_peak_mps2"] > PELVIS_PEAK_MPS2:
+            self.fail(f"pelvis accelerates at {out['pelvis_peak_mps2']:.2f} m/s2 at "
+                      f"{out['pelvis_peak_s']:.2f} s (bound {PELVIS_PEAK_MPS2})")
+        body = self.rig.get("body", {})
+        arms = body.get("arms", {})
+        out["arm_from_hanging_deg"] = {}
+        out["hand_in_thigh_m"] = {}
+        mesh = None
+        for foot in ("left", "right"):
+            arm = arms.get(foot, {})
+            if arm.get("upper") is None or arm.get("lower") is None:
+                continue
+            worst = max(body_figures.arm_angle_from_hanging_deg(w[arm["upper"]][:3, 3],
+                                                                w[arm["lower"]][:3, 3])
+                        for w in samples)
+            out["arm_from_hanging_deg"][foot] = worst
+            if worst > ARM_FROM_HANGING_DEG:
+                self.fail(f"{foot} upper arm {worst:.1f} deg from hanging (bound "
+                          f"{ARM_FROM_HANGING_DEG})")
+            if mesh is None:
+                mesh = hand_thigh.SkinnedMesh(self.glb)
+            check = hand_thigh.HandThigh(self.glb, arm, self.rig[foot]["hip"],
+                                         self.rig[foot]["knee"], self.side["body_height_m"], mesh)
+            step = max(1, int(round(SAMPLE_HZ / HAND_THIGH_HZ)))
+            depth, when = max((check.measure(samples[i]), times[i])
+                              for i in range(0, len(samples), step))
+            out["hand_in_thigh_m"][foot] = {"depth_m": depth, "at_s": float(when),
+                                            "measured_on": check.mode}
+            if depth > HAND_IN_THIGH_M:
+                self.fail(f"{foot} hand {depth * 1e3:.0f} mm into the thigh ({check.mode}) at "
+                          f"{when:.2f} s")
+        turn = math.degrees(abs(self.plan["final"]["pelvis"][2] - self.plan["start"]["pelvis"][2]))
+        head = body.get("head")
+        if head is not None and turn >= HEAD_LEAD_MIN_TURN_DEG:
+            tau, rms, angle = self.head_lead(samples, times, head)
+            out["head_lead_s"], out["head_lead_max_deg"] = tau, angle
+            if tau < HEAD_LEAD_MIN_S:
+                self.fail(f"the head's yaw leads the pelvis's by {tau:.2f} s in a {turn:.0f} deg "
+                          f"turn (at least {HEAD_LEAD_MIN_S} s)")
+        return out
+
+    def head_lead(self, samples, times, head):
+        """The head's yaw lead over the pelvis's (body_figures.yaw_lead): the pelvis's yaw from
+        the hips (as check_goal), the head's from its world rotation against its start."""
+        def facing_yaw(w):
+            right = w[self.rig["right"]["hip"]][:3, 3] - w[self.rig["left"]["hip"]][:3, 3]
+            f = np.cross([0.0, 1.0, 0.0], right)
+            return math.atan2(f[0], f[2])
+        r0 = samples[0][head][:3, :3] / np.linalg.norm(samples[0][head][:3, :3], axis=0)
+        f0 = r0.T @ np.array([0.0, 0.0, 1.0])  # the +Z facing in the head's start frame
+
+        def head_yaw(w):
+            r = w[head][:3, :3] / np.linalg.norm(w[head][:3, :3], axis=0)
+            f = r @ f0
+            return math.atan2(f[0], f[2])
+        pelvis = np.unwrap([facing_yaw(w) for w in samples])
+        head_y = np.unwrap([head_yaw(w) for w in samples])
+        return body_figures.yaw_lead(times, pelvis - pelvis[0], head_y - head_y[0])
+
+    def check_turn_rate(self, samples, times):
+        """Largest angular speed of any joint between consecutive samples (deg/s)."""
+        fastest = 0.0
+        for i in range(1, len(samples)):
+            dt = times[i] - times[i - 1]
+            for n in self.rig["joint_nodes"]:
+                fastest = max(fastest, body_figures.rotation_angle_deg(samples[i][n],
+                                                                       samples[i - 1][n]) / dt)
+        if fastest > MAX_JOINT_TURN_DEGPS:
+            self.fail(f"a joint turns at {fastest:.0f} deg/s (bound {MAX_JOINT_TURN_DEGPS})")
+        return fastest
+
+
+class Case(BodyChecks):
     def __init__(self, folder, side):
         self.side = side
         self.name = side["name"]
@@ -269,6 +367,7 @@ class Case:
         dense_samples = self.measure(self.anim, dense)
         pin_between = self.check_pinning(dense_samples, dense, PIN_BETWEEN_M, None, "240 Hz", False)
         body = self.check_body(dense_samples, dense)
+        upper = self.check_upper_body(dense_samples, dense)
         goal_m, goal_deg = self.check_goal()
         base_samples = self.measure(self.base_anim, dense)
         base_slide = self.slide(self.base_anim, dense, base_samples)
@@ -277,9 +376,101 @@ class Case:
                 "goal": self.side["goal"]["name"], "steps": len(self.plan["footprints"]),
                 "keys": int(len(keys)), "pin_key_max_mm": pin_key * 1e3,
                 "pin_240hz_max_mm": pin_between * 1e3, "goal_error_mm": goal_m * 1e3,
-                "goal_error_deg": goal_deg, **body,
+                "goal_error_deg": goal_deg, **body, **upper,
                 "holostep_slide_mm": own_slide, "baseline_slide_mm": base_slide,
                 "baseline_clip": self.side["baseline_clip"], "failures": self.failures}
+
+
+def rig_from_character_json(cj):
+    """check_motion's rig layout (node indices) from `holostep character --json`."""
+    node = lambda x: x["node"] if isinstance(x, dict) else None  # noqa: E731
+    rig = {"pelvis": node(cj["pelvis"]), "joint_nodes": cj["joint_nodes"]}
+    for foot in ("left", "right"):
+        leg = cj["legs"][foot]
+        rig[foot] = {k: node(leg.get(k)) for k in ("hip", "knee", "ankle", "toe")}
+    b = cj.get("body", {})
+    rig["body"] = {"arms": {f: {k: node(b.get("arms", {}).get(f, {}).get(k))
+                                for k in ("clavicle", "upper", "lower", "hand")}
+                            for f in ("left", "right")},
+                   "spine": [node(x) for x in b.get("spine", [])],
+                   "neck": node(b.get("neck")), "head": node(b.get("head"))}
+    return rig
+
+
+class DemoItem(BodyChecks):
+    """One animation of a `holostep demo` folder: the body figures only (check_demo.py checks
+    the feet)."""
+
+    def __init__(self, folder, item, rig, body_height_m):
+        self.name = item["name"]
+        self.glb = Glb(os.path.join(folder, item["glb"]))
+        self.anim = self.glb.animation("holostep")
+        plan = json.load(open(os.path.join(folder, item["plan"])))
+        pose = lambda p: [p["x_m"], p["y_m"], math.radians(p["heading_deg"])]  # noqa: E731
+        self.plan = {"start": {"pelvis": pose(plan["start"]["pelvis"])},
+                     "final": {"pelvis": pose(plan["final"]["pelvis"])},
+                     "duration_s": plan["duration_s"]}
+        self.rig = rig
+        self.side = {"body_height_m": body_height_m}
+        self.failures = []
+
+    def fail(self, what):
+        if len(self.failures) < 12:
+            self.failures.append(what)
+
+    def run(self):
+        times = np.arange(0.0, self.plan["duration_s"], 1.0 / SAMPLE_HZ)
+        samples = [self.anim.world_at(float(t)) for t in times]
+        out = self.check_upper_body(samples, times)
+        out["max_joint_turn_degps"] = self.check_turn_rate(samples, times)
+        return {"name": self.name, **out, "failures": self.failures}
+
+
+def check_demo(folder, holostep, json_out):
+    demo = json.load(open(os.path.join(folder, "demo.json")))
+    cmd = [holostep, "character", "--json"]
+    if os.path.isfile(str(demo.get("character", ""))):
+        cmd.insert(2, demo["character"])
+    cj = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    rig = rig_from_character_json(cj)
+    results = [DemoItem(folder, item, rig, demo["character_height_m"]).run()
+               for item in demo["items"]]
+    bad = 0
+    for r in results:
+        arms = r["arm_from_hanging_deg"]
+        hands = r["hand_in_thigh_m"]
+        lead = f"{r['head_lead_s']:.2f} s" if "head_lead_s" in r else "-"
+        print(f"{r['name']:40} pelvis {r['pelvis_peak_mps2']:5.2f} m/s2 at {r['pelvis_peak_s']:4.2f} s"
+              f"  arms {max(arms.values()):5.1f} deg  hands {max(h['depth_m'] for h in hands.values()) * 1e3:4.1f} mm"
+              f"  turn {r['max_joint_turn_degps']:4.0f} deg/s  head lead {lead}")
+        for f in r["failures"]:
+            print(f"    FAIL {f}")
+        bad += bool(r["failures"])
+    if json_out:
+        with open(json_out, "w") as f:
+            json.dump(results, f, indent=1)
+    print(f"{len(results)} demo animations, {bad} failing")
+    return 1 if bad else 0
+
+
+def print_body_markdown(results):
+    """Per character: the body figures of issue 17."""
+    print("\n| character | cases | pelvis peak acceleration, median / max | upper arm from hanging, "
+          "max | hand into thigh, max (measured on) | head lead over the pelvis, median (turns "
+          "≥ 60°) | turn rate, max |")
+    print("|---|---|---|---|---|---|---|")
+    chars = sorted({r["character"] for r in results}, key=lambda c: [r["character"] for r in results].index(c))
+    for c in chars:
+        rs = [r for r in results if r["character"] == c]
+        peaks = [r["pelvis_peak_mps2"] for r in rs]
+        arms = [a for r in rs for a in r["arm_from_hanging_deg"].values()]
+        hands = [h for r in rs for h in r["hand_in_thigh_m"].values()]
+        leads = [r["head_lead_s"] for r in rs if "head_lead_s" in r]
+        modes = "/".join(sorted({h["measured_on"] for h in hands})) if hands else "-"
+        print(f"| {c} | {len(rs)} | {np.median(peaks):.2f} / {max(peaks):.2f} m/s² "
+              f"| {max(arms):.1f}° | " + (f"{max(h['depth_m'] for h in hands) * 1e3:.0f} mm ({modes})" if hands else "-") +
+              f" | " + (f"{np.median(leads):.2f} s ({len(leads)})" if leads else "-") +
+              f" | {max(r['max_joint_turn_degps'] for r in rs):.0f} °/s |")
 
 
 def print_markdown(results):
@@ -318,11 +509,17 @@ def print_markdown(results):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("folder")
+    ap.add_argument("folder", nargs="?")
+    ap.add_argument("--demo", help="a `holostep demo` folder: measure its animations' body figures")
+    ap.add_argument("--holostep", help="the holostep binary (with --demo: reads the rig)")
     ap.add_argument("--json", default=None)
     ap.add_argument("--require-character", action="append", default=[])
     ap.add_argument("--markdown", action="store_true", help="also print the docs/validation.md tables")
     args = ap.parse_args(argv)
+    if args.demo:
+        return check_demo(args.demo, args.holostep or "holostep", args.json)
+    if not args.folder:
+        ap.error("give the fixture folder or --demo")
     index = json.load(open(os.path.join(args.folder, "index.json")))
     results = []
     for side_file in index:
@@ -330,13 +527,17 @@ def main(argv=None):
         results.append(Case(args.folder, side).run())
     bad = 0
     print(f"{'case':36} {'steps':>5} {'pin key mm':>10} {'pin 240 mm':>10} {'knee deg':>13} "
-          f"{'reach':>6} {'v m/s':>6} {'base slide mm (mean/max)':>25}")
+          f"{'reach':>6} {'v m/s':>6} {'base slide mm (mean/max)':>25} {'pelvis':>6} {'arms':>5} "
+          f"{'hand mm':>7}")
     for r in results:
         bs = r["baseline_slide_mm"]
+        arms = max(r["arm_from_hanging_deg"].values(), default=0.0)
+        hand = max((h["depth_m"] for h in r["hand_in_thigh_m"].values()), default=0.0)
         print(f"{r['name']:36} {r['steps']:5d} {r['pin_key_max_mm']:10.5f} "
               f"{r['pin_240hz_max_mm']:10.4f} {r['knee_deg'][0]:6.1f}-{r['knee_deg'][1]:<6.1f} "
               f"{r['max_reach']:6.4f} {r['max_joint_speed_mps']:6.2f} "
-              f"{(np.mean(bs) if bs else 0):12.1f} / {(np.max(bs) if bs else 0):8.1f}")
+              f"{(np.mean(bs) if bs else 0):12.1f} / {(np.max(bs) if bs else 0):8.1f} "
+              f"{r['pelvis_peak_mps2']:6.2f} {arms:5.1f} {hand * 1e3:7.1f}")
         for f in r["failures"]:
             print(f"    FAIL {f}")
         bad += bool(r["failures"])
@@ -349,6 +550,7 @@ def main(argv=None):
             json.dump(results, f, indent=1)
     if args.markdown:
         print_markdown(results)
+        print_body_markdown(results)
     print(f"{len(results)} cases, {bad} failing")
     return 1 if bad else 0
 

@@ -82,6 +82,19 @@ nlohmann::json rig_json(const gltf::CharacterFile& file) {
                                        {"ankle", node(l.ankle)},
                                        {"toe", node(l.toe)}};
   }
+  // The upper body, for the arm, head and hand-thigh figures (null where the loader found none).
+  nlohmann::json arms;
+  for (int side = 0; side < 2; ++side) {
+    const auto& a = c.body.arms[static_cast<std::size_t>(side)];
+    arms[side == 0 ? "left" : "right"] = {{"clavicle", node(a.clavicle)},
+                                          {"upper", node(a.upper)},
+                                          {"lower", node(a.lower)},
+                                          {"hand", node(a.hand)}};
+  }
+  nlohmann::json spine = nlohmann::json::array();
+  for (const int s : c.body.spine) spine.push_back(node(s));
+  j["body"] = {
+      {"arms", arms}, {"spine", spine}, {"neck", node(c.body.neck)}, {"head", node(c.body.head)}};
   j["joint_nodes"] = file.joint_nodes;
   return j;
 }
