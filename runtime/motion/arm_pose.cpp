@@ -182,6 +182,9 @@ void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig
   r.thumb_rest = thumb;
   r.edge_in_lower = apply(to_lower, edge);
   r.edge_rest = edge;
+  r.hand_reach_in_lower = std::max({glm::length(r.tip_in_lower - r.wrist_in_lower),
+                                    glm::length(r.thumb_in_lower - r.wrist_in_lower),
+                                    glm::length(r.edge_in_lower - r.wrist_in_lower)});
   const LegJoints& leg = c.legs[static_cast<std::size_t>(side)].joints;
   r.hip_rest = model(leg.hip).translation;
   r.knee_rest = model(leg.knee).translation;
@@ -263,21 +266,31 @@ ArmHang hang_arm(const ArmRig& r, const MotionSettings& s, float body_height_m) 
   return out;
 }
 
-glm::quat pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransform& upper_rest) {
-  const glm::quat swung =
-      glm::normalize(glm::angleAxis(f.swing_rad, r.swing_axis_local) * f.upper_base);
-  if (!(f.clearance_m > 0.0f)) return swung;
-  // Where the hand is with that rotation: the chain from the shoulder is rigid but for the
-  // forearm's own local.
-  const glm::vec3 shoulder = apply(f.frame, upper_rest.translation);
-  // The hand's nearest point to the thigh's axis (on its three segments from the wrist), and
-  // the gap between them.
-  const auto nearest = [&](const glm::quat& upper_local, glm::vec3* on_hand, glm::vec3* gap) {
+namespace {
+
+// The hand of one arm against the same side's thigh, for one frame.
+struct HandAgainstThigh {
+  const ArmRig& r;
+  const ArmFrame& f;
+  glm::vec3 shoulder;
+
+  // The hand's nearest point to the thigh's axis (on its three segments from the wrist) with
+  // the upper arm's local `upper_local`, and the gap between them.
+  float nearest(const glm::quat& upper_local, glm::vec3* on_hand, glm::vec3* gap) const {
     const ModelTransform upper{f.frame.rotation * upper_local, shoulder, r.upper_scale};
     const glm::vec3 elbow = apply(upper, r.elbow_in_upper);
     const ModelTransform lower{upper.rotation * r.lower_frame_in_upper * f.lower_base, elbow,
                                r.lower_scale};
     const glm::vec3 wrist = apply(lower, r.wrist_in_lower);
+    // Far from the thigh (most frames): the hand's bounding sphere about the wrist settles it
+    // without the three segment tests (every hand point is within the reach of the wrist).
+    const glm::vec3 thigh = f.knee - f.hip;
+    const float thigh2 = glm::dot(thigh, thigh);
+    const float u =
+        thigh2 > 0.0f ? std::clamp(glm::dot(wrist - f.hip, thigh) / thigh2, 0.0f, 1.0f) : 0.0f;
+    const float bound =
+        glm::length(wrist - (f.hip + u * thigh)) - r.hand_reach_in_lower * r.lower_scale;
+    if (bound > 1.25f * f.clearance_m) return bound;
     float best = 1e30f;
     for (const glm::vec3& end : {r.tip_in_lower, r.thumb_in_lower, r.edge_in_lower}) {
       glm::vec3 p;
@@ -291,62 +304,77 @@ glm::quat pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransfor
       }
     }
     return best;
-  };
-  glm::vec3 on_hand;
-  glm::vec3 gap;
-  const float distance = nearest(swung, &on_hand, &gap);
-  // Rounded over a quarter of the clearance, so the arm starts to move before contact and with
-  // no corner in its angle.
-  const float deficit = soft_positive(f.clearance_m - distance, 0.25f * f.clearance_m);
-  if (!(deficit > 0.0f)) return swung;
-  // Turn the arm about the shoulder so that the hand's nearest point moves straight away from
-  // the thigh (out past a hanging thigh, back or forward past one swinging across): the axis
-  // lever x away, the hand point moving |lever x away| per radian. Without a gap direction (the
-  // axis through the hand), out to the side.
-  const glm::vec3 lever = on_hand - shoulder;
-  const glm::vec3 out_axis = f.frame.rotation * r.abduction_axis_local;
-  // Away from the thigh: the gap's direction, leaning outward (the arm's outward side now, made
-  // perpendicular to the thigh) by half the clearance, so that the direction stays defined and
-  // continuous when the hand's nearest point comes to the thigh's axis itself.
-  const glm::vec3 thigh = f.knee - f.hip;
-  const float thigh2 = glm::dot(thigh, thigh);
-  glm::vec3 outward = glm::cross(out_axis, lever);  // where abduction takes the hand
-  if (thigh2 > 1e-12f) outward -= (glm::dot(outward, thigh) / thigh2) * thigh;
-  const float outward_length = glm::length(outward);
-  const glm::vec3 away =
-      gap + (outward_length > 1e-9f ? 0.5f * f.clearance_m / outward_length : 0.0f) * outward;
-  const float away_length = glm::length(away);
-  glm::vec3 axis = away_length > 1e-9f ? glm::cross(lever, away / away_length) : out_axis;
-  float rate = glm::length(axis);
-  if (!(rate > 0.2f * glm::length(lever))) {  // the gap along the lever: swinging cannot help
-    axis = out_axis;
-    rate = std::max(glm::length(glm::cross(out_axis, lever)), 1e-6f);
-  } else {
-    axis /= rate;
   }
-  const glm::vec3 axis_local = glm::conjugate(f.frame.rotation) * axis;
-  float angle = deficit / rate;
-  // Two Newton steps on what the linearisation left (the hand moves on an arc, and its nearest
-  // point slides along the thigh), about the same axis.
-  for (int k = 0; k < 2; ++k) {
-    glm::vec3 p;
-    glm::vec3 g;
-    const float d = nearest(glm::angleAxis(angle, axis_local) * swung, &p, &g);
-    angle += std::max(f.clearance_m - d, 0.0f) / rate;
-  }
-  angle = std::min(angle, kMaxAbductionRad);
-  return glm::normalize(glm::angleAxis(angle, axis_local) * swung);
-}
 
-glm::quat limit_from_hanging(const ArmRig& r, const glm::quat& frame_rotation,
-                             const glm::quat& upper_local, const MotionSettings& s) {
-  const float cap = s.arm_max_from_hanging_deg * kDegToRad;
+  // `upper_local` turned about the shoulder by the least angle that keeps the hand the
+  // clearance from the thigh: about `fixed_axis` (model space) when it is not zero, else about
+  // lever x away (the hand's nearest point moving straight away from the thigh).
+  glm::quat clear(const glm::quat& upper_local, const glm::vec3& fixed_axis) const {
+    glm::vec3 on_hand(0.0f);
+    glm::vec3 gap(0.0f);
+    const float distance = nearest(upper_local, &on_hand, &gap);
+    // Rounded over a quarter of the clearance, so the arm starts to move before contact and
+    // with no corner in its angle.
+    const float deficit = soft_positive(f.clearance_m - distance, 0.25f * f.clearance_m);
+    if (!(deficit > 0.0f)) return upper_local;
+    const glm::vec3 lever = on_hand - shoulder;
+    const glm::vec3 out_axis = f.frame.rotation * r.abduction_axis_local;
+    // Away from the thigh: the gap's direction, leaning outward (where abduction takes the
+    // hand, made perpendicular to the thigh) by half the clearance, so that the direction stays
+    // defined and continuous when the hand's nearest point comes to the thigh's axis itself.
+    const glm::vec3 thigh = f.knee - f.hip;
+    const float thigh2 = glm::dot(thigh, thigh);
+    glm::vec3 outward = glm::cross(out_axis, lever);
+    if (thigh2 > 1e-12f) outward -= (glm::dot(outward, thigh) / thigh2) * thigh;
+    const float outward_length = glm::length(outward);
+    const glm::vec3 away =
+        gap + (outward_length > 1e-9f ? 0.5f * f.clearance_m / outward_length : 0.0f) * outward;
+    const float away_length = glm::length(away);
+    if (!(away_length > 1e-9f)) return upper_local;
+    const glm::vec3 dir = away / away_length;
+    glm::vec3 axis;
+    float rate = 0.0f;
+    if (glm::dot(fixed_axis, fixed_axis) > 0.0f) {
+      // The fixed axis, turned the way that moves the hand away.
+      const float signed_rate = glm::dot(glm::cross(fixed_axis, lever), dir);
+      axis = signed_rate >= 0.0f ? fixed_axis : -fixed_axis;
+      rate = std::abs(signed_rate);
+      const glm::vec3 across = lever - glm::dot(lever, fixed_axis) * fixed_axis;
+      if (!(rate > 0.2f * glm::length(across))) return upper_local;  // that axis cannot help
+    } else {
+      axis = glm::cross(lever, dir);
+      rate = glm::length(axis);
+      if (!(rate > 0.2f * glm::length(lever))) {  // the gap along the lever: swinging cannot help
+        axis = out_axis;
+        rate = std::max(glm::length(glm::cross(out_axis, lever)), 1e-6f);
+      } else {
+        axis /= rate;
+      }
+    }
+    const glm::vec3 axis_local = glm::conjugate(f.frame.rotation) * axis;
+    float angle = deficit / rate;
+    // Two Newton steps on what the linearisation left (the hand moves on an arc, and its
+    // nearest point slides along the thigh), about the same axis.
+    for (int k = 0; k < 2; ++k) {
+      glm::vec3 p;
+      glm::vec3 g;
+      const float d = nearest(glm::angleAxis(angle, axis_local) * upper_local, &p, &g);
+      angle += std::max(f.clearance_m - d, 0.0f) / rate;
+    }
+    angle = std::min(angle, kMaxAbductionRad);
+    return glm::normalize(glm::angleAxis(angle, axis_local) * upper_local);
+  }
+};
+
+// The upper arm's local turned back toward hanging so that it is never more than `cap` from
+// straight down (smooth minimum of its angle and the cap, 4 degrees wide: untouched below
+// cap - 4 degrees, never above it, no corner).
+glm::quat limit_angle(const ArmRig& r, const glm::quat& frame_rotation,
+                      const glm::quat& upper_local, float cap) {
   if (!(cap > 0.0f)) return upper_local;
   const glm::vec3 dir = glm::normalize(frame_rotation * upper_local * r.elbow_in_upper);
   const glm::vec3 down(0.0f, -1.0f, 0.0f);
   const float angle = std::acos(std::clamp(glm::dot(dir, down), -1.0f, 1.0f));
-  // Smooth minimum of the angle and the cap (polynomial, 4 degrees wide): untouched below
-  // cap - 4 degrees, never above the cap, no corner.
   const float k = 4.0f * kDegToRad;
   const float h = std::max(k - std::abs(angle - cap), 0.0f) / k;
   const float limited = std::min(angle, cap) - 0.25f * h * h * k;
@@ -355,6 +383,23 @@ glm::quat limit_from_hanging(const ArmRig& r, const glm::quat& frame_rotation,
   if (!(angle - limited > 0.0f) || !(length > 1e-6f)) return upper_local;
   const glm::vec3 axis_local = glm::conjugate(frame_rotation) * (axis / length);
   return glm::normalize(glm::angleAxis(angle - limited, axis_local) * upper_local);
+}
+
+}  // namespace
+
+glm::quat pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransform& upper_rest) {
+  const glm::quat swung =
+      glm::normalize(glm::angleAxis(f.swing_rad, r.swing_axis_local) * f.upper_base);
+  if (!(f.clearance_m > 0.0f)) {
+    return limit_angle(r, f.frame.rotation, swung, f.max_from_hanging_rad);
+  }
+  const HandAgainstThigh hand{r, f, apply(f.frame, upper_rest.translation)};
+  // Away from the thigh by the shortest turn; back within the limit from hanging; then, where
+  // the limit brought the hand back to the thigh, about the vertical through the shoulder
+  // (forward or back around the body), which leaves the angle from hanging as it is.
+  const glm::quat cleared = hand.clear(swung, glm::vec3(0.0f));
+  const glm::quat limited = limit_angle(r, f.frame.rotation, cleared, f.max_from_hanging_rad);
+  return hand.clear(limited, glm::vec3(0.0f, 1.0f, 0.0f));
 }
 
 float arm_swing_rad(int side, const glm::vec3& left_ankle, const glm::vec3& right_ankle,

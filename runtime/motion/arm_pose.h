@@ -40,18 +40,16 @@ struct ArmFrame {
   glm::vec3 hip{0.0f};     // the thigh of the same side now: hip and knee (model space)
   glm::vec3 knee{0.0f};
   float clearance_m = 0.0f;  // thigh radius + hand radius: the least hand-to-thigh-axis distance
+  float max_from_hanging_rad = 0.0f;  // arm_max_from_hanging_deg (0: no limit)
 };
 
 // The upper arm's local rotation for this frame: the base turned by the swing about the body's
-// lateral axis, then out (abducted) just enough to keep the hand segment `clearance_m` from the
-// thigh's axis (a smooth function of the pose: no corner where the clearance starts to act).
+// lateral axis; then about the shoulder just enough to keep the hand `clearance_m` from the
+// thigh's axis (a smooth function of the pose: no corner where the clearance starts to act);
+// then back within `max_from_hanging_rad` of straight down (a smooth limit); then, where that
+// limit brought the hand back to the thigh, about the vertical through the shoulder (which keeps
+// the angle from hanging).
 glm::quat pose_upper_arm(const ArmRig& rig, const ArmFrame& f, const JointTransform& upper_rest);
-
-// The upper arm's local turned back toward hanging so that it is never more than
-// arm_max_from_hanging_deg from straight down (a smooth limit: untouched 4 degrees below it):
-// however the clearance, the swing or a layered clip pose it, the arms stay at the sides.
-glm::quat limit_from_hanging(const ArmRig& rig, const glm::quat& frame_rotation,
-                             const glm::quat& upper_local, const MotionSettings& settings);
 
 // The counter-swing angle (radians, + = hand forward) of the arm on `side` from where the feet
 // are: proportional to how far the other foot is ahead of this side's foot along the pelvis's

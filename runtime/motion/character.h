@@ -155,7 +155,8 @@ struct ArmRig {
   glm::vec3 tip_in_lower{0.0f};
   glm::vec3 thumb_in_lower{0.0f};
   glm::vec3 edge_in_lower{0.0f};
-  float upper_scale = 1.0f;  // rest model scales (the motion never scales)
+  float hand_reach_in_lower = 0.0f;  // farthest of the three from the wrist (forearm frame)
+  float upper_scale = 1.0f;          // rest model scales (the motion never scales)
   float lower_scale = 1.0f;
 };
 

@@ -17,6 +17,7 @@ namespace holostep::runtime {
 namespace {
 
 constexpr float kRadToDeg = 180.0f / 3.14159265358979323846f;
+constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
 
 // Smooth minimum never above min(a, b) (polynomial, width k): C1, equal to min(a, b) once the
 // two differ by more than k.
@@ -150,7 +151,7 @@ bool EvaluatePoseJob::Run() const {
       report->knee_flexion_deg[u] = std::acos(std::clamp(cosine, -1.0f, 1.0f)) * kRadToDeg;
     }
   }
-  const YawLead lead = sample_yaw_lead(*a.plan, t, settings);
+  const YawLead lead = sample_yaw_lead(*a.plan, t, pm.trajectory.heading_rad, settings);
   const bool layered = c.layer_frame_count > 0;
   const glm::vec3 up(0.0f, 1.0f, 0.0f);
 
@@ -205,8 +206,8 @@ bool EvaluatePoseJob::Run() const {
             f.hip = hip_at[side];
             f.knee = knee_at[side];
             f.clearance_m = (settings.thigh_radius_bh + settings.hand_radius_bh) * bh;
-            l.rotation =
-                limit_from_hanging(arm, frame.rotation, pose_upper_arm(arm, f, rest), settings);
+            f.max_from_hanging_rad = settings.arm_max_from_hanging_deg * kDegToRad;
+            l.rotation = pose_upper_arm(arm, f, rest);
           }
         }
         locals[j] = l;

@@ -1,5 +1,5 @@
 // The small per-agent state: which plan one character follows, its motion style, the plan's
-// precomputed timeline, and the time to evaluate. Plain data (copyable, no heap, about 2.5 KB);
+// precomputed timeline, and the time to evaluate. Plain data (copyable, no heap, about 2.4 KB);
 // one per character, owned by the caller. The Plan it points to is caller-owned too and must
 // outlive the agent's use (an engine keeps it beside the agent).
 #pragma once

@@ -25,7 +25,10 @@ float lead_of(const Plan& plan, float t_s, float heading_now, float lead_s, floa
 }  // namespace
 
 YawLead sample_yaw_lead(const Plan& plan, float t_s, const MotionSettings& s) {
-  const float now = evaluate_pelvis(plan.pelvis, t_s).pose.heading_rad;
+  return sample_yaw_lead(plan, t_s, evaluate_pelvis(plan.pelvis, t_s).pose.heading_rad, s);
+}
+
+YawLead sample_yaw_lead(const Plan& plan, float t_s, float now, const MotionSettings& s) {
   const float limit = s.max_head_yaw_lead_deg * kDegToRad;
   YawLead lead;
   lead.trunk_rad = lead_of(plan, t_s, now, s.trunk_yaw_lead_s, limit);

@@ -25,6 +25,9 @@ struct YawLead {
 // starts at rest, so nothing may be turned yet at t = 0), limited smoothly to
 // max_head_yaw_lead_deg (the neck's range).
 YawLead sample_yaw_lead(const Plan& plan, float t_s, const MotionSettings& settings);
+// The same with the curve's heading at t_s already known (the pose job has it).
+YawLead sample_yaw_lead(const Plan& plan, float t_s, float heading_now_rad,
+                        const MotionSettings& settings);
 
 // Per joint (joint_count entries): its share of the trunk's lead and of the head's lead beyond
 // the trunk's (a joint turns by trunk share * trunk lead + head share * (head lead - trunk

@@ -4,6 +4,8 @@ code) against what issue 13 demands, and the naive baseline's foot slide beside 
 
   check_motion.py DIR [--json OUT.json] [--require-character NAME]...
   check_motion.py --demo DEMO_DIR --holostep BIN   (the body figures of a `holostep demo` folder)
+  check_motion.py --animation GLB PLAN [--animation ...] --holostep BIN [--character F]
+                  [--metres-per-unit U]             (the same for `holostep step` outputs)
 
 DIR holds holostep_motion_fixtures output (index.json, NAME.json, NAME.glb, NAME.baseline.glb).
 For every case, with the plan's stance windows (a footprint's land_s to that foot's next lift_s;
@@ -401,11 +403,11 @@ class DemoItem(BodyChecks):
     """One animation of a `holostep demo` folder: the body figures only (check_demo.py checks
     the feet)."""
 
-    def __init__(self, folder, item, rig, body_height_m):
-        self.name = item["name"]
-        self.glb = Glb(os.path.join(folder, item["glb"]))
+    def __init__(self, name, glb_path, plan_path, rig, body_height_m):
+        self.name = name
+        self.glb = Glb(glb_path)
         self.anim = self.glb.animation("holostep")
-        plan = json.load(open(os.path.join(folder, item["plan"])))
+        plan = json.load(open(plan_path))
         pose = lambda p: [p["x_m"], p["y_m"], math.radians(p["heading_deg"])]  # noqa: E731
         self.plan = {"start": {"pelvis": pose(plan["start"]["pelvis"])},
                      "final": {"pelvis": pose(plan["final"]["pelvis"])},
@@ -426,15 +428,36 @@ class DemoItem(BodyChecks):
         return {"name": self.name, **out, "failures": self.failures}
 
 
+def character_rig(holostep, character=None, metres_per_unit=None):
+    """The rig (node indices) and rest height `holostep character --json` reads from a file (the
+    built-in mannequin without one)."""
+    cmd = [holostep, "character", "--json"]
+    if character:
+        cmd.insert(2, character)
+    if metres_per_unit:
+        cmd += ["--metres-per-unit", str(metres_per_unit)]
+    cj = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    return rig_from_character_json(cj), cj["rest_height_m"]
+
+
 def check_demo(folder, holostep, json_out):
     demo = json.load(open(os.path.join(folder, "demo.json")))
-    cmd = [holostep, "character", "--json"]
-    if os.path.isfile(str(demo.get("character", ""))):
-        cmd.insert(2, demo["character"])
-    cj = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
-    rig = rig_from_character_json(cj)
-    results = [DemoItem(folder, item, rig, demo["character_height_m"]).run()
+    character = demo.get("character", "")
+    rig, _ = character_rig(holostep, character if os.path.isfile(str(character)) else None)
+    results = [DemoItem(item["name"], os.path.join(folder, item["glb"]),
+                        os.path.join(folder, item["plan"]), rig, demo["character_height_m"]).run()
                for item in demo["items"]]
+    return report_items(results, json_out, "demo animations")
+
+
+def check_animations(pairs, holostep, character, metres_per_unit, json_out):
+    """`holostep animate` / `step` outputs: GLB and its plan, on one character."""
+    rig, height = character_rig(holostep, character, metres_per_unit)
+    results = [DemoItem(os.path.basename(g), g, p, rig, height).run() for g, p in pairs]
+    return report_items(results, json_out, "animations")
+
+
+def report_items(results, json_out, what):
     bad = 0
     for r in results:
         arms = r["arm_from_hanging_deg"]
@@ -449,7 +472,7 @@ def check_demo(folder, holostep, json_out):
     if json_out:
         with open(json_out, "w") as f:
             json.dump(results, f, indent=1)
-    print(f"{len(results)} demo animations, {bad} failing")
+    print(f"{len(results)} {what}, {bad} failing")
     return 1 if bad else 0
 
 
@@ -511,13 +534,20 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("folder", nargs="?")
     ap.add_argument("--demo", help="a `holostep demo` folder: measure its animations' body figures")
-    ap.add_argument("--holostep", help="the holostep binary (with --demo: reads the rig)")
+    ap.add_argument("--holostep", help="the holostep binary (--demo, --animation: reads the rig)")
+    ap.add_argument("--animation", nargs=2, action="append", metavar=("GLB", "PLAN"),
+                    help="a `holostep step` / `animate` output and its plan: its body figures")
+    ap.add_argument("--character", help="with --animation: the character file (default mannequin)")
+    ap.add_argument("--metres-per-unit", type=float, help="with --animation, as holostep takes it")
     ap.add_argument("--json", default=None)
     ap.add_argument("--require-character", action="append", default=[])
     ap.add_argument("--markdown", action="store_true", help="also print the docs/validation.md tables")
     args = ap.parse_args(argv)
     if args.demo:
         return check_demo(args.demo, args.holostep or "holostep", args.json)
+    if args.animation:
+        return check_animations(args.animation, args.holostep or "holostep", args.character,
+                                args.metres_per_unit, args.json)
     if not args.folder:
         ap.error("give the fixture folder or --demo")
     index = json.load(open(os.path.join(args.folder, "index.json")))
