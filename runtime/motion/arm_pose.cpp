@@ -307,9 +307,12 @@ struct HandAgainstThigh {
   }
 
   // `upper_local` turned about the shoulder by the least angle that keeps the hand the
-  // clearance from the thigh: about `fixed_axis` (model space) when it is not zero, else about
-  // lever x away (the hand's nearest point moving straight away from the thigh).
-  glm::quat clear(const glm::quat& upper_local, const glm::vec3& fixed_axis) const {
+  // clearance from the thigh, times `share`: about `fixed_axis` (model space) when it is not
+  // zero, else about lever x away (the hand's nearest point moving straight away from the
+  // thigh). Continuous in the pose: no axis or sign is switched, the angle is regularised where
+  // the axis cannot move the hand away.
+  glm::quat clear(const glm::quat& upper_local, const glm::vec3& fixed_axis, float share) const {
+    if (!(share > 0.0f)) return upper_local;
     glm::vec3 on_hand(0.0f);
     glm::vec3 gap(0.0f);
     const float distance = nearest(upper_local, &on_hand, &gap);
@@ -330,47 +333,47 @@ struct HandAgainstThigh {
     const glm::vec3 away =
         gap + (outward_length > 1e-9f ? 0.5f * f.clearance_m / outward_length : 0.0f) * outward;
     const float away_length = glm::length(away);
-    if (!(away_length > 1e-9f)) return upper_local;
+    const float lever_length = glm::length(lever);
+    if (!(away_length > 1e-9f) || !(lever_length > 1e-9f)) return upper_local;
     const glm::vec3 dir = away / away_length;
-    glm::vec3 axis;
-    float rate = 0.0f;
-    if (glm::dot(fixed_axis, fixed_axis) > 0.0f) {
-      // The fixed axis, turned the way that moves the hand away.
-      const float signed_rate = glm::dot(glm::cross(fixed_axis, lever), dir);
-      axis = signed_rate >= 0.0f ? fixed_axis : -fixed_axis;
-      rate = std::abs(signed_rate);
-      const glm::vec3 across = lever - glm::dot(lever, fixed_axis) * fixed_axis;
-      if (!(rate > 0.2f * glm::length(across))) return upper_local;  // that axis cannot help
+    glm::vec3 axis = fixed_axis;
+    float floor = 0.0f;  // below this rate the axis is no help: the angle fades out
+    if (glm::dot(axis, axis) > 0.0f) {
+      floor = 0.2f * glm::length(lever - glm::dot(lever, axis) * axis);
     } else {
-      axis = glm::cross(lever, dir);
-      rate = glm::length(axis);
-      if (!(rate > 0.2f * glm::length(lever))) {  // the gap along the lever: swinging cannot help
-        axis = out_axis;
-        rate = std::max(glm::length(glm::cross(out_axis, lever)), 1e-6f);
-      } else {
-        axis /= rate;
-      }
+      // lever x away, tilted toward plain abduction by a fifth of the lever (so it stays
+      // defined when the gap runs along the arm).
+      axis = glm::cross(lever, dir) + 0.2f * lever_length * out_axis;
+      const float length = glm::length(axis);
+      if (!(length > 1e-9f)) return upper_local;
+      axis /= length;
+      floor = 0.05f * lever_length;
     }
+    // The hand's nearest point moves at `rate` (m per radian, signed) along `dir`; the angle
+    // that closes the deficit is deficit / rate, regularised by the floor.
+    const float rate = glm::dot(glm::cross(axis, lever), dir);
+    const float inverse_rate = rate / (rate * rate + floor * floor);
     const glm::vec3 axis_local = glm::conjugate(f.frame.rotation) * axis;
-    float angle = deficit / rate;
+    float angle = deficit * inverse_rate;
     // Two Newton steps on what the linearisation left (the hand moves on an arc, and its
     // nearest point slides along the thigh), about the same axis.
     for (int k = 0; k < 2; ++k) {
       glm::vec3 p;
       glm::vec3 g;
       const float d = nearest(glm::angleAxis(angle, axis_local) * upper_local, &p, &g);
-      angle += std::max(f.clearance_m - d, 0.0f) / rate;
+      angle += std::max(f.clearance_m - d, 0.0f) * inverse_rate;
     }
-    angle = std::min(angle, kMaxAbductionRad);
+    angle = share * std::clamp(angle, -kMaxAbductionRad, kMaxAbductionRad);
     return glm::normalize(glm::angleAxis(angle, axis_local) * upper_local);
   }
 };
 
 // The upper arm's local turned back toward hanging so that it is never more than `cap` from
 // straight down (smooth minimum of its angle and the cap, 4 degrees wide: untouched below
-// cap - 4 degrees, never above it, no corner).
+// cap - 4 degrees, never above it, no corner). `*turned_back`: by how much (radians).
 glm::quat limit_angle(const ArmRig& r, const glm::quat& frame_rotation,
-                      const glm::quat& upper_local, float cap) {
+                      const glm::quat& upper_local, float cap, float* turned_back) {
+  *turned_back = 0.0f;
   if (!(cap > 0.0f)) return upper_local;
   const glm::vec3 dir = glm::normalize(frame_rotation * upper_local * r.elbow_in_upper);
   const glm::vec3 down(0.0f, -1.0f, 0.0f);
@@ -381,6 +384,7 @@ glm::quat limit_angle(const ArmRig& r, const glm::quat& frame_rotation,
   const glm::vec3 axis = glm::cross(dir, down);
   const float length = glm::length(axis);
   if (!(angle - limited > 0.0f) || !(length > 1e-6f)) return upper_local;
+  *turned_back = angle - limited;
   const glm::vec3 axis_local = glm::conjugate(frame_rotation) * (axis / length);
   return glm::normalize(glm::angleAxis(angle - limited, axis_local) * upper_local);
 }
@@ -390,16 +394,19 @@ glm::quat limit_angle(const ArmRig& r, const glm::quat& frame_rotation,
 glm::quat pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransform& upper_rest) {
   const glm::quat swung =
       glm::normalize(glm::angleAxis(f.swing_rad, r.swing_axis_local) * f.upper_base);
+  float turned_back = 0.0f;
   if (!(f.clearance_m > 0.0f)) {
-    return limit_angle(r, f.frame.rotation, swung, f.max_from_hanging_rad);
+    return limit_angle(r, f.frame.rotation, swung, f.max_from_hanging_rad, &turned_back);
   }
   const HandAgainstThigh hand{r, f, apply(f.frame, upper_rest.translation)};
-  // Away from the thigh by the shortest turn; back within the limit from hanging; then, where
-  // the limit brought the hand back to the thigh, about the vertical through the shoulder
-  // (forward or back around the body), which leaves the angle from hanging as it is.
-  const glm::quat cleared = hand.clear(swung, glm::vec3(0.0f));
-  const glm::quat limited = limit_angle(r, f.frame.rotation, cleared, f.max_from_hanging_rad);
-  return hand.clear(limited, glm::vec3(0.0f, 1.0f, 0.0f));
+  // Away from the thigh by the shortest turn; back within the limit from hanging; then, as far
+  // as the limit acted (eased in over its first 2 degrees), about the vertical through the
+  // shoulder (forward or back around the body), which leaves the angle from hanging as it is.
+  const glm::quat cleared = hand.clear(swung, glm::vec3(0.0f), 1.0f);
+  const glm::quat limited =
+      limit_angle(r, f.frame.rotation, cleared, f.max_from_hanging_rad, &turned_back);
+  const float u = std::min(turned_back / (2.0f * kDegToRad), 1.0f);
+  return hand.clear(limited, glm::vec3(0.0f, 1.0f, 0.0f), u * u * (3.0f - 2.0f * u));
 }
 
 float arm_swing_rad(int side, const glm::vec3& left_ankle, const glm::vec3& right_ankle,
