@@ -22,6 +22,36 @@ struct MotionSettings {
   // ...through a smooth minimum this wide (no kink when a leg's limit takes over).
   float reach_blend_bh = 0.008f;
   float min_pelvis_height_fraction = 0.5f;  // of its rest height: lowest the limit may take it
+  // The pelvis lowers this long before a leg's reach needs it and rises as long after (the
+  // window of the plan's height schedule, pelvis_height.h): a person sinks into a wide stance
+  // and rises out of it, where the exact limit would lift the pelvis by centimetres within a
+  // tenth of a second when a rear foot leaves the ground.
+  float height_window_s = 0.25f;
+
+  // Arms (arm_pose.h): from any rest pose each upper arm hangs straight down turned out by
+  // arm_abduction_deg and forward by arm_forward_deg, the elbow bent by elbow_flexion_deg (a
+  // relaxed standing arm); it swings forward arm_swing_deg_per_bh per body height that the other
+  // foot is ahead of its own (against the stepping leg), smoothly limited to arm_swing_max_deg;
+  // and it turns out further where the hand would come nearer the thigh's axis than
+  // thigh_radius_bh + hand_radius_bh.
+  float arm_forward_deg = 8.0f;
+  float arm_abduction_deg = 6.0f;
+  float elbow_flexion_deg = 15.0f;
+  float arm_swing_deg_per_bh = 40.0f;  // 0.3 bh ahead: 10 degrees before the limit
+  float arm_swing_max_deg = 10.0f;
+  // The thighs of the corpus meshes reach 0.067 (Mixamo Xbot) to 0.086 (Ready Player Me) body
+  // heights from the hip -> knee axis at their widest, a human thigh's girth of 55 to 60 cm.
+  float thigh_radius_bh = 0.07f;
+  float hand_radius_bh = 0.015f;  // half a hand's thickness
+  // Whatever the swing, the clearance or a layered clip do, an upper arm stays this close to
+  // hanging straight down (a smooth limit).
+  float arm_max_from_hanging_deg = 24.0f;
+  // Trunk and head (trunk_lead.h): each takes the pelvis heading the plan reaches this much
+  // later (the seed trials' medians, captured_body_figures.py), each lead limited smoothly to
+  // max_head_yaw_lead_deg (the neck's range).
+  float trunk_yaw_lead_s = 0.01f;
+  float head_yaw_lead_s = 0.5f;
+  float max_head_yaw_lead_deg = 80.0f;
 
   // Legs: the IK's soft reach limit. Beyond `soften_start_fraction` of the leg's length the
   // reach approaches `max_reach_fraction` asymptotically (never reaches it, never beyond).

@@ -1,0 +1,423 @@
+#include "runtime/motion/arm_pose.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace holostep::runtime {
+namespace {
+
+constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
+// Most a thigh may push the arm aside: a hand that would need more is left where it is (a plan
+// whose thigh reaches that far is not one a person stands in).
+constexpr float kMaxAbductionRad = 35.0f * kDegToRad;
+
+// The shortest rotation taking direction a to direction b (both non-zero).
+glm::quat arc(const glm::vec3& a, const glm::vec3& b) {
+  const glm::vec3 u = glm::normalize(a);
+  const glm::vec3 v = glm::normalize(b);
+  const float d = glm::dot(u, v);
+  if (d < -0.999999f) {  // opposite: half a turn about any axis across them
+    glm::vec3 axis = glm::cross(glm::vec3(1.0f, 0.0f, 0.0f), u);
+    if (glm::length(axis) < 1e-3f) axis = glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), u);
+    return glm::angleAxis(3.14159265358979323846f, glm::normalize(axis));
+  }
+  const glm::vec3 c = glm::cross(u, v);
+  return glm::normalize(glm::quat(1.0f + d, c.x, c.y, c.z));
+}
+
+glm::quat frame_rotation_of(const Character& c, int joint) {
+  const int p = c.parents[static_cast<std::size_t>(joint)];
+  const ModelTransform& o = c.parent_offsets[static_cast<std::size_t>(joint)];
+  return p < 0 ? o.rotation : c.rest_models[static_cast<std::size_t>(p)].rotation * o.rotation;
+}
+
+bool descends(const Character& c, int joint, int ancestor) {
+  for (int j = c.parents[static_cast<std::size_t>(joint)]; j >= 0;
+       j = c.parents[static_cast<std::size_t>(j)]) {
+    if (j == ancestor) return true;
+  }
+  return false;
+}
+
+// Closest points of segments [p0, p1] and [q0, q1] (Ericson, Real-Time Collision Detection 5.1.9).
+void closest_points(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& q0,
+                    const glm::vec3& q1, glm::vec3* on_p, glm::vec3* on_q) {
+  const glm::vec3 d1 = p1 - p0;
+  const glm::vec3 d2 = q1 - q0;
+  const glm::vec3 r = p0 - q0;
+  const float a = glm::dot(d1, d1);
+  const float e = glm::dot(d2, d2);
+  const float f = glm::dot(d2, r);
+  float s = 0.0f;
+  float t = 0.0f;
+  if (a <= 1e-12f && e <= 1e-12f) {
+  } else if (a <= 1e-12f) {
+    t = std::clamp(f / e, 0.0f, 1.0f);
+  } else {
+    const float c = glm::dot(d1, r);
+    if (e <= 1e-12f) {
+      s = std::clamp(-c / a, 0.0f, 1.0f);
+    } else {
+      const float b = glm::dot(d1, d2);
+      const float denom = a * e - b * b;
+      s = denom > 1e-12f ? std::clamp((b * f - c * e) / denom, 0.0f, 1.0f) : 0.0f;
+      t = (b * s + f) / e;
+      if (t < 0.0f) {
+        t = 0.0f;
+        s = std::clamp(-c / a, 0.0f, 1.0f);
+      } else if (t > 1.0f) {
+        t = 1.0f;
+        s = std::clamp((b - c) / a, 0.0f, 1.0f);
+      }
+    }
+  }
+  *on_p = p0 + s * d1;
+  *on_q = q0 + t * d2;
+}
+
+// max(0, x) with its corner rounded over [-w, w] (C1).
+float soft_positive(float x, float w) {
+  if (x <= -w) return 0.0f;
+  if (x >= w) return x;
+  return (x + w) * (x + w) / (4.0f * w);
+}
+
+}  // namespace
+
+void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig* rig) {
+  ArmRig r;
+  r.joints = joints;
+  const int n = c.joint_count();
+  const auto valid = [n](int j) { return j >= 0 && j < n; };
+  if (!valid(joints.upper) || !valid(joints.lower) || !descends(c, joints.lower, joints.upper)) {
+    *rig = r;
+    return;
+  }
+  const auto model = [&c](int j) -> const ModelTransform& {
+    return c.rest_models[static_cast<std::size_t>(j)];
+  };
+  r.shoulder_rest = model(joints.upper).translation;
+  r.elbow_rest = model(joints.lower).translation;
+  const float upper_length = glm::length(r.elbow_rest - r.shoulder_rest);
+  if (!(upper_length > 1e-4f * c.rest_height_m)) {
+    *rig = r;
+    return;
+  }
+  const bool hand = valid(joints.hand) && descends(c, joints.hand, joints.lower);
+  r.wrist_rest = hand ? model(joints.hand).translation
+                      : r.elbow_rest + 0.9f * (r.elbow_rest - r.shoulder_rest);
+  if (!(glm::length(r.wrist_rest - r.elbow_rest) > 1e-4f * c.rest_height_m)) {
+    r.wrist_rest = r.elbow_rest + 0.9f * (r.elbow_rest - r.shoulder_rest);
+  }
+  // The end of the hand: its farthest descendant (a fingertip), else a hand's length (0.1 body
+  // heights) on along the forearm.
+  glm::vec3 tip =
+      r.wrist_rest + 0.1f * c.rest_height_m * glm::normalize(r.wrist_rest - r.elbow_rest);
+  // The hand's breadth: the descendant farthest from the wrist -> tip line (a flat T-pose hand's
+  // thumb ends up toward the thigh once the arm hangs: 6 to 9 cm off that line on Mixamo hands)
+  // and the farthest on the other side. The hand is the three segments from the wrist.
+  glm::vec3 thumb = tip;
+  glm::vec3 edge = tip;
+  if (hand) {
+    float far = 0.0f;
+    for (int j = 0; j < n; ++j) {
+      if (!descends(c, j, joints.hand)) continue;
+      const float d = glm::length(model(j).translation - r.wrist_rest);
+      if (d > far) {
+        far = d;
+        tip = model(j).translation;
+      }
+    }
+    const glm::vec3 along = tip - r.wrist_rest;
+    const float length2 = glm::dot(along, along);
+    const auto offset = [&](int j) {
+      const glm::vec3 p = model(j).translation - r.wrist_rest;
+      return p - (length2 > 0.0f ? glm::dot(p, along) / length2 : 0.0f) * along;
+    };
+    float off = 0.0f;
+    int thumb_joint = -1;
+    for (int j = 0; j < n; ++j) {
+      if (!descends(c, j, joints.hand) || !(glm::length(offset(j)) > off)) continue;
+      off = glm::length(offset(j));
+      thumb = model(j).translation;
+      thumb_joint = j;
+    }
+    // And the other edge of the palm: the farthest off the line on the far side from the thumb
+    // (a flat hand's little finger).
+    off = 0.0f;
+    for (int j = 0; thumb_joint >= 0 && j < n; ++j) {
+      if (!descends(c, j, joints.hand)) continue;
+      const glm::vec3 o = offset(j);
+      const float d = -glm::dot(o, glm::normalize(offset(thumb_joint)));
+      if (d > off) {
+        off = d;
+        edge = model(j).translation;
+      }
+    }
+  }
+  r.forward = {std::sin(c.rest_facing_rad), 0.0f, std::cos(c.rest_facing_rad)};
+  r.right = glm::cross(r.forward, glm::vec3(0.0f, 1.0f, 0.0f));
+  r.outward = side == 0 ? -r.right : r.right;
+  r.upper_frame_rest = frame_rotation_of(c, joints.upper);
+  r.lower_frame_rest = frame_rotation_of(c, joints.lower);
+  r.upper_model_rest = model(joints.upper).rotation;
+  r.lower_model_rest = model(joints.lower).rotation;
+  r.upper_scale = model(joints.upper).scale;
+  r.lower_scale = model(joints.lower).scale;
+  // Abduction turns about the forward axis; for the left arm (+outward = -right) that is
+  // +forward, for the right arm -forward.
+  const glm::vec3 abduction_axis = side == 0 ? r.forward : -r.forward;
+  r.swing_axis_local = glm::conjugate(r.upper_frame_rest) * r.right;
+  r.abduction_axis_local = glm::conjugate(r.upper_frame_rest) * abduction_axis;
+  const ModelTransform to_upper = inverse(model(joints.upper));
+  const ModelTransform to_lower = inverse(model(joints.lower));
+  r.lower_frame_in_upper = glm::conjugate(r.upper_model_rest) * r.lower_frame_rest;
+  r.elbow_in_upper = apply(to_upper, r.elbow_rest);
+  r.wrist_in_lower = apply(to_lower, r.wrist_rest);
+  r.tip_in_lower = apply(to_lower, tip);
+  r.tip_rest = tip;
+  r.thumb_in_lower = apply(to_lower, thumb);
+  r.thumb_rest = thumb;
+  r.edge_in_lower = apply(to_lower, edge);
+  r.edge_rest = edge;
+  r.hand_reach_in_lower = std::max({glm::length(r.tip_in_lower - r.wrist_in_lower),
+                                    glm::length(r.thumb_in_lower - r.wrist_in_lower),
+                                    glm::length(r.edge_in_lower - r.wrist_in_lower)});
+  const LegJoints& leg = c.legs[static_cast<std::size_t>(side)].joints;
+  r.hip_rest = model(leg.hip).translation;
+  r.knee_rest = model(leg.knee).translation;
+  r.posed = true;
+  *rig = r;
+}
+
+namespace {
+
+// The hanging rotations (model space, about the shoulder and the elbow) for an abduction.
+struct HangRotations {
+  glm::quat upper{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::quat lower{1.0f, 0.0f, 0.0f, 0.0f};
+};
+
+HangRotations hang_rotations(const ArmRig& r, const MotionSettings& s, float abduction_rad) {
+  const glm::vec3 up(0.0f, 1.0f, 0.0f);
+  const bool left = glm::dot(r.outward, r.right) < 0.0f;
+  const glm::vec3 abduction_axis = left ? r.forward : -r.forward;
+  // Straight down, out by the abduction, then forward by arm_forward_deg.
+  const glm::vec3 upper_dir = glm::angleAxis(s.arm_forward_deg * kDegToRad, r.right) *
+                              (glm::angleAxis(abduction_rad, abduction_axis) * -up);
+  HangRotations h;
+  h.upper = arc(r.elbow_rest - r.shoulder_rest, upper_dir);
+  // The forearm: the upper arm's direction turned toward the front by the elbow's flexion.
+  glm::vec3 hinge = glm::cross(upper_dir, r.forward);
+  hinge = glm::length(hinge) > 1e-6f ? glm::normalize(hinge) : r.right;
+  const glm::vec3 lower_dir = glm::angleAxis(s.elbow_flexion_deg * kDegToRad, hinge) * upper_dir;
+  h.lower = arc(h.upper * (r.wrist_rest - r.elbow_rest), lower_dir) * h.upper;
+  return h;
+}
+
+// Distance of the hanging hand (wrist -> end) from the rest thigh's axis.
+float hang_clearance(const ArmRig& r, const HangRotations& h) {
+  const glm::vec3 elbow = r.shoulder_rest + h.upper * (r.elbow_rest - r.shoulder_rest);
+  const glm::vec3 wrist = elbow + h.lower * (r.wrist_rest - r.elbow_rest);
+  float nearest = 1e30f;
+  for (const glm::vec3& end : {r.tip_rest, r.thumb_rest, r.edge_rest}) {
+    glm::vec3 on_hand;
+    glm::vec3 on_thigh;
+    closest_points(wrist, elbow + h.lower * (end - r.elbow_rest), r.hip_rest, r.knee_rest, &on_hand,
+                   &on_thigh);
+    nearest = std::min(nearest, glm::length(on_hand - on_thigh));
+  }
+  return nearest;
+}
+
+}  // namespace
+
+ArmHang hang_arm(const ArmRig& r, const MotionSettings& s, float body_height_m) {
+  ArmHang out;
+  if (!r.posed) return out;
+  float abduction = s.arm_abduction_deg * kDegToRad;
+  HangRotations h = hang_rotations(r, s, abduction);
+  // A standing hand keeps the clearance with room to spare (a quarter more), so that the
+  // per-frame push only answers the thighs' motion: wider hips or a narrower chest than a
+  // person's (the Quaternius robot) get a wider hang, found by bisection.
+  const float wanted = 1.15f * (s.thigh_radius_bh + s.hand_radius_bh) * body_height_m;
+  if (wanted > 0.0f && hang_clearance(r, h) < wanted) {
+    float lo = abduction;
+    float hi = abduction + kMaxAbductionRad;
+    if (hang_clearance(r, hang_rotations(r, s, hi)) < wanted) {
+      abduction = hi;
+    } else {
+      for (int k = 0; k < 24; ++k) {
+        const float mid = 0.5f * (lo + hi);
+        (hang_clearance(r, hang_rotations(r, s, mid)) < wanted ? lo : hi) = mid;
+      }
+      abduction = hi;
+    }
+    h = hang_rotations(r, s, abduction);
+  }
+  // Locals: the upper arm's in its (rest) parent frame; the forearm's in its frame carried by
+  // the upper arm's turn (the chain between the two is rigid).
+  out.upper_local =
+      glm::normalize(glm::conjugate(r.upper_frame_rest) * h.upper * r.upper_model_rest);
+  out.lower_local =
+      glm::normalize(glm::conjugate(h.upper * r.lower_frame_rest) * h.lower * r.lower_model_rest);
+  return out;
+}
+
+namespace {
+
+// The hand of one arm against the same side's thigh, for one frame.
+struct HandAgainstThigh {
+  const ArmRig& r;
+  const ArmFrame& f;
+  glm::vec3 shoulder;
+
+  // The hand's nearest point to the thigh's axis (on its three segments from the wrist) with
+  // the upper arm's local `upper_local`, and the gap between them.
+  float nearest(const glm::quat& upper_local, glm::vec3* on_hand, glm::vec3* gap) const {
+    const ModelTransform upper{f.frame.rotation * upper_local, shoulder, r.upper_scale};
+    const glm::vec3 elbow = apply(upper, r.elbow_in_upper);
+    const ModelTransform lower{upper.rotation * r.lower_frame_in_upper * f.lower_base, elbow,
+                               r.lower_scale};
+    const glm::vec3 wrist = apply(lower, r.wrist_in_lower);
+    // Far from the thigh (most frames): the hand's bounding sphere about the wrist settles it
+    // without the three segment tests (every hand point is within the reach of the wrist).
+    const glm::vec3 thigh = f.knee - f.hip;
+    const float thigh2 = glm::dot(thigh, thigh);
+    const float u =
+        thigh2 > 0.0f ? std::clamp(glm::dot(wrist - f.hip, thigh) / thigh2, 0.0f, 1.0f) : 0.0f;
+    const float bound =
+        glm::length(wrist - (f.hip + u * thigh)) - r.hand_reach_in_lower * r.lower_scale;
+    if (bound > 1.25f * f.clearance_m) return bound;
+    float best = 1e30f;
+    for (const glm::vec3& end : {r.tip_in_lower, r.thumb_in_lower, r.edge_in_lower}) {
+      glm::vec3 p;
+      glm::vec3 q;
+      closest_points(wrist, apply(lower, end), f.hip, f.knee, &p, &q);
+      const float d = glm::length(p - q);
+      if (d < best) {
+        best = d;
+        *on_hand = p;
+        *gap = p - q;
+      }
+    }
+    return best;
+  }
+
+  // `upper_local` turned about the shoulder by the least angle that keeps the hand the
+  // clearance from the thigh, times `share`: about `fixed_axis` (model space) when it is not
+  // zero, else about lever x away (the hand's nearest point moving straight away from the
+  // thigh). Continuous in the pose: no axis or sign is switched, the angle is regularised where
+  // the axis cannot move the hand away.
+  glm::quat clear(const glm::quat& upper_local, const glm::vec3& fixed_axis, float share) const {
+    if (!(share > 0.0f)) return upper_local;
+    glm::vec3 on_hand(0.0f);
+    glm::vec3 gap(0.0f);
+    const float distance = nearest(upper_local, &on_hand, &gap);
+    // Rounded over a quarter of the clearance, so the arm starts to move before contact and
+    // with no corner in its angle.
+    const float deficit = soft_positive(f.clearance_m - distance, 0.25f * f.clearance_m);
+    if (!(deficit > 0.0f)) return upper_local;
+    const glm::vec3 lever = on_hand - shoulder;
+    const glm::vec3 out_axis = f.frame.rotation * r.abduction_axis_local;
+    // Away from the thigh: the gap's direction, leaning outward (where abduction takes the
+    // hand, made perpendicular to the thigh) by half the clearance, so that the direction stays
+    // defined and continuous when the hand's nearest point comes to the thigh's axis itself.
+    const glm::vec3 thigh = f.knee - f.hip;
+    const float thigh2 = glm::dot(thigh, thigh);
+    glm::vec3 outward = glm::cross(out_axis, lever);
+    if (thigh2 > 1e-12f) outward -= (glm::dot(outward, thigh) / thigh2) * thigh;
+    const float outward_length = glm::length(outward);
+    const glm::vec3 away =
+        gap + (outward_length > 1e-9f ? 0.5f * f.clearance_m / outward_length : 0.0f) * outward;
+    const float away_length = glm::length(away);
+    const float lever_length = glm::length(lever);
+    if (!(away_length > 1e-9f) || !(lever_length > 1e-9f)) return upper_local;
+    const glm::vec3 dir = away / away_length;
+    glm::vec3 axis = fixed_axis;
+    float floor = 0.0f;  // below this rate the axis is no help: the angle fades out
+    if (glm::dot(axis, axis) > 0.0f) {
+      floor = 0.2f * glm::length(lever - glm::dot(lever, axis) * axis);
+    } else {
+      // lever x away, tilted toward plain abduction by a fifth of the lever (so it stays
+      // defined when the gap runs along the arm).
+      axis = glm::cross(lever, dir) + 0.2f * lever_length * out_axis;
+      const float length = glm::length(axis);
+      if (!(length > 1e-9f)) return upper_local;
+      axis /= length;
+      floor = 0.05f * lever_length;
+    }
+    // The hand's nearest point moves at `rate` (m per radian, signed) along `dir`; the angle
+    // that closes the deficit is deficit / rate, regularised by the floor.
+    const float rate = glm::dot(glm::cross(axis, lever), dir);
+    const float inverse_rate = rate / (rate * rate + floor * floor);
+    const glm::vec3 axis_local = glm::conjugate(f.frame.rotation) * axis;
+    float angle = deficit * inverse_rate;
+    // Two Newton steps on what the linearisation left (the hand moves on an arc, and its
+    // nearest point slides along the thigh), about the same axis.
+    for (int k = 0; k < 2; ++k) {
+      glm::vec3 p;
+      glm::vec3 g;
+      const float d = nearest(glm::angleAxis(angle, axis_local) * upper_local, &p, &g);
+      angle += std::max(f.clearance_m - d, 0.0f) * inverse_rate;
+    }
+    angle = share * std::clamp(angle, -kMaxAbductionRad, kMaxAbductionRad);
+    return glm::normalize(glm::angleAxis(angle, axis_local) * upper_local);
+  }
+};
+
+// The upper arm's local turned back toward hanging so that it is never more than `cap` from
+// straight down (smooth minimum of its angle and the cap, 4 degrees wide: untouched below
+// cap - 4 degrees, never above it, no corner). `*turned_back`: by how much (radians).
+glm::quat limit_angle(const ArmRig& r, const glm::quat& frame_rotation,
+                      const glm::quat& upper_local, float cap, float* turned_back) {
+  *turned_back = 0.0f;
+  if (!(cap > 0.0f)) return upper_local;
+  const glm::vec3 dir = glm::normalize(frame_rotation * upper_local * r.elbow_in_upper);
+  const glm::vec3 down(0.0f, -1.0f, 0.0f);
+  const float angle = std::acos(std::clamp(glm::dot(dir, down), -1.0f, 1.0f));
+  const float k = 4.0f * kDegToRad;
+  const float h = std::max(k - std::abs(angle - cap), 0.0f) / k;
+  const float limited = std::min(angle, cap) - 0.25f * h * h * k;
+  const glm::vec3 axis = glm::cross(dir, down);
+  const float length = glm::length(axis);
+  if (!(angle - limited > 0.0f) || !(length > 1e-6f)) return upper_local;
+  *turned_back = angle - limited;
+  const glm::vec3 axis_local = glm::conjugate(frame_rotation) * (axis / length);
+  return glm::normalize(glm::angleAxis(angle - limited, axis_local) * upper_local);
+}
+
+}  // namespace
+
+glm::quat pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransform& upper_rest) {
+  const glm::quat swung =
+      glm::normalize(glm::angleAxis(f.swing_rad, r.swing_axis_local) * f.upper_base);
+  float turned_back = 0.0f;
+  if (!(f.clearance_m > 0.0f)) {
+    return limit_angle(r, f.frame.rotation, swung, f.max_from_hanging_rad, &turned_back);
+  }
+  const HandAgainstThigh hand{r, f, apply(f.frame, upper_rest.translation)};
+  // Away from the thigh by the shortest turn; back within the limit from hanging; then, as far
+  // as the limit acted (eased in over its first 2 degrees), about the vertical through the
+  // shoulder (forward or back around the body), which leaves the angle from hanging as it is.
+  const glm::quat cleared = hand.clear(swung, glm::vec3(0.0f), 1.0f);
+  const glm::quat limited =
+      limit_angle(r, f.frame.rotation, cleared, f.max_from_hanging_rad, &turned_back);
+  const float u = std::min(turned_back / (2.0f * kDegToRad), 1.0f);
+  return hand.clear(limited, glm::vec3(0.0f, 1.0f, 0.0f), u * u * (3.0f - 2.0f * u));
+}
+
+float arm_swing_rad(int side, const glm::vec3& left_ankle, const glm::vec3& right_ankle,
+                    float pelvis_heading_rad, const MotionSettings& s, float body_height_m) {
+  const glm::vec3 forward(std::sin(pelvis_heading_rad), 0.0f, std::cos(pelvis_heading_rad));
+  // How far the other foot is ahead of this side's foot.
+  const glm::vec3 ahead = side == 0 ? right_ankle - left_ankle : left_ankle - right_ankle;
+  const float raw = s.arm_swing_deg_per_bh * glm::dot(ahead, forward) / body_height_m;
+  const float limit = s.arm_swing_max_deg;
+  if (!(limit > 0.0f)) return 0.0f;
+  return limit * std::tanh(raw / limit) * kDegToRad;  // smooth limit, slope 1 at 0
+}
+
+}  // namespace holostep::runtime
