@@ -42,4 +42,23 @@ int selection_repeats(int n, const FitSettings& settings) {
   return n > settings.selection_max_episodes ? 1 : settings.cv_repeats;
 }
 
+std::vector<FoldSplit> selection_splits(int n, const FitSettings& settings) {
+  const std::vector<int> sel = selection_subset(n, settings.selection_max_episodes);
+  const int m = static_cast<int>(sel.size());
+  std::vector<FoldSplit> out;
+  for (int rep = 0; rep < selection_repeats(n, settings); ++rep) {
+    const std::vector<int> fold = assign_folds(m, settings.cv_folds, settings.cv_seed, rep);
+    for (int f = 0; f < settings.cv_folds; ++f) {
+      FoldSplit split;
+      for (int r = 0; r < m; ++r) (fold[r] == f ? split.test : split.train).push_back(sel[r]);
+      if (!split.test.empty() && !split.train.empty()) out.push_back(std::move(split));
+    }
+  }
+  return out;
+}
+
+double selection_test_train_ratio(const FitSettings& settings) {
+  return settings.cv_folds > 1 ? 1.0 / (settings.cv_folds - 1) : 1.0;
+}
+
 }  // namespace holostep::model

@@ -18,4 +18,14 @@ std::vector<int> selection_subset(int n, int max_count);
 struct FitSettings;
 int selection_repeats(int n, const FitSettings& settings);
 
+// The model selection's folds over n episodes: for every repeat and fold, the training and the
+// held-out indices (of the selection subset), the same for every candidate of every head.
+struct FoldSplit {
+  std::vector<int> train;
+  std::vector<int> test;
+};
+std::vector<FoldSplit> selection_splits(int n, const FitSettings& settings);
+// n_test / n_train of those folds (the resampled-t correction, candidate_selection.h).
+double selection_test_train_ratio(const FitSettings& settings);
+
 }  // namespace holostep::model

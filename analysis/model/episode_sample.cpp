@@ -84,7 +84,7 @@ std::optional<EpisodeSample> make_sample(const TakeRecord& record, const SampleS
     return std::nullopt;
   }
   const double dist = std::hypot(t.dx_bh, t.dy_bh);
-  if (dist > settings.max_reach_bh) {
+  if (settings.max_reach_bh > 0.0 && dist > settings.max_reach_bh) {
     why = "out of range: target " +
           fmt("%.3f bh is beyond --max-reach %.2f bh", dist, settings.max_reach_bh);
     return std::nullopt;

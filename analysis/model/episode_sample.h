@@ -58,7 +58,7 @@ struct EpisodeSample {
 };
 
 struct SampleSettings {
-  double max_reach_bh = 0.4;   // farther targets are out of range
+  double max_reach_bh = 0.0;   // > 0: farther targets are out of range; 0: no limit
   double pivot_max_bh = 0.07;  // a move shorter than this is a pivot
   int max_step_count = 16;     // the format's capacity (kMaxFootprints)
 };

@@ -2,14 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <set>
+#include <sstream>
 #include <tuple>
 
+#include "analysis/model/candidate_selection.h"
 #include "analysis/model/cv_folds.h"
 #include "analysis/model/model_writer.h"
+#include "runtime/model/model_loader.h"
+#include "runtime/model/predictors.h"
 
 namespace holostep::model {
 namespace {
@@ -27,40 +31,262 @@ struct Tally {
     err += std::abs(count_pred - e.step_count);
     strategy += strategy_pred == e.strategy;
   }
-  Metrics metrics(bool has_foot, bool has_count, bool has_strategy) const {
+  Metrics metrics() const {
     Metrics m;
     m.n = n;
     const double d = std::max(1, n);
-    m.foot_accuracy = has_foot ? foot / d : kNotApplicable;
-    m.count_exact = has_count ? exact / d : kNotApplicable;
-    m.count_within_one = has_count ? within / d : kNotApplicable;
-    m.count_mae = has_count ? err / d : kNotApplicable;
-    m.strategy_accuracy = has_strategy ? strategy / d : kNotApplicable;
+    m.foot_accuracy = foot / d;
+    m.count_exact = exact / d;
+    m.count_within_one = within / d;
+    m.count_mae = err / d;
+    m.strategy_accuracy = strategy / d;
     return m;
   }
 };
-
-int lower_median(std::vector<int> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[(v.size() - 1) / 2];
-}
 
 template <std::size_t N>
 int mode_of(const std::array<int, N>& counts) {
   return static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
 }
 
+// One held-out episode's scores under one predictor (a row of a head's table).
+struct Record {
+  int episode = 0;  // index into the samples
+  int fold = 0;     // outer fold id (over all draws)
+  double hit = 0.0, within = 0.0, err = 0.0, loss = 0.0;
+};
+struct Tape {
+  std::vector<Record> records;
+  std::map<int, std::string> member_of_fold;  // which member stood for the row in each fold
+};
+
+// Rows per head, in order of first appearance ("model" first).
+struct Tapes {
+  std::array<std::vector<std::string>, kHeadCount> order;
+  std::array<std::map<std::string, Tape>, kHeadCount> rows;
+  Tape& at(int head, const std::string& row) {
+    if (rows[head].find(row) == rows[head].end()) order[head].push_back(row);
+    return rows[head][row];
+  }
+};
+
+runtime::ModelTarget target_of(const EpisodeSample& e) { return {e.dx_bh, e.dy_bh, e.gamma_deg}; }
+
+Record foot_record(double p_left, const EpisodeSample& e, double floor) {
+  Record r;
+  r.hit = ((p_left >= 0.5) == (e.starting_foot == 0)) ? 1.0 : 0.0;
+  r.loss = foot_log_loss(p_left, e.starting_foot, floor);
+  return r;
+}
+
+Record count_record(std::span<const double, kMaxCount + 1> p, const EpisodeSample& e) {
+  Record r;
+  const int mode = runtime::most_likely_step_count(p);
+  r.hit = mode == e.step_count ? 1.0 : 0.0;
+  r.within = std::abs(mode - e.step_count) <= 1 ? 1.0 : 0.0;
+  r.err = std::abs(mode - e.step_count);
+  r.loss = ranked_probability_score(p, e.step_count);
+  return r;
+}
+
+Record strategy_record(const std::array<double, 3>& p, const EpisodeSample& e, double floor) {
+  Record r;
+  const int arg = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+  r.hit = arg == e.strategy ? 1.0 : 0.0;
+  r.loss = class_log_loss(p[e.strategy], floor);
+  return r;
+}
+
+void push(Tape& tape, Record r, int episode, int fold, const std::string& member) {
+  r.episode = episode;
+  r.fold = fold;
+  tape.records.push_back(r);
+  if (!member.empty()) tape.member_of_fold[fold] = member;
+}
+
+// Fits on `train`, predicts `test` (indices into samples) through the runtime and records every
+// row of every head.
+bool score_split(const std::vector<EpisodeSample>& samples, std::vector<EpisodeSample> train,
+                 const std::vector<int>& test, int fold, const std::string& name,
+                 const EvaluationSettings& settings, Tapes& tapes, Tally& model, Tally& majority,
+                 EvaluationReport& report, std::string& error) {
+  std::array<int, 2> feet{};
+  std::array<int, kMaxCount + 1> counts{};
+  std::array<int, 3> strategies{};
+  for (const EpisodeSample& e : train) {
+    ++feet[e.starting_foot];
+    ++counts[e.step_count];
+    ++strategies[e.strategy];
+  }
+  int dup = 0;
+  const ModelFit fit = fit_model(std::move(train), settings.fit, dup);
+  const SubModelFit& pop = fit.population;
+  report.chosen.push_back(name + ": foot " + pop.foot.chosen + "; count " + pop.count.chosen +
+                          "; strategy " + pop.strategy.chosen);
+  auto loaded = runtime::load_model_buffer(model_to_json(fit, FitProvenance{}), "<fold model>");
+  if (!loaded.ok()) {
+    error = name + ": " + loaded.error().message();
+    return false;
+  }
+  const runtime::SteppingModel& m = *loaded.value();
+  const int pop_id = runtime::kPopulation;
+  const double floor = settings.fit.probability_floor;
+  // Outside the coverage every answer is the prior, for the families as for the model.
+  runtime::StartingFootModel foot_prior;
+  runtime::StepCountModel count_prior;
+  runtime::StrategyModel strategy_prior;
+  strategy_prior.turn_in_place_bh = settings.fit.turn_in_place_bh;
+  const int foot_major = feet[1] > feet[0] ? 1 : 0;
+  const int count_major = mode_of(counts);
+  const int strategy_major = mode_of(strategies);
+  std::array<double, kMaxCount + 1> p{};
+  for (int i : test) {
+    const EpisodeSample& e = samples[i];
+    const runtime::ModelTarget t = target_of(e);
+    const bool covered = runtime::covers(m, pop_id, t);
+    const double p_left = runtime::predict_p_left(m, pop_id, t);
+    runtime::predict_step_count(m, pop_id, t, p);
+    const int count = runtime::most_likely_step_count(p);
+    const auto ps = runtime::predict_strategy(m, pop_id, t);
+    const int strategy = static_cast<int>(std::max_element(ps.begin(), ps.end()) - ps.begin());
+    model.add(e, p_left >= 0.5 ? 0 : 1, count, strategy);
+    majority.add(e, foot_major, count_major, strategy_major);
+    report.predicted_foot[i] = p_left >= 0.5 ? 0 : 1;
+    report.predicted_count[i] = count;
+    push(tapes.at(0, "model"), foot_record(p_left, e, floor), i, fold, pop.foot.chosen);
+    push(tapes.at(1, "model"), count_record(p, e), i, fold, pop.count.chosen);
+    push(tapes.at(2, "model"), strategy_record(ps, e, floor), i, fold, pop.strategy.chosen);
+    for (const auto& f : pop.foot.families) {
+      const double q = runtime::starting_foot_p_left(covered ? f.predictor : foot_prior, t);
+      push(tapes.at(0, f.family), foot_record(q, e, floor), i, fold, f.member);
+    }
+    for (const auto& f : pop.count.families) {
+      runtime::step_count_probabilities(covered ? f.predictor : count_prior, t, p);
+      push(tapes.at(1, f.family), count_record(p, e), i, fold, f.member);
+    }
+    for (const auto& f : pop.strategy.families) {
+      const auto q = runtime::strategy_probabilities(covered ? f.predictor : strategy_prior, t);
+      push(tapes.at(2, f.family), strategy_record(q, e, floor), i, fold, f.member);
+    }
+  }
+  report.folds.push_back(name + ": " + std::to_string(test.size()) + " held out");
+  return true;
+}
+
+// Paired differences from the baseline row: per outer fold (cross-validation: the resampled-t
+// correction with n_test / n_train = ratio), or per episode (held-out halves, ratio 0).
+Interval versus(const Tape& row, const Tape& base, double Record::*field, bool per_fold,
+                double ratio) {
+  std::map<std::pair<int, int>, double> b;
+  for (const Record& r : base.records) b[{r.fold, r.episode}] = r.*field;
+  std::map<int, std::pair<double, int>> by_fold;
+  std::vector<double> d;
+  for (const Record& r : row.records) {
+    const auto it = b.find({r.fold, r.episode});
+    if (it == b.end()) continue;
+    if (per_fold) {
+      auto& f = by_fold[r.fold];
+      f.first += r.*field - it->second;
+      ++f.second;
+    } else {
+      d.push_back(r.*field - it->second);
+    }
+  }
+  for (const auto& [fold, f] : by_fold) d.push_back(f.first / f.second);
+  return paired_interval(d, per_fold ? ratio : 0.0);
+}
+
+FamilyFigures figures_of(const std::string& name, const Tape& tape, const Tape* base,
+                         bool per_fold, double ratio) {
+  FamilyFigures f;
+  f.family = name;
+  for (const auto& [fold, member] : tape.member_of_fold) ++f.members[member];
+  for (const Record& r : tape.records) {
+    f.hit += r.hit;
+    f.within += r.within;
+    f.mae += r.err;
+    f.loss += r.loss;
+  }
+  f.n = static_cast<int>(tape.records.size());
+  const double d = std::max(1, f.n);
+  f.hit /= d;
+  f.within /= d;
+  f.mae /= d;
+  f.loss /= d;
+  if (base != nullptr) {
+    f.hit_vs_baseline = versus(tape, *base, &Record::hit, per_fold, ratio);
+    f.mae_vs_baseline = versus(tape, *base, &Record::err, per_fold, ratio);
+    f.loss_vs_baseline = versus(tape, *base, &Record::loss, per_fold, ratio);
+  }
+  return f;
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ls(line);
+  for (std::string v; std::getline(ls, v, ',');) {
+    if (!v.empty() && v.back() == '\r') v.pop_back();
+    f.push_back(v);
+  }
+  return f;
+}
+
 }  // namespace
 
-int same_side_foot(double dx_bh, double gamma_deg) {
-  if (dx_bh > 1e-9) return 1;
-  if (dx_bh < -1e-9) return 0;
-  return gamma_deg >= 0.0 ? 0 : 1;
+const char* head_name(int head) {
+  return head == 0 ? "starting foot" : head == 1 ? "step count" : "strategy";
+}
+
+bool read_halves(const std::string& path, std::map<std::string, int>& halves,
+                 std::string& error) {
+  std::ifstream in(path);
+  if (!in) {
+    error = path + ": cannot be opened";
+    return false;
+  }
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> head = split_csv(line);
+  int take_col = -1;
+  int half_col = -1;
+  int index_col = -1;
+  for (int i = 0; i < static_cast<int>(head.size()); ++i) {
+    if (head[i] == "take" || head[i] == "file") take_col = i;
+    if (head[i] == "half") half_col = i;
+    if (head[i] == "target_index") index_col = i;
+  }
+  if (take_col < 0 || (half_col < 0 && index_col < 0)) {
+    error = path + ": line 1: needs a take (or file) column and a half (or target_index) column";
+    return false;
+  }
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    if (line.empty()) continue;
+    const std::vector<std::string> f = split_csv(line);
+    const int need = std::max(take_col, half_col >= 0 ? half_col : index_col);
+    if (static_cast<int>(f.size()) <= need) {
+      error = path + ": line " + std::to_string(row) + ": too few fields";
+      return false;
+    }
+    std::string take = f[take_col];
+    const auto dot = take.rfind('.');
+    if (head[take_col] == "file" && dot != std::string::npos) take = take.substr(0, dot);
+    char* end = nullptr;
+    const std::string& v = half_col >= 0 ? f[half_col] : f[index_col];
+    const long x = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || x < 0 || (half_col >= 0 && x > 1)) {
+      error = path + ": line " + std::to_string(row) + ": '" + v + "' is not a " +
+              (half_col >= 0 ? "half (0 or 1)" : "target index");
+      return false;
+    }
+    halves[take] = half_col >= 0 ? static_cast<int>(x) : static_cast<int>((x / 8 + (x % 8) / 2) % 2);
+  }
+  return true;
 }
 
 bool evaluate(const std::vector<EpisodeSample>& samples, const EvaluationSettings& settings,
-              const PredictFromModel& predict, EvaluationReport& report, std::string& error) {
+              EvaluationReport& report, std::string& error) {
   const int n = static_cast<int>(samples.size());
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
@@ -70,9 +296,32 @@ bool evaluate(const std::vector<EpisodeSample>& samples, const EvaluationSetting
     return std::tie(x.take, x.subject, x.dx_bh, x.dy_bh, x.gamma_deg) <
            std::tie(y.take, y.subject, y.dx_bh, y.dy_bh, y.gamma_deg);
   });
-  std::vector<int> fold(n, 0);
+  // Draws of the outer folds: fold[d][i], with names.
+  std::vector<std::vector<int>> draws;
   std::vector<std::string> names;
-  if (settings.leave_one_subject_out) {
+  bool per_fold = true;
+  if (!settings.halves.empty()) {
+    std::vector<int> fold(n, -1);
+    int in[2] = {0, 0};
+    for (int i = 0; i < n; ++i) {
+      const auto it = settings.halves.find(samples[i].take);
+      if (it == settings.halves.end()) {
+        error = "take '" + samples[i].take + "' is in neither half of the split";
+        return false;
+      }
+      fold[i] = it->second;
+      ++in[it->second];
+    }
+    if (in[0] < 2 || in[1] < 2) {
+      error = "each half of the split needs at least 2 episodes (" + std::to_string(in[0]) +
+              " and " + std::to_string(in[1]) + ")";
+      return false;
+    }
+    draws.push_back(fold);
+    names = {"half 0", "half 1"};
+    per_fold = false;
+    report.protocol = "held-out halves (fit on one half, score the other, both ways)";
+  } else if (settings.leave_one_subject_out) {
     std::set<std::string> subjects;
     for (const EpisodeSample& e : samples) subjects.insert(e.subject);
     if (subjects.size() < 2) {
@@ -81,95 +330,70 @@ bool evaluate(const std::vector<EpisodeSample>& samples, const EvaluationSetting
       return false;
     }
     names.assign(subjects.begin(), subjects.end());
+    std::vector<int> fold(n);
     for (int i = 0; i < n; ++i) {
       fold[i] = static_cast<int>(std::find(names.begin(), names.end(), samples[i].subject) -
                                  names.begin());
     }
+    draws.push_back(fold);
+    report.protocol = "leave-one-subject-out cross-validation";
   } else {
     if (settings.folds < 2 || settings.folds > n) {
       error = "--folds must be between 2 and the number of episodes (" + std::to_string(n) + ")";
       return false;
     }
-    const std::vector<int> f = assign_folds(n, settings.folds, settings.seed, 0);
-    for (int r = 0; r < n; ++r) fold[order[r]] = f[r];
+    for (int d = 0; d < std::max(1, settings.repeats); ++d) {
+      const std::vector<int> f = assign_folds(n, settings.folds, settings.seed + d, 0);
+      std::vector<int> fold(n);
+      for (int r = 0; r < n; ++r) fold[order[r]] = f[r];
+      draws.push_back(fold);
+    }
     for (int k = 0; k < settings.folds; ++k) names.push_back("fold " + std::to_string(k + 1));
+    report.protocol = std::to_string(settings.folds) + "-fold nested cross-validation, " +
+                      std::to_string(draws.size()) + (draws.size() == 1 ? " draw" : " draws");
   }
-  report = EvaluationReport{};
+  report = EvaluationReport{report.protocol};
   report.predicted_foot.assign(n, -1);
   report.predicted_count.assign(n, -1);
-  Tally model, majority, same_side, per_bin;
-  for (int k = 0; k < static_cast<int>(names.size()); ++k) {
-    std::vector<EpisodeSample> train;
-    std::vector<int> test_index;
-    for (int i = 0; i < n; ++i) {
-      if (fold[i] == k) {
-        test_index.push_back(i);
-      } else {
-        train.push_back(samples[i]);
+  Tapes tapes;
+  Tally model;
+  Tally majority;
+  const int groups = static_cast<int>(names.size());
+  for (std::size_t d = 0; d < draws.size(); ++d) {
+    for (int k = 0; k < groups; ++k) {
+      std::vector<EpisodeSample> train;
+      std::vector<int> test;
+      for (int i = 0; i < n; ++i) {
+        if (draws[d][i] == k) {
+          test.push_back(i);
+        } else {
+          train.push_back(samples[i]);
+        }
+      }
+      if (test.empty()) continue;
+      const std::string name =
+          draws.size() > 1 ? "draw " + std::to_string(d + 1) + " " + names[k] : names[k];
+      if (train.size() < 2) {
+        error = name + ": fewer than 2 episodes to fit on";
+        return false;
+      }
+      const int fold_id = static_cast<int>(d) * groups + k;
+      if (!score_split(samples, std::move(train), test, fold_id, name, settings, tapes, model,
+                       majority, report, error)) {
+        return false;
       }
     }
-    if (test_index.empty()) continue;
-    if (train.size() < 2) {
-      error = names[k] + ": fewer than 2 episodes to fit on";
-      return false;
-    }
-    // Baselines from the training folds.
-    std::array<int, 2> feet{};
-    std::array<int, kMaxCount + 1> counts{};
-    std::array<int, 3> strategies{};
-    std::array<std::vector<int>, kBinCount> by_bin;
-    std::vector<int> all_counts;
-    for (const EpisodeSample& e : train) {
-      ++feet[e.starting_foot];
-      ++counts[e.step_count];
-      ++strategies[e.strategy];
-      by_bin[gamma_bin_of(e.gamma_deg)].push_back(e.step_count);
-      all_counts.push_back(e.step_count);
-    }
-    int dup = 0;
-    const ModelFit fit = fit_model(std::move(train), settings.fit, dup);
-    report.chosen.push_back(names[k] + ": foot " + fit.population.foot.chosen + "; count " +
-                            fit.population.count.chosen + "; strategy " +
-                            fit.population.strategy.chosen);
-    const std::string text = model_to_json(fit, FitProvenance{});
-    std::vector<const EpisodeSample*> test;
-    test.reserve(test_index.size());
-    for (int i : test_index) test.push_back(&samples[i]);
-    std::vector<Prediction> pred;
-    if (!predict(text, test, pred, error)) {
-      error.insert(0, names[k] + ": ");
-      return false;
-    }
-    if (pred.size() != test.size()) {
-      error = names[k] + ": the predictor returned " + std::to_string(pred.size()) +
-              " predictions for " + std::to_string(test.size()) + " episodes";
-      return false;
-    }
-    const int foot_major = feet[1] > feet[0] ? 1 : 0;
-    const int count_major = mode_of(counts);
-    const int strategy_major = mode_of(strategies);
-    const int overall_median = lower_median(all_counts);
-    for (std::size_t t = 0; t < test.size(); ++t) {
-      const EpisodeSample& e = *test[t];
-      const Prediction& p = pred[t];
-      const int foot = p.p_left >= 0.5 ? 0 : 1;
-      const int count = most_likely_count(p.p_count);
-      const int strategy = static_cast<int>(
-          std::max_element(p.p_strategy.begin(), p.p_strategy.end()) - p.p_strategy.begin());
-      model.add(e, foot, count, strategy);
-      report.predicted_foot[test_index[t]] = foot;
-      report.predicted_count[test_index[t]] = count;
-      majority.add(e, foot_major, count_major, strategy_major);
-      same_side.add(e, same_side_foot(e.dx_bh, e.gamma_deg), count_major, strategy_major);
-      const auto& bin = by_bin[gamma_bin_of(e.gamma_deg)];
-      per_bin.add(e, foot_major, bin.empty() ? overall_median : lower_median(bin), strategy_major);
-    }
-    report.folds.push_back(names[k] + ": " + std::to_string(test.size()) + " held out");
   }
-  report.model = model.metrics(true, true, true);
-  report.majority = majority.metrics(true, true, true);
-  report.same_side = same_side.metrics(true, false, false);
-  report.per_bin_median = per_bin.metrics(false, true, false);
+  report.model = model.metrics();
+  report.majority = majority.metrics();
+  const double ratio = groups > 1 ? 1.0 / (groups - 1) : 1.0;
+  for (int h = 0; h < kHeadCount; ++h) {
+    const auto base = tapes.rows[h].find("baseline");
+    const Tape* b = base == tapes.rows[h].end() ? nullptr : &base->second;
+    for (const std::string& row : tapes.order[h]) {
+      report.heads[h].push_back(figures_of(row, tapes.rows[h][row], b, per_fold, ratio));
+    }
+  }
   return true;
 }
 

@@ -8,7 +8,9 @@
 namespace holostep::model {
 
 struct FitSettings {
-  double max_reach_bh = 0.4;      // episodes with a farther target are out of range
+  // > 0: episodes with a farther target are out of range; 0: every episode is fitted and the
+  // coverage reaches as far as the fitted targets do (the range the data covers).
+  double max_reach_bh = 0.0;
   double pivot_max_bh = 0.07;     // moves shorter than this are pivots (the seed's micro-step)
   double turn_in_place_bh = 0.1;  // the strategy label's own turn-in-place translation
   // Model selection: repeated K-fold cross-validation inside the fitted episodes, folds drawn
@@ -23,8 +25,17 @@ struct FitSettings {
   std::vector<double> qda_reg_params = {0.0, 0.0003, 0.001, 0.003, 0.01, 0.03};
   std::vector<double> qda_prior_episodes = {1.0, 2.0, 5.0, 10.0, 20.0};
   std::vector<double> logistic_penalties = {0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0};
-  std::vector<int> knn_ks = {1, 3, 5, 7, 9, 13, 17};
-  std::vector<double> knn_gamma_scales_bh = {0.1, 0.2, 0.3, 0.5};
+  // Smoothers (target_smoothers.h): k nearest targets, kernel bandwidths, gamma scales, and the
+  // grid they are stored on.
+  std::vector<int> smoother_ks = {20, 10, 5};
+  std::vector<double> smoother_bandwidths_bh = {0.15, 0.1, 0.06};
+  std::vector<double> smoother_gamma_scales_bh = {0.5, 0.2};
+  double smoother_pseudo_count = 1.0;  // toward the training shares, per node
+  double grid_step_bh = 0.1;
+  double grid_unit = 0.001;  // node values are stored as integers of this
+  // The choice: the first candidate (simplest first) whose loss is within selection_noise_z
+  // corrected standard errors of the best one's (candidate_selection.h).
+  double selection_noise_z = 1.0;
   std::vector<double> feature_penalties = {0.1, 1.0, 10.0, 100.0};
   double strategy_pseudo_count = 0.5;  // per class and bin, for the per-bin strategy frequencies
   double probability_floor = 1e-6;     // log-losses clip probabilities to [floor, 1 - floor]
@@ -33,7 +44,8 @@ struct FitSettings {
   // In a model that holds aggregate-only data, no statistic (class mean and covariance,
   // quantiles, residual spread) of fewer episodes or steps than this is stored.
   int min_aggregate_count = 5;
-  // Coverage grid: rings 0.05 bh (in place), then every 0.1 bh up to max_reach_bh.
+  // Coverage grid: rings 0.05 bh (in place), then every 0.1 bh up to the farthest fitted target
+  // (rounded up to 0.05 bh; at most max_reach_bh when it is set).
   int coverage_sectors = 8;
   int coverage_neighbourhood = 1;
   int coverage_min_count = 1;

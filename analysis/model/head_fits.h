@@ -17,12 +17,15 @@ Eigen::MatrixXd term_matrix(const Samples& s);
 Eigen::MatrixXd design(const Eigen::MatrixXd& terms, const std::vector<int>& rows,
                        const TermSet& set);
 
+// The heads share `near` (the smoothers' kNN lists per selection fold, target_smoothers.h).
+class NeighbourCache;
 FootHead fit_foot_head(const Samples& s, const Eigen::MatrixXd& terms, const FitSettings& settings,
-                       bool aggregate_only);
+                       bool aggregate_only, NeighbourCache& near);
 CountHead fit_count_head(const Samples& s, const Eigen::MatrixXd& terms,
-                         const FitSettings& settings, bool aggregate_only);
+                         const FitSettings& settings, bool aggregate_only, NeighbourCache& near);
 StrategyHead fit_strategy_head(const Samples& s, const Eigen::MatrixXd& terms,
-                               const FitSettings& settings);
+                               const FitSettings& settings, bool aggregate_only,
+                               NeighbourCache& near);
 FeatureHead fit_feature_head(const Samples& s, const Eigen::MatrixXd& terms, int feature,
                              const FitSettings& settings, bool aggregate_only);
 StatisticsFit fit_statistics(const Samples& s, const FitSettings& settings, bool aggregate_only);

@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "analysis/model/head_fits.h"
+#include "analysis/model/target_smoothers.h"
 
 namespace holostep::model {
 namespace {
@@ -50,17 +51,18 @@ SubModelFit fit_sub_model(const std::vector<const EpisodeSample*>& samples,
   m.statistics = fit_statistics(samples, settings, aggregate_only);
   if (samples.size() < 2) {
     // Nothing to cross-validate: every head stays the prior (the QDA bins unfitted).
-    for (int b = 0; b < kBinCount; ++b) m.foot.qda[b].reason = "fewer than 2 episodes";
+    for (int b = 0; b < kBinCount; ++b) m.foot.qda_reason[b] = "fewer than 2 episodes";
     m.count.chosen = m.foot.chosen = m.strategy.chosen = "prior (fewer than 2 episodes)";
-    m.strategy.turn_in_place_bh = settings.turn_in_place_bh;
+    m.strategy.predictor.turn_in_place_bh = settings.turn_in_place_bh;
     for (const EpisodeSample* e : samples)
-      ++m.strategy.counts[gamma_bin_of(e->gamma_deg)][e->strategy];
+      ++m.strategy.predictor.counts[gamma_bin_of(e->gamma_deg)][e->strategy];
     return m;
   }
   const Eigen::MatrixXd terms = term_matrix(samples);
-  m.foot = fit_foot_head(samples, terms, settings, aggregate_only);
-  m.count = fit_count_head(samples, terms, settings, aggregate_only);
-  m.strategy = fit_strategy_head(samples, terms, settings);
+  NeighbourCache near;  // the smoothers' kNN lists, shared by the heads
+  m.foot = fit_foot_head(samples, terms, settings, aggregate_only, near);
+  m.count = fit_count_head(samples, terms, settings, aggregate_only, near);
+  m.strategy = fit_strategy_head(samples, terms, settings, aggregate_only, near);
   for (int f = 0; f < kFeatureCount; ++f) {
     m.features[f] = fit_feature_head(samples, terms, f, settings, aggregate_only);
   }

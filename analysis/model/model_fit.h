@@ -12,58 +12,71 @@
 #include "analysis/model/fit_settings.h"
 #include "analysis/model/qda.h"
 #include "analysis/model/target_terms.h"
+#include "runtime/model/gamma_bins.h"
+#include "runtime/model/stepping_model.h"
 
 namespace holostep::model {
 
-inline constexpr int kBinCount = 8;
-inline constexpr int kMaxCount = 16;
+inline constexpr int kBinCount = runtime::kGammaBinCount;
+inline constexpr int kMaxCount = runtime::kMaxStepCount;
 using CountProbabilities = std::array<double, kMaxCount + 1>;
-inline constexpr double kKnnPositionUnit_bh = 0.001;
-inline constexpr double kKnnHeadingUnit_deg = 0.1;
 
-// One candidate predictor's cross-validated scores (mean per episode over folds and repeats).
+// A mean with its 95 % interval.
+struct Interval {
+  double mean = 0.0;
+  double low = 0.0;
+  double high = 0.0;
+};
+
+// One candidate predictor's cross-validated scores (mean per episode over folds and repeats),
+// and its paired difference from the head's baseline over the same folds (this minus baseline).
 struct CandidateScore {
   std::string name;
+  std::string family;     // "baseline", "prior", "knn", "kernel", "logistic", "qda", ...
   double loss = 0.0;      // the head's selection loss (log-loss or ranked probability score)
   double accuracy = 0.0;  // hit rate of the point prediction
   double mae = 0.0;       // step count only
-  bool storable = true;   // false: the model may not hold it (kNN over aggregate-only episodes)
+  bool storable = true;   // false: the model may not hold it (aggregate-only data)
+  Interval loss_vs_baseline, accuracy_vs_baseline, mae_vs_baseline;
 };
 
+// A family's best member (lowest cross-validated loss among its storable candidates) fitted on
+// every episode: what `holostep evaluate` scores beside the chosen predictor.
+template <class Predictor>
+struct FamilyFit {
+  std::string family;
+  std::string member;
+  Predictor predictor;
+};
+
+// Each head holds the runtime's own predictor (runtime/model/stepping_model.h), which is what the
+// fit's cross-validation scores (runtime/model/predictors.h) and what the writer writes.
 struct FootHead {
-  enum class Kind { kPrior, kLogistic, kQda, kQdaShrunk } kind = Kind::kPrior;
-  TermSet terms;
-  std::vector<double> coef;  // kLogistic: logit P(left), per term
-  double prior_episodes = 0.0;
-  double qda_reg_param = 0.0;
-  std::array<QdaFit, kBinCount> qda{};  // always: the plain per-bin QDA (figures)
+  runtime::StartingFootModel predictor;  // the chosen predictor and, always, the plain QDA
+  TermSet terms;                         // kLogistic: the terms of predictor.logit, file order
+  std::array<std::string, kBinCount> qda_reason{};  // why a plain QDA bin is not fitted
+  std::string smoother;                             // kGrid: what the grid smooths
   std::vector<CandidateScore> cv;
   std::string chosen;
+  std::vector<FamilyFit<runtime::StartingFootModel>> families;
 };
 
 struct CountHead {
-  enum class Kind { kPrior, kPerBin, kKnn, kMultinomial } kind = Kind::kPrior;
-  std::array<CountProbabilities, kBinCount> per_bin{};
-  int knn_k = 0;
-  double knn_gamma_scale_bh = 0.0;
-  // dx, dy in kKnnPositionUnit_bh, gamma in kKnnHeadingUnit_deg (integers), count.
-  std::vector<std::array<double, 4>> knn_points;
-  std::vector<int> classes;
-  TermSet terms;
-  std::vector<std::vector<double>> coef;  // per class, per term
+  runtime::StepCountModel predictor;
+  TermSet terms;  // kMultinomial
+  std::string smoother;
   std::vector<CandidateScore> cv;
   std::string chosen;
+  std::vector<FamilyFit<runtime::StepCountModel>> families;
 };
 
 struct StrategyHead {
-  enum class Kind { kPrior, kPerBin, kSoftmax } kind = Kind::kPrior;
-  double turn_in_place_bh = 0.1;
-  std::array<std::array<double, 3>, kBinCount> per_bin{};
-  TermSet terms;
-  std::array<std::vector<double>, 3> coef;
-  std::array<std::array<int, 3>, kBinCount> counts{};
+  runtime::StrategyModel predictor;  // counts (observed labels per bin) always
+  TermSet terms;                     // kSoftmax
+  std::string smoother;
   std::vector<CandidateScore> cv;
   std::string chosen;
+  std::vector<FamilyFit<runtime::StrategyModel>> families;
 };
 
 struct FeatureHead {
@@ -130,17 +143,14 @@ SubModelFit fit_sub_model(const std::vector<const EpisodeSample*>& samples,
 ModelFit fit_model(std::vector<EpisodeSample> samples, const FitSettings& settings,
                    int& duplicates);
 
-// Predictions of the analysis-side heads (cross-validation inside the fit, and tests that compare
-// them with the runtime's); no coverage or prior fallback here.
+// Predictions of the heads, by the runtime's own formulas (runtime/model/predictors.h); no
+// coverage or prior fallback here.
 double head_p_left(const FootHead& h, double dx, double dy, double gamma_deg);
 CountProbabilities head_count(const CountHead& h, double dx, double dy, double gamma_deg);
 std::array<double, 3> head_strategy(const StrategyHead& h, double dx, double dy, double gamma_deg);
 
-// The documented priors (docs/model-format.md §Priors), as the runtime computes them.
-double prior_logit_left(double dx, double gamma_deg);
-CountProbabilities prior_count(double dx, double dy, double gamma_deg);
-
-int gamma_bin_of(double gamma_deg);
+// The runtime's definitions under the fit's names.
+inline int gamma_bin_of(double gamma_deg) { return runtime::gamma_bin(gamma_deg); }
 int most_likely_count(const CountProbabilities& p);
 
 }  // namespace holostep::model

@@ -28,7 +28,13 @@ long units(double v, double unit) { return std::lround(v / unit); }
 
 json term_names(const TermSet& t) {
   json a = json::array();
-  for (int i : t) a.push_back(std::string(kTermNames[i]));
+  for (int i : t) a.push_back(std::string(runtime::term_name(static_cast<runtime::Term>(i))));
+  return a;
+}
+
+json coefficients(const TermSet& t, const runtime::LinearForm& f) {
+  json a = json::array();
+  for (int i : t) a.push_back(f.coef[i]);
   return a;
 }
 
@@ -39,24 +45,45 @@ double six_digits(double v) {
   return std::strtod(buf, nullptr);
 }
 
+json interval_json(const Interval& i) {
+  return {six_digits(i.mean), six_digits(i.low), six_digits(i.high)};
+}
+
 json cv_json(const std::vector<CandidateScore>& cv, const std::string& chosen, bool counts) {
   json c = json::array();
   for (const CandidateScore& s : cv) {
-    json e = {
-        {"candidate", s.name}, {"loss", six_digits(s.loss)}, {"accuracy", six_digits(s.accuracy)}};
+    json e = {{"candidate", s.name},
+              {"family", s.family},
+              {"loss", six_digits(s.loss)},
+              {"accuracy", six_digits(s.accuracy)}};
     if (counts) e["mae"] = six_digits(s.mae);
     if (!s.storable) e["storable"] = false;
+    if (s.family != "baseline") {
+      json vs = {{"loss", interval_json(s.loss_vs_baseline)},
+                 {"accuracy", interval_json(s.accuracy_vs_baseline)}};
+      if (counts) vs["mae"] = interval_json(s.mae_vs_baseline);
+      e["vs_baseline"] = vs;
+    }
     c.push_back(e);
   }
   return {{"chosen", chosen}, {"candidates", c}};
 }
 
-json qda_bin(const QdaFit& q) {
-  if (!q.fitted) return {{"count", q.count}, {"fitted", false}, {"reason", q.reason}};
+// A grid's node values as integers of kGridUnit (the fit quantised them so).
+json grid_json(const runtime::TargetGrid& g, double unit) {
+  json values = json::array();
+  for (double v : g.values) values.push_back(std::lround(v / unit));
+  return {{"dx0_bh", g.dx0_bh}, {"dy0_bh", g.dy0_bh}, {"step_bh", g.step_bh},
+          {"nx", g.nx},         {"ny", g.ny},         {"gamma_nodes", g.gamma_nodes},
+          {"unit", unit},       {"values", values}};
+}
+
+json qda_bin(const runtime::QdaBin& q, const std::string& reason) {
+  if (!q.fitted) return {{"count", q.count}, {"fitted", false}, {"reason", reason}};
   json classes = json::array();
   const char* labels[2] = {"left", "right"};
   for (int k = 0; k < 2; ++k) {
-    const QdaClassFit& c = q.classes[k];
+    const runtime::QdaClass& c = q.classes[k];
     classes.push_back(
         {{"label", labels[k]},
          {"count", c.count},
@@ -68,38 +95,54 @@ json qda_bin(const QdaFit& q) {
   return {{"count", q.count}, {"fitted", true}, {"classes", classes}};
 }
 
-json foot_json(const FootHead& h) {
+json foot_json(const FootHead& h, double unit) {
+  using runtime::FootPredictor;
+  const runtime::StartingFootModel& m = h.predictor;
   json p;
-  switch (h.kind) {
-    case FootHead::Kind::kPrior:
+  switch (m.predictor) {
+    case FootPredictor::kPrior:
       p = {{"kind", "prior"}};
       break;
-    case FootHead::Kind::kLogistic:
-      p = {{"kind", "logistic"}, {"terms", term_names(h.terms)}, {"coef", h.coef}};
+    case FootPredictor::kLogistic:
+      p = {{"kind", "logistic"}, {"terms", term_names(h.terms)}, {"coef", coefficients(h.terms, m.logit)}};
       break;
-    case FootHead::Kind::kQda:
+    case FootPredictor::kQda:
       p = {{"kind", "qda"}};
       break;
-    case FootHead::Kind::kQdaShrunk:
-      p = {{"kind", "qda_shrunk"}, {"prior_episodes", h.prior_episodes}};
+    case FootPredictor::kQdaShrunk:
+      p = {{"kind", "qda_shrunk"}, {"prior_episodes", m.prior_episodes}};
+      break;
+    case FootPredictor::kSameSide:
+      p = {{"kind", "same_side"}, {"p_same", m.p_same}};
+      break;
+    case FootPredictor::kGrid:
+      p = {{"kind", "grid"}, {"smoother", h.smoother}, {"grid", grid_json(m.grid, unit)}};
       break;
   }
   json bins = json::array();
-  for (const QdaFit& q : h.qda) bins.push_back(qda_bin(q));
+  for (int b = 0; b < kBinCount; ++b) bins.push_back(qda_bin(m.qda[b], h.qda_reason[b]));
   return {{"predictor", p},
-          {"qda", {{"reg_param", h.qda_reg_param}, {"bins", bins}}},
+          {"qda", {{"reg_param", m.reg_param}, {"bins", bins}}},
           {"cv", cv_json(h.cv, h.chosen, false)}};
 }
 
-json count_json(const CountHead& h) {
+json class_counts(const runtime::StepCountModel& m) {
+  json a = json::array();
+  for (int i = 0; i < m.class_count; ++i) a.push_back(m.classes[i]);
+  return a;
+}
+
+json count_json(const CountHead& h, double unit) {
+  using runtime::CountPredictor;
+  const runtime::StepCountModel& m = h.predictor;
   json p;
-  switch (h.kind) {
-    case CountHead::Kind::kPrior:
+  switch (m.predictor) {
+    case CountPredictor::kPrior:
       p = {{"kind", "prior"}};
       break;
-    case CountHead::Kind::kPerBin: {
+    case CountPredictor::kPerBin: {
       json bins = json::array();
-      for (const CountProbabilities& d : h.per_bin) {
+      for (const runtime::CountDistribution& d : m.per_bin) {
         json o = json::object();
         for (int c = 0; c <= kMaxCount; ++c) {
           if (d[c] > 0.0) o[std::to_string(c)] = d[c];
@@ -109,51 +152,69 @@ json count_json(const CountHead& h) {
       p = {{"kind", "per_bin"}, {"bins", bins}};
       break;
     }
-    case CountHead::Kind::kKnn: {
+    case CountPredictor::kKnn: {
+      // Not made by the fit any more (its smoothers are grids); written for a model that has one.
       json pts = json::array();
-      for (const auto& q : h.knn_points) {
-        pts.push_back({std::lround(q[0]), std::lround(q[1]), std::lround(q[2]), std::lround(q[3])});
+      for (const runtime::KnnPoint& q : m.knn_points) {
+        pts.push_back({std::lround(q.dx_bh / kPositionUnit_bh), std::lround(q.dy_bh / kPositionUnit_bh),
+                       std::lround(q.gamma_rad * 180.0 / kPi / kHeadingUnit_deg), q.count});
       }
       p = {{"kind", "knn"},
-           {"k", h.knn_k},
-           {"gamma_scale_bh", h.knn_gamma_scale_bh},
-           {"position_unit_bh", kKnnPositionUnit_bh},
-           {"heading_unit_deg", kKnnHeadingUnit_deg},
+           {"k", m.knn_k},
+           {"gamma_scale_bh", m.knn_gamma_scale_bh},
+           {"position_unit_bh", kPositionUnit_bh},
+           {"heading_unit_deg", kHeadingUnit_deg},
            {"points", pts}};
       break;
     }
-    case CountHead::Kind::kMultinomial:
+    case CountPredictor::kMultinomial: {
+      json coef = json::array();
+      for (int i = 0; i < m.class_count; ++i) coef.push_back(coefficients(h.terms, m.class_score[i]));
       p = {{"kind", "multinomial"},
-           {"counts", h.classes},
+           {"counts", class_counts(m)},
            {"terms", term_names(h.terms)},
-           {"coef", h.coef}};
+           {"coef", coef}};
+      break;
+    }
+    case CountPredictor::kGrid:
+      p = {{"kind", "grid"},
+           {"smoother", h.smoother},
+           {"counts", class_counts(m)},
+           {"grid", grid_json(m.grid, unit)}};
       break;
   }
   return {{"predictor", p}, {"cv", cv_json(h.cv, h.chosen, true)}};
 }
 
-json strategy_json(const StrategyHead& h) {
+json strategy_json(const StrategyHead& h, double unit) {
+  using runtime::StrategyPredictor;
+  const runtime::StrategyModel& m = h.predictor;
   json p;
-  switch (h.kind) {
-    case StrategyHead::Kind::kPrior:
+  switch (m.predictor) {
+    case StrategyPredictor::kPrior:
       p = {{"kind", "prior"}};
       break;
-    case StrategyHead::Kind::kPerBin: {
+    case StrategyPredictor::kPerBin: {
       json bins = json::array();
-      for (const auto& d : h.per_bin) bins.push_back({d[0], d[1], d[2]});
+      for (const auto& d : m.per_bin) bins.push_back({d[0], d[1], d[2]});
       p = {{"kind", "per_bin"}, {"bins", bins}};
       break;
     }
-    case StrategyHead::Kind::kSoftmax:
+    case StrategyPredictor::kSoftmax:
       p = {{"kind", "softmax"},
            {"terms", term_names(h.terms)},
-           {"coef", {h.coef[0], h.coef[1], h.coef[2]}}};
+           {"coef",
+            {coefficients(h.terms, m.score[0]), coefficients(h.terms, m.score[1]),
+             coefficients(h.terms, m.score[2])}}};
+      break;
+    case StrategyPredictor::kGrid:
+      p = {{"kind", "grid"}, {"smoother", h.smoother}, {"grid", grid_json(m.grid, unit)}};
       break;
   }
   json counts = json::array();
-  for (const auto& c : h.counts) counts.push_back({c[0], c[1], c[2]});
+  for (const auto& c : m.counts) counts.push_back({c[0], c[1], c[2]});
   return {{"predictor", p},
-          {"turn_in_place_bh", h.turn_in_place_bh},
+          {"turn_in_place_bh", m.turn_in_place_bh},
           {"counts", counts},
           {"cv", cv_json(h.cv, h.chosen, false)}};
 }
@@ -225,15 +286,15 @@ json coverage_json(const CoverageFit& c) {
           {"counts", bins}};
 }
 
-json sub_model_json(const SubModelFit& m, bool subject) {
+json sub_model_json(const SubModelFit& m, bool subject, double unit) {
   json o;
   if (subject) o["id"] = m.id;
   o["episodes"] = m.episodes;
   if (subject && !m.has_heads) return o;
   o["coverage"] = coverage_json(m.coverage);
-  o["starting_foot"] = foot_json(m.foot);
-  o["step_count"] = count_json(m.count);
-  o["strategy"] = strategy_json(m.strategy);
+  o["starting_foot"] = foot_json(m.foot, unit);
+  o["step_count"] = count_json(m.count, unit);
+  o["strategy"] = strategy_json(m.strategy, unit);
   o["strategy_features"] = features_json(m.features);
   o["step_statistics"] = statistics_json(m.statistics);
   return o;
@@ -285,8 +346,13 @@ json settings_json(const FitSettings& s) {
           {"qda_reg_params", s.qda_reg_params},
           {"qda_prior_episodes", s.qda_prior_episodes},
           {"logistic_penalties", s.logistic_penalties},
-          {"knn_ks", s.knn_ks},
-          {"knn_gamma_scales_bh", s.knn_gamma_scales_bh},
+          {"smoother_ks", s.smoother_ks},
+          {"smoother_bandwidths_bh", s.smoother_bandwidths_bh},
+          {"smoother_gamma_scales_bh", s.smoother_gamma_scales_bh},
+          {"smoother_pseudo_count", s.smoother_pseudo_count},
+          {"grid_step_bh", s.grid_step_bh},
+          {"grid_unit", s.grid_unit},
+          {"selection_noise_z", s.selection_noise_z},
           {"feature_penalties", s.feature_penalties},
           {"strategy_pseudo_count", s.strategy_pseudo_count},
           {"min_subject_episodes", s.min_subject_episodes},
@@ -319,9 +385,9 @@ std::string model_to_json(const ModelFit& fit, const FitProvenance& prov) {
                        {"settings", settings_json(fit.settings)},
                        {"takes", takes.is_null() ? json::object() : takes}};
   doc["gamma_bin_centres_deg"] = {0, 45, 90, 135, 180, -135, -90, -45};
-  doc["population"] = sub_model_json(fit.population, false);
+  doc["population"] = sub_model_json(fit.population, false, fit.settings.grid_unit);
   json subjects = json::array();
-  for (const SubModelFit& s : fit.subjects) subjects.push_back(sub_model_json(s, true));
+  for (const SubModelFit& s : fit.subjects) subjects.push_back(sub_model_json(s, true, fit.settings.grid_unit));
   doc["subjects"] = subjects;
   std::vector<std::string> exemplar_subjects;
   for (const EpisodeSample* e : fit.exemplars) {

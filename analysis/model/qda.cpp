@@ -41,7 +41,7 @@ QdaFit fit_qda(std::span<const QdaSample> samples, const QdaSettings& settings) 
                    ") and reg_param is 0";
       return fit;
     }
-    QdaClassFit& c = fit.classes[k];
+    runtime::QdaClass& c = fit.classes[k];
     c.count = n[k];
     c.prior = static_cast<double>(n[k]) / static_cast<double>(fit.count);
     c.mean = {mu(0), mu(1)};
@@ -54,30 +54,6 @@ QdaFit fit_qda(std::span<const QdaSample> samples, const QdaSettings& settings) 
   }
   fit.fitted = true;
   return fit;
-}
-
-std::array<double, 2> qda_decision(const QdaFit& fit, double dx_bh, double dy_bh) {
-  std::array<double, 2> d{};
-  for (int k = 0; k < 2; ++k) {
-    const QdaClassFit& c = fit.classes[k];
-    const double x0 = dx_bh - c.mean[0];
-    const double x1 = dy_bh - c.mean[1];
-    double norm2 = 0.0;
-    double log_det = 0.0;
-    for (int j = 0; j < 2; ++j) {
-      const double inv_sqrt = 1.0 / std::sqrt(c.scalings[j]);
-      const double z = x0 * (c.rotation[0][j] * inv_sqrt) + x1 * (c.rotation[1][j] * inv_sqrt);
-      norm2 += z * z;
-      log_det += std::log(c.scalings[j]);
-    }
-    d[k] = -0.5 * (norm2 + log_det) + std::log(c.prior);
-  }
-  return d;
-}
-
-double qda_logit_left(const QdaFit& fit, double dx_bh, double dy_bh) {
-  const std::array<double, 2> d = qda_decision(fit, dx_bh, dy_bh);
-  return d[0] - d[1];
 }
 
 }  // namespace holostep::model

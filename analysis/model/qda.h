@@ -10,6 +10,8 @@
 #include <span>
 #include <string>
 
+#include "runtime/model/predictors.h"
+
 namespace holostep::model {
 
 struct QdaSample {
@@ -18,19 +20,11 @@ struct QdaSample {
   int foot = 0;  // 0 left, 1 right
 };
 
-struct QdaClassFit {
-  int count = 0;
-  double prior = 0.0;
-  std::array<double, 2> mean{};
-  std::array<std::array<double, 2>, 2> rotation{};  // rotations_[k]: columns are the axes
-  std::array<double, 2> scalings{};
-};
-
-struct QdaFit {
-  bool fitted = false;
-  std::string reason;  // why not fitted
-  int count = 0;
-  std::array<QdaClassFit, 2> classes{};
+// The fitted bin is the runtime's own (runtime/model/stepping_model.h: fitted, count, classes
+// with count, prior, mean, rotation, scalings), so the runtime's decision function
+// (runtime/model/predictors.h) is the only one; `reason` says why a bin is not fitted.
+struct QdaFit : runtime::QdaBin {
+  std::string reason;
 };
 
 struct QdaSettings {
@@ -44,8 +38,9 @@ struct QdaSettings {
 
 QdaFit fit_qda(std::span<const QdaSample> samples, const QdaSettings& settings);
 
-// Per class: scikit-learn's decision values d_k (classes order), and log P(left)/P(right).
-std::array<double, 2> qda_decision(const QdaFit& fit, double dx_bh, double dy_bh);
-double qda_logit_left(const QdaFit& fit, double dx_bh, double dy_bh);
+// Per class: scikit-learn's decision values d_k (classes order), and log P(left)/P(right): the
+// runtime's definitions.
+using runtime::qda_decision;
+using runtime::qda_logit_left;
 
 }  // namespace holostep::model

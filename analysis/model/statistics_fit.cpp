@@ -57,14 +57,26 @@ StatisticsFit fit_statistics(const Samples& s, const FitSettings& settings, bool
 
 CoverageFit fit_coverage(const Samples& s, const FitSettings& settings) {
   CoverageFit c;
-  // 0.05 bh (in place), then every 0.1 bh, the last at max reach.
+  // The reach: the farthest fitted target rounded up to 0.05 bh (at most --max-reach when it is
+  // set), so the model covers the range its data does and no farther.
+  double farthest = 0.0;
+  for (const EpisodeSample* e : s) farthest = std::max(farthest, std::hypot(e->dx_bh, e->dy_bh));
+  double reach = std::max(0.1, std::ceil(farthest / 0.05 - 1e-9) * 0.05 + 1e-9);
+  reach = std::round(reach * 1000.0) / 1000.0;
+  if (reach <= farthest) reach += 0.05;
+  if (settings.max_reach_bh > 0.0) reach = std::min(reach, settings.max_reach_bh);
+  // 0.05 bh (in place), then rings of 0.1 bh (wider when 8 rings would not reach), the last at
+  // the reach.
+  const int kMaxRings = 8;
+  double width = 0.1;
+  if (0.05 + width * (kMaxRings - 1) < reach) {
+    width = std::ceil((reach - 0.05) / (kMaxRings - 1) / 0.05) * 0.05;
+  }
   c.ring_outer_bh.push_back(0.05);
-  for (int i = 1; 0.05 + 0.1 * i < settings.max_reach_bh - 1e-9 && i < 6; ++i) {
-    c.ring_outer_bh.push_back(std::round((0.05 + 0.1 * i) * 1000.0) / 1000.0);
+  for (int i = 1; 0.05 + width * i < reach - 1e-9 && i < kMaxRings - 1; ++i) {
+    c.ring_outer_bh.push_back(std::round((0.05 + width * i) * 1000.0) / 1000.0);
   }
-  if (settings.max_reach_bh > c.ring_outer_bh.back() + 1e-9) {
-    c.ring_outer_bh.push_back(settings.max_reach_bh);
-  }
+  if (reach > c.ring_outer_bh.back() + 1e-9) c.ring_outer_bh.push_back(reach);
   c.sectors = settings.coverage_sectors;
   c.neighbourhood = settings.coverage_neighbourhood;
   c.min_count = settings.coverage_min_count;

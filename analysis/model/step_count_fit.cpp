@@ -1,238 +1,206 @@
-// The step-count head: the prior, the per-bin frequencies (the seed's per-bin counts as a
-// distribution), k nearest neighbours, and penalised multinomial regressions; the lowest
-// cross-validated ranked probability score wins among those the model may hold (kNN needs the
-// episodes' own targets, which an aggregate-only model must not store: it is scored, reported
-// and not chosen).
+// The step-count head. Candidates, simplest first: the per-bin median count (the baseline: all of
+// a bin's probability on the training folds' lower median count of that gamma bin), the prior,
+// the per-bin frequencies, penalised multinomial regressions on the even terms, and the smoothers
+// (k nearest targets, kernel-weighted means) on a grid. Scored by the cross-validated ranked
+// probability score through the runtime's own formulas; candidate_selection.h chooses (no worse
+// than the baseline in exact rate and absolute error).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 
+#include "analysis/model/candidate_selection.h"
 #include "analysis/model/cv_folds.h"
 #include "analysis/model/head_fits.h"
 #include "analysis/model/softmax_regression.h"
+#include "analysis/model/target_smoothers.h"
+#include "runtime/model/predictors.h"
 
 namespace holostep::model {
 namespace {
 
-// Ranked probability score: sum over c of (F(c) - [y <= c])^2; for a sure prediction it is the
-// absolute error.
-double rps(const CountProbabilities& p, int y) {
-  double f = 0.0;
-  double s = 0.0;
-  for (int c = 0; c <= kMaxCount; ++c) {
-    f += p[c];
-    const double o = c >= y ? 1.0 : 0.0;
-    s += (f - o) * (f - o);
-  }
-  return s;
-}
+using runtime::CountPredictor;
+using runtime::StepCountModel;
 
 struct Candidate {
   std::string name;
-  CountHead::Kind kind = CountHead::Kind::kPrior;
-  int k = 0;
-  double scale = 0.0;
+  std::string family;
+  CountPredictor kind = CountPredictor::kPrior;
+  bool median = false;  // kPerBin: the lower median as a sure count (the baseline)
+  int smoother = -1;    // kGrid
   double penalty = 0.0;
+  bool storable = true;
 };
 
-CountHead fit_on(const Candidate& c, const Samples& s, const Eigen::MatrixXd& terms,
-                 const std::vector<int>& train, Eigen::MatrixXd* warm = nullptr) {
-  CountHead h;
-  h.kind = c.kind;
-  if (c.kind == CountHead::Kind::kPerBin) {
-    std::array<std::array<int, kMaxCount + 1>, kBinCount> counts{};
-    std::array<int, kMaxCount + 1> overall{};
-    for (int i : train) {
-      ++counts[gamma_bin_of(s[i]->gamma_deg)][s[i]->step_count];
-      ++overall[s[i]->step_count];
-    }
-    for (int b = 0; b < kBinCount; ++b) {
-      int n = 0;
-      for (int v : counts[b]) n += v;
-      const auto& use = n > 0 ? counts[b] : overall;
-      const int total = n > 0 ? n : static_cast<int>(train.size());
-      for (int k = 0; k <= kMaxCount; ++k) h.per_bin[b][k] = static_cast<double>(use[k]) / total;
-    }
-  } else if (c.kind == CountHead::Kind::kKnn) {
-    h.knn_k = c.k;
-    h.knn_gamma_scale_bh = c.scale;
-    // Targets at the file's resolution (integers of kKnnPositionUnit_bh and kKnnHeadingUnit_deg),
-    // so the fitter and the runtime measure the same distances.
-    for (int i : train) {
-      h.knn_points.push_back(
-          {static_cast<double>(std::lround(s[i]->dx_bh / kKnnPositionUnit_bh)),
-           static_cast<double>(std::lround(s[i]->dy_bh / kKnnPositionUnit_bh)),
-           static_cast<double>(std::lround(s[i]->gamma_deg / kKnnHeadingUnit_deg)),
-           static_cast<double>(s[i]->step_count)});
-    }
-  } else if (c.kind == CountHead::Kind::kMultinomial) {
+int lower_median(std::vector<int> v) {
+  std::sort(v.begin(), v.end());
+  return v[(v.size() - 1) / 2];
+}
+
+class CountCandidates {
+ public:
+  CountCandidates(const Samples& s, const Eigen::MatrixXd& terms, const FitSettings& settings,
+                  const std::vector<SmootherSpec>& specs, const runtime::TargetGrid& frame,
+                  bool aggregate_only, NeighbourCache& near)
+      : s_(s),
+        terms_(terms),
+        settings_(settings),
+        specs_(specs),
+        frame_(frame),
+        aggregate_only_(aggregate_only),
+        near_(near) {}
+
+  StepCountModel fit(const Candidate& c, const std::vector<int>& train, int key) {
+    StepCountModel h;
+    h.predictor = c.kind;
+    // The counts the training episodes took, increasing: the regression's and the grid's classes.
     std::map<int, int> index;
-    for (int i : train) index[s[i]->step_count] = 0;
+    for (int i : train) index[s_[i]->step_count] = 0;
+    h.class_count = 0;
     for (auto& [count, idx] : index) {
-      idx = static_cast<int>(h.classes.size());
-      h.classes.push_back(count);
+      idx = h.class_count;
+      h.classes[h.class_count++] = count;
     }
-    std::vector<int> y;
-    y.reserve(train.size());
-    for (int i : train) y.push_back(index[s[i]->step_count]);
-    h.terms = even_terms();
-    const SoftmaxFit f = fit_softmax(design(terms, train, h.terms), y,
-                                     static_cast<int>(h.classes.size()), c.penalty, warm);
-    for (std::size_t k = 0; k < h.classes.size(); ++k) {
-      std::vector<double> row(h.terms.size());
-      for (std::size_t j = 0; j < h.terms.size(); ++j)
-        row[j] = f.coef(static_cast<Eigen::Index>(k), j);
-      h.coef.push_back(row);
-    }
-  }
-  return h;
-}
-
-std::string name_of(const char* f, double a, double b = 0.0) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, f, a, b);
-  return buf;
-}
-
-// Scores of every kNN candidate: for each gamma scale and fold the neighbours of each held-out
-// episode are sorted once, and every k reads the same list.
-void score_knn(const Samples& s, const std::vector<int>& sel, const FitSettings& settings,
-               int repeats, std::vector<CandidateScore>& scores, std::size_t first) {
-  const int m = static_cast<int>(sel.size());
-  const int kmax = *std::max_element(settings.knn_ks.begin(), settings.knn_ks.end());
-  const std::size_t nk = settings.knn_ks.size();
-  std::vector<double> loss(scores.size(), 0.0), hits(scores.size(), 0.0), err(scores.size(), 0.0);
-  int count_per = 0;
-  // Points at the file's resolution, as fit_on stores them.
-  struct P {
-    double x, y, c, s;
-  };
-  std::vector<P> pts(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const double g = std::lround(s[i]->gamma_deg / kKnnHeadingUnit_deg) * kKnnHeadingUnit_deg *
-                     3.14159265358979323846 / 180.0;
-    pts[i] = {std::lround(s[i]->dx_bh / kKnnPositionUnit_bh) * kKnnPositionUnit_bh,
-              std::lround(s[i]->dy_bh / kKnnPositionUnit_bh) * kKnnPositionUnit_bh, std::cos(g),
-              std::sin(g)};
-  }
-  for (int rep = 0; rep < repeats; ++rep) {
-    const std::vector<int> fold = assign_folds(m, settings.cv_folds, settings.cv_seed, rep);
-    for (int f = 0; f < settings.cv_folds; ++f) {
-      std::vector<int> train;
-      std::vector<int> test;
-      for (int r = 0; r < m; ++r) (fold[r] == f ? test : train).push_back(sel[r]);
-      if (test.empty() || train.empty()) continue;
-      const int k_cap = std::min<int>(kmax, static_cast<int>(train.size()));
-      std::vector<std::pair<double, int>> d(train.size());
-      for (int i : test) {
-        const double tg = s[i]->gamma_deg * 3.14159265358979323846 / 180.0;
-        const double tc = std::cos(tg);
-        const double ts = std::sin(tg);
-        for (std::size_t gi = 0; gi < settings.knn_gamma_scales_bh.size(); ++gi) {
-          const double s2 = settings.knn_gamma_scales_bh[gi] * settings.knn_gamma_scales_bh[gi];
-          for (std::size_t t = 0; t < train.size(); ++t) {
-            const P& q = pts[train[t]];
-            const double ex = s[i]->dx_bh - q.x;
-            const double ey = s[i]->dy_bh - q.y;
-            const double dc = tc - q.c;
-            const double ds = ts - q.s;
-            d[t] = {ex * ex + ey * ey + s2 * (dc * dc + ds * ds), static_cast<int>(t)};
-          }
-          std::partial_sort(d.begin(), d.begin() + k_cap, d.end());
-          for (std::size_t ki = 0; ki < nk; ++ki) {
-            const int k = std::min(settings.knn_ks[ki], k_cap);
-            CountProbabilities p{};
-            for (int j = 0; j < k; ++j) p[s[train[d[j].second]]->step_count] += 1.0 / k;
-            const std::size_t c = first + ki * settings.knn_gamma_scales_bh.size() + gi;
-            const int y = s[i]->step_count;
-            const int med = most_likely_count(p);
-            loss[c] += rps(p, y);
-            hits[c] += med == y ? 1.0 : 0.0;
-            err[c] += std::abs(med - y);
-          }
-        }
-        ++count_per;
+    if (c.kind == CountPredictor::kPerBin) {
+      std::array<std::vector<int>, kBinCount> by_bin;
+      std::vector<int> overall;
+      for (int i : train) {
+        by_bin[gamma_bin_of(s_[i]->gamma_deg)].push_back(s_[i]->step_count);
+        overall.push_back(s_[i]->step_count);
       }
+      for (int b = 0; b < kBinCount; ++b) {
+        const std::vector<int>& use = by_bin[b].empty() ? overall : by_bin[b];
+        h.per_bin[b].fill(0.0);
+        if (c.median) {
+          h.per_bin[b][lower_median(use)] = 1.0;
+          continue;
+        }
+        for (int v : use) h.per_bin[b][v] += 1.0;
+        for (double& p : h.per_bin[b]) p /= static_cast<double>(use.size());
+      }
+    } else if (c.kind == CountPredictor::kMultinomial) {
+      std::vector<int> y;
+      y.reserve(train.size());
+      for (int i : train) y.push_back(index[s_[i]->step_count]);
+      Eigen::MatrixXd* warm = key >= 0 ? &warm_[key] : nullptr;
+      const SoftmaxFit f =
+          fit_softmax(design(terms_, train, even_terms()), y, h.class_count, c.penalty, warm);
+      const TermSet t = even_terms();
+      for (int k = 0; k < h.class_count; ++k) {
+        for (std::size_t j = 0; j < t.size(); ++j) h.class_score[k].coef[t[j]] = f.coef(k, j);
+      }
+    } else if (c.kind == CountPredictor::kGrid) {
+      std::vector<int> labels(s_.size(), 0);
+      for (int i : train) labels[i] = index[s_[i]->step_count];
+      // The grids depend on the class list, which is the same for every smoother of a fold.
+      auto it = grids_.find(key);
+      if (it == grids_.end()) {
+        it = grids_
+                 .insert_or_assign(key, smooth_grids(specs_, frame_, s_, labels, h.class_count,
+                                                     train, settings_, aggregate_only_,
+                                                     &near_.lists(key, specs_, frame_, s_, train)))
+                 .first;
+      }
+      h.grid = it->second[c.smoother];
+    }
+    return h;
+  }
+
+ private:
+  const Samples& s_;
+  const Eigen::MatrixXd& terms_;
+  const FitSettings& settings_;
+  const std::vector<SmootherSpec>& specs_;
+  const runtime::TargetGrid& frame_;
+  bool aggregate_only_;
+  NeighbourCache& near_;
+  std::map<int, Eigen::MatrixXd> warm_;
+  std::map<int, std::vector<runtime::TargetGrid>> grids_;
+};
+
+FoldScores score(CountCandidates& fits, const Candidate& c, const Samples& s,
+                 const std::vector<FoldSplit>& splits) {
+  FoldScores out(splits.size());
+  std::array<double, kMaxCount + 1> p{};
+  for (std::size_t j = 0; j < splits.size(); ++j) {
+    const StepCountModel m = fits.fit(c, splits[j].train, static_cast<int>(j));
+    for (int i : splits[j].test) {
+      runtime::step_count_probabilities(m, {s[i]->dx_bh, s[i]->dy_bh, s[i]->gamma_deg}, p);
+      const int y = s[i]->step_count;
+      const int mode = runtime::most_likely_step_count(p);
+      out[j].loss += ranked_probability_score(p, y);
+      out[j].hits += mode == y ? 1.0 : 0.0;
+      out[j].abs_error += std::abs(mode - y);
+      ++out[j].n;
     }
   }
-  for (std::size_t c = first; c < first + nk * settings.knn_gamma_scales_bh.size(); ++c) {
-    scores[c].loss = count_per > 0 ? loss[c] / count_per : 0.0;
-    scores[c].accuracy = count_per > 0 ? hits[c] / count_per : 0.0;
-    scores[c].mae = count_per > 0 ? err[c] / count_per : 0.0;
-  }
+  return out;
+}
+
+std::string name_of(const char* f, double a) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, f, a);
+  return buf;
 }
 
 }  // namespace
 
 CountHead fit_count_head(const Samples& s, const Eigen::MatrixXd& terms,
-                         const FitSettings& settings, bool aggregate_only) {
+                         const FitSettings& settings, bool aggregate_only, NeighbourCache& near) {
   const int n = static_cast<int>(s.size());
-  const std::vector<int> sel = selection_subset(n, settings.selection_max_episodes);
-  const int repeats = selection_repeats(n, settings);
+  const std::vector<FoldSplit> splits = selection_splits(n, settings);
+  const std::vector<SmootherSpec> specs = smoother_specs(settings);
+  const runtime::TargetGrid frame = grid_frame(s, settings);
   std::vector<Candidate> cands;
-  cands.push_back({"prior", CountHead::Kind::kPrior});
-  cands.push_back({"per_bin", CountHead::Kind::kPerBin});
-  const std::size_t first_knn = cands.size();
-  for (int k : settings.knn_ks) {
-    for (double sc : settings.knn_gamma_scales_bh) {
-      cands.push_back({name_of("knn k %g gamma_scale_bh %g", k, sc), CountHead::Kind::kKnn, k, sc});
-    }
+  {
+    Candidate median{"per_bin_median (baseline)", "baseline", CountPredictor::kPerBin};
+    median.median = true;
+    cands.push_back(median);
   }
-  for (double l : settings.logistic_penalties) {
-    cands.push_back({name_of("multinomial even-terms penalty %g", l), CountHead::Kind::kMultinomial,
-                     0, 0.0, l});
+  cands.push_back({"prior", "prior", CountPredictor::kPrior});
+  cands.push_back({"per_bin", "per_bin", CountPredictor::kPerBin});
+  std::vector<double> penalties = settings.logistic_penalties;
+  std::sort(penalties.rbegin(), penalties.rend());
+  for (double l : penalties) {
+    Candidate c{name_of("multinomial even-terms penalty %g", l), "multinomial",
+                CountPredictor::kMultinomial};
+    c.penalty = l;
+    cands.push_back(c);
   }
-  std::vector<CandidateScore> scores(cands.size());
-  for (std::size_t i = 0; i < cands.size(); ++i) {
-    scores[i].name = cands[i].name;
-    scores[i].storable = !(cands[i].kind == CountHead::Kind::kKnn && aggregate_only);
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    Candidate c{specs[k].name(), specs[k].family(), CountPredictor::kGrid};
+    c.smoother = static_cast<int>(k);
+    c.storable = smoother_storable(specs[k], settings, aggregate_only);
+    cands.push_back(c);
   }
-  if (!settings.knn_ks.empty()) score_knn(s, sel, settings, repeats, scores, first_knn);
-  // The others fold by fold; the regressions warm-start from the previous penalty's solution.
-  const int m = static_cast<int>(sel.size());
-  for (int rep = 0; rep < repeats; ++rep) {
-    const std::vector<int> fold = assign_folds(m, settings.cv_folds, settings.cv_seed, rep);
-    for (int f = 0; f < settings.cv_folds; ++f) {
-      std::vector<int> train;
-      std::vector<int> test;
-      for (int r = 0; r < m; ++r) (fold[r] == f ? test : train).push_back(sel[r]);
-      if (test.empty() || train.empty()) continue;
-      Eigen::MatrixXd warm;
-      for (std::size_t ci = 0; ci < cands.size(); ++ci) {
-        const Candidate& c = cands[ci];
-        if (c.kind == CountHead::Kind::kKnn) continue;
-        const CountHead h = fit_on(c, s, terms, train, &warm);
-        CandidateScore& sc = scores[ci];
-        for (int i : test) {
-          const CountProbabilities p = head_count(h, s[i]->dx_bh, s[i]->dy_bh, s[i]->gamma_deg);
-          const int y = s[i]->step_count;
-          const int med = most_likely_count(p);
-          sc.loss += rps(p, y);
-          sc.accuracy += med == y ? 1.0 : 0.0;
-          sc.mae += std::abs(med - y);
-        }
-      }
-    }
+  CountCandidates fits(s, terms, settings, specs, frame, aggregate_only, near);
+  std::vector<FoldScores> folds;
+  std::vector<CandidateScore> scores;
+  for (const Candidate& c : cands) {
+    folds.push_back(score(fits, c, s, splits));
+    CandidateScore sc;
+    sc.name = c.name;
+    sc.family = c.family;
+    sc.storable = c.storable;
+    scores.push_back(sc);
   }
-  const double held_out = static_cast<double>(m) * repeats;
-  int best = -1;
-  for (std::size_t ci = 0; ci < cands.size(); ++ci) {
-    CandidateScore& sc = scores[ci];
-    if (cands[ci].kind != CountHead::Kind::kKnn && held_out > 0) {
-      sc.loss /= held_out;
-      sc.accuracy /= held_out;
-      sc.mae /= held_out;
-    }
-    if (sc.storable && (best < 0 || sc.loss < scores[best].loss)) best = static_cast<int>(ci);
-  }
+  SelectionSettings sel;
+  sel.noise_z = settings.selection_noise_z;
+  sel.test_train_ratio = selection_test_train_ratio(settings);
+  sel.has_mae = true;
+  const int best = choose_candidate(folds, scores, 0, sel);
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
-  const Candidate& c = cands[best];
-  CountHead fitted = fit_on(c, s, terms, all);
-  fitted.cv = std::move(scores);
-  fitted.chosen = c.name;
-  return fitted;
+  CountHead head;
+  head.predictor = fits.fit(cands[best], all, -1);
+  if (cands[best].kind == CountPredictor::kMultinomial) head.terms = even_terms();
+  if (cands[best].kind == CountPredictor::kGrid) head.smoother = cands[best].name;
+  head.cv = std::move(scores);
+  head.chosen = cands[best].name;
+  for (int c : family_representatives(head.cv)) {
+    head.families.push_back({head.cv[c].family, head.cv[c].name, fits.fit(cands[c], all, -1)});
+  }
+  return head;
 }
 
 }  // namespace holostep::model

@@ -1,22 +1,18 @@
-// The terms of holostep.model/1's smooth predictors (docs/model-format.md §Terms), as the fitter
-// computes them. The runtime has its own copy (runtime/model/model_terms.h: the file format is
-// all the two halves share); tests/model/target_terms_test.cpp checks that both give the same
-// values.
+// The term sets the fitter chooses among (by cross-validation), as indices of the runtime's terms
+// (runtime/model/model_terms.h, docs/model-format.md §Terms): the terms themselves, their names
+// and their values are the runtime's own definitions, so the fitter and an engine compute them
+// with the same code.
 #pragma once
 
-#include <array>
-#include <string_view>
 #include <vector>
+
+#include "runtime/model/model_terms.h"
 
 namespace holostep::model {
 
-inline constexpr int kTermCount = 18;
-// Names in the order of the runtime's Term enum.
-extern const std::array<std::string_view, kTermCount> kTermNames;
-std::array<double, kTermCount> target_terms(double dx_bh, double dy_bh, double gamma_rad);
+using runtime::kTermCount;
+using TermSet = std::vector<int>;  // indices of runtime::Term, in the order the file lists them
 
-// Term sets the fitter chooses among (by cross-validation), as indices into kTermNames.
-using TermSet = std::vector<int>;
 // Starting foot: the odd terms (they change sign when a target is mirrored) and an intercept
 // (a subject's preferred foot).
 TermSet odd_terms();

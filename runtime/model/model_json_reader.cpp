@@ -140,6 +140,30 @@ std::array<double, 2> pair(const json& j, const std::string& path, double lo, do
   return {number(j[0], at(path, 0), lo, hi), number(j[1], at(path, 1), lo, hi)};
 }
 
+// ---- grids -----------------------------------------------------------------------------------
+
+// {"dx0_bh", "dy0_bh", "step_bh", "nx", "ny", "gamma_nodes", "unit", "values": [integers]}:
+// `width` values per node, each a weight (or a probability) in [0, 1] once times the unit.
+TargetGrid target_grid(const json& j, const std::string& path, int width) {
+  TargetGrid g;
+  g.dx0_bh = number(j, "dx0_bh", path, -100.0, 100.0);
+  g.dy0_bh = number(j, "dy0_bh", path, -100.0, 100.0);
+  g.step_bh = number(j, "step_bh", path, 1e-3, 100.0);
+  g.nx = integer(j, "nx", path, 1, kMaxGridNodesPerAxis);
+  g.ny = integer(j, "ny", path, 1, kMaxGridNodesPerAxis);
+  g.gamma_nodes = integer(j, "gamma_nodes", path, 1, kMaxGridGammaNodes);
+  g.width = width;
+  const double unit = number(j, "unit", path, 1e-9, 1.0);
+  const std::size_t n = g.node_count() * static_cast<std::size_t>(width);
+  const json& values = array(j, "values", path, n, n);
+  g.values.resize(n);
+  const double top = 1.0 / unit;
+  for (std::size_t i = 0; i < n; ++i) {
+    g.values[i] = number(values[i], at(at(path, "values"), i), 0.0, top * (1.0 + 1e-9)) * unit;
+  }
+  return g;
+}
+
 // ---- starting foot ---------------------------------------------------------------------------
 
 QdaBin qda_bin(const json& j, const std::string& path) {
@@ -200,8 +224,15 @@ StartingFootModel starting_foot(const json& j, const std::string& path) {
   } else if (kind == "qda_shrunk") {
     m.predictor = FootPredictor::kQdaShrunk;
     m.prior_episodes = number(p, "prior_episodes", pp, 0.0, 1e9);
+  } else if (kind == "same_side") {
+    m.predictor = FootPredictor::kSameSide;
+    m.p_same = number(p, "p_same", pp, 0.0, 1.0);
+  } else if (kind == "grid") {
+    m.predictor = FootPredictor::kGrid;
+    m.grid = target_grid(member(p, "grid", pp), at(pp, "grid"), 1);
   } else {
-    fail(at(pp, "kind"), "unknown predictor '" + kind + "' (prior, logistic, qda, qda_shrunk)");
+    fail(at(pp, "kind"),
+         "unknown predictor '" + kind + "' (prior, logistic, qda, qda_shrunk, same_side, grid)");
   }
   return m;
 }
@@ -273,8 +304,20 @@ StepCountModel step_count(const json& j, const std::string& path) {
       m.class_score[i] =
           linear_form(member(p, "terms", pp), at(pp, "terms"), coef[i], at(at(pp, "coef"), i));
     }
+  } else if (kind == "grid") {
+    m.predictor = CountPredictor::kGrid;
+    const json& counts = array(p, "counts", pp, 1, kMaxStepCount + 1);
+    m.class_count = static_cast<int>(counts.size());
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+      m.classes[i] = integer(counts[i], at(at(pp, "counts"), i), 0, kMaxStepCount);
+      if (i > 0 && m.classes[i] <= m.classes[i - 1]) {
+        fail(at(at(pp, "counts"), i), "counts must increase");
+      }
+    }
+    m.grid = target_grid(member(p, "grid", pp), at(pp, "grid"), m.class_count);
   } else {
-    fail(at(pp, "kind"), "unknown predictor '" + kind + "' (prior, per_bin, knn, multinomial)");
+    fail(at(pp, "kind"),
+         "unknown predictor '" + kind + "' (prior, per_bin, knn, multinomial, grid)");
   }
   return m;
 }
@@ -317,8 +360,11 @@ StrategyModel strategy(const json& j, const std::string& path) {
       m.score[i] =
           linear_form(member(p, "terms", pp), at(pp, "terms"), coef[i], at(at(pp, "coef"), i));
     }
+  } else if (kind == "grid") {
+    m.predictor = StrategyPredictor::kGrid;
+    m.grid = target_grid(member(p, "grid", pp), at(pp, "grid"), kStrategyCount);
   } else {
-    fail(at(pp, "kind"), "unknown predictor '" + kind + "' (prior, per_bin, softmax)");
+    fail(at(pp, "kind"), "unknown predictor '" + kind + "' (prior, per_bin, softmax, grid)");
   }
   return m;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "runtime/model/model_priors.h"
+#include "runtime/model/predictors.h"
 #include "runtime/model/stepping_model.h"
 
 namespace holostep::runtime {
@@ -29,29 +30,6 @@ TermValues terms_of(const ModelTarget& t) {
 
 bool finite_target(const ModelTarget& t) {
   return std::isfinite(t.dx_bh) && std::isfinite(t.dy_bh) && std::isfinite(t.gamma_deg);
-}
-
-// Softmax of in into out (same size).
-void softmax(std::span<const double> in, std::span<double> out) {
-  double top = in[0];
-  for (std::size_t i = 1; i < in.size(); ++i) top = std::max(top, in[i]);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    out[i] = std::exp(in[i] - top);
-    sum += out[i];
-  }
-  for (std::size_t i = 0; i < in.size(); ++i) out[i] /= sum;
-}
-
-// Squared distance between two targets: planar in body heights, plus the re-orientation as a
-// point on a circle of radius gamma_scale_bh.
-double target_distance2(const ModelTarget& t, double cos_g, double sin_g, const KnnPoint& p,
-                        double gamma_scale_bh) {
-  const double ddx = t.dx_bh - p.dx_bh;
-  const double ddy = t.dy_bh - p.dy_bh;
-  const double dc = cos_g - p.cos_g;
-  const double ds = sin_g - p.sin_g;
-  return ddx * ddx + ddy * ddy + gamma_scale_bh * gamma_scale_bh * (dc * dc + ds * ds);
 }
 
 float clamp_feature(double v, double lo, double hi) {
@@ -80,26 +58,6 @@ float quantile_at(const Quantiles& q, float u) {
   return q.values.back();
 }
 
-double qda_logit_left(const QdaBin& bin, double dx_bh, double dy_bh) {
-  std::array<double, 2> d{};
-  for (int k = 0; k < 2; ++k) {
-    const QdaClass& c = bin.classes[k];
-    const double x0 = dx_bh - c.mean[0];
-    const double x1 = dy_bh - c.mean[1];
-    double norm2 = 0.0;
-    double log_det = 0.0;
-    for (int j = 0; j < 2; ++j) {
-      // sklearn: X2 = (x - mu) @ (R * S ** -0.5); norm2 = sum(X2 ** 2)
-      const double inv_sqrt = 1.0 / std::sqrt(c.scalings[j]);
-      const double z = x0 * (c.rotation[0][j] * inv_sqrt) + x1 * (c.rotation[1][j] * inv_sqrt);
-      norm2 += z * z;
-      log_det += std::log(c.scalings[j]);
-    }
-    d[k] = -0.5 * (norm2 + log_det) + std::log(c.prior);
-  }
-  return d[0] - d[1];
-}
-
 bool covers(const SteppingModel& model, int subject, const ModelTarget& target) {
   if (!finite_target(target)) return false;
   const Coverage& c = model.sub_model(subject).coverage;
@@ -121,76 +79,25 @@ bool covers(const SteppingModel& model, int subject, const ModelTarget& target) 
 
 double predict_p_left(const SteppingModel& model, int subject, const ModelTarget& target) {
   if (!finite_target(target)) return 0.5;
-  const SubModel& m = model.sub_model(subject);
-  const StartingFootModel& f = m.starting_foot;
-  const double prior = prior_logit_left(target);
+  const StartingFootModel& f = model.sub_model(subject).starting_foot;
   if (f.predictor == FootPredictor::kPrior || !covers(model, subject, target)) {
-    return sigmoid(prior);
+    return sigmoid(prior_logit_left(target));
   }
-  if (f.predictor == FootPredictor::kLogistic) return sigmoid(f.logit(terms_of(target)));
-  const QdaBin& bin = f.qda[gamma_bin(target.gamma_deg)];
-  if (!bin.fitted) return sigmoid(prior);
-  const double qda = qda_logit_left(bin, target.dx_bh, target.dy_bh);
-  if (f.predictor == FootPredictor::kQda) return sigmoid(qda);
-  const double w = f.prior_episodes / (bin.count + f.prior_episodes);
-  return sigmoid((1.0 - w) * qda + w * prior);
+  return starting_foot_p_left(f, target);
 }
 
 void predict_step_count(const SteppingModel& model, int subject, const ModelTarget& target,
                         std::span<double, kMaxStepCount + 1> p) {
-  std::fill(p.begin(), p.end(), 0.0);
-  const SubModel& m = model.sub_model(subject);
-  const StepCountModel& s = m.step_count;
+  const StepCountModel& s = model.sub_model(subject).step_count;
   if (!finite_target(target) || s.predictor == CountPredictor::kPrior ||
       !covers(model, subject, target)) {
+    std::fill(p.begin(), p.end(), 0.0);
     ModelTarget t = target;
     if (!finite_target(t)) t = ModelTarget{};
     prior_step_count(t, p);
     return;
   }
-  switch (s.predictor) {
-    case CountPredictor::kPerBin: {
-      const CountDistribution& d = s.per_bin[gamma_bin(target.gamma_deg)];
-      std::copy(d.begin(), d.end(), p.begin());
-      return;
-    }
-    case CountPredictor::kKnn: {
-      const double g = target.gamma_deg * kDegToRad;
-      const double cg = std::cos(g);
-      const double sg = std::sin(g);
-      const int k = std::min<int>(s.knn_k, static_cast<int>(s.knn_points.size()));
-      std::array<double, kMaxKnnNeighbours> best_d{};
-      std::array<int, kMaxKnnNeighbours> best_i{};
-      int found = 0;
-      for (int i = 0; i < static_cast<int>(s.knn_points.size()); ++i) {
-        const double d = target_distance2(target, cg, sg, s.knn_points[i], s.knn_gamma_scale_bh);
-        if (found == k && d >= best_d[k - 1]) continue;
-        int j = found < k ? found++ : k - 1;
-        // Strictly farther neighbours move down; an equal distance keeps the earlier point first.
-        while (j > 0 && best_d[j - 1] > d) {
-          best_d[j] = best_d[j - 1];
-          best_i[j] = best_i[j - 1];
-          --j;
-        }
-        best_d[j] = d;
-        best_i[j] = i;
-      }
-      for (int j = 0; j < found; ++j) p[s.knn_points[best_i[j]].count] += 1.0 / found;
-      return;
-    }
-    case CountPredictor::kMultinomial: {
-      const TermValues v = terms_of(target);
-      std::array<double, kMaxStepCount + 1> score{};
-      for (int i = 0; i < s.class_count; ++i) score[i] = s.class_score[i](v);
-      std::array<double, kMaxStepCount + 1> prob{};
-      softmax(std::span<const double>(score.data(), s.class_count),
-              std::span<double>(prob.data(), s.class_count));
-      for (int i = 0; i < s.class_count; ++i) p[s.classes[i]] = prob[i];
-      return;
-    }
-    case CountPredictor::kPrior:
-      break;
-  }
+  step_count_probabilities(s, target, p);
 }
 
 int most_likely_step_count(std::span<const double, kMaxStepCount + 1> p) {
@@ -203,19 +110,12 @@ int most_likely_step_count(std::span<const double, kMaxStepCount + 1> p) {
 
 std::array<double, kStrategyCount> predict_strategy(const SteppingModel& model, int subject,
                                                     const ModelTarget& target) {
-  const SubModel& m = model.sub_model(subject);
-  const StrategyModel& s = m.strategy;
+  const StrategyModel& s = model.sub_model(subject).strategy;
   if (!finite_target(target)) return prior_strategy(ModelTarget{}, s.turn_in_place_bh);
   if (s.predictor == StrategyPredictor::kPrior || !covers(model, subject, target)) {
     return prior_strategy(target, s.turn_in_place_bh);
   }
-  if (s.predictor == StrategyPredictor::kPerBin) return s.per_bin[gamma_bin(target.gamma_deg)];
-  const TermValues v = terms_of(target);
-  std::array<double, kStrategyCount> score{};
-  for (int i = 0; i < kStrategyCount; ++i) score[i] = s.score[i](v);
-  std::array<double, kStrategyCount> p{};
-  softmax(score, p);
-  return p;
+  return strategy_probabilities(s, target);
 }
 
 StrategyFeatures predict_strategy_features(const SteppingModel& model, int subject,

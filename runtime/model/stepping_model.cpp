@@ -39,8 +39,41 @@ std::string bin_path(const std::string& head, int b) {
   return head + "[" + std::to_string(b) + "]";
 }
 
+// A grid holds width values per node; a distribution's node needs some weight (the queries
+// normalise after interpolating).
+void check_grid(const TargetGrid& g, int width, bool distribution, const std::string& path,
+                Check& check) {
+  if (g.nx < 1 || g.ny < 1 || g.gamma_nodes < 1 || g.nx > kMaxGridNodesPerAxis ||
+      g.ny > kMaxGridNodesPerAxis || g.gamma_nodes > kMaxGridGammaNodes) {
+    check.fail(path, "node counts outside the format's capacity");
+    return;
+  }
+  if (g.width != width || width < 1 || width > kMaxGridWidth) {
+    check.fail(path, "holds " + std::to_string(g.width) + " values per node, expected " +
+                         std::to_string(width));
+    return;
+  }
+  if (g.values.size() != g.node_count() * static_cast<std::size_t>(width)) {
+    check.fail(path + ".values", "has " + std::to_string(g.values.size()) + " values, expected " +
+                                     std::to_string(g.node_count() * width));
+    return;
+  }
+  if (!distribution) return;
+  for (std::size_t n = 0; n < g.node_count(); ++n) {
+    double sum = 0.0;
+    for (int v = 0; v < width; ++v) sum += g.values[n * width + v];
+    if (!(sum > 0.0)) {
+      check.fail(path + ".values", "node " + std::to_string(n) + " has no weight");
+      return;
+    }
+  }
+}
+
 void check_sub_model(SubModel& m, const std::string& path, Check& check) {
   const StartingFootModel& f = m.starting_foot;
+  if (f.predictor == FootPredictor::kGrid) {
+    check_grid(f.grid, 1, false, path + ".starting_foot.predictor.grid", check);
+  }
   for (int b = 0; b < kGammaBinCount; ++b) {
     const QdaBin& q = f.qda[b];
     if (!q.fitted) continue;
@@ -71,6 +104,8 @@ void check_sub_model(SubModel& m, const std::string& path, Check& check) {
     }
   } else if (c.predictor == CountPredictor::kMultinomial) {
     if (c.class_count < 1) check.fail(cp + ".counts", "empty");
+  } else if (c.predictor == CountPredictor::kGrid) {
+    check_grid(c.grid, c.class_count, true, cp + ".grid", check);
   }
   const StrategyModel& s = m.strategy;
   if (s.predictor == StrategyPredictor::kPerBin) {
@@ -80,6 +115,8 @@ void check_sub_model(SubModel& m, const std::string& path, Check& check) {
         check.fail(bin_path(path + ".strategy.predictor.bins", b), sum_text(t));
       }
     }
+  } else if (s.predictor == StrategyPredictor::kGrid) {
+    check_grid(s.grid, kStrategyCount, true, path + ".strategy.predictor.grid", check);
   }
   // Coverage: a cell is covered when its neighbourhood (circular in bin and sector) holds
   // min_count targets; derived once here so that covers() is a lookup.

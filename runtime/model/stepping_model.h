@@ -16,11 +16,14 @@
 #include "runtime/model/model_error.h"
 #include "runtime/model/model_queries.h"
 #include "runtime/model/model_terms.h"
+#include "runtime/model/target_grid.h"
 
 namespace holostep::runtime {
 
 // ---- starting foot ---------------------------------------------------------------------------
-enum class FootPredictor : std::uint8_t { kPrior, kLogistic, kQda, kQdaShrunk };
+// kSameSide: the foot on the target's side (same_side_foot, predictors.h) with probability
+// p_same; kGrid: P(left) on a coarse grid of targets (a smoother's values at its nodes).
+enum class FootPredictor : std::uint8_t { kPrior, kLogistic, kQda, kQdaShrunk, kSameSide, kGrid };
 
 // One class of scikit-learn's QuadraticDiscriminantAnalysis over (dx_bh, dy_bh): priors_[k],
 // means_[k], rotations_[k] (columns are the principal axes) and scalings_[k] (the regularised
@@ -49,10 +52,14 @@ struct StartingFootModel {
   double prior_episodes = 0.0;  // kQdaShrunk: m in w = m / (n_bin + m), the prior's weight
   double reg_param = 0.0;       // the plain QDA's (informational: scalings are already shrunk)
   std::array<QdaBin, kGammaBinCount> qda{};
+  double p_same = 0.5;  // kSameSide
+  TargetGrid grid;      // kGrid: width 1, P(left)
 };
 
 // ---- step count ------------------------------------------------------------------------------
-enum class CountPredictor : std::uint8_t { kPrior, kPerBin, kKnn, kMultinomial };
+// kGrid: per node the weights of `classes` (a smoother's distribution at the node, normalised
+// after interpolation).
+enum class CountPredictor : std::uint8_t { kPrior, kPerBin, kKnn, kMultinomial, kGrid };
 using CountDistribution = std::array<double, kMaxStepCount + 1>;
 
 struct KnnPoint {
@@ -71,13 +78,15 @@ struct StepCountModel {
   int knn_k = 0;                                            // kKnn
   double knn_gamma_scale_bh = 0.0;
   std::vector<KnnPoint> knn_points;
-  int class_count = 0;  // kMultinomial: softmax over these counts
+  int class_count = 0;  // kMultinomial: softmax over these counts; kGrid: the grid's counts
   std::array<int, kMaxStepCount + 1> classes{};
   std::array<LinearForm, kMaxStepCount + 1> class_score{};
+  TargetGrid grid;  // kGrid: width class_count
 };
 
 // ---- strategy --------------------------------------------------------------------------------
-enum class StrategyPredictor : std::uint8_t { kPrior, kPerBin, kSoftmax };
+// kGrid: per node the weights of the three strategies (normalised after interpolation).
+enum class StrategyPredictor : std::uint8_t { kPrior, kPerBin, kSoftmax, kGrid };
 using StrategyDistribution = std::array<double, kStrategyCount>;
 struct StrategyModel {
   StrategyPredictor predictor = StrategyPredictor::kPrior;
@@ -88,6 +97,7 @@ struct StrategyModel {
   std::array<StrategyDistribution, kGammaBinCount> per_bin{};            // kPerBin
   std::array<LinearForm, kStrategyCount> score{};                        // kSoftmax
   std::array<std::array<int, kStrategyCount>, kGammaBinCount> counts{};  // observed labels
+  TargetGrid grid;                                                       // kGrid: width 3
 };
 
 // ---- strategy features -----------------------------------------------------------------------

@@ -1,6 +1,7 @@
-// `holostep evaluate TAKE_OR_DIR... [--folds K | --leave-one-subject-out]`: cross-validation of
-// the whole fit (each fold refits, its own model selection included) predicted through the
-// runtime, beside trivial baselines (docs/validation.md).
+// `holostep evaluate TAKE_OR_DIR... [--folds K [--draws R] | --split CSV |
+// --leave-one-subject-out]`: the whole fit judged on episodes it never saw (each fold refits, its
+// own model selection included), predicted through the runtime, beside the trivial baselines and
+// every candidate family of each head (docs/validation.md).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -22,10 +23,12 @@ namespace {
 struct EvaluateArgs {
   std::vector<std::string> inputs;
   int folds = 10;
+  int draws = 1;
   bool loso = false;
+  std::string split;
   std::string subjects;
   std::string repeats;
-  double max_reach = 0.4;
+  double max_reach = 0.0;
   int cv_repeats = 3;
   unsigned seed = 2016;
 };
@@ -37,10 +40,72 @@ std::string cell(double v, bool percent) {
   return buf;
 }
 
+void row(const char* name, double foot, double exact, double within, double mae,
+         double strategy) {
+  std::cout << "| " << name << " | " << cell(foot, true) << " | " << cell(exact, true) << " | "
+            << cell(within, true) << " | " << cell(mae, false) << " | " << cell(strategy, true)
+            << " |\n";
+}
+
 void row(const char* name, const model::Metrics& m) {
-  std::cout << "| " << name << " | " << cell(m.foot_accuracy, true) << " | "
-            << cell(m.count_exact, true) << " | " << cell(m.count_within_one, true) << " | "
-            << cell(m.count_mae, false) << " | " << cell(m.strategy_accuracy, true) << " |\n";
+  row(name, m.foot_accuracy, m.count_exact, m.count_within_one, m.count_mae,
+      m.strategy_accuracy);
+}
+
+const model::FamilyFigures* find_row(const std::vector<model::FamilyFigures>& rows,
+                                     const std::string& family) {
+  for (const model::FamilyFigures& f : rows) {
+    if (f.family == family) return &f;
+  }
+  return nullptr;
+}
+
+// "+2.1 [-0.5, +4.7]" in percentage points (or raw units).
+std::string interval(const model::Interval& i, bool percent) {
+  const double k = percent ? 100.0 : 1.0;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, percent ? "%+.1f [%+.1f, %+.1f]" : "%+.3f [%+.3f, %+.3f]",
+                k * i.mean, k * i.low, k * i.high);
+  return buf;
+}
+
+std::string members(const model::FamilyFigures& f) {
+  std::string out;
+  for (const auto& [name, count] : f.members) {
+    if (!out.empty()) out += "; ";
+    out += name + " (" + std::to_string(count) + ")";
+  }
+  return out;
+}
+
+// Per head, the model's choice and each candidate family with its paired interval against the
+// baseline.
+void family_tables(const model::EvaluationReport& r) {
+  for (int h = 0; h < model::kHeadCount; ++h) {
+    const bool counts = h == 1;
+    std::cout << "\n" << model::head_name(h)
+              << ": the model's choice and each candidate family (its best member by the inner "
+                 "cross-validation), minus the baseline with its 95 % interval\n\n";
+    if (counts) {
+      std::cout << "| predictor | exact | vs baseline | within 1 | MAE | vs baseline | RPS | "
+                   "vs baseline | members (folds) |\n|---|---|---|---|---|---|---|---|---|\n";
+    } else {
+      std::cout << "| predictor | accuracy | vs baseline | log-loss | vs baseline | members "
+                   "(folds) |\n|---|---|---|---|---|---|\n";
+    }
+    for (const model::FamilyFigures& f : r.heads[h]) {
+      const bool base = f.family == "baseline";
+      std::cout << "| " << f.family << " | " << cell(f.hit, true) << " | "
+                << (base ? "–" : interval(f.hit_vs_baseline, true)) << " | ";
+      if (counts) {
+        std::cout << cell(f.within, true) << " | " << cell(f.mae, false) << " | "
+                  << (base ? "–" : interval(f.mae_vs_baseline, false)) << " | ";
+      }
+      std::cout << cell(f.loss, false) << " | "
+                << (base ? "–" : interval(f.loss_vs_baseline, false)) << " | " << members(f)
+                << " |\n";
+    }
+  }
 }
 
 // Takes -> group (repeated trials of one design entry): CSV with a header naming a take column
@@ -144,27 +209,42 @@ int run(const EvaluateArgs& a) {
   }
   model::EvaluationSettings settings;
   settings.folds = a.folds;
+  settings.repeats = a.draws;
   settings.leave_one_subject_out = a.loso;
   settings.seed = a.seed;
   settings.fit.max_reach_bh = a.max_reach;
   settings.fit.cv_repeats = a.cv_repeats;
-  model::EvaluationReport report;
   std::string error;
-  if (!model::evaluate(corpus.samples, settings, predict_through_runtime, report, error)) {
+  if (!a.split.empty() && !model::read_halves(a.split, settings.halves, error)) {
     std::cerr << "holostep evaluate: " << error << "\n";
     return 2;
   }
-  std::cout << (a.loso ? "Leave-one-subject-out" : std::to_string(a.folds) + "-fold")
-            << " cross-validation over " << report.model.n << " episodes (" << corpus.skipped.size()
-            << " not used); each fold refits the model, predictions "
-            << "through the runtime.\n\n"
+  model::EvaluationReport report;
+  if (!model::evaluate(corpus.samples, settings, report, error)) {
+    std::cerr << "holostep evaluate: " << error << "\n";
+    return 2;
+  }
+  std::cout << report.protocol << " over " << report.model.n << " predictions of "
+            << corpus.samples.size() << " episodes (" << corpus.skipped.size()
+            << " not used); each fit chooses its heads by repeated " << settings.fit.cv_folds
+            << "-fold cross-validation (" << settings.fit.cv_repeats
+            << " repeats) on its own training episodes, predictions through the runtime.\n\n"
             << "| predictor | starting foot | steps exact | steps within 1 | steps MAE | "
                "strategy |\n|---|---|---|---|---|---|\n";
   row("model", report.model);
   row("majority class", report.majority);
-  row("same side as the target", report.same_side);
-  row("per-bin median count", report.per_bin_median);
-  std::cout << "\nHeads chosen per fold:\n";
+  const double na = std::nan("");
+  if (const auto* f = find_row(report.heads[0], "baseline")) {
+    row("same side as the target", f->hit, na, na, na, na);
+  }
+  if (const auto* f = find_row(report.heads[1], "baseline")) {
+    row("per-bin median count", na, f->hit, f->within, f->mae, na);
+  }
+  if (const auto* f = find_row(report.heads[2], "baseline")) {
+    row("per-bin mode strategy", na, na, na, na, f->hit);
+  }
+  family_tables(report);
+  std::cout << "\nHeads chosen per fit:\n";
   for (const std::string& c : report.chosen) std::cout << "- " << c << "\n";
   if (!a.repeats.empty()) {
     std::map<std::string, std::string> group;
@@ -186,14 +266,24 @@ void register_evaluate(CLI::App& app, int& exit_code) {
   cmd->add_option("inputs", a->inputs, "*.take.json files or folders of them")->required();
   auto* folds = cmd->add_option("--folds", a->folds, "K-fold cross-validation (default 10)")
                     ->check(CLI::Range(2, 100000));
+  auto* draws = cmd->add_option("--draws", a->draws,
+                                "Draws of the outer folds (seed, seed + 1, ...; default 1)")
+                    ->check(CLI::Range(1, 100));
+  auto* split = cmd->add_option("--split", a->split,
+                                "CSV of a fixed split (take or file, and half or the seed's "
+                                "target_index): fit on each half, score the other")
+                    ->excludes(folds)
+                    ->excludes(draws);
   cmd->add_flag("--leave-one-subject-out", a->loso, "One fold per subject (needs --subjects)")
-      ->excludes(folds);
+      ->excludes(folds)
+      ->excludes(split);
   cmd->add_option("--subjects", a->subjects, "CSV pattern,subject[,aggregate_only[,attribution]]");
   cmd->add_option("--repeats", a->repeats,
                   "CSV of repeated trials (take or file, group or target_index): their "
                   "agreement bound");
-  cmd->add_option("--max-reach", a->max_reach, "Farthest target used, body heights (default 0.4)")
-      ->check(CLI::Range(0.01, 10.0));
+  cmd->add_option("--max-reach", a->max_reach,
+                  "Farthest target used, body heights (default: every target)")
+      ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--cv-repeats", a->cv_repeats,
                   "Repeats of each fit's model selection (default 3)")
       ->check(CLI::Range(1, 100));

@@ -19,7 +19,7 @@ struct FitArgs {
   std::string subjects;
   std::string note;
   bool aggregate_only = false;
-  double max_reach = 0.4;
+  double max_reach = 0.0;
   int cv_folds = 10;
   int cv_repeats = 3;
   bool quiet = false;
@@ -89,6 +89,8 @@ int run(const FitArgs& a) {
     std::cout << a.out << ": " << fit.samples.size() << " episodes, " << fit.subjects.size()
               << " subjects, " << fit.exemplars.size() << " exemplars"
               << (duplicates > 0 ? ", " + std::to_string(duplicates) + " duplicates dropped" : "")
+              << "\n  coverage: targets up to " << fit.population.coverage.ring_outer_bh.back()
+              << " bh (beyond it, or where no fitted target is near, a plan is extrapolated)"
               << "\n  starting foot: " << fit.population.foot.chosen
               << "\n  step count: " << fit.population.count.chosen
               << "\n  strategy: " << fit.population.strategy.chosen << "\n";
@@ -109,8 +111,10 @@ void register_fit(CLI::App& app, int& exit_code) {
       "CSV pattern,subject[,aggregate_only[,attribution]] (fnmatch on take name or source)");
   cmd->add_flag("--aggregate-only", a->aggregate_only,
                 "Store no per-episode value (exemplars, kNN points) of any take");
-  cmd->add_option("--max-reach", a->max_reach, "Farthest target fitted, body heights (default 0.4)")
-      ->check(CLI::Range(0.01, 10.0));
+  cmd->add_option("--max-reach", a->max_reach,
+                  "Farthest target fitted, body heights (default: every target; the model's "
+                  "coverage reaches as far as its data)")
+      ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--cv-folds", a->cv_folds, "Folds of the model selection (default 10)")
       ->check(CLI::Range(2, 100));
   cmd->add_option("--cv-repeats", a->cv_repeats, "Repeats of the model selection (default 3)")

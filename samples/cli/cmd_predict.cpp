@@ -53,7 +53,7 @@ int run(const PredictArgs& a) {
       continue;
     }
     const stance::Take& t = r->take;
-    const model::Prediction p = runtime_prediction(m, subject, t.dx_bh, t.dy_bh, t.gamma_deg);
+    const Prediction p = runtime_prediction(m, subject, t.dx_bh, t.dy_bh, t.gamma_deg);
     const int count = model::most_likely_count(p.p_count);
     const int strategy = static_cast<int>(
         std::max_element(p.p_strategy.begin(), p.p_strategy.end()) - p.p_strategy.begin());

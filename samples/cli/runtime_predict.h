@@ -1,21 +1,21 @@
-// Predictions through the runtime (runtime/model): what `holostep predict` prints and what
-// `holostep evaluate` scores, so both measure the code an engine runs.
+// Predictions through the runtime (runtime/model): what `holostep predict` prints, the code an
+// engine runs (`holostep evaluate` scores through the same queries, analysis/model/evaluation.h).
 #pragma once
 
-#include <string>
-#include <vector>
+#include <array>
 
-#include "analysis/model/evaluation.h"
+#include "analysis/model/model_fit.h"
 #include "runtime/model/model_loader.h"
 
 namespace holostep::cli {
 
-model::Prediction runtime_prediction(const runtime::SteppingModel& m, int subject, double dx_bh,
-                                     double dy_bh, double gamma_deg);
+struct Prediction {
+  double p_left = 0.5;
+  model::CountProbabilities p_count{};
+  std::array<double, 3> p_strategy{};
+};
 
-// evaluate()'s callback: loads the fold's model text with the runtime loader and predicts.
-bool predict_through_runtime(const std::string& model_json,
-                             const std::vector<const model::EpisodeSample*>& test,
-                             std::vector<model::Prediction>& out, std::string& error);
+Prediction runtime_prediction(const runtime::SteppingModel& m, int subject, double dx_bh,
+                              double dy_bh, double gamma_deg);
 
 }  // namespace holostep::cli
