@@ -126,28 +126,37 @@ int choose_candidate(const std::vector<FoldScores>& folds, std::vector<Candidate
     scores[c].mae_vs_baseline =
         paired_interval(differences(folds[c], folds[baseline], &FoldScore::abs_error), r);
   }
-  int best = -1;
+  // Admissible: the baseline, and every candidate that beats it on the point prediction by more
+  // than the noise (hit rate: mean - z SE >= 0, paired over the folds) and, for counts, has no
+  // larger mean absolute error. A candidate whose point predictions are the baseline's (a
+  // difference of exactly 0) is admissible: it cannot do worse than the baseline.
+  const double r = settings.test_train_ratio;
+  constexpr double kTie = 1e-12;
+  std::vector<bool> admissible(n, false);
   for (int c = 0; c < n; ++c) {
-    if (scores[c].storable && (best < 0 || scores[c].loss < scores[best].loss)) best = c;
+    if (c == baseline) {
+      admissible[c] = true;
+      continue;
+    }
+    if (!scores[c].storable) continue;
+    const Moments hit = paired(differences(folds[c], folds[baseline], &FoldScore::hits), r);
+    bool ok = hit.mean - settings.noise_z * hit.se >= -kTie;
+    if (settings.has_mae) ok = ok && scores[c].mae <= scores[baseline].mae + kTie;
+    admissible[c] = ok;
   }
-  if (best < 0) return baseline;
-  // No worse than the baseline on the point prediction (means over the same folds), and within
-  // the noise of the best loss: the first such candidate in list order.
-  auto admissible = [&](int c) {
-    if (c == baseline) return true;
-    if (!scores[c].storable) return false;
-    if (scores[c].accuracy < scores[baseline].accuracy) return false;
-    if (settings.has_mae && scores[c].mae > scores[baseline].mae) return false;
-    return scores[c].loss <= scores[baseline].loss;
-  };
+  for (int c = 0; c < n; ++c) scores[c].admissible = admissible[c];
+  // Among them the lowest loss, then the first (simplest) whose loss is within the noise of it.
+  int best = baseline;
   for (int c = 0; c < n; ++c) {
-    if (!admissible(c)) continue;
+    if (admissible[c] && scores[c].loss < scores[best].loss) best = c;
+  }
+  for (int c = 0; c < n; ++c) {
+    if (!admissible[c]) continue;
     if (c == best) return c;
-    const Moments m = paired(differences(folds[c], folds[best], &FoldScore::loss),
-                             settings.test_train_ratio);
+    const Moments m = paired(differences(folds[c], folds[best], &FoldScore::loss), r);
     if (m.mean <= settings.noise_z * m.se) return c;
   }
-  return baseline;
+  return best;
 }
 
 }  // namespace holostep::model

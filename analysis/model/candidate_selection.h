@@ -1,9 +1,13 @@
 // The fit's choice among a head's candidates (docs/model-format.md §How holostep fit makes it).
 // Every candidate is scored on the same repeated K folds; per fold the mean loss, hit rate and
-// absolute error of its held-out episodes. The choice prefers what generalises: the first
-// candidate in the head's list (simplest first, the baseline at the head of it) whose loss is
-// within the noise of the best candidate's, paired over the folds, and that scores no worse than
-// the baseline on the point prediction (hit rate; for counts also the absolute error).
+// absolute error of its held-out episodes. The choice prefers what generalises and never what
+// does worse than the head's baseline:
+// 1. admissible are the baseline and the candidates that beat it on the point prediction by more
+//    than the noise (the hit rate's paired difference minus noise_z standard errors is >= 0;
+//    for counts also a mean absolute error no larger than the baseline's);
+// 2. of those, the lowest loss (a proper score: log-loss, ranked probability score);
+// 3. then the first admissible candidate in the head's list (simplest first) whose loss is
+//    within noise_z standard errors of that one's (paired over the folds).
 //
 // The noise is the corrected resampled standard error of the paired fold differences (Nadeau
 // and Bengio, "Inference for the Generalization Error", Machine Learning 52, 2003): repeated

@@ -37,6 +37,7 @@ struct CandidateScore {
   double accuracy = 0.0;  // hit rate of the point prediction
   double mae = 0.0;       // step count only
   bool storable = true;   // false: the model may not hold it (aggregate-only data)
+  bool admissible = false;  // beats the baseline by more than the noise (candidate_selection.h)
   Interval loss_vs_baseline, accuracy_vs_baseline, mae_vs_baseline;
 };
 
@@ -47,6 +48,8 @@ struct FamilyFit {
   std::string family;
   std::string member;
   Predictor predictor;
+  TermSet terms;         // a regression's terms (as the head's `terms`)
+  std::string smoother;  // a grid's smoother (as the head's `smoother`)
 };
 
 // Each head holds the runtime's own predictor (runtime/model/stepping_model.h), which is what the

@@ -59,6 +59,7 @@ json cv_json(const std::vector<CandidateScore>& cv, const std::string& chosen, b
     if (counts) e["mae"] = six_digits(s.mae);
     if (!s.storable) e["storable"] = false;
     if (s.family != "baseline") {
+      e["admissible"] = s.admissible;
       json vs = {{"loss", interval_json(s.loss_vs_baseline)},
                  {"accuracy", interval_json(s.accuracy_vs_baseline)}};
       if (counts) vs["mae"] = interval_json(s.mae_vs_baseline);

@@ -28,6 +28,7 @@ struct Candidate {
   CountPredictor kind = CountPredictor::kPrior;
   bool median = false;  // kPerBin: the lower median as a sure count (the baseline)
   int smoother = -1;    // kGrid
+  TermSet terms;        // kMultinomial
   double penalty = 0.0;
   bool storable = true;
 };
@@ -78,14 +79,16 @@ class CountCandidates {
         for (int v : use) h.per_bin[b][v] += 1.0;
         for (double& p : h.per_bin[b]) p /= static_cast<double>(use.size());
       }
+    } else if (c.kind == CountPredictor::kMultinomial && h.class_count < 2) {
+      // One count only: a softmax over one class is that count (all scores 0).
     } else if (c.kind == CountPredictor::kMultinomial) {
       std::vector<int> y;
       y.reserve(train.size());
       for (int i : train) y.push_back(index[s_[i]->step_count]);
-      Eigen::MatrixXd* warm = key >= 0 ? &warm_[key] : nullptr;
+      Eigen::MatrixXd* warm = key >= 0 ? &warm_[{c.terms.size(), key}] : nullptr;
       const SoftmaxFit f =
-          fit_softmax(design(terms_, train, even_terms()), y, h.class_count, c.penalty, warm);
-      const TermSet t = even_terms();
+          fit_softmax(design(terms_, train, c.terms), y, h.class_count, c.penalty, warm);
+      const TermSet& t = c.terms;
       for (int k = 0; k < h.class_count; ++k) {
         for (std::size_t j = 0; j < t.size(); ++j) h.class_score[k].coef[t[j]] = f.coef(k, j);
       }
@@ -114,7 +117,7 @@ class CountCandidates {
   const runtime::TargetGrid& frame_;
   bool aggregate_only_;
   NeighbourCache& near_;
-  std::map<int, Eigen::MatrixXd> warm_;
+  std::map<std::pair<std::size_t, int>, Eigen::MatrixXd> warm_;
   std::map<int, std::vector<runtime::TargetGrid>> grids_;
 };
 
@@ -164,6 +167,7 @@ CountHead fit_count_head(const Samples& s, const Eigen::MatrixXd& terms,
   for (double l : penalties) {
     Candidate c{name_of("multinomial even-terms penalty %g", l), "multinomial",
                 CountPredictor::kMultinomial};
+    c.terms = even_terms();
     c.penalty = l;
     cands.push_back(c);
   }
@@ -193,12 +197,15 @@ CountHead fit_count_head(const Samples& s, const Eigen::MatrixXd& terms,
   for (int i = 0; i < n; ++i) all[i] = i;
   CountHead head;
   head.predictor = fits.fit(cands[best], all, -1);
-  if (cands[best].kind == CountPredictor::kMultinomial) head.terms = even_terms();
+  if (cands[best].kind == CountPredictor::kMultinomial) head.terms = cands[best].terms;
   if (cands[best].kind == CountPredictor::kGrid) head.smoother = cands[best].name;
   head.cv = std::move(scores);
   head.chosen = cands[best].name;
   for (int c : family_representatives(head.cv)) {
-    head.families.push_back({head.cv[c].family, head.cv[c].name, fits.fit(cands[c], all, -1)});
+    head.families.push_back(
+        {head.cv[c].family, head.cv[c].name, fits.fit(cands[c], all, -1),
+         cands[c].kind == CountPredictor::kMultinomial ? cands[c].terms : TermSet{},
+         cands[c].kind == CountPredictor::kGrid ? cands[c].name : ""});
   }
   return head;
 }

@@ -182,7 +182,10 @@ StrategyHead fit_strategy_head(const Samples& s, const Eigen::MatrixXd& terms,
   head.cv = std::move(scores);
   head.chosen = cands[best].name;
   for (int c : family_representatives(head.cv)) {
-    head.families.push_back({head.cv[c].family, head.cv[c].name, fits.fit(cands[c], all, -1)});
+    head.families.push_back(
+        {head.cv[c].family, head.cv[c].name, fits.fit(cands[c], all, -1),
+         cands[c].kind == StrategyPredictor::kSoftmax ? strategy_terms() : TermSet{},
+         cands[c].kind == StrategyPredictor::kGrid ? cands[c].name : ""});
   }
   return head;
 }

@@ -30,6 +30,7 @@ struct EvaluateArgs {
   std::string repeats;
   double max_reach = 0.0;
   int cv_repeats = 3;
+  double selection_z = model::FitSettings{}.selection_noise_z;
   unsigned seed = 2016;
 };
 
@@ -214,6 +215,7 @@ int run(const EvaluateArgs& a) {
   settings.seed = a.seed;
   settings.fit.max_reach_bh = a.max_reach;
   settings.fit.cv_repeats = a.cv_repeats;
+  settings.fit.selection_noise_z = a.selection_z;
   std::string error;
   if (!a.split.empty() && !model::read_halves(a.split, settings.halves, error)) {
     std::cerr << "holostep evaluate: " << error << "\n";
@@ -283,6 +285,9 @@ void register_evaluate(CLI::App& app, int& exit_code) {
                   "agreement bound");
   cmd->add_option("--max-reach", a->max_reach,
                   "Farthest target used, body heights (default: every target)")
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--selection-z", a->selection_z,
+                  "Noise of the model selection, in standard errors (default 1)")
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--cv-repeats", a->cv_repeats,
                   "Repeats of each fit's model selection (default 3)")

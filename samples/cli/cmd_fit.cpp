@@ -22,6 +22,7 @@ struct FitArgs {
   double max_reach = 0.0;
   int cv_folds = 10;
   int cv_repeats = 3;
+  double selection_z = model::FitSettings{}.selection_noise_z;
   bool quiet = false;
 };
 
@@ -72,6 +73,7 @@ int run(const FitArgs& a) {
   settings.max_reach_bh = a.max_reach;
   settings.cv_folds = a.cv_folds;
   settings.cv_repeats = a.cv_repeats;
+  settings.selection_noise_z = a.selection_z;
   int duplicates = 0;
   const model::ModelFit fit = model::fit_model(std::move(corpus.samples), settings, duplicates);
   model::FitProvenance prov;
@@ -117,6 +119,9 @@ void register_fit(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--cv-folds", a->cv_folds, "Folds of the model selection (default 10)")
       ->check(CLI::Range(2, 100));
+  cmd->add_option("--selection-z", a->selection_z,
+                  "Noise of the model selection, in standard errors (default 1)")
+      ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--cv-repeats", a->cv_repeats, "Repeats of the model selection (default 3)")
       ->check(CLI::Range(1, 100));
   cmd->add_option("--note", a->note, "Provenance note (what the data is)");

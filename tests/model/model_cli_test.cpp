@@ -3,6 +3,7 @@
 // model files, and the same bytes from shards in any order.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -255,8 +256,20 @@ TEST(ModelCli, AnalyzeEpisodesWritesEachEpisodeAndSaysWhy) {
   EXPECT_EQ(ep1["starting_foot"], "left");
   EXPECT_EQ(ep1["step_count"], 2);
   EXPECT_EQ(ep1["episode"]["in_range"], true);
-  // fit counts the episode beyond reach with its reason.
-  auto fit = run_holostep({"fit", dir + "/takes", "--out", dir + "/m.json"}, dir);
+  // fit uses every episode the data gives by default (its coverage reaches as far as they do);
+  // with --max-reach it counts the episode beyond it with its reason.
+  auto all = run_holostep({"fit", dir + "/takes", "--out", dir + "/all.json"}, dir);
+  EXPECT_EQ(all.status, 0) << all.err;
+  const json whole = json::parse(test::slurp(dir + "/all.json"));
+  EXPECT_EQ(whole["provenance"]["episodes"], 2);
+  const double reach = whole["population"]["coverage"]["ring_outer_bh"].back().get<double>();
+  const json ep2 = json::parse(test::slurp(dir + "/takes/two.ep2.take.json"));
+  const double far = std::hypot(ep2["target"]["dx_bh"].get<double>(),
+                                ep2["target"]["dy_bh"].get<double>());
+  EXPECT_GT(reach, far);
+  EXPECT_LT(reach, far + 0.051);
+  auto fit = run_holostep({"fit", dir + "/takes", "--max-reach", "0.4", "--out", dir + "/m.json"},
+                          dir);
   EXPECT_EQ(fit.status, 0) << fit.err;
   EXPECT_NE(fit.err.find("out of range 1"), std::string::npos) << fit.err;
   EXPECT_EQ(json::parse(test::slurp(dir + "/m.json"))["provenance"]["skipped"]["out of range"], 1);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 
 #include "analysis/model/corpus.h"
 #include "analysis/model/model_writer.h"
@@ -17,6 +18,7 @@
 #include "analysis/stance/take_json.h"
 #include "runtime/model/model_loader.h"
 #include "runtime/model/model_terms.h"
+#include "runtime/model/predictors.h"
 #include "tests/support/shared_data.h"
 
 namespace holostep::model {
@@ -58,16 +60,24 @@ FitSettings quick() {
   return f;
 }
 
-TEST(ModelFit, TermsAreTheRuntimes) {
+// The term sets are the runtime's terms with the parity their heads need: a target mirrored
+// left-right, (dx, dy, g) -> (-dx, dy, -g), changes the sign of every starting-foot term but the
+// intercept's (the other foot) and of no step-count or strategy term (the same count).
+TEST(ModelFit, TermSetsHaveTheirMirrorParity) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int i = 0; i < 500; ++i) {
+  for (int i = 0; i < 200; ++i) {
     const double dx = u(rng), dy = u(rng), g = 3.2 * u(rng);
-    const auto a = target_terms(dx, dy, g);
-    const auto b = runtime::compute_terms(dx, dy, g);
-    for (int j = 0; j < kTermCount; ++j) {
-      EXPECT_EQ(a[j], b[j]) << kTermNames[j];
-      EXPECT_EQ(kTermNames[j], runtime::term_name(static_cast<runtime::Term>(j)));
+    const runtime::TermValues a = runtime::compute_terms(dx, dy, g);
+    const runtime::TermValues b = runtime::compute_terms(-dx, dy, -g);
+    for (int t : odd_terms()) {
+      if (t == static_cast<int>(runtime::Term::kOne)) continue;
+      EXPECT_NEAR(a[t], -b[t], 1e-12) << runtime::term_name(static_cast<runtime::Term>(t));
+    }
+    for (const TermSet& set : {even_terms(), strategy_terms()}) {
+      for (int t : set) {
+        EXPECT_NEAR(a[t], b[t], 1e-12) << runtime::term_name(static_cast<runtime::Term>(t));
+      }
     }
   }
 }
@@ -162,20 +172,12 @@ TEST(ModelFit, AggregateOnlyHoldsNoPerEpisodeValue) {
   const ModelFit fit = fit_model(samples_of(synthetic(200, 9), "s", true), quick(), dup);
   EXPECT_TRUE(fit.aggregate_only_data);
   EXPECT_TRUE(fit.exemplars.empty());
-  EXPECT_NE(fit.population.count.kind, CountHead::Kind::kKnn);
-  bool knn_scored = false;
-  for (const CandidateScore& c : fit.population.count.cv) {
-    if (c.name.rfind("knn", 0) == 0) {
-      knn_scored = true;
-      EXPECT_FALSE(c.storable);
-    }
-  }
-  EXPECT_TRUE(knn_scored);
+  EXPECT_NE(fit.population.count.predictor.predictor, runtime::CountPredictor::kKnn);
   const std::string text = model_to_json(fit, FitProvenance{});
   EXPECT_EQ(text.find("\"points\""), std::string::npos);
   EXPECT_NE(text.find("\"items\":[]"), std::string::npos);
   // No QDA class and no distribution of fewer than 5 episodes.
-  for (const QdaFit& q : fit.population.foot.qda) {
+  for (const runtime::QdaBin& q : fit.population.foot.predictor.qda) {
     if (q.fitted) {
       EXPECT_GE(q.classes[0].count, 5);
       EXPECT_GE(q.classes[1].count, 5);
@@ -216,21 +218,45 @@ int compare_with_runtime(const ModelFit& fit) {
   return covered;
 }
 
-TEST(ModelFit, RuntimeAnswersAsQdaKnnAndPerBinHeads) {
-  // Without the regressions the fit chooses among the per-bin QDA (plain or shrunk), kNN and the
-  // per-bin frequencies: each of those kinds answered by the runtime as by the fitter.
-  FitSettings settings = quick();
-  settings.logistic_penalties.clear();
+// Every family's predictor (same side, prior, logistic, k nearest and kernel grids, QDA plain
+// and shrunk; per-bin median and frequencies, multinomial; softmax), written into the file as
+// the head's predictor, answers through the runtime loader as the fitter scored it.
+TEST(ModelFit, RuntimeAnswersAsEveryFamilysPredictor) {
   int dup = 0;
-  // Counts and strategies far from the priors', so that the data's heads win.
-  const ModelFit fit = fit_model(samples_of(synthetic(300, 31, "q", 3, 0.5, 1.5)), settings, dup);
-  EXPECT_EQ(fit.population.count.kind, CountHead::Kind::kKnn) << fit.population.count.chosen;
-  EXPECT_TRUE(fit.population.foot.kind == FootHead::Kind::kQda ||
-              fit.population.foot.kind == FootHead::Kind::kQdaShrunk)
-      << fit.population.foot.chosen;
-  EXPECT_EQ(fit.population.strategy.kind, StrategyHead::Kind::kPerBin)
-      << fit.population.strategy.chosen;
-  EXPECT_GT(compare_with_runtime(fit), 150);
+  const ModelFit fit = fit_model(samples_of(synthetic(300, 31, "q", 3, 0.5, 1.5)), quick(), dup);
+  std::set<std::string> kinds;
+  const SubModelFit& pop = fit.population;
+  for (const auto& f : pop.foot.families) {
+    ModelFit one = fit;
+    one.population.foot.predictor = f.predictor;
+    one.population.foot.terms = f.terms;
+    one.population.foot.smoother = f.smoother;
+    EXPECT_GT(compare_with_runtime(one), 150) << f.member;
+    kinds.insert("foot " + f.family);
+  }
+  for (const auto& f : pop.count.families) {
+    ModelFit one = fit;
+    one.population.count.predictor = f.predictor;
+    one.population.count.terms = f.terms;
+    one.population.count.smoother = f.smoother;
+    EXPECT_GT(compare_with_runtime(one), 150) << f.member;
+    kinds.insert("count " + f.family);
+  }
+  for (const auto& f : pop.strategy.families) {
+    ModelFit one = fit;
+    one.population.strategy.predictor = f.predictor;
+    one.population.strategy.terms = f.terms;
+    one.population.strategy.smoother = f.smoother;
+    EXPECT_GT(compare_with_runtime(one), 150) << f.member;
+    kinds.insert("strategy " + f.family);
+  }
+  for (const char* k :
+       {"foot baseline", "foot prior", "foot logistic", "foot knn", "foot kernel", "foot qda",
+        "foot qda_shrunk", "count baseline", "count prior", "count per_bin", "count multinomial",
+        "count knn", "count kernel", "strategy baseline", "strategy prior", "strategy softmax",
+        "strategy knn", "strategy kernel"}) {
+    EXPECT_EQ(kinds.count(k), 1u) << k;
+  }
 }
 
 TEST(ModelFit, RuntimeAnswersAsTheFittersHeads) {

@@ -88,11 +88,11 @@ TEST(SklearnReference, RuntimeQdaFromTheModelFileEqualsScikitLearn) {
   for (const json& f : c["fits"]) {
     std::vector<EpisodeSample> episodes;
     ModelFit fit;
-    fit.population.foot.kind = FootHead::Kind::kQda;
+    fit.population.foot.predictor.predictor = runtime::FootPredictor::kQda;
     QdaSettings settings;
     settings.reg_param = f["reg_param"].get<double>();
-    for (int b = 0; b < kBinCount; ++b) fit.population.foot.qda[b] = fit_qda(s, settings);
-    fit.population.foot.qda_reg_param = settings.reg_param;
+    for (int b = 0; b < kBinCount; ++b) fit.population.foot.predictor.qda[b] = fit_qda(s, settings);
+    fit.population.foot.predictor.reg_param = settings.reg_param;
     // Every cell covered, so the runtime answers with the QDA everywhere on the grid.
     fit.population.coverage.ring_outer_bh = {0.05, 0.3, 0.8};
     fit.population.coverage.sectors = 8;
