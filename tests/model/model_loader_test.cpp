@@ -143,6 +143,29 @@ TEST(ModelLoader, ProbabilitiesMustSumToOne) {
   EXPECT_NE(e.reason.find("sum to 0.8"), std::string::npos);
 }
 
+TEST(ModelLoader, BadGridsAreRefused) {
+  json d = default_doc();
+  json g = {{"dx0_bh", 0.0}, {"dy0_bh", 0.0}, {"step_bh", 0.1}, {"nx", 2},
+            {"ny", 1},       {"gamma_nodes", 2}, {"unit", 0.001}, {"values", {500, 500, 500}}};
+  d["population"]["starting_foot"]["predictor"] = {{"kind", "grid"}, {"grid", g}};
+  ModelError e = load_error(d);
+  EXPECT_EQ(e.field, "population.starting_foot.predictor.grid.values");
+  EXPECT_NE(e.reason.find("expected 4"), std::string::npos) << e.reason;
+  g["values"] = {500, 500, 500, 1500};
+  d["population"]["starting_foot"]["predictor"]["grid"] = g;
+  EXPECT_EQ(load_error(d).field, "population.starting_foot.predictor.grid.values[3]");
+  // A distribution's node needs some weight.
+  g["values"] = {1, 0, 0, 0, 3, 1, 0, 2};
+  d["population"]["starting_foot"]["predictor"] = {{"kind", "prior"}};
+  d["population"]["step_count"]["predictor"] = {{"kind", "grid"}, {"counts", {2, 3}}, {"grid", g}};
+  e = load_error(d);
+  EXPECT_EQ(e.field, "population.step_count.predictor.grid.values");
+  EXPECT_NE(e.reason.find("node 1 has no weight"), std::string::npos) << e.reason;
+  g["nx"] = 1000;
+  d["population"]["step_count"]["predictor"]["grid"] = g;
+  EXPECT_EQ(load_error(d).field, "population.step_count.predictor.grid.nx");
+}
+
 TEST(ModelLoader, BinsAreFixedByTheFormat) {
   json d = default_doc();
   d["gamma_bin_centres_deg"][2] = 80;

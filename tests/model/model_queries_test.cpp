@@ -274,6 +274,80 @@ TEST(ModelQueries, MultinomialCountsAndSoftmaxStrategy) {
   EXPECT_LT(predict_strategy(*m, kPopulation, {0.02, 0.03, 120.0})[2], 0.5);
 }
 
+TEST(ModelQueries, SameSideStartingFoot) {
+  json d = default_doc();
+  cover_everything(d["population"]);
+  d["population"]["starting_foot"]["predictor"] = {{"kind", "same_side"}, {"p_same", 0.8}};
+  auto m = load(d);
+  ASSERT_NE(m, nullptr);
+  EXPECT_NEAR(predict_p_left(*m, kPopulation, {0.2, 0.1, -90.0}), 0.2, 1e-15);   // right
+  EXPECT_NEAR(predict_p_left(*m, kPopulation, {-0.2, 0.1, 90.0}), 0.8, 1e-15);   // left
+  EXPECT_NEAR(predict_p_left(*m, kPopulation, {0.0, 0.0, 135.0}), 0.8, 1e-15);   // left turn
+  EXPECT_NEAR(predict_p_left(*m, kPopulation, {0.0, 0.0, -135.0}), 0.2, 1e-15);  // right turn
+}
+
+// A grid of 3 x 2 planar nodes (0.1 bh apart from (-0.1, 0)) and 4 gamma nodes (0, 90, 180, 270
+// degrees), interpolated by hand: trilinear inside, clamped beyond the planar edges, periodic in
+// gamma (-45 degrees lies halfway between the 270 and the 0 node).
+TEST(ModelQueries, GridPredictorsInterpolateTheirNodes) {
+  json d = default_doc();
+  cover_everything(d["population"]);
+  const int nx = 3, ny = 2, ng = 4;
+  auto node_p = [](int x, int y, int g) { return 0.1 + 0.2 * x + 0.05 * y + 0.1 * g; };
+  json foot = json::array();
+  json counts = json::array();
+  json strategy = json::array();
+  for (int g = 0; g < ng; ++g) {
+    for (int y = 0; y < ny; ++y) {
+      for (int x = 0; x < nx; ++x) {
+        const long v = std::lround(node_p(x, y, g) * 1000.0);
+        foot.push_back(v);
+        counts.push_back(v);  // weight of 2 steps
+        counts.push_back(1000 - v);  // weight of 4 steps
+        strategy.push_back(100);
+        strategy.push_back(v);
+        strategy.push_back(900 - v);
+      }
+    }
+  }
+  auto grid = [&](const json& values) {
+    return json{{"dx0_bh", -0.1}, {"dy0_bh", 0.0}, {"step_bh", 0.1}, {"nx", nx},
+                {"ny", ny},       {"gamma_nodes", ng}, {"unit", 0.001}, {"values", values}};
+  };
+  d["population"]["starting_foot"]["predictor"] = {{"kind", "grid"}, {"grid", grid(foot)}};
+  d["population"]["step_count"]["predictor"] = {
+      {"kind", "grid"}, {"counts", {2, 4}}, {"grid", grid(counts)}};
+  d["population"]["strategy"]["predictor"] = {{"kind", "grid"}, {"grid", grid(strategy)}};
+  auto m = load(d);
+  ASSERT_NE(m, nullptr);
+  // Trilinear in (x, y, g) of a function linear in each: the function itself.
+  auto want = [&](double dx, double dy, double gamma) {
+    const double x = std::clamp((dx + 0.1) / 0.1, 0.0, 2.0);
+    const double y = std::clamp(dy / 0.1, 0.0, 1.0);
+    double g = std::fmod(gamma, 360.0);
+    if (g < 0) g += 360.0;
+    g /= 90.0;
+    // Periodic: between node 3 and node 0 the value goes back from node 3's to node 0's.
+    const double gv = g <= 3.0 ? 0.1 * g : 0.3 * (4.0 - g);
+    return 0.1 + 0.2 * x + 0.05 * y + gv;
+  };
+  for (const ModelTarget t : {ModelTarget{0.03, 0.04, 30.0}, ModelTarget{-0.3, 0.5, 200.0},
+                              ModelTarget{0.12, 0.02, -45.0}, ModelTarget{0.0, 0.1, 270.0}}) {
+    ASSERT_TRUE(covers(*m, kPopulation, t));
+    const double p = want(t.dx_bh, t.dy_bh, t.gamma_deg);
+    EXPECT_NEAR(predict_p_left(*m, kPopulation, t), p, 1e-12) << t.dx_bh << " " << t.gamma_deg;
+    std::array<double, kMaxStepCount + 1> c{};
+    predict_step_count(*m, kPopulation, t, c);
+    EXPECT_NEAR(c[2], p, 1e-12);
+    EXPECT_NEAR(c[4], 1.0 - p, 1e-12);
+    EXPECT_EQ(c[3], 0.0);
+    const auto s = predict_strategy(*m, kPopulation, t);
+    EXPECT_NEAR(s[0], 0.1, 1e-12);
+    EXPECT_NEAR(s[1], p, 1e-12);
+    EXPECT_NEAR(s[0] + s[1] + s[2], 1.0, 1e-12);
+  }
+}
+
 TEST(ModelQueries, CoverageUsesTheNeighbourhood) {
   json d = default_doc();
   auto& counts = d["population"]["coverage"]["counts"];
@@ -374,6 +448,13 @@ TEST(ModelQueries, QueriesDoNotAllocateAndAgreeAcrossThreads) {
       {"heading_unit_deg", 0.1}, {"points", points}};
   d["population"]["starting_foot"]["predictor"] = {
       {"kind", "logistic"}, {"terms", {"1", "dx", "sin_g"}}, {"coef", {0.1, -9.0, 1.2}}};
+  json weights = json::array();
+  for (int i = 0; i < 4 * 4 * 8 * 3; ++i) weights.push_back(1 + i % 7);
+  d["population"]["strategy"]["predictor"] = {
+      {"kind", "grid"},
+      {"grid",
+       {{"dx0_bh", -0.2}, {"dy0_bh", -0.2}, {"step_bh", 0.15}, {"nx", 4}, {"ny", 4},
+        {"gamma_nodes", 8}, {"unit", 0.001}, {"values", weights}}}};
   d["exemplars"]["items"] = json::array({exemplar(0.1, 0.1, 45, "left", 3)});
   d["exemplars"]["subjects"] = {"s"};
   auto m = load(d);
