@@ -128,9 +128,9 @@ struct Plan {
   const std::vector<AnalogSource>& analogs;
 };
 
-std::vector<std::uint8_t> encode_parameters(const Capture& cap, const Plan& plan, C3dProcessor proc,
-                                            int data_start) {
-  c3d::ParameterWriter w(proc);
+std::vector<std::uint8_t> encode_parameters(const Capture& cap, const Plan& plan,
+                                            const C3dWriteOptions& options, int data_start) {
+  c3d::ParameterWriter w(options.processor);
   const std::size_t frames = cap.frames;
   const bool long_frames = frames >= 65535;
   const std::uint64_t first = static_cast<std::uint64_t>(std::max(cap.first_frame, 0L));
@@ -146,12 +146,14 @@ std::vector<std::uint8_t> encode_parameters(const Capture& cap, const Plan& plan
   w.add_int16("POINT", "FRAMES", {static_cast<int>(long_frames ? 65535 : frames)});
   if (long_frames) w.add_float("POINT", "LONG_FRAMES", {static_cast<float>(frames)});
   add_label_series(w, "POINT", "LABELS", labels);
-  w.add_string("POINT", "UNITS", "mm");
-  w.add_string("POINT", "X_SCREEN", cap.up == UpAxis::kX ? "+Y" : "+X");
-  w.add_string("POINT", "Y_SCREEN",
-               cap.up == UpAxis::kX   ? "+X"
-               : cap.up == UpAxis::kY ? "+Y"
-                                      : "+Z");
+  if (options.point_units) w.add_string("POINT", "UNITS", "mm");
+  if (options.screen_axes) {
+    w.add_string("POINT", "X_SCREEN", cap.up == UpAxis::kX ? "+Y" : "+X");
+    w.add_string("POINT", "Y_SCREEN",
+                 cap.up == UpAxis::kX   ? "+X"
+                 : cap.up == UpAxis::kY ? "+Y"
+                                        : "+Z");
+  }
   for (const char* list : {"ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS", "REACTIONS"}) {
     std::vector<std::string> members;
     for (const auto& c : cap.computed) {
@@ -308,10 +310,10 @@ Result<bool> write_c3d(const Capture& cap, const std::string& path,
   // Parameter section. Its size does not depend on POINT:DATA_START, so encode once to size it
   // and again with the real data start.
   Plan plan{points, is_float ? -scale : scale, is_float, analogs};
-  auto section = encode_parameters(cap, plan, options.processor, 1);
+  auto section = encode_parameters(cap, plan, options, 1);
   if (section.empty()) return fail("cannot write C3D: parameter section exceeds 255 blocks");
   const std::size_t data_block = 2 + section.size() / c3d::kBlockBytes;
-  section = encode_parameters(cap, plan, options.processor, static_cast<int>(data_block));
+  section = encode_parameters(cap, plan, options, static_cast<int>(data_block));
 
   // Header: frame range capped at 65535 (the TRIAL fields carry the real one).
   const std::uint64_t first = static_cast<std::uint64_t>(std::max(cap.first_frame, 0L));

@@ -20,9 +20,21 @@ struct CalibrationSettings {
 };
 
 struct BodyHeightSettings {
-  double body_height_m = 0.0;          // > 0: given by the user (or the preset); skips estimation
-  double pelvis_height_ratio = 0.53;   // pelvis marker height / body height (anthropometry)
+  double body_height_m = 0.0;  // > 0: given by the user (or the preset); skips estimation
+  // Pelvis marker height over the floor / body height: the hip height of Winter's table (0.530;
+  // ASIS and sacrum markers sit a few cm above the hip joint, body_height.h).
+  double pelvis_height_ratio = 0.53;
   double seed_normalisation_m = 1.86;  // the seed's height for every subject (phasespace-epfl)
+  // The floor (body_height.h): the lab's 0 while the lowest foot marker comes within this of it;
+  // otherwise that marker's low level (this quantile of its heights) less the clearance of a foot
+  // marker standing on the floor (the lowest foot marker's 2nd-percentile height over the lab
+  // floor in 15 gait files of ../shared/data: -24 to 80 mm, median 26 mm).
+  double floor_tolerance_m = 0.10;
+  // Over a floor found from the feet, the hip joint lies this share of the inter-ASIS distance
+  // below the ASIS markers (Bell, Pedersen and Brand 1990).
+  double hip_below_asis_per_width = 0.30;
+  double foot_low_quantile = 0.02;
+  double foot_marker_clearance_m = 0.025;
 };
 
 struct ContactSettings {

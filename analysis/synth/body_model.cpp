@@ -34,6 +34,13 @@ constexpr BodyPoint kSeedTrunk[2] = {{-0.09, -0.02, 0.809}, {0.09, 0.01, 0.814}}
 constexpr BodyPoint kSeedHead[3] = {{-0.03, 0.07, 1.75 / kReferenceHeightM},
                                     {-0.05, -0.04, 1.735 / kReferenceHeightM},
                                     {0.06, -0.03, 1.72 / kReferenceHeightM}};
+// BTS left foot: 5th metatarsal head and lateral malleolus, on the foot's axis so that their
+// ground centroid is the foot's ground pose and the malleolus (back) points at the metatarsal.
+constexpr Vec3 kBtsFoot[2] = {{0.0, 0.10, 0.025}, {0.0, -0.10, 0.075}};
+// ASIS in front, sacrum behind, on published anatomy for the 1.80 m body: the hip joint at 0.530
+// of the body height (Winter's table) and 0.30 of the 0.24 m inter-ASIS distance below the ASIS
+// (Bell, Pedersen and Brand 1990), so the ASIS at 0.530 + 0.072 / 1.80 = 0.570.
+constexpr BodyPoint kBtsPelvis[3] = {{-0.12, 0.09, 0.570}, {0.12, 0.09, 0.570}, {0.0, -0.10, 0.590}};
 // ASIS in front, PSIS behind, centred on the pelvis ground point.
 constexpr BodyPoint kPigPelvis[4] = {
     {-0.12, 0.09, 0.530}, {0.12, 0.09, 0.530}, {-0.05, -0.09, 0.556}, {0.05, -0.09, 0.556}};
@@ -78,18 +85,30 @@ void place_leg(const FootState& foot, const PlanarPose& pelvis, Foot side, doubl
 }  // namespace
 
 const char* to_string(MarkerLayout layout) {
-  return layout == MarkerLayout::kPhasespace19 ? "phasespace19" : "plug-in-gait";
+  switch (layout) {
+    case MarkerLayout::kPhasespace19:
+      return "phasespace19";
+    case MarkerLayout::kPlugInGait:
+      return "plug-in-gait";
+    case MarkerLayout::kBtsGait:
+      return "bts-gait";
+  }
+  return "?";
 }
 
 std::optional<MarkerLayout> parse_layout(const std::string& name) {
   if (name == "phasespace19") return MarkerLayout::kPhasespace19;
   if (name == "plug-in-gait") return MarkerLayout::kPlugInGait;
+  if (name == "bts-gait") return MarkerLayout::kBtsGait;
   return std::nullopt;
 }
 
 std::vector<std::string> marker_labels(MarkerLayout layout) {
   if (layout == MarkerLayout::kPlugInGait) {
     return {"LHEE", "LTOE", "LANK", "RHEE", "RTOE", "RANK", "LASI", "RASI", "LPSI", "RPSI"};
+  }
+  if (layout == MarkerLayout::kBtsGait) {
+    return {"l met", "l mall", "r met", "r mall", "l asis", "r asis", "sacrum"};
   }
   std::vector<std::string> labels;
   for (int i = 0; i < 19; ++i) {
@@ -105,17 +124,21 @@ std::vector<std::size_t> foot_marker_indices(MarkerLayout layout, Foot foot) {
     return foot == Foot::kLeft ? std::vector<std::size_t>{0, 1, 2}
                                : std::vector<std::size_t>{3, 4, 5};
   }
+  if (layout == MarkerLayout::kBtsGait) {
+    return foot == Foot::kLeft ? std::vector<std::size_t>{0, 1} : std::vector<std::size_t>{2, 3};
+  }
   return foot == Foot::kLeft ? std::vector<std::size_t>{0, 1, 2, 3}
                              : std::vector<std::size_t>{6, 7, 8, 9};
 }
 
 std::vector<std::size_t> pelvis_marker_indices(MarkerLayout layout) {
   if (layout == MarkerLayout::kPlugInGait) return {6, 7, 8, 9};
+  if (layout == MarkerLayout::kBtsGait) return {4, 5, 6};
   return {12, 13};
 }
 
 double head_top_m(MarkerLayout layout, double body_height_m) {
-  if (layout == MarkerLayout::kPlugInGait) return 0.0;
+  if (layout != MarkerLayout::kPhasespace19) return 0.0;
   double top = 0.0;
   for (const BodyPoint& p : kSeedHead) top = std::max(top, p.z_bh * body_height_m);
   return top;
@@ -131,6 +154,17 @@ void place_markers(MarkerLayout layout, const BodyState& body, double body_heigh
     }
     for (int i = 0; i < 4; ++i)
       out[6 + i] = body_to_world(body.pelvis, kPigPelvis[i], body_height_m);
+    return;
+  }
+  if (layout == MarkerLayout::kBtsGait) {
+    out.resize(7);
+    for (int i = 0; i < 2; ++i) {
+      out[i] = foot_to_world(body.left, kBtsFoot[i]);
+      out[2 + i] = foot_to_world(body.right, mirror(kBtsFoot[i], Foot::kRight));
+    }
+    for (int i = 0; i < 3; ++i) {
+      out[4 + i] = body_to_world(body.pelvis, kBtsPelvis[i], body_height_m);
+    }
     return;
   }
   out.resize(19);

@@ -16,10 +16,13 @@ namespace holostep::synth {
 enum class MarkerLayout {
   kPhasespace19,  // the seed study's 19 markers M000..M018 (4 per foot, legs, pelvis, trunk, head)
   kPlugInGait,    // Vicon Plug-in Gait subset: LHEE LTOE LANK RHEE RTOE RANK LASI RASI LPSI RPSI
+  // A BTS (CAMARC / Davis) gait set with no head: l met, l mall, r met, r mall, l asis, r asis,
+  // sacrum, as in the vendor corpus's sample28_dynamic.c3d.
+  kBtsGait,
 };
 const char* to_string(MarkerLayout layout);
 std::optional<MarkerLayout> parse_layout(
-    const std::string& name);  // "phasespace19", "plug-in-gait"
+    const std::string& name);  // "phasespace19", "plug-in-gait", "bts-gait"
 
 struct Vec3 {
   double x = 0.0;

@@ -12,6 +12,7 @@ namespace {
 constexpr double kMinRateHz = 1.0;
 constexpr double kMaxRateHz = 10000.0;
 constexpr double kMaxNoiseMm = 100.0;
+constexpr double kMaxFloorM = 10.0;
 
 io::ReadError option_error(const StepMotion& motion, std::string where, std::string reason) {
   return io::ReadError{"scenario '" + motion.script().name + "'", std::move(where),
@@ -45,6 +46,11 @@ io::Result<SyntheticTake> generate_take(const StepMotion& motion, const TakeOpti
         motion, "option noise_mm",
         "noise must be within [0, 100] mm, got " + std::to_string(options.noise_mm));
   }
+  if (!(std::fabs(options.floor_m) <= kMaxFloorM)) {
+    return option_error(motion, "option floor_m",
+                        "the floor must lie within 10 m of the lab origin, got " +
+                            std::to_string(options.floor_m));
+  }
   const std::vector<std::string> labels = marker_labels(options.layout);
   std::vector<std::size_t> gap_marker;
   for (std::size_t g = 0; g < options.gaps.size(); ++g) {
@@ -75,7 +81,7 @@ io::Result<SyntheticTake> generate_take(const StepMotion& motion, const TakeOpti
   c.rate_hz = options.rate_hz;
   c.frames = frames;
   c.first_frame = 1;
-  c.up = io::UpAxis::kZ;
+  c.up = options.up;
   c.source_units = "m";
   c.markers.resize(labels.size());
   for (std::size_t m = 0; m < labels.size(); ++m) {
@@ -92,7 +98,18 @@ io::Result<SyntheticTake> generate_take(const StepMotion& motion, const TakeOpti
     const double t = static_cast<double>(f) / options.rate_hz;
     place_markers(options.layout, motion.at(t), body_height, pos);
     for (std::size_t m = 0; m < labels.size(); ++m) {
-      double v[3] = {pos[m].x, pos[m].y, pos[m].z};
+      // Ground frame (x, y on the floor, z up) -> the lab's: the floor at floor_m; Y up is
+      // (x, z, -y), right-handed.
+      const double up = pos[m].z + options.floor_m;
+      double v[3] = {pos[m].x, pos[m].y, up};
+      if (options.up == io::UpAxis::kY) {
+        v[1] = up;
+        v[2] = -pos[m].y;
+      } else if (options.up == io::UpAxis::kX) {
+        v[0] = up;
+        v[1] = pos[m].x;
+        v[2] = pos[m].y;
+      }
       if (sigma_m > 0.0) {
         for (double& k : v) k += sigma_m * noise.next();
       }

@@ -30,10 +30,14 @@ struct TakeOptions {
   std::vector<OcclusionGap> gaps;
   MarkerLayout layout = MarkerLayout::kPhasespace19;
   bool foot_events = true;  // "Foot Off" / "Foot Strike" events at every lift-off and landing
+  // The lab frame the capture is written in: its vertical axis (Z, or Y as BTS and OpenSim write)
+  // and the height of the floor in it (a lab origin below or above the floor).
+  io::UpAxis up = io::UpAxis::kZ;
+  double floor_m = 0.0;
 };
 
 struct SyntheticTake {
-  io::Capture capture;  // format "synthetic", Z up, metres
+  io::Capture capture;  // format "synthetic", metres, in the lab frame of TakeOptions (up, floor)
   TakeTruth truth;
 };
 

@@ -101,6 +101,7 @@ std::string summary(const stance::Take& t) {
     << ", starting foot " << (t.starting_foot ? stance::to_string(*t.starting_foot) : "none")
     << ", target (" << t.dx_m << ", " << t.dy_m << ") m, gamma " << t.gamma_deg << " deg, "
     << stance::to_string(t.strategy) << "\n";
+  o << "  body height " << t.body_height_m << " m: " << t.body_height_source << "\n";
   for (const stance::Stance& s : t.stances) {
     o << "  " << (s.foot == stance::Foot::kLeft ? "L" : "R") << " " << s.start_s << "-" << s.end_s
       << " s  contact " << s.contact_start_s << "-" << s.contact_end_s << " s  at (" << s.pose.x_m

@@ -28,6 +28,11 @@ struct SynthArgs {
   std::uint64_t seed = 1;
   std::string truth;
   std::string layout = "phasespace19";
+  std::string up = "z";
+  double floor_m = 0.0;
+  bool no_units = false;
+  bool no_screen_axes = false;
+  bool no_events = false;
   std::vector<std::string> gaps;
   bool list = false;
   std::string target;  // "dx,dy,gamma": a script to that target instead of a scenario
@@ -107,10 +112,13 @@ int run_synth(const SynthArgs& args) {
   const auto layout = synth::parse_layout(args.layout);
   if (!layout) {
     std::cerr << "holostep synth: --layout: unknown layout '" << args.layout
-              << "'; known: phasespace19, plug-in-gait\n";
+              << "'; known: phasespace19, plug-in-gait, bts-gait\n";
     return 2;
   }
   options.layout = *layout;
+  options.up = args.up == "y" ? io::UpAxis::kY : io::UpAxis::kZ;
+  options.floor_m = args.floor_m;
+  options.foot_events = !args.no_events;
   for (const std::string& g : args.gaps) {
     synth::OcclusionGap gap;
     if (!parse_gap(g, gap)) {
@@ -125,7 +133,10 @@ int run_synth(const SynthArgs& args) {
     std::cerr << "holostep synth: " << take.error().message() << "\n";
     return 2;
   }
-  auto written = io::write_c3d(take->capture, args.out);
+  io::C3dWriteOptions write;
+  write.point_units = !args.no_units;
+  write.screen_axes = !args.no_screen_axes;
+  auto written = io::write_c3d(take->capture, args.out, write);
   if (!written) {
     std::cerr << "holostep synth: " << written.error().message() << "\n";
     return 1;
@@ -165,7 +176,17 @@ void register_synth(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", args->seed, "Noise seed (default 1)");
   cmd->add_option("--truth", args->truth,
                   "Also write the ground truth JSON (holostep.synth-truth/1)");
-  cmd->add_option("--layout", args->layout, "Marker layout: phasespace19 (default), plug-in-gait");
+  cmd->add_option("--layout", args->layout,
+                  "Marker layout: phasespace19 (default), plug-in-gait, bts-gait (no head)");
+  cmd->add_option("--up", args->up, "The lab's vertical axis: z (default) or y")
+      ->check(CLI::IsMember({"y", "z"}));
+  cmd->add_option("--floor-m", args->floor_m,
+                  "Height of the floor in the lab frame, metres (default 0)")
+      ->check(CLI::Range(-10.0, 10.0));
+  cmd->add_flag("--no-units", args->no_units, "Leave POINT:UNITS out (readers assume mm)");
+  cmd->add_flag("--no-screen-axes", args->no_screen_axes,
+                "Leave POINT:X_SCREEN / Y_SCREEN out (readers infer the vertical axis)");
+  cmd->add_flag("--no-events", args->no_events, "Write no foot events");
   cmd->add_option("--gap", args->gaps, "Occlusion MARKER:START_S:DURATION_S (repeatable)");
   cmd->add_flag("--list", args->list, "List the built-in scenarios and exit");
   cmd->add_option("--target", args->target,

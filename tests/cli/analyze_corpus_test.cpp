@@ -246,21 +246,24 @@ TEST(AnalyzeCorpus, PositionRuleSidesAgreeWithSample18sLabelledEvents) {
   EXPECT_EQ(checked, 7);
 }
 
-// constraintTest.trc runs overground on a floor 0.3 m above the lab origin: the body height,
-// estimated from the pelvis height above 0, comes out implausible and analyze says so; with the
-// runner's height given, it finds the alternating stances of 10.5 s of running.
-TEST(AnalyzeCorpus, RunningTrialNeedsItsBodyHeightAndThenFindsItsStances) {
+// constraintTest.trc runs overground on a floor 0.3 m above the lab origin: the body height comes
+// from the hip joint's height over the floor the feet stand on (headless_gait_test.cpp checks it
+// against the file's own hip centres), and analyze finds the alternating stances of 10.5 s of
+// running; with the runner's height given it finds the same count.
+TEST(AnalyzeCorpus, RunningTrialFindsItsStancesOverItsOwnFloor) {
   HOLOSTEP_SHARED_FILE(path, "opensim-trc-corpus/constraintTest.trc");
-  const std::string dir = temp_dir("analyze_corpus_run");
-  const CliRun refused = run_holostep({"analyze", "--quiet", "--out", dir, path}, dir);
-  EXPECT_EQ(refused.status, 1);
-  EXPECT_NE(refused.err.find("pass --body-height"), std::string::npos) << refused.err;
-  const CliRun run =
-      run_holostep({"analyze", "--quiet", "--body-height", "1.75", "--out", dir, path}, dir);
+  const std::string dir = test::temp_dir("analyze_corpus_run");
+  const CliRun run = run_holostep({"analyze", "--quiet", "--out", dir, path}, dir);
   ASSERT_EQ(run.status, 0) << run.err;
   const json take = json::parse(slurp(dir + "/constraintTest.take.json"));
   EXPECT_EQ(take["preset"], "opensim-gait2392");
   expect_gait_stances(take, 28, "constraintTest");
+  const CliRun given =
+      run_holostep({"analyze", "--quiet", "--body-height", "1.75", "--out", dir, path}, dir);
+  ASSERT_EQ(given.status, 0) << given.err;
+  const json fixed = json::parse(slurp(dir + "/constraintTest.take.json"));
+  EXPECT_EQ(fixed["body_height_source"], "user");
+  expect_gait_stances(fixed, 28, "constraintTest");
 }
 
 // The rules end to end on HoloStep's own synthetic walk (Plug-in Gait labels, known truth): the
