@@ -126,10 +126,9 @@ int choose_candidate(const std::vector<FoldScores>& folds, std::vector<Candidate
     scores[c].mae_vs_baseline =
         paired_interval(differences(folds[c], folds[baseline], &FoldScore::abs_error), r);
   }
-  // Admissible: the baseline, and every candidate that beats it on the point prediction by more
-  // than the noise (hit rate: mean - z SE >= 0, paired over the folds) and, for counts, has no
-  // larger mean absolute error. A candidate whose point predictions are the baseline's (a
-  // difference of exactly 0) is admissible: it cannot do worse than the baseline.
+  // Admissible: the baseline, and every candidate that is no worse than it on the point
+  // prediction (mean paired differences: hit rate, for counts also the absolute error) and beats
+  // it by more than the noise (mean - z SE >= 0) on one of them or on the loss.
   const double r = settings.test_train_ratio;
   constexpr double kTie = 1e-12;
   std::vector<bool> admissible(n, false);
@@ -140,9 +139,17 @@ int choose_candidate(const std::vector<FoldScores>& folds, std::vector<Candidate
     }
     if (!scores[c].storable) continue;
     const Moments hit = paired(differences(folds[c], folds[baseline], &FoldScore::hits), r);
-    bool ok = hit.mean - settings.noise_z * hit.se >= -kTie;
-    if (settings.has_mae) ok = ok && scores[c].mae <= scores[baseline].mae + kTie;
-    admissible[c] = ok;
+    bool beats = hit.mean - settings.admission_z * hit.se >= -kTie;
+    bool no_worse = hit.mean >= -kTie;
+    if (settings.has_mae) {
+      const Moments err =
+          paired(differences(folds[c], folds[baseline], &FoldScore::abs_error), r);
+      beats = beats || -err.mean - settings.admission_z * err.se >= -kTie;
+      no_worse = no_worse && err.mean <= kTie;
+    }
+    const Moments loss = paired(differences(folds[c], folds[baseline], &FoldScore::loss), r);
+    beats = beats || -loss.mean - settings.admission_z * loss.se >= -kTie;
+    admissible[c] = beats && no_worse;
   }
   for (int c = 0; c < n; ++c) scores[c].admissible = admissible[c];
   // Among them the lowest loss, then the first (simplest) whose loss is within the noise of it.

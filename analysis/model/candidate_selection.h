@@ -2,9 +2,10 @@
 // Every candidate is scored on the same repeated K folds; per fold the mean loss, hit rate and
 // absolute error of its held-out episodes. The choice prefers what generalises and never what
 // does worse than the head's baseline:
-// 1. admissible are the baseline and the candidates that beat it on the point prediction by more
-//    than the noise (the hit rate's paired difference minus noise_z standard errors is >= 0;
-//    for counts also a mean absolute error no larger than the baseline's);
+// 1. admissible are the baseline and the candidates no worse than it on the point prediction
+//    (paired mean differences of the hit rate and, for counts, of the absolute error) that beat
+//    it by more than the noise (mean minus admission_z standard errors >= 0) on one of those or
+//    on the loss;
 // 2. of those, the lowest loss (a proper score: log-loss, ranked probability score);
 // 3. then the first admissible candidate in the head's list (simplest first) whose loss is
 //    within noise_z standard errors of that one's (paired over the folds).
@@ -40,7 +41,8 @@ struct FoldScore {
 using FoldScores = std::vector<FoldScore>;  // one per (repeat, fold), the same folds for all
 
 struct SelectionSettings {
-  double noise_z = 1.0;         // "within the noise": mean paired excess <= noise_z * SE
+  double admission_z = 1.0;     // admissible: hit-rate gain - admission_z * SE >= 0
+  double noise_z = 1.0;         // "within the noise": mean paired loss excess <= noise_z * SE
   double test_train_ratio = 0;  // n_test / n_train of a fold (1 / (K - 1))
   bool has_mae = false;         // counts: the absolute error is a point metric too
 };

@@ -318,7 +318,7 @@ bool evaluate(const std::vector<EpisodeSample>& samples, const EvaluationSetting
       return false;
     }
     draws.push_back(fold);
-    names = {"half 0", "half 1"};
+    names = {"half 0 held out", "half 1 held out"};
     per_fold = false;
     report.protocol = "held-out halves (fit on one half, score the other, both ways)";
   } else if (settings.leave_one_subject_out) {

@@ -33,8 +33,10 @@ struct FitSettings {
   double smoother_pseudo_count = 1.0;  // toward the training shares, per node
   double grid_step_bh = 0.1;
   double grid_unit = 0.001;  // node values are stored as integers of this
-  // The choice: the first candidate (simplest first) whose loss is within selection_noise_z
-  // corrected standard errors of the best one's (candidate_selection.h).
+  // The choice (candidate_selection.h): admissible are the candidates whose hit rate beats the
+  // baseline's by more than admission_noise_z corrected standard errors; of those, the first
+  // (simplest first) whose loss is within selection_noise_z standard errors of the best one's.
+  double admission_noise_z = 1.645;
   double selection_noise_z = 1.0;
   std::vector<double> feature_penalties = {0.1, 1.0, 10.0, 100.0};
   double strategy_pseudo_count = 0.5;  // per class and bin, for the per-bin strategy frequencies

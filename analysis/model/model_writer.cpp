@@ -353,6 +353,7 @@ json settings_json(const FitSettings& s) {
           {"smoother_pseudo_count", s.smoother_pseudo_count},
           {"grid_step_bh", s.grid_step_bh},
           {"grid_unit", s.grid_unit},
+          {"admission_noise_z", s.admission_noise_z},
           {"selection_noise_z", s.selection_noise_z},
           {"feature_penalties", s.feature_penalties},
           {"strategy_pseudo_count", s.strategy_pseudo_count},

@@ -170,6 +170,7 @@ StrategyHead fit_strategy_head(const Samples& s, const Eigen::MatrixXd& terms,
     scores.push_back(sc);
   }
   SelectionSettings sel;
+  sel.admission_z = settings.admission_noise_z;
   sel.noise_z = settings.selection_noise_z;
   sel.test_train_ratio = selection_test_train_ratio(settings);
   const int best = choose_candidate(folds, scores, 0, sel);

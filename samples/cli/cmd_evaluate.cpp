@@ -31,6 +31,7 @@ struct EvaluateArgs {
   double max_reach = 0.0;
   int cv_repeats = 3;
   double selection_z = model::FitSettings{}.selection_noise_z;
+  double admission_z = model::FitSettings{}.admission_noise_z;
   unsigned seed = 2016;
 };
 
@@ -216,6 +217,7 @@ int run(const EvaluateArgs& a) {
   settings.fit.max_reach_bh = a.max_reach;
   settings.fit.cv_repeats = a.cv_repeats;
   settings.fit.selection_noise_z = a.selection_z;
+  settings.fit.admission_noise_z = a.admission_z;
   std::string error;
   if (!a.split.empty() && !model::read_halves(a.split, settings.halves, error)) {
     std::cerr << "holostep evaluate: " << error << "\n";
@@ -286,8 +288,13 @@ void register_evaluate(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-reach", a->max_reach,
                   "Farthest target used, body heights (default: every target)")
       ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--admission-z", a->admission_z,
+                  "A candidate must beat the baseline's hit rate by this many standard errors "
+                  "(default 1.645: one-sided 5 %)")
+      ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--selection-z", a->selection_z,
-                  "Noise of the model selection, in standard errors (default 1)")
+                  "A simpler candidate is kept within this many standard errors of the best loss "
+                  "(default 1)")
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--cv-repeats", a->cv_repeats,
                   "Repeats of each fit's model selection (default 3)")

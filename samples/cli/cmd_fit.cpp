@@ -23,6 +23,7 @@ struct FitArgs {
   int cv_folds = 10;
   int cv_repeats = 3;
   double selection_z = model::FitSettings{}.selection_noise_z;
+  double admission_z = model::FitSettings{}.admission_noise_z;
   bool quiet = false;
 };
 
@@ -74,6 +75,7 @@ int run(const FitArgs& a) {
   settings.cv_folds = a.cv_folds;
   settings.cv_repeats = a.cv_repeats;
   settings.selection_noise_z = a.selection_z;
+  settings.admission_noise_z = a.admission_z;
   int duplicates = 0;
   const model::ModelFit fit = model::fit_model(std::move(corpus.samples), settings, duplicates);
   model::FitProvenance prov;
@@ -119,8 +121,13 @@ void register_fit(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--cv-folds", a->cv_folds, "Folds of the model selection (default 10)")
       ->check(CLI::Range(2, 100));
+  cmd->add_option("--admission-z", a->admission_z,
+                  "A candidate must beat the baseline's hit rate by this many standard errors "
+                  "(default 1.645: one-sided 5 %)")
+      ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--selection-z", a->selection_z,
-                  "Noise of the model selection, in standard errors (default 1)")
+                  "A simpler candidate is kept within this many standard errors of the best loss "
+                  "(default 1)")
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--cv-repeats", a->cv_repeats, "Repeats of the model selection (default 3)")
       ->check(CLI::Range(1, 100));
