@@ -119,7 +119,9 @@ bool score_split(const std::vector<EpisodeSample>& samples, std::vector<EpisodeS
     ++strategies[e.strategy];
   }
   int dup = 0;
-  const ModelFit fit = fit_model(std::move(train), settings.fit, dup);
+  FitSettings fs = settings.fit;
+  fs.family_fits = true;
+  const ModelFit fit = fit_model(std::move(train), fs, dup);
   const SubModelFit& pop = fit.population;
   report.chosen.push_back(name + ": foot " + pop.foot.chosen + "; count " + pop.count.chosen +
                           "; strategy " + pop.strategy.chosen);

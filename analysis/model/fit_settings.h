@@ -27,8 +27,8 @@ struct FitSettings {
   std::vector<double> logistic_penalties = {0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0};
   // Smoothers (target_smoothers.h): k nearest targets, kernel bandwidths, gamma scales, and the
   // grid they are stored on.
-  std::vector<int> smoother_ks = {20, 10, 5};
-  std::vector<double> smoother_bandwidths_bh = {0.15, 0.1, 0.06};
+  std::vector<int> smoother_ks = {10, 5};
+  std::vector<double> smoother_bandwidths_bh = {0.15, 0.1};
   std::vector<double> smoother_gamma_scales_bh = {0.5, 0.2};
   double smoother_pseudo_count = 1.0;  // toward the training shares, per node
   double grid_step_bh = 0.1;
@@ -37,6 +37,9 @@ struct FitSettings {
   // baseline's by more than admission_noise_z corrected standard errors; of those, the first
   // (simplest first) whose loss is within selection_noise_z standard errors of the best one's.
   double admission_noise_z = 1.645;
+  // Also fit each candidate family's best member on every episode (what `holostep evaluate`
+  // scores beside the choice); a plain fit does not need them.
+  bool family_fits = false;
   double selection_noise_z = 1.0;
   std::vector<double> feature_penalties = {0.1, 1.0, 10.0, 100.0};
   double strategy_pseudo_count = 0.5;  // per class and bin, for the per-bin strategy frequencies

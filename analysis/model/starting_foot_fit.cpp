@@ -265,7 +265,7 @@ FootHead fit_foot_head(const Samples& s, const Eigen::MatrixXd& terms, const Fit
   set_bins(head.predictor, bins);
   head.predictor.reg_param = reg;
   for (int b = 0; b < kBinCount; ++b) head.qda_reason[b] = bins[b].reason;
-  for (int c : family_representatives(scores)) {
+  for (int c : settings.family_fits ? family_representatives(scores) : std::vector<int>{}) {
     head.families.push_back({scores[c].family, scores[c].name, fits.fit(cands[c], all, -1),
                              cands[c].kind == FootPredictor::kLogistic ? cands[c].terms : TermSet{},
                              cands[c].kind == FootPredictor::kGrid ? cands[c].name : ""});

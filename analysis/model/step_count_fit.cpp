@@ -202,7 +202,7 @@ CountHead fit_count_head(const Samples& s, const Eigen::MatrixXd& terms,
   if (cands[best].kind == CountPredictor::kGrid) head.smoother = cands[best].name;
   head.cv = std::move(scores);
   head.chosen = cands[best].name;
-  for (int c : family_representatives(head.cv)) {
+  for (int c : settings.family_fits ? family_representatives(head.cv) : std::vector<int>{}) {
     head.families.push_back(
         {head.cv[c].family, head.cv[c].name, fits.fit(cands[c], all, -1),
          cands[c].kind == CountPredictor::kMultinomial ? cands[c].terms : TermSet{},

@@ -259,21 +259,32 @@ std::vector<runtime::TargetGrid> smooth_grids(const std::vector<SmootherSpec>& s
   for (std::size_t t = 0; t < nt; ++t) label_end[label[order[t]]] = t + 1;
   for (int c = 1; c < classes; ++c) label_end[c] = std::max(label_end[c], label_end[c - 1]);
   const Parts d = distance_parts(frame, points_of(s, sorted));
-  std::vector<std::vector<double>> kernel_planar(specs.size());
+  // The planar factor depends on the bandwidth only: one per distinct bandwidth.
+  std::vector<double> bandwidths;
+  std::vector<std::vector<double>> planar_factor;
+  std::vector<const std::vector<double>*> kernel_planar(specs.size(), nullptr);
   std::vector<std::vector<double>> kernel_gamma(specs.size());
   for (std::size_t si = 0; si < specs.size(); ++si) {
     const SmootherSpec& sp = specs[si];
     if (sp.kind != SmootherSpec::Kind::kKernel) continue;
     const double inv = -0.5 / (sp.bandwidth_bh * sp.bandwidth_bh);
-    const double s2 = sp.gamma_scale_bh * sp.gamma_scale_bh;
-    kernel_planar[si].resize(d.planar.size());
-    for (std::size_t i = 0; i < d.planar.size(); ++i) {
-      kernel_planar[si][i] = std::exp(inv * d.planar[i]);
+    const auto known = std::find(bandwidths.begin(), bandwidths.end(), sp.bandwidth_bh);
+    if (known == bandwidths.end()) {
+      bandwidths.push_back(sp.bandwidth_bh);
+      std::vector<double> f(d.planar.size());
+      for (std::size_t i = 0; i < d.planar.size(); ++i) f[i] = std::exp(inv * d.planar[i]);
+      planar_factor.push_back(std::move(f));
     }
+    const double s2 = sp.gamma_scale_bh * sp.gamma_scale_bh;
     kernel_gamma[si].resize(d.chord.size());
     for (std::size_t i = 0; i < d.chord.size(); ++i) {
       kernel_gamma[si][i] = std::exp(inv * s2 * d.chord[i]);
     }
+  }
+  for (std::size_t si = 0; si < specs.size(); ++si) {
+    if (specs[si].kind != SmootherSpec::Kind::kKernel) continue;
+    const auto at = std::find(bandwidths.begin(), bandwidths.end(), specs[si].bandwidth_bh);
+    kernel_planar[si] = &planar_factor[at - bandwidths.begin()];
   }
   const double a = settings.smoother_pseudo_count;
   const std::size_t per_node = near.scales.size() * near.kmax;
@@ -292,7 +303,7 @@ std::vector<runtime::TargetGrid> smooth_grids(const std::vector<SmootherSpec>& s
           for (int j = 0; j < k; ++j) share[label[list[j]]] += 1.0;
           total = k;
         } else {
-          const double* wp = &kernel_planar[si][static_cast<std::size_t>(xy) * nt];
+          const double* wp = &(*kernel_planar[si])[static_cast<std::size_t>(xy) * nt];
           const double* wg = &kernel_gamma[si][static_cast<std::size_t>(gi) * nt];
           double sum_w2 = 0.0;
           std::size_t from = 0;

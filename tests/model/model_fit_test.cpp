@@ -223,7 +223,9 @@ int compare_with_runtime(const ModelFit& fit) {
 // the head's predictor, answers through the runtime loader as the fitter scored it.
 TEST(ModelFit, RuntimeAnswersAsEveryFamilysPredictor) {
   int dup = 0;
-  const ModelFit fit = fit_model(samples_of(synthetic(300, 31, "q", 3, 0.5, 1.5)), quick(), dup);
+  FitSettings settings = quick();
+  settings.family_fits = true;
+  const ModelFit fit = fit_model(samples_of(synthetic(300, 31, "q", 3, 0.5, 1.5)), settings, dup);
   std::set<std::string> kinds;
   const SubModelFit& pop = fit.population;
   for (const auto& f : pop.foot.families) {
