@@ -132,6 +132,46 @@ void BM_PredictAll(benchmark::State& state) {
 }
 BENCHMARK(BM_PredictAll);
 
+// The same 400-episode fit with its kNN and kernel families' grids as the count and strategy
+// predictors (the grid query: trilinear interpolation of the node values, then normalised).
+const runtime::SteppingModel& grid_model() {
+  static const runtime::ModelPtr model = [] {
+    int dup = 0;
+    model::FitSettings settings;
+    settings.cv_repeats = 1;
+    settings.family_fits = true;
+    model::ModelFit fit = model::fit_model(synthetic_samples(400), settings, dup);
+    for (const auto& f : fit.population.count.families) {
+      if (f.family == "knn") fit.population.count.predictor = f.predictor;
+    }
+    for (const auto& f : fit.population.strategy.families) {
+      if (f.family == "kernel") fit.population.strategy.predictor = f.predictor;
+    }
+    auto m = runtime::load_model_buffer(model::model_to_json(fit, model::FitProvenance{}));
+    if (!m.ok()) std::abort();
+    return m.value();
+  }();
+  return *model;
+}
+
+void BM_PredictStepCountGrid(benchmark::State& state) {
+  const runtime::SteppingModel& m = grid_model();
+  std::array<double, runtime::kMaxStepCount + 1> p{};
+  run_query(state, [&](const runtime::ModelTarget& t) {
+    runtime::predict_step_count(m, runtime::kPopulation, t, p);
+    benchmark::DoNotOptimize(p.data());
+  });
+}
+BENCHMARK(BM_PredictStepCountGrid);
+
+void BM_PredictStrategyGrid(benchmark::State& state) {
+  const runtime::SteppingModel& m = grid_model();
+  run_query(state, [&](const runtime::ModelTarget& t) {
+    benchmark::DoNotOptimize(runtime::predict_strategy(m, runtime::kPopulation, t));
+  });
+}
+BENCHMARK(BM_PredictStrategyGrid);
+
 void BM_Covers(benchmark::State& state) {
   const runtime::SteppingModel& m = default_model();
   run_query(state, [&](const runtime::ModelTarget& t) {
