@@ -18,8 +18,8 @@ struct C3dWriteOptions {
   double point_scale = 0.0;  // mm per integer count; 0 = choose from the data (max |coord|/32000)
   // Some writers leave these out (BTS: POINT holds only USED, LABELS and FRAMES); a reader then
   // assumes mm and infers the vertical axis. false writes such a file.
-  bool point_units = true;   // POINT:UNITS "mm"
-  bool screen_axes = true;   // POINT:X_SCREEN / Y_SCREEN from the capture's up axis
+  bool point_units = true;  // POINT:UNITS "mm"
+  bool screen_axes = true;  // POINT:X_SCREEN / Y_SCREEN from the capture's up axis
 };
 
 // Writes markers (in mm, POINT:UNITS "mm" unless the options leave it out), events and analog

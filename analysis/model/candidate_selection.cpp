@@ -142,8 +142,7 @@ int choose_candidate(const std::vector<FoldScores>& folds, std::vector<Candidate
     bool beats = hit.mean - settings.admission_z * hit.se >= -kTie;
     bool no_worse = hit.mean >= -kTie;
     if (settings.has_mae) {
-      const Moments err =
-          paired(differences(folds[c], folds[baseline], &FoldScore::abs_error), r);
+      const Moments err = paired(differences(folds[c], folds[baseline], &FoldScore::abs_error), r);
       beats = beats || -err.mean - settings.admission_z * err.se >= -kTie;
       no_worse = no_worse && err.mean <= kTie;
     }

@@ -198,8 +198,8 @@ Interval versus(const Tape& row, const Tape& base, double Record::*field, bool p
   return paired_interval(d, per_fold ? ratio : 0.0);
 }
 
-FamilyFigures figures_of(const std::string& name, const Tape& tape, const Tape* base,
-                         bool per_fold, double ratio) {
+FamilyFigures figures_of(const std::string& name, const Tape& tape, const Tape* base, bool per_fold,
+                         double ratio) {
   FamilyFigures f;
   f.family = name;
   for (const auto& [fold, member] : tape.member_of_fold) ++f.members[member];
@@ -239,8 +239,7 @@ const char* head_name(int head) {
   return head == 0 ? "starting foot" : head == 1 ? "step count" : "strategy";
 }
 
-bool read_halves(const std::string& path, std::map<std::string, int>& halves,
-                 std::string& error) {
+bool read_halves(const std::string& path, std::map<std::string, int>& halves, std::string& error) {
   std::ifstream in(path);
   if (!in) {
     error = path + ": cannot be opened";
@@ -282,7 +281,8 @@ bool read_halves(const std::string& path, std::map<std::string, int>& halves,
               (half_col >= 0 ? "half (0 or 1)" : "target index");
       return false;
     }
-    halves[take] = half_col >= 0 ? static_cast<int>(x) : static_cast<int>((x / 8 + (x % 8) / 2) % 2);
+    halves[take] =
+        half_col >= 0 ? static_cast<int>(x) : static_cast<int>((x / 8 + (x % 8) / 2) % 2);
   }
   return true;
 }

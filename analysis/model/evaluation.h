@@ -42,10 +42,10 @@ struct Metrics {
 struct FamilyFigures {
   std::string family;
   int n = 0;
-  double hit = 0.0;       // accuracy (foot, strategy) or exact rate (count)
-  double within = 0.0;    // count: within one
-  double mae = 0.0;       // count
-  double loss = 0.0;      // the head's selection loss, per episode
+  double hit = 0.0;     // accuracy (foot, strategy) or exact rate (count)
+  double within = 0.0;  // count: within one
+  double mae = 0.0;     // count
+  double loss = 0.0;    // the head's selection loss, per episode
   Interval hit_vs_baseline, mae_vs_baseline, loss_vs_baseline;  // this minus the baseline
   std::map<std::string, int> members;  // which member stood for the family, how many folds
 };
@@ -74,7 +74,6 @@ bool evaluate(const std::vector<EpisodeSample>& samples, const EvaluationSetting
 // dropped) and either `half` (0/1) or the seed's `target_index` (8 orientations per position:
 // position p = index / 8, orientation o = index % 8, half = (p + o / 2) mod 2, so every position
 // and every orientation is in both halves and a repeated trial stays with its entry).
-bool read_halves(const std::string& path, std::map<std::string, int>& halves,
-                 std::string& error);
+bool read_halves(const std::string& path, std::map<std::string, int>& halves, std::string& error);
 
 }  // namespace holostep::model

@@ -32,11 +32,11 @@ struct Interval {
 // and its paired difference from the head's baseline over the same folds (this minus baseline).
 struct CandidateScore {
   std::string name;
-  std::string family;     // "baseline", "prior", "knn", "kernel", "logistic", "qda", ...
-  double loss = 0.0;      // the head's selection loss (log-loss or ranked probability score)
-  double accuracy = 0.0;  // hit rate of the point prediction
-  double mae = 0.0;       // step count only
-  bool storable = true;   // false: the model may not hold it (aggregate-only data)
+  std::string family;       // "baseline", "prior", "knn", "kernel", "logistic", "qda", ...
+  double loss = 0.0;        // the head's selection loss (log-loss or ranked probability score)
+  double accuracy = 0.0;    // hit rate of the point prediction
+  double mae = 0.0;         // step count only
+  bool storable = true;     // false: the model may not hold it (aggregate-only data)
   bool admissible = false;  // beats the baseline by more than the noise (candidate_selection.h)
   Interval loss_vs_baseline, accuracy_vs_baseline, mae_vs_baseline;
 };

@@ -105,7 +105,9 @@ json foot_json(const FootHead& h, double unit) {
       p = {{"kind", "prior"}};
       break;
     case FootPredictor::kLogistic:
-      p = {{"kind", "logistic"}, {"terms", term_names(h.terms)}, {"coef", coefficients(h.terms, m.logit)}};
+      p = {{"kind", "logistic"},
+           {"terms", term_names(h.terms)},
+           {"coef", coefficients(h.terms, m.logit)}};
       break;
     case FootPredictor::kQda:
       p = {{"kind", "qda"}};
@@ -157,7 +159,8 @@ json count_json(const CountHead& h, double unit) {
       // Not made by the fit any more (its smoothers are grids); written for a model that has one.
       json pts = json::array();
       for (const runtime::KnnPoint& q : m.knn_points) {
-        pts.push_back({std::lround(q.dx_bh / kPositionUnit_bh), std::lround(q.dy_bh / kPositionUnit_bh),
+        pts.push_back({std::lround(q.dx_bh / kPositionUnit_bh),
+                       std::lround(q.dy_bh / kPositionUnit_bh),
                        std::lround(q.gamma_rad * 180.0 / kPi / kHeadingUnit_deg), q.count});
       }
       p = {{"kind", "knn"},
@@ -170,7 +173,8 @@ json count_json(const CountHead& h, double unit) {
     }
     case CountPredictor::kMultinomial: {
       json coef = json::array();
-      for (int i = 0; i < m.class_count; ++i) coef.push_back(coefficients(h.terms, m.class_score[i]));
+      for (int i = 0; i < m.class_count; ++i)
+        coef.push_back(coefficients(h.terms, m.class_score[i]));
       p = {{"kind", "multinomial"},
            {"counts", class_counts(m)},
            {"terms", term_names(h.terms)},
@@ -389,7 +393,8 @@ std::string model_to_json(const ModelFit& fit, const FitProvenance& prov) {
   doc["gamma_bin_centres_deg"] = {0, 45, 90, 135, 180, -135, -90, -45};
   doc["population"] = sub_model_json(fit.population, false, fit.settings.grid_unit);
   json subjects = json::array();
-  for (const SubModelFit& s : fit.subjects) subjects.push_back(sub_model_json(s, true, fit.settings.grid_unit));
+  for (const SubModelFit& s : fit.subjects)
+    subjects.push_back(sub_model_json(s, true, fit.settings.grid_unit));
   doc["subjects"] = subjects;
   std::vector<std::string> exemplar_subjects;
   for (const EpisodeSample* e : fit.exemplars) {

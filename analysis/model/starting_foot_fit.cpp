@@ -128,8 +128,9 @@ class FootCandidates {
     auto it = grids_.find(key);
     if (it == grids_.end()) {
       it = grids_
-               .insert_or_assign(key, smooth_grids(specs_, frame_, s_, labels_, 2, train, settings_, aggregate_only_,
-                                     &near_.lists(key, specs_, frame_, s_, train)))
+               .insert_or_assign(
+                   key, smooth_grids(specs_, frame_, s_, labels_, 2, train, settings_,
+                                     aggregate_only_, &near_.lists(key, specs_, frame_, s_, train)))
                .first;
     }
     return it->second;

@@ -93,8 +93,9 @@ class StrategyCandidates {
       auto it = grids_.find(key);
       if (it == grids_.end()) {
         it = grids_
-                 .insert_or_assign(key, smooth_grids(specs_, frame_, s_, labels_, 3, train, settings_, aggregate_only_,
-                                     &near_.lists(key, specs_, frame_, s_, train)))
+                 .insert_or_assign(key, smooth_grids(specs_, frame_, s_, labels_, 3, train,
+                                                     settings_, aggregate_only_,
+                                                     &near_.lists(key, specs_, frame_, s_, train)))
                  .first;
       }
       h.grid = it->second[c.smoother];
@@ -121,7 +122,8 @@ FoldScores score(StrategyCandidates& fits, const Candidate& c, const Samples& s,
   for (std::size_t j = 0; j < splits.size(); ++j) {
     const StrategyModel m = fits.fit(c, splits[j].train, static_cast<int>(j));
     for (int i : splits[j].test) {
-      const auto p = runtime::strategy_probabilities(m, {s[i]->dx_bh, s[i]->dy_bh, s[i]->gamma_deg});
+      const auto p =
+          runtime::strategy_probabilities(m, {s[i]->dx_bh, s[i]->dy_bh, s[i]->gamma_deg});
       const int y = s[i]->strategy;
       out[j].loss += class_log_loss(p[y], settings.probability_floor);
       const int arg = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());

@@ -61,8 +61,7 @@ std::vector<SmootherSpec> smoother_specs(const FitSettings& settings) {
   return out;
 }
 
-bool smoother_storable(const SmootherSpec& spec, const FitSettings& settings,
-                       bool aggregate_only) {
+bool smoother_storable(const SmootherSpec& spec, const FitSettings& settings, bool aggregate_only) {
   return !(aggregate_only && spec.kind == SmootherSpec::Kind::kKnn &&
            spec.k < settings.min_aggregate_count);
 }
@@ -243,9 +242,9 @@ std::vector<runtime::TargetGrid> smooth_grids(const std::vector<SmootherSpec>& s
   std::vector<int> scale_of(specs.size(), -1);
   for (std::size_t si = 0; si < specs.size(); ++si) {
     if (specs[si].kind != SmootherSpec::Kind::kKnn) continue;
-    scale_of[si] = static_cast<int>(std::find(near.scales.begin(), near.scales.end(),
-                                              specs[si].gamma_scale_bh) -
-                                    near.scales.begin());
+    scale_of[si] = static_cast<int>(
+        std::find(near.scales.begin(), near.scales.end(), specs[si].gamma_scale_bh) -
+        near.scales.begin());
   }
   // Kernels: the training targets grouped by label (stable), so a class's weight is a sum over a
   // contiguous range; the Gaussian separates as the distance does, exp(-(p + s^2 g) / 2h^2) =

@@ -21,15 +21,23 @@ TermSet all_terms() {
 
 TermSet even_terms() {
   using T = runtime::Term;
-  return {of(T::kOne),         of(T::kDy),      of(T::kDx2),     of(T::kDy2),
-          of(T::kDist),        of(T::kCosG),    of(T::kCos2G),   of(T::kAbsSinHalfG),
-          of(T::kDxSinG),      of(T::kDyCosG),  of(T::kDistAbsSinHalfG), of(T::kDxDySinG)};
+  return {of(T::kOne),
+          of(T::kDy),
+          of(T::kDx2),
+          of(T::kDy2),
+          of(T::kDist),
+          of(T::kCosG),
+          of(T::kCos2G),
+          of(T::kAbsSinHalfG),
+          of(T::kDxSinG),
+          of(T::kDyCosG),
+          of(T::kDistAbsSinHalfG),
+          of(T::kDxDySinG)};
 }
 
 TermSet strategy_terms() {
   using T = runtime::Term;
-  return {of(T::kOne),  of(T::kDy),          of(T::kDist),
-          of(T::kCosG), of(T::kAbsSinHalfG), of(T::kDxSinG)};
+  return {of(T::kOne), of(T::kDy), of(T::kDist), of(T::kCosG), of(T::kAbsSinHalfG), of(T::kDxSinG)};
 }
 
 }  // namespace holostep::model

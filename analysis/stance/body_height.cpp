@@ -164,10 +164,10 @@ BodyHeight estimate_body_height(const BodyMarkers& body, const CalibrationWindow
   }
   const int up = body.axes.up;
   const Floor floor = floor_under_the_feet(body, settings);
-  const std::string floor_note =
-      floor.from_feet ? "; the floor the feet stand on is " + metres_text(floor.level_m) +
-                            " m from the lab origin"
-                      : "";
+  const std::string floor_note = floor.from_feet
+                                     ? "; the floor the feet stand on is " +
+                                           metres_text(floor.level_m) + " m from the lab origin"
+                                     : "";
   const double head = highest(body.head, calibration, up);
   if (!std::isnan(head)) {
     // A head joint sits near eye level (~0.93 body height); a head-top marker or end site at the

@@ -40,7 +40,8 @@ constexpr Vec3 kBtsFoot[2] = {{0.0, 0.10, 0.025}, {0.0, -0.10, 0.075}};
 // ASIS in front, sacrum behind, on published anatomy for the 1.80 m body: the hip joint at 0.530
 // of the body height (Winter's table) and 0.30 of the 0.24 m inter-ASIS distance below the ASIS
 // (Bell, Pedersen and Brand 1990), so the ASIS at 0.530 + 0.072 / 1.80 = 0.570.
-constexpr BodyPoint kBtsPelvis[3] = {{-0.12, 0.09, 0.570}, {0.12, 0.09, 0.570}, {0.0, -0.10, 0.590}};
+constexpr BodyPoint kBtsPelvis[3] = {
+    {-0.12, 0.09, 0.570}, {0.12, 0.09, 0.570}, {0.0, -0.10, 0.590}};
 // ASIS in front, PSIS behind, centred on the pelvis ground point.
 constexpr BodyPoint kPigPelvis[4] = {
     {-0.12, 0.09, 0.530}, {0.12, 0.09, 0.530}, {-0.05, -0.09, 0.556}, {0.05, -0.09, 0.556}};

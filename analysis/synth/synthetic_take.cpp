@@ -47,9 +47,9 @@ io::Result<SyntheticTake> generate_take(const StepMotion& motion, const TakeOpti
         "noise must be within [0, 100] mm, got " + std::to_string(options.noise_mm));
   }
   if (!(std::fabs(options.floor_m) <= kMaxFloorM)) {
-    return option_error(motion, "option floor_m",
-                        "the floor must lie within 10 m of the lab origin, got " +
-                            std::to_string(options.floor_m));
+    return option_error(
+        motion, "option floor_m",
+        "the floor must lie within 10 m of the lab origin, got " + std::to_string(options.floor_m));
   }
   const std::vector<std::string> labels = marker_labels(options.layout);
   std::vector<std::size_t> gap_marker;

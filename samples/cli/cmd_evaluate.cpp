@@ -42,16 +42,14 @@ std::string cell(double v, bool percent) {
   return buf;
 }
 
-void row(const char* name, double foot, double exact, double within, double mae,
-         double strategy) {
+void row(const char* name, double foot, double exact, double within, double mae, double strategy) {
   std::cout << "| " << name << " | " << cell(foot, true) << " | " << cell(exact, true) << " | "
             << cell(within, true) << " | " << cell(mae, false) << " | " << cell(strategy, true)
             << " |\n";
 }
 
 void row(const char* name, const model::Metrics& m) {
-  row(name, m.foot_accuracy, m.count_exact, m.count_within_one, m.count_mae,
-      m.strategy_accuracy);
+  row(name, m.foot_accuracy, m.count_exact, m.count_within_one, m.count_mae, m.strategy_accuracy);
 }
 
 const model::FamilyFigures* find_row(const std::vector<model::FamilyFigures>& rows,
@@ -85,7 +83,8 @@ std::string members(const model::FamilyFigures& f) {
 void family_tables(const model::EvaluationReport& r) {
   for (int h = 0; h < model::kHeadCount; ++h) {
     const bool counts = h == 1;
-    std::cout << "\n" << model::head_name(h)
+    std::cout << "\n"
+              << model::head_name(h)
               << ": the model's choice and each candidate family (its best member by the inner "
                  "cross-validation), minus the baseline with its 95 % interval\n\n";
     if (counts) {

@@ -264,12 +264,12 @@ TEST(ModelCli, AnalyzeEpisodesWritesEachEpisodeAndSaysWhy) {
   EXPECT_EQ(whole["provenance"]["episodes"], 2);
   const double reach = whole["population"]["coverage"]["ring_outer_bh"].back().get<double>();
   const json ep2 = json::parse(test::slurp(dir + "/takes/two.ep2.take.json"));
-  const double far = std::hypot(ep2["target"]["dx_bh"].get<double>(),
-                                ep2["target"]["dy_bh"].get<double>());
+  const double far =
+      std::hypot(ep2["target"]["dx_bh"].get<double>(), ep2["target"]["dy_bh"].get<double>());
   EXPECT_GT(reach, far);
   EXPECT_LT(reach, far + 0.051);
-  auto fit = run_holostep({"fit", dir + "/takes", "--max-reach", "0.4", "--out", dir + "/m.json"},
-                          dir);
+  auto fit =
+      run_holostep({"fit", dir + "/takes", "--max-reach", "0.4", "--out", dir + "/m.json"}, dir);
   EXPECT_EQ(fit.status, 0) << fit.err;
   EXPECT_NE(fit.err.find("out of range 1"), std::string::npos) << fit.err;
   EXPECT_EQ(json::parse(test::slurp(dir + "/m.json"))["provenance"]["skipped"]["out of range"], 1);

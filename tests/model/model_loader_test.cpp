@@ -145,8 +145,8 @@ TEST(ModelLoader, ProbabilitiesMustSumToOne) {
 
 TEST(ModelLoader, BadGridsAreRefused) {
   json d = default_doc();
-  json g = {{"dx0_bh", 0.0}, {"dy0_bh", 0.0}, {"step_bh", 0.1}, {"nx", 2},
-            {"ny", 1},       {"gamma_nodes", 2}, {"unit", 0.001}, {"values", {500, 500, 500}}};
+  json g = {{"dx0_bh", 0.0}, {"dy0_bh", 0.0},    {"step_bh", 0.1}, {"nx", 2},
+            {"ny", 1},       {"gamma_nodes", 2}, {"unit", 0.001},  {"values", {500, 500, 500}}};
   d["population"]["starting_foot"]["predictor"] = {{"kind", "grid"}, {"grid", g}};
   ModelError e = load_error(d);
   EXPECT_EQ(e.field, "population.starting_foot.predictor.grid.values");

@@ -302,7 +302,7 @@ TEST(ModelQueries, GridPredictorsInterpolateTheirNodes) {
       for (int x = 0; x < nx; ++x) {
         const long v = std::lround(node_p(x, y, g) * 1000.0);
         foot.push_back(v);
-        counts.push_back(v);  // weight of 2 steps
+        counts.push_back(v);         // weight of 2 steps
         counts.push_back(1000 - v);  // weight of 4 steps
         strategy.push_back(100);
         strategy.push_back(v);
@@ -311,8 +311,8 @@ TEST(ModelQueries, GridPredictorsInterpolateTheirNodes) {
     }
   }
   auto grid = [&](const json& values) {
-    return json{{"dx0_bh", -0.1}, {"dy0_bh", 0.0}, {"step_bh", 0.1}, {"nx", nx},
-                {"ny", ny},       {"gamma_nodes", ng}, {"unit", 0.001}, {"values", values}};
+    return json{{"dx0_bh", -0.1}, {"dy0_bh", 0.0},     {"step_bh", 0.1}, {"nx", nx},
+                {"ny", ny},       {"gamma_nodes", ng}, {"unit", 0.001},  {"values", values}};
   };
   d["population"]["starting_foot"]["predictor"] = {{"kind", "grid"}, {"grid", grid(foot)}};
   d["population"]["step_count"]["predictor"] = {
@@ -450,11 +450,16 @@ TEST(ModelQueries, QueriesDoNotAllocateAndAgreeAcrossThreads) {
       {"kind", "logistic"}, {"terms", {"1", "dx", "sin_g"}}, {"coef", {0.1, -9.0, 1.2}}};
   json weights = json::array();
   for (int i = 0; i < 4 * 4 * 8 * 3; ++i) weights.push_back(1 + i % 7);
-  d["population"]["strategy"]["predictor"] = {
-      {"kind", "grid"},
-      {"grid",
-       {{"dx0_bh", -0.2}, {"dy0_bh", -0.2}, {"step_bh", 0.15}, {"nx", 4}, {"ny", 4},
-        {"gamma_nodes", 8}, {"unit", 0.001}, {"values", weights}}}};
+  d["population"]["strategy"]["predictor"] = {{"kind", "grid"},
+                                              {"grid",
+                                               {{"dx0_bh", -0.2},
+                                                {"dy0_bh", -0.2},
+                                                {"step_bh", 0.15},
+                                                {"nx", 4},
+                                                {"ny", 4},
+                                                {"gamma_nodes", 8},
+                                                {"unit", 0.001},
+                                                {"values", weights}}}};
   d["exemplars"]["items"] = json::array({exemplar(0.1, 0.1, 45, "left", 3)});
   d["exemplars"]["subjects"] = {"s"};
   auto m = load(d);

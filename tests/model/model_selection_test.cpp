@@ -88,9 +88,9 @@ TEST(ModelSelection, NeverChoosesBelowItsBaselineOnSyntheticEpisodes) {
   for (const Shape& sh : {Shape{40, 1, 0, 0.1, 0.0}, Shape{120, 2, 3, 0.5, 1.5},
                           Shape{250, 3, 1, 0.3, -1.0}, Shape{250, 4, 0, 0.0, 0.0}}) {
     int dup = 0;
-    const ModelFit fit = fit_model(
-        synthetic_samples(sh.n, sh.seed, sh.extra_moves, sh.line_of_sight, sh.left_bias), settings,
-        dup);
+    const ModelFit fit =
+        fit_model(synthetic_samples(sh.n, sh.seed, sh.extra_moves, sh.line_of_sight, sh.left_bias),
+                  settings, dup);
     expect_not_below_baseline(fit.population, "synthetic seed " + std::to_string(sh.seed));
   }
 }
