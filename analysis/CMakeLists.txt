@@ -16,7 +16,10 @@ endfunction()
 holostep_part(holostep_analysis_io io nlohmann_json::nlohmann_json)
 holostep_part(holostep_analysis_stance stance holostep_analysis_io Eigen3::Eigen)
 holostep_part(holostep_analysis_synth synth holostep_analysis_io)
-holostep_part(holostep_analysis_model model holostep_analysis_stance Eigen3::Eigen)
+# The model's fit uses the runtime model's public definitions (terms, frames, support measures)
+# so that what it fits is what the runtime evaluates.
+holostep_part(holostep_analysis_model model holostep_analysis_stance holostep_runtime_model
+              Eigen3::Eigen)
 # The figures of `holostep figures`: SVG, Boost.Polygon's Voronoi, the runtime model's QDA.
 holostep_part(holostep_analysis_figures figures holostep_analysis_model holostep_runtime_model
               Boost::headers)

@@ -5,41 +5,9 @@
 
 #include "analysis/model/cv_folds.h"
 #include "analysis/model/head_fits.h"
+#include "analysis/model/ridge_regression.h"
 
 namespace holostep::model {
-namespace {
-
-// Coefficients on the raw scale for columns `x` (column 0 the intercept, not penalised).
-Eigen::VectorXd ridge(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, double penalty) {
-  const Eigen::Index cols = x.cols();
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(cols);
-  Eigen::VectorXd sd = Eigen::VectorXd::Ones(cols);
-  Eigen::MatrixXd z = x;
-  for (Eigen::Index j = 1; j < cols; ++j) {
-    mean(j) = x.col(j).mean();
-    sd(j) = std::sqrt((x.col(j).array() - mean(j)).square().mean());
-    if (!(sd(j) > 1e-12)) {
-      sd(j) = 0.0;
-      z.col(j).setZero();
-    } else {
-      z.col(j) = (x.col(j).array() - mean(j)) / sd(j);
-    }
-  }
-  Eigen::MatrixXd a = z.transpose() * z;
-  for (Eigen::Index j = 1; j < cols; ++j) a(j, j) += penalty;
-  a(0, 0) += 1e-12;
-  const Eigen::VectorXd w = a.ldlt().solve(z.transpose() * y);
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(cols);
-  out(0) = w(0);
-  for (Eigen::Index j = 1; j < cols; ++j) {
-    if (sd(j) == 0.0) continue;
-    out(j) = w(j) / sd(j);
-    out(0) -= w(j) * mean(j) / sd(j);
-  }
-  return out;
-}
-
-}  // namespace
 
 FeatureHead fit_feature_head(const Samples& s, const Eigen::MatrixXd& terms, int feature,
                              const FitSettings& settings, bool aggregate_only) {
@@ -64,7 +32,7 @@ FeatureHead fit_feature_head(const Samples& s, const Eigen::MatrixXd& terms, int
         if (test.empty() || train.size() < 2) continue;
         Eigen::VectorXd y(train.size());
         for (std::size_t r = 0; r < train.size(); ++r) y(r) = s[train[r]]->features[feature];
-        const Eigen::VectorXd w = ridge(design(terms, train, h.terms), y, l);
+        const Eigen::VectorXd w = ridge(design(terms, train, h.terms), y, l).col(0);
         const Eigen::VectorXd pred = design(terms, test, h.terms) * w;
         for (std::size_t r = 0; r < test.size(); ++r) {
           const double e = pred(r) - s[test[r]]->features[feature];
@@ -85,7 +53,7 @@ FeatureHead fit_feature_head(const Samples& s, const Eigen::MatrixXd& terms, int
   Eigen::VectorXd y(n);
   for (int i = 0; i < n; ++i) y(i) = s[i]->features[feature];
   const Eigen::MatrixXd x = design(terms, all, h.terms);
-  const Eigen::VectorXd w = ridge(x, y, h.penalty);
+  const Eigen::VectorXd w = ridge(x, y, h.penalty).col(0);
   h.coef.assign(w.data(), w.data() + w.size());
   const Eigen::VectorXd res = y - x * w;
   std::array<double, kBinCount> ss{};

@@ -38,6 +38,28 @@ struct FitSettings {
   int coverage_neighbourhood = 1;
   int coverage_min_count = 1;
   double exemplar_gamma_scale_bh = 0.2;
+
+  // Support limits (limits_fit.cpp): the extremes of the captured support poses, each widened by
+  // this much so that the captured poses themselves pass the planner's check (it keeps 1e-4 m
+  // and 1e-4 rad inside every limit). The gap is measured between capsules of Drillis &
+  // Contini's foot size, as the planner's HumanLimits.
+  double limit_margin_bh = 0.0005;
+  double limit_margin_deg = 0.05;
+  double foot_length_bh = 0.152;
+  double foot_width_bh = 0.055;
+  // Placement (placement_fit.cpp): per step count and intermediate move, with at least this many
+  // episodes of that count; the progress w of the frame the footprint is expressed in and the
+  // ridge penalty chosen by cross-validation among these; a left-footed plan's turn goes round
+  // the left way beyond -wide_turn_deg (the planner's wide_turn_deg).
+  int min_placement_episodes = 20;
+  std::vector<double> placement_progress = {0.25, 0.375, 0.5, 0.625, 0.75};
+  std::vector<double> placement_penalties = {1.0, 3.0, 10.0, 30.0, 100.0};
+  double placement_wide_turn_deg = 160.0;
+  // The placement's selection loss per footprint: distance plus this much per radian of heading
+  // error (the stance criterion's rotation weight, as the planner's turn_travel_bh_per_rad).
+  double placement_turn_bh_per_rad = 0.11;
+  // Timing (timing_fit.cpp): ridge penalties of the swing and double-support regressions.
+  std::vector<double> timing_penalties = {0.01, 0.1, 1.0, 10.0};
 };
 
 }  // namespace holostep::model

@@ -48,6 +48,9 @@ SubModelFit fit_sub_model(const std::vector<const EpisodeSample*>& samples,
   m.episodes = static_cast<int>(samples.size());
   m.coverage = fit_coverage(samples, settings);
   m.statistics = fit_statistics(samples, settings, aggregate_only);
+  m.limits = fit_limits(samples, settings, aggregate_only);
+  m.placement = fit_placement(samples, settings, aggregate_only);
+  m.timing = fit_timing(samples, settings, aggregate_only);
   if (samples.size() < 2) {
     // Nothing to cross-validate: every head stays the prior (the QDA bins unfitted).
     for (int b = 0; b < kBinCount; ++b) m.foot.qda[b].reason = "fewer than 2 episodes";

@@ -11,6 +11,7 @@
 #include "analysis/model/episode_sample.h"
 #include "analysis/model/fit_settings.h"
 #include "analysis/model/qda.h"
+#include "analysis/model/section_fits.h"
 #include "analysis/model/target_terms.h"
 
 namespace holostep::model {
@@ -110,6 +111,9 @@ struct SubModelFit {
   StrategyHead strategy;
   std::array<FeatureHead, kFeatureCount> features{};
   StatisticsFit statistics;
+  LimitsFit limits;        // section_fits.h
+  PlacementFit placement;  // (fitted false: the section is left out)
+  TimingFit timing;
 };
 
 struct ModelFit {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/io/atomic_file.h"
+#include "analysis/model/section_writer.h"
 
 namespace holostep::model {
 namespace {
@@ -236,6 +237,9 @@ json sub_model_json(const SubModelFit& m, bool subject) {
   o["strategy"] = strategy_json(m.strategy);
   o["strategy_features"] = features_json(m.features);
   o["step_statistics"] = statistics_json(m.statistics);
+  if (m.limits.fitted) o["limits"] = limits_json(m.limits);
+  if (m.placement.fitted) o["placement"] = placement_json(m.placement);
+  if (m.timing.swing_s.fitted && m.timing.double_support_s.fitted) o["timing"] = timing_json(m.timing);
   return o;
 }
 
@@ -290,7 +294,13 @@ json settings_json(const FitSettings& s) {
           {"feature_penalties", s.feature_penalties},
           {"strategy_pseudo_count", s.strategy_pseudo_count},
           {"min_subject_episodes", s.min_subject_episodes},
-          {"min_aggregate_count", s.min_aggregate_count}};
+          {"min_aggregate_count", s.min_aggregate_count},
+          {"limit_margin_bh", s.limit_margin_bh},
+          {"limit_margin_deg", s.limit_margin_deg},
+          {"min_placement_episodes", s.min_placement_episodes},
+          {"placement_progress", s.placement_progress},
+          {"placement_penalties", s.placement_penalties},
+          {"timing_penalties", s.timing_penalties}};
 }
 
 }  // namespace

@@ -390,6 +390,83 @@ StepStatistics step_statistics(const json& j, const std::string& path) {
   return s;
 }
 
+// ---- limits, placement, timing (optional sections: absent, the planner's priors apply) -------
+
+SupportLimits support_limits(const json& j, const std::string& path) {
+  SupportLimits l;
+  l.fitted = true;
+  l.support_poses = integer(j, "support_poses", path, 1, 2000000000);
+  l.moves = integer(j, "moves", path, 0, 2000000000);
+  // The ranges of the planner's HumanLimits (human_limits.cpp invalid_limit).
+  auto value = [&](const char* key, double lo, double hi) {
+    return static_cast<float>(number(j, key, path, lo, hi));
+  };
+  l.max_step_bh = value("max_step_bh", 0.01, 2.0);
+  l.max_step_length_bh = value("max_step_length_bh", 0.01, 2.0);
+  l.max_back_step_length_bh = value("max_back_step_length_bh", 0.01, 2.0);
+  l.max_step_width_bh = value("max_step_width_bh", 0.01, 2.0);
+  l.max_step_turn_deg = value("max_step_turn_deg", 1.0, 180.0);
+  l.min_feet_gap_bh = value("min_feet_gap_bh", -0.5, 0.5);
+  l.max_feet_distance_bh = value("max_feet_distance_bh", 0.01, 2.0);
+  l.max_feet_yaw_deg = value("max_feet_yaw_deg", 0.0, 180.0);
+  l.max_feet_toe_in_deg = value("max_feet_toe_in_deg", 0.0, 180.0);
+  l.max_feet_crossing_bh = value("max_feet_crossing_bh", -0.5, 0.5);
+  l.foot_length_bh = value("foot_length_bh", 0.0, 0.5);
+  l.foot_width_bh = value("foot_width_bh", 0.0, l.foot_length_bh);
+  return l;
+}
+
+PlacementModel placement(const json& j, const std::string& path) {
+  PlacementModel p;
+  p.fitted = true;
+  p.wide_turn_deg = static_cast<float>(number(j, "wide_turn_deg", path, 0.0, 180.0));
+  const json& terms = member(j, "terms", path);
+  const std::string tp = at(path, "terms");
+  const json& moves = array(j, "moves", path, 0, (kMaxFootprints + 1) * kMaxFootprints);
+  for (std::size_t i = 0; i < moves.size(); ++i) {
+    const std::string mp = at(at(path, "moves"), i);
+    const json& m = moves[i];
+    MovePlacement mv;
+    mv.count = integer(m, "count", mp, 3, kMaxFootprints);
+    mv.move = integer(m, "move", mp, 0, mv.count - 3);
+    mv.episodes = integer(m, "episodes", mp, 1, 2000000000);
+    mv.progress = static_cast<float>(number(m, "progress", mp, -1.0, 2.0));
+    const json& coef = array(m, "coef", mp, 3, 3);
+    for (int k = 0; k < 3; ++k) mv.mean[k] = linear_form(terms, tp, coef[k], at(at(mp, "coef"), k));
+    const json& spread = array(m, "spread", mp, 6, 6);
+    for (int k = 0; k < 6; ++k) {
+      const double lo = (k == 0 || k == 2 || k == 5) ? 0.0 : -kHuge;
+      mv.spread[k] = static_cast<float>(number(spread[k], at(at(mp, "spread"), k), lo, kHuge));
+    }
+    p.moves.push_back(mv);
+  }
+  return p;
+}
+
+DurationModel duration(const json& j, const std::string& path, std::size_t coefficients) {
+  DurationModel d;
+  d.fitted = true;
+  const json& coef = array(j, "coef", path, coefficients, coefficients);
+  for (std::size_t i = 0; i < coefficients; ++i) {
+    d.coef[i] = number(coef[i], at(at(path, "coef"), i), -kHuge, kHuge);
+  }
+  const Quantiles none;
+  d.episode_residual =
+      quantiles(member(j, "episode_residual", path), at(path, "episode_residual"), -60.0, 60.0,
+                none);
+  d.move_residual =
+      quantiles(member(j, "move_residual", path), at(path, "move_residual"), -60.0, 60.0, none);
+  return d;
+}
+
+TimingModel timing(const json& j, const std::string& path) {
+  TimingModel t;
+  t.swing_s = duration(member(j, "swing_s", path), at(path, "swing_s"), kMoveTermCount);
+  t.double_support_s = duration(member(j, "double_support_s", path), at(path, "double_support_s"),
+                                2 * kMoveTermCount - 1);
+  return t;
+}
+
 // ---- coverage --------------------------------------------------------------------------------
 
 Coverage coverage(const json& j, const std::string& path) {
@@ -444,6 +521,13 @@ SubModel sub_model(const json& j, const std::string& path, const SubModel* popul
   if (const json* h = head("step_statistics")) {
     m.step_statistics = step_statistics(*h, at(path, "step_statistics"));
   }
+  if (const json* h = optional_member(j, "limits", path)) {
+    m.limits = support_limits(*h, at(path, "limits"));
+  }
+  if (const json* h = optional_member(j, "placement", path)) {
+    m.placement = placement(*h, at(path, "placement"));
+  }
+  if (const json* h = optional_member(j, "timing", path)) m.timing = timing(*h, at(path, "timing"));
   return m;
 }
 

@@ -81,6 +81,19 @@ void check_sub_model(SubModel& m, const std::string& path, Check& check) {
       }
     }
   }
+  // Placement: each (count, move) once; indexed so that a plan finds its moves by lookup.
+  PlacementModel& pl = m.placement;
+  for (auto& row : pl.index) row.fill(-1);
+  for (std::size_t i = 0; i < pl.moves.size(); ++i) {
+    const MovePlacement& mv = pl.moves[i];
+    int& slot = pl.index[mv.count][mv.move];
+    if (slot >= 0) {
+      check.fail(path + ".placement.moves[" + std::to_string(i) + "]",
+                 "count " + std::to_string(mv.count) + " move " + std::to_string(mv.move) +
+                     " is given twice");
+    }
+    slot = static_cast<int>(i);
+  }
   // Coverage: a cell is covered when its neighbourhood (circular in bin and sector) holds
   // min_count targets; derived once here so that covers() is a lookup.
   Coverage& v = m.coverage;

@@ -16,6 +16,9 @@
 #include "runtime/model/model_error.h"
 #include "runtime/model/model_queries.h"
 #include "runtime/model/model_terms.h"
+#include "runtime/model/placement_model.h"
+#include "runtime/model/support_limits.h"
+#include "runtime/model/timing_model.h"
 
 namespace holostep::runtime {
 
@@ -136,6 +139,9 @@ struct SubModel {
   StrategyFeatureModels strategy_features{};
   StepStatistics step_statistics;
   Coverage coverage;
+  SupportLimits limits;      // the support poses' extremes (runtime/model/support_limits.h)
+  PlacementModel placement;  // footprints by count and move (placement_model.h)
+  TimingModel timing;        // swing and double-support durations (timing_model.h)
 };
 
 struct ModelProvenance {

@@ -47,6 +47,31 @@ int draw_index(std::span<const double> p, float variability, float u) {
   return last;
 }
 
+float normal_quantile(float u) {
+  // Acklam (2003): a rational approximation in the central region, another in the tails.
+  constexpr double a[6] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                           1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
+  constexpr double b[5] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                           6.680131188771972e+01, -1.328068155288572e+01};
+  constexpr double c[6] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                           -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
+  constexpr double d[4] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                           3.754408661907416e+00};
+  constexpr double kLow = 0.02425;
+  const double p = std::clamp(static_cast<double>(u), 1e-7, 1.0 - 1e-7);
+  if (p < kLow || p > 1.0 - kLow) {
+    const double q = std::sqrt(-2.0 * std::log(p < kLow ? p : 1.0 - p));
+    const double x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+                     ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+    return static_cast<float>(p < kLow ? x : -x);
+  }
+  const double q = p - 0.5;
+  const double r = q * q;
+  return static_cast<float>(
+      (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+      (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0));
+}
+
 float draw_quantile(const Quantiles& q, float variability, float u) {
   const float v = std::clamp(variability, 0.0f, 1.0f);
   return quantile_at(q, std::clamp(0.5f + v * (u - 0.5f), 0.0f, 1.0f));

@@ -18,8 +18,11 @@ enum Stream : std::uint32_t {
   kStreamExemplar = 4,
   kStreamFirstLift = 5,
   kStreamSettle = 6,
+  kStreamSwingTempo = 7,          // one per plan: the episode part of the swing durations
+  kStreamDoubleSupportTempo = 8,  // and of the double supports
   kStreamSwing = 16,          // + 2 * move
   kStreamDoubleSupport = 17,  // + 2 * move
+  kStreamPlacement = 64,      // + 3 * move + component (x, y, heading)
 };
 
 // A uniform number in [0, 1) that depends only on (seed, stream): SplitMix64 of both.
@@ -29,6 +32,10 @@ float uniform01(std::uint64_t seed, std::uint32_t stream);
 // the distribution sharpened as variability falls: p^(1/variability), so variability 1 draws from
 // p and variability 0 takes the most likely (the lowest index among ties). -1 if all are 0.
 int draw_index(std::span<const double> p, float variability, float u);
+
+// The standard normal distribution's quantile at u in (0, 1) (Acklam's rational approximation,
+// relative error below 1.2e-9; u is clamped to [1e-7, 1 - 1e-7]).
+float normal_quantile(float u);
 
 // A value drawn from quantiles: at cumulative probability 0.5 + variability (u - 0.5), so
 // variability 0 gives the median and 1 the whole distribution.

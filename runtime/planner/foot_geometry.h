@@ -5,6 +5,7 @@
 #include <glm/vec2.hpp>
 
 #include "runtime/core/ground_pose.h"
+#include "runtime/core/support_pose.h"
 
 namespace holostep::runtime::detail {
 
@@ -15,14 +16,12 @@ inline constexpr float kDegPerRad = 180.0f / kPi;
 glm::vec2 facing(float heading_rad);
 glm::vec2 rotate(glm::vec2 v, float heading_rad);
 
-// Clearance between two foot outlines: capsules length_m long, width_m wide, centred on each
-// reference point along its heading. Negative when they overlap.
+// The support-pose measures of runtime/core/support_pose.h, in metres: clearance between the two
+// foot outlines (negative when they overlap) and how far the right foot lies right of the left
+// one across their mean heading (negative when crossed). feet_yaw_rad is the core's.
 float feet_gap_m(const GroundPose& left, const GroundPose& right, float length_m, float width_m);
-// How far the right foot's reference point lies to the right of the left foot's, across the
-// feet's mean heading (the body frame). Positive when the feet are not crossed.
 float feet_lateral_m(const GroundPose& left, const GroundPose& right);
-// left heading - right heading, wrapped: positive with the toes turned apart.
-float feet_yaw_rad(const GroundPose& left, const GroundPose& right);
+using runtime::feet_yaw_rad;
 
 // The pelvis pose whose rest offsets (left_offset, right_offset: each foot in the pelvis frame)
 // best fit two feet: heading the mean of the feet's headings less their offsets, position the

@@ -1,45 +1,29 @@
 #include "runtime/planner/human_limits.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace holostep::runtime {
 namespace {
 
-// The largest magnitude a distribution reached, or `fallback` when it has no data.
-float largest(const Quantiles& q, float fallback) {
-  if (q.count <= 0) return fallback;
-  const float v = std::max(std::abs(q.values.front()), std::abs(q.values.back()));
-  return std::isfinite(v) && v > 0.0f ? v : fallback;
-}
-
 bool in(float v, float lo, float hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 }  // namespace
 
-HumanLimits limits_from_statistics(const StepStatistics& stats) {
+HumanLimits limits_from_model(const SupportLimits& fitted) {
   HumanLimits l;
-  const auto kind = [](StepKind k) { return static_cast<int>(k); };
-  const Quantiles& forward = stats.length_bh[kind(StepKind::kForward)];
-  const Quantiles& back = stats.length_bh[kind(StepKind::kBack)];
-  l.max_step_length_bh =
-      std::min(l.max_step_length_bh, forward.count > 0 && std::isfinite(forward.values.back()) &&
-                                             forward.values.back() > 0.0f
-                                         ? forward.values.back()
-                                         : l.max_step_length_bh);
-  l.max_back_step_length_bh =
-      std::min(l.max_back_step_length_bh,
-               back.count > 0 && std::isfinite(back.values.front()) && back.values.front() < 0.0f
-                   ? -back.values.front()
-                   : l.max_back_step_length_bh);
-  float width = 0.0f;
-  float turn = 0.0f;
-  for (int k = 0; k < kStepKindCount; ++k) {
-    width = std::max(width, largest(stats.width_bh[k], 0.0f));
-    turn = std::max(turn, largest(stats.heading_change_deg[k], 0.0f));
-  }
-  if (width > 0.0f) l.max_step_width_bh = std::min(l.max_step_width_bh, width);
-  if (turn > 0.0f) l.max_step_turn_deg = std::min(l.max_step_turn_deg, turn);
+  if (!fitted.fitted) return l;
+  l.max_step_bh = fitted.max_step_bh;
+  l.max_step_length_bh = fitted.max_step_length_bh;
+  l.max_back_step_length_bh = fitted.max_back_step_length_bh;
+  l.max_step_width_bh = fitted.max_step_width_bh;
+  l.max_step_turn_deg = fitted.max_step_turn_deg;
+  l.min_feet_gap_bh = fitted.min_feet_gap_bh;
+  l.max_feet_distance_bh = fitted.max_feet_distance_bh;
+  l.max_feet_yaw_deg = fitted.max_feet_yaw_deg;
+  l.max_feet_toe_in_deg = fitted.max_feet_toe_in_deg;
+  l.max_feet_crossing_bh = fitted.max_feet_crossing_bh;
+  l.foot_length_bh = fitted.foot_length_bh;
+  l.foot_width_bh = fitted.foot_width_bh;
   return l;
 }
 
@@ -51,10 +35,11 @@ const char* invalid_limit(const HumanLimits& l) {
   if (!in(l.max_step_turn_deg, 1.0f, 180.0f)) return "max_step_turn_deg";
   if (!in(l.min_move_m, 0.0f, 0.1f)) return "min_move_m";
   if (!in(l.min_move_turn_deg, 0.0f, 10.0f)) return "min_move_turn_deg";
-  if (!in(l.min_feet_gap_m, -1.0f, 1.0f)) return "min_feet_gap_m";
+  if (!in(l.min_feet_gap_bh, -0.5f, 0.5f)) return "min_feet_gap_bh";
   if (!in(l.max_feet_distance_bh, 0.01f, 2.0f)) return "max_feet_distance_bh";
   if (!in(l.max_feet_yaw_deg, 0.0f, 180.0f)) return "max_feet_yaw_deg";
   if (!in(l.max_feet_toe_in_deg, 0.0f, 180.0f)) return "max_feet_toe_in_deg";
+  if (!in(l.max_feet_crossing_bh, -0.5f, 0.5f)) return "max_feet_crossing_bh";
   if (!in(l.foot_length_bh, 0.0f, 0.5f)) return "foot_length_bh";
   if (!in(l.foot_width_bh, 0.0f, l.foot_length_bh)) return "foot_width_bh";
   if (!in(l.min_first_lift_s, 0.0f, 10.0f)) return "min_first_lift_s";

@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "runtime/core/support_pose.h"
 #include "runtime/planner/foot_geometry.h"
 
 namespace holostep::runtime::detail {
@@ -35,7 +36,9 @@ StepLimits step_limits(const HumanLimits& limits, float body_height_m, const Gro
   const float gap = feet_gap_m(left, right, s.foot_length_m, s.foot_width_m);
   const float yaw = feet_yaw_rad(left, right);
   const float distance = glm::length(right.position - left.position);
-  s.min_gap_m = std::min(limits.min_feet_gap_m + kInsideM, gap - kInsideM);
+  const float lateral = feet_lateral_m(left, right);
+  s.min_gap_m = std::min(limits.min_feet_gap_bh * bh + kInsideM, gap - kInsideM);
+  s.min_lateral_m = std::min(-limits.max_feet_crossing_bh * bh + kInsideM, lateral - kInsideM);
   s.max_feet_distance_m =
       std::max(limits.max_feet_distance_bh * bh - kInsideM, distance + kInsideM);
   s.max_feet_yaw_rad = std::max(limits.max_feet_yaw_deg * rad - kInsideRad, yaw + kInsideRad);
@@ -43,19 +46,14 @@ StepLimits step_limits(const HumanLimits& limits, float body_height_m, const Gro
   return s;
 }
 
-GroundPose feet_frame(const GroundPose& a, const GroundPose& b) {
-  return {0.5f * (a.position + b.position),
-          a.heading_rad + 0.5f * wrap_angle(b.heading_rad - a.heading_rad)};
-}
-
 const char* check_move(const StepLimits& limits, Foot moving, const GroundPose& from,
                        const GroundPose& to, const GroundPose& other) {
-  const glm::vec2 d = rotate(to.position - from.position, -feet_frame(from, other).heading_rad);
-  if (!(glm::length(d) <= limits.max_step_m)) return "max_step_bh";
-  if (!(d.y <= limits.max_length_m)) return "max_step_length_bh";
-  if (!(-d.y <= limits.max_back_m)) return "max_back_step_length_bh";
-  if (!(std::abs(d.x) <= limits.max_width_m)) return "max_step_width_bh";
-  const float turn = std::abs(wrap_angle(to.heading_rad - from.heading_rad));
+  const MoveMeasures d = measure_move(from, to, other);
+  if (!(d.displacement <= limits.max_step_m)) return "max_step_bh";
+  if (!(d.along <= limits.max_length_m)) return "max_step_length_bh";
+  if (!(-d.along <= limits.max_back_m)) return "max_back_step_length_bh";
+  if (!(std::abs(d.across) <= limits.max_width_m)) return "max_step_width_bh";
+  const float turn = std::abs(d.turn_rad);
   if (!(turn <= limits.max_turn_rad)) return "max_step_turn_deg";
   if (!(glm::length(to.position - from.position) > limits.min_move_m ||
         turn > limits.min_move_turn_rad)) {
@@ -69,9 +67,9 @@ const char* check_move(const StepLimits& limits, Foot moving, const GroundPose& 
   if (!(glm::length(right.position - left.position) <= limits.max_feet_distance_m)) {
     return "max_feet_distance_bh";
   }
-  if (!(feet_lateral_m(left, right) > kInsideM)) return "no_crossing";
+  if (!(feet_lateral_m(left, right) >= limits.min_lateral_m)) return "max_feet_crossing_bh";
   if (!(feet_gap_m(left, right, limits.foot_length_m, limits.foot_width_m) >= limits.min_gap_m)) {
-    return "min_feet_gap_m";
+    return "min_feet_gap_bh";
   }
   return nullptr;
 }

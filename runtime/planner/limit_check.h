@@ -1,6 +1,7 @@
 // Checking moves against the human limits (human_limits.h). Internal to the planner.
 #pragma once
 
+#include "runtime/core/support_pose.h"
 #include "runtime/planner/planner_context.h"
 
 namespace holostep::runtime::detail {
@@ -8,9 +9,8 @@ namespace holostep::runtime::detail {
 StepLimits step_limits(const HumanLimits& limits, float body_height_m, const GroundPose& left,
                        const GroundPose& right);
 
-// The frame of two feet on the ground: origin at their midpoint, heading their mean heading (the
-// frame in which the model measures a move's length and width, docs/model-format.md).
-GroundPose feet_frame(const GroundPose& a, const GroundPose& b);
+// The frame of two feet on the ground (runtime/core/support_pose.h).
+using runtime::feet_frame;
 
 // The limit (its HumanLimits name) one move breaks: `moving` goes from `from` to `to` while the
 // other foot stands at `other`. nullptr when none.

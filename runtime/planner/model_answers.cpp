@@ -14,6 +14,8 @@ void ask_model(const SteppingModel& model, int subject, const ModelTarget& targe
   a.stats = &step_statistics(model, s);
   a.exemplars = exemplars(model);
   a.exemplar_keys = model.exemplar_keys();
+  a.placement = &placement_model(model, s);
+  a.timing = &timing_model(model, s);
 }
 
 }  // namespace holostep::runtime::detail

@@ -68,11 +68,15 @@ inline const char* to_string(Override o) {
                                                : "strategy_changed";
 }
 
-// Where the footprints came from: the captured exemplars of the model warped to the request, or
-// the rule-based placement (docs/planner.md); kNone for a plan with no move.
-enum class Placement : std::uint8_t { kNone = 0, kExemplar = 1, kRule = 2 };
+// Where the footprints came from: the captured exemplars of the model warped to the request, the
+// model's aggregate placement (smooth functions of the target), or the rule-based placement
+// (docs/planner.md); kNone for a plan with no move.
+enum class Placement : std::uint8_t { kNone = 0, kExemplar = 1, kRule = 2, kAggregate = 3 };
 inline const char* to_string(Placement p) {
-  return p == Placement::kExemplar ? "exemplar" : p == Placement::kRule ? "rule" : "none";
+  return p == Placement::kExemplar    ? "exemplar"
+         : p == Placement::kRule      ? "rule"
+         : p == Placement::kAggregate ? "aggregate"
+                                      : "none";
 }
 inline const char* to_string(Pivot p) {
   return p == Pivot::kHeel ? "heel" : p == Pivot::kToe ? "toe" : "none";

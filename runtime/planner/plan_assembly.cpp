@@ -5,58 +5,11 @@
 
 #include <glm/geometric.hpp>
 
-#include "runtime/planner/choice_draws.h"
 #include "runtime/planner/foot_geometry.h"
 #include "runtime/planner/limit_check.h"
 
 namespace holostep::runtime::detail {
 namespace {
-
-float draw_or(const Quantiles* q, float prior, const TimingSource& timing, std::uint32_t stream) {
-  if (q == nullptr) return prior;
-  const float v = draw_quantile(*q, timing.variability, uniform01(timing.seed, stream));
-  return std::isfinite(v) ? v : prior;
-}
-
-// Lift-off and touch-down of every move, seconds from the request's start.
-void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimits& limits,
-                const TimingSource& timing, Plan& plan, float& settle_s) {
-  const PlannerSettings& s = *ctx.settings;
-  const StepStatistics* st = timing.stats;
-  float first_lift = seq.timed ? seq.first_lift_s
-                               : draw_or(st ? &st->first_lift_s : nullptr, s.prior_first_lift_s,
-                                         timing, kStreamFirstLift);
-  settle_s = seq.timed
-                 ? seq.settle_s
-                 : draw_or(st ? &st->settle_s : nullptr, s.prior_settle_s, timing, kStreamSettle);
-  if (!std::isfinite(first_lift)) first_lift = s.prior_first_lift_s;
-  if (!(std::isfinite(settle_s) && settle_s > 0.0f)) settle_s = s.prior_settle_s;
-  first_lift = std::max(first_lift, limits.min_first_lift_s);
-  float t = first_lift;
-  for (int j = 0; j < seq.count; ++j) {
-    float lift = 0.0f;
-    float land = 0.0f;
-    if (seq.timed) {
-      lift = first_lift + (seq.lift_s[j] - seq.lift_s[0]);
-      land = first_lift + (seq.land_s[j] - seq.lift_s[0]);
-    } else {
-      const float swing = draw_or(st ? &st->swing_s : nullptr, s.prior_swing_s, timing,
-                                  kStreamSwing + 2 * static_cast<std::uint32_t>(j));
-      lift = t;
-      land = t + swing;
-    }
-    // Alternation: a foot lifts only once the other has landed, after some double support.
-    if (j > 0) lift = std::max(lift, plan.footprints[j - 1].land_s + limits.min_double_support_s);
-    if (!std::isfinite(lift)) lift = t;
-    if (!(std::isfinite(land) && land >= lift + limits.min_swing_s))
-      land = lift + limits.min_swing_s;
-    plan.footprints[j].lift_s = lift;
-    plan.footprints[j].land_s = land;
-    const float ds = draw_or(st ? &st->double_support_s : nullptr, s.prior_double_support_s, timing,
-                             kStreamDoubleSupport + 2 * static_cast<std::uint32_t>(j));
-    t = land + std::max(ds, limits.min_double_support_s);
-  }
-}
 
 // Piecewise cubic Hermite slopes that keep each coordinate monotone between knots (Fritsch and
 // Butland): no overshoot past a knot, zero at the ends (rest).

@@ -1,4 +1,4 @@
-// From a chosen sequence of moves to the Plan: the moves' times, kinds and pivots, the pelvis
+// From a chosen sequence of moves to the Plan: the moves' times (step_timing.h), kinds and pivots, the pelvis
 // curve, and everything in the request's world frame. Internal to the planner.
 #pragma once
 
@@ -6,14 +6,9 @@
 #include "runtime/planner/human_limits.h"
 #include "runtime/planner/plan.h"
 #include "runtime/planner/planner_context.h"
+#include "runtime/planner/step_timing.h"
 
 namespace holostep::runtime::detail {
-
-struct TimingSource {
-  const StepStatistics* stats = nullptr;  // nullptr: the settings' priors (medians)
-  float variability = 0.0f;
-  std::uint64_t seed = 0;
-};
 
 // Fills the footprints, times, pelvis curve, final pose and duration of `plan` (the choices,
 // probabilities and overrides are the caller's). `start_world` is the request's start.

@@ -24,8 +24,8 @@ PlanResult PlanFootstepsJob::Run() const {
 
 HumanLimits default_limits(const SteppingModel* model, int subject) {
   if (model == nullptr) return HumanLimits{};
-  return limits_from_statistics(
-      step_statistics(*model, subject == kPopulationSubject ? kPopulation : subject));
+  return limits_from_model(
+      support_limits(*model, subject == kPopulationSubject ? kPopulation : subject));
 }
 
 float default_rest_gap_m(const SteppingModel* model, int subject, float body_height_m,

@@ -17,7 +17,7 @@ struct PlanFootstepsJob {
   // choices, prior timing).
   const SteppingModel* model = nullptr;
   PlanRequest request;
-  HumanLimits limits;  // limits_from_statistics(step_statistics(model, subject)) for a model
+  HumanLimits limits;  // default_limits(model, subject): the model's fitted limits, or the priors
   PlannerSettings settings;
   Plan* output = nullptr;  // caller-owned; written only when Run() succeeds
 
@@ -27,8 +27,8 @@ struct PlanFootstepsJob {
   PlanResult Run() const;
 };
 
-// The limits a job should use with a model (HumanLimits's defaults narrowed to the sub-model's
-// statistics: limits_from_statistics), or the defaults without one.
+// The limits a job should use with a model (the sub-model's fitted support limits:
+// limits_from_model), or the priors (HumanLimits's defaults) without one or without limits.
 HumanLimits default_limits(const SteppingModel* model, int subject);
 
 // The default start's distance between the feet: the median of the sub-model's

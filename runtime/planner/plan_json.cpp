@@ -204,9 +204,12 @@ constexpr const char* kLimitNames[] = {
     "max_feet_yaw_deg",
     "max_feet_toe_in_deg",
     "max_feet_distance_bh",
-    "no_crossing",
+    "no_crossing",  // the names of plans written before the limits came from the model
     "min_feet_gap_m",
     "no_exemplar_near",
+    "max_feet_crossing_bh",
+    "min_feet_gap_bh",
+    "no_placement_model",
 };
 
 struct Parse {
@@ -321,7 +324,7 @@ constexpr const char* kFeet[] = {"left", "right"};
 constexpr const char* kStrategies[] = {"line_of_sight", "shortest_path", "other"};
 constexpr const char* kKinds[] = {"forward", "side", "back", "pivot"};
 constexpr const char* kPivots[] = {"none", "heel", "toe"};
-constexpr const char* kPlacements[] = {"none", "exemplar", "rule"};
+constexpr const char* kPlacements[] = {"none", "exemplar", "rule", "aggregate"};
 constexpr const char* kOverrides[] = {"step_count_raised", "starting_foot_changed",
                                       "strategy_changed"};
 

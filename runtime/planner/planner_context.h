@@ -24,6 +24,7 @@ struct StepLimits {
   float min_move_m = 0.0f;
   float min_move_turn_rad = 0.0f;
   float min_gap_m = 0.0f;
+  float min_lateral_m = 0.0f;  // the right foot this far right of the left (negative: crossed)
   float max_feet_distance_m = 0.0f;
   float max_feet_yaw_rad = 0.0f;
   float max_toe_in_rad = 0.0f;

@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "runtime/planner/aggregate_placement.h"
 #include "runtime/planner/choice_draws.h"
 #include "runtime/planner/exemplar_placement.h"
 #include "runtime/planner/foot_geometry.h"
@@ -157,6 +158,22 @@ struct Search {
         return nullptr;
       }
     }
+    // The model's aggregate placement (no exemplar near, or none in the model): fitted over
+    // every strategy the people used, so only for an auto strategy (a forced one gets the rules'
+    // geometry); its label is the one chosen, as the rules'.
+    if (options->placement != PlacementOption::kRule && !strategy_forced &&
+        answers->placement != nullptr && answers->placement->fitted) {
+      const char* aggregate_broken = place_from_aggregate(
+          *ctx, foot, count, *answers->placement, options->variability, options->seed, out.seq);
+      if (aggregate_broken == nullptr) {
+        out.placement = Placement::kAggregate;
+        out.label = strategy;
+        return nullptr;
+      }
+      if (broken == nullptr || std::string_view(broken) == "no_exemplar_near") {
+        broken = aggregate_broken;
+      }
+    }
     const Strategy geometry = rule_geometry(strategy, *answers);
     const char* rule_broken = place_by_rule(*ctx, foot, count, geometry, out.seq);
     if (rule_broken == nullptr) {
@@ -166,8 +183,9 @@ struct Search {
       out.label = strategy;
       return nullptr;
     }
-    return broken != nullptr && std::string_view(broken) != "no_exemplar_near" ? broken
-                                                                               : rule_broken;
+    const bool placed_nothing = broken == nullptr || std::string_view(broken) == "no_exemplar_near" ||
+                                std::string_view(broken) == "no_placement_model";
+    return placed_nothing ? rule_broken : broken;
   }
 
   // The smallest count from `from` up that places; kMaxFootprints + 1 if none. `first_broken`
@@ -372,6 +390,7 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
 
   TimingSource timing;
   timing.stats = a.stats;
+  timing.timing = a.timing;
   timing.variability = v;
   timing.seed = o.seed;
   assemble_plan(ctx, attempt.seq, request.start, goal_in_world(request), limits, timing, out);

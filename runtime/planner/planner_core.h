@@ -25,6 +25,8 @@ struct ModelAnswers {
   const StepStatistics* stats = nullptr;  // timing distributions; nullptr: the settings' priors
   std::span<const Exemplar> exemplars;
   std::span<const KnnPoint> exemplar_keys;  // beside exemplars (SteppingModel::exemplar_keys)
+  const PlacementModel* placement = nullptr;  // the aggregate placement, when fitted
+  const TimingModel* timing = nullptr;        // durations as functions of the moves
 };
 
 // The request's problems, in a fixed order (docs/planner.md), or kOk. `subject_count` is the

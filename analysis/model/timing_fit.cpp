@@ -1,0 +1,137 @@
+// The step timing of a sub-model (runtime/model/timing_model.h): each swing (lift-off to
+// touch-down) as a ridge regression over its move's terms (displacement, turn: move_terms), each
+// double support (a landing to the other foot's lift-off, 0 when negative, as the step
+// statistics count it) over the coming and the previous move's terms; the penalty by repeated
+// K-fold cross-validation over episodes (an episode's moves stay in one fold). The residuals are
+// split into each episode's mean (one person's tempo in one trial) and the rest, each summarised
+// by quantiles.
+#include <algorithm>
+#include <cmath>
+
+#include "analysis/model/cv_folds.h"
+#include "analysis/model/head_fits.h"
+#include "analysis/model/ridge_regression.h"
+#include "analysis/model/section_fits.h"
+#include "runtime/model/timing_model.h"
+
+namespace holostep::model {
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+struct Row {
+  int episode = 0;
+  std::vector<double> x;
+  double y = 0.0;
+};
+
+std::array<double, runtime::kMoveTermCount> terms_of(const FootMove& m) {
+  return runtime::move_terms(m.displacement_bh, m.heading_change_deg * kDegToRad);
+}
+
+DurationFit fit_rows(const std::vector<Row>& rows, int episodes, const FitSettings& settings,
+                     bool aggregate_only) {
+  DurationFit d;
+  const int need = aggregate_only ? settings.min_aggregate_count : 2;
+  if (rows.empty() || episodes < std::max(need, 2)) return d;
+  const int cols = static_cast<int>(rows.front().x.size());
+  const auto design = [&](const std::vector<int>& pick, Eigen::MatrixXd& x, Eigen::VectorXd& y) {
+    x.resize(static_cast<Eigen::Index>(pick.size()), cols);
+    y.resize(static_cast<Eigen::Index>(pick.size()));
+    for (std::size_t r = 0; r < pick.size(); ++r) {
+      for (int c = 0; c < cols; ++c) x(r, c) = rows[pick[r]].x[c];
+      y(r) = rows[pick[r]].y;
+    }
+  };
+  const int repeats = selection_repeats(episodes, settings);
+  double best = 0.0;
+  for (std::size_t li = 0; li < settings.timing_penalties.size(); ++li) {
+    const double penalty = settings.timing_penalties[li];
+    double se = 0.0;
+    int count = 0;
+    for (int rep = 0; rep < repeats; ++rep) {
+      const std::vector<int> fold =
+          assign_folds(episodes, settings.cv_folds, settings.cv_seed, rep);
+      for (int f = 0; f < settings.cv_folds; ++f) {
+        std::vector<int> train, test;
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+          (fold[rows[r].episode] == f ? test : train).push_back(static_cast<int>(r));
+        }
+        if (test.empty() || train.size() < static_cast<std::size_t>(cols)) continue;
+        Eigen::MatrixXd x;
+        Eigen::VectorXd y;
+        design(train, x, y);
+        const Eigen::VectorXd w = ridge(x, y, penalty).col(0);
+        design(test, x, y);
+        se += (x * w - y).squaredNorm();
+        count += static_cast<int>(test.size());
+      }
+    }
+    const double mse = count > 0 ? se / count : 0.0;
+    if (li == 0 || mse < best) {
+      best = mse;
+      d.penalty = penalty;
+    }
+  }
+  std::vector<int> all(rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) all[r] = static_cast<int>(r);
+  Eigen::MatrixXd x;
+  Eigen::VectorXd y;
+  design(all, x, y);
+  const Eigen::VectorXd w = ridge(x, y, d.penalty).col(0);
+  d.coef.assign(w.data(), w.data() + w.size());
+  d.cv_rmse_s = std::sqrt(best);
+  d.sd_s = std::sqrt((y.array() - y.mean()).square().mean());
+  const Eigen::VectorXd res = y - x * w;
+  std::vector<double> sum(episodes, 0.0);
+  std::vector<int> n(episodes, 0);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    sum[rows[r].episode] += res(r);
+    ++n[rows[r].episode];
+  }
+  std::vector<double> episode_means;
+  for (int e = 0; e < episodes; ++e) {
+    if (n[e] > 0) episode_means.push_back(sum[e] / n[e]);
+  }
+  std::vector<double> within;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    within.push_back(res(r) - sum[rows[r].episode] / n[rows[r].episode]);
+  }
+  const int min_count = aggregate_only ? settings.min_aggregate_count : 1;
+  const QuantileSummary qe = summarise(episode_means, min_count);
+  const QuantileSummary qm = summarise(within, min_count);
+  d.episode_residual_q = qe.q;
+  d.episode_residual_count = qe.count;
+  d.move_residual_q = qm.q;
+  d.move_residual_count = qm.count;
+  d.episodes = episodes;
+  d.samples = static_cast<int>(rows.size());
+  d.fitted = true;
+  return d;
+}
+
+}  // namespace
+
+TimingFit fit_timing(const SamplePointers& s, const FitSettings& settings, bool aggregate_only) {
+  std::vector<Row> swing, pause;
+  const int episodes = static_cast<int>(s.size());
+  for (int e = 0; e < episodes; ++e) {
+    const std::vector<FootMove>& moves = s[e]->moves;
+    for (std::size_t j = 0; j < moves.size(); ++j) {
+      const auto t = terms_of(moves[j]);
+      swing.push_back({e, std::vector<double>(t.begin(), t.end()), moves[j].land_s - moves[j].lift_s});
+      if (j == 0 || moves[j].foot == moves[j - 1].foot) continue;
+      const auto p = terms_of(moves[j - 1]);
+      Row r{e, std::vector<double>(t.begin(), t.end()),
+            std::max(0.0, moves[j].lift_s - moves[j - 1].land_s)};
+      r.x.insert(r.x.end(), p.begin() + 1, p.end());
+      pause.push_back(std::move(r));
+    }
+  }
+  TimingFit t;
+  t.swing_s = fit_rows(swing, episodes, settings, aggregate_only);
+  t.double_support_s = fit_rows(pause, episodes, settings, aggregate_only);
+  return t;
+}
+
+}  // namespace holostep::model

@@ -1,0 +1,137 @@
+#include "runtime/planner/aggregate_placement.h"
+
+#include <cmath>
+
+#include "runtime/planner/choice_draws.h"
+#include "runtime/planner/foot_geometry.h"
+#include "runtime/planner/limit_check.h"
+
+namespace holostep::runtime::detail {
+namespace {
+
+GroundPose mirror(const GroundPose& p) { return {{-p.position.x, p.position.y}, -p.heading_rad}; }
+
+GroundPose scaled(const GroundPose& p, float s) { return {p.position * s, p.heading_rad}; }
+
+// The canonical (left-footed) request in body heights.
+struct Canonical {
+  bool mirrored = false;
+  GroundPose start_left, start_right, goal;
+  float turn_rad = 0.0f;
+  TermValues terms{};
+};
+
+Canonical canonical(const PlanContext& ctx, Foot first, const PlacementModel& model) {
+  const float bh = ctx.body_height_m;
+  Canonical c;
+  c.mirrored = first == Foot::kRight;
+  c.start_left = scaled(ctx.start[0], 1.0f / bh);
+  c.start_right = scaled(ctx.start[1], 1.0f / bh);
+  c.goal = scaled(ctx.goal, 1.0f / bh);
+  if (c.mirrored) {
+    const GroundPose l = c.start_left;
+    c.start_left = mirror(c.start_right);
+    c.start_right = mirror(l);
+    c.goal = mirror(c.goal);
+  }
+  c.turn_rad = canonical_turn_rad(model, c.goal.heading_rad);
+  c.terms = compute_terms(c.goal.position.x, c.goal.position.y, c.goal.heading_rad);
+  return c;
+}
+
+// Move j where the model puts it, v times a draw from its spread away, in the request's frame
+// (metres).
+GroundPose modelled(const PlanContext& ctx, const Canonical& c, const MovePlacement& mv, int j,
+                    float v, std::uint64_t seed) {
+  const Foot foot = j % 2 == 0 ? Foot::kLeft : Foot::kRight;
+  const GroundPose frame =
+      nominal_footprint(c.start_left, c.start_right, c.goal, c.turn_rad, foot, mv.progress);
+  float r[3] = {static_cast<float>(mv.mean[0](c.terms)), static_cast<float>(mv.mean[1](c.terms)),
+                static_cast<float>(mv.mean[2](c.terms))};
+  if (v > 0.0f) {
+    float z[3];
+    for (int k = 0; k < 3; ++k) {
+      z[k] = normal_quantile(uniform01(seed, kStreamPlacement + 3 * static_cast<std::uint32_t>(j) +
+                                                 static_cast<std::uint32_t>(k)));
+    }
+    const std::array<float, 6>& l = mv.spread;
+    r[0] += v * (l[0] * z[0]);
+    r[1] += v * (l[1] * z[0] + l[2] * z[1]);
+    r[2] += v * (l[3] * z[0] + l[4] * z[1] + l[5] * z[2]);
+  }
+  GroundPose p = compose(frame, {{r[0], r[1]}, r[2] / kDegPerRad});
+  if (c.mirrored) p = mirror(p);
+  return scaled(p, ctx.body_height_m);
+}
+
+// The moves at variability v: each intermediate move the modelled pose or, when that breaks a
+// limit (this move's, or when the closing moves come next, theirs), the same moved away from the
+// standing foot (or from where it will end) by one or two of the rules' outward distances. The
+// first limit broken, or nullptr.
+const char* place(const PlanContext& ctx, Foot first, int count, const PlacementModel& model,
+                  float v, std::uint64_t seed, MoveSequence& seq) {
+  const Canonical c = canonical(ctx, first, model);
+  std::array<GroundPose, 2> feet = ctx.start;
+  const float outward_m = ctx.settings->rule_outward_bh * ctx.body_height_m;
+  for (int j = 0; j + 2 < count; ++j) {
+    const Foot f = foot_of_move(first, j);
+    const int i = index(f);
+    const GroundPose& partner = feet[1 - i];
+    const GroundPose at = modelled(ctx, c, *find_move(model, count, j), j, v, seed);
+    // Away from where the standing foot is, and (before the closing moves) from where it ends.
+    const glm::vec2 from[2] = {partner.position, ctx.final_pose[1 - i].position};
+    const char* first_broken = nullptr;
+    bool placed = false;
+    for (int k = 0; k < 5 && !placed; ++k) {
+      GroundPose candidate = at;
+      const glm::vec2 away = at.position - from[k < 3 ? 0 : 1];
+      const float d = std::sqrt(away.x * away.x + away.y * away.y);
+      const float steps = static_cast<float>(k < 3 ? k : k - 2);
+      if (k >= 3 && j != count - 3) break;
+      if (k > 0 && d > 1e-6f) candidate.position += away * (steps * outward_m / d);
+      const char* broken = check_move(ctx.limits, f, feet[i], candidate, partner);
+      if (broken == nullptr && j == count - 3) {
+        // Look ahead: the partner's closing move, then this foot's.
+        std::array<GroundPose, 2> next = feet;
+        next[i] = candidate;
+        broken = check_move(ctx.limits, other(f), next[1 - i], ctx.final_pose[1 - i], next[i]);
+        if (broken == nullptr) {
+          next[1 - i] = ctx.final_pose[1 - i];
+          broken = check_move(ctx.limits, f, next[i], ctx.final_pose[i], next[1 - i]);
+        }
+      }
+      if (broken == nullptr) {
+        seq.pose[j] = candidate;
+        feet[i] = candidate;
+        placed = true;
+      } else if (first_broken == nullptr) {
+        first_broken = broken;
+      }
+    }
+    if (!placed) return first_broken;
+  }
+  for (int j = count - 2; j < count; ++j) {
+    seq.pose[j] = ctx.final_pose[index(foot_of_move(first, j))];
+  }
+  return check_sequence(ctx, seq);
+}
+
+}  // namespace
+
+const char* place_from_aggregate(const PlanContext& ctx, Foot first, int count,
+                                 const PlacementModel& model, float variability,
+                                 std::uint64_t seed, MoveSequence& seq) {
+  if (count < 3 || count > kMaxFootprints) return "no_placement_model";
+  for (int j = 0; j + 2 < count; ++j) {
+    if (find_move(model, count, j) == nullptr) return "no_placement_model";
+  }
+  seq = MoveSequence{};
+  seq.first = first;
+  seq.count = count;
+  const char* broken = place(ctx, first, count, model, variability, seed, seq);
+  if (broken == nullptr || !(variability > 0.0f)) return broken;
+  // A drawn placement that breaks a limit gives way to the mean one.
+  return place(ctx, first, count, model, 0.0f, seed, seq);
+}
+
+}  // namespace holostep::runtime::detail
