@@ -45,6 +45,7 @@ struct FitSettings {
   // Contini's foot size, as the planner's HumanLimits.
   double limit_margin_bh = 0.0005;
   double limit_margin_deg = 0.05;
+  double limit_margin_s = 0.005;
   double foot_length_bh = 0.152;
   double foot_width_bh = 0.055;
   // Placement (placement_fit.cpp): per step count and intermediate move, with at least this many

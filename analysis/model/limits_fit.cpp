@@ -38,6 +38,7 @@ LimitsFit fit_limits(const SamplePointers& s, const FitSettings& settings, bool 
   constexpr double kHigh = std::numeric_limits<double>::max();
   double step = kLow, forward = kLow, back = kLow, across = kLow, turn = kLow;
   double gap = kHigh, distance = kLow, yaw = kLow, toe_in = kLow, crossing = kLow;
+  double swing = kHigh, pause = kHigh;
   for (const EpisodeSample* e : s) {
     std::array<runtime::GroundPose, 2> feet = {pose_of(e->rest_left), pose_of(e->rest_right)};
     const auto stance = [&] {
@@ -62,9 +63,11 @@ LimitsFit fit_limits(const SamplePointers& s, const FitSettings& settings, bool 
       across = std::max(across, std::fabs(static_cast<double>(d.across)));
       turn = std::max(turn, std::fabs(d.turn_rad * kRadToDeg));
       ++l.moves;
+      swing = std::min(swing, m.land_s - m.lift_s);
       feet[i] = to;
       stance();
     }
+    for (const double d : e->double_support_s) pause = std::min(pause, d);
   }
   const int need = aggregate_only ? std::max(1, settings.min_aggregate_count) : 1;
   if (l.support_poses < need || l.moves < need) return LimitsFit{};
@@ -86,6 +89,10 @@ LimitsFit fit_limits(const SamplePointers& s, const FitSettings& settings, bool 
   l.max_feet_yaw_deg = std::clamp(outward(yaw + md, true), 0.0, 180.0);
   l.max_feet_toe_in_deg = std::clamp(outward(toe_in + md, true), 0.0, 180.0);
   l.max_feet_crossing_bh = outward(crossing + mb, true);
+  l.margin_s = settings.limit_margin_s;
+  l.min_swing_s = std::max(0.01, outward(swing - settings.limit_margin_s, false));
+  l.min_double_support_s =
+      pause < kHigh ? std::max(0.0, outward(pause - settings.limit_margin_s, false)) : 0.0;
   return l;
 }
 

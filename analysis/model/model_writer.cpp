@@ -297,6 +297,7 @@ json settings_json(const FitSettings& s) {
           {"min_aggregate_count", s.min_aggregate_count},
           {"limit_margin_bh", s.limit_margin_bh},
           {"limit_margin_deg", s.limit_margin_deg},
+          {"limit_margin_s", s.limit_margin_s},
           {"min_placement_episodes", s.min_placement_episodes},
           {"placement_progress", s.placement_progress},
           {"placement_penalties", s.placement_penalties},

@@ -109,6 +109,43 @@ std::array<double, 3> predict(const Eigen::MatrixXd& coef, const runtime::TermVa
   return r;
 }
 
+// Repeated K-fold cross-validation of one candidate: the mean loss per footprint, the nominal
+// frame's own, and (when `residuals` is given) every held-out footprint's residual about the
+// prediction (x_bh, y_bh, heading_deg), the spread a plan should draw from.
+struct CvScore {
+  double loss = 0.0;
+  double nominal = 0.0;
+};
+CvScore cross_validate(const std::vector<const Canonical*>& eps, int move, double w,
+                       double penalty, const FitSettings& settings,
+                       std::vector<std::array<double, 3>>* residuals) {
+  const int n = static_cast<int>(eps.size());
+  double total = 0.0;
+  double nominal_total = 0.0;
+  int scored = 0;
+  for (int rep = 0; rep < selection_repeats(n, settings); ++rep) {
+    const std::vector<int> fold = assign_folds(n, settings.cv_folds, settings.cv_seed, rep);
+    for (int f = 0; f < settings.cv_folds; ++f) {
+      std::vector<int> train, test;
+      for (int i = 0; i < n; ++i) (fold[i] == f ? test : train).push_back(i);
+      if (test.empty() || train.size() < 2) continue;
+      const Eigen::MatrixXd coef = fit_rows(eps, train, move, w, penalty);
+      for (const int i : test) {
+        const std::array<double, 3> r = predict(coef, eps[i]->terms);
+        const double zero[3] = {0.0, 0.0, 0.0};
+        total += loss(*eps[i], move, w, r.data(), settings.placement_turn_bh_per_rad);
+        nominal_total += loss(*eps[i], move, w, zero, settings.placement_turn_bh_per_rad);
+        ++scored;
+        if (residuals != nullptr) {
+          const std::array<double, 3> v = residual(*eps[i], move, w);
+          residuals->push_back({v[0] - r[0], v[1] - r[1], v[2] - r[2]});
+        }
+      }
+    }
+  }
+  return {scored > 0 ? total / scored : 0.0, scored > 0 ? nominal_total / scored : 0.0};
+}
+
 MovePlacementFit fit_move(const std::vector<const Canonical*>& eps, int count, int move,
                           const FitSettings& settings) {
   const int n = static_cast<int>(eps.size());
@@ -120,34 +157,14 @@ MovePlacementFit fit_move(const std::vector<const Canonical*>& eps, int count, i
   std::vector<double> penalties = {0.0};
   penalties.insert(penalties.end(), settings.placement_penalties.begin(),
                    settings.placement_penalties.end());
-  const int repeats = selection_repeats(n, settings);
   bool first = true;
   for (const double w : settings.placement_progress) {
     for (const double penalty : penalties) {
-      double total = 0.0;
-      double nominal_total = 0.0;
-      int scored = 0;
-      for (int rep = 0; rep < repeats; ++rep) {
-        const std::vector<int> fold = assign_folds(n, settings.cv_folds, settings.cv_seed, rep);
-        for (int f = 0; f < settings.cv_folds; ++f) {
-          std::vector<int> train, test;
-          for (int i = 0; i < n; ++i) (fold[i] == f ? test : train).push_back(i);
-          if (test.empty() || train.size() < 2) continue;
-          const Eigen::MatrixXd coef = fit_rows(eps, train, move, w, penalty);
-          for (const int i : test) {
-            const std::array<double, 3> r = predict(coef, eps[i]->terms);
-            const double zero[3] = {0.0, 0.0, 0.0};
-            total += loss(*eps[i], move, w, r.data(), settings.placement_turn_bh_per_rad);
-            nominal_total += loss(*eps[i], move, w, zero, settings.placement_turn_bh_per_rad);
-            ++scored;
-          }
-        }
-      }
-      const double l = scored > 0 ? total / scored : 0.0;
-      if (first || l < best.cv_loss_bh) {
+      const CvScore score = cross_validate(eps, move, w, penalty, settings, nullptr);
+      if (first || score.loss < best.cv_loss_bh) {
         first = false;
-        best.cv_loss_bh = l;
-        best.cv_nominal_loss_bh = scored > 0 ? nominal_total / scored : 0.0;
+        best.cv_loss_bh = score.loss;
+        best.cv_nominal_loss_bh = score.nominal;
         best.progress = w;
         best.penalty = penalty;
       }
@@ -159,20 +176,62 @@ MovePlacementFit fit_move(const std::vector<const Canonical*>& eps, int count, i
   for (int k = 0; k < 3; ++k) {
     best.coef[k].assign(coef.col(k).data(), coef.col(k).data() + coef.rows());
   }
-  // The spread of the captured footprints about the fitted ones: the residual covariance's
-  // Cholesky factor (what a plan with variability draws from).
-  Eigen::MatrixXd res(n, 3);
-  for (int i = 0; i < n; ++i) {
-    const std::array<double, 3> v = residual(*eps[i], move, best.progress);
-    const std::array<double, 3> r = predict(coef, eps[i]->terms);
-    for (int k = 0; k < 3; ++k) res(i, k) = v[k] - r[k];
+  // The spread a plan draws from: the covariance of the held-out footprints about their
+  // predictions (in-sample residuals would understate it), as its Cholesky factor.
+  std::vector<std::array<double, 3>> res;
+  cross_validate(eps, move, best.progress, best.penalty, settings, &res);
+  Eigen::MatrixXd r(static_cast<Eigen::Index>(res.size()), 3);
+  for (std::size_t i = 0; i < res.size(); ++i) {
+    for (int k = 0; k < 3; ++k) r(static_cast<Eigen::Index>(i), k) = res[i][k];
   }
-  const Eigen::MatrixXd centred = res.rowwise() - res.colwise().mean();
-  Eigen::Matrix3d cov = (centred.transpose() * centred) / std::max(1, n - 1);
+  const Eigen::MatrixXd centred = r.rowwise() - r.colwise().mean();
+  Eigen::Matrix3d cov = (centred.transpose() * centred) / std::max<Eigen::Index>(1, r.rows() - 1);
   cov += 1e-12 * Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d l = cov.llt().matrixL();
   best.spread = {l(0, 0), l(1, 0), l(1, 1), l(2, 0), l(2, 1), l(2, 2)};
   return best;
+}
+
+// Each episode's final footprints against its start relation carried to the goal, with the
+// mirrored episode beside it (the spread serves either starting foot alike).
+void fit_final(const SamplePointers& s, const FitSettings& settings, bool aggregate_only,
+               PlacementFit& p) {
+  std::vector<std::array<double, 6>> rows;
+  for (const EpisodeSample* e : s) {
+    const GroundPose goal{{static_cast<float>(e->dx_bh), static_cast<float>(e->dy_bh)},
+                          static_cast<float>(e->gamma_deg / kRadToDeg)};
+    std::array<GroundPose, 2> last = {pose_of(e->rest_left, false), pose_of(e->rest_right, false)};
+    const std::array<GroundPose, 2> start = last;
+    for (const FootMove& m : e->moves) {
+      last[m.foot == stance::Foot::kLeft ? 0 : 1] = pose_of(m.to, false);
+    }
+    std::array<double, 6> r{};
+    for (int f = 0; f < 2; ++f) {
+      const GroundPose d = runtime::relative(runtime::compose(goal, start[f]), last[f]);
+      r[3 * f] = d.position.x;
+      r[3 * f + 1] = d.position.y;
+      r[3 * f + 2] = d.heading_rad * kRadToDeg;
+    }
+    rows.push_back(r);
+    rows.push_back({-r[3], r[4], -r[5], -r[0], r[1], -r[2]});  // mirrored: feet swapped
+  }
+  const int episodes = static_cast<int>(rows.size() / 2);
+  if (episodes < std::max(2, aggregate_only ? settings.min_aggregate_count : 2)) return;
+  Eigen::MatrixXd x(static_cast<Eigen::Index>(rows.size()), 6);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (int k = 0; k < 6; ++k) x(static_cast<Eigen::Index>(i), k) = rows[i][k];
+  }
+  const Eigen::RowVectorXd mean = x.colwise().mean();
+  const Eigen::MatrixXd centred = x.rowwise() - mean;
+  Eigen::MatrixXd cov = (centred.transpose() * centred) / static_cast<double>(x.rows() - 1);
+  cov += 1e-12 * Eigen::MatrixXd::Identity(6, 6);
+  const Eigen::MatrixXd l = cov.llt().matrixL();
+  p.final_episodes = episodes;
+  for (int k = 0; k < 6; ++k) p.final_mean[k] = mean(k);
+  int at = 0;
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c <= r; ++c) p.final_spread[at++] = l(r, c);
+  }
 }
 
 }  // namespace
@@ -208,7 +267,8 @@ PlacementFit fit_placement(const SamplePointers& s, const FitSettings& settings,
     p.episodes += static_cast<int>(eps.size());
     for (int move = 0; move + 2 < count; ++move) p.moves.push_back(fit_move(eps, count, move, settings));
   }
-  p.fitted = !p.moves.empty();
+  fit_final(s, settings, aggregate_only, p);
+  p.fitted = !p.moves.empty() || p.final_episodes > 0;
   return p;
 }
 

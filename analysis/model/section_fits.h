@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ struct LimitsFit {
   double max_feet_yaw_deg = 0.0;
   double max_feet_toe_in_deg = 0.0;
   double max_feet_crossing_bh = 0.0;
+  // Timing: the shortest swing, widened by margin_s, and the shortest double support (never
+  // below 0: the feet move in turn).
+  double margin_s = 0.0;
+  double min_swing_s = 0.0;
+  double min_double_support_s = 0.0;
 };
 
 // One intermediate move of plans with `count` moves (left-footed, the canonical frame).
@@ -54,6 +60,10 @@ struct PlacementFit {
   int turned_other_way = 0;  // left out: the person turned the other way round than the frame
   int not_alternating = 0;   // left out: a foot moved twice in a row
   std::vector<MovePlacementFit> moves;
+  // The final footprints against the start relation carried to the goal (placement_model.h).
+  int final_episodes = 0;
+  std::array<double, 6> final_mean{};
+  std::array<double, 21> final_spread{};
 };
 
 struct DurationFit {
@@ -66,8 +76,12 @@ struct DurationFit {
   double sd_s = 0.0;  // of the durations themselves (what a constant would leave)
   std::array<double, 9> episode_residual_q{};
   int episode_residual_count = 0;
-  std::array<double, 9> move_residual_q{};
-  int move_residual_count = 0;
+  // By place in the plan: first, between, last (runtime/model/timing_model.h place_in_plan).
+  std::array<std::array<double, 9>, 3> move_residual_q{};
+  std::array<int, 3> move_residual_count{};
+  double tempo_correlation = 0.0;  // double support: with the swings' episode part
+  // Each episode's mean residual (NaN without moves): for the correlation, never written.
+  std::vector<double> episode_mean;
 };
 
 struct TimingFit {

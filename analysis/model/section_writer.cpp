@@ -37,7 +37,11 @@ json duration_json(const DurationFit& d) {
           {"samples", d.samples},
           {"coef", six_all(d.coef)},
           {"episode_residual", quantiles(d.episode_residual_q, d.episode_residual_count)},
-          {"move_residual", quantiles(d.move_residual_q, d.move_residual_count)},
+          {"move_residual",
+           {{"first", quantiles(d.move_residual_q[0], d.move_residual_count[0])},
+            {"between", quantiles(d.move_residual_q[1], d.move_residual_count[1])},
+            {"last", quantiles(d.move_residual_q[2], d.move_residual_count[2])}}},
+          {"tempo_correlation", six(d.tempo_correlation)},
           {"penalty", d.penalty},
           {"cv_rmse_s", six(d.cv_rmse_s)},
           {"sd_s", six(d.sd_s)}};
@@ -61,7 +65,10 @@ json limits_json(const LimitsFit& l) {
           {"max_feet_distance_bh", six(l.max_feet_distance_bh)},
           {"max_feet_yaw_deg", six(l.max_feet_yaw_deg)},
           {"max_feet_toe_in_deg", six(l.max_feet_toe_in_deg)},
-          {"max_feet_crossing_bh", six(l.max_feet_crossing_bh)}};
+          {"max_feet_crossing_bh", six(l.max_feet_crossing_bh)},
+          {"margin_s", l.margin_s},
+          {"min_swing_s", six(l.min_swing_s)},
+          {"min_double_support_s", six(l.min_double_support_s)}};
 }
 
 json placement_json(const PlacementFit& p) {
@@ -85,7 +92,7 @@ json placement_json(const PlacementFit& p) {
                      {"cv_loss_bh", six(m.cv_loss_bh)},
                      {"cv_nominal_loss_bh", six(m.cv_nominal_loss_bh)}});
   }
-  return {{"frame",
+  json out = {{"frame",
            "left-footed (a right-footed plan is the mirror image); footprint = nominal frame at "
            "progress w composed with (x_bh, y_bh, heading_deg)"},
           {"wide_turn_deg", p.wide_turn_deg},
@@ -94,10 +101,23 @@ json placement_json(const PlacementFit& p) {
           {"not_alternating", p.not_alternating},
           {"terms", terms},
           {"moves", moves}};
+  if (p.final_episodes > 0) {
+    json mean = json::array();
+    for (const double x : p.final_mean) mean.push_back(six(x));
+    json spread = json::array();
+    for (const double x : p.final_spread) spread.push_back(six(x));
+    out["final"] = {{"episodes", p.final_episodes}, {"mean", mean}, {"spread", spread}};
+  }
+  return out;
 }
 
 json timing_json(const TimingFit& t) {
   return {{"move_terms", {"1", "step_bh", "turn_rad", "step_bh_turn_rad", "step_bh2", "turn_rad2"}},
+          {"swing_terms",
+           "move terms, first move, last move, first move's step_bh and turn_rad, last move's"},
+          {"double_support_terms",
+           "coming move's terms, previous move's terms but 1, previous is the first, coming is the "
+           "last"},
           {"swing_s", duration_json(t.swing_s)},
           {"double_support_s", duration_json(t.double_support_s)}};
 }

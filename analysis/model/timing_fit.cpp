@@ -1,7 +1,8 @@
 // The step timing of a sub-model (runtime/model/timing_model.h): each swing (lift-off to
-// touch-down) as a ridge regression over its move's terms (displacement, turn: move_terms), each
-// double support (a landing to the other foot's lift-off, 0 when negative, as the step
-// statistics count it) over the coming and the previous move's terms; the penalty by repeated
+// touch-down) as a ridge regression over its move's terms (displacement, turn: move_terms) and
+// whether it is the first or the last move, each double support (a landing to the other foot's
+// lift-off, 0 when negative, as the step statistics count it) over the coming and the previous
+// move's terms and whether they are the first and the last; the penalty by repeated
 // K-fold cross-validation over episodes (an episode's moves stay in one fold). The residuals are
 // split into each episode's mean (one person's tempo in one trial) and the rest, each summarised
 // by quantiles.
@@ -23,6 +24,7 @@ struct Row {
   int episode = 0;
   std::vector<double> x;
   double y = 0.0;
+  int place = 1;  // runtime::place_in_plan
 };
 
 std::array<double, runtime::kMoveTermCount> terms_of(const FootMove& m) {
@@ -89,21 +91,63 @@ DurationFit fit_rows(const std::vector<Row>& rows, int episodes, const FitSettin
     sum[rows[r].episode] += res(r);
     ++n[rows[r].episode];
   }
+  // The residual of a move = its episode's part (the tempo) + its own. An episode's mean residual
+  // also holds 1/n of its moves' own parts, and a move's deviation from its episode's mean lacks
+  // 1/n of them: both are rescaled to the variances of the two parts (one-way random effects,
+  // method of moments), so that a plan drawing one of each has the spread of people's durations.
   std::vector<double> episode_means;
+  double inverse_n = 0.0;
+  d.episode_mean.assign(episodes, std::nan(""));
   for (int e = 0; e < episodes; ++e) {
-    if (n[e] > 0) episode_means.push_back(sum[e] / n[e]);
+    if (n[e] == 0) continue;
+    d.episode_mean[e] = sum[e] / n[e];
+    episode_means.push_back(sum[e] / n[e]);
+    inverse_n += 1.0 / n[e];
   }
+  inverse_n /= std::max<std::size_t>(1, episode_means.size());
   std::vector<double> within;
+  double within_ss = 0.0;
+  int within_df = 0;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     within.push_back(res(r) - sum[rows[r].episode] / n[rows[r].episode]);
+    within_ss += within.back() * within.back();
   }
+  for (int e = 0; e < episodes; ++e) within_df += std::max(0, n[e] - 1);
+  const double var_within = within_df > 0 ? within_ss / within_df : 0.0;
+  const auto centred_scale = [](std::vector<double>& v, double target_var) {
+    if (v.size() < 2) return;
+    double mean = 0.0;
+    for (const double x : v) mean += x;
+    mean /= static_cast<double>(v.size());
+    double var = 0.0;
+    for (const double x : v) var += (x - mean) * (x - mean);
+    var /= static_cast<double>(v.size() - 1);
+    const double k = var > 0.0 ? std::sqrt(std::max(0.0, target_var) / var) : 0.0;
+    for (double& x : v) x = mean + k * (x - mean);
+  };
+  double var_means = 0.0;
+  {
+    double m = 0.0;
+    for (const double x : episode_means) m += x;
+    m /= std::max<std::size_t>(1, episode_means.size());
+    for (const double x : episode_means) var_means += (x - m) * (x - m);
+    var_means /= std::max<std::size_t>(1, episode_means.size() - 1);
+  }
+  centred_scale(episode_means, var_means - var_within * inverse_n);
+  centred_scale(within, var_within);
   const int min_count = aggregate_only ? settings.min_aggregate_count : 1;
   const QuantileSummary qe = summarise(episode_means, min_count);
-  const QuantileSummary qm = summarise(within, min_count);
   d.episode_residual_q = qe.q;
   d.episode_residual_count = qe.count;
-  d.move_residual_q = qm.q;
-  d.move_residual_count = qm.count;
+  for (int k = 0; k < runtime::kPlacesInPlan; ++k) {
+    std::vector<double> here;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (rows[r].place == k) here.push_back(within[r]);
+    }
+    const QuantileSummary qm = summarise(here, min_count);
+    d.move_residual_q[k] = qm.q;
+    d.move_residual_count[k] = qm.count;
+  }
   d.episodes = episodes;
   d.samples = static_cast<int>(rows.size());
   d.fitted = true;
@@ -117,20 +161,52 @@ TimingFit fit_timing(const SamplePointers& s, const FitSettings& settings, bool 
   const int episodes = static_cast<int>(s.size());
   for (int e = 0; e < episodes; ++e) {
     const std::vector<FootMove>& moves = s[e]->moves;
+    const std::size_t last = moves.size() - 1;
     for (std::size_t j = 0; j < moves.size(); ++j) {
       const auto t = terms_of(moves[j]);
-      swing.push_back({e, std::vector<double>(t.begin(), t.end()), moves[j].land_s - moves[j].lift_s});
+      Row w{e, std::vector<double>(t.begin(), t.end()), moves[j].land_s - moves[j].lift_s,
+            runtime::place_in_plan(j == 0, j == last)};
+      const double f = j == 0 ? 1.0 : 0.0;
+      const double l = j == last ? 1.0 : 0.0;
+      w.x.insert(w.x.end(), {f, l, f * t[1], f * t[2], l * t[1], l * t[2]});
+      swing.push_back(std::move(w));
       if (j == 0 || moves[j].foot == moves[j - 1].foot) continue;
       const auto p = terms_of(moves[j - 1]);
       Row r{e, std::vector<double>(t.begin(), t.end()),
-            std::max(0.0, moves[j].lift_s - moves[j - 1].land_s)};
+            std::max(0.0, moves[j].lift_s - moves[j - 1].land_s),
+            runtime::place_in_plan(j == 1, j == last)};
       r.x.insert(r.x.end(), p.begin() + 1, p.end());
+      r.x.push_back(j == 1 ? 1.0 : 0.0);
+      r.x.push_back(j == last ? 1.0 : 0.0);
       pause.push_back(std::move(r));
     }
   }
   TimingFit t;
   t.swing_s = fit_rows(swing, episodes, settings, aggregate_only);
   t.double_support_s = fit_rows(pause, episodes, settings, aggregate_only);
+  // The two tempos' correlation over the episodes that have both.
+  if (t.swing_s.fitted && t.double_support_s.fitted) {
+    std::vector<std::array<double, 2>> pairs;
+    for (int e = 0; e < episodes; ++e) {
+      const double a = t.swing_s.episode_mean[e];
+      const double b = t.double_support_s.episode_mean[e];
+      if (std::isfinite(a) && std::isfinite(b)) pairs.push_back({a, b});
+    }
+    const int need = aggregate_only ? settings.min_aggregate_count : 3;
+    if (static_cast<int>(pairs.size()) >= std::max(3, need)) {
+      double ma = 0.0, mb = 0.0;
+      for (const auto& p : pairs) ma += p[0], mb += p[1];
+      ma /= static_cast<double>(pairs.size());
+      mb /= static_cast<double>(pairs.size());
+      double sab = 0.0, saa = 0.0, sbb = 0.0;
+      for (const auto& p : pairs) {
+        sab += (p[0] - ma) * (p[1] - mb);
+        saa += (p[0] - ma) * (p[0] - ma);
+        sbb += (p[1] - mb) * (p[1] - mb);
+      }
+      if (saa > 0.0 && sbb > 0.0) t.double_support_s.tempo_correlation = sab / std::sqrt(saa * sbb);
+    }
+  }
   return t;
 }
 

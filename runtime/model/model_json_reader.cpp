@@ -411,6 +411,8 @@ SupportLimits support_limits(const json& j, const std::string& path) {
   l.max_feet_yaw_deg = value("max_feet_yaw_deg", 0.0, 180.0);
   l.max_feet_toe_in_deg = value("max_feet_toe_in_deg", 0.0, 180.0);
   l.max_feet_crossing_bh = value("max_feet_crossing_bh", -0.5, 0.5);
+  l.min_swing_s = value("min_swing_s", 0.01, 10.0);
+  l.min_double_support_s = value("min_double_support_s", 0.0, 10.0);
   l.foot_length_bh = value("foot_length_bh", 0.0, 0.5);
   l.foot_width_bh = value("foot_width_bh", 0.0, l.foot_length_bh);
   return l;
@@ -440,6 +442,20 @@ PlacementModel placement(const json& j, const std::string& path) {
     }
     p.moves.push_back(mv);
   }
+  if (const json* f = optional_member(j, "final", path)) {
+    const std::string fp = at(path, "final");
+    p.final_fitted = true;
+    p.final_episodes = integer(*f, "episodes", fp, 1, 2000000000);
+    const json& mean = array(*f, "mean", fp, 6, 6);
+    for (int k = 0; k < 6; ++k) {
+      p.final_mean[k] = static_cast<float>(number(mean[k], at(at(fp, "mean"), k), -kHuge, kHuge));
+    }
+    const json& spread = array(*f, "spread", fp, 21, 21);
+    for (int k = 0; k < 21; ++k) {
+      p.final_spread[k] =
+          static_cast<float>(number(spread[k], at(at(fp, "spread"), k), -kHuge, kHuge));
+    }
+  }
   return p;
 }
 
@@ -454,16 +470,24 @@ DurationModel duration(const json& j, const std::string& path, std::size_t coeff
   d.episode_residual =
       quantiles(member(j, "episode_residual", path), at(path, "episode_residual"), -60.0, 60.0,
                 none);
-  d.move_residual =
-      quantiles(member(j, "move_residual", path), at(path, "move_residual"), -60.0, 60.0, none);
+  const json& moves = member(j, "move_residual", path);
+  const std::string mp = at(path, "move_residual");
+  const char* places[kPlacesInPlan] = {"first", "between", "last"};
+  for (int k = 0; k < kPlacesInPlan; ++k) {
+    d.move_residual[k] =
+        quantiles(member(moves, places[k], mp), at(mp, places[k]), -60.0, 60.0, none);
+  }
   return d;
 }
 
 TimingModel timing(const json& j, const std::string& path) {
   TimingModel t;
-  t.swing_s = duration(member(j, "swing_s", path), at(path, "swing_s"), kMoveTermCount);
+  t.swing_s = duration(member(j, "swing_s", path), at(path, "swing_s"), kSwingTermCount);
   t.double_support_s = duration(member(j, "double_support_s", path), at(path, "double_support_s"),
-                                2 * kMoveTermCount - 1);
+                                kDoubleSupportTermCount);
+  t.double_support_s.tempo_correlation = number(member(j, "double_support_s", path),
+                                                "tempo_correlation", at(path, "double_support_s"),
+                                                -1.0, 1.0);
   return t;
 }
 

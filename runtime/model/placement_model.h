@@ -40,6 +40,15 @@ struct PlacementModel {
   // turn is gamma + 360 there.
   float wide_turn_deg = 160.0f;
   std::vector<MovePlacement> moves;
+  // Where people's feet end against the start relation carried to the goal (the planner's final
+  // footprints): per foot, left then right, x_bh, y_bh, heading_deg in the frame of that carried
+  // footprint; the mean and the Cholesky factor of the covariance (lower triangle, row-major, 21
+  // values), symmetric under mirroring. A plan with variability v moves its final footprints by v
+  // times a draw from it; at variability 0 they keep the start relation exactly.
+  bool final_fitted = false;
+  int final_episodes = 0;
+  std::array<float, 6> final_mean{};
+  std::array<float, 21> final_spread{};
   // Derived by the builder: index into `moves` by [count][move], -1 where none.
   std::array<std::array<int, kMaxFootprints>, kMaxFootprints + 1> index{};
 };

@@ -26,6 +26,9 @@ struct SupportLimits {
   float max_feet_yaw_deg = 0.0f;
   float max_feet_toe_in_deg = 0.0f;
   float max_feet_crossing_bh = 0.0f;
+  // Timing: the shortest swing and double support (a landing to the other foot's lift-off).
+  float min_swing_s = 0.0f;
+  float min_double_support_s = 0.0f;
   // The capsules the gap was measured between (the planner's foot outline takes them).
   float foot_length_bh = 0.152f;
   float foot_width_bh = 0.055f;

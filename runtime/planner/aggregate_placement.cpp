@@ -40,9 +40,9 @@ Canonical canonical(const PlanContext& ctx, Foot first, const PlacementModel& mo
 }
 
 // Move j where the model puts it, v times a draw from its spread away, in the request's frame
-// (metres).
+// (metres); `share` of the way from the nominal frame's own pose (0) to there (1).
 GroundPose modelled(const PlanContext& ctx, const Canonical& c, const MovePlacement& mv, int j,
-                    float v, std::uint64_t seed) {
+                    float v, std::uint64_t seed, float share) {
   const Foot foot = j % 2 == 0 ? Foot::kLeft : Foot::kRight;
   const GroundPose frame =
       nominal_footprint(c.start_left, c.start_right, c.goal, c.turn_rad, foot, mv.progress);
@@ -59,15 +59,28 @@ GroundPose modelled(const PlanContext& ctx, const Canonical& c, const MovePlacem
     r[1] += v * (l[1] * z[0] + l[2] * z[1]);
     r[2] += v * (l[3] * z[0] + l[4] * z[1] + l[5] * z[2]);
   }
-  GroundPose p = compose(frame, {{r[0], r[1]}, r[2] / kDegPerRad});
+  GroundPose p = compose(frame, {{share * r[0], share * r[1]}, share * r[2] / kDegPerRad});
   if (c.mirrored) p = mirror(p);
   return scaled(p, ctx.body_height_m);
 }
 
-// The moves at variability v: each intermediate move the modelled pose or, when that breaks a
-// limit (this move's, or when the closing moves come next, theirs), the same moved away from the
-// standing foot (or from where it will end) by one or two of the rules' outward distances. The
-// first limit broken, or nullptr.
+// What is tried for a move, in order, when the modelled pose breaks a limit: a share of the way
+// from the nominal frame's pose to the modelled one, moved away from the standing foot (or, before
+// the closing moves, from where it ends) by this many of the rules' outward distances.
+struct Candidate {
+  float share;
+  float outward;
+  bool from_end;
+};
+constexpr Candidate kTried[] = {{1.0f, 0.0f, false}, {1.0f, 1.0f, false}, {1.0f, 1.0f, true},
+                                {1.0f, 2.0f, false}, {1.0f, 2.0f, true},  {0.5f, 0.0f, false},
+                                {0.5f, 1.0f, false}, {0.5f, 1.0f, true},  {0.0f, 0.0f, false},
+                                {0.0f, 1.0f, false}, {0.0f, 1.0f, true},  {0.0f, 2.0f, false}};
+constexpr int kCandidates = static_cast<int>(sizeof(kTried) / sizeof(kTried[0]));
+
+// The moves at variability v: each intermediate move the first candidate above that keeps this
+// move's limits and, when the closing moves come next, theirs. The first limit broken, or
+// nullptr.
 const char* place(const PlanContext& ctx, Foot first, int count, const PlacementModel& model,
                   float v, std::uint64_t seed, MoveSequence& seq) {
   const Canonical c = canonical(ctx, first, model);
@@ -77,18 +90,18 @@ const char* place(const PlanContext& ctx, Foot first, int count, const Placement
     const Foot f = foot_of_move(first, j);
     const int i = index(f);
     const GroundPose& partner = feet[1 - i];
-    const GroundPose at = modelled(ctx, c, *find_move(model, count, j), j, v, seed);
+    const MovePlacement& mv = *find_move(model, count, j);
     // Away from where the standing foot is, and (before the closing moves) from where it ends.
     const glm::vec2 from[2] = {partner.position, ctx.final_pose[1 - i].position};
     const char* first_broken = nullptr;
     bool placed = false;
-    for (int k = 0; k < 5 && !placed; ++k) {
-      GroundPose candidate = at;
-      const glm::vec2 away = at.position - from[k < 3 ? 0 : 1];
+    for (int k = 0; k < kCandidates && !placed; ++k) {
+      const Candidate& how = kTried[k];
+      if (how.from_end && j != count - 3) continue;
+      GroundPose candidate = modelled(ctx, c, mv, j, v, seed, how.share);
+      const glm::vec2 away = candidate.position - from[how.from_end ? 1 : 0];
       const float d = std::sqrt(away.x * away.x + away.y * away.y);
-      const float steps = static_cast<float>(k < 3 ? k : k - 2);
-      if (k >= 3 && j != count - 3) break;
-      if (k > 0 && d > 1e-6f) candidate.position += away * (steps * outward_m / d);
+      if (how.outward > 0.0f && d > 1e-6f) candidate.position += away * (how.outward * outward_m / d);
       const char* broken = check_move(ctx.limits, f, feet[i], candidate, partner);
       if (broken == nullptr && j == count - 3) {
         // Look ahead: the partner's closing move, then this foot's.
@@ -117,6 +130,31 @@ const char* place(const PlanContext& ctx, Foot first, int count, const Placement
 }
 
 }  // namespace
+
+bool vary_final_stance(PlanContext& ctx, const PlacementModel& model, float variability,
+                       std::uint64_t seed) {
+  if (!model.final_fitted || !(variability > 0.0f)) return false;
+  std::array<float, 6> z{};
+  for (int k = 0; k < 6; ++k) {
+    z[k] = normal_quantile(uniform01(seed, kStreamFinalStance + static_cast<std::uint32_t>(k)));
+  }
+  std::array<float, 6> r{};
+  int at = 0;
+  for (int i = 0; i < 6; ++i) {
+    r[i] = model.final_mean[i];
+    for (int c = 0; c <= i; ++c) r[i] += model.final_spread[at++] * z[c];
+  }
+  std::array<GroundPose, 2> moved = ctx.final_pose;
+  for (int f = 0; f < 2; ++f) {
+    const GroundPose offset{{variability * r[3 * f] * ctx.body_height_m,
+                             variability * r[3 * f + 1] * ctx.body_height_m},
+                            variability * r[3 * f + 2] / kDegPerRad};
+    moved[f] = compose(ctx.final_pose[f], offset);
+  }
+  if (check_stance(ctx.limits, moved[0], moved[1]) != nullptr) return false;
+  ctx.final_pose = moved;
+  return true;
+}
 
 const char* place_from_aggregate(const PlanContext& ctx, Foot first, int count,
                                  const PlacementModel& model, float variability,

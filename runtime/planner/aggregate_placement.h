@@ -19,4 +19,11 @@ const char* place_from_aggregate(const PlanContext& ctx, Foot first, int count,
                                  const PlacementModel& model, float variability,
                                  std::uint64_t seed, MoveSequence& seq);
 
+// With variability v > 0 and a model that holds where people's feet end: each final footprint
+// moved by v times a draw from that spread (one draw per plan), unless the final stance would
+// then break a limit. At v = 0 the final footprints keep the start relation exactly. True when
+// they moved.
+bool vary_final_stance(PlanContext& ctx, const PlacementModel& model, float variability,
+                       std::uint64_t seed);
+
 }  // namespace holostep::runtime::detail

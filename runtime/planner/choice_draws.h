@@ -23,6 +23,7 @@ enum Stream : std::uint32_t {
   kStreamSwing = 16,          // + 2 * move
   kStreamDoubleSupport = 17,  // + 2 * move
   kStreamPlacement = 64,      // + 3 * move + component (x, y, heading)
+  kStreamFinalStance = 128,   // + component (left x, y, heading, right x, y, heading)
 };
 
 // A uniform number in [0, 1) that depends only on (seed, stream): SplitMix64 of both.

@@ -22,6 +22,8 @@ HumanLimits limits_from_model(const SupportLimits& fitted) {
   l.max_feet_yaw_deg = fitted.max_feet_yaw_deg;
   l.max_feet_toe_in_deg = fitted.max_feet_toe_in_deg;
   l.max_feet_crossing_bh = fitted.max_feet_crossing_bh;
+  l.min_swing_s = fitted.min_swing_s;
+  l.min_double_support_s = fitted.min_double_support_s;
   l.foot_length_bh = fitted.foot_length_bh;
   l.foot_width_bh = fitted.foot_width_bh;
   return l;

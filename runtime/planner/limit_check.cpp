@@ -59,8 +59,11 @@ const char* check_move(const StepLimits& limits, Foot moving, const GroundPose& 
         turn > limits.min_move_turn_rad)) {
     return "min_move_m";
   }
-  const GroundPose& left = moving == Foot::kLeft ? to : other;
-  const GroundPose& right = moving == Foot::kLeft ? other : to;
+  return moving == Foot::kLeft ? check_stance(limits, to, other) : check_stance(limits, other, to);
+}
+
+const char* check_stance(const StepLimits& limits, const GroundPose& left,
+                         const GroundPose& right) {
   const float yaw = feet_yaw_rad(left, right);
   if (!(yaw <= limits.max_feet_yaw_rad)) return "max_feet_yaw_deg";
   if (!(-yaw <= limits.max_toe_in_rad)) return "max_feet_toe_in_deg";

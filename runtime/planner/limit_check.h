@@ -17,6 +17,9 @@ using runtime::feet_frame;
 const char* check_move(const StepLimits& limits, Foot moving, const GroundPose& from,
                        const GroundPose& to, const GroundPose& other);
 
+// The limit (its HumanLimits name) two feet standing at `left` and `right` break, or nullptr.
+const char* check_stance(const StepLimits& limits, const GroundPose& left, const GroundPose& right);
+
 // The first limit any move of `seq` breaks, or nullptr.
 const char* check_sequence(const PlanContext& ctx, const MoveSequence& seq);
 

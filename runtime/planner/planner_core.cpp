@@ -293,12 +293,16 @@ PlanResult validate_request(const PlanRequest& r, const HumanLimits& limits, int
 PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
                           const PlannerSettings& settings, const ModelAnswers* model_answers,
                           Plan& plan) {
-  const PlanContext ctx = make_context(request, limits, settings);
+  PlanContext ctx = make_context(request, limits, settings);
   ModelAnswers rule;
   if (model_answers == nullptr) rule_answers(ctx, rule);
   const ModelAnswers& a = model_answers != nullptr ? *model_answers : rule;
   const PlanOptions& o = request.options;
   const float v = o.variability;
+  // People do not end exactly in their start relation; with variability neither does the plan.
+  const PlanContext plain = ctx;
+  const bool varied =
+      a.placement != nullptr && !goal_is_start(ctx) && vary_final_stance(ctx, *a.placement, v, o.seed);
 
   Plan out;
   out.model_used = model_answers != nullptr;
@@ -367,6 +371,23 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
         used_foot = feet[k];
         used_strategy = strategies[k];
       }
+    }
+  }
+  // A final stance varied away from the start relation may not cost a move that the start
+  // relation would not.
+  if (varied && used > count) {
+    const Search search{&plain, &a, &o, strategy_forced, {}, false, Foot::kLeft,
+                        Strategy::kShortestPath};
+    Attempt retry;
+    const char* broken = nullptr;
+    const int lower = search.lowest_count(foot, count, strategy, retry, broken);
+    if (lower < used) {
+      used = lower;
+      attempt = retry;
+      used_foot = foot;
+      used_strategy = strategy;
+      why = broken;
+      ctx = plain;
     }
   }
   if (used > kMaxFootprints) return fail(PlanStatus::kNoFeasiblePlan, why != nullptr ? why : "");

@@ -15,11 +15,14 @@ float draw_or(const Quantiles* q, float prior, const TimingSource& timing, std::
   return std::isfinite(v) ? v : prior;
 }
 
-// A residual drawn from a fitted spread: its median at variability 0.
-float residual(const Quantiles& q, const TimingSource& timing, std::uint32_t stream) {
+// A residual drawn from a fitted spread at uniform u: its median at variability 0.
+float residual_at(const Quantiles& q, const TimingSource& timing, float u) {
   if (q.count <= 0) return 0.0f;
-  const float v = draw_quantile(q, timing.variability, uniform01(timing.seed, stream));
+  const float v = draw_quantile(q, timing.variability, u);
   return std::isfinite(v) ? v : 0.0f;
+}
+float residual(const Quantiles& q, const TimingSource& timing, std::uint32_t stream) {
+  return residual_at(q, timing, uniform01(timing.seed, stream));
 }
 
 }  // namespace
@@ -41,12 +44,19 @@ void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimi
   if (!(std::isfinite(settle_s) && settle_s > 0.0f)) settle_s = s.prior_settle_s;
   first_lift = std::max(first_lift, limits.min_first_lift_s);
   // One person's tempo in one trial: a part of every swing (and of every double support) that
-  // the plan draws once.
+  // the plan draws once; the two correlated as the model's episodes show (Gaussian copula).
+  const float u_swing = uniform01(timing.seed, kStreamSwingTempo);
+  float u_ds = uniform01(timing.seed, kStreamDoubleSupportTempo);
+  if (fitted_swing && fitted_ds) {
+    const double rho = std::clamp(tm->double_support_s.tempo_correlation, -1.0, 1.0);
+    const double z = rho * normal_quantile(u_swing) +
+                     std::sqrt(1.0 - rho * rho) * normal_quantile(u_ds);
+    u_ds = static_cast<float>(0.5 * std::erfc(-z / std::sqrt(2.0)));
+  }
   const float swing_tempo =
-      fitted_swing ? residual(tm->swing_s.episode_residual, timing, kStreamSwingTempo) : 0.0f;
-  const float ds_tempo = fitted_ds ? residual(tm->double_support_s.episode_residual, timing,
-                                              kStreamDoubleSupportTempo)
-                                   : 0.0f;
+      fitted_swing ? residual_at(tm->swing_s.episode_residual, timing, u_swing) : 0.0f;
+  const float ds_tempo =
+      fitted_ds ? residual_at(tm->double_support_s.episode_residual, timing, u_ds) : 0.0f;
   std::array<GroundPose, 2> feet = ctx.start;
   std::array<double, kMoveTermCount> previous{};
   float t = first_lift;
@@ -59,9 +69,11 @@ void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimi
     if (j > 0 && fitted_ds && !seq.timed) {
       // The pause before this move, from this move and the one before it.
       const float ds =
-          static_cast<float>(mean_double_support_s(tm->double_support_s, terms, previous)) +
+          static_cast<float>(mean_double_support_s(tm->double_support_s, terms, previous, j == 1,
+                                                   j == seq.count - 1)) +
           ds_tempo +
-          residual(tm->double_support_s.move_residual, timing,
+          residual(tm->double_support_s.move_residual[place_in_plan(j == 1, j == seq.count - 1)],
+                   timing,
                    kStreamDoubleSupport + 2 * static_cast<std::uint32_t>(j - 1));
       t = plan.footprints[j - 1].land_s +
           std::max(std::isfinite(ds) ? ds : s.prior_double_support_s, limits.min_double_support_s);
@@ -75,8 +87,12 @@ void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimi
     } else {
       const std::uint32_t stream = kStreamSwing + 2 * static_cast<std::uint32_t>(j);
       const float swing =
-          fitted_swing ? static_cast<float>(mean_swing_s(tm->swing_s, terms)) + swing_tempo +
-                             residual(tm->swing_s.move_residual, timing, stream)
+          fitted_swing ? static_cast<float>(mean_swing_s(tm->swing_s, terms, j == 0,
+                                                         j == seq.count - 1)) +
+                             swing_tempo +
+                             residual(tm->swing_s.move_residual[place_in_plan(
+                                          j == 0, j == seq.count - 1)],
+                                      timing, stream)
                        : draw_or(st ? &st->swing_s : nullptr, s.prior_swing_s, timing, stream);
       lift = t;
       land = t + swing;
