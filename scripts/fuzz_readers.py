@@ -362,6 +362,11 @@ def fuzz_models(args, rng, work):
             f.write(mutated)
         bad, rc, err = run([args.bin, "predict", "--model", case, takes, "--json"], ok=(0, 2))
         named = rc == 0 or "field " in err or "not valid JSON" in err or "cannot" in err
+        if not bad and rc == 0:
+            # A model that loads is planned with (its limits, placement and timing in use): a
+            # plan or a named refusal, never a crash.
+            bad, rc, err = run([args.bin, "plan", "--model", case, "--to", "0.25,0.2,150",
+                                "--variability", "1", "--seed", str(i)], ok=(0, 2))
         if bad or not named:
             failures += 1
             print(f"FAIL rc={rc} predict --model {case} (from {os.path.basename(path)})\n"

@@ -84,6 +84,25 @@ add_test(NAME PlannerValidation.EpflTrialsAgainstPeople
                  --c3d ${HOLOSTEP_SHARED_DATA}/epfl-stepping-subject12 --check)
 set_tests_properties(PlannerValidation.EpflTrialsAgainstPeople PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 1500)
+# The same with models fitted as the built-in one (--aggregate-only: placement and timing from the
+# aggregate model), by cross-validation and on halves of the design the fit never saw (issue 18);
+# and whether a classifier tells plans from people (tests/planner/indistinguishable.py).
+add_test(NAME PlannerValidation.AggregateModelAgainstPeople
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/planner/validate_planner.py
+                 --bin $<TARGET_FILE:holostep> --aggregate-only
+                 --c3d ${HOLOSTEP_SHARED_DATA}/epfl-stepping-subject12 --check)
+add_test(NAME PlannerValidation.AggregateModelOnHeldOutHalves
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/planner/validate_planner.py
+                 --bin $<TARGET_FILE:holostep> --aggregate-only --split half
+                 --c3d ${HOLOSTEP_SHARED_DATA}/epfl-stepping-subject12 --check)
+add_test(NAME PlannerValidation.PlansIndistinguishableFromPeople
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/planner/indistinguishable.py
+                 --bin $<TARGET_FILE:holostep>
+                 --c3d ${HOLOSTEP_SHARED_DATA}/epfl-stepping-subject12 --check)
+set_tests_properties(PlannerValidation.AggregateModelAgainstPeople
+                     PlannerValidation.AggregateModelOnHeldOutHalves
+                     PlannerValidation.PlansIndistinguishableFromPeople
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500)
 # Animated glTF: validator, Blender and file-measured motion checks (tests/gltf/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf_checks.cmake)
 

@@ -52,7 +52,7 @@ struct FitSettings {
   // episodes of that count; the progress w of the frame the footprint is expressed in and the
   // ridge penalty chosen by cross-validation among these; a left-footed plan's turn goes round
   // the left way beyond -wide_turn_deg (the planner's wide_turn_deg).
-  int min_placement_episodes = 20;
+  int min_placement_episodes = 15;
   std::vector<double> placement_progress = {0.25, 0.375, 0.5, 0.625, 0.75};
   std::vector<double> placement_penalties = {1.0, 3.0, 10.0, 30.0, 100.0};
   double placement_wide_turn_deg = 160.0;

@@ -24,7 +24,10 @@ enum Stream : std::uint32_t {
   kStreamDoubleSupport = 17,  // + 2 * move
   kStreamPlacement = 64,      // + 3 * move + component (x, y, heading)
   kStreamFinalStance = 128,   // + component (left x, y, heading, right x, y, heading)
+  kStreamRedraw = 256,        // the r-th redraw of the foot and the count: stream + r * this
 };
+// Redraws of a drawn foot and count that admit no placement (planner_core.cpp).
+inline constexpr std::uint32_t kRedraws = 8;
 
 // A uniform number in [0, 1) that depends only on (seed, stream): SplitMix64 of both.
 float uniform01(std::uint64_t seed, std::uint32_t stream);

@@ -339,12 +339,42 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
     count = std::max(draw_index(a.p_count, v, uniform01(o.seed, kStreamStepCount)), 0);
   }
 
+  // Drawn choices (variability > 0) are drawn again, up to kRedraws times, while the foot and
+  // count drawn admit no placement: a draw from the model's distribution given that a plan
+  // exists, as people's choices are (a raise below is then for a count that no draw reached).
+  bool drawn_placed = false;
+  Attempt attempt;
+  const bool foot_drawn = o.starting_foot == FootOption::kAuto;
+  const bool count_drawn = o.step_count == kAutoStepCount && count > 0;
+  if (v > 0.0f && (foot_drawn || count_drawn)) {
+    const Search search{&ctx, &a, &o, strategy_forced, {}, false, Foot::kLeft,
+                        Strategy::kShortestPath};
+    for (std::uint32_t r = 0; r < kRedraws && !drawn_placed; ++r) {
+      Foot f = foot;
+      int c = count;
+      if (r > 0 && foot_drawn) {
+        const double p[2] = {a.p_left, 1.0 - a.p_left};
+        f = draw_index(p, v, uniform01(o.seed, kStreamFoot + kStreamRedraw * r)) == 1
+                ? Foot::kRight
+                : Foot::kLeft;
+      }
+      if (r > 0 && count_drawn) {
+        c = std::max(draw_index(a.p_count, v, uniform01(o.seed, kStreamStepCount + kStreamRedraw * r)),
+                     0);
+      }
+      if (search.place(f, c, strategy, attempt) == nullptr) {
+        drawn_placed = true;
+        foot = f;
+        count = c;
+      }
+    }
+  }
+
   // The lowest count from the chosen one that respects every limit; then the other foot, then
   // the other strategy, each change reported. Should nothing place (a goal whose own final
   // footprints lie within min_move of the start, or a forced count more than the goal has moves
   // for), the same search again admitting null moves: the one documented exception.
-  Attempt attempt;
-  int used = kMaxFootprints + 1;
+  int used = drawn_placed ? count : kMaxFootprints + 1;
   Foot used_foot = foot;
   Strategy used_strategy = strategy;
   const char* why = nullptr;
@@ -352,7 +382,7 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
   relaxed.limits.min_move_m = 0.0f;
   relaxed.limits.min_move_turn_rad = -1.0f;
   const PlanContext* contexts[2] = {&ctx, &relaxed};
-  for (int pass = 0; pass < 2 && used > kMaxFootprints; ++pass) {
+  for (int pass = drawn_placed ? 2 : 0; pass < 2 && used > kMaxFootprints; ++pass) {
     const Search search{contexts[pass],         &a, &o, strategy_forced, {}, false, Foot::kLeft,
                         Strategy::kShortestPath};
     const char* broken = nullptr;

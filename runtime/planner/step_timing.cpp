@@ -25,6 +25,9 @@ float residual(const Quantiles& q, const TimingSource& timing, std::uint32_t str
   return residual_at(q, timing, uniform01(timing.seed, stream));
 }
 
+// v, or its reflection above `least` when below it.
+float above(float v, float least) { return v >= least ? v : least + (least - v); }
+
 }  // namespace
 
 void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimits& limits,
@@ -76,7 +79,7 @@ void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimi
                    timing,
                    kStreamDoubleSupport + 2 * static_cast<std::uint32_t>(j - 1));
       t = plan.footprints[j - 1].land_s +
-          std::max(std::isfinite(ds) ? ds : s.prior_double_support_s, limits.min_double_support_s);
+          above(std::isfinite(ds) ? ds : s.prior_double_support_s, limits.min_double_support_s);
     }
     previous = terms;
     float lift = 0.0f;
@@ -95,7 +98,9 @@ void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimi
                                       timing, stream)
                        : draw_or(st ? &st->swing_s : nullptr, s.prior_swing_s, timing, stream);
       lift = t;
-      land = t + swing;
+      // A modelled swing shorter than the limit is reflected above it (no pile-up of plans at
+      // the limit, which people's durations do not show); the statistics' draws are clamped.
+      land = t + (fitted_swing ? above(swing, limits.min_swing_s) : swing);
     }
     // Alternation: a foot lifts only once the other has landed, after some double support.
     if (j > 0) lift = std::max(lift, plan.footprints[j - 1].land_s + limits.min_double_support_s);

@@ -6,8 +6,8 @@ the same features, and a cross-validated classifier (folds grouped by trial) sco
 separates them (AUC 0.5: not at all).
 
   tests/planner/indistinguishable.py --bin BUILD/bin/holostep (--takes DIR | --c3d DIR)
-      [--trials trials.csv] [--variability 1] [--seed-base 1000] [--exemplars] [--check]
-      [--keep DIR]
+      [--trials trials.csv] [--variability 1] [--seed-base 1000] [--draws 1] [--exemplars]
+      [--check [--max-auc 0.6]] [--keep DIR]
 
 Features of a trial (captured or planned), from its foot moves only: the number of moves; per
 move its length (the moving foot's displacement in body heights), the foot's |yaw change|, its
@@ -17,8 +17,10 @@ lift-off, from the second move on); the mean, least and largest of each; the ste
 Classifiers (scikit-learn under /usr/bin/python3): gradient boosting (the issue's test) and
 logistic regression on standardised features, 5 folds grouped by trial (a trial's captured and
 planned samples in the same fold). The models are fitted --aggregate-only (as the built-in
-model) unless --exemplars. --check exits 1 unless the gradient-boosting AUC is at most 0.6.
-Exits 77 when the takes are absent.
+model) unless --exemplars. One draw's AUC moves by about 0.04 with the seeds, so --draws N plans
+every trial N times (seeds SEED_BASE + 1000 d + trial) and averages. --check exits 1 unless the
+mean gradient-boosting AUC is at most --max-auc (the issue's aim: 0.6). Exits 77 when the takes
+are absent.
 """
 import argparse
 import glob
@@ -103,7 +105,12 @@ def main(argv=None):
     ap.add_argument("--variability", type=float, default=1.0)
     ap.add_argument("--exemplars", action="store_true", help="fit with exemplars")
     ap.add_argument("--seed-base", type=int, default=1000,
-                    help="trial i is planned with seed SEED_BASE + i")
+                    help="trial i is planned with seed SEED_BASE + i (draw d: + 1000 d)")
+    ap.add_argument("--draws", type=int, default=1,
+                    help="independent draws of the plans (one seed per trial each); the AUC is "
+                         "their mean")
+    ap.add_argument("--max-auc", type=float, default=0.6,
+                    help="--check: the largest mean gradient-boosting AUC that passes")
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--keep", default=None)
     args = ap.parse_args(argv)
@@ -132,7 +139,7 @@ def main(argv=None):
     usable = [t for t in takes if t["rest"] and t["foot"] in ("left", "right") and t["count"] >= 1]
     half = vp.design_halves(takes, args.trials)
     fit_extra = [] if args.exemplars else ["--aggregate-only"]
-    x, y, groups = [], [], []
+    models = []
     for k in range(2):
         model = os.path.join(work, f"half{k}.model.json")
         train = [t["path"] for t in takes if half[t["name"]] != k]
@@ -141,31 +148,42 @@ def main(argv=None):
         if rc != 0:
             print(f"fit failed:\n{err}", file=sys.stderr)
             return 1
-        for i, t in enumerate(usable):
-            if half[t["name"]] != k:
-                continue
-            rc, out, err = vp.run([args.bin, "plan", "--model", model, "--like", t["path"],
-                                   "--variability", str(args.variability), "--seed",
-                                   str(args.seed_base + i)])
-            plan = json.loads(out)
-            if rc != 0 or plan.get("schema") != "holostep.plan/1":
-                print(f"plan of {t['name']} failed: {err or out}", file=sys.stderr)
-                return 1
-            x.append(features(t["first"], captured_moves(t), t["bh"]))
-            y.append(0)
-            groups.append(i)
-            x.append(features(t["first"], planned_moves(plan), t["bh"]))
-            y.append(1)
-            groups.append(i)
-    s = auc_scores(x, y, groups)
+        models.append(model)
     model_kind = "with exemplars" if args.exemplars else "aggregate-only"
+    gb, lr = [], []
+    for d in range(args.draws):
+        base = args.seed_base + 1000 * d
+        x, y, groups = [], [], []
+        for k in range(2):
+            held = [(i, t) for i, t in enumerate(usable) if half[t["name"]] == k]
+            plans = vp.plan_like(args.bin, models[k], [t for _, t in held], work,
+                                 [{"seed": base + i, "variability": args.variability}
+                                  for i, _ in held])
+            for (i, t), plan in zip(held, plans):
+                if plan.get("schema") != "holostep.plan/1":
+                    print(f"plan of {t['name']} failed: {plan}", file=sys.stderr)
+                    return 1
+                x.append(features(t["first"], captured_moves(t), t["bh"]))
+                y.append(0)
+                groups.append(i)
+                x.append(features(t["first"], planned_moves(plan), t["bh"]))
+                y.append(1)
+                groups.append(i)
+        s = auc_scores(x, y, groups)
+        gb.append(s["gradient_boosting"])
+        lr.append(s["logistic_regression"])
+        print(f"draw {d} (seeds {base} + trial): AUC gradient boosting "
+              f"{s['gradient_boosting']:.3f}, logistic regression {s['logistic_regression']:.3f}; "
+              f"most informative: " + ", ".join(f"{n} {v:.2f}" for v, n in s["importance"]))
+    mean_gb, mean_lr = sum(gb) / len(gb), sum(lr) / len(lr)
     print(f"{len(usable)} trials, models {model_kind} fitted on the other half, variability "
-          f"{args.variability:g}: AUC gradient boosting {s['gradient_boosting']:.3f}, logistic "
-          f"regression {s['logistic_regression']:.3f}; most informative: " +
-          ", ".join(f"{n} {v:.2f}" for v, n in s["importance"]))
+          f"{args.variability:g}, {args.draws} draw(s): AUC gradient boosting {mean_gb:.3f} "
+          f"(range {min(gb):.3f}-{max(gb):.3f}), logistic regression {mean_lr:.3f}")
     if args.check:
-        ok = s["gradient_boosting"] <= 0.6
-        print("aim " + ("met" if ok else "NOT met") + " (gradient-boosting AUC <= 0.6)")
+        ok = mean_gb <= args.max_auc
+        print(("met" if ok else "NOT met") + f": mean gradient-boosting AUC <= {args.max_auc:g}"
+              + ("" if args.max_auc <= 0.6 else "; the issue's aim, 0.6, is " +
+                 ("met" if mean_gb <= 0.6 else "not met")))
         return 0 if ok else 1
     return 0
 

@@ -17,11 +17,14 @@
 namespace holostep::test {
 
 // P(left) = p_left everywhere; P(count = c) = counts[c] in every gamma bin; P(strategy) =
-// strategy (line of sight, shortest path, other) in every bin; every target covered.
+// strategy (line of sight, shortest path, other) in every bin; every target covered. Without
+// `timing` the durations come from the step statistics.
 inline runtime::ModelPtr probability_model(double p_left, const std::array<double, 17>& counts,
-                                           const std::array<double, 3>& strategy) {
+                                           const std::array<double, 3>& strategy,
+                                           bool timing = true) {
   nlohmann::json d = nlohmann::json::parse(runtime::default_model_json());
   auto& pop = d["population"];
+  if (!timing) pop.erase("timing");
   pop["starting_foot"]["predictor"] = {
       {"kind", "logistic"}, {"terms", {"1"}}, {"coef", {std::log(p_left / (1.0 - p_left))}}};
   nlohmann::json p = nlohmann::json::object();
@@ -50,8 +53,16 @@ inline runtime::ModelPtr probability_model(double p_left, const std::array<doubl
   return m.value();
 }
 
+// The folder of the analysed EPFL development trials (`dir`/takes) and of the models fitted on
+// them, set by epfl_model().
+inline std::string& epfl_dir() {
+  static std::string dir;
+  return dir;
+}
+
 // The EPFL development trials analysed and fitted (`holostep analyze`, `holostep fit
-// --max-reach 0.6`), or nullptr when the data is absent; `why` says what happened.
+// --max-reach 0.6`), or nullptr when the data is absent; `why` says what happened. The takes lie
+// in epfl_dir() + "/takes".
 inline runtime::ModelPtr epfl_model(std::string& why) {
   static runtime::ModelPtr model;
   static std::string reason;
@@ -63,6 +74,7 @@ inline runtime::ModelPtr epfl_model(std::string& why) {
       reason = "missing shared data epfl-stepping-subject12";
     } else {
       const std::string dir = temp_dir("planner-epfl-model");
+      epfl_dir() = dir;
       std::vector<std::string> analyze = {"analyze", "--quiet", "--out", dir + "/takes"};
       for (const auto& e : std::filesystem::directory_iterator(data)) {
         const std::string name = e.path().filename().string();

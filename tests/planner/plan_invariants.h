@@ -93,7 +93,11 @@ inline std::string check_limits(const Plan& plan, const HumanLimits& lim) {
   const double start_gap = gap(feet[0], feet[1], L, W);
   const double start_yaw = wrap(feet[0].h - feet[1].h);
   const double start_dist = std::hypot(feet[1].x - feet[0].x, feet[1].y - feet[0].y);
-  const double min_gap = std::min<double>(lim.min_feet_gap_m, start_gap) - tol;
+  const double min_gap = std::min<double>(lim.min_feet_gap_bh * bh, start_gap) - tol;
+  // The crossing limit: the right foot at least this far right of the left (negative: crossed by
+  // as much as the model's people crossed), or the start's own relation.
+  const double min_lateral =
+      std::min<double>(-lim.max_feet_crossing_bh * bh, lateral(feet[0], feet[1])) - tol;
   const double max_yaw = std::max<double>(lim.max_feet_yaw_deg * kPi / 180.0, start_yaw);
   const double max_toe_in = std::max<double>(lim.max_feet_toe_in_deg * kPi / 180.0, -start_yaw);
   const double max_dist = std::max<double>(lim.max_feet_distance_bh * bh, start_dist);
@@ -130,10 +134,12 @@ inline std::string check_limits(const Plan& plan, const HumanLimits& lim) {
     if (std::hypot(feet[1].x - feet[0].x, feet[1].y - feet[0].y) > max_dist + tol) {
       return m + "max_feet_distance_bh";
     }
-    if (!(lateral(feet[0], feet[1]) > 0.0)) return m + "feet crossed";
+    if (!(lateral(feet[0], feet[1]) >= min_lateral)) return m + "feet crossed";
     const double g = gap(feet[0], feet[1], L, W);
     if (g < min_gap) return m + "feet gap " + std::to_string(g) + " m";
-    if (g < -1e-9) return m + "feet collide";
+    // The outlines may overlap only as far as the limit admits (people's feet came within a
+    // fraction of a millimetre; the limit is that less its margin).
+    if (g < std::min(0.0, min_gap)) return m + "feet collide";
     // Times: weight shift first, a swing at least min_swing_s, the other foot still down.
     if (j == 0 && fp.lift_s < lim.min_first_lift_s - 1e-6) return m + "first lift too early";
     if (fp.land_s - fp.lift_s < lim.min_swing_s - 1e-6) return m + "swing too short";

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "runtime/core/support_pose.h"
+#include "runtime/model/stepping_model.h"
 #include "runtime/planner/plan_footsteps_job.h"
 #include "tests/planner/model_fixtures.h"
 #include "tests/planner/plan_request_fixtures.h"
@@ -85,7 +87,7 @@ TEST(PlanVariability, HalfSharpensTowardTheMostLikely) {
 }
 
 TEST(PlanVariability, TimingVariesWithVariabilityAndIsMedianAtZero) {
-  const ModelPtr model = test::probability_model(0.3, kCounts, kStrategy);
+  const ModelPtr model = test::probability_model(0.3, kCounts, kStrategy, false);
   ASSERT_NE(model, nullptr);
   const StepStatistics& st = step_statistics(*model, kPopulation);
   const Plan a = plan_with(model.get(), 1, 0.0f);
@@ -102,6 +104,35 @@ TEST(PlanVariability, TimingVariesWithVariabilityAndIsMedianAtZero) {
                          quantile_at(st.swing_s, 0.5f)));
   }
   EXPECT_GT(spread, 0.05) << "variability 1 draws the swing from its distribution";
+}
+
+// With the model's timing, a swing at variability 0 is the model's mean for that move plus the
+// median of each part of its spread (the episode's and the move's), and variability 1 draws it.
+TEST(PlanVariability, ModelledSwingIsItsMeanAtZeroAndVariesAtOne) {
+  const ModelPtr model = test::probability_model(0.3, kCounts, kStrategy);
+  ASSERT_NE(model, nullptr);
+  const DurationModel& sw = timing_model(*model, kPopulation).swing_s;
+  ASSERT_TRUE(sw.fitted);
+  const PlanRequest r = test::request_to(0.0f, 0.12f, 0.0f);
+  const Plan a = plan_with(model.get(), 1, 0.0f);
+  const Footprint& f = a.footprints[0];
+  const GroundPose& from = f.foot == Foot::kLeft ? r.start.left : r.start.right;
+  const GroundPose& other = f.foot == Foot::kLeft ? r.start.right : r.start.left;
+  const MoveMeasures m = measure_move(from, f.pose, other);
+  const double expected = mean_swing_s(sw, move_terms(m.displacement / r.body_height_m, m.turn_rad),
+                                       true, a.step_count == 1) +
+                          quantile_at(sw.episode_residual, 0.5f) +
+                          quantile_at(sw.move_residual[place_in_plan(true, a.step_count == 1)], 0.5f);
+  EXPECT_NEAR(f.land_s - f.lift_s, expected, 1e-5);
+  double spread = 0.0;
+  for (int seed = 0; seed < 200; ++seed) {
+    const Plan p = plan_with(model.get(), static_cast<std::uint64_t>(seed), 1.0f);
+    if (p.step_count != a.step_count) continue;
+    spread = std::max(spread, std::abs(static_cast<double>(p.footprints[0].land_s -
+                                                           p.footprints[0].lift_s) -
+                                       expected));
+  }
+  EXPECT_GT(spread, 0.05) << "variability 1 draws the swing from the model's spread";
 }
 
 }  // namespace

@@ -227,17 +227,53 @@ def run(cmd):
     return p.returncode, p.stdout, p.stderr
 
 
+def plan_like(binary, model, takes, work, options=None, extra=()):
+    """Plans of `takes` as `holostep plan --like` replans them (start: the first stance of each
+    foot and the initial pelvis; goal: the final pelvis), all in one `--requests` call; options
+    per take: {"foot", "steps", "seed", "variability"}. Returns the plans (dicts) in order."""
+    path = os.path.join(work, "like-requests.csv")
+    cols = ["id", "dx_m", "dy_m", "gamma_deg", "body_height_m", "foot", "steps", "seed",
+            "variability"] + [f"from_{p}_{c}" for p in ("pelvis", "left", "right")
+                              for c in ("x_m", "y_m", "heading_deg")]
+    with open(path, "w") as f:
+        f.write(",".join(cols) + "\n")
+        for i, t in enumerate(takes):
+            o = (options or [{}] * len(takes))[i]
+            to = relative(t["pelvis0"], t["pelvis1"])
+            cells = [t["name"], repr(to[0]), repr(to[1]), repr(math.degrees(to[2])), repr(t["bh"]),
+                     o.get("foot", "auto"), str(o.get("steps", "auto")), str(o.get("seed", 0)),
+                     repr(o.get("variability", 0.0))]
+            for p in (t["pelvis0"], t["first"]["left"], t["first"]["right"]):
+                cells += [repr(p[0]), repr(p[1]), repr(math.degrees(p[2]))]
+            f.write(",".join(cells) + "\n")
+    out = os.path.join(work, "like-plans.jsonl")
+    m = [] if model is None else ["--model", model]
+    rc, _, err = run([binary, "plan"] + m + list(extra) + ["--requests", path, "--out", out])
+    if rc not in (0, 1) or not os.path.exists(out):
+        raise RuntimeError(f"plan --requests failed: {err[-2000:]}")
+    return [json.loads(line) for line in open(out)]
+
+
 def design_halves(takes, trials_csv):
-    """Half 0 or 1 of each take: design entries (trials.csv) in index order, alternating, so a
-    trial and its repeat share a half; by name order when there is no trials.csv."""
+    """Half 0 or 1 of each take, by design entry (trials.csv): within each design orientation the
+    entries, in order of their position, alternate, so that both halves hold every orientation
+    and positions all round, and a trial and its repeat share a half. By name order when there is
+    no trials.csv."""
     entry = {}
     if trials_csv and os.path.exists(trials_csv):
         for row in csv.DictReader(open(trials_csv)):
-            entry[row["file"].rsplit(".", 1)[0]] = int(row["target_index"])
+            entry[row["file"].rsplit(".", 1)[0]] = (float(row["target_theta_deg"]),
+                                                    float(row["target_x_cm"]),
+                                                    float(row["target_y_cm"]),
+                                                    int(row["target_index"]))
     if not all(t["name"] in entry for t in takes):
         return {t["name"]: i % 2 for i, t in enumerate(takes)}
-    rank = {e: i for i, e in enumerate(sorted(set(entry[t["name"]] for t in takes)))}
-    return {t["name"]: rank[entry[t["name"]]] % 2 for t in takes}
+    half_of = {}
+    for theta in sorted(set(e[0] for e in entry.values())):
+        same = sorted(set(e for e in entry.values() if e[0] == theta), key=lambda e: e[1:])
+        for i, e in enumerate(same):
+            half_of[e] = i % 2
+    return {t["name"]: half_of[entry[t["name"]]] for t in takes}
 
 
 def main(argv=None):
@@ -307,21 +343,17 @@ def main(argv=None):
         lim = model_limits(model)
         for t in held:
             limits_of[t["name"]] = lim
-        likes = []
-        for t in held:
-            likes += ["--like", t["path"]]
         for v, extra in variants.items():
-            m = [] if v == "rule-only" else ["--model", model]
-            rc, out, err = run([args.bin, "plan"] + m + extra + likes)
-            lines = out.splitlines()
-            for t, line in zip(held, lines):
-                results[v][t["name"]] = json.loads(line)
-        # Forced captured foot and count: one call per trial.
+            plans = plan_like(args.bin, None if v == "rule-only" else model, held, work,
+                              extra=extra)
+            for t, p in zip(held, plans):
+                results[v][t["name"]] = p
+        # Forced captured foot and count.
+        forced = [{"foot": t["foot"], "steps": t["count"]} for t in held]
         for v, extra in (("forced-planner", []), ("forced-rule", ["--placement", "rule"])):
-            for t in held:
-                rc, out, err = run([args.bin, "plan", "--model", model, "--like", t["path"],
-                                    "--foot", t["foot"], "--steps", str(t["count"])] + extra)
-                results[v][t["name"]] = json.loads(out)
+            plans = plan_like(args.bin, model, held, work, forced, extra=extra)
+            for t, p in zip(held, plans):
+                results[v][t["name"]] = p
 
     for v, plans in results.items():
         with open(os.path.join(work, f"{v}.json"), "w") as f:
