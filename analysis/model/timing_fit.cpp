@@ -91,10 +91,15 @@ DurationFit fit_rows(const std::vector<Row>& rows, int episodes, const FitSettin
     sum[rows[r].episode] += res(r);
     ++n[rows[r].episode];
   }
-  // The residual of a move = its episode's part (the tempo) + its own. An episode's mean residual
-  // also holds 1/n of its moves' own parts, and a move's deviation from its episode's mean lacks
-  // 1/n of them: both are rescaled to the variances of the two parts (one-way random effects,
-  // method of moments), so that a plan drawing one of each has the spread of people's durations.
+  // The residual of a move = its episode's part (the tempo) + its own (one-way random effects,
+  // method of moments: the within-episode variance pooled, the episodes' part what the spread of
+  // their mean residuals leaves beyond it). Each episode's part is estimated by its mean residual
+  // shrunk by lambda = s_b^2 / (s_b^2 + s_w^2 / n) (the best linear predictor) and the move's own
+  // part is what remains, so a move of an episode with no tempo of its own keeps its whole
+  // residual; the episodes' parts are rescaled to s_b^2 (shrunk estimates understate it). A plan
+  // drawing one of each then has the spread of people's durations.
+  double within_ss = 0.0;
+  int within_df = 0;
   std::vector<double> episode_means;
   double inverse_n = 0.0;
   d.episode_mean.assign(episodes, std::nan(""));
@@ -103,28 +108,14 @@ DurationFit fit_rows(const std::vector<Row>& rows, int episodes, const FitSettin
     d.episode_mean[e] = sum[e] / n[e];
     episode_means.push_back(sum[e] / n[e]);
     inverse_n += 1.0 / n[e];
+    within_df += n[e] - 1;
   }
   inverse_n /= std::max<std::size_t>(1, episode_means.size());
-  std::vector<double> within;
-  double within_ss = 0.0;
-  int within_df = 0;
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    within.push_back(res(r) - sum[rows[r].episode] / n[rows[r].episode]);
-    within_ss += within.back() * within.back();
+    const double dev = res(r) - sum[rows[r].episode] / n[rows[r].episode];
+    within_ss += dev * dev;
   }
-  for (int e = 0; e < episodes; ++e) within_df += std::max(0, n[e] - 1);
   const double var_within = within_df > 0 ? within_ss / within_df : 0.0;
-  const auto centred_scale = [](std::vector<double>& v, double target_var) {
-    if (v.size() < 2) return;
-    double mean = 0.0;
-    for (const double x : v) mean += x;
-    mean /= static_cast<double>(v.size());
-    double var = 0.0;
-    for (const double x : v) var += (x - mean) * (x - mean);
-    var /= static_cast<double>(v.size() - 1);
-    const double k = var > 0.0 ? std::sqrt(std::max(0.0, target_var) / var) : 0.0;
-    for (double& x : v) x = mean + k * (x - mean);
-  };
   double var_means = 0.0;
   {
     double m = 0.0;
@@ -133,10 +124,33 @@ DurationFit fit_rows(const std::vector<Row>& rows, int episodes, const FitSettin
     for (const double x : episode_means) var_means += (x - m) * (x - m);
     var_means /= std::max<std::size_t>(1, episode_means.size() - 1);
   }
-  centred_scale(episode_means, var_means - var_within * inverse_n);
-  centred_scale(within, var_within);
+  const double var_between = std::max(0.0, var_means - var_within * inverse_n);
+  const auto shrink = [&](int e) {
+    const double denom = var_between + var_within / n[e];
+    return denom > 0.0 ? var_between / denom : 0.0;
+  };
+  std::vector<double> parts;
+  for (int e = 0; e < episodes; ++e) {
+    if (n[e] > 0) parts.push_back(shrink(e) * sum[e] / n[e]);
+  }
+  std::vector<double> within;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const int e = rows[r].episode;
+    within.push_back(res(r) - shrink(e) * sum[e] / n[e]);
+  }
+  if (parts.size() >= 2) {
+    double m = 0.0;
+    for (const double x : parts) m += x;
+    m /= static_cast<double>(parts.size());
+    double v = 0.0;
+    for (const double x : parts) v += (x - m) * (x - m);
+    v /= static_cast<double>(parts.size() - 1);
+    const double k = v > 0.0 ? std::sqrt(var_between / v) : 0.0;
+    for (double& x : parts) x = m + k * (x - m);
+  }
+  std::vector<double>& episode_parts = parts;
   const int min_count = aggregate_only ? settings.min_aggregate_count : 1;
-  const QuantileSummary qe = summarise(episode_means, min_count);
+  const QuantileSummary qe = summarise(episode_parts, min_count);
   d.episode_residual_q = qe.q;
   d.episode_residual_count = qe.count;
   for (int k = 0; k < runtime::kPlacesInPlan; ++k) {

@@ -104,6 +104,8 @@ def main(argv=None):
     ap.add_argument("--trials", default=None)
     ap.add_argument("--variability", type=float, default=1.0)
     ap.add_argument("--exemplars", action="store_true", help="fit with exemplars")
+    ap.add_argument("--parts", type=int, default=2,
+                    help="design parts: each planned by a model fitted on the others (2: halves)")
     ap.add_argument("--seed-base", type=int, default=1000,
                     help="trial i is planned with seed SEED_BASE + i (draw d: + 1000 d)")
     ap.add_argument("--draws", type=int, default=1,
@@ -137,11 +139,11 @@ def main(argv=None):
         return 1 if required else 77
     takes = [vp.load_take(p) for p in paths]
     usable = [t for t in takes if t["rest"] and t["foot"] in ("left", "right") and t["count"] >= 1]
-    half = vp.design_halves(takes, args.trials)
+    half = vp.design_halves(takes, args.trials, args.parts)
     fit_extra = [] if args.exemplars else ["--aggregate-only"]
     models = []
-    for k in range(2):
-        model = os.path.join(work, f"half{k}.model.json")
+    for k in range(args.parts):
+        model = os.path.join(work, f"part{k}.model.json")
         train = [t["path"] for t in takes if half[t["name"]] != k]
         rc, _, err = vp.run([args.bin, "fit", "--quiet", "--max-reach", "0.6", "--out", model] +
                             fit_extra + train)
@@ -154,7 +156,7 @@ def main(argv=None):
     for d in range(args.draws):
         base = args.seed_base + 1000 * d
         x, y, groups = [], [], []
-        for k in range(2):
+        for k in range(args.parts):
             held = [(i, t) for i, t in enumerate(usable) if half[t["name"]] == k]
             plans = vp.plan_like(args.bin, models[k], [t for _, t in held], work,
                                  [{"seed": base + i, "variability": args.variability}
@@ -176,7 +178,8 @@ def main(argv=None):
               f"{s['gradient_boosting']:.3f}, logistic regression {s['logistic_regression']:.3f}; "
               f"most informative: " + ", ".join(f"{n} {v:.2f}" for v, n in s["importance"]))
     mean_gb, mean_lr = sum(gb) / len(gb), sum(lr) / len(lr)
-    print(f"{len(usable)} trials, models {model_kind} fitted on the other half, variability "
+    fitted_on = "the other half" if args.parts == 2 else f"the other {args.parts - 1} of {args.parts} parts"
+    print(f"{len(usable)} trials, models {model_kind} fitted on {fitted_on}, variability "
           f"{args.variability:g}, {args.draws} draw(s): AUC gradient boosting {mean_gb:.3f} "
           f"(range {min(gb):.3f}-{max(gb):.3f}), logistic regression {mean_lr:.3f}")
     if args.check:

@@ -254,11 +254,11 @@ def plan_like(binary, model, takes, work, options=None, extra=()):
     return [json.loads(line) for line in open(out)]
 
 
-def design_halves(takes, trials_csv):
-    """Half 0 or 1 of each take, by design entry (trials.csv): within each design orientation the
-    entries, in order of their position, alternate, so that both halves hold every orientation
-    and positions all round, and a trial and its repeat share a half. By name order when there is
-    no trials.csv."""
+def design_halves(takes, trials_csv, parts=2):
+    """Part 0 .. parts-1 of each take, by design entry (trials.csv): within each design
+    orientation the entries, in order of their position, take the parts in turn, so that every
+    part holds every orientation and positions all round, and a trial and its repeat share a
+    part. By name order when there is no trials.csv."""
     entry = {}
     if trials_csv and os.path.exists(trials_csv):
         for row in csv.DictReader(open(trials_csv)):
@@ -267,12 +267,14 @@ def design_halves(takes, trials_csv):
                                                     float(row["target_y_cm"]),
                                                     int(row["target_index"]))
     if not all(t["name"] in entry for t in takes):
-        return {t["name"]: i % 2 for i, t in enumerate(takes)}
+        return {t["name"]: i % parts for i, t in enumerate(takes)}
     half_of = {}
+    start = 0
     for theta in sorted(set(e[0] for e in entry.values())):
         same = sorted(set(e for e in entry.values() if e[0] == theta), key=lambda e: e[1:])
         for i, e in enumerate(same):
-            half_of[e] = i % 2
+            half_of[e] = (start + i) % parts
+        start += len(same)
     return {t["name"]: half_of[entry[t["name"]]] for t in takes}
 
 
