@@ -1,5 +1,6 @@
 #include "runtime/planner/aggregate_placement.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/planner/choice_draws.h"
@@ -40,12 +41,13 @@ Canonical canonical(const PlanContext& ctx, Foot first, const PlacementModel& mo
 }
 
 // Move j where the model puts it, v times a draw from its spread away, in the request's frame
-// (metres); `share` of the way from the nominal frame's own pose (0) to there (1).
+// (metres); `share` of the way from the nominal frame's own pose (0) to there (1), the frame
+// `advance` farther along from the start to the goal than the model's.
 GroundPose modelled(const PlanContext& ctx, const Canonical& c, const MovePlacement& mv, int j,
-                    float v, std::uint64_t seed, float share) {
+                    float v, std::uint64_t seed, float share, float advance) {
   const Foot foot = j % 2 == 0 ? Foot::kLeft : Foot::kRight;
-  const GroundPose frame =
-      nominal_footprint(c.start_left, c.start_right, c.goal, c.turn_rad, foot, mv.progress);
+  const GroundPose frame = nominal_footprint(c.start_left, c.start_right, c.goal, c.turn_rad, foot,
+                                             std::min(mv.progress + advance, 1.0f));
   float r[3] = {static_cast<float>(mv.mean[0](c.terms)), static_cast<float>(mv.mean[1](c.terms)),
                 static_cast<float>(mv.mean[2](c.terms))};
   if (v > 0.0f) {
@@ -71,11 +73,15 @@ struct Candidate {
   float share;
   float outward;
   bool from_end;
+  float advance;  // of the frame's progress: a longer step, nearer where the foot ends
 };
-constexpr Candidate kTried[] = {{1.0f, 0.0f, false}, {1.0f, 1.0f, false}, {1.0f, 1.0f, true},
-                                {1.0f, 2.0f, false}, {1.0f, 2.0f, true},  {0.5f, 0.0f, false},
-                                {0.5f, 1.0f, false}, {0.5f, 1.0f, true},  {0.0f, 0.0f, false},
-                                {0.0f, 1.0f, false}, {0.0f, 1.0f, true},  {0.0f, 2.0f, false}};
+constexpr Candidate kTried[] = {
+    {1.0f, 0.0f, false, 0.0f}, {1.0f, 1.0f, false, 0.0f},  {1.0f, 1.0f, true, 0.0f},
+    {1.0f, 2.0f, false, 0.0f}, {1.0f, 2.0f, true, 0.0f},   {0.5f, 0.0f, false, 0.0f},
+    {0.5f, 1.0f, false, 0.0f}, {0.5f, 1.0f, true, 0.0f},   {0.0f, 0.0f, false, 0.0f},
+    {0.0f, 1.0f, false, 0.0f}, {0.0f, 1.0f, true, 0.0f},   {0.0f, 2.0f, false, 0.0f},
+    {1.0f, 0.0f, false, 0.25f}, {1.0f, 1.0f, true, 0.25f}, {1.0f, 0.0f, false, 0.5f},
+    {0.5f, 0.0f, false, 0.5f}};
 constexpr int kCandidates = static_cast<int>(sizeof(kTried) / sizeof(kTried[0]));
 
 // The moves at variability v: each intermediate move the first candidate above that keeps this
@@ -98,7 +104,7 @@ const char* place(const PlanContext& ctx, Foot first, int count, const Placement
     for (int k = 0; k < kCandidates && !placed; ++k) {
       const Candidate& how = kTried[k];
       if (how.from_end && j != count - 3) continue;
-      GroundPose candidate = modelled(ctx, c, mv, j, v, seed, how.share);
+      GroundPose candidate = modelled(ctx, c, mv, j, v, seed, how.share, how.advance);
       const glm::vec2 away = candidate.position - from[how.from_end ? 1 : 0];
       const float d = std::sqrt(away.x * away.x + away.y * away.y);
       if (how.outward > 0.0f && d > 1e-6f) candidate.position += away * (how.outward * outward_m / d);

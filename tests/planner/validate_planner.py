@@ -31,10 +31,12 @@ distance / heading error of the i-th footprints (per trial, then median and mean
 the mean error of the final two footprints, and the stepping duration (first lift-off to last
 touch-down) against the person's (median of |planned - captured| over all trials). Every plan
 whose step count a limit raised is listed with that limit and with whether the person's own
-footprints break a limit of the model that planned it. --check exits 1 unless the issue's
-targets hold (count within one >= 95 %, median footprint distance below the rule baseline's,
-final footprints no farther than the baseline's, and no count raised beyond the person's where
-the person's own footprints keep every limit); --check-aims also requires issue 18's aims for
+footprints break a limit of the model that planned it (or, where they keep every limit, whether
+their way into the plan's own end stance does: the plan ends in the start relation carried to the
+goal, the person does not). --check exits 1 unless the issue's targets hold (count within one >=
+95 %, median footprint distance below the rule baseline's, final footprints no farther than the
+baseline's, and no count raised beyond the person's, with the person's starting foot, where
+neither the person's footprints nor their way into the plan's end stance break a limit); --check-aims also requires issue 18's aims for
 the aggregate model (footprints <= 4.5 cm, duration <= 0.15 s, count within one >= 97 %). Exits
 77 when DIR has no takes (shared data absent).
 """
@@ -182,6 +184,19 @@ def limits_people_break(take, bh, lim=PRIOR_LIMITS):
     return broken
 
 
+def into_planned_end(take, plan):
+    """The person's moves with each foot's last one replaced by the plan's final footprint of
+    that foot: the person's way into the end stance the plan keeps (the start relation carried
+    to the goal, as issue 12 asks), as a take for limits_people_break."""
+    final = {f: (plan["final"][f]["x_m"], plan["final"][f]["y_m"],
+                 math.radians(plan["final"][f]["heading_deg"])) for f in ("left", "right")}
+    last = {}
+    for i, (f, _) in enumerate(take["moves"]):
+        last[f] = i
+    moves = [(f, final[f] if last[f] == i else p) for i, (f, p) in enumerate(take["moves"])]
+    return dict(take, moves=moves)
+
+
 def stepping_time(moves):
     """First lift-off to last touch-down of (lift, land) pairs."""
     return max(b for _, b in moves) - min(a for a, _ in moves) if moves else 0.0
@@ -230,11 +245,19 @@ def run(cmd):
 def plan_like(binary, model, takes, work, options=None, extra=()):
     """Plans of `takes` as `holostep plan --like` replans them (start: the first stance of each
     foot and the initial pelvis; goal: the final pelvis), all in one `--requests` call; options
-    per take: {"foot", "steps", "seed", "variability"}. Returns the plans (dicts) in order."""
+    per take: {"foot", "steps", "seed", "variability"}; `extra` may hold "--placement X" (a
+    column of the CSV: the command line's applies to single requests only) and "--no-model".
+    Returns the plans (dicts) in order."""
+    extra = list(extra)
+    placement = "auto"
+    if "--placement" in extra:
+        i = extra.index("--placement")
+        placement = extra[i + 1]
+        del extra[i:i + 2]
     path = os.path.join(work, "like-requests.csv")
     cols = ["id", "dx_m", "dy_m", "gamma_deg", "body_height_m", "foot", "steps", "seed",
-            "variability"] + [f"from_{p}_{c}" for p in ("pelvis", "left", "right")
-                              for c in ("x_m", "y_m", "heading_deg")]
+            "variability", "placement"] + [f"from_{p}_{c}" for p in ("pelvis", "left", "right")
+                                           for c in ("x_m", "y_m", "heading_deg")]
     with open(path, "w") as f:
         f.write(",".join(cols) + "\n")
         for i, t in enumerate(takes):
@@ -242,7 +265,7 @@ def plan_like(binary, model, takes, work, options=None, extra=()):
             to = relative(t["pelvis0"], t["pelvis1"])
             cells = [t["name"], repr(to[0]), repr(to[1]), repr(math.degrees(to[2])), repr(t["bh"]),
                      o.get("foot", "auto"), str(o.get("steps", "auto")), str(o.get("seed", 0)),
-                     repr(o.get("variability", 0.0))]
+                     repr(o.get("variability", 0.0)), placement]
             for p in (t["pelvis0"], t["first"]["left"], t["first"]["right"]):
                 cells += [repr(p[0]), repr(p[1]), repr(math.degrees(p[2]))]
             f.write(",".join(cells) + "\n")
@@ -509,6 +532,12 @@ def main(argv=None):
         other_foot = [r for r in beyond if results[v][r[1]["name"]]["starting_foot"] != r[1]["foot"]]
         same_foot = [r for r in beyond if r not in other_foot]
         kept = [r for r in same_foot if not r[3]]
+        # Of those, the ones where the person's way into the plan's own end stance breaks a
+        # limit: the end stance (the start relation carried), not a limit, costs the move.
+        by_end = [r for r in kept
+                  if limits_people_break(into_planned_end(r[1], results[v][r[1]["name"]]),
+                                         r[1]["bh"], limits_of[r[1]["name"]])]
+        kept = [r for r in kept if r not in by_end]
         if v == "planner":
             unexplained = kept
         raise_text += (f"Step count raised by a limit ({v}): {len(mine)} of {len(usable)} plans"
@@ -516,7 +545,11 @@ def main(argv=None):
                           if by_limit else "") +
                        f"; beyond the person's count with the person's starting foot in "
                        f"{len(same_foot)}, of which the person's own footprints break a limit in "
-                       f"{len(same_foot) - len(kept)}"
+                       f"{len(same_foot) - len(kept) - len(by_end)}, their way into the plan's "
+                       f"end stance (the start relation) in {len(by_end)}"
+                       + (" (" + ", ".join(f"{r[1]['name']}: {r[2]['limit']}" for r in by_end) +
+                          ")" if by_end else "") +
+                       f", neither in {len(kept)}"
                        + (" (kept every limit: " + ", ".join(
                            f"{r[1]['name']}: {r[2]['limit']} raised {r[2]['requested']} -> "
                            f"{r[2]['used']}, person {r[1]['count']}" for r in kept) + ")"

@@ -47,7 +47,7 @@ public enum Foot { Left = 0, Right = 1 }
 public enum Strategy { LineOfSight = 0, ShortestPath = 1, Other = 2 }
 public enum StepKind { Forward = 0, Side = 1, Back = 2, Pivot = 3 }
 public enum Pivot { None = 0, Heel = 1, Toe = 2 }
-public enum Placement { None = 0, Exemplar = 1, Rule = 2 }
+public enum Placement { None = 0, Exemplar = 1, Rule = 2, Aggregate = 3 }
 public enum OverrideKind { StepCountRaised = 0, StartingFootChanged = 1, StrategyChanged = 2 }
 public enum FootOption { Auto = 0, Left = 1, Right = 2 }
 public enum StrategyOption { Auto = 0, LineOfSight = 1, ShortestPath = 2 }
