@@ -239,7 +239,8 @@ json sub_model_json(const SubModelFit& m, bool subject) {
   o["step_statistics"] = statistics_json(m.statistics);
   if (m.limits.fitted) o["limits"] = limits_json(m.limits);
   if (m.placement.fitted) o["placement"] = placement_json(m.placement);
-  if (m.timing.swing_s.fitted && m.timing.double_support_s.fitted) o["timing"] = timing_json(m.timing);
+  if (m.timing.swing_s.fitted && m.timing.double_support_s.fitted)
+    o["timing"] = timing_json(m.timing);
   return o;
 }
 

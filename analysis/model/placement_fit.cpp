@@ -76,9 +76,9 @@ std::array<double, 3> residual(const Canonical& c, int move, double w) {
 }
 
 double loss(const Canonical& c, int move, double w, const double* r, double turn_bh_per_rad) {
-  const GroundPose p =
-      runtime::compose(nominal(c, move, w), {{static_cast<float>(r[0]), static_cast<float>(r[1])},
-                                             static_cast<float>(r[2] / kRadToDeg)});
+  const GroundPose p = runtime::compose(
+      nominal(c, move, w),
+      {{static_cast<float>(r[0]), static_cast<float>(r[1])}, static_cast<float>(r[2] / kRadToDeg)});
   const GroundPose& q = c.moves[move];
   return std::hypot(p.position.x - q.position.x, p.position.y - q.position.y) +
          turn_bh_per_rad * std::fabs(runtime::wrap_angle(p.heading_rad - q.heading_rad));
@@ -116,9 +116,8 @@ struct CvScore {
   double loss = 0.0;
   double nominal = 0.0;
 };
-CvScore cross_validate(const std::vector<const Canonical*>& eps, int move, double w,
-                       double penalty, const FitSettings& settings,
-                       std::vector<std::array<double, 3>>* residuals) {
+CvScore cross_validate(const std::vector<const Canonical*>& eps, int move, double w, double penalty,
+                       const FitSettings& settings, std::vector<std::array<double, 3>>* residuals) {
   const int n = static_cast<int>(eps.size());
   double total = 0.0;
   double nominal_total = 0.0;
@@ -256,8 +255,8 @@ PlacementFit fit_placement(const SamplePointers& s, const FitSettings& settings,
       all.push_back(std::move(c));
     }
   }
-  const int need = std::max(settings.min_placement_episodes,
-                            aggregate_only ? settings.min_aggregate_count : 1);
+  const int need =
+      std::max(settings.min_placement_episodes, aggregate_only ? settings.min_aggregate_count : 1);
   for (int count = 3; count <= 16; ++count) {
     std::vector<const Canonical*> eps;
     for (const Canonical& c : all) {
@@ -265,7 +264,8 @@ PlacementFit fit_placement(const SamplePointers& s, const FitSettings& settings,
     }
     if (static_cast<int>(eps.size()) < need) continue;
     p.episodes += static_cast<int>(eps.size());
-    for (int move = 0; move + 2 < count; ++move) p.moves.push_back(fit_move(eps, count, move, settings));
+    for (int move = 0; move + 2 < count; ++move)
+      p.moves.push_back(fit_move(eps, count, move, settings));
   }
   fit_final(s, settings, aggregate_only, p);
   p.fitted = !p.moves.empty() || p.final_episodes > 0;

@@ -46,7 +46,7 @@ struct MovePlacementFit {
   int move = 0;
   int episodes = 0;
   double progress = 0.5;
-  double penalty = 0.0;  // 0: the mean residual alone (no slope)
+  double penalty = 0.0;                       // 0: the mean residual alone (no slope)
   std::array<std::vector<double>, 3> coef{};  // per output (x_bh, y_bh, heading_deg), per term
   std::array<double, 6> spread{};             // Cholesky factor of the residual covariance
   double cv_loss_bh = 0.0;                    // the chosen candidate's loss per footprint
@@ -56,7 +56,7 @@ struct MovePlacementFit {
 struct PlacementFit {
   bool fitted = false;
   double wide_turn_deg = 160.0;
-  int episodes = 0;        // episodes with an intermediate move that were fitted
+  int episodes = 0;          // episodes with an intermediate move that were fitted
   int turned_other_way = 0;  // left out: the person turned the other way round than the frame
   int not_alternating = 0;   // left out: a foot moved twice in a row
   std::vector<MovePlacementFit> moves;

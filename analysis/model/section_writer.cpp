@@ -92,15 +92,16 @@ json placement_json(const PlacementFit& p) {
                      {"cv_loss_bh", six(m.cv_loss_bh)},
                      {"cv_nominal_loss_bh", six(m.cv_nominal_loss_bh)}});
   }
-  json out = {{"frame",
-           "left-footed (a right-footed plan is the mirror image); footprint = nominal frame at "
-           "progress w composed with (x_bh, y_bh, heading_deg)"},
-          {"wide_turn_deg", p.wide_turn_deg},
-          {"episodes", p.episodes},
-          {"turned_other_way", p.turned_other_way},
-          {"not_alternating", p.not_alternating},
-          {"terms", terms},
-          {"moves", moves}};
+  json out = {
+      {"frame",
+       "left-footed (a right-footed plan is the mirror image); footprint = nominal frame at "
+       "progress w composed with (x_bh, y_bh, heading_deg)"},
+      {"wide_turn_deg", p.wide_turn_deg},
+      {"episodes", p.episodes},
+      {"turned_other_way", p.turned_other_way},
+      {"not_alternating", p.not_alternating},
+      {"terms", terms},
+      {"moves", moves}};
   if (p.final_episodes > 0) {
     json mean = json::array();
     for (const double x : p.final_mean) mean.push_back(six(x));

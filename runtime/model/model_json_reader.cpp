@@ -467,9 +467,8 @@ DurationModel duration(const json& j, const std::string& path, std::size_t coeff
     d.coef[i] = number(coef[i], at(at(path, "coef"), i), -kHuge, kHuge);
   }
   const Quantiles none;
-  d.episode_residual =
-      quantiles(member(j, "episode_residual", path), at(path, "episode_residual"), -60.0, 60.0,
-                none);
+  d.episode_residual = quantiles(member(j, "episode_residual", path), at(path, "episode_residual"),
+                                 -60.0, 60.0, none);
   const json& moves = member(j, "move_residual", path);
   const std::string mp = at(path, "move_residual");
   const char* places[kPlacesInPlan] = {"first", "between", "last"};
@@ -485,9 +484,9 @@ TimingModel timing(const json& j, const std::string& path) {
   t.swing_s = duration(member(j, "swing_s", path), at(path, "swing_s"), kSwingTermCount);
   t.double_support_s = duration(member(j, "double_support_s", path), at(path, "double_support_s"),
                                 kDoubleSupportTermCount);
-  t.double_support_s.tempo_correlation = number(member(j, "double_support_s", path),
-                                                "tempo_correlation", at(path, "double_support_s"),
-                                                -1.0, 1.0);
+  t.double_support_s.tempo_correlation =
+      number(member(j, "double_support_s", path), "tempo_correlation", at(path, "double_support_s"),
+             -1.0, 1.0);
   return t;
 }
 

@@ -27,8 +27,8 @@ double mean_swing_s(const DurationModel& m, const std::array<double, kMoveTermCo
 }
 
 double mean_double_support_s(const DurationModel& m, const std::array<double, kMoveTermCount>& next,
-                             const std::array<double, kMoveTermCount>& previous,
-                             bool after_first, bool before_last) {
+                             const std::array<double, kMoveTermCount>& previous, bool after_first,
+                             bool before_last) {
   double s = 0.0;
   for (int i = 0; i < kMoveTermCount; ++i) s += m.coef[i] * next[i];
   for (int i = 1; i < kMoveTermCount; ++i) s += m.coef[kMoveTermCount + i - 1] * previous[i];

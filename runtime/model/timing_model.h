@@ -61,7 +61,7 @@ const TimingModel& timing_model(const SteppingModel& model, int subject);
 double mean_swing_s(const DurationModel& m, const std::array<double, kMoveTermCount>& move,
                     bool first, bool last);
 double mean_double_support_s(const DurationModel& m, const std::array<double, kMoveTermCount>& next,
-                             const std::array<double, kMoveTermCount>& previous,
-                             bool after_first, bool before_last);
+                             const std::array<double, kMoveTermCount>& previous, bool after_first,
+                             bool before_last);
 
 }  // namespace holostep::runtime

@@ -76,10 +76,10 @@ struct Candidate {
   float advance;  // of the frame's progress: a longer step, nearer where the foot ends
 };
 constexpr Candidate kTried[] = {
-    {1.0f, 0.0f, false, 0.0f}, {1.0f, 1.0f, false, 0.0f},  {1.0f, 1.0f, true, 0.0f},
-    {1.0f, 2.0f, false, 0.0f}, {1.0f, 2.0f, true, 0.0f},   {0.5f, 0.0f, false, 0.0f},
-    {0.5f, 1.0f, false, 0.0f}, {0.5f, 1.0f, true, 0.0f},   {0.0f, 0.0f, false, 0.0f},
-    {0.0f, 1.0f, false, 0.0f}, {0.0f, 1.0f, true, 0.0f},   {0.0f, 2.0f, false, 0.0f},
+    {1.0f, 0.0f, false, 0.0f},  {1.0f, 1.0f, false, 0.0f}, {1.0f, 1.0f, true, 0.0f},
+    {1.0f, 2.0f, false, 0.0f},  {1.0f, 2.0f, true, 0.0f},  {0.5f, 0.0f, false, 0.0f},
+    {0.5f, 1.0f, false, 0.0f},  {0.5f, 1.0f, true, 0.0f},  {0.0f, 0.0f, false, 0.0f},
+    {0.0f, 1.0f, false, 0.0f},  {0.0f, 1.0f, true, 0.0f},  {0.0f, 2.0f, false, 0.0f},
     {1.0f, 0.0f, false, 0.25f}, {1.0f, 1.0f, true, 0.25f}, {1.0f, 0.0f, false, 0.5f},
     {0.5f, 0.0f, false, 0.5f}};
 constexpr int kCandidates = static_cast<int>(sizeof(kTried) / sizeof(kTried[0]));
@@ -107,7 +107,8 @@ const char* place(const PlanContext& ctx, Foot first, int count, const Placement
       GroundPose candidate = modelled(ctx, c, mv, j, v, seed, how.share, how.advance);
       const glm::vec2 away = candidate.position - from[how.from_end ? 1 : 0];
       const float d = std::sqrt(away.x * away.x + away.y * away.y);
-      if (how.outward > 0.0f && d > 1e-6f) candidate.position += away * (how.outward * outward_m / d);
+      if (how.outward > 0.0f && d > 1e-6f)
+        candidate.position += away * (how.outward * outward_m / d);
       const char* broken = check_move(ctx.limits, f, feet[i], candidate, partner);
       if (broken == nullptr && j == count - 3) {
         // Look ahead: the partner's closing move, then this foot's.
@@ -163,8 +164,8 @@ bool vary_final_stance(PlanContext& ctx, const PlacementModel& model, float vari
 }
 
 const char* place_from_aggregate(const PlanContext& ctx, Foot first, int count,
-                                 const PlacementModel& model, float variability,
-                                 std::uint64_t seed, MoveSequence& seq) {
+                                 const PlacementModel& model, float variability, std::uint64_t seed,
+                                 MoveSequence& seq) {
   if (count < 3 || count > kMaxFootprints) return "no_placement_model";
   for (int j = 0; j + 2 < count; ++j) {
     if (find_move(model, count, j) == nullptr) return "no_placement_model";

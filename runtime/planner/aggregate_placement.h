@@ -16,8 +16,8 @@ namespace holostep::runtime::detail {
 // each foot's final footprint is all there is, the rules' placement), the first limit the
 // placement breaks (after trying it without the spread), or nullptr with `seq` filled.
 const char* place_from_aggregate(const PlanContext& ctx, Foot first, int count,
-                                 const PlacementModel& model, float variability,
-                                 std::uint64_t seed, MoveSequence& seq);
+                                 const PlacementModel& model, float variability, std::uint64_t seed,
+                                 MoveSequence& seq);
 
 // With variability v > 0 and a model that holds where people's feet end: each final footprint
 // moved by v times a draw from that spread (one draw per plan), unless the final stance would

@@ -49,7 +49,7 @@ int draw_index(std::span<const double> p, float variability, float u) {
 
 float normal_quantile(float u) {
   // Acklam (2003): a rational approximation in the central region, another in the tails.
-  constexpr double a[6] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+  constexpr double a[6] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
                            1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
   constexpr double b[5] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
                            6.680131188771972e+01, -1.328068155288572e+01};
@@ -67,9 +67,9 @@ float normal_quantile(float u) {
   }
   const double q = p - 0.5;
   const double r = q * q;
-  return static_cast<float>(
-      (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-      (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0));
+  return static_cast<float>((((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) *
+                            q /
+                            (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0));
 }
 
 float draw_quantile(const Quantiles& q, float variability, float u) {

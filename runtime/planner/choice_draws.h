@@ -20,11 +20,11 @@ enum Stream : std::uint32_t {
   kStreamSettle = 6,
   kStreamSwingTempo = 7,          // one per plan: the episode part of the swing durations
   kStreamDoubleSupportTempo = 8,  // and of the double supports
-  kStreamSwing = 16,          // + 2 * move
-  kStreamDoubleSupport = 17,  // + 2 * move
-  kStreamPlacement = 64,      // + 3 * move + component (x, y, heading)
-  kStreamFinalStance = 128,   // + component (left x, y, heading, right x, y, heading)
-  kStreamRedraw = 256,        // the r-th redraw of the foot and the count: stream + r * this
+  kStreamSwing = 16,              // + 2 * move
+  kStreamDoubleSupport = 17,      // + 2 * move
+  kStreamPlacement = 64,          // + 3 * move + component (x, y, heading)
+  kStreamFinalStance = 128,       // + component (left x, y, heading, right x, y, heading)
+  kStreamRedraw = 256,            // the r-th redraw of the foot and the count: stream + r * this
 };
 // Redraws of a drawn foot and count that admit no placement (planner_core.cpp).
 inline constexpr std::uint32_t kRedraws = 8;

@@ -1,5 +1,5 @@
-// From a chosen sequence of moves to the Plan: the moves' times (step_timing.h), kinds and pivots, the pelvis
-// curve, and everything in the request's world frame. Internal to the planner.
+// From a chosen sequence of moves to the Plan: the moves' times (step_timing.h), kinds and pivots,
+// the pelvis curve, and everything in the request's world frame. Internal to the planner.
 #pragma once
 
 #include "runtime/model/model_queries.h"

@@ -183,7 +183,8 @@ struct Search {
       out.label = strategy;
       return nullptr;
     }
-    const bool placed_nothing = broken == nullptr || std::string_view(broken) == "no_exemplar_near" ||
+    const bool placed_nothing = broken == nullptr ||
+                                std::string_view(broken) == "no_exemplar_near" ||
                                 std::string_view(broken) == "no_placement_model";
     return placed_nothing ? rule_broken : broken;
   }
@@ -301,8 +302,8 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
   const float v = o.variability;
   // People do not end exactly in their start relation; with variability neither does the plan.
   const PlanContext plain = ctx;
-  const bool varied =
-      a.placement != nullptr && !goal_is_start(ctx) && vary_final_stance(ctx, *a.placement, v, o.seed);
+  const bool varied = a.placement != nullptr && !goal_is_start(ctx) &&
+                      vary_final_stance(ctx, *a.placement, v, o.seed);
 
   Plan out;
   out.model_used = model_answers != nullptr;
@@ -347,20 +348,19 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
   const bool foot_drawn = o.starting_foot == FootOption::kAuto;
   const bool count_drawn = o.step_count == kAutoStepCount && count > 0;
   if (v > 0.0f && (foot_drawn || count_drawn)) {
-    const Search search{&ctx, &a, &o, strategy_forced, {}, false, Foot::kLeft,
-                        Strategy::kShortestPath};
+    const Search search{&ctx, &a,    &o,          strategy_forced,
+                        {},   false, Foot::kLeft, Strategy::kShortestPath};
     for (std::uint32_t r = 0; r < kRedraws && !drawn_placed; ++r) {
       Foot f = foot;
       int c = count;
       if (r > 0 && foot_drawn) {
         const double p[2] = {a.p_left, 1.0 - a.p_left};
-        f = draw_index(p, v, uniform01(o.seed, kStreamFoot + kStreamRedraw * r)) == 1
-                ? Foot::kRight
-                : Foot::kLeft;
+        f = draw_index(p, v, uniform01(o.seed, kStreamFoot + kStreamRedraw * r)) == 1 ? Foot::kRight
+                                                                                      : Foot::kLeft;
       }
       if (r > 0 && count_drawn) {
-        c = std::max(draw_index(a.p_count, v, uniform01(o.seed, kStreamStepCount + kStreamRedraw * r)),
-                     0);
+        c = std::max(
+            draw_index(a.p_count, v, uniform01(o.seed, kStreamStepCount + kStreamRedraw * r)), 0);
       }
       if (search.place(f, c, strategy, attempt) == nullptr) {
         drawn_placed = true;
@@ -406,8 +406,8 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
   // A final stance varied away from the start relation may not cost a move that the start
   // relation would not.
   if (varied && used > count) {
-    const Search search{&plain, &a, &o, strategy_forced, {}, false, Foot::kLeft,
-                        Strategy::kShortestPath};
+    const Search search{&plain, &a,    &o,          strategy_forced,
+                        {},     false, Foot::kLeft, Strategy::kShortestPath};
     Attempt retry;
     const char* broken = nullptr;
     const int lower = search.lowest_count(foot, count, strategy, retry, broken);

@@ -24,7 +24,7 @@ struct ModelAnswers {
   bool covered = true;
   const StepStatistics* stats = nullptr;  // timing distributions; nullptr: the settings' priors
   std::span<const Exemplar> exemplars;
-  std::span<const KnnPoint> exemplar_keys;  // beside exemplars (SteppingModel::exemplar_keys)
+  std::span<const KnnPoint> exemplar_keys;    // beside exemplars (SteppingModel::exemplar_keys)
   const PlacementModel* placement = nullptr;  // the aggregate placement, when fitted
   const TimingModel* timing = nullptr;        // durations as functions of the moves
 };

@@ -52,8 +52,8 @@ void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimi
   float u_ds = uniform01(timing.seed, kStreamDoubleSupportTempo);
   if (fitted_swing && fitted_ds) {
     const double rho = std::clamp(tm->double_support_s.tempo_correlation, -1.0, 1.0);
-    const double z = rho * normal_quantile(u_swing) +
-                     std::sqrt(1.0 - rho * rho) * normal_quantile(u_ds);
+    const double z =
+        rho * normal_quantile(u_swing) + std::sqrt(1.0 - rho * rho) * normal_quantile(u_ds);
     u_ds = static_cast<float>(0.5 * std::erfc(-z / std::sqrt(2.0)));
   }
   const float swing_tempo =
@@ -76,8 +76,7 @@ void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimi
                                                    j == seq.count - 1)) +
           ds_tempo +
           residual(tm->double_support_s.move_residual[place_in_plan(j == 1, j == seq.count - 1)],
-                   timing,
-                   kStreamDoubleSupport + 2 * static_cast<std::uint32_t>(j - 1));
+                   timing, kStreamDoubleSupport + 2 * static_cast<std::uint32_t>(j - 1));
       t = plan.footprints[j - 1].land_s +
           above(std::isfinite(ds) ? ds : s.prior_double_support_s, limits.min_double_support_s);
     }
@@ -90,13 +89,12 @@ void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimi
     } else {
       const std::uint32_t stream = kStreamSwing + 2 * static_cast<std::uint32_t>(j);
       const float swing =
-          fitted_swing ? static_cast<float>(mean_swing_s(tm->swing_s, terms, j == 0,
-                                                         j == seq.count - 1)) +
-                             swing_tempo +
-                             residual(tm->swing_s.move_residual[place_in_plan(
-                                          j == 0, j == seq.count - 1)],
-                                      timing, stream)
-                       : draw_or(st ? &st->swing_s : nullptr, s.prior_swing_s, timing, stream);
+          fitted_swing
+              ? static_cast<float>(mean_swing_s(tm->swing_s, terms, j == 0, j == seq.count - 1)) +
+                    swing_tempo +
+                    residual(tm->swing_s.move_residual[place_in_plan(j == 0, j == seq.count - 1)],
+                             timing, stream)
+              : draw_or(st ? &st->swing_s : nullptr, s.prior_swing_s, timing, stream);
       lift = t;
       // A modelled swing shorter than the limit is reflected above it (no pile-up of plans at
       // the limit, which people's durations do not show); the statistics' draws are clamped.
@@ -111,9 +109,8 @@ void move_times(const PlanContext& ctx, const MoveSequence& seq, const HumanLimi
     plan.footprints[j].lift_s = lift;
     plan.footprints[j].land_s = land;
     if (!fitted_ds || seq.timed) {
-      const float ds =
-          draw_or(st ? &st->double_support_s : nullptr, s.prior_double_support_s, timing,
-                  kStreamDoubleSupport + 2 * static_cast<std::uint32_t>(j));
+      const float ds = draw_or(st ? &st->double_support_s : nullptr, s.prior_double_support_s,
+                               timing, kStreamDoubleSupport + 2 * static_cast<std::uint32_t>(j));
       t = land + std::max(ds, limits.min_double_support_s);
     }
   }

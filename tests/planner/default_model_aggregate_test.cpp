@@ -61,15 +61,17 @@ std::vector<std::vector<Footprint>> trial_footprints(const std::string& folder) 
     const double c = std::cos(t.initial_pelvis.heading_rad);
     const double s = std::sin(t.initial_pelvis.heading_rad);
     std::vector<stance::Stance> st = t.stances;
-    std::sort(st.begin(), st.end(),
-              [](const stance::Stance& a, const stance::Stance& b) { return a.start_s < b.start_s; });
+    std::sort(st.begin(), st.end(), [](const stance::Stance& a, const stance::Stance& b) {
+      return a.start_s < b.start_s;
+    });
     bool seen[2] = {false, false};
     std::vector<Footprint> f;
     for (const stance::Stance& x : st) {
       const int i = x.foot == stance::Foot::kLeft ? 0 : 1;
       const double dx = x.pose.x_m - t.initial_pelvis.x_m;
       const double dy = x.pose.y_m - t.initial_pelvis.y_m;
-      if (seen[i]) f.push_back({(c * dx + s * dy) / t.body_height_m, (-s * dx + c * dy) / t.body_height_m});
+      if (seen[i])
+        f.push_back({(c * dx + s * dy) / t.body_height_m, (-s * dx + c * dy) / t.body_height_m});
       seen[i] = true;
     }
     out.push_back(f);
@@ -77,9 +79,7 @@ std::vector<std::vector<Footprint>> trial_footprints(const std::string& folder) 
   return out;
 }
 
-TEST(DefaultModelAggregate, IsAtMost100KB) {
-  EXPECT_LE(default_model_json().size(), 100u * 1024u);
-}
+TEST(DefaultModelAggregate, IsAtMost100KB) { EXPECT_LE(default_model_json().size(), 100u * 1024u); }
 
 TEST(DefaultModelAggregate, HoldsNoExemplarAndNoPerEpisodePredictor) {
   const json d = json::parse(default_model_json());
@@ -95,18 +95,18 @@ TEST(DefaultModelAggregate, ItsShapeDoesNotGrowWithTheTrials) {
   HOLOSTEP_EPFL_MODEL(model);
   const std::string takes = test::epfl_dir() + "/takes";
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(takes)) files.push_back(e.path().string());
+  for (const auto& e : std::filesystem::directory_iterator(takes))
+    files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   const std::string dir = test::temp_dir("default-model-shape");
-  std::vector<std::string> few = {"fit", "--quiet", "--aggregate-only", "--max-reach", "0.6",
-                                  "--out", dir + "/few.json"};
+  std::vector<std::string> few = {"fit", "--quiet", "--aggregate-only", "--max-reach",
+                                  "0.6", "--out",   dir + "/few.json"};
   // Every third trial: a third of the data, the same design entries in proportion.
   for (std::size_t i = 0; i < files.size(); i += 3) few.push_back(files[i]);
   const test::CliRun a = test::run_holostep(few, dir);
-  const test::CliRun b =
-      test::run_holostep({"fit", "--quiet", "--aggregate-only", "--max-reach", "0.6", "--out",
-                          dir + "/all.json", takes},
-                         dir);
+  const test::CliRun b = test::run_holostep({"fit", "--quiet", "--aggregate-only", "--max-reach",
+                                             "0.6", "--out", dir + "/all.json", takes},
+                                            dir);
   ASSERT_EQ(a.status, 0) << a.err;
   ASSERT_EQ(b.status, 0) << b.err;
   const auto read = [](const std::string& p) {
@@ -175,8 +175,9 @@ TEST(DefaultModelAggregate, PlanningATrialDoesNotGiveItsFootprintsBack) {
     if (!r || !r->take.starts_at_rest || !r->take.ends_at_rest || !r->take.starting_foot) continue;
     const stance::Take& t = r->take;
     std::vector<stance::Stance> st = t.stances;
-    std::sort(st.begin(), st.end(),
-              [](const stance::Stance& a, const stance::Stance& b) { return a.start_s < b.start_s; });
+    std::sort(st.begin(), st.end(), [](const stance::Stance& a, const stance::Stance& b) {
+      return a.start_s < b.start_s;
+    });
     PlanRequest q;
     bool seen[2] = {false, false};
     std::vector<GroundPose> moves;
@@ -189,8 +190,9 @@ TEST(DefaultModelAggregate, PlanningATrialDoesNotGiveItsFootprintsBack) {
       seen[i] = true;
     }
     if (moves.size() < 3) continue;  // no intermediate footprint to read back
-    q.start.pelvis = {{static_cast<float>(t.initial_pelvis.x_m), static_cast<float>(t.initial_pelvis.y_m)},
-                      static_cast<float>(t.initial_pelvis.heading_rad)};
+    q.start.pelvis = {
+        {static_cast<float>(t.initial_pelvis.x_m), static_cast<float>(t.initial_pelvis.y_m)},
+        static_cast<float>(t.initial_pelvis.heading_rad)};
     q.goal = {{static_cast<float>(t.final_pelvis.x_m), static_cast<float>(t.final_pelvis.y_m)},
               static_cast<float>(t.final_pelvis.heading_rad)};
     q.goal_frame = GoalFrame::kWorld;
@@ -218,7 +220,8 @@ TEST(DefaultModelAggregate, PlanningATrialDoesNotGiveItsFootprintsBack) {
   ASSERT_GT(trials, 100);
   std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
   const double median = errors[errors.size() / 2];
-  EXPECT_EQ(reproduced, 0) << "trials whose intermediate footprints the model gives back within 5 mm";
+  EXPECT_EQ(reproduced, 0)
+      << "trials whose intermediate footprints the model gives back within 5 mm";
   EXPECT_GT(median, 0.02) << "the model's footprints are a trial's own (median error, m)";
 }
 

@@ -119,18 +119,19 @@ TEST(PlanVariability, ModelledSwingIsItsMeanAtZeroAndVariesAtOne) {
   const GroundPose& from = f.foot == Foot::kLeft ? r.start.left : r.start.right;
   const GroundPose& other = f.foot == Foot::kLeft ? r.start.right : r.start.left;
   const MoveMeasures m = measure_move(from, f.pose, other);
-  const double expected = mean_swing_s(sw, move_terms(m.displacement / r.body_height_m, m.turn_rad),
-                                       true, a.step_count == 1) +
-                          quantile_at(sw.episode_residual, 0.5f) +
-                          quantile_at(sw.move_residual[place_in_plan(true, a.step_count == 1)], 0.5f);
+  const double expected =
+      mean_swing_s(sw, move_terms(m.displacement / r.body_height_m, m.turn_rad), true,
+                   a.step_count == 1) +
+      quantile_at(sw.episode_residual, 0.5f) +
+      quantile_at(sw.move_residual[place_in_plan(true, a.step_count == 1)], 0.5f);
   EXPECT_NEAR(f.land_s - f.lift_s, expected, 1e-5);
   double spread = 0.0;
   for (int seed = 0; seed < 200; ++seed) {
     const Plan p = plan_with(model.get(), static_cast<std::uint64_t>(seed), 1.0f);
     if (p.step_count != a.step_count) continue;
-    spread = std::max(spread, std::abs(static_cast<double>(p.footprints[0].land_s -
-                                                           p.footprints[0].lift_s) -
-                                       expected));
+    spread = std::max(
+        spread,
+        std::abs(static_cast<double>(p.footprints[0].land_s - p.footprints[0].lift_s) - expected));
   }
   EXPECT_GT(spread, 0.05) << "variability 1 draws the swing from the model's spread";
 }

@@ -28,7 +28,7 @@ constexpr float kRadToDeg = 57.29577951308232f;
 struct Trial {
   std::string name;
   float body_height_m = 1.0f;
-  std::array<GroundPose, 2> start{};  // first stance of each foot
+  std::array<GroundPose, 2> start{};               // first stance of each foot
   std::vector<std::pair<Foot, GroundPose>> moves;  // in the order their stances start
 };
 
@@ -42,8 +42,9 @@ std::vector<Trial> epfl_trials(const std::string& folder) {
       continue;
     }
     std::vector<stance::Stance> st = r->take.stances;
-    std::sort(st.begin(), st.end(),
-              [](const stance::Stance& a, const stance::Stance& b) { return a.start_s < b.start_s; });
+    std::sort(st.begin(), st.end(), [](const stance::Stance& a, const stance::Stance& b) {
+      return a.start_s < b.start_s;
+    });
     Trial t;
     t.name = r->take.name;
     t.body_height_m = static_cast<float>(r->take.body_height_m);
@@ -67,12 +68,13 @@ std::vector<Trial> epfl_trials(const std::string& folder) {
 
 // Every limit the captured support poses break, with the trials that break it.
 std::map<std::string, std::vector<std::string>> broken_by_people(const std::vector<Trial>& trials,
-                                                                  const HumanLimits& limits,
-                                                                  int& supports) {
+                                                                 const HumanLimits& limits,
+                                                                 int& supports) {
   std::map<std::string, std::vector<std::string>> broken;
   supports = 0;
   for (const Trial& t : trials) {
-    const detail::StepLimits lim = detail::step_limits(limits, t.body_height_m, t.start[0], t.start[1]);
+    const detail::StepLimits lim =
+        detail::step_limits(limits, t.body_height_m, t.start[0], t.start[1]);
     std::array<GroundPose, 2> feet = t.start;
     ++supports;
     for (const auto& [foot, pose] : t.moves) {
@@ -97,10 +99,11 @@ Extremes extremes(const std::vector<Trial>& trials, const SupportLimits& l) {
     const float bh = t.body_height_m;
     std::array<GroundPose, 2> feet = t.start;
     const auto stance = [&] {
-      x.gap = std::min(x.gap, feet_gap(feet[0], feet[1], l.foot_length_bh * bh,
-                                       l.foot_width_bh * bh) / bh);
+      x.gap = std::min(
+          x.gap, feet_gap(feet[0], feet[1], l.foot_length_bh * bh, l.foot_width_bh * bh) / bh);
       x.distance = std::max(x.distance, std::hypot(feet[1].position.x - feet[0].position.x,
-                                                   feet[1].position.y - feet[0].position.y) / bh);
+                                                   feet[1].position.y - feet[0].position.y) /
+                                            bh);
       const float y = feet_yaw_rad(feet[0], feet[1]) * kRadToDeg;
       x.yaw = std::max(x.yaw, y);
       x.toe_in = std::max(x.toe_in, -y);
@@ -127,7 +130,8 @@ void expect_no_support_pose_breaks(const SteppingModel& model, const std::vector
   const SupportLimits& fitted = support_limits(model, kPopulation);
   ASSERT_TRUE(fitted.fitted) << which << " has no limits section";
   int supports = 0;
-  const auto broken = broken_by_people(trials, default_limits(&model, kPopulationSubject), supports);
+  const auto broken =
+      broken_by_people(trials, default_limits(&model, kPopulationSubject), supports);
   EXPECT_GE(supports, 760) << "every double support of the 195 trials";
   for (const auto& [limit, who] : broken) {
     ADD_FAILURE() << which << ": " << who.size() << " trials break " << limit << " (first "
