@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "runtime/planner/aggregate_placement.h"
 #include "runtime/planner/choice_draws.h"
 #include "runtime/planner/exemplar_placement.h"
 #include "runtime/planner/foot_geometry.h"
@@ -157,6 +158,22 @@ struct Search {
         return nullptr;
       }
     }
+    // The model's aggregate placement (no exemplar near, or none in the model): fitted over
+    // every strategy the people used, so only for an auto strategy (a forced one gets the rules'
+    // geometry); its label is the one chosen, as the rules'.
+    if (options->placement != PlacementOption::kRule && !strategy_forced &&
+        answers->placement != nullptr && answers->placement->fitted) {
+      const char* aggregate_broken = place_from_aggregate(
+          *ctx, foot, count, *answers->placement, options->variability, options->seed, out.seq);
+      if (aggregate_broken == nullptr) {
+        out.placement = Placement::kAggregate;
+        out.label = strategy;
+        return nullptr;
+      }
+      if (broken == nullptr || std::string_view(broken) == "no_exemplar_near") {
+        broken = aggregate_broken;
+      }
+    }
     const Strategy geometry = rule_geometry(strategy, *answers);
     const char* rule_broken = place_by_rule(*ctx, foot, count, geometry, out.seq);
     if (rule_broken == nullptr) {
@@ -166,8 +183,10 @@ struct Search {
       out.label = strategy;
       return nullptr;
     }
-    return broken != nullptr && std::string_view(broken) != "no_exemplar_near" ? broken
-                                                                               : rule_broken;
+    const bool placed_nothing = broken == nullptr ||
+                                std::string_view(broken) == "no_exemplar_near" ||
+                                std::string_view(broken) == "no_placement_model";
+    return placed_nothing ? rule_broken : broken;
   }
 
   // The smallest count from `from` up that places; kMaxFootprints + 1 if none. `first_broken`
@@ -275,12 +294,16 @@ PlanResult validate_request(const PlanRequest& r, const HumanLimits& limits, int
 PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
                           const PlannerSettings& settings, const ModelAnswers* model_answers,
                           Plan& plan) {
-  const PlanContext ctx = make_context(request, limits, settings);
+  PlanContext ctx = make_context(request, limits, settings);
   ModelAnswers rule;
   if (model_answers == nullptr) rule_answers(ctx, rule);
   const ModelAnswers& a = model_answers != nullptr ? *model_answers : rule;
   const PlanOptions& o = request.options;
   const float v = o.variability;
+  // People do not end exactly in their start relation; with variability neither does the plan.
+  const PlanContext plain = ctx;
+  const bool varied = a.placement != nullptr && !goal_is_start(ctx) &&
+                      vary_final_stance(ctx, *a.placement, v, o.seed);
 
   Plan out;
   out.model_used = model_answers != nullptr;
@@ -317,12 +340,41 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
     count = std::max(draw_index(a.p_count, v, uniform01(o.seed, kStreamStepCount)), 0);
   }
 
+  // Drawn choices (variability > 0) are drawn again, up to kRedraws times, while the foot and
+  // count drawn admit no placement: a draw from the model's distribution given that a plan
+  // exists, as people's choices are (a raise below is then for a count that no draw reached).
+  bool drawn_placed = false;
+  Attempt attempt;
+  const bool foot_drawn = o.starting_foot == FootOption::kAuto;
+  const bool count_drawn = o.step_count == kAutoStepCount && count > 0;
+  if (v > 0.0f && (foot_drawn || count_drawn)) {
+    const Search search{&ctx, &a,    &o,          strategy_forced,
+                        {},   false, Foot::kLeft, Strategy::kShortestPath};
+    for (std::uint32_t r = 0; r < kRedraws && !drawn_placed; ++r) {
+      Foot f = foot;
+      int c = count;
+      if (r > 0 && foot_drawn) {
+        const double p[2] = {a.p_left, 1.0 - a.p_left};
+        f = draw_index(p, v, uniform01(o.seed, kStreamFoot + kStreamRedraw * r)) == 1 ? Foot::kRight
+                                                                                      : Foot::kLeft;
+      }
+      if (r > 0 && count_drawn) {
+        c = std::max(
+            draw_index(a.p_count, v, uniform01(o.seed, kStreamStepCount + kStreamRedraw * r)), 0);
+      }
+      if (search.place(f, c, strategy, attempt) == nullptr) {
+        drawn_placed = true;
+        foot = f;
+        count = c;
+      }
+    }
+  }
+
   // The lowest count from the chosen one that respects every limit; then the other foot, then
   // the other strategy, each change reported. Should nothing place (a goal whose own final
   // footprints lie within min_move of the start, or a forced count more than the goal has moves
   // for), the same search again admitting null moves: the one documented exception.
-  Attempt attempt;
-  int used = kMaxFootprints + 1;
+  int used = drawn_placed ? count : kMaxFootprints + 1;
   Foot used_foot = foot;
   Strategy used_strategy = strategy;
   const char* why = nullptr;
@@ -330,7 +382,7 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
   relaxed.limits.min_move_m = 0.0f;
   relaxed.limits.min_move_turn_rad = -1.0f;
   const PlanContext* contexts[2] = {&ctx, &relaxed};
-  for (int pass = 0; pass < 2 && used > kMaxFootprints; ++pass) {
+  for (int pass = drawn_placed ? 2 : 0; pass < 2 && used > kMaxFootprints; ++pass) {
     const Search search{contexts[pass],         &a, &o, strategy_forced, {}, false, Foot::kLeft,
                         Strategy::kShortestPath};
     const char* broken = nullptr;
@@ -349,6 +401,23 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
         used_foot = feet[k];
         used_strategy = strategies[k];
       }
+    }
+  }
+  // A final stance varied away from the start relation may not cost a move that the start
+  // relation would not.
+  if (varied && used > count) {
+    const Search search{&plain, &a,    &o,          strategy_forced,
+                        {},     false, Foot::kLeft, Strategy::kShortestPath};
+    Attempt retry;
+    const char* broken = nullptr;
+    const int lower = search.lowest_count(foot, count, strategy, retry, broken);
+    if (lower < used) {
+      used = lower;
+      attempt = retry;
+      used_foot = foot;
+      used_strategy = strategy;
+      why = broken;
+      ctx = plain;
     }
   }
   if (used > kMaxFootprints) return fail(PlanStatus::kNoFeasiblePlan, why != nullptr ? why : "");
@@ -372,6 +441,7 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
 
   TimingSource timing;
   timing.stats = a.stats;
+  timing.timing = a.timing;
   timing.variability = v;
   timing.seed = o.seed;
   assemble_plan(ctx, attempt.seq, request.start, goal_in_world(request), limits, timing, out);
