@@ -66,3 +66,6 @@ file(RELATIVE_PATH holostep_pc_to_prefix "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgcon
 configure_file(holostep.pc.in ${CMAKE_CURRENT_BINARY_DIR}/holostep.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/holostep.pc
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT holostep)
+
+# The WebAssembly module of the web preview (plugin/wasm).
+add_subdirectory(wasm)

@@ -10,8 +10,10 @@ cd "$(dirname "$0")/.."
 checks="address,undefined,float-cast-overflow"
 flags="-fsanitize=$checks -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer"
 # -O1 -g1 (line tables only): half the compile time of -O2 -g (55 s -> 29 s for the heaviest
-# file), which keeps .ci/run within its hour on 2 cores; reports still name file and line.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOLOSTEP_BUILD_BENCH=OFF \
+# file), which keeps .ci/run within its hour on 2 cores; reports still name file and line. No
+# WebAssembly module: emcc does not take the sanitizers, its bytes are the first lane's, and the
+# tests that run it (node, chromium) are third-party readers, left out below.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOLOSTEP_BUILD_BENCH=OFF -DHOLOSTEP_BUILD_WASM=OFF \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=$checks" \
   >/dev/null
