@@ -406,6 +406,9 @@ io::Result<Take> AnalyzeTakeJob::Run() const {
   take.strategy = classify_strategy(path, std::min(move_first, final_first), final_first,
                                     take.body_height_m, settings.strategy, take.strategy_reason);
   if (pelvis_path != nullptr) *pelvis_path = path;
+  if (motion != nullptr) {
+    *motion = sample_take_motion(body, reg, frame, static_cast<double>(range_first) / rate);
+  }
 
   belt_task.wait();
   if (belt.suspected) take.warnings.push_back(belt.message);

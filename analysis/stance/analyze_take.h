@@ -12,6 +12,7 @@
 #include "analysis/stance/stance_automaton.h"
 #include "analysis/stance/strategy.h"
 #include "analysis/stance/take.h"
+#include "analysis/stance/take_motion.h"
 #include "analysis/stance/take_settings.h"
 
 namespace holostep::stance {
@@ -31,6 +32,9 @@ struct AnalyzeTakeJob {
   // Optional output: the filtered pelvis path in the take frame, one entry per analysed frame
   // (index 0 = Take::analysed_first_frame); what `analyze --episodes` splits sessions with.
   PelvisPath* pelvis_path = nullptr;
+  // Optional output: the feet, pelvis and head at 60 Hz in the take frame (take_motion.h), what
+  // the web preview replays beside the generated motion (`analyze --motion`).
+  TakeMotion* motion = nullptr;
   // Optional: a second thread for the right foot's registration and the contact smoothing (a
   // lone long take on a machine with a spare core). Same results with or without.
   HelperThread* helper = nullptr;

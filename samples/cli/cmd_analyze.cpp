@@ -38,6 +38,7 @@ struct AnalyzeArgs {
   unsigned jobs = 0;
   unsigned take_threads = 0;  // 0: 2 when a core is left over per job, else 1
   bool dump_criteria = false;
+  bool motion = false;  // --motion: <take>.motion.json (holostep.take-motion/1) for the preview
   bool quiet = false;
   bool episodes = false;   // --episodes: split sessions at their rests
   double max_reach = 0.4;  // --max-reach, body heights
@@ -175,6 +176,8 @@ int run(const AnalyzeArgs& args) {
         job.helper = helper.get();
         stance::PelvisPath pelvis;
         job.pelvis_path = args.episodes ? &pelvis : nullptr;
+        stance::TakeMotion motion;
+        job.motion = args.motion ? &motion : nullptr;
         auto take = job.Run();
         if (!take.ok()) {
           err = take.error().message();
@@ -193,6 +196,9 @@ int run(const AnalyzeArgs& args) {
         if (written.ok() && args.dump_criteria) {
           written = io::write_atomically(base + ".criteria.csv",
                                          figures::criteria_csv_text(criteria, take->rate_hz));
+        }
+        if (written.ok() && args.motion) {
+          written = stance::write_take_motion_json(motion, take->name, base + ".motion.json");
         }
         if (!written.ok()) {
           err = written.error().message();
@@ -244,6 +250,8 @@ void register_analyze(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 2));
   cmd->add_flag("--dump-criteria", args->dump_criteria,
                 "Also write <take>.criteria.csv with per-frame V, C and state");
+  cmd->add_flag("--motion", args->motion,
+                "Also write <take>.motion.json: feet, pelvis and head at 60 Hz for the web preview");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
   cmd->add_flag("--episodes", args->episodes,
                 "Split sessions at rests: DIR/<take>.ep<N>.take.json per episode (a take of one "

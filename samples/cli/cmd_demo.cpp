@@ -39,6 +39,7 @@
 #include "samples/cli/demo_goals.h"
 #include "samples/cli/demo_takes.h"
 #include "samples/cli/like_request.h"
+#include "samples/cli/preview_character.h"
 #include "samples/cli/preview_folder.h"
 #include "samples/cli/preview_inputs.h"
 
@@ -449,6 +450,8 @@ int run_demo(const DemoArgs& args) {
   }
   pairs.insert(pairs.end(), foot_names->begin(), foot_names->end());
   std::vector<PreviewItem> preview;
+  // The interactive mode drives the character of the animations (they hold its metre scale).
+  const std::string character_json = preview_character_json(*character.file, true);
   for (const DemoItem& item : items) {
     const std::string glb = (fs::path(dir) / item.glb_rel).string();
     auto summary = read_glb_summary(glb, pairs);
@@ -459,6 +462,7 @@ int run_demo(const DemoArgs& args) {
     p.plan_path = (fs::path(dir) / item.plan_rel).string();
     if (!item.take_rel.empty()) p.take_path = (fs::path(dir) / item.take_rel).string();
     p.foot_joints = std::make_pair(summary->left_foot, summary->right_foot);
+    p.character_json = character_json;
     preview.push_back(std::move(p));
   }
   auto page = write_preview_folder(*viewer, preview, (fs::path(dir) / "preview").string());
@@ -502,7 +506,8 @@ int run_demo(const DemoArgs& args) {
             << "open the preview through a local web server, e.g.\n"
             << "  /usr/bin/python3 -m http.server 8000 --bind 127.0.0.1 --directory " << args.out
             << "/preview\n"
-            << "  then http://127.0.0.1:8000/ and choose a repositioning in the list\n";
+            << "  then http://127.0.0.1:8000/ and choose a repositioning in the list\n"
+            << "  (or: holostep preview --serve --out " << args.out << "/preview)\n";
   return 0;
 }
 

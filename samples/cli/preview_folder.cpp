@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <system_error>
@@ -51,6 +52,8 @@ io::Result<bool> copy_into(const fs::path& from, const fs::path& to) {
   return true;
 }
 
+constexpr const char* kModuleFiles[] = {"holostep_wasm.js", "holostep_wasm.wasm"};
+
 // Fills `dir` (fresh); any failure leaves it for the caller to remove.
 io::Result<bool> fill_folder(const fs::path& dir, const std::string& viewer_dir,
                              const std::vector<std::string>& files,
@@ -60,6 +63,18 @@ io::Result<bool> fill_folder(const fs::path& dir, const std::string& viewer_dir,
     if (!copied) return copied.error();
   }
   json manifest = {{"schema", "holostep.preview/1"}, {"items", json::array()}};
+  const auto module_dir = find_module_dir(viewer_dir);
+  if (module_dir) {
+    for (const char* f : kModuleFiles) {
+      auto copied = copy_into(fs::path(module_dir.value()) / f, dir / "wasm" / f);
+      if (!copied) return copied.error();
+    }
+    manifest["module"] = "wasm/holostep_wasm.js";
+  } else {
+    manifest["module"] = nullptr;
+    manifest["module_note"] = module_dir.error().message();
+  }
+  std::map<std::string, std::string> character_files;  // text -> asset, each written once
   std::set<std::string> stems;
   for (const PreviewItem& item : items) {
     std::string stem = file_stem(item.name);
@@ -75,9 +90,29 @@ io::Result<bool> fill_folder(const fs::path& dir, const std::string& viewer_dir,
       entry["take"] = "assets/" + stem + ".take.json";
       copies.emplace_back(item.take_path, entry["take"]);
     }
+    if (!item.take_motion_path.empty()) {
+      entry["take_motion"] = "assets/" + stem + ".motion.json";
+      copies.emplace_back(item.take_motion_path, entry["take_motion"]);
+    } else {
+      entry["take_motion"] = nullptr;
+    }
     if (item.foot_joints) {
       entry["foot_joints"] = {{"left", item.foot_joints->first},
                               {"right", item.foot_joints->second}};
+    }
+    if (!item.character_json.empty()) {
+      auto [it, fresh] =
+          character_files.emplace(item.character_json, "assets/" + stem + ".character.json");
+      if (fresh) {
+        std::error_code ec;
+        fs::create_directories((dir / it->second).parent_path(), ec);
+        auto written = io::write_atomically((dir / it->second).string(), item.character_json);
+        if (!written) return written.error();
+      }
+      entry["character"] = it->second;
+    } else {
+      entry["character"] = nullptr;
+      entry["character_note"] = item.character_note;
     }
     for (const auto& [from, to] : copies) {
       auto copied = copy_into(from, dir / to);
@@ -106,6 +141,19 @@ io::Result<std::string> find_viewer_dir() {
       (exe.parent_path() / ".." / "share" / "holostep" / "viewer").lexically_normal();
   if (!fs::is_regular_file(dir / "files.txt")) {
     return io::ReadError{dir.string(), "", std::string("no staged viewer here: ") + kInstallHint};
+  }
+  return dir.string();
+}
+
+io::Result<std::string> find_module_dir(const std::string& viewer_dir) {
+  const fs::path dir = (fs::path(viewer_dir) / ".." / "wasm").lexically_normal();
+  for (const char* f : kModuleFiles) {
+    if (!fs::is_regular_file(dir / f)) {
+      return io::ReadError{(dir / f).string(), "",
+                           "the WebAssembly module is not built (emscripten was missing when the "
+                           "build ran: bash scripts/install-deps.sh, then build again); the page "
+                           "has no interactive mode"};
+    }
   }
   return dir.string();
 }

@@ -53,6 +53,7 @@ const char* family_name(const std::string& family) {
   if (family == "holostep.take") return "an analysed take";
   if (family == "holostep.model") return "a stepping model";
   if (family == "holostep.preview") return "a preview manifest";
+  if (family == "holostep.take-motion") return "a take's motion";
   return "another HoloStep file";
 }
 
@@ -256,6 +257,38 @@ io::Result<TakeSummary> read_take_summary(const std::string& path) {
       finite(stances[i], "end_s", where);
     }
     s.stance_count = static_cast<int>(stances.size());
+    return s;
+  });
+}
+
+io::Result<TakeMotionSummary> read_take_motion_summary(const std::string& path) {
+  return guarded<TakeMotionSummary>(path, [&] {
+    const json j = parse_json(read_bytes(path), "a take's motion");
+    check_schema(j, "holostep.take-motion", "a take's motion (holostep analyze --motion)");
+    TakeMotionSummary s;
+    s.rate_hz = finite(j, "rate_hz", "");
+    if (!(s.rate_hz > 0.0)) throw Bad{"rate_hz", "is not positive"};
+    finite(j, "start_s", "");
+    s.samples = count(j, "samples", "");
+    const json& points = field(j, "points", "");
+    for (const char* part : {"left_foot", "right_foot", "pelvis", "head"}) {
+      const std::string where = std::string("points.") + part;
+      const json& v = field(points, part, "points.");
+      if (std::string(part) == "head" && v.is_null()) continue;
+      if (!v.is_array() || v.size() != static_cast<std::size_t>(s.samples)) {
+        throw Bad{where, "is not a list of " + std::to_string(s.samples) + " samples"};
+      }
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const json& p = v[i];
+        if (p.is_null()) continue;
+        if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+            !p[2].is_number() || !std::isfinite(p[0].get<double>()) ||
+            !std::isfinite(p[1].get<double>()) || !std::isfinite(p[2].get<double>())) {
+          throw Bad{where + "[" + std::to_string(i) + "]", "is not [x, y, z] or null"};
+        }
+      }
+      if (std::string(part) == "head") s.has_head = true;
+    }
     return s;
   });
 }

@@ -31,6 +31,12 @@ struct TakeSummary {
   int stance_count = 0;
 };
 
+struct TakeMotionSummary {
+  int samples = 0;
+  double rate_hz = 0.0;
+  bool has_head = false;
+};
+
 struct GlbSummary {
   std::string clip;         // the animation the page plays ("holostep", else the first)
   bool clip_named = false;  // it is the one named "holostep"
@@ -44,6 +50,9 @@ std::string normalise_joint_name(const std::string& name);
 io::Result<FootJointPairs> read_foot_joint_names(const std::string& path);
 io::Result<PlanSummary> read_plan_summary(const std::string& path);
 io::Result<TakeSummary> read_take_summary(const std::string& path);
+// holostep.take-motion/1 (`holostep analyze --motion`): each point list has `samples` entries,
+// each [x, y, z] of finite numbers or null.
+io::Result<TakeMotionSummary> read_take_motion_summary(const std::string& path);
 // `candidates` are tried in order; the first pair of joints of a skin used by a mesh wins.
 io::Result<GlbSummary> read_glb_summary(const std::string& path, const FootJointPairs& candidates);
 

@@ -7,3 +7,8 @@ add_custom_target(holostep_viewer ALL
   COMMENT "Staging the web preview in ${HOLOSTEP_VIEWER_STAGE}"
   VERBATIM)
 add_dependencies(holostep holostep_viewer)
+# The WebAssembly module (plugin/wasm), staged beside the viewer in build/share/holostep/wasm:
+# `holostep preview` and `holostep demo` copy it into every page they write.
+if(TARGET holostep_wasm)
+  add_dependencies(holostep_viewer holostep_wasm)
+endif()
