@@ -63,6 +63,8 @@ set_tests_properties(Figures.SyntheticCorpusFiguresMatchTheData Figures.EpflTria
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 # The web preview: holostep preview and the page in headless chromium (tests/viewer/).
 add_subdirectory(viewer)
+# The web preview's WebAssembly module (tests/wasm/).
+add_subdirectory(wasm)
 
 # The planner tests fit a model from the shared EPFL trials with the built `holostep`.
 if(TARGET planner_tests)

@@ -70,11 +70,31 @@ export async function loadCharacter(url, footCandidates) {
   }
   makeVisibleWithoutEnvironment(root);
 
+  // Every glTF node's object (the module names joints by node index), and each one's TRS as the
+  // file has it, taken before the clip moves anything: the rest pose to return to.
+  const byNode = new Map();
+  root.traverse((o) => {
+    const index = gltf.parser.associations.get(o)?.nodes;
+    if (index !== undefined && !byNode.has(index)) byNode.set(index, o);
+  });
+  const rest = [...byNode.values()].map((o) => [o, o.position.clone(), o.quaternion.clone(), o.scale.clone()]);
+
   const mixer = new THREE.AnimationMixer(root);
   const action = mixer.clipAction(clip);
   action.play();
   const character = {
     root, skinned, clip, feet,
+    // The object three.js made for glTF node `index`, or undefined.
+    nodeObject: (index) => byNode.get(index),
+    // Every node back at the file's own transform (before the clip plays again, after the
+    // module posed joints the clip does not animate).
+    restoreRest() {
+      for (const [o, p, q, sc] of rest) {
+        o.position.copy(p);
+        o.quaternion.copy(q);
+        o.scale.copy(sc);
+      }
+    },
     footNames: { left: fileName(gltf.parser, feet.left), right: fileName(gltf.parser, feet.right) },
     clipName: clip.name || '(unnamed)',
     namedClip: clip.name === kClipName,

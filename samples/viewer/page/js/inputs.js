@@ -4,7 +4,7 @@
 // (samples/cli/preview_inputs.cpp); these catch a folder edited or assembled by hand.
 import { InputError } from './errors.js';
 
-export async function fetchJson(url, what) {
+export async function fetchText(url, what) {
   let response;
   try {
     response = await fetch(url);
@@ -12,7 +12,11 @@ export async function fetchJson(url, what) {
     throw new InputError(url, `${what} could not be fetched (${e.message})`);
   }
   if (!response.ok) throw new InputError(url, `${what} is missing (HTTP ${response.status})`);
-  const text = await response.text();
+  return response.text();
+}
+
+export async function fetchJson(url, what) {
+  const text = await fetchText(url, what);
   try {
     return JSON.parse(text);
   } catch (e) {
@@ -170,9 +174,21 @@ export function readManifest(json, file) {
       glb: str('glb'),
       plan: str('plan'),
       take: str('take', true),
+      takeMotion: str('take_motion', true),
+      character: str('character', true),
+      characterNote: typeof item.character_note === 'string' ? item.character_note : null,
       footJoints: item.foot_joints ?? null,
     };
   });
+}
+
+// The manifest's WebAssembly module (null when the preview was written without it) and why not.
+export function readManifestModule(json, file) {
+  const module = json.module ?? null;
+  if (module !== null && (typeof module !== 'string' || module === '')) {
+    throw new InputError(file, 'module is not a file name');
+  }
+  return { module, note: typeof json.module_note === 'string' ? json.module_note : null };
 }
 
 // Foot joint names compare as three.js binds them (PropertyBinding.sanitizeNodeName), in lower
@@ -191,4 +207,37 @@ export function footJointCandidates(namesJson, file, ...preferred) {
     if (p && typeof p.left === 'string' && typeof p.right === 'string') pairs.push([p.left, p.right]);
   }
   return pairs.concat(namesJson.pairs);
+}
+
+// holostep.take-motion/1 (`holostep analyze --motion`): the person's feet, pelvis and head at
+// rate_hz in the take frame; a sample is [x, y, z] or null (not seen).
+export function readTakeMotion(json, file) {
+  checkSchema(json, file, 'holostep.take-motion', "a take's motion");
+  const rate = finite(json, 'rate_hz', '', file);
+  if (rate <= 0) throw new InputError(file, `rate_hz is ${rate}, not positive`);
+  const samples = count(json, 'samples', '', file);
+  const points = field(json, 'points', '', file);
+  const track = (key, optional) => {
+    const v = field(points, key, 'points.', file);
+    if (optional && v === null) return null;
+    if (!Array.isArray(v) || v.length !== samples) {
+      throw new InputError(file, `points.${key} is not a list of ${samples} samples`);
+    }
+    v.forEach((p, i) => {
+      if (p !== null && !(Array.isArray(p) && p.length === 3 && p.every(Number.isFinite))) {
+        throw new InputError(file, `points.${key}[${i}] is not [x, y, z] or null`);
+      }
+    });
+    return v;
+  };
+  return {
+    file,
+    rateHz: rate,
+    startS: finite(json, 'start_s', '', file),
+    samples,
+    tracks: {
+      left_foot: track('left_foot'), right_foot: track('right_foot'),
+      pelvis: track('pelvis'), head: track('head', true),
+    },
+  };
 }

@@ -1,20 +1,35 @@
 // HoloStep preview: loads preview.json's item (an animated glTF, its holostep.plan/1 and
-// optionally a holostep.take/1), draws the plan and the capture on the ground, plays the
-// character, and exposes `window.holostep` for tests (docs/viewer.md).
+// optionally a holostep.take/1 with the person's motion), draws the plan and the capture on the
+// ground, plays the character, and, with the WebAssembly module, plans goals picked on the ground
+// in the page. Exposes `window.holostep` for tests (docs/viewer.md).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { makeCameraView } from './camera_view.js';
+import { capturedFigure, takeOffset } from './captured_motion.js';
 import { loadCharacter } from './character.js';
-import { installGlobalHandlers, reportError } from './errors.js';
+import { makeDrivenCharacter } from './driven_character.js';
+import { InputError, installGlobalHandlers, reportError } from './errors.js';
+import { makeGoalPicker } from './goal_picker.js';
 import { groundToWorld } from './ground_frame.js';
-import { fetchJson, footJointCandidates, readManifest, readPlan, readTake } from './inputs.js';
-import { capturedStances, plannedFootprints, startPose, targetPose } from './markers.js';
+import {
+  fetchJson, fetchText, footJointCandidates, readManifest, readManifestModule, readPlan, readTake,
+  readTakeMotion,
+} from './inputs.js';
+import { makeInteractivePanel } from './interactive_panel.js';
+import { capturedStances, goalMarker } from './markers.js';
 import { fillPanel } from './panel.js';
+import { makePlanScene } from './plan_scene.js';
+import { planRequest } from './request.js';
 import { makeTimeline } from './timeline.js';
+import { loadHoloStep } from './wasm_module.js';
 
 const kManifest = 'preview.json';
 const kFootJointNames = 'foot_joint_names.json';
 // Clip and plan durations further apart than this get a note (one 30 Hz frame).
 const kDurationTolerance_s = 1 / 30;
+// Planned once while the page loads: the module reads its model on the first plan, which then
+// does not weigh on the first goal a user picks.
+const kWarmUpRequest = '{"to": [0.0, 0.2, 0]}';
 
 function makeStage(container) {
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -49,29 +64,6 @@ function makeStage(container) {
   return { renderer, scene, camera, controls };
 }
 
-// Looks down at the scene (`box`: the markers and the character) from behind the start pose, a
-// little to its left, so the character's left foot is on the screen's left; a narrow field of
-// view keeps the character's head from looming. The view is shifted right of the panel.
-function frame(stage, box) {
-  const centre = box.getCenter(new THREE.Vector3());
-  centre.y = 0.3 * box.max.y;
-  const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 0.6);
-  const camera = stage.camera;
-  const fov = THREE.MathUtils.degToRad(camera.fov);
-  const distance = radius / Math.sin(fov / 2) / Math.min(1, camera.aspect);
-  const direction = new THREE.Vector3(0.3, 2.2, -1).normalize();
-  camera.position.copy(centre).addScaledVector(direction, distance);
-  stage.controls.target.copy(centre);
-  camera.near = distance / 100;
-  camera.far = distance * 10;
-  const panel = document.getElementById('panel');
-  const view = stage.renderer.domElement;
-  const shift = Math.min(panel.offsetWidth / 2, view.clientWidth / 4);
-  camera.setViewOffset(view.clientWidth, view.clientHeight, -shift, 0, view.clientWidth, view.clientHeight);
-  camera.updateProjectionMatrix();
-  stage.controls.update();
-}
-
 function chooseItem(items) {
   const params = new URLSearchParams(window.location.search);
   const index = Math.min(Math.max(Number(params.get('item') ?? 0) || 0, 0), items.length - 1);
@@ -87,78 +79,231 @@ function chooseItem(items) {
   return items[index];
 }
 
+// The module and the character it drives, or why the page has no interactive mode. A module
+// the manifest names but that does not load is an error of the folder, not a missing feature.
+async function loadInteractive(moduleInfo, item, character, characterText) {
+  if (!moduleInfo.module) {
+    return { reason: moduleInfo.note ?? 'the preview was written without the WebAssembly module' };
+  }
+  if (!item.character) return { reason: item.characterNote ?? 'no character file for this item' };
+  let runtime;
+  try {
+    runtime = await loadHoloStep(new URL(moduleInfo.module, window.location.href).href);
+  } catch (e) {
+    throw new InputError(moduleInfo.module, `the WebAssembly module does not load (${e.message || e})`);
+  }
+  const driven = makeDrivenCharacter(character, characterText, item.character, runtime);
+  runtime.plan(kWarmUpRequest);
+  return { runtime, driven };
+}
+
 async function boot() {
   installGlobalHandlers();
   const params = new URLSearchParams(window.location.search);
-  const manifest = readManifest(await fetchJson(kManifest, 'the preview manifest'), kManifest);
+  const manifestJson = await fetchJson(kManifest, 'the preview manifest');
+  const manifest = readManifest(manifestJson, kManifest);
+  const moduleInfo = readManifestModule(manifestJson, kManifest);
   const item = chooseItem(manifest);
-  const [planJson, takeJson, namesJson] = await Promise.all([
+  const [planJson, takeJson, namesJson, motionJson, characterText] = await Promise.all([
     fetchJson(item.plan, 'the plan'),
     item.take ? fetchJson(item.take, 'the take') : Promise.resolve(null),
     fetchJson(kFootJointNames, 'the foot joint names'),
+    item.take && item.takeMotion ? fetchJson(item.takeMotion, "the take's motion") : Promise.resolve(null),
+    item.character ? fetchText(item.character, 'the character') : Promise.resolve(null),
   ]);
-  const plan = readPlan(planJson, item.plan);
+  const filePlan = readPlan(planJson, item.plan);
   const take = takeJson ? readTake(takeJson, item.take) : null;
+  const motion = motionJson ? readTakeMotion(motionJson, item.takeMotion) : null;
   const character = await loadCharacter(item.glb,
-    footJointCandidates(namesJson, kFootJointNames, item.footJoints, plan.footJoints));
+    footJointCandidates(namesJson, kFootJointNames, item.footJoints, filePlan.footJoints));
+  const { runtime, driven, reason: offReason } =
+    await loadInteractive(moduleInfo, item, character, characterText);
+  if (driven && driven.sceneScale !== 1) {  // the loader read the file's units (e.g. centimetres)
+    character.root.scale.setScalar(driven.sceneScale);
+    character.root.updateMatrixWorld(true);
+  }
 
   const stage = makeStage(document.getElementById('view'));
-  const planned = plannedFootprints(plan);
-  const captured = take ? capturedStances(take, plan.bodyHeightM) : null;
-  stage.scene.add(startPose(plan), targetPose(plan), planned, character.root);
+  const cameraView = makeCameraView(stage);
+  const planScene = makePlanScene(stage.scene);
+  const captured = take ? capturedStances(take, filePlan.bodyHeightM) : null;
+  stage.scene.add(character.root);
   if (captured) stage.scene.add(captured);
-
-  const notes = [];
-  if (!character.namedClip) notes.push(`no animation named "holostep": playing "${character.clipName}"`);
-  if (Math.abs(character.clip.duration - plan.durationS) > kDurationTolerance_s) {
-    notes.push(`the animation lasts ${character.clip.duration.toFixed(2)} s, the plan ` +
-      `${plan.durationS.toFixed(2)} s: the pose holds its last frame past the animation's end`);
+  const person = take && motion
+    ? capturedFigure(motion, takeOffset(take, filePlan, motion), filePlan.bodyHeightM) : null;
+  if (person) {
+    stage.scene.add(person.group);
+    document.getElementById('person-toggle').hidden = false;
+    document.getElementById('legend-person').hidden = false;
+    document.getElementById('show-person').addEventListener('change', (e) => {
+      person.group.visible = e.target.checked;
+    });
   }
-  fillPanel(plan, take, notes);
-  document.title = `HoloStep preview: ${item.name}`;
 
-  const box = new THREE.Box3().setFromObject(planned);
-  for (const p of [plan.start.pelvis, plan.final.pelvis]) box.expandByPoint(groundToWorld(p.x_m, p.y_m));
-  if (captured) box.union(new THREE.Box3().setFromObject(captured));
-  // The character where it starts and where it ends.
-  box.union(character.worldBounds());
-  character.setTime(plan.durationS);
-  box.union(character.worldBounds());
-  frame(stage, box);
+  const clipNotes = [];
+  if (!character.namedClip) clipNotes.push(`no animation named "holostep": playing "${character.clipName}"`);
+  if (Math.abs(character.clip.duration - filePlan.durationS) > kDurationTolerance_s) {
+    clipNotes.push(`the animation lasts ${character.clip.duration.toFixed(2)} s, the plan ` +
+      `${filePlan.durationS.toFixed(2)} s: the pose holds its last frame past the animation's end`);
+  }
 
-  const render = () => stage.renderer.render(stage.scene, stage.camera);
-  const showTime = (t) => {
-    character.setTime(t);
-    planned.userData.update(t);
+  // What is shown: a plan and who moves the character for it, the file's clip or the module.
+  const state = { plan: filePlan, driver: 'clip', note: null };
+  const poseAt = (t) => {
+    if (state.driver === 'clip') character.setTime(t);
+    else driven.setTime(t);
   };
-  const timeline = makeTimeline(plan.durationS, showTime);
+  const showTime = (t) => {
+    poseAt(t);
+    planScene.update(t);
+    person?.update(t);
+  };
+  const timeline = makeTimeline(filePlan.durationS, showTime);
+  const render = () => stage.renderer.render(stage.scene, stage.camera);
+
+  // The markers, the character where it starts and where it ends, the captured stances.
+  const sceneBounds = () => {
+    const box = planScene.bounds();
+    for (const p of [state.plan.start.pelvis, state.plan.final.pelvis]) {
+      box.expandByPoint(groundToWorld(p.x_m, p.y_m));
+    }
+    if (captured) box.union(new THREE.Box3().setFromObject(captured));
+    const t = timeline.time;
+    for (const at of [0, state.plan.durationS]) {
+      poseAt(at);
+      box.union(character.worldBounds());
+    }
+    poseAt(t);
+    return box;
+  };
+  const show = (plan, driver, note) => {
+    state.plan = plan;
+    state.driver = driver;
+    state.note = note;
+    if (driver === 'clip') character.restoreRest();
+    planScene.show(plan);
+    timeline.setDuration(plan.durationS);
+    const notes = driver === 'clip' ? [...clipNotes] : [note ?? 'planned and moved in the page by the module'];
+    fillPanel(plan, take, notes);
+    timeline.show(0);
+  };
+  // A new plan stays in view: the camera moves only when part of it would be off screen.
+  const keepInView = () => {
+    const box = sceneBounds();
+    if (!cameraView.sees(box)) cameraView.frame(box);
+  };
+
+  show(filePlan, 'clip');
+  document.title = `HoloStep preview: ${item.name}`;
+  cameraView.frame(sceneBounds());
   timeline.show(0);
   if (params.get('autoplay') === '0') timeline.setPlaying(false);
   stage.renderer.setAnimationLoop((now) => {
     timeline.tick(now);
     render();
   });
-  render();
+  const topButton = document.getElementById('top-view');
+  const setTop = (on) => {
+    cameraView.setTop(on);
+    planScene.setOnTop(on);
+    topButton.setAttribute('aria-pressed', String(cameraView.top));
+    cameraView.frame(sceneBounds());
+    render();
+  };
+  topButton.addEventListener('click', () => setTop(!cameraView.top));
+
+  // Interactive mode: a goal picked on the ground is planned from where the shown plan ends.
+  const panel = makeInteractivePanel();
+  let lastGoal = null;
+  // `source` names the plan in errors; `note` goes to the panel.
+  const showModulePlan = (text, source, note) => {
+    let json;
+    try {
+      json = JSON.parse(text);
+    } catch (e) {
+      throw new InputError(source, `is not JSON (${e.message})`);
+    }
+    const plan = readPlan(json, source);
+    driven.start(text);
+    show(plan, 'module', note);
+    keepInView();
+    timeline.setPlaying(true);
+    panel.showBack(true);
+    return plan;
+  };
+  if (driven) {
+    panel.show();
+    const marker = goalMarker(filePlan.bodyHeightM);
+    stage.scene.add(marker);
+    makeGoalPicker(stage, marker, () => state.plan.final.pelvis.heading_deg, (goal) => {
+      const request = planRequest(state.plan.final, goal, panel.options(), state.plan.bodyHeightM);
+      const t0 = performance.now();
+      let text;
+      try {
+        text = runtime.plan(request);
+      } catch (e) {
+        lastGoal = { goal, request, error: e.message };
+        panel.status(`Not planned: ${e.message}`, true);
+        return;
+      }
+      const ms = performance.now() - t0;
+      marker.visible = false;
+      const plan = showModulePlan(text, 'the picked goal\'s plan', `planned in the page in ${ms.toFixed(2)} ms`);
+      lastGoal = { goal, request, plan: text, plan_ms: ms };
+      panel.status(`Planned in ${ms.toFixed(2)} ms: ${plan.stepCount} steps, ${plan.startingFoot} ` +
+        `foot first, ${plan.strategy.replace(/_/g, ' ')}.`);
+    });
+    panel.onBack(() => {
+      show(filePlan, 'clip');
+      panel.showBack(false);
+      panel.status('');
+      timeline.setPlaying(true);
+    });
+  } else {
+    panel.unavailable(offReason);
+  }
 
   const gl = stage.renderer.getContext();
   const debugInfo = gl.getExtension('WEBGL_debug_renderer_info');
   window.holostep = {
     ready: true,
     item: item.name,
-    footprints: planned.children.length,
+    get footprints() { return planScene.footprintCount; },
     stances: captured ? captured.children.length : 0,
-    step_count: plan.stepCount,
-    starting_foot: plan.startingFoot,
-    strategy: plan.strategy,
-    duration_s: plan.durationS,
+    get step_count() { return state.plan.stepCount; },
+    get starting_foot() { return state.plan.startingFoot; },
+    get strategy() { return state.plan.strategy; },
+    get duration_s() { return state.plan.durationS; },
     clip: { name: character.clipName, duration_s: character.clip.duration },
     foot_joints: character.footNames,
     renderer: debugInfo ? gl.getParameter(debugInfo.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER),
+    // Interactive mode: whether the module drives the character here, and why not.
+    interactive: { available: Boolean(driven), reason: offReason ?? null },
+    get driver() { return state.driver; },
+    // The last goal picked on the ground: {goal, request, plan, plan_ms} or {goal, request, error}.
+    get last_goal() { return lastGoal; },
+    get top_view() { return cameraView.top; },
+    // The person of the take: the plan-to-take time offset and the samples, or null.
+    captured: person ? { offset_s: person.offset_s, samples: motion.samples } : null,
+    // The plan (holostep.plan/1 text) of a plan request, computed in the page by the module.
+    async plan(requestJson) {
+      if (!runtime) throw new Error(`no interactive mode: ${offReason}`);
+      return runtime.plan(typeof requestJson === 'string' ? requestJson : JSON.stringify(requestJson));
+    },
+    // Shows and plays a plan (holostep.plan/1 text or object) on the character, moved by the
+    // module; footprints, setTime, footPositions and duration_s then refer to it.
+    async showPlan(planJson) {
+      if (!driven) throw new Error(`no interactive mode: ${offReason}`);
+      const plan = showModulePlan(typeof planJson === 'string' ? planJson : JSON.stringify(planJson),
+        'showPlan()', 'shown by showPlan()');
+      render();
+      return { step_count: plan.stepCount, duration_s: plan.durationS };
+    },
     // Pauses playback, poses the character at plan time t (clamped to [0, duration_s]) and
     // renders that frame; returns the time used.
     setTime(t) {
       timeline.setPlaying(false);
-      timeline.show(THREE.MathUtils.clamp(Number(t), 0, plan.durationS));
+      timeline.show(THREE.MathUtils.clamp(Number(t), 0, state.plan.durationS));
       render();
       return timeline.time;
     },
@@ -166,6 +311,13 @@ async function boot() {
     play: () => timeline.setPlaying(true),
     // World positions ([x, y, z], metres, glTF frame) of both foot joints at the current time.
     footPositions: () => character.footPositions(),
+    // The module's own model-space positions of the loader's ankle joints in the last pose (to
+    // compare with footPositions: three.js's world matrices of the same joints), or null.
+    moduleAnklePositions() {
+      if (state.driver !== 'module') return null;
+      const legs = JSON.parse(characterText).legs;
+      return { left: driven.modelPosition(legs.left.ankle), right: driven.modelPosition(legs.right.ankle) };
+    },
     // Where a ground point (plan frame) and the character's bounds fall on the canvas, in CSS
     // pixels from its top-left: lets a test read the right pixels of a screenshot.
     groundToScreen(x_m, y_m) {
@@ -190,6 +342,18 @@ async function boot() {
       }
       return { left: Math.min(...xs), top: Math.min(...ys), right: Math.max(...xs), bottom: Math.max(...ys) };
     },
+    // The top view (footprints drawn over the character) on or off; renders.
+    setTopView(on) { setTop(on); },
+    // Shows or hides the person of the take; renders.
+    showCaptured(visible) {
+      if (!person) return;
+      person.group.visible = Boolean(visible);
+      document.getElementById('show-person').checked = person.group.visible;
+      render();
+    },
+    // The person's drawn markers now: {left_foot, right_foot, pelvis, head} world positions or
+    // null (hidden, not seen, or no take motion).
+    capturedPositions: () => (person ? person.positions() : null),
   };
 }
 

@@ -12,6 +12,7 @@ export const kColours = {
   capturedRight: 0xffc266,
   start: 0x9aa0a6,
   target: 0x2fbf5f,
+  goal: 0xd94fd9,
 };
 
 // Heights above the ground, so overlapping layers do not fight for depth.
@@ -19,6 +20,7 @@ const kFillHeight_m = 0.002;
 const kStartHeight_m = 0.004;
 const kCapturedHeight_m = 0.006;
 const kTargetHeight_m = 0.008;
+const kGoalHeight_m = 0.01;
 const kLabelHeight_m = 0.03;
 // Foot size relative to body height (anthropometric tables put foot length near 0.152 bh).
 const kFootLength_bh = 0.15;
@@ -238,4 +240,16 @@ export function startPose(plan) {
 
 export function targetPose(plan) {
   return restPoseMarker(plan.final, plan.bodyHeightM, kColours.target, 'target pose', kTargetHeight_m);
+}
+
+// The goal being picked on the ground (interactive mode): a pelvis arrow along the heading, drawn
+// over the other markers until the plan for it replaces the target pose.
+export function goalMarker(bodyHeight_m) {
+  const group = new THREE.Group();
+  group.name = 'picked goal';
+  const a = arrow(1.2 * footLength(bodyHeight_m), kColours.goal);
+  a.position.y = kGoalHeight_m;
+  group.add(a);
+  group.visible = false;
+  return group;
 }

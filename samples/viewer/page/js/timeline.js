@@ -1,16 +1,20 @@
-// The timeline: a scrubber over the plan's duration and a play/pause button. Playing loops.
+// The timeline: a scrubber over the shown plan's duration and a play/pause button. Playing loops.
 export function makeTimeline(duration_s, onTime) {
   const scrub = document.getElementById('scrub');
   const play = document.getElementById('play');
   const clock = document.getElementById('clock');
-  scrub.max = String(duration_s);
-  scrub.step = String(Math.max(duration_s / 1000, 0.001));
-  const state = { time: 0, playing: true, last: null };
+  const state = { time: 0, playing: true, last: null, duration: duration_s };
+  const setDuration = (d) => {
+    state.duration = d;
+    scrub.max = String(d);
+    scrub.step = String(Math.max(d / 1000, 0.001));
+  };
+  setDuration(duration_s);
 
   const show = (t) => {
     state.time = t;
     scrub.value = String(t);
-    clock.textContent = `${t.toFixed(2)} / ${duration_s.toFixed(2)} s`;
+    clock.textContent = `${t.toFixed(2)} / ${state.duration.toFixed(2)} s`;
     onTime(t);
   };
   const setPlaying = (playing) => {
@@ -24,7 +28,9 @@ export function makeTimeline(duration_s, onTime) {
   return {
     get time() { return state.time; },
     get playing() { return state.playing; },
+    get duration() { return state.duration; },
     setPlaying,
+    setDuration,
     show,
     // Called once per animation frame with the frame's timestamp (ms).
     tick(now_ms) {
@@ -32,7 +38,7 @@ export function makeTimeline(duration_s, onTime) {
       const dt = state.last === null ? 0 : (now_ms - state.last) / 1000;
       state.last = now_ms;
       let t = state.time + dt;
-      if (t > duration_s) t = 0;
+      if (t > state.duration) t = 0;
       show(t);
       return true;
     },
