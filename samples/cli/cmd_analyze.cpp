@@ -250,8 +250,9 @@ void register_analyze(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 2));
   cmd->add_flag("--dump-criteria", args->dump_criteria,
                 "Also write <take>.criteria.csv with per-frame V, C and state");
-  cmd->add_flag("--motion", args->motion,
-                "Also write <take>.motion.json: feet, pelvis and head at 60 Hz for the web preview");
+  cmd->add_flag(
+      "--motion", args->motion,
+      "Also write <take>.motion.json: feet, pelvis and head at 60 Hz for the web preview");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
   cmd->add_flag("--episodes", args->episodes,
                 "Split sessions at rests: DIR/<take>.ep<N>.take.json per episode (a take of one "

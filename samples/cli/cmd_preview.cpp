@@ -32,7 +32,7 @@ struct PreviewArgs {
   bool serve = false;
   int port = 8000;
   CharacterArgs character;  // how the interactive mode loads --glb (file = --glb)
-  std::string name;  // default: the plan's file name without .json / .plan.json
+  std::string name;         // default: the plan's file name without .json / .plan.json
   std::string left_foot, right_foot;
 };
 

@@ -17,7 +17,7 @@ struct PreviewItem {
   std::string name;  // shown in the page; also the stem of its asset files
   std::string glb_path;
   std::string plan_path;
-  std::string take_path;                                           // empty: none
+  std::string take_path;         // empty: none
   std::string take_motion_path;  // the take's holostep.take-motion/1, or empty
   std::optional<std::pair<std::string, std::string>> foot_joints;  // left, right
   // The character as the WebAssembly module drives it (holostep.character/1, preview_character.h)
