@@ -6,6 +6,7 @@ packages=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev l
   python3 python3-numpy python3-scipy python3-sklearn python3-matplotlib clang-format
   libboost-dev librsvg2-bin  # Boost.Polygon Voronoi and SVG rasterising (holostep figures)
   chromium                   # the web preview's browser tests
+  emscripten                 # emcc: the web preview's WebAssembly module (plugin/wasm)
   blender)  # blender: the headless import check of the animated glTF files (tests/gltf)
 missing=()
 for p in "${packages[@]}"; do

@@ -58,7 +58,7 @@ endforeach()
 # anyway) and C++ exceptions caught (the JSON readers report malformed input through them).
 # NODE_PATH: emscripten's JS tools need Debian's node modules under the machine's own node.
 set(emcc ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs ${HOLOSTEP_EMCC})
-set(compile_flags -std=c++20 -O2 -DNDEBUG -ffp-contract=off -fno-math-errno -fexceptions -Wall
+set(compile_flags -std=c++20 -O2 -DNDEBUG -ffp-contract=off -fno-math-errno -fwasm-exceptions -Wall
                   -Wextra -I${PROJECT_SOURCE_DIR} -I${headers_only})
 
 set(sources ${CMAKE_CURRENT_SOURCE_DIR}/holostep_wasm.cpp ${CMAKE_CURRENT_SOURCE_DIR}/character_json.cpp)
@@ -107,7 +107,7 @@ set(exports _holostep_wasm_plan _holostep_wasm_error _holostep_wasm_set_model
             _holostep_wasm_set_character _holostep_wasm_joint_count _holostep_wasm_start_plan
             _holostep_wasm_duration _holostep_wasm_pose _holostep_wasm_models _malloc _free)
 list(JOIN exports "," exports)
-set(link_flags -O2 -fexceptions -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createHoloStep
+set(link_flags -O2 -fwasm-exceptions -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createHoloStep
                -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH=1 -sFILESYSTEM=0
                -sEXPORTED_FUNCTIONS=${exports}
                -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8)

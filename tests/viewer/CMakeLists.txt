@@ -25,3 +25,20 @@ foreach(case planned epfl bad-page)
   set_tests_properties(${name_${case}} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240
                        RESOURCE_LOCK chromium LABELS third_party_reader)
 endforeach()
+
+# holostep preview --serve: the folder on 127.0.0.1 with the right MIME types, nothing outside it.
+# No browser: it runs in the sanitizer lane too (the server is HoloStep's own code).
+add_test(NAME Viewer.ServeGivesTheFolderAndNothingElse
+         COMMAND /usr/bin/python3 ${VIEWER_TESTS}/preview_serve_test.py
+                 --holostep $<TARGET_FILE:holostep> --viewer ${VIEWER_STAGE})
+set_tests_properties(Viewer.ServeGivesTheFolderAndNothingElse PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 120)
+
+# The interactive page in one chromium session: plans computed in the page against holostep plan,
+# showPlan against holostep animate, a goal picked with the mouse, the person of the take.
+add_test(NAME Viewer.BrowserPlansAndStepsInThePage
+         COMMAND /usr/bin/python3 ${VIEWER_TESTS}/preview_interactive_test.py
+                 --holostep $<TARGET_FILE:holostep> --viewer ${VIEWER_STAGE}
+                 --module ${PROJECT_BINARY_DIR}/share/holostep/wasm --out ${VIEWER_SHOTS})
+set_tests_properties(Viewer.BrowserPlansAndStepsInThePage PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                     RESOURCE_LOCK chromium LABELS third_party_reader)

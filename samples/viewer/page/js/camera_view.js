@@ -69,15 +69,24 @@ export function makeCameraView(stage) {
     const free = freeArea(stage);
     const shift = (free.left + 1) / 4 * view.clientWidth;
     camera.setViewOffset(view.clientWidth, view.clientHeight, -shift, 0, view.clientWidth, view.clientHeight);
-    // From a distance at which the box's sphere fits, closer or farther until its corners just
-    // fit in the free area.
+    // The nearest distance at which the box's corners fit in the free area (bisection around
+    // the distance at which its sphere fits), so the scene is as large as the canvas allows.
     const direction = top ? kTopDirection : kPerspectiveDirection;
-    let distance = 0.7 * radius / Math.sin(fov / 2) / Math.min(1, camera.aspect);
-    place(centre, direction, distance);
-    for (let i = 0; i < 40 && !sees(box); i++) {
-      distance *= 1.08;
-      place(centre, direction, distance);
+    const sphere = radius / Math.sin(fov / 2) / Math.min(1, camera.aspect);
+    let near = 0.2 * sphere;
+    let far = 2 * sphere;
+    place(centre, direction, far);
+    for (let i = 0; i < 10 && !sees(box); i++) {
+      far *= 2;
+      place(centre, direction, far);
     }
+    for (let i = 0; i < 24; i++) {
+      const mid = 0.5 * (near + far);
+      place(centre, direction, mid);
+      if (sees(box)) far = mid;
+      else near = mid;
+    }
+    place(centre, direction, far);
   };
   return {
     get top() { return top; },

@@ -10,6 +10,9 @@ const kMarkerRadius_bh = 0.014;
 const kSegmentRadius_bh = 0.005;
 const kBodyColour = 0xf1f3f4;
 const kSegments = [['left_foot', 'pelvis'], ['right_foot', 'pelvis'], ['pelvis', 'head']];
+// Drawn after and over everything: the person walks where the character does, inside its mesh.
+const kRenderOrder = 20;
+const material = (colour) => new THREE.MeshBasicMaterial({ color: colour, depthTest: false, depthWrite: false });
 
 // The take time of the plan's first lift: the end of the first stance that ends among those the
 // take starts with; the plan's: its first footprint's lift_s.
@@ -30,16 +33,18 @@ export function capturedFigure(motion, offset_s, bodyHeight_m) {
   for (const [key, track] of Object.entries(motion.tracks)) {
     if (!track) continue;
     const m = new THREE.Mesh(new THREE.SphereGeometry(kMarkerRadius_bh * bodyHeight_m, 16, 12),
-      new THREE.MeshBasicMaterial({ color: colours[key] }));
+      material(colours[key]));
     m.name = `captured ${key}`;
+    m.renderOrder = kRenderOrder;
     markers[key] = m;
     group.add(m);
   }
   const segments = kSegments.filter(([a, b]) => markers[a] && markers[b]).map(([a, b]) => {
     const geometry = new THREE.CylinderGeometry(1, 1, 1, 8);
     geometry.translate(0, 0.5, 0);  // from its base: scaled to length along +Y
-    const s = new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ color: kBodyColour }));
+    const s = new THREE.Mesh(geometry, material(kBodyColour));
     s.name = `captured ${a}-${b}`;
+    s.renderOrder = kRenderOrder;
     group.add(s);
     return { a, b, mesh: s };
   });

@@ -325,6 +325,12 @@ async function boot() {
       const c = stage.renderer.domElement;
       return [(p.x + 1) / 2 * c.clientWidth, (1 - p.y) / 2 * c.clientHeight];
     },
+    // Where a world point (glTF frame, metres) falls on the canvas, in CSS pixels.
+    worldToScreen(x, y, z) {
+      const p = new THREE.Vector3(x, y, z).project(stage.camera);
+      const c = stage.renderer.domElement;
+      return [(p.x + 1) / 2 * c.clientWidth, (1 - p.y) / 2 * c.clientHeight];
+    },
     // Shows or hides the character (then renders): a test compares the two frames to find the
     // character's pixels and check that it is lit.
     showCharacter(visible) {
