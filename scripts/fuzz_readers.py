@@ -18,6 +18,11 @@ or 1 when HOLOSTEP_REQUIRE_SHARED_DATA=1). CTest runs both (Robustness.MutatedCa
 `holostep plan --check-plan`), plan requests (JSON, `holostep plan --request`) and request CSVs
 (`holostep plan --requests`), seeded with plans and requests made here.
 
+--preview adds the web preview's readers: the take's motion (holostep.take-motion/1, from
+`holostep analyze --motion`) through `holostep preview --take-motion`, seeded with a synthetic
+take's; the --out given is under a file, so a good case ends as "cannot write" (status 1) and a
+bad one as a named input error (2) after every check ran, without writing a folder each time.
+
 --model-cases N (default 300) also mutates stepping models (holostep.model/1: the built-in default
 model and one fitted here on the synthetic scenarios, with exemplars) as text and as JSON (values
 replaced by odd ones, fields dropped, arrays emptied or grown) and runs `holostep predict --model`
@@ -403,8 +408,36 @@ def plan_seeds(holostep, work):
     return seeds + [csv, plans]
 
 
+def preview_seeds(holostep, work):
+    """A synthetic take analysed with --motion, and the plan and animated GLB the preview shows
+    beside it (the built-in mannequin)."""
+    c3d = os.path.join(work, "side-step-right.c3d")
+    subprocess.run([holostep, "synth", "--scenario", "side-step-right", "--out", c3d], check=True,
+                   capture_output=True)
+    subprocess.run([holostep, "analyze", c3d, "--out", work, "--quiet", "--motion"], check=True,
+                   capture_output=True)
+    plan = os.path.join(work, "preview-seed.plan.json")
+    subprocess.run([holostep, "plan", "--to", "0.3,0.1,30", "--out", plan], check=True,
+                   capture_output=True)
+    subprocess.run([holostep, "animate", "--plan", plan, "--out", os.path.join(work, "preview-seed.glb")],
+                   check=True, capture_output=True)
+    with open(os.path.join(work, "not-a-folder"), "w") as f:
+        f.write("the preview's --out goes under this file: nothing is written\n")
+    return [os.path.join(work, "side-step-right.motion.json")]
+
+
+# The status a clean seed gives with its first reader (0 unless said here).
+CLEAN_STATUS = {".motion.json": 1}
+
+
 # What reads each kind of seed, and whether one process can take a batch of files.
 def commands_for(path, work):
+    if path.endswith(".motion.json"):
+        return [([None, "preview", "--plan", os.path.join(work, "preview-seed.plan.json"),
+                  "--glb", os.path.join(work, "preview-seed.glb"),
+                  "--take", os.path.join(work, "side-step-right.take.json"),
+                  "--out", os.path.join(work, "not-a-folder", "preview"), "--take-motion"],
+                 False, (1, 2))]
     if path.endswith(".request.json"):
         return [([None, "plan", "--request"], True, (0, 1))]
     if path.endswith(".plan.jsonl"):
@@ -419,7 +452,7 @@ def commands_for(path, work):
 
 
 def seed_extension(path):
-    for ext in (".request.json", ".plan.jsonl"):
+    for ext in (".request.json", ".plan.jsonl", ".motion.json"):
         if path.endswith(ext):
             return ext
     return os.path.splitext(path)[1].lower()
@@ -498,6 +531,8 @@ def main(argv=None):
     ap.add_argument("--keep", default=None, help="directory for the files that failed")
     ap.add_argument("--plans", action="store_true",
                     help="add plan, plan request and request CSV seeds made here")
+    ap.add_argument("--preview", action="store_true",
+                    help="add the web preview's take-motion seed made here")
     ap.add_argument("--model-cases", type=int, default=300,
                     help="mutated holostep.model/1 files run through `holostep predict`")
     args = ap.parse_args(argv)
@@ -525,13 +560,15 @@ def main(argv=None):
         paths += synthetic_seeds(args.bin, work)
     if args.plans:
         paths += plan_seeds(args.bin, work)
+    if args.preview:
+        paths += preview_seeds(args.bin, work)
     if not paths:
-        ap.error("no seeds: give --seeds, --data, --synthetic or --plans")
+        ap.error("no seeds: give --seeds, --data, --synthetic, --plans or --preview")
     seeds = [(p, open(p, "rb").read()) for p in paths]
     for p, data in seeds:  # every seed itself must read cleanly (by its first reader)
         for template, _, accepted in commands_for(p, work)[:1]:
             bad, rc, err = run([args.bin] + template[1:] + [p], accepted)
-            if bad or rc != 0:
+            if bad or rc != CLEAN_STATUS.get(seed_extension(p), 0):
                 print(f"seed {p} does not read (rc {rc}):\n{err[-2000:]}")
                 shutil.rmtree(work, ignore_errors=True)
                 return 1

@@ -42,3 +42,10 @@ add_test(NAME Viewer.BrowserPlansAndStepsInThePage
                  --module ${PROJECT_BINARY_DIR}/share/holostep/wasm --out ${VIEWER_SHOTS})
 set_tests_properties(Viewer.BrowserPlansAndStepsInThePage PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
                      RESOURCE_LOCK chromium LABELS third_party_reader)
+
+# The preview's take-motion reader under mutation (scripts/fuzz_readers.py --preview): a named
+# error, never a crash; in both lanes.
+add_test(NAME Robustness.MutatedPreviewInputsNeverCrash
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/fuzz_readers.py
+                 --bin $<TARGET_FILE:holostep> --preview --cases 300 --model-cases 0 --seed 1)
+set_tests_properties(Robustness.MutatedPreviewInputsNeverCrash PROPERTIES TIMEOUT 300)

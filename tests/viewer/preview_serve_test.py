@@ -14,6 +14,7 @@ usage: preview_serve_test.py --holostep BIN --viewer DIR
 import argparse
 import http.client
 import os
+import random
 import signal
 import socket
 import subprocess
@@ -95,6 +96,36 @@ def body(args, work):
         status, _, _ = request(port, "POST", "/index.html")
         assert status == 405, f"POST: {status}"
         assert raw(port, b"NONSENSE\r\n\r\n").startswith("HTTP/1.1 400"), "a malformed request is not 400"
+        # Mutated requests (the request parser's fuzzing): every one answered or closed, and
+        # the server still serves afterwards.
+        rng = random.Random(1)
+        seeds = [b"GET /index.html HTTP/1.1\r\nHost: x\r\n\r\n", b"HEAD /js/main.js HTTP/1.0\r\n\r\n",
+                 b"GET /assets/%41 HTTP/1.1\r\n\r\n"]
+        for i in range(200):
+            data = bytearray(rng.choice(seeds))
+            for _ in range(rng.randint(1, 4)):
+                k = rng.randrange(4)
+                at = rng.randrange(len(data) + 1)
+                if k == 0:
+                    data = data[:at]
+                elif k == 1 and data:
+                    data[min(at, len(data) - 1)] = rng.choice(b"% /.\x00\xff\r\n?#\\")
+                elif k == 2:
+                    data[at:at] = rng.choice([b"../", b"%2e%2e/", b"%", b"%0", b" ", b"\r\n\r\n", b"/" * 300])
+                else:
+                    data[at:at] = b"A" * rng.choice([10, 5000, 9000])
+            try:
+                with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+                    sock.sendall(bytes(data))
+                    sock.shutdown(socket.SHUT_WR)
+                    reply = sock.recv(65536)
+            except OSError:  # closed early (a head over 8 KB, a reset): no answer is fine
+                reply = b""
+            assert SECRET not in reply, f"request {bytes(data)!r} got the secret"
+            assert reply == b"" or reply.startswith(b"HTTP/1.1 "), f"{bytes(data)!r}: {reply[:80]!r}"
+        status, _, _ = request(port, "GET", "/")
+        assert status == 200, f"after 200 mutated requests GET / gives {status}"
+        print("200 mutated requests answered or closed, none got the secret; still serving")
         # A second server on the same port: refused with the reason.
         second = subprocess.run([args.holostep, "preview", "--serve", "--port", str(port), "--out", folder],
                                 capture_output=True, text=True, timeout=30)

@@ -176,6 +176,64 @@ TEST(CharacterJson, EveryMalformedFieldIsRefusedByName) {
   EXPECT_EQ(parse_character_json("{\"schema\": ", &raw, &placement).error, "not JSON");
 }
 
+// Mutated character files (truncations, flipped bytes, odd numbers, dropped tokens) through the
+// reader and the builder, as the module meets them: a named error or a character, never a crash
+// (the sanitizer lane runs this too).
+TEST(CharacterJson, MutatedFilesNeverCrashTheReaderOrTheBuilder) {
+  const std::string good = mannequin_json();
+  const char* const odd[] = {"nan", "1e309", "-1",     "99999999999", "\"x\"", "null",
+                             "[]",  "{}",    "1e-400", "0",           "-0",    "3.5"};
+  std::uint64_t x = 0x2545f4914f6cdd1dull;
+  const auto next = [&x] {
+    x ^= x >> 12;
+    x ^= x << 25;
+    x ^= x >> 27;
+    return x * 0x2545f4914f6cdd1dull;
+  };
+  int refused = 0;
+  int built = 0;
+  constexpr int kCases = 1500;
+  for (int i = 0; i < kCases; ++i) {
+    std::string text = good;
+    for (int m = 0, n = 1 + static_cast<int>(next() % 3); m < n; ++m) {
+      const std::size_t at = next() % text.size();
+      switch (next() % 4) {
+        case 0:
+          text.resize(at);
+          break;
+        case 1:
+          text[at] = "0123456789-+.eE,:[]{}\"\x00\xff"[next() % 22];
+          break;
+        case 2: {  // a number replaced by an odd value
+          const std::size_t start = text.find_first_of("-0123456789", at);
+          if (start == std::string::npos) break;
+          const std::size_t end = text.find_first_not_of("-+.eE0123456789", start);
+          text.replace(start, end - start, odd[next() % std::size(odd)]);
+          break;
+        }
+        default:
+          text.erase(at, std::min<std::size_t>(text.size() - at, 1 + next() % 40));
+      }
+      if (text.empty()) break;
+    }
+    RawCharacter raw;
+    CharacterPlacement placement;
+    const CharacterJsonResult r = parse_character_json(text, &raw, &placement);
+    if (!r.ok) {
+      EXPECT_FALSE(r.error.empty());
+      ++refused;
+      continue;
+    }
+    Character c;
+    if (build_character(raw, &c).empty()) ++built;
+  }
+  std::printf(
+      "%d mutated character files: %d refused by the reader, %d built, %d refused by the "
+      "builder\n",
+      kCases, refused, built, kCases - refused - built);
+  EXPECT_GT(refused, kCases / 2);
+}
+
 TEST(WasmEntry, PlansAreTheLibrarysBytesAndRefusalsCarryItsMessage) {
   const auto model = load_default_model();
   ASSERT_TRUE(model.ok());
