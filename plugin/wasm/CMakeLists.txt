@@ -9,14 +9,14 @@
 # scripts/install-deps.sh installed it and its absence is an error. scripts/sanitize.sh turns it
 # off (HOLOSTEP_BUILD_WASM=OFF): the module's bytes do not depend on the sanitizers.
 
-# The character file the module reads (holostep.character/1), natively for the CLI that writes it.
-add_library(holostep_character_json STATIC ${CMAKE_CURRENT_SOURCE_DIR}/character_json.cpp)
-target_include_directories(holostep_character_json PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(holostep_character_json PUBLIC holostep_runtime_motion)
-set_target_properties(holostep_character_json PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The character file the module reads (holostep.skeleton/1), natively for the CLI that writes it.
+add_library(holostep_skeleton_json STATIC ${CMAKE_CURRENT_SOURCE_DIR}/skeleton_json.cpp)
+target_include_directories(holostep_skeleton_json PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(holostep_skeleton_json PUBLIC holostep_runtime_motion)
+set_target_properties(holostep_skeleton_json PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The module's C entry built natively, so tests/wasm checks it against the library directly.
 add_library(holostep_wasm_native STATIC ${CMAKE_CURRENT_SOURCE_DIR}/holostep_wasm.cpp)
-target_link_libraries(holostep_wasm_native PUBLIC holostep_character_json holostep_runtime_motion)
+target_link_libraries(holostep_wasm_native PUBLIC holostep_skeleton_json holostep_runtime_motion)
 
 option(HOLOSTEP_BUILD_WASM "Build the web preview's WebAssembly module (needs emscripten's emcc)" ON)
 set(HOLOSTEP_WASM_STAGE ${PROJECT_BINARY_DIR}/share/holostep/wasm)
@@ -61,7 +61,7 @@ set(emcc ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs ${HOLOSTEP_EMCC})
 set(compile_flags -std=c++20 -O2 -DNDEBUG -ffp-contract=off -fno-math-errno -fwasm-exceptions -Wall
                   -Wextra -I${PROJECT_SOURCE_DIR} -I${headers_only})
 
-set(sources ${CMAKE_CURRENT_SOURCE_DIR}/holostep_wasm.cpp ${CMAKE_CURRENT_SOURCE_DIR}/character_json.cpp)
+set(sources ${CMAKE_CURRENT_SOURCE_DIR}/holostep_wasm.cpp ${CMAKE_CURRENT_SOURCE_DIR}/skeleton_json.cpp)
 set(runtime_parts holostep_runtime_core holostep_runtime_model holostep_runtime_planner
                   holostep_runtime_motion)
 foreach(part IN LISTS runtime_parts)

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "plugin/wasm/character_json.h"
+#include "plugin/wasm/skeleton_json.h"
 #include "runtime/model/model_loader.h"
 #include "runtime/motion/evaluate_pose.h"
 #include "runtime/planner/plan_json.h"
@@ -92,12 +92,12 @@ int holostep_wasm_set_model(const char* model_json) {
   return 1;
 }
 
-int holostep_wasm_set_character(const char* character_json) {
+int holostep_wasm_set_character(const char* skeleton_json) {
   Module& m = module();
-  if (character_json == nullptr) return fail("no character given");
+  if (skeleton_json == nullptr) return fail("no character given");
   RawCharacter raw;
-  CharacterPlacement placement;
-  const CharacterJsonResult parsed = parse_character_json(character_json, &raw, &placement);
+  SkeletonPlacement placement;
+  const SkeletonJsonResult parsed = parse_skeleton_json(skeleton_json, &raw, &placement);
   if (!parsed.ok) return fail("the character: " + parsed.error);
   Character built;
   const std::string err = build_character(raw, &built);

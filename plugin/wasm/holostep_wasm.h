@@ -17,9 +17,9 @@ const char* holostep_wasm_error(void);
 // Replaces the model the plans use with a holostep.model/1 text. 1 done, 0 refused (error set).
 int holostep_wasm_set_model(const char* model_json);
 
-// The character the poses are for (holostep.character/1, plugin/wasm/character_json.h). 1 done,
+// The character the poses are for (holostep.skeleton/1, plugin/wasm/skeleton_json.h). 1 done,
 // 0 refused (error set; the previous character and plan stay).
-int holostep_wasm_set_character(const char* character_json);
+int holostep_wasm_set_character(const char* skeleton_json);
 int holostep_wasm_joint_count(void);
 // Starts showing a plan (holostep.plan/1 text) on the character, at time 0. 1 done, 0 refused.
 int holostep_wasm_start_plan(const char* plan_json);

@@ -364,8 +364,8 @@ int fixed3_chars(double v, char (&buf)[kFixed3CharsMax]) {
       std::memcpy(out, tmp, static_cast<std::size_t>(len));
       out += len;
     }
-    std::memcpy(out, ".000", 4);
-    return static_cast<int>(out + 4 - buf);
+    for (const char c : {'.', '0', '0', '0'}) *out++ = c;
+    return static_cast<int>(out - buf);
   }
   // |v| * 1000 = m * 1000 / 2^-e, with m * 1000 < 2^63: rounded to an integer, ties to even.
   const std::uint64_t scaled = m * 1000u;

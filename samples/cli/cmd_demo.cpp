@@ -39,7 +39,7 @@
 #include "samples/cli/demo_goals.h"
 #include "samples/cli/demo_takes.h"
 #include "samples/cli/like_request.h"
-#include "samples/cli/preview_character.h"
+#include "samples/cli/preview_skeleton.h"
 #include "samples/cli/preview_folder.h"
 #include "samples/cli/preview_inputs.h"
 
@@ -451,7 +451,7 @@ int run_demo(const DemoArgs& args) {
   pairs.insert(pairs.end(), foot_names->begin(), foot_names->end());
   std::vector<PreviewItem> preview;
   // The interactive mode drives the character of the animations (they hold its metre scale).
-  const std::string character_json = preview_character_json(*character.file, true);
+  const std::string skeleton_json = preview_skeleton_json(*character.file, true);
   for (const DemoItem& item : items) {
     const std::string glb = (fs::path(dir) / item.glb_rel).string();
     auto summary = read_glb_summary(glb, pairs);
@@ -462,7 +462,7 @@ int run_demo(const DemoArgs& args) {
     p.plan_path = (fs::path(dir) / item.plan_rel).string();
     if (!item.take_rel.empty()) p.take_path = (fs::path(dir) / item.take_rel).string();
     p.foot_joints = std::make_pair(summary->left_foot, summary->right_foot);
-    p.character_json = character_json;
+    p.skeleton_json = skeleton_json;
     preview.push_back(std::move(p));
   }
   auto page = write_preview_folder(*viewer, preview, (fs::path(dir) / "preview").string());

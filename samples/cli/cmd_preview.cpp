@@ -15,7 +15,7 @@
 
 #include "samples/cli/character_source.h"
 #include "samples/cli/commands.h"
-#include "samples/cli/preview_character.h"
+#include "samples/cli/preview_skeleton.h"
 #include "samples/cli/preview_folder.h"
 #include "samples/cli/preview_inputs.h"
 #include "samples/cli/static_server.h"
@@ -141,14 +141,14 @@ int run_preview(const PreviewArgs& args) {
   character.file = args.glb;
   const runtime::gltf::LoadResult loaded = load_character(character);
   if (loaded.file) {
-    item.character_json = preview_character_json(*loaded.file, /*units_in_file=*/false);
+    item.skeleton_json = preview_skeleton_json(*loaded.file, /*units_in_file=*/false);
   } else {
     const CharacterArgs& c = args.character;
     if (!c.rig_map.empty() || !c.skin.empty() || !c.layer_clip.empty() || c.metres_per_unit != 0) {
       std::cerr << "holostep preview: " << loaded.error << "\n";  // options given for it
       return kBadInput;
     }
-    item.character_note = "the character cannot be driven: " + loaded.error;
+    item.skeleton_note = "the character cannot be driven: " + loaded.error;
   }
   auto written = write_preview_folder(*viewer, {item}, args.out);
   if (!written) return fail(kCannotWrite, written.error());
@@ -180,7 +180,7 @@ int run_preview(const PreviewArgs& args) {
   if (!module) {
     std::cout << "  note: no interactive mode: " << module.error().reason << "\n";
   } else if (!loaded.file) {
-    std::cout << "  note: no interactive mode: " << item.character_note << "\n";
+    std::cout << "  note: no interactive mode: " << item.skeleton_note << "\n";
   }
   std::cout << "wrote " << args.out << "/ (index.html, preview.json, assets/, three/"
             << (module ? ", wasm/" : "") << ")\n";

@@ -100,19 +100,19 @@ io::Result<bool> fill_folder(const fs::path& dir, const std::string& viewer_dir,
       entry["foot_joints"] = {{"left", item.foot_joints->first},
                               {"right", item.foot_joints->second}};
     }
-    if (!item.character_json.empty()) {
+    if (!item.skeleton_json.empty()) {
       auto [it, fresh] =
-          character_files.emplace(item.character_json, "assets/" + stem + ".character.json");
+          character_files.emplace(item.skeleton_json, "assets/" + stem + ".skeleton.json");
       if (fresh) {
         std::error_code ec;
         fs::create_directories((dir / it->second).parent_path(), ec);
-        auto written = io::write_atomically((dir / it->second).string(), item.character_json);
+        auto written = io::write_atomically((dir / it->second).string(), item.skeleton_json);
         if (!written) return written.error();
       }
-      entry["character"] = it->second;
+      entry["skeleton"] = it->second;
     } else {
-      entry["character"] = nullptr;
-      entry["character_note"] = item.character_note;
+      entry["skeleton"] = nullptr;
+      entry["skeleton_note"] = item.skeleton_note;
     }
     for (const auto& [from, to] : copies) {
       auto copied = copy_into(from, dir / to);

@@ -20,10 +20,10 @@ struct PreviewItem {
   std::string take_path;         // empty: none
   std::string take_motion_path;  // the take's holostep.take-motion/1, or empty
   std::optional<std::pair<std::string, std::string>> foot_joints;  // left, right
-  // The character as the WebAssembly module drives it (holostep.character/1, preview_character.h)
-  // for the page's interactive mode; empty with `character_note` saying why there is none.
-  std::string character_json;
-  std::string character_note;
+  // The character as the WebAssembly module drives it (holostep.skeleton/1, preview_character.h)
+  // for the page's interactive mode; empty with `skeleton_note` saying why there is none.
+  std::string skeleton_json;
+  std::string skeleton_note;
 };
 
 // The WebAssembly module staged beside the viewer (../wasm: holostep_wasm.js and .wasm), or an

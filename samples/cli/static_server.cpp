@@ -21,9 +21,13 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxRequestBytes = 8192;  // a request line and headers; no bodies
-constexpr int kTimeoutS = 10;                   // an idle or slow connection is closed after it
-constexpr int kMaxConnections = 16;             // beyond it a connection is refused (503)
-constexpr std::size_t kChunkBytes = 64 * 1024;
+// An idle or stalled connection is closed after this. Long: a browser opens connections ahead
+// of need and sends a request on one many seconds later (a page still loading its modules on a
+// busy machine); closing it first makes that request fail.
+constexpr int kTimeoutS = 60;
+constexpr int kMaxConnections = 64;  // beyond it a connection is refused (503)
+constexpr int kStopGraceMs = 2000;   // on SIGINT / SIGTERM, for responses being sent
+constexpr std::size_t kChunkBytes = std::size_t{64} * 1024;
 
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_active{0};
@@ -184,7 +188,7 @@ std::string resolve_request(const std::string& root, const std::string& target) 
   // The real file must still lie below the root (a symbolic link may point anywhere).
   const fs::path real = fs::canonical(path, ec);
   if (ec || !fs::is_regular_file(real, ec)) return "";
-  const std::string r = real.string();
+  std::string r = real.string();
   if (r.size() <= root.size() || r.compare(0, root.size(), root) != 0 || r[root.size()] != '/') {
     return "";
   }
@@ -248,9 +252,9 @@ ServeResult serve_folder(const std::string& folder, int port,
     }).detach();
   }
   ::close(listener);
-  // Connections still open end within their timeout.
-  for (int waited = 0; g_active.load() > 0 && waited < (kTimeoutS + 1) * 10; ++waited) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // A response being sent gets a moment to finish; idle connections end with the process.
+  for (int waited = 0; g_active.load() > 0 && waited < kStopGraceMs / 50; ++waited) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);

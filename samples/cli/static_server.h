@@ -2,7 +2,8 @@
 // 127.0.0.1 only, files below the folder only (no "..", no symbolic link leading out, no hidden
 // files), the MIME types a browser needs for the page (text/javascript for ES modules,
 // application/wasm for streaming compilation, model/gltf-binary). One thread per connection,
-// a few at a time, each with a timeout, so an idle connection of the browser blocks nothing.
+// up to 64 at a time, each closed after a minute idle, so an idle connection the browser opened
+// ahead of need blocks nothing.
 #pragma once
 
 #include <functional>

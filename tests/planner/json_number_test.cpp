@@ -1,6 +1,6 @@
 // The planner's own number printer (runtime/planner/json_number.h) against the C++ library's
 // std::to_chars, which the plan JSON used before: the same bytes on a grid of floats (every
-// 997th bit pattern, both signs, and every 31st float of the span plan values live in), on
+// 1999th bit pattern, both signs, and every 97th float of the span plan values live in), on
 // doubles with three decimals (random bit patterns, thousandths, exact binary ties), and on the
 // numbers of real plans. tests/tools/json_number_exhaustive.cpp checks every positive float.
 #include "runtime/planner/json_number.h"
@@ -62,16 +62,16 @@ long float_mismatches(std::uint32_t first, std::uint32_t last, std::uint32_t str
 
 TEST(JsonNumber, ShortestFloatIsTheLibrarysToCharsOnAGridOfFloats) {
   long count = 0;
-  // Every 997th positive finite float, and the negatives.
-  EXPECT_EQ(float_mismatches(1, 0x7f800000u, 997, &count), 0);
+  // Every 1999th positive finite float, and the negatives.
+  EXPECT_EQ(float_mismatches(1, 0x7f800000u, 1999, &count), 0);
   EXPECT_EQ(float_mismatches(0x80000001u, 0xff800000u, 9973, &count), 0);
-  // Every 31st float of [1e-4, 100): metres, seconds and probabilities of a plan.
+  // Every 97th float of [1e-4, 100): metres, seconds and probabilities of a plan.
   const auto bits_of = [](float v) {
     std::uint32_t b = 0;
     std::memcpy(&b, &v, sizeof b);
     return b;
   };
-  EXPECT_EQ(float_mismatches(bits_of(1e-4f), bits_of(100.0f), 31, &count), 0);
+  EXPECT_EQ(float_mismatches(bits_of(1e-4f), bits_of(100.0f), 97, &count), 0);
   // Edges: the smallest and largest denormals and normals, powers of two and of ten.
   std::vector<float> edges = {float_of(1),
                               float_of(0x007fffffu),

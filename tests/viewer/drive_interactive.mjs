@@ -30,6 +30,7 @@ const args = ['--headless', '--no-sandbox', '--disable-gpu', '--use-gl=swiftshad
   '--disable-component-update', '--disable-sync'];
 const profile = mkdtempSync(join(tmpdir(), 'holostep-chromium-'));
 const out = { url, ready: false, errors: [], failed_requests: [] };
+let phase = 'load';  // named in a failed request, so a failure says when it happened
 const colours = { left: [0x2f, 0x7f, 0xe0], right: [0xe0, 0x60, 0x2f] };  // markers.js kColours
 
 let context;
@@ -40,8 +41,12 @@ try {
   const page = context.pages()[0] ?? await context.newPage();
   page.on('console', (m) => { if (m.type() === 'error') out.errors.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => out.errors.push(`page: ${e.message}`));
-  page.on('requestfailed', (r) => out.failed_requests.push(`${r.url()}: ${r.failure()?.errorText}`));
+  page.on('requestfailed', (r) => out.failed_requests.push(`${r.url()}: ${r.failure()?.errorText} (${phase})`));
   page.on('response', (r) => { if (r.status() >= 400) out.failed_requests.push(`${r.url()}: HTTP ${r.status()}`); });
+  out.debug = [];
+  const t0 = Date.now();
+  page.on('request', (r) => out.debug.push(`req ${r.url().split('/').pop()} ${Date.now() - t0} ${r.resourceType()}`));
+  page.on('requestfinished', (r) => out.debug.push(`fin ${r.url().split('/').pop()} ${Date.now() - t0}`));
 
   await page.goto(url, { waitUntil: 'load' });
   await page.waitForFunction(
@@ -54,6 +59,7 @@ try {
   out.captured = await page.evaluate(() => window.holostep.captured);
 
   // 1. Plans computed in the page, and their cost per call.
+  phase = 'plans';
   Object.assign(out, await page.evaluate(async ({ requests, rounds }) => {
     const h = window.holostep;
     const plans = [];
@@ -74,10 +80,14 @@ try {
       perRound.push((performance.now() - t0) / requests.length);
     }
     perRound.sort((a, b) => a - b);
-    return { plans, ms_per_plan: { rounds: perRound, median: perRound[Math.floor(perRound.length / 2)] } };
+    // The least round is the cost when the page runs undisturbed; on a busy machine the others
+    // include the time the browser was not scheduled.
+    return { plans, ms_per_plan: { rounds: perRound, min: perRound[0],
+      median: perRound[Math.floor(perRound.length / 2)] } };
   }, { requests: spec.requests, rounds: spec.timing_rounds }));
 
   // 2. A plan shown and played by the module.
+  phase = 'showPlan';
   out.show = await page.evaluate(async ({ plan, times, colours }) => {
     const h = window.holostep;
     const shown = await h.showPlan(plan);
@@ -113,6 +123,7 @@ try {
   await page.evaluate(() => window.holostep.setTopView(false));
 
   // 3. A goal picked with the mouse, with the panel's choices.
+  phase = 'goal';
   await page.selectOption('#opt-foot', spec.click.foot);
   await page.selectOption('#opt-strategy', spec.click.strategy);
   await page.selectOption('#opt-steps', String(spec.click.steps));
@@ -144,6 +155,7 @@ try {
   });
 
   // 4. Back to the file's plan; the person of the take beside the character.
+  phase = 'person';
   await page.click('#file-plan');
   out.back = await page.evaluate((times) => {
     const h = window.holostep;
@@ -172,6 +184,7 @@ try {
 } catch (e) {
   out.errors.push(`driver: ${e.message}`);
 } finally {
+  phase = 'close';
   if (context) await context.close();
   rmSync(profile, { recursive: true, force: true });
 }

@@ -77,8 +77,9 @@ def check_plans(result, native, requests):
         identical += same
     timing = result["ms_per_plan"]
     print(f"{len(requests)} plans computed in the page equal holostep plan's ({identical} "
-          f"byte-identical); {timing['median']:.3f} ms per plan call (median of "
-          f"{len(timing['rounds'])} rounds of {len(requests)}, measured in the page)")
+          f"byte-identical); per plan call, measured in the page over {len(timing['rounds'])} "
+          f"rounds of {len(requests)}: {timing['min']:.3f} ms in the fastest round, "
+          f"{timing['median']:.3f} ms median (this machine's load included)")
     assert timing["median"] < 50, f"{timing['median']} ms per plan: something is badly wrong"
 
 
@@ -167,7 +168,7 @@ def body(args, work):
     folder = os.path.join(work, "preview")
     vh.run([args.holostep, "preview", "--plan", plan_path, "--glb", glb, "--take", take_path, "--out", folder])
     manifest = json.load(open(os.path.join(folder, "preview.json")))
-    assert manifest["module"] and manifest["items"][0]["character"] and manifest["items"][0]["take_motion"], manifest
+    assert manifest["module"] and manifest["items"][0]["skeleton"] and manifest["items"][0]["take_motion"], manifest
 
     requests = grid_requests()[::7]
     native = native_plans(args.holostep, requests, work)
@@ -191,7 +192,7 @@ def body(args, work):
     lift_take = min(s["end_s"] for s in take["stances"] if s["start_s"] <= first + 1e-6)
     offset = lift_take - min(f["lift_s"] for f in json.load(open(plan_path))["footprints"])
     take_times = [(s["start_s"] + s["end_s"]) / 2 for s in moves]
-    spec = {"requests": [json.dumps(r) for r in requests], "timing_rounds": 9,
+    spec = {"requests": [json.dumps(r) for r in requests], "timing_rounds": 30,
             "show_plan": open(show_path).read(), "show_times": show_times,
             "click": {"goal": goal, "heading_deg": heading, "foot": CLICK["foot"],
                       "strategy": CLICK["strategy"], "steps": CLICK["steps"]},
@@ -211,7 +212,7 @@ def body(args, work):
     result = json.loads(proc.stdout.strip().splitlines()[-1])
     assert result["ready"], f"page not ready: {result.get('title')} {result['errors']}"
     assert result["errors"] == [], f"console errors / exceptions: {result['errors']}"
-    assert result["failed_requests"] == [], f"failed requests: {result['failed_requests']}"
+    assert result["failed_requests"] == [], f"failed requests: {result['failed_requests']} {result.get('debug')}"
     assert result["interactive"] == {"available": True, "reason": None}, result["interactive"]
     assert abs(result["captured"]["offset_s"] - offset) < 1e-9, (result["captured"], offset)
     check_plans(result, native, requests)

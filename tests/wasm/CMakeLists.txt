@@ -1,7 +1,7 @@
 # The WebAssembly module (plugin/wasm, docs/viewer.md "The module"): its character file and C
 # entry built natively (wasm_tests, in both lanes), the module under node against the native
 # planner on a grid of requests, and the exhaustive printer check (built on demand only).
-add_executable(wasm_tests ${CMAKE_CURRENT_SOURCE_DIR}/character_json_test.cpp)
+add_executable(wasm_tests ${CMAKE_CURRENT_SOURCE_DIR}/skeleton_json_test.cpp)
 target_link_libraries(wasm_tests PRIVATE holostep_wasm_native holostep_runtime holostep_test_support
                                          GTest::gtest_main)
 gtest_discover_tests(wasm_tests DISCOVERY_TIMEOUT 60)

@@ -1,12 +1,12 @@
 // The character driven by the WebAssembly module: the same motion as `holostep animate`
-// (runtime/motion, the loader's Character from holostep.character/1), evaluated at the exact
+// (runtime/motion, the loader's Character from holostep.skeleton/1), evaluated at the exact
 // plan time of each frame and written into the glTF's joints as three.js made them. Joints are
 // found by glTF node index, so names (renamed by three.js when two nodes share one) never matter.
 import { InputError } from './errors.js';
 
 const kLocalFloats = 10;  // translation xyz, rotation xyzw, scale xyz (wasm_module.js pose())
 
-// `character`: character.js's; `characterText`/`characterFile`: the holostep.character/1 text and
+// `character`: character.js's; `characterText`/`characterFile`: the holostep.skeleton/1 text and
 // its file name; `runtime`: wasm_module.js's. Throws an InputError naming the file when the
 // character does not fit the glTF or the module refuses it.
 export function makeDrivenCharacter(character, characterText, characterFile, runtime) {

@@ -175,8 +175,8 @@ export function readManifest(json, file) {
       plan: str('plan'),
       take: str('take', true),
       takeMotion: str('take_motion', true),
-      character: str('character', true),
-      characterNote: typeof item.character_note === 'string' ? item.character_note : null,
+      skeleton: str('skeleton', true),
+      skeletonNote: typeof item.skeleton_note === 'string' ? item.skeleton_note : null,
       footJoints: item.foot_joints ?? null,
     };
   });

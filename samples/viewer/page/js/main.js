@@ -85,14 +85,14 @@ async function loadInteractive(moduleInfo, item, character, characterText) {
   if (!moduleInfo.module) {
     return { reason: moduleInfo.note ?? 'the preview was written without the WebAssembly module' };
   }
-  if (!item.character) return { reason: item.characterNote ?? 'no character file for this item' };
+  if (!item.skeleton) return { reason: item.skeletonNote ?? 'no skeleton file for this item' };
   let runtime;
   try {
     runtime = await loadHoloStep(new URL(moduleInfo.module, window.location.href).href);
   } catch (e) {
     throw new InputError(moduleInfo.module, `the WebAssembly module does not load (${e.message || e})`);
   }
-  const driven = makeDrivenCharacter(character, characterText, item.character, runtime);
+  const driven = makeDrivenCharacter(character, characterText, item.skeleton, runtime);
   runtime.plan(kWarmUpRequest);
   return { runtime, driven };
 }
@@ -109,7 +109,7 @@ async function boot() {
     item.take ? fetchJson(item.take, 'the take') : Promise.resolve(null),
     fetchJson(kFootJointNames, 'the foot joint names'),
     item.take && item.takeMotion ? fetchJson(item.takeMotion, "the take's motion") : Promise.resolve(null),
-    item.character ? fetchText(item.character, 'the character') : Promise.resolve(null),
+    item.skeleton ? fetchText(item.skeleton, 'the skeleton') : Promise.resolve(null),
   ]);
   const filePlan = readPlan(planJson, item.plan);
   const take = takeJson ? readTake(takeJson, item.take) : null;

@@ -39,7 +39,7 @@ export async function loadHoloStep(url, options = {}) {
     setModel(modelJson) {
       if (!withString(m, modelJson, (p) => m._holostep_wasm_set_model(p))) throw new Error(error());
     },
-    // The character the poses are for (holostep.character/1 text).
+    // The character the poses are for (holostep.skeleton/1 text).
     setCharacter(characterJson) {
       if (!withString(m, characterJson, (p) => m._holostep_wasm_set_character(p))) {
         throw new Error(error());

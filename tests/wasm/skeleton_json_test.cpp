@@ -1,8 +1,8 @@
-// holostep.character/1 (plugin/wasm/character_json.h): a character written and read back drives
+// holostep.skeleton/1 (plugin/wasm/skeleton_json.h): a character written and read back drives
 // the same motion as the loaded one (the module in the web preview gets nothing else), and every
 // malformed field is refused by name; the module's C entry (built natively here) gives the
 // library's plan bytes and its poses.
-#include "plugin/wasm/character_json.h"
+#include "plugin/wasm/skeleton_json.h"
 
 #include <gtest/gtest.h>
 
@@ -33,10 +33,10 @@ const gltf::CharacterFile& mannequin() {
 }
 
 std::string mannequin_json() {
-  CharacterPlacement placement;
+  SkeletonPlacement placement;
   placement.source = "mannequin";
   placement.nodes = mannequin().joint_nodes;
-  return character_to_json(mannequin().character, placement);
+  return skeleton_to_json(mannequin().character, placement);
 }
 
 // Model-space joint positions of `c` following `plan` at time t.
@@ -60,14 +60,14 @@ std::vector<glm::vec3> pose_of(const Character& c, const Plan& plan, float t) {
 // Writes `file`'s character, reads it back and drives both through the fixture plans.
 void expect_same_motion_after_read_back(const gltf::CharacterFile& file) {
   const Character& original = file.character;
-  CharacterPlacement placement;
+  SkeletonPlacement placement;
   placement.source = file.source;
   placement.nodes = file.joint_nodes;
   placement.scene_scale = file.units_node >= 0 ? file.metres_per_unit : 1.0f;
-  const std::string text = character_to_json(original, placement);
+  const std::string text = skeleton_to_json(original, placement);
   RawCharacter raw;
-  CharacterPlacement read_placement;
-  const CharacterJsonResult parsed = parse_character_json(text, &raw, &read_placement);
+  SkeletonPlacement read_placement;
+  const SkeletonJsonResult parsed = parse_skeleton_json(text, &raw, &read_placement);
   ASSERT_TRUE(parsed.ok) << parsed.error;
   EXPECT_EQ(read_placement.nodes, file.joint_nodes);
   EXPECT_EQ(read_placement.scene_scale, placement.scene_scale);
@@ -102,20 +102,20 @@ void expect_same_motion_after_read_back(const gltf::CharacterFile& file) {
               file.source.c_str(), poses, original.joint_count(), worst);
 }
 
-TEST(CharacterJson, ReadBackDrivesTheSameMotionAsTheMannequin) {
+TEST(SkeletonJson, ReadBackDrivesTheSameMotionAsTheMannequin) {
   expect_same_motion_after_read_back(mannequin());
   // Written again, the same text: every float goes through its shortest round-trip form.
   RawCharacter raw;
-  CharacterPlacement placement;
-  ASSERT_TRUE(parse_character_json(mannequin_json(), &raw, &placement).ok);
+  SkeletonPlacement placement;
+  ASSERT_TRUE(parse_skeleton_json(mannequin_json(), &raw, &placement).ok);
   Character rebuilt;
   ASSERT_EQ(build_character(raw, &rebuilt), "");
-  EXPECT_EQ(character_to_json(rebuilt, placement), mannequin_json());
+  EXPECT_EQ(skeleton_to_json(rebuilt, placement), mannequin_json());
 }
 
 // Third-party rigs: a Z-up root matrix and non-joint nodes (RiggedFigure); an IK-style robot in
 // its own units (0.4 m per unit: the page scales its scene) with its idle clip layered on.
-TEST(CharacterJson, ReadBackDrivesTheSameMotionAsThirdPartyRigs) {
+TEST(SkeletonJson, ReadBackDrivesTheSameMotionAsThirdPartyRigs) {
   {
     HOLOSTEP_SHARED_FILE(path, "gltf-rigged-figure/RiggedFigure.glb");
     const gltf::LoadResult loaded = gltf::load_character_file(path, {});
@@ -132,7 +132,7 @@ TEST(CharacterJson, ReadBackDrivesTheSameMotionAsThirdPartyRigs) {
   expect_same_motion_after_read_back(*loaded.file);
 }
 
-TEST(CharacterJson, EveryMalformedFieldIsRefusedByName) {
+TEST(SkeletonJson, EveryMalformedFieldIsRefusedByName) {
   const nlohmann::json good = nlohmann::json::parse(mannequin_json());
   struct Case {
     const char* name;
@@ -166,20 +166,20 @@ TEST(CharacterJson, EveryMalformedFieldIsRefusedByName) {
     nlohmann::json j = good;
     c.mutate(j);
     RawCharacter raw;
-    CharacterPlacement placement;
-    const CharacterJsonResult r = parse_character_json(j.dump(), &raw, &placement);
+    SkeletonPlacement placement;
+    const SkeletonJsonResult r = parse_skeleton_json(j.dump(), &raw, &placement);
     EXPECT_FALSE(r.ok) << c.name;
     EXPECT_NE(r.error.find(c.expected), std::string::npos) << c.name << ": " << r.error;
   }
   RawCharacter raw;
-  CharacterPlacement placement;
-  EXPECT_EQ(parse_character_json("{\"schema\": ", &raw, &placement).error, "not JSON");
+  SkeletonPlacement placement;
+  EXPECT_EQ(parse_skeleton_json("{\"schema\": ", &raw, &placement).error, "not JSON");
 }
 
 // Mutated character files (truncations, flipped bytes, odd numbers, dropped tokens) through the
 // reader and the builder, as the module meets them: a named error or a character, never a crash
 // (the sanitizer lane runs this too).
-TEST(CharacterJson, MutatedFilesNeverCrashTheReaderOrTheBuilder) {
+TEST(SkeletonJson, MutatedFilesNeverCrashTheReaderOrTheBuilder) {
   const std::string good = mannequin_json();
   const char* const odd[] = {"nan", "1e309", "-1",     "99999999999", "\"x\"", "null",
                              "[]",  "{}",    "1e-400", "0",           "-0",    "3.5"};
@@ -217,8 +217,8 @@ TEST(CharacterJson, MutatedFilesNeverCrashTheReaderOrTheBuilder) {
       if (text.empty()) break;
     }
     RawCharacter raw;
-    CharacterPlacement placement;
-    const CharacterJsonResult r = parse_character_json(text, &raw, &placement);
+    SkeletonPlacement placement;
+    const SkeletonJsonResult r = parse_skeleton_json(text, &raw, &placement);
     if (!r.ok) {
       EXPECT_FALSE(r.error.empty());
       ++refused;
@@ -254,7 +254,7 @@ TEST(WasmEntry, PlansAreTheLibrarysBytesAndRefusalsCarryItsMessage) {
 }
 
 TEST(WasmEntry, PosesAreTheMotionsOfTheCharacterItWasGiven) {
-  EXPECT_EQ(holostep_wasm_set_character("{\"schema\": \"holostep.character/1\"}"), 0);
+  EXPECT_EQ(holostep_wasm_set_character("{\"schema\": \"holostep.skeleton/1\"}"), 0);
   EXPECT_NE(std::string(holostep_wasm_error()).find("scene_scale"), std::string::npos);
   ASSERT_EQ(holostep_wasm_set_character(mannequin_json().c_str()), 1) << holostep_wasm_error();
   const Character& c = mannequin().character;

@@ -1,4 +1,4 @@
-#include "plugin/wasm/character_json.h"
+#include "plugin/wasm/skeleton_json.h"
 
 #include <cmath>
 #include <exception>
@@ -120,11 +120,11 @@ ArmJoints read_arm(const json& v, const std::string& where, int count) {
   return a;
 }
 
-void parse(const json& doc, RawCharacter& raw, CharacterPlacement& placement) {
+void parse(const json& doc, RawCharacter& raw, SkeletonPlacement& placement) {
   if (!doc.is_object()) throw FieldError{"character", "expected a JSON object"};
   const json& schema = member(doc, "schema", "");
-  if (!schema.is_string() || schema.get<std::string>().rfind("holostep.character/1", 0) != 0) {
-    throw FieldError{"schema", "expected \"holostep.character/1\""};
+  if (!schema.is_string() || schema.get<std::string>().rfind("holostep.skeleton/1", 0) != 0) {
+    throw FieldError{"schema", "expected \"holostep.skeleton/1\""};
   }
   if (doc.contains("source") && doc["source"].is_string()) {
     placement.source = doc["source"].get<std::string>();
@@ -232,12 +232,12 @@ RawCharacter raw_character_of(const Character& c) {
   return raw;
 }
 
-std::string character_to_json(const Character& c, const CharacterPlacement& placement) {
+std::string skeleton_to_json(const Character& c, const SkeletonPlacement& placement) {
   std::string out;
   const int n = c.joint_count();
   out.reserve(512 + 220 * static_cast<std::size_t>(n) + 40 * c.layer_rotations.size());
   out += "{\"schema\":\"";
-  out += kCharacterSchema;
+  out += kSkeletonSchema;
   out += "\",\"source\":";
   text(out, placement.source);
   out += ",\"scene_scale\":";
@@ -304,9 +304,9 @@ std::string character_to_json(const Character& c, const CharacterPlacement& plac
   return out;
 }
 
-CharacterJsonResult parse_character_json(std::string_view text, RawCharacter* raw,
-                                         CharacterPlacement* placement) {
-  CharacterJsonResult result;
+SkeletonJsonResult parse_skeleton_json(std::string_view text, RawCharacter* raw,
+                                         SkeletonPlacement* placement) {
+  SkeletonJsonResult result;
   try {
     const json doc = json::parse(text.begin(), text.end(), nullptr, false);
     if (doc.is_discarded()) {
@@ -314,7 +314,7 @@ CharacterJsonResult parse_character_json(std::string_view text, RawCharacter* ra
       return result;
     }
     RawCharacter r;
-    CharacterPlacement p;
+    SkeletonPlacement p;
     parse(doc, r, p);
     *raw = std::move(r);
     *placement = std::move(p);

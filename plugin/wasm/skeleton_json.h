@@ -1,4 +1,4 @@
-// holostep.character/1 (docs/formats.md): a built Character as JSON, so that a runtime without
+// holostep.skeleton/1 (docs/formats.md): a built Character as JSON, so that a runtime without
 // a glTF loader (the WebAssembly module in the web preview) drives the same character as
 // `holostep animate`. The native loader (runtime/gltf) reads the .glb once; the page fetches
 // this file and hands it to the module, which rebuilds the Character with build_character().
@@ -18,10 +18,10 @@
 
 namespace holostep::runtime {
 
-inline constexpr const char* kCharacterSchema = "holostep.character/1";
+inline constexpr const char* kSkeletonSchema = "holostep.skeleton/1";
 
 // What the page needs beside the character itself.
-struct CharacterPlacement {
+struct SkeletonPlacement {
   std::string source;        // the .glb it was read from (for messages)
   std::vector<int> nodes;    // joint index -> glTF node index (skin.joints)
   float scene_scale = 1.0f;  // uniform scale to put above the file's scene (metres per unit)
@@ -31,15 +31,15 @@ struct CharacterPlacement {
 // the built Character (parent offsets as similarities, the legs' and body's joint indices).
 RawCharacter raw_character_of(const Character& character);
 
-std::string character_to_json(const Character& character, const CharacterPlacement& placement);
+std::string skeleton_to_json(const Character& character, const SkeletonPlacement& placement);
 
-struct CharacterJsonResult {
+struct SkeletonJsonResult {
   bool ok = false;
   std::string error;  // names the field: "joints[3].rest.r: expected [x, y, z, w]"
 };
-// Parses holostep.character/1 into the builder's input; `raw` and `placement` are left as they
+// Parses holostep.skeleton/1 into the builder's input; `raw` and `placement` are left as they
 // were unless ok. Never throws.
-CharacterJsonResult parse_character_json(std::string_view text, RawCharacter* raw,
-                                         CharacterPlacement* placement);
+SkeletonJsonResult parse_skeleton_json(std::string_view text, RawCharacter* raw,
+                                         SkeletonPlacement* placement);
 
 }  // namespace holostep::runtime
