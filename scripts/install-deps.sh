@@ -7,6 +7,7 @@ packages=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev l
   libboost-dev librsvg2-bin  # Boost.Polygon Voronoi and SVG rasterising (holostep figures)
   chromium                   # the web preview's browser tests
   emscripten                 # emcc: the web preview's WebAssembly module (plugin/wasm)
+  mono-mcs mono-runtime      # the C# binding's samples and tests (plugin/bindings/csharp)
   blender)  # blender: the headless import check of the animated glTF files (tests/gltf)
 missing=()
 for p in "${packages[@]}"; do
