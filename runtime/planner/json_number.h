@@ -5,7 +5,7 @@
 // WebAssembly build (emscripten 3.1.6's libc++) has no floating-point to_chars, and the plan
 // JSON must be the same bytes in the browser as in `holostep plan`. The functions write
 // exactly what libstdc++'s to_chars writes (checked against it on every positive float and on a
-// grid of doubles: tests/planner/json_number_test.cpp, docs/planner.md "Numbers in the JSON").
+// grid of doubles: tests/planner/json_number_test.cpp; docs/planner.md, "Numbers in the JSON").
 #pragma once
 
 #include <cmath>

@@ -27,6 +27,7 @@ constexpr std::size_t kMaxRequestBytes = 8192;  // a request line and headers; n
 constexpr int kTimeoutS = 60;
 constexpr int kMaxConnections = 64;  // beyond it a connection is refused (503)
 constexpr int kStopGraceMs = 2000;   // on SIGINT / SIGTERM, for responses being sent
+constexpr int kLingerS = 1;          // after a response, for the client to close first
 constexpr std::size_t kChunkBytes = std::size_t{64} * 1024;
 
 std::atomic<bool> g_stop{false};
@@ -78,6 +79,23 @@ bool read_head(int fd, std::string& head) {
     head.append(buf, static_cast<std::size_t>(got));
   }
   return true;
+}
+
+// Closes after the response without a reset: the write side first (the client reads the whole
+// response and its end), then whatever the client still sends is read and dropped until it
+// closes or a second passes. Closing a socket with unread bytes sends a reset, and a browser may
+// then drop a response it already holds.
+void linger_close(int fd) {
+  ::shutdown(fd, SHUT_WR);
+  timeval tv{kLingerS, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  char buf[4096];
+  for (std::size_t drained = 0; drained < kMaxRequestBytes * 8;) {
+    const ssize_t got = ::recv(fd, buf, sizeof buf, 0);
+    if (got <= 0) break;
+    drained += static_cast<std::size_t>(got);
+  }
+  ::close(fd);
 }
 
 void handle(int fd, const std::string& root) {
@@ -241,13 +259,14 @@ ServeResult serve_folder(const std::string& folder, int port,
     if (fd < 0) continue;
     if (g_active.load() >= kMaxConnections) {
       send_status(fd, 503, "Service Unavailable");
+      ::shutdown(fd, SHUT_WR);
       ::close(fd);
       continue;
     }
     ++g_active;
     std::thread([fd, root] {
       handle(fd, root);
-      ::close(fd);
+      linger_close(fd);
       --g_active;
     }).detach();
   }
