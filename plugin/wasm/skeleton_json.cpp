@@ -305,7 +305,7 @@ std::string skeleton_to_json(const Character& c, const SkeletonPlacement& placem
 }
 
 SkeletonJsonResult parse_skeleton_json(std::string_view text, RawCharacter* raw,
-                                         SkeletonPlacement* placement) {
+                                       SkeletonPlacement* placement) {
   SkeletonJsonResult result;
   try {
     const json doc = json::parse(text.begin(), text.end(), nullptr, false);

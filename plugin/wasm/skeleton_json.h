@@ -40,6 +40,6 @@ struct SkeletonJsonResult {
 // Parses holostep.skeleton/1 into the builder's input; `raw` and `placement` are left as they
 // were unless ok. Never throws.
 SkeletonJsonResult parse_skeleton_json(std::string_view text, RawCharacter* raw,
-                                         SkeletonPlacement* placement);
+                                       SkeletonPlacement* placement);
 
 }  // namespace holostep::runtime

@@ -39,9 +39,9 @@
 #include "samples/cli/demo_goals.h"
 #include "samples/cli/demo_takes.h"
 #include "samples/cli/like_request.h"
-#include "samples/cli/preview_skeleton.h"
 #include "samples/cli/preview_folder.h"
 #include "samples/cli/preview_inputs.h"
+#include "samples/cli/preview_skeleton.h"
 
 namespace holostep::cli {
 namespace {

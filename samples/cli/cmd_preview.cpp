@@ -15,9 +15,9 @@
 
 #include "samples/cli/character_source.h"
 #include "samples/cli/commands.h"
-#include "samples/cli/preview_skeleton.h"
 #include "samples/cli/preview_folder.h"
 #include "samples/cli/preview_inputs.h"
+#include "samples/cli/preview_skeleton.h"
 #include "samples/cli/static_server.h"
 
 namespace holostep::cli {
