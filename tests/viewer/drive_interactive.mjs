@@ -58,6 +58,23 @@ try {
   out.interactive = await page.evaluate(() => window.holostep.interactive);
   out.captured = await page.evaluate(() => window.holostep.captured);
 
+  // Where the shown plan's footprints, start and goal and the character (at start and end) fall
+  // on the canvas, and the part of it the panel and the timeline leave free.
+  await page.evaluate(() => {
+    window.frame = (h, planText) => {
+      const plan = JSON.parse(planText);
+      const box = (id) => document.getElementById(id).getBoundingClientRect();
+      const points = plan.footprints.map((f) => h.groundToScreen(f.x_m, f.y_m))
+        .concat([plan.start.pelvis, plan.final.pelvis].map((p) => h.groundToScreen(p.x_m, p.y_m)));
+      const t = h.time();
+      const rects = [0, h.duration_s].map((at) => { h.setTime(at); return h.characterScreenRect(); });
+      h.setTime(t);
+      const c = document.querySelector('#view canvas');
+      return { points, rects, free: { left: box('panel').right, right: c.clientWidth, top: 0,
+        bottom: box('timeline').top } };
+    };
+  });
+
   // 1. Plans computed in the page, and their cost per call.
   phase = 'plans';
   Object.assign(out, await page.evaluate(async ({ requests, rounds }) => {
@@ -97,6 +114,7 @@ try {
       const used = h.setTime(t);
       r.feet.push({ t: used, ...h.footPositions(), module: h.moduleAnklePositions() });
     }
+    r.framing = window.frame(h, plan);
     h.setTopView(true);
     h.setTime(h.duration_s);
     const gl = document.querySelector('#view canvas');
@@ -147,6 +165,10 @@ try {
   });
   await page.waitForTimeout(800);
   out.click.time_later = await page.evaluate(() => window.holostep.time());
+  out.click.framing = await page.evaluate(() => {
+    const g = window.holostep.last_goal;
+    return g && g.plan ? window.frame(window.holostep, g.plan) : null;
+  });
   await page.screenshot({ path: join(outDir, 'interactive_goal.png') });
   out.click.end = await page.evaluate(() => {
     const h = window.holostep;

@@ -83,6 +83,18 @@ def check_plans(result, native, requests):
     assert timing["median"] < 50, f"{timing['median']} ms per plan: something is badly wrong"
 
 
+def check_framing(framing, what):
+    """Every footprint, the start and the goal, and the character where it starts and ends, lie in
+    the part of the canvas the panel and the timeline leave free (2 px of slack)."""
+    free = framing["free"]
+    for x, y in framing["points"]:
+        assert free["left"] - 2 <= x <= free["right"] + 2 and free["top"] - 2 <= y <= free["bottom"] + 2, \
+            f"{what}: a footprint, the start or the goal at ({x:.0f}, {y:.0f}) px is outside {free}"
+    for r in framing["rects"]:
+        assert r["left"] >= free["left"] - 2 and r["right"] <= free["right"] + 2 and \
+            r["top"] >= free["top"] - 2 and r["bottom"] <= free["bottom"] + 2, f"{what}: the character {r} is outside {free}"
+
+
 def check_show(result, plan, anim, work):
     show = result["show"]
     assert show["driver"] == "module" and show["footprints"] == plan["step_count"] == show["step_count"], show
@@ -96,8 +108,10 @@ def check_show(result, plan, anim, work):
                            np.abs(np.array(f["right"]) - f["module"]["right"]).max())
     assert worst < FEET_TOLERANCE_M, f"the module's motion differs from holostep animate's by {worst:.2e} m"
     assert worst_module < MODULE_VS_THREE_M, f"three.js and the module disagree by {worst_module:.2e} m"
-    print(f"showPlan: {plan['step_count']} footprints; the feet at {len(times)} times equal "
+    print(f"showPlan: {plan['step_count']} footprints, all in view with the start, the goal and the "
+          f"character; the feet at {len(times)} times equal "
           f"holostep animate's within {worst:.1e} m (three.js vs the module: {worst_module:.1e} m)")
+    check_framing(show["framing"], "showPlan")
     top = show["top_view"]
     assert top["on"], top
     seen = [u for u in top["under_footprints"] if u["matching_pixels"] >= 13]
@@ -130,6 +144,7 @@ def check_click(result, shown_plan, goal, heading_deg):
     assert abs((end["heading_deg"] - picked["heading_deg"] + 180) % 360 - 180) < 0.1, end
     assert click["driver"] == "module" and click["footprints"] == plan["step_count"], click
     assert click["time_later"] > click["time_0"] + 0.2, f"the plan does not play: {click}"
+    check_framing(click["framing"], "the picked goal's plan")
     for foot in ("left", "right"):
         want = np.array([-plan["final"][foot]["x_m"], plan["final"][foot]["y_m"]])
         got = np.array(click["end"][foot])[[0, 2]]
@@ -137,7 +152,7 @@ def check_click(result, shown_plan, goal, heading_deg):
     print(f"picked goal ({picked['x_m']:.3f}, {picked['y_m']:.3f}) m, {picked['heading_deg']:.1f} deg: "
           f"{plan['step_count']} steps, {plan['starting_foot']} first, {plan['strategy']}"
           f"{' (overrides: ' + ', '.join(sorted(overridden)) + ')' if overridden else ''}, "
-          f"planned in {last['plan_ms']:.2f} ms; it plays")
+          f"planned in {last['plan_ms']:.2f} ms; it plays, framed with its footprints, start and goal")
 
 
 def check_person(result, take, take_times, stances):

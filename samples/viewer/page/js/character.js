@@ -42,9 +42,20 @@ function makeVisibleWithoutEnvironment(root) {
 }
 
 export async function loadCharacter(url, footCandidates) {
+  // The bytes by a plain fetch, then the parser: GLTFLoader.loadAsync reads the body through a
+  // progress stream, and Chromium then at times reports the finished request as aborted (a
+  // failed request in the browser test although the file arrived whole).
+  let response;
+  try {
+    response = await fetch(url);
+  } catch (e) {
+    throw new InputError(url, `the character could not be fetched (${e.message})`);
+  }
+  if (!response.ok) throw new InputError(url, `the character is missing (HTTP ${response.status})`);
+  const bytes = await response.arrayBuffer();
   let gltf;
   try {
-    gltf = await new GLTFLoader().loadAsync(url);
+    gltf = await new GLTFLoader().parseAsync(bytes, url.slice(0, url.lastIndexOf('/') + 1));
   } catch (e) {
     throw new InputError(url, `is not a loadable glTF binary (${e.message || e})`);
   }
