@@ -195,7 +195,7 @@ try {
       ctx.drawImage(gl, 0, 0);
       const [x, y] = h.worldToScreen(...p.head);
       const px = ctx.getImageData(Math.round(x * scale), Math.round(y * scale), 1, 1).data;
-      r.person.push({ t: used, ...p, head_pixel: [px[0], px[1], px[2]] });
+      r.person.push({ t: used, ...p, head_pixel: [px[0], px[1], px[2]], feet: h.footPositions() });
     }
     h.showCaptured(false);
     r.hidden = h.capturedPositions();

@@ -155,11 +155,18 @@ def check_click(result, shown_plan, goal, heading_deg):
           f"planned in {last['plan_ms']:.2f} ms; it plays, framed with its footprints, start and goal")
 
 
-def check_person(result, take, take_times, stances):
+def check_person(result, take, take_times, stances, glb):
     back = result["back"]
     assert back["driver"] == "clip", back
+    # Back on the file's clip after the module moved the joints: the clip's pose again.
+    times = [p["t"] for p in back["person"]]
+    reference = joint_world_positions(glb, ("foot_l", "foot_r"), times)
+    worst_clip = max(max(np.abs(np.array(p["feet"]["left"]) - l).max(), np.abs(np.array(p["feet"]["right"]) - r).max())
+                     for p, (l, r) in zip(back["person"], reference))
+    assert worst_clip < FEET_TOLERANCE_M, f"back on the file's plan, the feet are {worst_clip:.2e} m off its clip"
+    print(f"back on the file's plan: its clip again (feet within {worst_clip:.1e} m of the numpy sampling)")
     worst = 0.0
-    for (stance, t_take), p in zip(zip(stances, take_times), back["person"]):
+    for (stance, t_take), p in zip(zip(stances, take_times), back["person"][1:]):
         key = f"{stance['foot']}_foot"
         assert p[key] is not None and p["pelvis"] is not None and p["head"] is not None, p
         got = np.array([-p[key][0], p[key][2]])
@@ -211,7 +218,9 @@ def body(args, work):
             "show_plan": open(show_path).read(), "show_times": show_times,
             "click": {"goal": goal, "heading_deg": heading, "foot": CLICK["foot"],
                       "strategy": CLICK["strategy"], "steps": CLICK["steps"]},
-            "captured_times": [t - offset for t in take_times]}
+            # Plan time 0 first: the clip's pose there was shown before the module moved the
+            # joints, so it must be written again (three.js skips a value it wrote last).
+            "captured_times": [0.0] + [t - offset for t in take_times]}
     spec_path = os.path.join(work, "spec.json")
     json.dump(spec, open(spec_path, "w"))
 
@@ -233,7 +242,7 @@ def body(args, work):
     check_plans(result, native, requests)
     check_show(result, show_plan, anim, work)
     check_click(result, show_plan, goal, heading)
-    check_person(result, take, take_times, moves)
+    check_person(result, take, take_times, moves, glb)
     print(f"screenshots: {args.out}/interactive_*.png")
 
 

@@ -91,20 +91,26 @@ export async function loadCharacter(url, footCandidates) {
   const rest = [...byNode.values()].map((o) => [o, o.position.clone(), o.quaternion.clone(), o.scale.clone()]);
 
   const mixer = new THREE.AnimationMixer(root);
-  const action = mixer.clipAction(clip);
+  let action = mixer.clipAction(clip);
   action.play();
   const character = {
     root, skinned, clip, feet,
     // The object three.js made for glTF node `index`, or undefined.
     nodeObject: (index) => byNode.get(index),
     // Every node back at the file's own transform (before the clip plays again, after the
-    // module posed joints the clip does not animate).
+    // module posed joints the clip does not animate). The mixer writes a track only when its
+    // value differs from the one it wrote last, so its bindings are made anew from this pose:
+    // otherwise the clip's pose at a time it showed before would not come back.
     restoreRest() {
       for (const [o, p, q, sc] of rest) {
         o.position.copy(p);
         o.quaternion.copy(q);
         o.scale.copy(sc);
       }
+      mixer.stopAllAction();
+      mixer.uncacheRoot(root);
+      action = mixer.clipAction(clip);
+      action.play();
     },
     footNames: { left: fileName(gltf.parser, feet.left), right: fileName(gltf.parser, feet.right) },
     clipName: clip.name || '(unnamed)',
