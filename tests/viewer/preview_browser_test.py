@@ -145,6 +145,7 @@ def case_epfl(args, work):
     assert h["footprints"] == 3 and h["stances"] == len(take["stances"]), h
     check_feet(result, rig, ("leg_joint_L_3", "leg_joint_R_3"))
     px = result["pixels"]["counts"]
+    print(f"pixels at the end: {px}, character {result['pixels']['character_pixels']} px")
     assert px["captured_left"] >= 30 and px["captured_right"] >= 30, px
     assert result["pixels"]["character_pixels"] >= 500, result["pixels"]
     print(f"EPFL 101: {len(take['stances'])} stances drawn, {take['step_count']} steps, "

@@ -4,7 +4,7 @@
 import * as THREE from 'three';
 
 // The default view's direction from the centre (+Z is the character's forward at the start).
-const kPerspectiveDirection = new THREE.Vector3(0.3, 2.2, -1).normalize();
+const kPerspectiveDirection = new THREE.Vector3(0.3, 2.5, -1).normalize();
 // The top view looks down, tilted this little towards +Z so the orbit controls keep their up
 // and the character's forward is up on the screen.
 const kTopDirection = new THREE.Vector3(0, 1, -1e-3).normalize();
@@ -33,7 +33,7 @@ export function makeCameraView(stage) {
     }
     return out;
   };
-  const sees = (b, margin = 0.04) => {
+  const sees = (b, margin = 0.02) => {
     const free = freeArea(stage);
     return corners(b).every((c) => {
       const p = c.clone().project(stage.camera);

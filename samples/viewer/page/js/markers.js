@@ -21,6 +21,7 @@ const kStartHeight_m = 0.004;
 const kCapturedHeight_m = 0.006;
 const kTargetHeight_m = 0.008;
 const kGoalHeight_m = 0.01;
+const kCapturedRenderOrder = 5;  // after the scene, before the person of the take (20)
 const kLabelHeight_m = 0.03;
 // Foot size relative to body height (anthropometric tables put foot length near 0.152 bh).
 const kFootLength_bh = 0.15;
@@ -211,6 +212,11 @@ export function capturedStances(take, bodyHeight_m) {
     dashes.position.y = kCapturedHeight_m;
     const text = label(String(number), colour, 0.42 * length, false);
     text.position.set(0, kLabelHeight_m, 0.3 * length);
+    // Drawn over the character: it stands on the person's stances at the start and the end.
+    for (const o of [dashes, text]) {
+      o.material.depthTest = false;
+      o.renderOrder = kCapturedRenderOrder;
+    }
     marker.add(dashes, text);
     marker.userData = { stance: s, number };
     placeOnGround(marker, s);
