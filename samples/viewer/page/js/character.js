@@ -42,9 +42,20 @@ function makeVisibleWithoutEnvironment(root) {
 }
 
 export async function loadCharacter(url, footCandidates) {
+  // The bytes by a plain fetch, then the parser: GLTFLoader.loadAsync reads the body through a
+  // progress stream, and Chromium then at times reports the finished request as aborted (a
+  // failed request in the browser test although the file arrived whole).
+  let response;
+  try {
+    response = await fetch(url);
+  } catch (e) {
+    throw new InputError(url, `the character could not be fetched (${e.message})`);
+  }
+  if (!response.ok) throw new InputError(url, `the character is missing (HTTP ${response.status})`);
+  const bytes = await response.arrayBuffer();
   let gltf;
   try {
-    gltf = await new GLTFLoader().loadAsync(url);
+    gltf = await new GLTFLoader().parseAsync(bytes, url.slice(0, url.lastIndexOf('/') + 1));
   } catch (e) {
     throw new InputError(url, `is not a loadable glTF binary (${e.message || e})`);
   }
@@ -70,11 +81,37 @@ export async function loadCharacter(url, footCandidates) {
   }
   makeVisibleWithoutEnvironment(root);
 
+  // Every glTF node's object (the module names joints by node index), and each one's TRS as the
+  // file has it, taken before the clip moves anything: the rest pose to return to.
+  const byNode = new Map();
+  root.traverse((o) => {
+    const index = gltf.parser.associations.get(o)?.nodes;
+    if (index !== undefined && !byNode.has(index)) byNode.set(index, o);
+  });
+  const rest = [...byNode.values()].map((o) => [o, o.position.clone(), o.quaternion.clone(), o.scale.clone()]);
+
   const mixer = new THREE.AnimationMixer(root);
-  const action = mixer.clipAction(clip);
+  let action = mixer.clipAction(clip);
   action.play();
   const character = {
     root, skinned, clip, feet,
+    // The object three.js made for glTF node `index`, or undefined.
+    nodeObject: (index) => byNode.get(index),
+    // Every node back at the file's own transform (before the clip plays again, after the
+    // module posed joints the clip does not animate). The mixer writes a track only when its
+    // value differs from the one it wrote last, so its bindings are made anew from this pose:
+    // otherwise the clip's pose at a time it showed before would not come back.
+    restoreRest() {
+      for (const [o, p, q, sc] of rest) {
+        o.position.copy(p);
+        o.quaternion.copy(q);
+        o.scale.copy(sc);
+      }
+      mixer.stopAllAction();
+      mixer.uncacheRoot(root);
+      action = mixer.clipAction(clip);
+      action.play();
+    },
     footNames: { left: fileName(gltf.parser, feet.left), right: fileName(gltf.parser, feet.right) },
     clipName: clip.name || '(unnamed)',
     namedClip: clip.name === kClipName,
