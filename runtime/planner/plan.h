@@ -61,11 +61,15 @@ enum class Override : std::uint8_t {
   kStepCountRaised = 0,      // the requested or predicted count would break a limit
   kStartingFootChanged = 1,  // the requested starting foot cannot start without crossing
   kStrategyChanged = 2,      // the requested strategy cannot respect the limits
+  // The moves were led round an obstacle (docs/planner.md, "Obstacles"): `used` is the sideways
+  // shift in millimetres, `requested` 0, `limit` the obstacle the placement came too near.
+  kObstacleDetour = 3,
 };
 inline const char* to_string(Override o) {
   return o == Override::kStepCountRaised       ? "step_count_raised"
          : o == Override::kStartingFootChanged ? "starting_foot_changed"
-                                               : "strategy_changed";
+         : o == Override::kStrategyChanged     ? "strategy_changed"
+                                               : "obstacle_detour";
 }
 
 // Where the footprints came from: the captured exemplars of the model warped to the request, or
@@ -81,7 +85,9 @@ struct OverrideNote {
   Override what = Override::kStepCountRaised;
   int requested = 0;  // count, or the Foot / Strategy value as an int
   int used = 0;
-  const char* limit = "";  // static string naming the limit, e.g. "max_step_length_bh"
+  // Static string naming the limit, e.g. "max_step_length_bh", or the obstacle and the part of
+  // the plan that came too near it, e.g. "obstacles[2].pelvis".
+  const char* limit = "";
 };
 inline constexpr int kMaxOverrides = 4;
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/planner/json_number.h"
+#include "runtime/planner/obstacle_fields.h"
 
 namespace holostep::runtime {
 namespace {
@@ -167,7 +168,7 @@ std::string plan_to_json(const Plan& plan) {
     w.element();
     w.open('{');
     w.text("what", to_string(o.what));
-    if (o.what == Override::kStepCountRaised) {
+    if (o.what == Override::kStepCountRaised || o.what == Override::kObstacleDetour) {
       w.integer("requested", static_cast<std::uint64_t>(o.requested < 0 ? 0 : o.requested));
       w.integer("used", static_cast<std::uint64_t>(o.used < 0 ? 0 : o.used));
     } else {
@@ -323,7 +324,9 @@ constexpr const char* kKinds[] = {"forward", "side", "back", "pivot"};
 constexpr const char* kPivots[] = {"none", "heel", "toe"};
 constexpr const char* kPlacements[] = {"none", "exemplar", "rule"};
 constexpr const char* kOverrides[] = {"step_count_raised", "starting_foot_changed",
-                                      "strategy_changed"};
+                                      "strategy_changed", "obstacle_detour"};
+// A detour's shift in millimetres is at most the goal's distance bound many times over.
+constexpr std::uint64_t kMaxDetourMm = 100000;
 
 bool parse_into(const json& doc, Parse& p, Plan& plan) {
   if (!doc.is_object()) return p.fail("plan", "expected a JSON object");
@@ -440,6 +443,11 @@ bool parse_into(const json& doc, Parse& p, Plan& plan) {
       note.requested = static_cast<int>(u);
       if (!p.integer(o, path, "used", u, kMaxFootprints)) return false;
       note.used = static_cast<int>(u);
+    } else if (note.what == Override::kObstacleDetour) {
+      if (!p.integer(o, path, "requested", u, 0)) return false;
+      note.requested = 0;
+      if (!p.integer(o, path, "used", u, kMaxDetourMm)) return false;
+      note.used = static_cast<int>(u);
     } else if (note.what == Override::kStartingFootChanged) {
       if (!p.choice(o, path, "requested", kFeet, note.requested)) return false;
       if (!p.choice(o, path, "used", kFeet, note.used)) return false;
@@ -447,8 +455,17 @@ bool parse_into(const json& doc, Parse& p, Plan& plan) {
       if (!p.choice(o, path, "requested", kStrategies, note.requested)) return false;
       if (!p.choice(o, path, "used", kStrategies, note.used)) return false;
     }
-    if (!p.choice(o, path, "limit", kLimitNames, v)) return false;
-    note.limit = kLimitNames[v];
+    // An obstacle's field ("obstacles[2].pelvis") or one of the limits.
+    const auto lim = o.is_object() ? o.find("limit") : o.end();
+    const char* obstacle = lim != o.end() && lim->is_string()
+                               ? detail::find_obstacle_field(lim->get<std::string>())
+                               : nullptr;
+    if (obstacle != nullptr) {
+      note.limit = obstacle;
+    } else {
+      if (!p.choice(o, path, "limit", kLimitNames, v)) return false;
+      note.limit = kLimitNames[v];
+    }
   }
   if (!p.integer(doc, "", "seed", plan.seed, UINT64_MAX)) return false;
   if (!p.number(doc, "", "variability", plan.variability)) return false;

@@ -9,6 +9,7 @@
 
 #include "runtime/core/ground_pose.h"
 #include "runtime/core/stepping_types.h"
+#include "runtime/planner/obstacles.h"
 #include "runtime/planner/plan.h"
 
 namespace holostep::runtime {
@@ -46,6 +47,10 @@ struct PlanRequest {
   GroundPose goal;  // pelvis at the end, in `goal_frame`
   GoalFrame goal_frame = GoalFrame::kStartPelvis;
   PlanOptions options;
+  // On the ground in the same frame as `start`; the plan keeps `clearances` from each
+  // (docs/planner.md, "Obstacles"). None: the plan of an empty floor.
+  ObstacleSet obstacles;
+  ObstacleClearances clearances;
 };
 
 }  // namespace holostep::runtime

@@ -30,6 +30,12 @@ const char* to_string(PlanStatus status) {
       return "bad_limits";
     case PlanStatus::kNoFeasiblePlan:
       return "no_feasible_plan";
+    case PlanStatus::kNoClearPlan:
+      return "no_clear_plan";
+    case PlanStatus::kBadObstacle:
+      return "bad_obstacle";
+    case PlanStatus::kStartInObstacle:
+      return "start_in_obstacle";
   }
   return "unknown";
 }
@@ -65,6 +71,17 @@ const char* message(PlanStatus status) {
       return "a human limit is not finite or not in its range";
     case PlanStatus::kNoFeasiblePlan:
       return "no plan of at most 16 moves respects the human limits";
+    case PlanStatus::kNoClearPlan:
+      return "no plan the planner tried keeps clear of the obstacles (footprints 0.075 body"
+             " heights, swing paths 0.03, the pelvis 0.10); the field names the obstacle nearest"
+             " to the model's choice and the part it is too near";
+    case PlanStatus::kBadObstacle:
+      return "an obstacle is not valid (a circle of radius >= 0, or a simple polygon of 3 to 8"
+             " vertices with some area), there are more than 16, or a clearance is not in"
+             " [0, 1] body heights";
+    case PlanStatus::kStartInObstacle:
+      return "the start pelvis or a start foot stands inside an obstacle (or within a"
+             " millimetre of it)";
   }
   return "unknown status";
 }

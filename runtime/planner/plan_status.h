@@ -20,6 +20,9 @@ enum class PlanStatus : std::uint8_t {
   kBadOption = 10,             // an option out of range (step count, variability, enum, subject)
   kBadLimits = 11,             // a limit that is not finite or not in its range
   kNoFeasiblePlan = 12,        // no plan of at most kMaxFootprints moves respects the limits
+  kNoClearPlan = 13,           // no variant tried keeps every obstacle clearance (obstacles.h)
+  kBadObstacle = 14,           // an obstacle that is not valid, or more than kMaxObstacles
+  kStartInObstacle = 15,       // the start pelvis or a start foot stands inside an obstacle
 };
 
 // "ok", "non_finite_input", ... (stable identifiers, used in JSON).

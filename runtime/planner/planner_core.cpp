@@ -9,6 +9,8 @@
 #include "runtime/planner/exemplar_placement.h"
 #include "runtime/planner/foot_geometry.h"
 #include "runtime/planner/limit_check.h"
+#include "runtime/planner/obstacle_choice.h"
+#include "runtime/planner/obstacle_validation.h"
 #include "runtime/planner/plan_assembly.h"
 #include "runtime/planner/planner_context.h"
 #include "runtime/planner/rule_placement.h"
@@ -184,6 +186,26 @@ struct Search {
   }
 };
 
+// The placements of Search for the obstacle search (obstacle_choice.h): pass 0 keeps every
+// limit, pass 1 admits null moves.
+class SearchPlacer final : public VariantPlacer {
+ public:
+  SearchPlacer(const Search& strict, const Search& relaxed) : search_{&strict, &relaxed} {}
+  const char* place(int pass, Foot foot, int count, Strategy strategy, MoveSequence& seq,
+                    Placement& placement, Strategy& label) const override {
+    Attempt attempt;
+    const char* broken = search_[pass == 0 ? 0 : 1]->place(foot, count, strategy, attempt);
+    if (broken != nullptr) return broken;
+    seq = attempt.seq;
+    placement = attempt.placement;
+    label = attempt.label;
+    return nullptr;
+  }
+
+ private:
+  const Search* search_[2];
+};
+
 void note(Plan& plan, Override what, int requested, int used, const char* limit) {
   if (plan.override_count >= kMaxOverrides) return;
   plan.overrides[plan.override_count++] = {what, requested, used, limit};
@@ -269,7 +291,7 @@ PlanResult validate_request(const PlanRequest& r, const HumanLimits& limits, int
   if (!(glm::length(g.position) <= limits.max_goal_distance_bh * bh)) {
     return fail(PlanStatus::kGoalTooFar, "goal");
   }
-  return {};
+  return validate_obstacles(r, limits);
 }
 
 PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
@@ -315,6 +337,39 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
     count = 0;
   } else {
     count = std::max(draw_index(a.p_count, v, uniform01(o.seed, kStreamStepCount)), 0);
+  }
+
+  TimingSource timing;
+  timing.stats = a.stats;
+  timing.variability = v;
+  timing.seed = o.seed;
+
+  if (request.obstacles.count > 0) {
+    // Among obstacles the variants are tried in order of nearness to the choice
+    // (obstacle_choice.h), each placed as below.
+    PlanContext relaxed = ctx;
+    relaxed.limits.min_move_m = 0.0f;
+    relaxed.limits.min_move_turn_rad = -1.0f;
+    const Search strict_search{&ctx,        &a, &o, strategy_forced, {}, false, Foot::kLeft,
+                               Strategy::kShortestPath};
+    const Search relaxed_search{&relaxed,   &a, &o, strategy_forced, {}, false, Foot::kLeft,
+                                Strategy::kShortestPath};
+    const SearchPlacer placer(strict_search, relaxed_search);
+    ObstacleProblem problem;
+    problem.ctx = &ctx;
+    problem.request = &request;
+    problem.goal_world = goal_in_world(request);
+    problem.limits = &limits;
+    problem.answers = &a;
+    problem.timing = timing;
+    problem.chosen = {foot, strategy, count};
+    problem.foot_forced = o.starting_foot != FootOption::kAuto;
+    problem.strategy_forced = strategy_forced;
+    problem.count_forced = o.step_count != kAutoStepCount;
+    problem.placer = &placer;
+    const PlanResult r = plan_among_obstacles(problem, out);
+    if (r.ok()) plan = out;
+    return r;
   }
 
   // The lowest count from the chosen one that respects every limit; then the other foot, then
@@ -370,10 +425,6 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
       attempt.placement == Placement::kExemplar && attempt.label == Strategy::kOther;
   out.placement = attempt.placement;
 
-  TimingSource timing;
-  timing.stats = a.stats;
-  timing.variability = v;
-  timing.seed = o.seed;
   assemble_plan(ctx, attempt.seq, request.start, goal_in_world(request), limits, timing, out);
   plan = out;
   return {};

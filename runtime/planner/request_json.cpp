@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runtime/planner/obstacle_json_items.h"
+
 namespace holostep::runtime {
 namespace {
 
@@ -125,10 +127,12 @@ bool parse_into(const json& doc, PlanRequestSpec& spec, RequestParseResult& r) {
       if (!finite_number(v, k, x, r)) return false;
       if (!(x >= 0.0 && x <= 1.0)) return fail(r, k, "expected a number in [0, 1]");
       q.options.variability = static_cast<float>(x);
+    } else if (k == "obstacles") {
+      if (!detail::read_obstacle_items(v, k, q.obstacles, r.error)) return false;
     } else {
       return fail(r, k,
                   "unknown key (to, to_world, from, body_height_m, foot, steps, strategy, "
-                  "placement, subject, seed, variability)");
+                  "placement, subject, seed, variability, obstacles)");
     }
   }
   if (!has_goal) return fail(r, "to", "missing (or give \"to_world\")");

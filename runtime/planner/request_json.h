@@ -23,8 +23,9 @@ struct RequestParseResult {
 
 // Reads {"to": [dx_m, dy_m, gamma_deg] | "to_world": [x_m, y_m, heading_deg], "from": {"pelvis":
 // [x_m, y_m, heading_deg], "left": [...], "right": [...]}, "body_height_m", "foot", "steps",
-// "strategy", "placement", "subject", "seed", "variability"}; every key but "to"/"to_world" is
-// optional, an unknown key is an error.
+// "strategy", "placement", "subject", "seed", "variability", "obstacles": [...]} (the obstacles
+// as in holostep.obstacles/1, obstacle_json.h); every key but "to"/"to_world" is optional, an
+// unknown key is an error.
 RequestParseResult parse_plan_request_json(std::string_view text, PlanRequestSpec& spec);
 
 }  // namespace holostep::runtime
