@@ -4,9 +4,6 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
-#include <cstdio>
-#include <cstdlib>
-static const bool kDbg = std::getenv("OBSDBG") != nullptr;
 
 #include "runtime/planner/foot_geometry.h"
 #include "runtime/planner/limit_check.h"
@@ -26,6 +23,13 @@ constexpr float kInsideM = 1e-4f;
 // deficit plus this when it still comes too near; at most kMaxDetourTries shifts a side.
 constexpr float kDetourSlackBh = 0.01f;
 constexpr int kMaxDetourTries = 5;
+// The first shift of a detour, as a multiple of the one that would take the way itself clear:
+// the pelvis between the stances follows the feet only part of the way out.
+constexpr float kDetourFirstShiftGain = 1.3f;
+// How far (body heights) the pelvis of a plan as placed strays from the straight line between
+// the start and goal pelvis at most: the weight shift toward the stance foot (0.3 of half the
+// feet's distance is 0.02 bh), with room to spare.
+constexpr float kStraightWaySwayBh = 0.04f;
 // Nudges one repair makes at most, and the trials (a changed sequence checked) the detours and
 // repairs of one plan make at most, so a scene with no way through costs a bounded time.
 constexpr int kMaxNudges = 6;
@@ -151,7 +155,6 @@ struct Search {
       if (!nudge(ctx, local, b, slack, seq)) return false;
       const char* limit = nullptr;
       if (trial_of(placed, seq, b, limit)) return true;
-      if (kDbg) std::printf("    nudge c=%d k=%d %s o%d %s j%d def %.3f\n", placed.variant.count, k, limit ? limit : "", b.obstacle, to_string(b.part), b.element, b.deficit_m());
       if (limit != nullptr) return false;
     }
     return false;
@@ -180,6 +183,18 @@ struct Search {
     trial.strategy_from_exemplar = placement == Placement::kExemplar && label == Strategy::kOther;
     trial.placement = placement;
     plan = trial;
+  }
+
+  // True when the straight line from the start pelvis to the goal pelvis passes nearer an
+  // obstacle than its pelvis margin less kStraightWaySwayBh: the pelvis of a plan as placed
+  // follows that line within the weight shift's sway, so none of them could be clear.
+  bool straight_way_blocked() const {
+    const float sway = kStraightWaySwayBh * ctx.body_height_m;
+    for (int i = 0; i < local.count; ++i) {
+      const float d = obstacle_segment_distance_m(local.items[i], {0.0f, 0.0f}, ctx.goal.position);
+      if (d < local.margins[i].pelvis_m - sway) return true;
+    }
+    return false;
   }
 
   // The goal's own footprints and pelvis, which every plan shares: when they are too near an
@@ -228,8 +243,8 @@ struct Search {
     const float margin = std::max(m.pelvis_m, m.swing_m) + local.pad_m + slack;
     const ObstacleSpan span = obstacle_span(way, local.items[o]);
     // Shift to the left (+) or the right (-) so the way passes `margin` beyond the obstacle.
-    float start_shift[2] = {std::max(span.left_m + margin, slack),
-                            -std::max(-span.right_m + margin, slack)};
+    float start_shift[2] = {kDetourFirstShiftGain * std::max(span.left_m + margin, slack),
+                            -kDetourFirstShiftGain * std::max(-span.right_m + margin, slack)};
     if (placed.variant.foot == Foot::kRight) std::swap(start_shift[0], start_shift[1]);
     const int sides = way.has_way ? 2 : 1;
     const float inv = way.length_m > 0.0f ? 1.0f / way.length_m : 0.0f;
@@ -257,19 +272,15 @@ struct Search {
         ClearanceBreach b;
         const char* lb = nullptr;
         if (trial_of(placed, seq, b, lb)) return true;
-        if (lb != nullptr) {
-          if (kDbg) std::printf("  detour c=%d side=%d k=%d shift=%.3f limit %s\n", placed.variant.count, side, k, d.shift_m, lb);
-          break;  // a larger shift breaks it too
-        }
+        if (lb != nullptr) break;  // a larger shift breaks it too
         // Something other than the obstacle gone round is in the way: nudge it.
         if (b.obstacle != o && repair(placed, seq, b)) return true;
-        if (kDbg) std::printf("  detour c=%d side=%d k=%d shift=%.3f breach o%d %s j%d def %.3f\n", placed.variant.count, side, k, d.shift_m, b.obstacle, to_string(b.part), b.element, b.deficit_m());
         if (!detour_moves(seq, b)) break;
         // A larger shift helps only when what is in the way lies on the inner side.
         if (way.has_way) {
           const ObstacleSpan inner = obstacle_span(way, local.items[b.obstacle]);
           const float inner_edge = sign > 0.0f ? inner.right_m : -inner.left_m;
-          if (inner_edge > std::abs(d.shift_m)) { if (kDbg) std::printf("   inner stop\n"); break; }
+          if (inner_edge > std::abs(d.shift_m)) break;
         }
         // The next shift: where the deficit would vanish if it falls as it did from the last
         // try (secant), else by the deficit; at least the slack more.
@@ -348,45 +359,96 @@ PlanResult plan_among_obstacles(const ObstacleProblem& p, Plan& plan) {
 
   std::array<Variant, kVariantCapacity> order{};
   const int n = order_variants(p, order);
+  // Variants placed so far that a repair could change, by order index.
   std::array<Placed, kMaxVariantsDetoured> kept{};
+  std::array<int, kMaxVariantsDetoured> kept_at{};
   int kept_count = 0;
   ClearanceBreach first_breach;
   const char* first_limit = nullptr;
+  int pass = 0;
+  int tried_to = 0;  // order indices below this have been placed (or failed to place)
+
+  // Places order[k]; true when it is the plan as placed. `placed` says whether it placed.
+  const auto as_placed = [&](int k, Placed& candidate, bool& placed) {
+    const Variant& v = order[k];
+    candidate.variant = v;
+    candidate.pass = pass;
+    const char* broken = p.placer->place(pass, v.foot, v.count, v.strategy, candidate.seq,
+                                         candidate.placement, candidate.label);
+    placed = broken == nullptr;
+    if (!placed) {
+      if (first_limit == nullptr) first_limit = broken;
+      if (k == 0 && search.why == nullptr) search.why = broken;
+      return false;
+    }
+    ClearanceBreach b = moves_breach(search.local, *p.ctx, candidate.seq);
+    if (b.clear()) search.assemble(candidate.seq, b);
+    if (b.clear()) {
+      search.accept(v, candidate.placement, candidate.label, 0.0f, b);
+      return true;
+    }
+    if (first_breach.clear()) first_breach = b;
+    if (search.why == nullptr) search.why = breach_field(b);
+    candidate.breach = b;
+    return false;
+  };
+
+  // 1. The variants as placed, kAsPlacedVariants of them; one when the straight way is blocked
+  // (no plan as placed passes an obstacle that stands on it, and each costs a placement).
+  const bool blocked = search.straight_way_blocked();
+  const int budget = blocked ? 1 : kAsPlacedVariants;
   bool any_placed = false;
-  for (int pass = 0; pass < 2 && !any_placed; ++pass) {
+  for (; pass < 2; ++pass) {
     int placed_count = 0;
-    for (int k = 0; k < n && placed_count < kMaxVariantsPlaced; ++k) {
-      const Variant& v = order[k];
+    int k = 0;
+    for (; k < n && placed_count < budget; ++k) {
       Placed candidate;
-      candidate.variant = v;
-      candidate.pass = pass;
-      const char* broken = p.placer->place(pass, v.foot, v.count, v.strategy, candidate.seq,
-                                           candidate.placement, candidate.label);
-      if (broken != nullptr) {
-        if (first_limit == nullptr) first_limit = broken;
-        if (k == 0 && search.why == nullptr) search.why = broken;
-        continue;
-      }
+      bool placed = false;
+      if (as_placed(k, candidate, placed)) return {};
+      if (!placed) continue;
       ++placed_count;
       any_placed = true;
-      ClearanceBreach b = moves_breach(search.local, *p.ctx, candidate.seq);
-      if (b.clear()) search.assemble(candidate.seq, b);
-      if (b.clear()) {
-        search.accept(v, candidate.placement, candidate.label, 0.0f, b);
-        return {};
+      if (candidate.variant.count >= 3 && kept_count < kMaxVariantsDetoured) {
+        kept_at[kept_count] = k;
+        kept[kept_count++] = candidate;
       }
-      if (first_breach.clear()) first_breach = b;
-      if (search.why == nullptr) search.why = breach_field(b);
-      candidate.breach = b;
-      // A repair needs a footprint that can move (one before its foot's last move).
-      if (v.count >= 3 && kept_count < kMaxVariantsDetoured) kept[kept_count++] = candidate;
     }
+    tried_to = k;
+    if (any_placed) break;
+    kept_count = 0;
   }
   if (!any_placed) return {PlanStatus::kNoFeasiblePlan, first_limit != nullptr ? first_limit : ""};
-  for (int k = 0; k < kept_count; ++k) {
-    if (search.repair(kept[k], kept[k].seq, kept[k].breach)) return {};
-    // A detour needs each foot to move at least twice (its first move can go round).
-    if (kept[k].variant.count >= 4 && search.detour(kept[k])) return {};
+
+  // 2. Repairs and detours, the variants in order (those not placed yet tried as placed first).
+  int detoured = 0;
+  int next_kept = 0;
+  // A repair needs a footprint that can move (count 3); going round a blocked way needs each
+  // foot to move twice (count 4).
+  const int min_count = blocked ? 4 : 3;
+  for (int k = 0; k < n && detoured < kMaxVariantsDetoured; ++k) {
+    if (order[k].count < min_count) continue;
+    Placed fresh;
+    const Placed* candidate = nullptr;
+    if (next_kept < kept_count && kept_at[next_kept] == k) {
+      candidate = &kept[next_kept++];
+    } else if (k >= tried_to) {
+      bool placed = false;
+      if (as_placed(k, fresh, placed)) return {};
+      if (!placed) continue;
+      candidate = &fresh;
+    } else {
+      continue;  // it did not place
+    }
+    ++detoured;
+    // A detour needs each foot to move at least twice (its first move can go round). It comes
+    // first when the way itself is blocked (the pelvis comes too near, or the straight way),
+    // the nudges first when only a foot does.
+    const bool can_detour = candidate->variant.count >= 4;
+    const bool way_first =
+        can_detour && (blocked || candidate->breach.part == ClearancePart::kPelvis);
+    if (way_first && search.detour(*candidate)) return {};
+    if (search.repair(*candidate, candidate->seq, candidate->breach)) return {};
+    if (can_detour && !way_first && search.detour(*candidate)) return {};
   }
   return {PlanStatus::kNoClearPlan, breach_field(first_breach)};
 }

@@ -40,7 +40,7 @@ struct Variant {
 
 // How many variants the search places at most, as placed and led round (each costs a placement
 // and, when its footprints are clear, an assembly: about a microsecond).
-inline constexpr int kMaxVariantsPlaced = 24;
+inline constexpr int kAsPlacedVariants = 8;
 inline constexpr int kMaxVariantsDetoured = 8;
 
 struct ObstacleProblem {

@@ -58,6 +58,8 @@ void check_piece_stack(const PreparedObstacles& obs, Piece first, int span,
       if (surely_clear(obs.bounds[i], mid, reach, required)) continue;
       const float bound = obstacle_segment_distance_m(obs.items[i], s.p0, s.p1) - dev;
       if (bound >= required) continue;
+      // The piece cannot come nearer than `bound`: no worse than a breach already found.
+      if (!worst.clear() && worst.deficit_m() >= required - bound) continue;
       // The ends are points of the curve: nearer than required there is a breach for certain.
       const float at_ends =
           std::min(obstacle_distance_m(obs.items[i], s.p0), obstacle_distance_m(obs.items[i], s.p1));

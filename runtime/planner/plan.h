@@ -61,8 +61,9 @@ enum class Override : std::uint8_t {
   kStepCountRaised = 0,      // the requested or predicted count would break a limit
   kStartingFootChanged = 1,  // the requested starting foot cannot start without crossing
   kStrategyChanged = 2,      // the requested strategy cannot respect the limits
-  // The moves were led round an obstacle (docs/planner.md, "Obstacles"): `used` is the sideways
-  // shift in millimetres, `requested` 0, `limit` the obstacle the placement came too near.
+  // The placed footprints were moved to keep clear of obstacles (led round one, or nudged away;
+  // docs/planner.md, "Obstacles"): `used` is the largest distance a footprint moved, in
+  // millimetres, `requested` 0, `limit` the obstacle and part the placement came too near.
   kObstacleDetour = 3,
 };
 inline const char* to_string(Override o) {
