@@ -49,7 +49,7 @@ const char* holostep_status_name(int status) noexcept {
   // The planner's own identifiers, so the names cannot drift from runtime/planner.
   if (status > kPlanStatusBase + static_cast<int>(holostep::runtime::PlanStatus::kNoOutput) &&
       status <=
-          kPlanStatusBase + static_cast<int>(holostep::runtime::PlanStatus::kNoFeasiblePlan)) {
+          kPlanStatusBase + static_cast<int>(holostep::runtime::PlanStatus::kStartInObstacle)) {
     return holostep::runtime::to_string(
         static_cast<holostep::runtime::PlanStatus>(status - kPlanStatusBase));
   }

@@ -76,6 +76,26 @@ int holostep_plan_create(const holostep_model* model, const holostep_plan_reques
   });
 }
 
+int holostep_plan_create_among_obstacles(const holostep_model* model,
+                                         const holostep_plan_request* request,
+                                         const holostep_obstacle* obstacles,
+                                         size_t obstacle_count, holostep_plan** out) noexcept {
+  return guarded("holostep_plan_create_among_obstacles", [&] {
+    std::shared_ptr<const ModelObject> m;
+    if (model != nullptr) m = lookup(model, "model");
+    require_pointer(request, "request");
+    require_pointer(out, "out");
+    rt::PlanRequestSpec spec = to_spec(*request);
+    spec.request.obstacles = obstacles_from_c(obstacles, obstacle_count);
+    auto object = std::make_shared<PlanObject>();
+    std::string error;
+    const rt::PlanResult r = rt::plan_from_spec(spec, m == nullptr ? nullptr : m->model.get(),
+                                                rt::PlannerSettings{}, object->plan, error);
+    if (!r.ok()) fail(plan_status_code(r.status), error);
+    issue<holostep_plan>(std::move(object), out);
+  });
+}
+
 int holostep_plan_from_json(const char* plan_json, holostep_plan** out) noexcept {
   return guarded("holostep_plan_from_json", [&] {
     require_pointer(plan_json, "plan_json");

@@ -29,5 +29,8 @@ static_assert(plan_status_code(PlanStatus::kGoalTooFar) == HOLOSTEP_PLAN_GOAL_TO
 static_assert(plan_status_code(PlanStatus::kBadOption) == HOLOSTEP_PLAN_BAD_OPTION);
 static_assert(plan_status_code(PlanStatus::kBadLimits) == HOLOSTEP_PLAN_BAD_LIMITS);
 static_assert(plan_status_code(PlanStatus::kNoFeasiblePlan) == HOLOSTEP_PLAN_NO_FEASIBLE_PLAN);
+static_assert(plan_status_code(PlanStatus::kNoClearPlan) == HOLOSTEP_PLAN_NO_CLEAR_PLAN);
+static_assert(plan_status_code(PlanStatus::kBadObstacle) == HOLOSTEP_PLAN_BAD_OBSTACLE);
+static_assert(plan_status_code(PlanStatus::kStartInObstacle) == HOLOSTEP_PLAN_START_IN_OBSTACLE);
 
 }  // namespace holostep::plugin

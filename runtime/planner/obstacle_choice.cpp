@@ -268,10 +268,16 @@ struct Search {
       float last_deficit = -1.0f;
       for (int k = 0; k < kMaxDetourTries; ++k) {
         if (trials >= kMaxTrials) return false;
-        apply_detour(way, d, placed.seq, seq);
+        apply_detour(way, d, ctx.start, placed.seq, seq);
         ClearanceBreach b;
         const char* lb = nullptr;
         if (trial_of(placed, seq, b, lb)) return true;
+        if (lb != nullptr && !d.ordered) {
+          // The feet came too near each other: the same shift with the feet in order.
+          d.ordered = true;
+          --k;
+          continue;
+        }
         if (lb != nullptr) break;  // a larger shift breaks it too
         // Something other than the obstacle gone round is in the way: nudge it.
         if (b.obstacle != o && repair(placed, seq, b)) return true;

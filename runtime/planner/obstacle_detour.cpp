@@ -55,20 +55,42 @@ ObstacleSpan obstacle_span(const DetourWay& way, const Obstacle& o) {
   return span;
 }
 
-void apply_detour(const DetourWay& way, const Detour& detour, const MoveSequence& placed,
+void apply_detour(const DetourWay& way, const Detour& detour,
+                  const std::array<GroundPose, 2>& start, const MoveSequence& placed,
                   MoveSequence& out) {
   out = placed;
+  const int n = placed.count;
+  if (n < 3) return;  // only goal footprints
   const float inv = way.length_m > 0.0f ? 1.0f / way.length_m : 0.0f;
-  // Each foot's last move is its goal footprint: the moves from count - 2 on.
-  for (int j = 0; j < placed.count - 2; ++j) {
-    glm::vec2& p = out.pose[j].position;
-    if (!way.has_way) {
-      p += detour.away * detour.shift_m;
-      continue;
+  // The direction of the shift, and the foot on that side (it leads out, the other back).
+  const glm::vec2 dir = way.has_way ? (detour.shift_m >= 0.0f ? way.left : -way.left) : detour.away;
+  const float amount = std::abs(detour.shift_m);
+  const glm::vec2 centre = 0.5f * (start[0].position + start[1].position);
+  const int lead = glm::dot(start[0].position - centre, dir) >= 0.0f ? 0 : 1;
+  // The shares, in order: the leading foot's at least the other's at every stance.
+  std::array<float, kMaxFootprints> share{};
+  std::array<float, 2> current = {0.0f, 0.0f};
+  for (int j = 0; j < n - 2; ++j) {
+    const int f = index(foot_of_move(placed.first, j));
+    float w = 1.0f;
+    if (way.has_way) {
+      w = shift_share(detour, glm::dot(placed.pose[j].position - way.from, way.along) * inv);
     }
-    const float s = glm::dot(placed.pose[j].position - way.from, way.along) * inv;
-    p += way.left * (detour.shift_m * shift_share(detour, s));
+    if (detour.ordered) w = f == lead ? std::max(w, current[1 - f]) : std::min(w, current[1 - f]);
+    share[j] = w;
+    current[f] = w;
   }
+  // The closing moves take both feet back to the goal: the other foot must go first, so when
+  // the leading foot closes first, the other foot's last move before comes back already.
+  if (detour.ordered && index(foot_of_move(placed.first, n - 2)) == lead) {
+    for (int j = n - 3; j >= 0; --j) {
+      if (index(foot_of_move(placed.first, j)) != lead) {
+        share[j] = 0.0f;
+        break;
+      }
+    }
+  }
+  for (int j = 0; j < n - 2; ++j) out.pose[j].position += dir * (amount * share[j]);
 }
 
 }  // namespace holostep::runtime::detail

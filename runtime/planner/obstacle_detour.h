@@ -2,8 +2,12 @@
 // moves before each foot's last are shifted sideways off the straight way from the start stance
 // to the goal stance, fully where the obstacle lies along that way and less toward either end,
 // so that the feet and the pelvis (which follows the feet) pass beside it; the last move of each
-// foot stays the goal's. Headings are kept. Internal to the planner.
+// foot stays the goal's. The foot on the side of the shift leads out and the other leads back,
+// so the feet never come nearer each other than the placement had them. Headings are kept.
+// Internal to the planner.
 #pragma once
+
+#include <array>
 
 #include <glm/vec2.hpp>
 
@@ -45,10 +49,20 @@ struct Detour {
   float plateau_from_s = 0.0f;
   float plateau_to_s = 0.0f;
   glm::vec2 away{0.0f, 0.0f};
+  // Each footprint its share by progress alone (false), or the shares ordered so that the foot
+  // on the side of the shift leads out and the other leads back (true: see apply_detour).
+  bool ordered = false;
 };
 
-// `placed` with the detour applied into `out` (the same first foot, count and times).
-void apply_detour(const DetourWay& way, const Detour& detour, const MoveSequence& placed,
+// `placed` with the detour applied into `out` (the same first foot, count and times). `start`
+// holds each foot at the start (index(Foot)). Each footprint takes the share of the shift its
+// progress along the way gives it; `ordered` limits the shares so that at every stance the foot
+// on the side of the shift is shifted at least as far as the other (the other follows no
+// farther than it, and when the shift side's foot makes the first of the closing moves, the
+// other foot's last move before them comes back to the way), which keeps the feet apart where
+// the plain shares would bring them together.
+void apply_detour(const DetourWay& way, const Detour& detour,
+                  const std::array<GroundPose, 2>& start, const MoveSequence& placed,
                   MoveSequence& out);
 
 }  // namespace holostep::runtime::detail

@@ -5,6 +5,7 @@
 // - kCircles: 1 to 16 circles of radius 0.02 .. 0.12 body heights anywhere in the box round the
 //   start and the goal pelvis (widened by 0.3 bh), the goal 0.1 .. 0.5 bh away at any bearing
 //   and any turn;
+// - kSixteenCircles: the same with 16 circles always;
 // - kPost: a thin post (radius 0.005 .. 0.02 bh: 1 to 3.5 cm) half way along the straight way
 //   from the start pelvis to the goal pelvis (within 0.01 bh of the midpoint), the goal 0.3 ..
 //   0.55 bh away at any bearing and any turn, and 0 to 3 circles elsewhere.
@@ -24,7 +25,8 @@
 
 namespace holostep::test {
 
-enum class SceneKind { kCircles = 0, kPost = 1 };
+// kSixteenCircles: kCircles with 16 circles always (the bench's worst count).
+enum class SceneKind { kCircles = 0, kPost = 1, kSixteenCircles = 2 };
 
 class SceneRandom {
  public:
@@ -74,7 +76,7 @@ inline bool leaves_stances_clear(const runtime::PlanRequest& q, glm::vec2 c, flo
 
 inline ObstacleScene obstacle_scene(SceneKind kind, std::uint64_t seed, int index) {
   constexpr double kPi = 3.14159265358979323846;
-  SceneRandom rng(seed * 0x100000001B3ull + static_cast<std::uint64_t>(index) * 2 +
+  SceneRandom rng(seed * 0x100000001B3ull + static_cast<std::uint64_t>(index) * 3 +
                   static_cast<std::uint64_t>(kind));
   ObstacleScene s;
   s.kind = kind;
@@ -107,7 +109,9 @@ inline ObstacleScene obstacle_scene(SceneKind kind, std::uint64_t seed, int inde
       break;
     }
   }
-  const int circles = kind == SceneKind::kPost ? rng.integer(0, 3) : rng.integer(1, 16);
+  const int circles = kind == SceneKind::kPost              ? rng.integer(0, 3)
+                      : kind == SceneKind::kSixteenCircles ? 16
+                                                           : rng.integer(1, 16);
   const float lo_x = std::min(0.0f, goal.x) - 0.3f * bh, hi_x = std::max(0.0f, goal.x) + 0.3f * bh;
   const float lo_y = std::min(0.0f, goal.y) - 0.3f * bh, hi_y = std::max(0.0f, goal.y) + 0.3f * bh;
   for (int k = 0; k < circles && set.count < runtime::kMaxObstacles; ++k) {

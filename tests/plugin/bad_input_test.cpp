@@ -249,6 +249,23 @@ TEST_F(BadInput, PlanFunctions) {
   r.subject = 1000;
   EXPECT_STATUS(holostep_plan_create(model, &r, &p), HOLOSTEP_PLAN_BAD_OPTION, "subject");
 
+  // Among obstacles: the request as above, the obstacles (tests/plugin/obstacle_api_test.cpp
+  // refuses each of their members by name).
+  holostep_obstacle post{};
+  post.shape = HOLOSTEP_OBSTACLE_CIRCLE;
+  post.x_m = 1.0f;
+  post.radius_m = kNaN;
+  EXPECT_STATUS(holostep_plan_create_among_obstacles(dead_model, &good, &post, 1, &p), kHandle,
+                "model: a destroyed");
+  EXPECT_STATUS(holostep_plan_create_among_obstacles(model, nullptr, &post, 1, &p), kNull,
+                "request: NULL");
+  EXPECT_STATUS(holostep_plan_create_among_obstacles(model, &good, nullptr, 1, &p), kNull,
+                "obstacles: NULL");
+  EXPECT_STATUS(holostep_plan_create_among_obstacles(model, &good, &post, 1, nullptr), kNull,
+                "out: NULL");
+  EXPECT_STATUS(holostep_plan_create_among_obstacles(model, &good, &post, 1, &p), kFinite,
+                "obstacles[0].radius_m");
+
   EXPECT_STATUS(holostep_plan_from_json(nullptr, &p), kNull, "plan_json: NULL");
   EXPECT_STATUS(holostep_plan_from_json("{}", nullptr), kNull, "out: NULL");
   EXPECT_STATUS(holostep_plan_from_json("{\"schema\": \"holostep.plan/1\"}", &p),

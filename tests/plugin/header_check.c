@@ -44,6 +44,9 @@ int main(void) {
   LAYOUT(sizeof(holostep_foot_state) == 32);
   LAYOUT(sizeof(holostep_agent_state) == 100);
   LAYOUT(offsetof(holostep_agent_state, feet) == 36);
+  LAYOUT(sizeof(holostep_obstacle) == 84);
+  LAYOUT(offsetof(holostep_obstacle, radius_m) == 16);
+  LAYOUT(offsetof(holostep_obstacle, vertices_m) == 20);
   LAYOUT(offsetof(holostep_character_options, skin) == sizeof(void*));
   LAYOUT(offsetof(holostep_plan_override, limit) ==
          sizeof(void*) * ((12 + sizeof(void*) - 1) / sizeof(void*)));

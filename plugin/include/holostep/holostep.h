@@ -76,6 +76,9 @@ enum {
   HOLOSTEP_PLAN_BAD_OPTION = 110,
   HOLOSTEP_PLAN_BAD_LIMITS = 111,
   HOLOSTEP_PLAN_NO_FEASIBLE_PLAN = 112,
+  HOLOSTEP_PLAN_NO_CLEAR_PLAN = 113,      /* no plan tried keeps clear of the obstacles */
+  HOLOSTEP_PLAN_BAD_OBSTACLE = 114,       /* an obstacle that is not valid (the message names it) */
+  HOLOSTEP_PLAN_START_IN_OBSTACLE = 115,  /* the start pelvis or a foot stands in an obstacle */
   /* The request JSON of holostep_plan_json() does not parse or has a bad field. */
   HOLOSTEP_PLAN_BAD_REQUEST_JSON = 120
 };
@@ -119,8 +122,11 @@ enum { HOLOSTEP_PLACEMENT_NONE = 0, HOLOSTEP_PLACEMENT_EXEMPLAR = 1, HOLOSTEP_PL
 enum {
   HOLOSTEP_OVERRIDE_STEP_COUNT_RAISED = 0,
   HOLOSTEP_OVERRIDE_STARTING_FOOT_CHANGED = 1,
-  HOLOSTEP_OVERRIDE_STRATEGY_CHANGED = 2
+  HOLOSTEP_OVERRIDE_STRATEGY_CHANGED = 2,
+  /* footprints moved to keep clear of an obstacle: `used` = the largest move in millimetres */
+  HOLOSTEP_OVERRIDE_OBSTACLE_DETOUR = 3
 };
+enum { HOLOSTEP_OBSTACLE_CIRCLE = 0, HOLOSTEP_OBSTACLE_POLYGON = 1 };
 
 /* Request options. */
 enum {
@@ -142,6 +148,8 @@ enum { HOLOSTEP_GOAL_IN_START_PELVIS_FRAME = 0, HOLOSTEP_GOAL_IN_WORLD_FRAME = 1
 #define HOLOSTEP_MAX_FOOTPRINTS 16
 #define HOLOSTEP_MAX_OVERRIDES 4
 #define HOLOSTEP_STRATEGY_COUNT 3
+#define HOLOSTEP_MAX_OBSTACLES 16
+#define HOLOSTEP_MAX_POLYGON_VERTICES 8
 
 /* ---- plain structs ------------------------------------------------------------------------ */
 /* Layouts are fixed (no implicit padding; offsets in docs/c-api.md). A struct with a `size` field
@@ -181,6 +189,18 @@ typedef struct holostep_plan_request {
   holostep_ground_pose goal; /* the pelvis at the end, in `goal_frame` */
   holostep_rest_pose start;  /* world frame; read when has_start */
 } holostep_plan_request;
+
+/* An obstacle on the ground, in the frame of the request's `start` (the plan ground frame).
+ * A circle (radius_m >= 0; 0: a thin pole) or a simple polygon of vertex_count vertices in
+ * either winding, with some area; the members the shape does not use are not read. 84 bytes. */
+typedef struct holostep_obstacle {
+  int32_t shape;        /* HOLOSTEP_OBSTACLE_* */
+  int32_t vertex_count; /* polygon: 3 .. HOLOSTEP_MAX_POLYGON_VERTICES */
+  float x_m;            /* circle: centre */
+  float y_m;
+  float radius_m;
+  float vertices_m[HOLOSTEP_MAX_POLYGON_VERTICES][2]; /* polygon: [i][0] = x_m, [i][1] = y_m */
+} holostep_obstacle;
 
 /* A plan's choices and the model's probabilities behind them. 216 bytes. */
 typedef struct holostep_plan_info {
@@ -367,6 +387,18 @@ HOLOSTEP_API int holostep_character_destroy(holostep_character* character) HOLOS
 HOLOSTEP_API int holostep_plan_create(const holostep_model* model,
                                       const holostep_plan_request* request,
                                       holostep_plan** out) HOLOSTEP_NOEXCEPT;
+/* The same among obstacles (docs/planner.md, "Obstacles"): every footprint keeps 0.075 body
+ * heights (at least half a foot length) from each, every swing path 0.03, the pelvis path 0.10
+ * (an obstacle the start stands nearer keeps the start's distance). The starting foot, strategy
+ * and step count are the nearest to the model's choice that keep clear, the footprints moved
+ * round an obstacle if need be (HOLOSTEP_OVERRIDE_OBSTACLE_DETOUR); none:
+ * HOLOSTEP_PLAN_NO_CLEAR_PLAN, the message naming the obstacle ("obstacles[2].pelvis").
+ * `obstacles` may be NULL when obstacle_count is 0; at most HOLOSTEP_MAX_OBSTACLES. */
+HOLOSTEP_API int holostep_plan_create_among_obstacles(const holostep_model* model,
+                                                      const holostep_plan_request* request,
+                                                      const holostep_obstacle* obstacles,
+                                                      size_t obstacle_count,
+                                                      holostep_plan** out) HOLOSTEP_NOEXCEPT;
 /* A holostep.plan/1 JSON document (what `holostep plan` writes) as a plan. */
 HOLOSTEP_API int holostep_plan_from_json(const char* plan_json,
                                          holostep_plan** out) HOLOSTEP_NOEXCEPT;
