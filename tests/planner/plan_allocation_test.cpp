@@ -12,6 +12,7 @@
 #include "runtime/model/model_loader.h"
 #include "runtime/planner/plan_footsteps_job.h"
 #include "tests/planner/model_fixtures.h"
+#include "tests/planner/obstacle_scenes.h"
 #include "tests/planner/plan_request_fixtures.h"
 
 namespace {
@@ -61,6 +62,34 @@ TEST(PlanAllocation, APlanCallAllocatesNothing) {
   EXPECT_EQ(plan_allocations(builtin.value().get()), 0);
   HOLOSTEP_EPFL_MODEL(model);
   EXPECT_EQ(plan_allocations(model.get()), 0);
+}
+
+// Among obstacles too (the variants, repairs and detours work in fixed arrays): the generated
+// scenes of docs/validation.md, each kind, planned or refused.
+TEST(PlanAllocation, PlanningAmongObstaclesAllocatesNothing) {
+  const auto builtin = load_default_model();
+  ASSERT_TRUE(builtin.ok());
+  for (const SteppingModel* model : {static_cast<const SteppingModel*>(nullptr),
+                                     builtin.value().get()}) {
+    PlanFootstepsJob job;
+    job.model = model;
+    job.limits = default_limits(model, kPopulationSubject);
+    Plan plan;
+    job.output = &plan;
+    long during = 0;
+    int planned = 0;
+    for (const auto kind : {test::SceneKind::kCircles, test::SceneKind::kPost,
+                            test::SceneKind::kSixteenCircles}) {
+      for (int i = 0; i < 100; ++i) {
+        job.request = test::obstacle_scene(kind, 3, i).request;
+        const long before = g_allocations.load();
+        planned += job.Run().ok();
+        during += g_allocations.load() - before;
+      }
+    }
+    EXPECT_EQ(during, 0);
+    EXPECT_GT(planned, 200);
+  }
 }
 
 }  // namespace
