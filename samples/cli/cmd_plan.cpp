@@ -21,6 +21,7 @@
 #include "runtime/planner/plan_service.h"
 #include "samples/cli/commands.h"
 #include "samples/cli/like_request.h"
+#include "samples/cli/obstacles_file.h"
 
 namespace holostep::cli {
 namespace {
@@ -46,6 +47,8 @@ struct PlanArgs {
   std::string subject;
   std::uint64_t seed = 0;
   double variability = 0.0;
+  std::string obstacles;  // holostep.obstacles/1 file, added to every request
+  nlohmann::json obstacle_items;
 };
 
 // A whole-string decimal number, or false.
@@ -112,6 +115,7 @@ void add_options(const PlanArgs& a, json& req) {
   req["seed"] = a.seed;
   req["variability"] = a.variability;
   if (!a.subject.empty()) req["subject"] = a.subject;
+  if (!a.obstacles.empty()) req["obstacles"] = a.obstacle_items;
 }
 
 // The request that replans a captured take (like_request.h), with the options.
@@ -274,8 +278,34 @@ int check_plans(const std::vector<std::string>& files) {
   return bad > 0 ? 1 : 0;
 }
 
-int run_plan(const PlanArgs& a) {
+// A request file's text with --obstacles added (the file must not carry its own).
+bool with_obstacles(const PlanArgs& a, const std::string& text, std::string& out,
+                    std::string& error) {
+  if (a.obstacles.empty()) {
+    out = text;
+    return true;
+  }
+  json req;
+  try {
+    req = json::parse(text);
+  } catch (const std::exception& e) {
+    error = std::string("request: not JSON: ") + e.what();
+    return false;
+  }
+  if (!add_obstacles(req, a.obstacle_items, error)) return false;
+  out = req.dump();
+  return true;
+}
+
+int run_plan(PlanArgs& a) {
   if (!a.check_plan.empty()) return check_plans(a.check_plan);
+  if (!a.obstacles.empty()) {
+    std::string error;
+    if (!read_obstacles_file(a.obstacles, a.obstacle_items, error)) {
+      std::cerr << "holostep plan: " << error << "\n";
+      return 2;
+    }
+  }
   const int modes = (!a.to.empty() || !a.to_world.empty() ? 1 : 0) + (a.like.empty() ? 0 : 1) +
                     (a.requests.empty() ? 0 : 1) + (a.request.empty() ? 0 : 1);
   if (modes != 1) {
@@ -304,6 +334,11 @@ int run_plan(const PlanArgs& a) {
     std::string text;
     if (!read_file(a.request[0], text)) {
       std::cerr << "holostep plan: " << a.request[0] << ": cannot open\n";
+      return 1;
+    }
+    std::string error;
+    if (!with_obstacles(a, text, text, error)) {
+      std::cerr << "holostep plan: " << a.request[0] << ": " << error << "\n";
       return 1;
     }
     const runtime::JsonPlanOutcome r = runtime::plan_json_for_request(text, model, settings);
@@ -370,6 +405,13 @@ int run_plan(const PlanArgs& a) {
         lines += error_line(path, "cannot open");
         continue;
       }
+      std::string error;
+      if (!with_obstacles(a, text, text, error)) {
+        ++failed;
+        std::cerr << "holostep plan: " << path << ": " << error << "\n";
+        lines += error_line(path, error);
+        continue;
+      }
       const runtime::JsonPlanOutcome r = runtime::plan_json_for_request(text, model, settings);
       if (r.ok) {
         lines += r.json;
@@ -432,6 +474,7 @@ int run_plan(const PlanArgs& a) {
         lines += error_line(source, error);
         continue;
       }
+      if (!a.obstacles.empty()) req["obstacles"] = a.obstacle_items;
       plan_one(source, req);
     }
     if (header.empty()) {
@@ -483,6 +526,9 @@ void register_plan(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", a->seed, "Seed of the variability draws (default 0)");
   cmd->add_option("--variability", a->variability,
                   "0 (default): most likely choices; 1: drawn from the model's distributions");
+  cmd->add_option("--obstacles", a->obstacles,
+                  "Obstacles on the ground (holostep.obstacles/1, docs/formats.md) for every "
+                  "request, in the request's frame: the plan keeps clear of them");
   cmd->callback([a, &exit_code] { exit_code = run_plan(*a); });
 }
 

@@ -16,6 +16,7 @@
 #include "analysis/io/atomic_file.h"
 #include "samples/cli/animate_output.h"
 #include "samples/cli/commands.h"
+#include "samples/cli/obstacles_file.h"
 
 #if __has_include("runtime/planner/plan_service.h") && __has_include("runtime/planner/plan_json.h")
 #include "runtime/model/model_loader.h"
@@ -40,6 +41,7 @@ struct StepArgs {
   std::string subject;
   std::uint64_t seed = 0;
   double variability = 0.0;
+  std::string obstacles;  // holostep.obstacles/1 file
   AnimateOutputArgs output;
 };
 
@@ -93,6 +95,15 @@ int run_step(const StepArgs& args) {
   req["seed"] = args.seed;
   req["variability"] = args.variability;
   if (!args.subject.empty()) req["subject"] = args.subject;
+  if (!args.obstacles.empty()) {
+    std::string error;
+    nlohmann::json items;
+    if (!read_obstacles_file(args.obstacles, items, error)) {
+      std::cerr << "holostep step: " << error << "\n";
+      return 2;
+    }
+    req["obstacles"] = items;
+  }
   runtime::ModelPtr model;
   if (!args.no_model) {
     auto m =
@@ -148,6 +159,8 @@ void register_step(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", a->seed, "Seed of the variability draws (default 0)");
   cmd->add_option("--variability", a->variability,
                   "0 (default): most likely choices; 1: drawn from the model's distributions");
+  cmd->add_option("--obstacles", a->obstacles,
+                  "Obstacles on the ground (holostep.obstacles/1): the plan keeps clear of them");
   add_animate_output_options(cmd, a->output);
   cmd->callback([a, &exit_code] { exit_code = run_step(*a); });
 }
