@@ -15,8 +15,10 @@ nothing, records past its declared parameter blocks and no Y_SCREEN, a TRC with 
 in OpenSim's layouts), so it needs no data; --data adds real takes from ../shared/data (absent: exit 77,
 or 1 when HOLOSTEP_REQUIRE_SHARED_DATA=1). CTest runs both (Robustness.MutatedCapturesNeverCrash).
 --plans adds the planner's readers: plan files (holostep.plan/1 JSON lines, read back by
-`holostep plan --check-plan`), plan requests (JSON, `holostep plan --request`) and request CSVs
-(`holostep plan --requests`), seeded with plans and requests made here.
+`holostep plan --check-plan`), plan requests (JSON, `holostep plan --request`, some with
+obstacles), obstacle files (holostep.obstacles/1, `holostep plan --obstacles`: exit status 2 for a
+bad file, 1 for a goal no plan reaches clear) and request CSVs (`holostep plan --requests`), seeded
+with plans and requests made here.
 
 --model-cases N (default 300) also mutates stepping models (holostep.model/1: the built-in default
 model and one fitted here on the synthetic scenarios, with exemplars) as text and as JSON (values
@@ -379,6 +381,19 @@ PLAN_REQUESTS = [
     '{"to": [-0.1, 0.05, 180], "foot": "right", "steps": 4, "strategy": "shortest_path"}',
     '{"to_world": [1.2, 2.1, -30], "body_height_m": 1.62, "variability": 0.8, "seed": 12, '
     '"from": {"pelvis": [1.0, 2.0, 10], "left": [0.9, 2.1, 12], "right": [1.15, 2.05, 8]}}',
+    '{"to": [0, 0.8, 0], "obstacles": [{"shape": "circle", "centre_m": [0, 0.4], '
+    '"radius_m": 0.02}, {"shape": "polygon", "vertices_m": [[0.35, 0.3], [0.55, 0.3], '
+    '[0.55, 0.5], [0.35, 0.5]]}]}',
+]
+# holostep.obstacles/1 files (`holostep plan --obstacles`): a post on the way and a box beside it,
+# and a concave outline with a circle of radius 0.
+PLAN_OBSTACLES = [
+    '{"schema": "holostep.obstacles/1", "obstacles": [{"shape": "circle", "centre_m": [0, 0.4], '
+    '"radius_m": 0.02}, {"shape": "polygon", "vertices_m": [[0.35, 0.3], [0.55, 0.3], '
+    '[0.55, 0.5], [0.35, 0.5]]}]}',
+    '{"schema": "holostep.obstacles/1", "obstacles": [{"shape": "polygon", "vertices_m": '
+    '[[-0.9, 0.2], [-0.5, 0.2], [-0.5, 0.6], [-0.7, 0.4], [-0.9, 0.6]]}, {"shape": "circle", '
+    '"centre_m": [0.6, 0.9], "radius_m": 0}]}',
 ]
 PLAN_CSV = ("id,dx_m,dy_m,gamma_deg,body_height_m,foot,steps,strategy,seed,variability\n"
             "a,0.2,0.3,45,1.75,auto,auto,auto,0,0\n"
@@ -391,6 +406,11 @@ def plan_seeds(holostep, work):
     seeds = []
     for i, text in enumerate(PLAN_REQUESTS):
         path = os.path.join(work, f"seed-request{i}.request.json")
+        with open(path, "w") as f:
+            f.write(text)
+        seeds.append(path)
+    for i, text in enumerate(PLAN_OBSTACLES):
+        path = os.path.join(work, f"seed-obstacles{i}.obstacles.json")
         with open(path, "w") as f:
             f.write(text)
         seeds.append(path)
@@ -407,6 +427,8 @@ def plan_seeds(holostep, work):
 def commands_for(path, work):
     if path.endswith(".request.json"):
         return [([None, "plan", "--request"], True, (0, 1))]
+    if path.endswith(".obstacles.json"):  # a bad file is 2, a goal no plan reaches clear 1
+        return [([None, "plan", "--to", "0,0.8,0", "--obstacles"], False, (0, 1, 2))]
     if path.endswith(".plan.jsonl"):
         return [([None, "plan", "--check-plan"], True, (0, 1))]
     if path.endswith(".csv"):
@@ -419,7 +441,7 @@ def commands_for(path, work):
 
 
 def seed_extension(path):
-    for ext in (".request.json", ".plan.jsonl"):
+    for ext in (".request.json", ".obstacles.json", ".plan.jsonl"):
         if path.endswith(ext):
             return ext
     return os.path.splitext(path)[1].lower()
@@ -434,6 +456,9 @@ PLAN_REQUEST_SEEDS = [
     b'{"to_world": [1.2, 3.1, 30], "from": {"pelvis": [1, 3, 0], "left": [0.88, 3, 0], '
     b'"right": [1.12, 3, 0]}, "subject": "population", "foot": "auto", "steps": "auto"}',
     b'{"to": [0.1, -0.3, 45], "strategy": "shortest_path", "seed": 18446744073709551615}',
+    b'{"to": [0, 0.8, 0], "obstacles": [{"shape": "circle", "centre_m": [0, 0.4], '
+    b'"radius_m": 0.02}, {"shape": "polygon", "vertices_m": [[0.35, 0.3], [0.55, 0.3], '
+    b'[0.55, 0.5], [0.35, 0.5]]}]}',
 ]
 
 
