@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 
@@ -25,7 +26,7 @@ constexpr float kDetourSlackBh = 0.01f;
 constexpr int kMaxDetourTries = 5;
 // The first shift of a detour, as a multiple of the one that would take the way itself clear:
 // the pelvis between the stances follows the feet only part of the way out.
-constexpr float kDetourFirstShiftGain = 1.3f;
+constexpr float kDetourFirstShiftGain = 1.5f;
 // How far (body heights) the pelvis of a plan as placed strays from the straight line between
 // the start and goal pelvis at most: the weight shift toward the stance foot (0.3 of half the
 // feet's distance is 0.02 bh), with room to spare.
@@ -321,6 +322,8 @@ struct Search {
 int order_variants(const ObstacleProblem& p, std::array<Variant, 2 * 3 * 17>& order) {
   static_assert(kVariantCapacity == 2 * 3 * 17);
   std::array<OrderKey, kVariantCapacity> keys{};
+  std::array<Variant, kVariantCapacity> variants{};
+  std::array<std::uint8_t, kVariantCapacity> at{};
   int n = 0;
   const Variant& c = p.chosen;
   const Strategy strategies[3] = {Strategy::kLineOfSight, Strategy::kShortestPath,
@@ -329,32 +332,32 @@ int order_variants(const ObstacleProblem& p, std::array<Variant, 2 * 3 * 17>& or
     const Foot foot = f == 0 ? Foot::kLeft : Foot::kRight;
     for (const Strategy s : strategies) {
       if (s == Strategy::kOther && c.strategy != Strategy::kOther) continue;
-      for (int count = c.count; count <= kMaxFootprints; ++count) {
+      const int last = std::min(c.count + kMaxAddedMoves, kMaxFootprints);
+      for (int count = c.count; count <= last; ++count) {
         const Variant v{foot, s, count};
         const int changed = (foot != c.foot) + (s != c.strategy) + (count != c.count);
         const int forced = (p.foot_forced && foot != c.foot) +
                            (p.strategy_forced && s != c.strategy) +
                            (p.count_forced && count != c.count);
-        const OrderKey key{changed > 0 ? 1 : 0,
-                           forced,
-                           -probability(*p.answers, v),
-                           changed,
-                           count - c.count,
-                           f,
-                           static_cast<int>(s)};
-        // Insertion into the sorted prefix (no allocation; at most 102 entries).
-        int at = n;
-        while (at > 0 && before(key, keys[at - 1])) {
-          keys[at] = keys[at - 1];
-          order[at] = order[at - 1];
-          --at;
-        }
-        keys[at] = key;
-        order[at] = v;
+        keys[n] = {changed > 0 ? 1 : 0,
+                   forced,
+                   -probability(*p.answers, v),
+                   changed,
+                   count - c.count,
+                   f,
+                   static_cast<int>(s)};
+        variants[n] = v;
+        at[n] = static_cast<std::uint8_t>(n);
         ++n;
       }
     }
   }
+  // The keys are a total order (no two variants share foot, strategy and count), so the sort's
+  // result does not depend on how it sorts; std::sort works in place.
+  std::sort(at.begin(), at.begin() + n, [&](std::uint8_t a, std::uint8_t b) {
+    return before(keys[a], keys[b]);
+  });
+  for (int k = 0; k < n; ++k) order[k] = variants[at[k]];
   return n;
 }
 

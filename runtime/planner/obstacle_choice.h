@@ -41,6 +41,9 @@ struct Variant {
 // How many variants the search places at most, as placed and led round (each costs a placement
 // and, when its footprints are clear, an assembly: about a microsecond).
 inline constexpr int kAsPlacedVariants = 8;
+// Counts are raised by at most this many moves from the chosen one (the search never reaches
+// farther: it stops after kAsPlacedVariants + kMaxVariantsDetoured placements).
+inline constexpr int kMaxAddedMoves = 8;
 inline constexpr int kMaxVariantsDetoured = 8;
 
 struct ObstacleProblem {
@@ -61,8 +64,9 @@ struct ObstacleProblem {
 // that change no forced option; then by the model's probability P(foot) P(strategy) P(count),
 // the more likely first; ties (the rules' zeros) by how many of the three choices differ from
 // the chosen ones, then by the fewer moves added; then left before right, and line of sight,
-// shortest path, other. Counts are only raised from the chosen one (as for the limits); the
-// label "other" is a candidate only when it is the chosen strategy. Returns how many.
+// shortest path, other. Counts are only raised from the chosen one (as for the limits), by at
+// most kMaxAddedMoves; the label "other" is a candidate only when it is the chosen strategy.
+// Returns how many.
 int order_variants(const ObstacleProblem& problem, std::array<Variant, 2 * 3 * 17>& order);
 
 // Plans the problem clear of the request's obstacles. `plan` holds the probabilities and the

@@ -44,6 +44,20 @@ float chord_deviation(const Piece& s) {
 
 void check_piece_stack(const PreparedObstacles& obs, Piece first, int span,
                        ClearanceBreach& worst) {
+  // The obstacles near the whole span; its pieces need look at no other.
+  std::array<int, kMaxObstacles> near{};
+  int near_count = 0;
+  {
+    const float dev = chord_deviation(first);
+    const glm::vec2 mid = 0.5f * (first.p0 + first.p1);
+    const float reach = 0.5f * glm::length(first.p1 - first.p0) + dev;
+    for (int i = 0; i < obs.count; ++i) {
+      if (!surely_clear(obs.bounds[i], mid, reach, obs.margins[i].pelvis_m + obs.pad_m)) {
+        near[near_count++] = i;
+      }
+    }
+  }
+  if (near_count == 0) return;
   std::array<Piece, 2 * kMaxPelvisHalvings + 2> stack{};
   int n = 0;
   stack[n++] = first;
@@ -53,7 +67,8 @@ void check_piece_stack(const PreparedObstacles& obs, Piece first, int span,
     const glm::vec2 mid = 0.5f * (s.p0 + s.p1);
     const float reach = 0.5f * glm::length(s.p1 - s.p0) + dev;
     bool halve = false;
-    for (int i = 0; i < obs.count; ++i) {
+    for (int k = 0; k < near_count; ++k) {
+      const int i = near[k];
       const float required = obs.margins[i].pelvis_m + obs.pad_m;
       if (surely_clear(obs.bounds[i], mid, reach, required)) continue;
       const float bound = obstacle_segment_distance_m(obs.items[i], s.p0, s.p1) - dev;

@@ -193,7 +193,7 @@ std::vector<TestVariant> documented_order(const TestVariant& c, double p_left,
   std::vector<Keyed> all;
   for (int f = 0; f < 2; ++f) {
     for (int s = 0; s < 2; ++s) {
-      for (int n = c.count; n <= 16; ++n) {
+      for (int n = c.count; n <= std::min(c.count + 8, 16); ++n) {  // kMaxAddedMoves
         const TestVariant v{f == 0 ? Foot::kLeft : Foot::kRight, static_cast<Strategy>(s), n};
         const int changed = (v.foot != c.foot) + (v.strategy != c.strategy) + (n != c.count);
         const double p = (f == 0 ? p_left : 1.0 - p_left) * ps[s] * pc[n];
