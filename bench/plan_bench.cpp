@@ -114,6 +114,7 @@ double thread_cpu_ns() {
 // planned in turn; `unplanned` counts the scenes refused (no_clear_plan) per pass over them.
 std::vector<PlanRequest> scenes(holostep::test::SceneKind kind) {
   std::vector<PlanRequest> out;
+  out.reserve(2000);
   for (int i = 0; i < 2000; ++i) out.push_back(holostep::test::obstacle_scene(kind, 1, i).request);
   return out;
 }

@@ -78,8 +78,8 @@ int holostep_plan_create(const holostep_model* model, const holostep_plan_reques
 
 int holostep_plan_create_among_obstacles(const holostep_model* model,
                                          const holostep_plan_request* request,
-                                         const holostep_obstacle* obstacles,
-                                         size_t obstacle_count, holostep_plan** out) noexcept {
+                                         const holostep_obstacle* obstacles, size_t obstacle_count,
+                                         holostep_plan** out) noexcept {
   return guarded("holostep_plan_create_among_obstacles", [&] {
     std::shared_ptr<const ModelObject> m;
     if (model != nullptr) m = lookup(model, "model");

@@ -36,8 +36,6 @@ constexpr float kStraightWaySwayBh = 0.04f;
 constexpr int kMaxNudges = 6;
 constexpr int kMaxTrials = 96;
 
-constexpr int kVariantCapacity = 2 * 3 * 17;
-
 double probability(const ModelAnswers& a, const Variant& v) {
   const double pf = v.foot == Foot::kLeft ? a.p_left : 1.0 - a.p_left;
   const double ps = a.p_strategy[static_cast<int>(v.strategy)];
@@ -143,8 +141,7 @@ struct Search {
     b = moves_breach(local, ctx, seq);
     if (b.clear()) assemble(seq, b);
     if (!b.clear()) return false;
-    accept(placed.variant, placed.placement, placed.label, moved_m(placed.seq, seq),
-           placed.breach);
+    accept(placed.variant, placed.placement, placed.label, moved_m(placed.seq, seq), placed.breach);
     return true;
   }
 
@@ -319,8 +316,7 @@ struct Search {
 
 }  // namespace
 
-int order_variants(const ObstacleProblem& p, std::array<Variant, 2 * 3 * 17>& order) {
-  static_assert(kVariantCapacity == 2 * 3 * 17);
+int order_variants(const ObstacleProblem& p, std::array<Variant, kVariantCapacity>& order) {
   std::array<OrderKey, kVariantCapacity> keys{};
   std::array<Variant, kVariantCapacity> variants{};
   std::array<std::uint8_t, kVariantCapacity> at{};
@@ -339,13 +335,8 @@ int order_variants(const ObstacleProblem& p, std::array<Variant, 2 * 3 * 17>& or
         const int forced = (p.foot_forced && foot != c.foot) +
                            (p.strategy_forced && s != c.strategy) +
                            (p.count_forced && count != c.count);
-        keys[n] = {changed > 0 ? 1 : 0,
-                   forced,
-                   -probability(*p.answers, v),
-                   changed,
-                   count - c.count,
-                   f,
-                   static_cast<int>(s)};
+        keys[n] = {changed > 0 ? 1 : 0, forced, -probability(*p.answers, v), changed,
+                   count - c.count,     f,      static_cast<int>(s)};
         variants[n] = v;
         at[n] = static_cast<std::uint8_t>(n);
         ++n;
@@ -354,9 +345,8 @@ int order_variants(const ObstacleProblem& p, std::array<Variant, 2 * 3 * 17>& or
   }
   // The keys are a total order (no two variants share foot, strategy and count), so the sort's
   // result does not depend on how it sorts; std::sort works in place.
-  std::sort(at.begin(), at.begin() + n, [&](std::uint8_t a, std::uint8_t b) {
-    return before(keys[a], keys[b]);
-  });
+  std::sort(at.begin(), at.begin() + n,
+            [&](std::uint8_t a, std::uint8_t b) { return before(keys[a], keys[b]); });
   for (int k = 0; k < n; ++k) order[k] = variants[at[k]];
   return n;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 
 #include "runtime/planner/human_limits.h"
 #include "runtime/planner/plan.h"
@@ -44,6 +45,8 @@ inline constexpr int kAsPlacedVariants = 8;
 // Counts are raised by at most this many moves from the chosen one (the search never reaches
 // farther: it stops after kAsPlacedVariants + kMaxVariantsDetoured placements).
 inline constexpr int kMaxAddedMoves = 8;
+// Every variant there can be: 2 feet, 3 strategy labels, 17 counts.
+inline constexpr std::size_t kVariantCapacity = std::size_t{2} * 3 * (kMaxFootprints + 1);
 inline constexpr int kMaxVariantsDetoured = 8;
 
 struct ObstacleProblem {
@@ -67,7 +70,7 @@ struct ObstacleProblem {
 // shortest path, other. Counts are only raised from the chosen one (as for the limits), by at
 // most kMaxAddedMoves; the label "other" is a candidate only when it is the chosen strategy.
 // Returns how many.
-int order_variants(const ObstacleProblem& problem, std::array<Variant, 2 * 3 * 17>& order);
+int order_variants(const ObstacleProblem& problem, std::array<Variant, kVariantCapacity>& order);
 
 // Plans the problem clear of the request's obstacles. `plan` holds the probabilities and the
 // echo of the request (as planner_core.cpp fills them); on success its choices, overrides,

@@ -76,8 +76,8 @@ void check_piece_stack(const PreparedObstacles& obs, Piece first, int span,
       // The piece cannot come nearer than `bound`: no worse than a breach already found.
       if (!worst.clear() && worst.deficit_m() >= required - bound) continue;
       // The ends are points of the curve: nearer than required there is a breach for certain.
-      const float at_ends =
-          std::min(obstacle_distance_m(obs.items[i], s.p0), obstacle_distance_m(obs.items[i], s.p1));
+      const float at_ends = std::min(obstacle_distance_m(obs.items[i], s.p0),
+                                     obstacle_distance_m(obs.items[i], s.p1));
       if (at_ends < required) {
         keep_worst(worst, i, ClearancePart::kPelvis, span, at_ends, required);
       } else if (s.depth < kMaxPelvisHalvings && s.h > 0.0f) {
@@ -123,8 +123,8 @@ ObstacleMargins obstacle_margins(const StartDistances& start, const ObstacleClea
                                  float body_height_m, float foot_length_m) {
   const float bh = body_height_m;
   ObstacleMargins m;
-  m.footprint_m = std::min(std::max(c.footprint_bh * bh, 0.5f * foot_length_m),
-                           start.feet_m - kStartSlack_m);
+  m.footprint_m =
+      std::min(std::max(c.footprint_bh * bh, 0.5f * foot_length_m), start.feet_m - kStartSlack_m);
   m.swing_m = std::min(c.swing_bh * bh, start.feet_m - kStartSlack_m);
   m.pelvis_m = std::min(c.pelvis_bh * bh, start.pelvis_m - kStartSlack_m);
   return m;

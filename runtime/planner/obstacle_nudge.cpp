@@ -41,8 +41,7 @@ bool nudge(const PlanContext& ctx, const PreparedObstacles& obs, const Clearance
     const bool move_from = movable(seq, prev);
     if (!move_to && !move_from) return false;
     const glm::vec2 from =
-        prev >= 0 ? seq.pose[prev].position
-                  : ctx.start[index(foot_of_move(seq.first, j))].position;
+        prev >= 0 ? seq.pose[prev].position : ctx.start[index(foot_of_move(seq.first, j))].position;
     const glm::vec2 to = seq.pose[j].position;
     const float t = nearest_on_segment(o, from, to);
     const glm::vec2 n = obstacle_normal(o, from + t * (to - from));

@@ -350,10 +350,10 @@ PlanResult plan_footsteps(const PlanRequest& request, const HumanLimits& limits,
     PlanContext relaxed = ctx;
     relaxed.limits.min_move_m = 0.0f;
     relaxed.limits.min_move_turn_rad = -1.0f;
-    const Search strict_search{&ctx,        &a, &o, strategy_forced, {}, false, Foot::kLeft,
-                               Strategy::kShortestPath};
-    const Search relaxed_search{&relaxed,   &a, &o, strategy_forced, {}, false, Foot::kLeft,
-                                Strategy::kShortestPath};
+    const Search strict_search{&ctx, &a,    &o,          strategy_forced,
+                               {},   false, Foot::kLeft, Strategy::kShortestPath};
+    const Search relaxed_search{&relaxed, &a,    &o,          strategy_forced,
+                                {},       false, Foot::kLeft, Strategy::kShortestPath};
     const SearchPlacer placer(strict_search, relaxed_search);
     ObstacleProblem problem;
     problem.ctx = &ctx;

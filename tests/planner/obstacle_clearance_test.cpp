@@ -62,8 +62,8 @@ TEST(ObstacleGeometry, DistancesFromSegments) {
   EXPECT_NEAR(obstacle_segment_distance_m(c, {0.3f, 0.4f}, {1.0f, 1.0f}), 0.4f, 1e-6f);
   const Obstacle square = polygon({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
   // Past the corner (2, 2) at 45 degrees: the distance from the corner to the line.
-  EXPECT_NEAR(obstacle_segment_distance_m(square, {3.0f, 2.0f}, {2.0f, 3.0f}),
-              std::sqrt(0.5f), 1e-6f);
+  EXPECT_NEAR(obstacle_segment_distance_m(square, {3.0f, 2.0f}, {2.0f, 3.0f}), std::sqrt(0.5f),
+              1e-6f);
   EXPECT_EQ(obstacle_segment_distance_m(square, {-1.0f, 1.0f}, {3.0f, 1.0f}), 0.0f);  // through
   EXPECT_EQ(obstacle_segment_distance_m(square, {0.5f, 0.5f}, {1.5f, 1.5f}), 0.0f);   // inside
   EXPECT_NEAR(obstacle_segment_distance_m(square, {-1.0f, 3.0f}, {3.0f, 3.0f}), 1.0f, 1e-6f);
@@ -110,8 +110,8 @@ PreparedObstacles prepared(const Obstacle& o, float pelvis_m) {
 float sampled_distance(const PelvisCurve& c, const Obstacle& o) {
   float d = INFINITY;
   for (int k = 0; k <= 100000; ++k) {
-    d = std::min(d, obstacle_distance_m(o, evaluate_pelvis(c, 1e-5f * static_cast<float>(k))
-                                               .pose.position));
+    d = std::min(
+        d, obstacle_distance_m(o, evaluate_pelvis(c, 1e-5f * static_cast<float>(k)).pose.position));
   }
   return d;
 }

@@ -68,10 +68,9 @@ TEST(ObstacleCli, EveryRowOfABatchKeepsClear) {
   const std::string dir = temp_dir("obstacle-cli-batch");
   write(dir + "/obs.json", kObstacles);
   write(dir + "/reqs.csv", "dx_m,dy_m,gamma_deg\n0,0.8,0\n-0.2,0.7,30\n0,0.4,0\n0.1,0.7,-20\n");
-  const CliRun r = run_holostep(
-      {"plan", "--requests", dir + "/reqs.csv", "--out", dir + "/plans.jsonl", "--obstacles",
-       dir + "/obs.json"},
-      dir);
+  const CliRun r = run_holostep({"plan", "--requests", dir + "/reqs.csv", "--out",
+                                 dir + "/plans.jsonl", "--obstacles", dir + "/obs.json"},
+                                dir);
   // The third goal stands on the post: its row is an error line, the others are plans.
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("reqs.csv:4: no_clear_plan"), std::string::npos) << r.err;
@@ -88,9 +87,9 @@ TEST(ObstacleCli, EveryRowOfABatchKeepsClear) {
       continue;
     }
     ASSERT_TRUE(runtime::parse_plan_json(line, plan).ok) << line;
-    EXPECT_TRUE(runtime::plan_clearance(plan, set, runtime::ObstacleClearances{},
-                                        runtime::HumanLimits{})
-                    .clear())
+    EXPECT_TRUE(
+        runtime::plan_clearance(plan, set, runtime::ObstacleClearances{}, runtime::HumanLimits{})
+            .clear())
         << line;
     ++plans;
   }
@@ -112,14 +111,13 @@ TEST(ObstacleCli, BadFilesAreNamed) {
   EXPECT_NE(r.err.find("none.json: cannot open"), std::string::npos) << r.err;
   write(dir + "/obs.json", kObstacles);
   write(dir + "/req.json", R"({"to": [0, 0.8, 0], "obstacles": []})");
-  r = run_holostep({"plan", "--request", dir + "/req.json", "--obstacles", dir + "/obs.json"},
-                   dir);
+  r = run_holostep({"plan", "--request", dir + "/req.json", "--obstacles", dir + "/obs.json"}, dir);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("req.json: the request has obstacles of its own"), std::string::npos)
       << r.err;
-  r = run_holostep({"step", "--to", "0,0.8,0", "--obstacles", dir + "/bad.json", "--out",
-                    dir + "/out.glb"},
-                   dir);
+  r = run_holostep(
+      {"step", "--to", "0,0.8,0", "--obstacles", dir + "/bad.json", "--out", dir + "/out.glb"},
+      dir);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("bad.json: obstacles[1].vertices_m"), std::string::npos) << r.err;
 }

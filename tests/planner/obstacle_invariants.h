@@ -57,8 +57,8 @@ inline double distance(const runtime::Obstacle& o, D2 p) {
   if (o.shape == runtime::ObstacleShape::kCircle) return norm(sub(p, d2(o.centre_m))) - o.radius_m;
   double d = 1e300;
   for (int i = 0; i < o.vertex_count; ++i) {
-    d = std::min(d, point_segment(p, d2(o.vertices_m[i]),
-                                  d2(o.vertices_m[(i + 1) % o.vertex_count])));
+    d = std::min(d,
+                 point_segment(p, d2(o.vertices_m[i]), d2(o.vertices_m[(i + 1) % o.vertex_count])));
   }
   return inside(o, p) ? -d : d;
 }
@@ -88,12 +88,12 @@ struct Margins {
 inline Margins margins_for(const runtime::PlanRequest& q, const runtime::Obstacle& o,
                            double foot_length_bh) {
   const double bh = q.body_height_m;
-  const double feet = std::min(distance(o, d2(q.start.left.position)),
-                               distance(o, d2(q.start.right.position)));
+  const double feet =
+      std::min(distance(o, d2(q.start.left.position)), distance(o, d2(q.start.right.position)));
   const double pelvis = distance(o, d2(q.start.pelvis.position));
   Margins m;
-  m.footprint = std::min(std::max<double>(q.clearances.footprint_bh * bh, 0.5 * foot_length_bh * bh),
-                         feet - 0.001);
+  m.footprint = std::min(
+      std::max<double>(q.clearances.footprint_bh * bh, 0.5 * foot_length_bh * bh), feet - 0.001);
   m.swing = std::min<double>(q.clearances.swing_bh * bh, feet - 0.001);
   m.pelvis = std::min<double>(q.clearances.pelvis_bh * bh, pelvis - 0.001);
   return m;
@@ -148,8 +148,8 @@ inline std::string check_clearances(const runtime::Plan& plan, const runtime::Pl
       }
       place[f] = p;
     }
-    const double end = plan.pelvis.key_count > 0 ? plan.pelvis.keys[plan.pelvis.key_count - 1].t_s
-                                                  : 0.0;
+    const double end =
+        plan.pelvis.key_count > 0 ? plan.pelvis.keys[plan.pelvis.key_count - 1].t_s : 0.0;
     // A circle round the obstacle skips the samples far from it.
     D2 centre = d2(o.centre_m);
     double reach = o.radius_m;

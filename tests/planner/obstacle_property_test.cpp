@@ -50,8 +50,8 @@ Obstacle random_obstacle(SceneRandom& rng, glm::vec2 lo, glm::vec2 hi, float bh)
   for (int k = 0; k < o.vertex_count; ++k) {
     const double a = turn + 2.0 * 3.14159265358979 * (k + rng.uniform(0.1, 0.9)) / o.vertex_count;
     const double rk = convex ? r : r * rng.uniform(0.35, 1.0);
-    o.vertices_m[k] = c + glm::vec2{static_cast<float>(-rk * std::sin(a)),
-                                    static_cast<float>(rk * std::cos(a))};
+    o.vertices_m[k] =
+        c + glm::vec2{static_cast<float>(-rk * std::sin(a)), static_cast<float>(rk * std::cos(a))};
   }
   return o;
 }
@@ -66,8 +66,8 @@ PlanRequest random_request(std::uint64_t seed) {
                       ? request_from_offset_start(-dist * std::sin(bearing),
                                                   dist * std::cos(bearing), gamma, bh)
                       : request_to(-dist * std::sin(bearing), dist * std::cos(bearing), gamma, bh);
-  if (rng.integer(0, 3) == 0) q.options.starting_foot = rng.integer(0, 1) ? FootOption::kLeft
-                                                                           : FootOption::kRight;
+  if (rng.integer(0, 3) == 0)
+    q.options.starting_foot = rng.integer(0, 1) ? FootOption::kLeft : FootOption::kRight;
   if (rng.integer(0, 3) == 0) {
     q.options.strategy =
         rng.integer(0, 1) ? StrategyOption::kLineOfSight : StrategyOption::kShortestPath;
@@ -103,7 +103,7 @@ TEST(ObstacleProperty, NoClearanceOrLimitIsEverBroken) {
     Plan plan;
     job.output = &plan;
     for (std::uint64_t seed = 0; seed < 600; ++seed) {
-      job.request = random_request(seed + 1000 * m);
+      job.request = random_request(seed + 1000 * static_cast<std::uint64_t>(m));
       const PlanResult r = job.Run();
       if (!r.ok()) {
         ++refused;
@@ -197,16 +197,17 @@ std::vector<TestVariant> documented_order(const TestVariant& c, double p_left,
         const TestVariant v{f == 0 ? Foot::kLeft : Foot::kRight, static_cast<Strategy>(s), n};
         const int changed = (v.foot != c.foot) + (v.strategy != c.strategy) + (n != c.count);
         const double p = (f == 0 ? p_left : 1.0 - p_left) * ps[s] * pc[n];
-        all.push_back({v,
-                       {changed > 0 ? 1.0 : 0.0, -p, static_cast<double>(changed),
-                        static_cast<double>(n - c.count), static_cast<double>(f),
-                        static_cast<double>(s)}});
+        all.push_back(
+            {v,
+             {changed > 0 ? 1.0 : 0.0, -p, static_cast<double>(changed),
+              static_cast<double>(n - c.count), static_cast<double>(f), static_cast<double>(s)}});
       }
     }
   }
   std::stable_sort(all.begin(), all.end(),
                    [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
   std::vector<TestVariant> out;
+  out.reserve(all.size());
   for (const Keyed& k : all) out.push_back(k.v);
   return out;
 }
@@ -252,8 +253,8 @@ TEST(ObstacleProperty, ThePlanIsTheFirstClearVariantInTheOrder) {
         documented_order({Foot::kLeft, Strategy::kLineOfSight, 2}, p_left, pc, ps);
     int placeable = 0;
     for (const TestVariant& u : order) {
-      const bool is_plan = !moved && u.foot == plan.starting_foot &&
-                           u.strategy == plan.strategy && u.count == plan.step_count;
+      const bool is_plan = !moved && u.foot == plan.starting_foot && u.strategy == plan.strategy &&
+                           u.count == plan.step_count;
       if (is_plan) break;
       // Planned alone on the empty floor with its choices forced: placed as is, or not at all.
       PlanRequest alone = q;

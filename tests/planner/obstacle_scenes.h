@@ -62,8 +62,7 @@ inline bool leaves_stances_clear(const runtime::PlanRequest& q, glm::vec2 c, flo
   const float pelvis = q.clearances.pelvis_bh * bh;
   const runtime::GroundPose goal = compose(q.start.pelvis, q.goal);
   const runtime::GroundPose feet[4] = {
-      q.start.left, q.start.right,
-      compose(goal, runtime::relative(q.start.pelvis, q.start.left)),
+      q.start.left, q.start.right, compose(goal, runtime::relative(q.start.pelvis, q.start.left)),
       compose(goal, runtime::relative(q.start.pelvis, q.start.right))};
   for (const runtime::GroundPose& f : feet) {
     if (glm::length(f.position - c) - r < foot + 0.005f * bh) return false;
@@ -109,7 +108,7 @@ inline ObstacleScene obstacle_scene(SceneKind kind, std::uint64_t seed, int inde
       break;
     }
   }
-  const int circles = kind == SceneKind::kPost              ? rng.integer(0, 3)
+  const int circles = kind == SceneKind::kPost             ? rng.integer(0, 3)
                       : kind == SceneKind::kSixteenCircles ? 16
                                                            : rng.integer(1, 16);
   const float lo_x = std::min(0.0f, goal.x) - 0.3f * bh, hi_x = std::max(0.0f, goal.x) + 0.3f * bh;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -21,11 +22,11 @@ using namespace holostep::runtime;
 struct SceneFigures {
   int scenes = 0;
   int planned = 0;
-  int colliding = 0;        // the obstacle-free plan comes too near an obstacle
-  int solved = 0;           // ... and the plan among obstacles is clear
-  int detoured = 0;         // plans whose footprints were moved off their placement
-  int variant_changed = 0;  // plans whose foot, strategy or count differs from the free plan's
-  int other_refusals = 0;   // refusals other than no_clear_plan (none expected)
+  int colliding = 0;          // the obstacle-free plan comes too near an obstacle
+  int solved = 0;             // ... and the plan among obstacles is clear
+  int detoured = 0;           // plans whose footprints were moved off their placement
+  int variant_changed = 0;    // plans whose foot, strategy or count differs from the free plan's
+  int other_refusals = 0;     // refusals other than no_clear_plan (none expected)
   std::vector<int> moved_mm;  // the detours' largest footprint move
 };
 
@@ -60,9 +61,9 @@ SceneFigures run_scenes(const SteppingModel* model, SceneKind kind, int count) {
       ++f.detoured;
       f.moved_mm.push_back(plan.overrides[k].used);
     }
-    f.variant_changed += free_ok && (plan.starting_foot != free_plan.starting_foot ||
-                                     plan.step_count != free_plan.step_count ||
-                                     plan.strategy != free_plan.strategy);
+    f.variant_changed +=
+        free_ok && (plan.starting_foot != free_plan.starting_foot ||
+                    plan.step_count != free_plan.step_count || plan.strategy != free_plan.strategy);
   }
   return f;
 }
@@ -78,11 +79,19 @@ void report(const char* model, const char* kind, SceneFigures f) {
       median_mm);
 }
 
+// HOLOSTEP_PLAN_MODEL=model.json adds that model (as plan_bench does), e.g. the one fitted on the
+// EPFL trials for docs/validation.md.
 TEST(ObstacleScenes, AimsOnGeneratedScenes) {
   const ModelPtr builtin = load_default_model().value();
-  const SteppingModel* models[2] = {nullptr, builtin.get()};
-  const char* names[2] = {"rules", "built-in"};
-  for (int m = 0; m < 2; ++m) {
+  ModelPtr extra;
+  if (const char* path = std::getenv("HOLOSTEP_PLAN_MODEL")) {
+    auto loaded = load_model_file(path);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+    extra = loaded.value();
+  }
+  const SteppingModel* models[3] = {nullptr, builtin.get(), extra.get()};
+  const char* names[3] = {"rules", "built-in", "given"};
+  for (int m = 0; m < (extra != nullptr ? 3 : 2); ++m) {
     SceneFigures all;
     for (const SceneKind kind : {SceneKind::kCircles, SceneKind::kPost}) {
       const SceneFigures f = run_scenes(models[m], kind, 1000);

@@ -69,8 +69,8 @@ TEST(PlanAllocation, APlanCallAllocatesNothing) {
 TEST(PlanAllocation, PlanningAmongObstaclesAllocatesNothing) {
   const auto builtin = load_default_model();
   ASSERT_TRUE(builtin.ok());
-  for (const SteppingModel* model : {static_cast<const SteppingModel*>(nullptr),
-                                     builtin.value().get()}) {
+  for (const SteppingModel* model :
+       {static_cast<const SteppingModel*>(nullptr), builtin.value().get()}) {
     PlanFootstepsJob job;
     job.model = model;
     job.limits = default_limits(model, kPopulationSubject);
@@ -78,8 +78,8 @@ TEST(PlanAllocation, PlanningAmongObstaclesAllocatesNothing) {
     job.output = &plan;
     long during = 0;
     int planned = 0;
-    for (const auto kind : {test::SceneKind::kCircles, test::SceneKind::kPost,
-                            test::SceneKind::kSixteenCircles}) {
+    for (const auto kind :
+         {test::SceneKind::kCircles, test::SceneKind::kPost, test::SceneKind::kSixteenCircles}) {
       for (int i = 0; i < 100; ++i) {
         job.request = test::obstacle_scene(kind, 3, i).request;
         const long before = g_allocations.load();

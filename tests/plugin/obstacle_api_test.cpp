@@ -139,9 +139,8 @@ TEST_F(ObstacleApi, BadArgumentsAreRefusedByName) {
                 HOLOSTEP_ERROR_NULL_POINTER, "request");
   EXPECT_STATUS(holostep_plan_create_among_obstacles(model, &r, o, 1, nullptr),
                 HOLOSTEP_ERROR_NULL_POINTER, "out");
-  EXPECT_STATUS(
-      holostep_plan_create_among_obstacles(model, &r, o, HOLOSTEP_MAX_OBSTACLES + 1, &p),
-      HOLOSTEP_ERROR_INVALID_ARGUMENT, "obstacle_count: 17");
+  EXPECT_STATUS(holostep_plan_create_among_obstacles(model, &r, o, HOLOSTEP_MAX_OBSTACLES + 1, &p),
+                HOLOSTEP_ERROR_INVALID_ARGUMENT, "obstacle_count: 17");
   holostep_plan_request small = r;
   small.size = 12;
   EXPECT_STATUS(holostep_plan_create_among_obstacles(model, &small, o, 1, &p),

@@ -76,9 +76,9 @@ enum {
   HOLOSTEP_PLAN_BAD_OPTION = 110,
   HOLOSTEP_PLAN_BAD_LIMITS = 111,
   HOLOSTEP_PLAN_NO_FEASIBLE_PLAN = 112,
-  HOLOSTEP_PLAN_NO_CLEAR_PLAN = 113,      /* no plan tried keeps clear of the obstacles */
-  HOLOSTEP_PLAN_BAD_OBSTACLE = 114,       /* an obstacle that is not valid (the message names it) */
-  HOLOSTEP_PLAN_START_IN_OBSTACLE = 115,  /* the start pelvis or a foot stands in an obstacle */
+  HOLOSTEP_PLAN_NO_CLEAR_PLAN = 113,     /* no plan tried keeps clear of the obstacles */
+  HOLOSTEP_PLAN_BAD_OBSTACLE = 114,      /* an obstacle that is not valid (the message names it) */
+  HOLOSTEP_PLAN_START_IN_OBSTACLE = 115, /* the start pelvis or a foot stands in an obstacle */
   /* The request JSON of holostep_plan_json() does not parse or has a bad field. */
   HOLOSTEP_PLAN_BAD_REQUEST_JSON = 120
 };
