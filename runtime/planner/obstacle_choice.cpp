@@ -35,6 +35,10 @@ constexpr float kStraightWaySwayBh = 0.04f;
 // repairs of one plan make at most, so a scene with no way through costs a bounded time.
 constexpr int kMaxNudges = 6;
 constexpr int kMaxTrials = 96;
+// Of which one variant takes at most kMaxVariantTrials (so the next ones get their turn), and
+// the nudges of another obstacle met on a detour kMaxDetourNudges.
+constexpr int kMaxVariantTrials = 24;
+constexpr int kMaxDetourNudges = 4;
 
 double probability(const ModelAnswers& a, const Variant& v) {
   const double pf = v.foot == Foot::kLeft ? a.p_left : 1.0 - a.p_left;
@@ -147,9 +151,10 @@ struct Search {
 
   // Nudges `seq` (obstacle_nudge.h) from breach `b` on until it is clear, a limit breaks,
   // nothing can move, or kMaxNudges.
-  bool repair(const Placed& placed, MoveSequence seq, ClearanceBreach b) {
+  bool repair(const Placed& placed, MoveSequence seq, ClearanceBreach b,
+              int max_nudges = kMaxNudges) {
     const float slack = kDetourSlackBh * ctx.body_height_m;
-    for (int k = 0; k < kMaxNudges && trials < kMaxTrials; ++k) {
+    for (int k = 0; k < max_nudges && can_try(); ++k) {
       if (!nudge(ctx, local, b, slack, seq)) return false;
       const char* limit = nullptr;
       if (trial_of(placed, seq, b, limit)) return true;
@@ -183,16 +188,21 @@ struct Search {
     plan = trial;
   }
 
-  // True when the straight line from the start pelvis to the goal pelvis passes nearer an
-  // obstacle than its pelvis margin less kStraightWaySwayBh: the pelvis of a plan as placed
-  // follows that line within the weight shift's sway, so none of them could be clear.
-  bool straight_way_blocked() const {
+  // The straight line from the start pelvis to the goal pelvis, when it passes nearer an obstacle
+  // than its pelvis margin less kStraightWaySwayBh (the obstacle nearest it, as a pelvis
+  // breach), else clear: the pelvis of a plan as placed follows that line within the weight
+  // shift's sway, so none of them could then be clear.
+  ClearanceBreach straight_way_breach() const {
     const float sway = kStraightWaySwayBh * ctx.body_height_m;
+    ClearanceBreach worst;
     for (int i = 0; i < local.count; ++i) {
       const float d = obstacle_segment_distance_m(local.items[i], {0.0f, 0.0f}, ctx.goal.position);
-      if (d < local.margins[i].pelvis_m - sway) return true;
+      const float required = local.margins[i].pelvis_m + local.pad_m;
+      if (d < required - sway && (worst.clear() || required - d > worst.deficit_m())) {
+        worst = {i, ClearancePart::kPelvis, -1, d, required};
+      }
     }
-    return false;
+    return worst;
   }
 
   // The goal's own footprints and pelvis, which every plan shares: when they are too near an
@@ -265,7 +275,7 @@ struct Search {
       float last_shift = 0.0f;
       float last_deficit = -1.0f;
       for (int k = 0; k < kMaxDetourTries; ++k) {
-        if (trials >= kMaxTrials) return false;
+        if (!can_try()) return false;
         apply_detour(way, d, ctx.start, placed.seq, seq);
         ClearanceBreach b;
         const char* lb = nullptr;
@@ -278,7 +288,7 @@ struct Search {
         }
         if (lb != nullptr) break;  // a larger shift breaks it too
         // Something other than the obstacle gone round is in the way: nudge it.
-        if (b.obstacle != o && repair(placed, seq, b)) return true;
+        if (b.obstacle != o && repair(placed, seq, b, kMaxDetourNudges)) return true;
         if (!detour_moves(seq, b)) break;
         // A larger shift helps only when what is in the way lies on the inner side.
         if (way.has_way) {
@@ -312,6 +322,10 @@ struct Search {
   PlanContext relaxed_ctx;
   bool relaxed_ready = false;
   int trials = 0;
+  int variant_trials_end = kMaxTrials;  // set for each variant: begin_variant()
+
+  void begin_variant() { variant_trials_end = std::min(trials + kMaxVariantTrials, kMaxTrials); }
+  bool can_try() const { return trials < variant_trials_end; }
 };
 
 }  // namespace
@@ -392,15 +406,36 @@ PlanResult plan_among_obstacles(const ObstacleProblem& p, Plan& plan) {
     return false;
   };
 
-  // 1. The variants as placed, kAsPlacedVariants of them; one when the straight way is blocked
-  // (no plan as placed passes an obstacle that stands on it, and each costs a placement).
-  const bool blocked = search.straight_way_blocked();
-  const int budget = blocked ? 1 : kAsPlacedVariants;
+  // When the straight way is blocked a plan as placed can hardly pass: straight to the variants
+  // that can go round it (each foot moving twice), each tried as placed, then led round.
+  const ClearanceBreach way = search.straight_way_breach();
+  if (!way.clear()) {
+    int detoured = 0;
+    for (int k = 0; k < n && detoured < kMaxVariantsDetoured; ++k) {
+      if (order[k].count < 4) continue;
+      Placed candidate;
+      bool placed = false;
+      if (as_placed(k, candidate, placed)) return {};
+      if (!placed) continue;
+      ++detoured;
+      search.begin_variant();
+      const ClearanceBreach as_placed_breach = candidate.breach;
+      candidate.breach = way;
+      if (search.detour(candidate)) return {};
+      candidate.breach = as_placed_breach;
+      if (as_placed_breach.obstacle != way.obstacle && search.detour(candidate)) return {};
+      if (search.repair(candidate, candidate.seq, candidate.breach)) return {};
+    }
+    if (detoured > 0) return {PlanStatus::kNoClearPlan, breach_field(way)};
+    // Nothing could go round: the search below, as for a clear way.
+  }
+
+  // 1. The variants as placed, kAsPlacedVariants of them.
   bool any_placed = false;
   for (; pass < 2; ++pass) {
     int placed_count = 0;
     int k = 0;
-    for (; k < n && placed_count < budget; ++k) {
+    for (; k < n && placed_count < kAsPlacedVariants; ++k) {
       Placed candidate;
       bool placed = false;
       if (as_placed(k, candidate, placed)) return {};
@@ -421,11 +456,8 @@ PlanResult plan_among_obstacles(const ObstacleProblem& p, Plan& plan) {
   // 2. Repairs and detours, the variants in order (those not placed yet tried as placed first).
   int detoured = 0;
   int next_kept = 0;
-  // A repair needs a footprint that can move (count 3); going round a blocked way needs each
-  // foot to move twice (count 4).
-  const int min_count = blocked ? 4 : 3;
   for (int k = 0; k < n && detoured < kMaxVariantsDetoured; ++k) {
-    if (order[k].count < min_count) continue;
+    if (order[k].count < 3) continue;  // a repair needs a footprint that can move
     Placed fresh;
     const Placed* candidate = nullptr;
     if (next_kept < kept_count && kept_at[next_kept] == k) {
@@ -439,12 +471,11 @@ PlanResult plan_among_obstacles(const ObstacleProblem& p, Plan& plan) {
       continue;  // it did not place
     }
     ++detoured;
+    search.begin_variant();
     // A detour needs each foot to move at least twice (its first move can go round). It comes
-    // first when the way itself is blocked (the pelvis comes too near, or the straight way),
-    // the nudges first when only a foot does.
+    // first when the pelvis is what came too near, the nudges first when only a foot did.
     const bool can_detour = candidate->variant.count >= 4;
-    const bool way_first =
-        can_detour && (blocked || candidate->breach.part == ClearancePart::kPelvis);
+    const bool way_first = can_detour && candidate->breach.part == ClearancePart::kPelvis;
     if (way_first && search.detour(*candidate)) return {};
     if (search.repair(*candidate, candidate->seq, candidate->breach)) return {};
     if (can_detour && !way_first && search.detour(*candidate)) return {};
