@@ -537,6 +537,43 @@ static class EveryEntryPointTest {
       Refused(() => Plan.Create(model, bad), Status.PlanFeetOverlapping, "the feet overlap");
       bad.start.left.x_m = 0.5f;  // the left foot right of the right one
       Refused(() => Plan.Create(model, bad), Status.PlanFeetCrossed, "holostep_plan_create");
+
+      // Among obstacles: a pole on the way 0.8 m ahead and a box beside it.
+      PlanRequest ahead = Request(0.0f, 0.8f, 0);
+      Obstacle[] scene = { Obstacle.Circle(0.0f, 0.4f, 0.02f),
+                           Obstacle.Polygon(new PolygonVertex(0.35f, 0.3f),
+                                            new PolygonVertex(0.55f, 0.3f),
+                                            new PolygonVertex(0.55f, 0.5f),
+                                            new PolygonVertex(0.35f, 0.5f)) };
+      using (Plan clear = Plan.CreateAmongObstacles(model, ahead, scene)) {
+        const string json =
+            "{\"to\": [0, 0.8, 0], \"obstacles\": [{\"shape\": \"circle\", \"centre_m\": [0, 0.4], " +
+            "\"radius_m\": 0.02}, {\"shape\": \"polygon\", \"vertices_m\": [[0.35, 0.3], [0.55, 0.3], " +
+            "[0.55, 0.5], [0.35, 0.5]]}]}";
+        Expect(clear.ToJson() == Library.PlanJson(json),
+               "Plan.CreateAmongObstacles is holostep_plan_json's plan for the same obstacles");
+        Expect(clear.Overrides().Any(o => o.what == OverrideKind.ObstacleDetour && o.used > 0 &&
+                                          o.Limit.StartsWith("obstacles[")),
+               "the plan led round the pole says so");
+      }
+      using (Plan none = Plan.CreateAmongObstacles(model, ahead, ReadOnlySpan<Obstacle>.Empty))
+      using (Plan plain = Plan.Create(model, ahead)) {
+        Expect(none.ToJson() == plain.ToJson(), "no obstacles: the empty floor's plan");
+      }
+      Obstacle[] far = { Obstacle.Circle(0.0f, 0.4f, float.NaN) };
+      Refused(() => Plan.CreateAmongObstacles(model, ahead, far), Status.NonFinite,
+              "obstacles[0].radius_m");
+      far[0] = Obstacle.Circle(0.0f, 0.8f, 0.05f);  // on the goal
+      Refused(() => Plan.CreateAmongObstacles(model, ahead, far), Status.PlanNoClearPlan,
+              "obstacles[0].pelvis");
+      far[0] = Obstacle.Circle(0.0f, 0.0f, 0.05f);  // on the start
+      Refused(() => Plan.CreateAmongObstacles(model, ahead, far), Status.PlanStartInObstacle,
+              "obstacles[0]");
+      far[0] = Obstacle.Circle(1.0f, 1.0f, -1.0f);
+      Refused(() => Plan.CreateAmongObstacles(model, ahead, far), Status.PlanBadObstacle,
+              "obstacles[0].radius_m");
+      Refused(() => Plan.CreateAmongObstacles(model, ahead, new Obstacle[Limits.MaxObstacles + 1]),
+              Status.InvalidArgument, "obstacle_count: 17");
     }
     Refused(() => Plan.FromJson(null), Status.NullPointer, "plan_json: NULL");
     Refused(() => Plan.FromJson("{"), Status.BadData, "holostep_plan_from_json");

@@ -44,6 +44,7 @@ static class HeaderMatchTest {
     { "holostep_motion_settings", typeof(MotionSettings) },
     { "holostep_foot_state", typeof(FootState) },
     { "holostep_agent_state", typeof(AgentState) },
+    { "holostep_obstacle", typeof(Obstacle) },
   };
   // Structs standing for a fixed C array inside one of the above (their size is the field's).
   static readonly Type[] ArrayStructs = { typeof(Vec3),
@@ -52,7 +53,9 @@ static class HeaderMatchTest {
                                           typeof(StrategyProbabilities),
                                           typeof(LegJoints),
                                           typeof(LegJointsPair),
-                                          typeof(FootStatePair) };
+                                          typeof(FootStatePair),
+                                          typeof(PolygonVertices),
+                                          typeof(PolygonVertex) };
   static readonly string[] Handles = { "holostep_model", "holostep_character", "holostep_plan",
                                        "holostep_agent" };
 
@@ -186,6 +189,7 @@ static class HeaderMatchTest {
       { typeof(StrategyOption), "HOLOSTEP_STRATEGY_OPTION_" },
       { typeof(PlacementOption), "HOLOSTEP_PLACEMENT_OPTION_" },
       { typeof(GoalFrame), "HOLOSTEP_GOAL_" },
+      { typeof(ObstacleShape), "HOLOSTEP_OBSTACLE_" },
     };
     foreach (KeyValuePair<Type, string> p in prefixes) {
       foreach (object v in Enum.GetValues(p.Key)) {

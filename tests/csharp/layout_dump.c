@@ -126,5 +126,13 @@ int main(void) {
   F(holostep_agent_state, duration_s);
   F(holostep_agent_state, pelvis);
   F(holostep_agent_state, feet);
+
+  S(holostep_obstacle);
+  F(holostep_obstacle, shape);
+  F(holostep_obstacle, vertex_count);
+  F(holostep_obstacle, x_m);
+  F(holostep_obstacle, y_m);
+  F(holostep_obstacle, radius_m);
+  F(holostep_obstacle, vertices_m);
   return 0;
 }

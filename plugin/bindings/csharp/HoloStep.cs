@@ -494,6 +494,24 @@ public sealed class Plan : HoloStepHandle {
     }
   }
 
+  // The same among obstacles (docs/c-api.md, "Obstacles"): the plan keeps clear of each, or the
+  // refusal is a HoloStepException with Status.PlanNoClearPlan naming the obstacle.
+  public static Plan CreateAmongObstacles(Model model, PlanRequest request,
+                                          ReadOnlySpan<Obstacle> obstacles) {
+    var p = new Plan();
+    bool entered = false;
+    try {
+      IntPtr raw;
+      Library.Check(NativeMethods.holostep_plan_create_among_obstacles(
+          HoloStepHandle.Enter(model, ref entered), ref request, ref Library.First(obstacles),
+          (UIntPtr)obstacles.Length, out raw));
+      p.Adopt(raw);
+      return p;
+    } finally {
+      HoloStepHandle.Leave(model, entered);
+    }
+  }
+
   // A holostep.plan/1 document (what `holostep plan` writes) as a plan.
   public static Plan FromJson(string planJson) {
     var p = new Plan();

@@ -96,6 +96,12 @@ public static class NativeMethods {
   public static extern int holostep_plan_create(IntPtr model, ref PlanRequest request,
                                                 out IntPtr plan);
   [DllImport(Library)]
+  public static extern int holostep_plan_create_among_obstacles(IntPtr model,
+                                                                ref PlanRequest request,
+                                                                ref Obstacle obstacles,
+                                                                UIntPtr obstacle_count,
+                                                                out IntPtr plan);
+  [DllImport(Library)]
   public static extern int holostep_plan_from_json(byte[] plan_json, out IntPtr plan);
   [DllImport(Library)]
   public static extern int holostep_plan_info_get(IntPtr plan, ref PlanInfo info);

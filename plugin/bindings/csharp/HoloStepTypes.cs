@@ -38,6 +38,9 @@ public enum Status {
   PlanBadOption = 110,
   PlanBadLimits = 111,
   PlanNoFeasiblePlan = 112,
+  PlanNoClearPlan = 113,      // no plan tried keeps clear of the obstacles
+  PlanBadObstacle = 114,      // an obstacle that is not valid (the message names it)
+  PlanStartInObstacle = 115,  // the start pelvis or a foot stands in an obstacle
   PlanBadRequestJson = 120,
 }
 
@@ -48,7 +51,14 @@ public enum Strategy { LineOfSight = 0, ShortestPath = 1, Other = 2 }
 public enum StepKind { Forward = 0, Side = 1, Back = 2, Pivot = 3 }
 public enum Pivot { None = 0, Heel = 1, Toe = 2 }
 public enum Placement { None = 0, Exemplar = 1, Rule = 2 }
-public enum OverrideKind { StepCountRaised = 0, StartingFootChanged = 1, StrategyChanged = 2 }
+// ObstacleDetour: footprints moved to keep clear of an obstacle (`used`: the largest move, mm).
+public enum OverrideKind {
+  StepCountRaised = 0,
+  StartingFootChanged = 1,
+  StrategyChanged = 2,
+  ObstacleDetour = 3
+}
+public enum ObstacleShape { Circle = 0, Polygon = 1 }
 public enum FootOption { Auto = 0, Left = 1, Right = 2 }
 public enum StrategyOption { Auto = 0, LineOfSight = 1, ShortestPath = 2 }
 // Auto: the model's captured exemplars where one is near the request, the rules elsewhere.
@@ -62,6 +72,8 @@ public static class Limits {
   public const int MaxOverrides = 4;    // HOLOSTEP_MAX_OVERRIDES
   public const int StrategyCount = 3;   // HOLOSTEP_STRATEGY_COUNT
   public const int MatrixFloats = 16;   // HOLOSTEP_MATRIX_FLOATS: a column-major 4x4 matrix
+  public const int MaxObstacles = 16;   // HOLOSTEP_MAX_OBSTACLES
+  public const int MaxPolygonVertices = 8;  // HOLOSTEP_MAX_POLYGON_VERTICES
 }
 
 // ---- small vectors (model space: glTF, right-handed; UnityAxes converts) ----
@@ -216,6 +228,69 @@ public struct Footprint {
   public Pivot pivot;
   public GroundPose pose;
   public float lift_s, land_s;
+}
+
+// A polygon's vertices, x and y each (C: float vertices_m[8][2]).
+[StructLayout(LayoutKind.Sequential)]
+public struct PolygonVertices {
+  public float x0, y0, x1, y1, x2, y2, x3, y3, x4, y4, x5, y5, x6, y6, x7, y7;
+  public const int Length = Limits.MaxPolygonVertices;
+  public PolygonVertex this[int i] {
+    get {
+      switch (i) {
+        case 0: return new PolygonVertex(x0, y0);
+        case 1: return new PolygonVertex(x1, y1);
+        case 2: return new PolygonVertex(x2, y2);
+        case 3: return new PolygonVertex(x3, y3);
+        case 4: return new PolygonVertex(x4, y4);
+        case 5: return new PolygonVertex(x5, y5);
+        case 6: return new PolygonVertex(x6, y6);
+        case 7: return new PolygonVertex(x7, y7);
+        default: throw new ArgumentOutOfRangeException("i", i, "a polygon has 8 vertices at most");
+      }
+    }
+  }
+}
+
+// A point on the ground plane (plan ground frame), as PolygonVertices and Obstacle.Polygon take
+// it (a C float[2], not a struct of the header).
+public struct PolygonVertex {
+  public float x_m, y_m;
+  public PolygonVertex(float x_m, float y_m) {
+    this.x_m = x_m;
+    this.y_m = y_m;
+  }
+}
+
+// An obstacle on the ground in the frame of the request's `start` (Plan.CreateAmongObstacles): a
+// circle (radius_m >= 0) or a simple polygon of vertex_count vertices in either winding.
+[StructLayout(LayoutKind.Sequential)]
+public struct Obstacle {
+  public ObstacleShape shape;
+  public int vertex_count;  // polygon: 3..Limits.MaxPolygonVertices
+  public float x_m, y_m, radius_m;  // circle
+  public PolygonVertices vertices_m;
+
+  public static Obstacle Circle(float x_m, float y_m, float radius_m) {
+    return new Obstacle { shape = ObstacleShape.Circle, x_m = x_m, y_m = y_m, radius_m = radius_m };
+  }
+  public static Obstacle Polygon(params PolygonVertex[] vertices) {
+    if (vertices == null || vertices.Length > Limits.MaxPolygonVertices) {
+      throw new ArgumentException("a polygon has 3 to 8 vertices (fewer: the library refuses it)",
+                                  "vertices");
+    }
+    var f = new float[2 * Limits.MaxPolygonVertices];
+    for (int i = 0; i < vertices.Length; ++i) {
+      f[2 * i] = vertices[i].x_m;
+      f[2 * i + 1] = vertices[i].y_m;
+    }
+    var v = new PolygonVertices {
+      x0 = f[0], y0 = f[1], x1 = f[2], y1 = f[3], x2 = f[4], y2 = f[5], x3 = f[6], y3 = f[7],
+      x4 = f[8], y4 = f[9], x5 = f[10], y5 = f[11], x6 = f[12], y6 = f[13], x7 = f[14], y7 = f[15]
+    };
+    return new Obstacle { shape = ObstacleShape.Polygon, vertex_count = vertices.Length,
+                          vertices_m = v };
+  }
 }
 
 // A choice or limit the planner had to change. `limit` is a static C string of the library.
