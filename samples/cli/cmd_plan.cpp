@@ -217,6 +217,12 @@ bool request_of_row(const std::vector<std::string>& header, const std::vector<st
   return true;
 }
 
+// A request's text. A cell or option that is not UTF-8 becomes U+FFFD (dump() would throw), so
+// the request parser names that field instead of the command failing.
+std::string request_text(const json& req) {
+  return req.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 std::string error_line(const std::string& source, const std::string& error) {
   json e = {{"schema", "holostep.plan-error/1"}, {"source", source}, {"error", error}};
   // A parse error may quote the bad bytes of the input: invalid UTF-8 becomes U+FFFD.
@@ -293,7 +299,7 @@ bool with_obstacles(const PlanArgs& a, const std::string& text, std::string& out
     return false;
   }
   if (!add_obstacles(req, a.obstacle_items, error)) return false;
-  out = req.dump();
+  out = request_text(req);
   return true;
 }
 
@@ -373,7 +379,8 @@ int run_plan(PlanArgs& a) {
     }
     req["body_height_m"] = a.body_height_m;
     add_options(a, req);
-    const runtime::JsonPlanOutcome r = runtime::plan_json_for_request(req.dump(), model, settings);
+    const runtime::JsonPlanOutcome r =
+        runtime::plan_json_for_request(request_text(req), model, settings);
     if (!r.ok) {
       std::cerr << "holostep plan: " << r.error << "\n";
       return 1;
@@ -385,7 +392,8 @@ int run_plan(PlanArgs& a) {
   int failed = 0;
   int total = 0;
   const auto plan_one = [&](const std::string& source, const json& req) {
-    const runtime::JsonPlanOutcome r = runtime::plan_json_for_request(req.dump(), model, settings);
+    const runtime::JsonPlanOutcome r =
+        runtime::plan_json_for_request(request_text(req), model, settings);
     if (r.ok) {
       lines += r.json;
     } else {

@@ -114,7 +114,9 @@ int run_step(const StepArgs& args) {
     }
     model = std::move(m.value());
   }
-  const runtime::JsonPlanOutcome planned = runtime::plan_json_for_request(req.dump(), model.get());
+  // Not UTF-8 (an option's bytes): U+FFFD, so the request parser names the field.
+  const runtime::JsonPlanOutcome planned = runtime::plan_json_for_request(
+      req.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), model.get());
   if (!planned.ok) {
     std::cerr << "holostep step: " << planned.error << "\n";
     return 2;
