@@ -125,17 +125,18 @@ ObstacleParseResult parse_obstacles_json(std::string_view text, ObstacleSet& out
     r.error = "expected a JSON object {\"schema\": \"holostep.obstacles/1\", \"obstacles\": [...]}";
     return r;
   }
-  for (auto it = doc.begin(); it != doc.end(); ++it) {
-    if (it.key() != "schema" && it.key() != "obstacles") {
-      r.error = it.key() + ": unknown key (schema, obstacles)";
-      return r;
-    }
-  }
+  // The schema first: another kind of file is named as such, not by its first unknown key.
   const auto schema = doc.find("schema");
   if (schema == doc.end() || !schema->is_string() ||
       schema->get<std::string>() != kObstaclesSchema) {
     r.error = std::string("schema: expected \"") + kObstaclesSchema + "\"";
     return r;
+  }
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    if (it.key() != "schema" && it.key() != "obstacles") {
+      r.error = it.key() + ": unknown key (schema, obstacles)";
+      return r;
+    }
   }
   const auto items = doc.find("obstacles");
   if (items == doc.end()) {

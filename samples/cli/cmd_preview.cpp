@@ -1,9 +1,11 @@
-// `holostep preview --plan P.json --glb A.glb [--take T.take.json] --out DIR`: a self-contained
-// web page folder that plays the planned repositioning on the animated character, with the
-// planned footprints and, given a take, the captured stances (docs/viewer.md). Every input is
+// `holostep preview --plan P.json --glb A.glb [--take T.take.json] [--obstacles OBS.json] --out
+// DIR`: a self-contained web page folder that plays the planned repositioning on the animated
+// character, with the planned footprints and, given a take, the captured stances, given
+// obstacles, those the plan kept clear of (docs/viewer.md). Every input is
 // checked first; a missing or mismatched file is named, exits 2 and writes nothing.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -11,7 +13,11 @@
 #include <sstream>
 #include <string>
 
+#include "runtime/planner/obstacle_clearance.h"
+#include "runtime/planner/obstacle_json.h"
+#include "runtime/planner/plan_json.h"
 #include "samples/cli/commands.h"
+#include "samples/cli/obstacles_file.h"
 #include "samples/cli/preview_folder.h"
 #include "samples/cli/preview_inputs.h"
 
@@ -22,6 +28,7 @@ struct PreviewArgs {
   std::string plan;
   std::string glb;
   std::string take;
+  std::string obstacles;
   std::string out;
   std::string name;  // default: the plan's file name without .json / .plan.json
   std::string left_foot, right_foot;
@@ -47,6 +54,31 @@ std::string seconds(double s) {
   return o.str();
 }
 
+// "" when the plan keeps the planner's clearances from the obstacles (docs/planner.md), else a
+// sentence saying where it comes too near: a plan made without them shows through them.
+std::string plan_clearance_note(const std::string& plan_path, const std::string& obstacles_path) {
+  const auto text = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  runtime::Plan plan;
+  runtime::ObstacleSet obstacles;
+  if (!runtime::parse_plan_json(text(plan_path), plan).ok ||
+      !runtime::parse_obstacles_json(text(obstacles_path), obstacles).ok) {
+    return "";  // both were checked already
+  }
+  const runtime::ClearanceBreach b = runtime::plan_clearance(
+      plan, obstacles, runtime::ObstacleClearances{}, runtime::HumanLimits{});
+  if (b.clear()) return "";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(3) << "the plan's " << runtime::to_string(b.part)
+    << " comes " << b.distance_m << " m from obstacles[" << b.obstacle << "] (the planner keeps "
+    << b.required_m << " m): it was not planned among these obstacles";
+  return o.str();
+}
+
 int run_preview(const PreviewArgs& args) {
   const auto fail = [](int code, const io::ReadError& e) {
     std::cerr << "holostep preview: " << e.message() << "\n";
@@ -64,6 +96,17 @@ int run_preview(const PreviewArgs& args) {
     if (!t) return fail(kBadInput, t.error());
     take = *t;
   }
+  std::string clearance_note;
+  if (!args.obstacles.empty()) {
+    // Checked as the planner reads it (the page draws what the plan kept clear of).
+    nlohmann::json items;
+    std::string error;
+    if (!read_obstacles_file(args.obstacles, items, error)) {
+      std::cerr << "holostep preview: " << error << "\n";
+      return kBadInput;
+    }
+    clearance_note = plan_clearance_note(args.plan, args.obstacles);
+  }
   auto viewer = find_viewer_dir();
   if (!viewer) return fail(kCannotWrite, viewer.error());
   auto candidates = read_foot_joint_names(*viewer + "/foot_joint_names.json");
@@ -80,6 +123,7 @@ int run_preview(const PreviewArgs& args) {
   item.glb_path = args.glb;
   item.plan_path = args.plan;
   item.take_path = args.take;
+  item.obstacles_path = args.obstacles;
   item.foot_joints = std::make_pair(glb->left_foot, glb->right_foot);
   auto written = write_preview_folder(*viewer, {item}, args.out);
   if (!written) return fail(kCannotWrite, written.error());
@@ -98,6 +142,7 @@ int run_preview(const PreviewArgs& args) {
   if (!glb->clip_named) {
     std::cout << "  note: no animation is named \"holostep\"; the page plays the first one\n";
   }
+  if (!clearance_note.empty()) std::cout << "  note: " << clearance_note << "\n";
   if (std::abs(glb->clip_duration_s - plan->duration_s) > 1.0 / 30.0) {
     std::cout << "  note: the animation lasts " << seconds(glb->clip_duration_s) << ", the plan "
               << seconds(plan->duration_s) << "\n";
@@ -119,6 +164,8 @@ void register_preview(CLI::App& app, int& exit_code) {
   cmd->add_option("--glb", args->glb, "Animated, skinned glTF binary (.glb)")->required();
   cmd->add_option("--take", args->take,
                   "Analysed take of the same repositioning (holostep.take/1)");
+  cmd->add_option("--obstacles", args->obstacles,
+                  "Obstacles the plan kept clear of (holostep.obstacles/1), drawn on the ground");
   cmd->add_option("--out", args->out, "Output folder (replaced if it is an earlier preview)")
       ->required();
   cmd->add_option("--name", args->name, "Name shown in the page (default: the plan's file name)");

@@ -75,6 +75,10 @@ io::Result<bool> fill_folder(const fs::path& dir, const std::string& viewer_dir,
       entry["take"] = "assets/" + stem + ".take.json";
       copies.emplace_back(item.take_path, entry["take"]);
     }
+    if (!item.obstacles_path.empty()) {
+      entry["obstacles"] = "assets/" + stem + ".obstacles.json";
+      copies.emplace_back(item.obstacles_path, entry["obstacles"]);
+    }
     if (item.foot_joints) {
       entry["foot_joints"] = {{"left", item.foot_joints->first},
                               {"right", item.foot_joints->second}};

@@ -17,7 +17,8 @@ struct PreviewItem {
   std::string name;  // shown in the page; also the stem of its asset files
   std::string glb_path;
   std::string plan_path;
-  std::string take_path;                                           // empty: none
+  std::string take_path;       // empty: none
+  std::string obstacles_path;  // holostep.obstacles/1 the plan kept clear of; empty: none
   std::optional<std::pair<std::string, std::string>> foot_joints;  // left, right
 };
 

@@ -6,7 +6,8 @@ the numbers the page reports are compared with independent references:
             take made by HoloStep (synth + analyze): no console error and no failed request, one
             marker per footprint and per stance, the panel values, the feet equal to a glTF
             sampling in numpy (glb_tools.py) at every scrubbed time, each foot on its footprint
-            after it lands, every overlay colour on screen, the character lit, a screenshot.
+            after it lands, every overlay colour on screen (two obstacles beside the plan
+            among them), the character lit, a screenshot.
   epfl      the same page over a real capture (EPFL subject 12, take 101, analysed at run time,
             never stored) and a third-party rig (RiggedFigure, joints leg_joint_*_3, Z-up root).
   bad-page  a written folder whose files are then swapped for wrong ones: the page names the
@@ -55,7 +56,7 @@ def check_feet(result, glb, names):
     return worst
 
 
-def check_pixels(result, expect_take):
+def check_pixels(result, expect_take, expect_obstacles=False):
     px = result["pixels"]
     counts = px["counts"]
     print(f"pixels at t={px['time_s']:.2f} s: {counts}, character {px['character_pixels']} px, "
@@ -63,6 +64,8 @@ def check_pixels(result, expect_take):
     wanted = {"planned_left": 100, "planned_right": 100, "target": 30, "start": 30}
     if expect_take:
         wanted.update(captured_left=30, captured_right=30)
+    if expect_obstacles:
+        wanted.update(obstacle=100)
     for k, least in wanted.items():
         assert counts[k] >= least, f"{k}: {counts[k]} pixels of its colour, expected >= {least}"
     assert px["character_pixels"] >= 1500, f"character covers {px['character_pixels']} px"
@@ -77,8 +80,14 @@ def case_planned(args, work):
     take_path = vh.synthetic_take(args.holostep, "turn135-left50", work)
     take = json.load(open(take_path))
     folder = os.path.join(work, "preview")
+    # Two obstacles beside the plan's footprints (the page draws them, holostep.obstacles/1).
+    obstacles_path = os.path.join(work, "beside.obstacles.json")
+    json.dump({"schema": "holostep.obstacles/1", "obstacles": [
+        {"shape": "circle", "centre_m": [0.45, 0.35], "radius_m": 0.12},
+        {"shape": "polygon", "vertices_m": [[-1.1, 0.3], [-0.8, 0.3], [-0.8, 0.6], [-1.1, 0.6]]}]},
+        open(obstacles_path, "w"))
     vh.run([args.holostep, "preview", "--plan", plan_path, "--glb", glb, "--take", take_path,
-            "--out", folder])
+            "--obstacles", obstacles_path, "--out", folder])
 
     # Scrub: the start, each landing plus a little (stance), past the end (held).
     times = [0.0] + [fp["land_s"] + 0.04 for fp in plan["footprints"]] + [1.1, plan["duration_s"] + 1]
@@ -88,6 +97,7 @@ def case_planned(args, work):
     h = result["holostep"]
     assert h["footprints"] == len(plan["footprints"]), f"{h['footprints']} footprint markers"
     assert h["stances"] == len(take["stances"]), f"{h['stances']} stance markers"
+    assert h["obstacles"] == 2, f"{h['obstacles']} obstacles drawn"
     assert h["step_count"] == plan["step_count"] and h["starting_foot"] == plan["starting_foot"]
     assert abs(h["duration_s"] - plan["duration_s"]) < 1e-9
     assert h["clip"]["name"] == "holostep", h["clip"]
@@ -107,7 +117,7 @@ def case_planned(args, work):
         got = np.array(f[fp["foot"]])[[0, 2]]
         assert np.linalg.norm(got - want) < 0.003, f"footprint {fp}: the ankle is at {got}, not {want}"
     print(f"both feet move; each of {len(plan['footprints'])} landings is on its footprint")
-    check_pixels(result, expect_take=True)
+    check_pixels(result, expect_take=True, expect_obstacles=True)
     print(f"renderer: {h['renderer']}\nscreenshot: {shot}")
 
     # A folder of two items (as a demo writes): ?item=1 shows the second, mid-step.

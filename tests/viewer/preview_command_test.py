@@ -1,5 +1,6 @@
-"""`holostep preview` on bad input: each missing or mismatched file is named with the reason,
-exits 2 and leaves no folder (and no partial folder beside it); an existing folder that is not
+"""`holostep preview` on bad input: each missing or mismatched file (plan, glTF, take, obstacles)
+is named with the reason, exits 2 and leaves no folder (and no partial folder beside it); an
+existing folder that is not
 a preview is never replaced; a missing or incomplete staged viewer says where it looked and how
 to stage it (exit 1). A good run writes every file the staged viewer lists, and a second run
 replaces the first preview whole. No browser and no shared data are needed.
@@ -109,6 +110,17 @@ def body(args):
         expect_refusal(holostep, ["--plan", PLAN, "--glb", truncated], out, 2, truncated, "truncated")
         expect_refusal(holostep, ["--plan", PLAN, "--glb", PLAN], out, 2, "not a glTF binary")
 
+        # Obstacles (holostep.obstacles/1), read as the planner reads them.
+        expect_refusal(holostep, [*base, "--obstacles", os.path.join(work, "nope.obstacles.json")],
+                       out, 2, "nope.obstacles.json", "cannot open")
+        bad_obstacles = os.path.join(work, "bowtie.obstacles.json")
+        json.dump({"schema": "holostep.obstacles/1", "obstacles": [
+            {"shape": "polygon", "vertices_m": [[0, 0], [2, 2], [2, 0], [0, 1]]}]},
+            open(bad_obstacles, "w"))
+        expect_refusal(holostep, [*base, "--obstacles", bad_obstacles], out, 2, bad_obstacles,
+                       "obstacles[0].vertices_m", "edges cross")
+        expect_refusal(holostep, [*base, "--obstacles", PLAN], out, 2, PLAN, "holostep.obstacles/1")
+
         # The joints can be named on the command line instead.
         renamed = variant(work, "paws.glb", renamed_feet, glb)
         vh.run([holostep, "preview", "--plan", PLAN, "--glb", renamed, "--left-foot", "paw_l",
@@ -136,7 +148,10 @@ def body(args):
 
         # A good run: every listed file, the assets, the manifest; then replaced whole.
         vh.need_three(args.viewer)
-        vh.run([holostep, "preview", *base, "--take", take, "--out", out])
+        obstacles = os.path.join(work, "pole.obstacles.json")
+        json.dump({"schema": "holostep.obstacles/1", "obstacles": [
+            {"shape": "circle", "centre_m": [0.0, 0.3], "radius_m": 0.02}]}, open(obstacles, "w"))
+        vh.run([holostep, "preview", *base, "--take", take, "--obstacles", obstacles, "--out", out])
         listed = [l for l in open(os.path.join(args.viewer, "files.txt")).read().split("\n") if l]
         for f in listed:
             assert os.path.isfile(os.path.join(out, f)), f"{f} not written"
@@ -145,13 +160,26 @@ def body(args):
         item = manifest["items"][0]
         assert open(os.path.join(out, item["plan"]), "rb").read() == open(PLAN, "rb").read()
         assert open(os.path.join(out, item["take"]), "rb").read() == open(take, "rb").read()
+        assert open(os.path.join(out, item["obstacles"]), "rb").read() == open(obstacles, "rb").read()
         assert item["foot_joints"] == {"left": "foot_l", "right": "foot_r"}, item
         open(os.path.join(out, "stale.txt"), "w").write("from before")
         vh.run([holostep, "preview", *base, "--out", out])
         assert not os.path.exists(os.path.join(out, "stale.txt")), "the earlier preview was merged into"
         assert json.load(open(os.path.join(out, "preview.json")))["items"][0]["take"] is None
+        assert "obstacles" not in json.load(open(os.path.join(out, "preview.json")))["items"][0]
         assert sorted(os.listdir(os.path.dirname(out))) == ["preview"], os.listdir(os.path.dirname(out))
         print(f"good run: {len(listed)} viewer files + assets; a re-run replaced it whole")
+
+        # A plan made without the pole on its way says so; the plan made among it does not.
+        for among, noted in ((False, True), (True, False)):
+            plan_path = os.path.join(work, f"ahead-{among}.plan.json")
+            vh.run([holostep, "plan", "--to", "0,0.6,0", "--out", plan_path] +
+                   (["--obstacles", obstacles] if among else []))
+            proc = vh.run([holostep, "preview", "--plan", plan_path, "--glb", glb, "--obstacles",
+                           obstacles, "--out", os.path.join(work, f"ahead-{among}")])
+            said = "it was not planned among these obstacles" in proc.stdout
+            assert said == noted, f"planned among the obstacles: {among}; note: {proc.stdout!r}"
+        print("a plan through the pole is noted, the one round it is not")
 
 
 def main():

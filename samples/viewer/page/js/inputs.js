@@ -170,6 +170,7 @@ export function readManifest(json, file) {
       glb: str('glb'),
       plan: str('plan'),
       take: str('take', true),
+      obstacles: str('obstacles', true),
       footJoints: item.foot_joints ?? null,
     };
   });

@@ -8,6 +8,7 @@ import { installGlobalHandlers, reportError } from './errors.js';
 import { groundToWorld } from './ground_frame.js';
 import { fetchJson, footJointCandidates, readManifest, readPlan, readTake } from './inputs.js';
 import { capturedStances, plannedFootprints, startPose, targetPose } from './markers.js';
+import { addObstacleLegend, obstacleGroup, readObstacles } from './obstacles.js';
 import { fillPanel } from './panel.js';
 import { makeTimeline } from './timeline.js';
 
@@ -92,13 +93,15 @@ async function boot() {
   const params = new URLSearchParams(window.location.search);
   const manifest = readManifest(await fetchJson(kManifest, 'the preview manifest'), kManifest);
   const item = chooseItem(manifest);
-  const [planJson, takeJson, namesJson] = await Promise.all([
+  const [planJson, takeJson, namesJson, obstaclesJson] = await Promise.all([
     fetchJson(item.plan, 'the plan'),
     item.take ? fetchJson(item.take, 'the take') : Promise.resolve(null),
     fetchJson(kFootJointNames, 'the foot joint names'),
+    item.obstacles ? fetchJson(item.obstacles, 'the obstacles') : Promise.resolve(null),
   ]);
   const plan = readPlan(planJson, item.plan);
   const take = takeJson ? readTake(takeJson, item.take) : null;
+  const obstacles = obstaclesJson ? readObstacles(obstaclesJson, item.obstacles) : [];
   const character = await loadCharacter(item.glb,
     footJointCandidates(namesJson, kFootJointNames, item.footJoints, plan.footJoints));
 
@@ -107,6 +110,9 @@ async function boot() {
   const captured = take ? capturedStances(take, plan.bodyHeightM) : null;
   stage.scene.add(startPose(plan), targetPose(plan), planned, character.root);
   if (captured) stage.scene.add(captured);
+  const drawnObstacles = obstacleGroup(obstacles, plan.bodyHeightM);
+  stage.scene.add(drawnObstacles);
+  if (obstacles.length > 0) addObstacleLegend();
 
   const notes = [];
   if (!character.namedClip) notes.push(`no animation named "holostep": playing "${character.clipName}"`);
@@ -120,6 +126,7 @@ async function boot() {
   const box = new THREE.Box3().setFromObject(planned);
   for (const p of [plan.start.pelvis, plan.final.pelvis]) box.expandByPoint(groundToWorld(p.x_m, p.y_m));
   if (captured) box.union(new THREE.Box3().setFromObject(captured));
+  if (obstacles.length > 0) box.union(new THREE.Box3().setFromObject(drawnObstacles));
   // The character where it starts and where it ends.
   box.union(character.worldBounds());
   character.setTime(plan.durationS);
@@ -147,6 +154,7 @@ async function boot() {
     item: item.name,
     footprints: planned.children.length,
     stances: captured ? captured.children.length : 0,
+    obstacles: drawnObstacles.children.length,
     step_count: plan.stepCount,
     starting_foot: plan.startingFoot,
     strategy: plan.strategy,
