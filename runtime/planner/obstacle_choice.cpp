@@ -12,7 +12,6 @@
 #include "runtime/planner/obstacle_detour.h"
 #include "runtime/planner/obstacle_fields.h"
 #include "runtime/planner/obstacle_nudge.h"
-#include "runtime/planner/rule_placement.h"
 
 namespace holostep::runtime::detail {
 namespace {

@@ -1,8 +1,9 @@
 // Choosing the plan among obstacles (docs/planner.md, "Obstacles"): the variants (starting foot,
 // strategy, step count) in order of nearness to the model's choice, each placed as the planner
-// places it without obstacles, then, when none is clear as placed, the nearest ones led round
-// the obstacle in the way (obstacle_detour.h). The first that keeps every clearance and every
-// human limit is the plan. Internal to the planner.
+// places it without obstacles, then, when none is clear as placed (or the straight way is
+// blocked), the nearest ones led round the obstacle in the way (obstacle_detour.h) and nudged
+// (obstacle_nudge.h). The first that keeps every clearance and every human limit is the plan.
+// Internal to the planner.
 #pragma once
 
 #include <array>
@@ -39,15 +40,16 @@ struct Variant {
   int count = 0;
 };
 
-// How many variants the search places at most, as placed and led round (each costs a placement
-// and, when its footprints are clear, an assembly: about a microsecond).
+// How many variants the search places at most: as placed, and then to be moved (each costs a
+// placement and, when its footprints are clear, an assembly: about a microsecond).
 inline constexpr int kAsPlacedVariants = 8;
-// Counts are raised by at most this many moves from the chosen one (the search never reaches
-// farther: it stops after kAsPlacedVariants + kMaxVariantsDetoured placements).
+inline constexpr int kMaxVariantsDetoured = 8;
+// Counts are raised by at most this many moves from the chosen one (without obstacles the
+// limits raise a count by at most 6 over goals to 0.7 m, every 15 degrees of bearing and 5 of
+// turn, every forced strategy and foot, with the rules or the built-in model).
 inline constexpr int kMaxAddedMoves = 8;
 // Every variant there can be: 2 feet, 3 strategy labels, 17 counts.
 inline constexpr std::size_t kVariantCapacity = std::size_t{2} * 3 * (kMaxFootprints + 1);
-inline constexpr int kMaxVariantsDetoured = 8;
 
 struct ObstacleProblem {
   const PlanContext* ctx = nullptr;  // the request in the start pelvis frame
