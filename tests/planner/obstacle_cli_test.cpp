@@ -55,6 +55,10 @@ TEST(ObstacleCli, ThePlanIsTheLibrarysAndClear) {
   EXPECT_TRUE(runtime::plan_clearance(plan, set, runtime::ObstacleClearances{},
                                       runtime::default_limits(model.value().get(), -1))
                   .clear());
+  // Its overrides (a detour round the post, naming it) read back to the same bytes.
+  EXPECT_NE(a.out.find(R"("what":"obstacle_detour")"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find(R"("limit":"obstacles[0].)"), std::string::npos) << a.out;
+  EXPECT_EQ(runtime::plan_to_json(plan), a.out);
   // Without the obstacles the same goal walks straight over the post.
   const CliRun free = run_holostep({"plan", "--to", "0,0.8,0"}, dir);
   runtime::Plan straight;
