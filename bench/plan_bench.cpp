@@ -3,7 +3,9 @@
 // degrees, gamma -180 .. 180 in 15 degree steps), with the default start, auto options and
 // variability 0. Counters: the median and 99th percentile of the time of one plan (each plan
 // timed alone with the steady clock) and the heap allocations per plan (operator new is replaced
-// in this program and counted; the planner must make none).
+// in this program and counted; the planner must make none). plan_obstacles_* plan the generated
+// obstacle scenes of docs/validation.md instead (tests/planner/obstacle_scenes.h) and also give
+// the median of each plan's thread CPU time and the share refused.
 //
 //   build/bin/plan_bench [--benchmark_filter=plan]
 //   HOLOSTEP_PLAN_MODEL=model.json build/bin/plan_bench   # adds a benchmark with that model
