@@ -1,11 +1,12 @@
-// `holostep preview --plan P.json --glb A.glb [--take T.take.json] --out DIR [--serve]`: a
-// self-contained web page folder that plays the planned repositioning on the animated character,
-// with the planned footprints and, given a take, the captured stances and the person's motion
-// (docs/viewer.md); with the WebAssembly module staged, the page also plans goals clicked on the
+// `holostep preview --plan P.json --glb A.glb [--take T.take.json] [--obstacles OBS.json] --out
+// DIR [--serve]`: a self-contained web page folder that plays the planned repositioning on the
+// animated character, with the planned footprints and, given a take, the captured stances and the
+// person's motion, given obstacles, those the plan kept clear of (docs/viewer.md); with the WebAssembly module staged, the page also plans goals clicked on the
 // ground. Every input is checked first; a missing or mismatched file is named, exits 2 and
 // writes nothing. `--serve` then serves the folder on 127.0.0.1 (alone: an existing folder).
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -14,7 +15,11 @@
 #include <string>
 
 #include "samples/cli/character_source.h"
+#include "runtime/planner/obstacle_clearance.h"
+#include "runtime/planner/obstacle_json.h"
+#include "runtime/planner/plan_json.h"
 #include "samples/cli/commands.h"
+#include "samples/cli/obstacles_file.h"
 #include "samples/cli/preview_folder.h"
 #include "samples/cli/preview_inputs.h"
 #include "samples/cli/preview_skeleton.h"
@@ -28,6 +33,7 @@ struct PreviewArgs {
   std::string glb;
   std::string take;
   std::string take_motion;  // default: <take stem>.motion.json beside the take, when present
+  std::string obstacles;
   std::string out;
   bool serve = false;
   int port = 8000;
@@ -78,6 +84,31 @@ int serve(const std::string& dir, int port) {
   return 0;
 }
 
+// "" when the plan keeps the planner's clearances from the obstacles (docs/planner.md), else a
+// sentence saying where it comes too near: a plan made without them shows through them.
+std::string plan_clearance_note(const std::string& plan_path, const std::string& obstacles_path) {
+  const auto text = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  runtime::Plan plan;
+  runtime::ObstacleSet obstacles;
+  if (!runtime::parse_plan_json(text(plan_path), plan).ok ||
+      !runtime::parse_obstacles_json(text(obstacles_path), obstacles).ok) {
+    return "";  // both were checked already
+  }
+  const runtime::ClearanceBreach b = runtime::plan_clearance(
+      plan, obstacles, runtime::ObstacleClearances{}, runtime::HumanLimits{});
+  if (b.clear()) return "";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(3) << "the plan's " << runtime::to_string(b.part)
+    << " comes " << b.distance_m << " m from obstacles[" << b.obstacle << "] (the planner keeps "
+    << b.required_m << " m): it was not planned among these obstacles";
+  return o.str();
+}
+
 int run_preview(const PreviewArgs& args) {
   const auto fail = [](int code, const io::ReadError& e) {
     std::cerr << "holostep preview: " << e.message() << "\n";
@@ -118,6 +149,17 @@ int run_preview(const PreviewArgs& args) {
     if (!m) return fail(kBadInput, m.error());
     motion_summary = *m;
   }
+  std::string clearance_note;
+  if (!args.obstacles.empty()) {
+    // Checked as the planner reads it (the page draws what the plan kept clear of).
+    nlohmann::json items;
+    std::string error;
+    if (!read_obstacles_file(args.obstacles, items, error)) {
+      std::cerr << "holostep preview: " << error << "\n";
+      return kBadInput;
+    }
+    clearance_note = plan_clearance_note(args.plan, args.obstacles);
+  }
   auto viewer = find_viewer_dir();
   if (!viewer) return fail(kCannotWrite, viewer.error());
   auto candidates = read_foot_joint_names(*viewer + "/foot_joint_names.json");
@@ -135,6 +177,7 @@ int run_preview(const PreviewArgs& args) {
   item.plan_path = args.plan;
   item.take_path = args.take;
   item.take_motion_path = motion;
+  item.obstacles_path = args.obstacles;
   item.foot_joints = std::make_pair(glb->left_foot, glb->right_foot);
   // The interactive mode drives the character as `holostep animate` would load it.
   CharacterArgs character = args.character;
@@ -168,6 +211,7 @@ int run_preview(const PreviewArgs& args) {
   if (!glb->clip_named) {
     std::cout << "  note: no animation is named \"holostep\"; the page plays the first one\n";
   }
+  if (!clearance_note.empty()) std::cout << "  note: " << clearance_note << "\n";
   if (std::abs(glb->clip_duration_s - plan->duration_s) > 1.0 / 30.0) {
     std::cout << "  note: the animation lasts " << seconds(glb->clip_duration_s) << ", the plan "
               << seconds(plan->duration_s) << "\n";
@@ -203,6 +247,8 @@ void register_preview(CLI::App& app, int& exit_code) {
   cmd->add_option("--take-motion", args->take_motion,
                   "The take's motion (holostep.take-motion/1; default: <take>.motion.json beside "
                   "it, written by holostep analyze --motion)");
+  cmd->add_option("--obstacles", args->obstacles,
+                  "Obstacles the plan kept clear of (holostep.obstacles/1), drawn on the ground");
   cmd->add_option("--out", args->out, "Output folder (replaced if it is an earlier preview)")
       ->required();
   cmd->add_option("--name", args->name, "Name shown in the page (default: the plan's file name)");

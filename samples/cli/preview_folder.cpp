@@ -96,6 +96,10 @@ io::Result<bool> fill_folder(const fs::path& dir, const std::string& viewer_dir,
     } else {
       entry["take_motion"] = nullptr;
     }
+    if (!item.obstacles_path.empty()) {
+      entry["obstacles"] = "assets/" + stem + ".obstacles.json";
+      copies.emplace_back(item.obstacles_path, entry["obstacles"]);
+    }
     if (item.foot_joints) {
       entry["foot_joints"] = {{"left", item.foot_joints->first},
                               {"right", item.foot_joints->second}};

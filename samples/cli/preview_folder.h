@@ -19,6 +19,7 @@ struct PreviewItem {
   std::string plan_path;
   std::string take_path;         // empty: none
   std::string take_motion_path;  // the take's holostep.take-motion/1, or empty
+  std::string obstacles_path;    // holostep.obstacles/1 the plan kept clear of; empty: none
   std::optional<std::pair<std::string, std::string>> foot_joints;  // left, right
   // The character as the WebAssembly module drives it (holostep.skeleton/1, preview_character.h)
   // for the page's interactive mode; empty with `skeleton_note` saying why there is none.

@@ -177,6 +177,7 @@ export function readManifest(json, file) {
       takeMotion: str('take_motion', true),
       skeleton: str('skeleton', true),
       skeletonNote: typeof item.skeleton_note === 'string' ? item.skeleton_note : null,
+      obstacles: str('obstacles', true),
       footJoints: item.foot_joints ?? null,
     };
   });

@@ -17,6 +17,7 @@ import {
 } from './inputs.js';
 import { makeInteractivePanel } from './interactive_panel.js';
 import { capturedStances, goalMarker } from './markers.js';
+import { addObstacleLegend, obstacleGroup, readObstacles } from './obstacles.js';
 import { fillPanel } from './panel.js';
 import { makePlanScene } from './plan_scene.js';
 import { planRequest } from './request.js';
@@ -104,16 +105,18 @@ async function boot() {
   const manifest = readManifest(manifestJson, kManifest);
   const moduleInfo = readManifestModule(manifestJson, kManifest);
   const item = chooseItem(manifest);
-  const [planJson, takeJson, namesJson, motionJson, characterText] = await Promise.all([
+  const [planJson, takeJson, namesJson, motionJson, characterText, obstaclesJson] = await Promise.all([
     fetchJson(item.plan, 'the plan'),
     item.take ? fetchJson(item.take, 'the take') : Promise.resolve(null),
     fetchJson(kFootJointNames, 'the foot joint names'),
     item.take && item.takeMotion ? fetchJson(item.takeMotion, "the take's motion") : Promise.resolve(null),
     item.skeleton ? fetchText(item.skeleton, 'the skeleton') : Promise.resolve(null),
+    item.obstacles ? fetchJson(item.obstacles, 'the obstacles') : Promise.resolve(null),
   ]);
   const filePlan = readPlan(planJson, item.plan);
   const take = takeJson ? readTake(takeJson, item.take) : null;
   const motion = motionJson ? readTakeMotion(motionJson, item.takeMotion) : null;
+  const obstacles = obstaclesJson ? readObstacles(obstaclesJson, item.obstacles) : [];
   const character = await loadCharacter(item.glb,
     footJointCandidates(namesJson, kFootJointNames, item.footJoints, filePlan.footJoints));
   const { runtime, driven, reason: offReason } =
@@ -138,6 +141,11 @@ async function boot() {
     document.getElementById('show-person').addEventListener('change', (e) => {
       person.group.visible = e.target.checked;
     });
+  }
+  const drawnObstacles = obstacleGroup(obstacles, filePlan.bodyHeightM);
+  stage.scene.add(drawnObstacles);
+  if (obstacles.length > 0) {
+    addObstacleLegend();
   }
 
   const clipNotes = [];
@@ -168,6 +176,7 @@ async function boot() {
       box.expandByPoint(groundToWorld(p.x_m, p.y_m));
     }
     if (captured) box.union(new THREE.Box3().setFromObject(captured));
+    if (obstacles.length > 0) box.union(new THREE.Box3().setFromObject(drawnObstacles));
     const t = timeline.time;
     for (const at of [0, state.plan.durationS]) {
       poseAt(at);
@@ -274,6 +283,7 @@ async function boot() {
     get starting_foot() { return state.plan.startingFoot; },
     get strategy() { return state.plan.strategy; },
     get duration_s() { return state.plan.durationS; },
+    obstacles: drawnObstacles.children.length,
     clip: { name: character.clipName, duration_s: character.clip.duration },
     foot_joints: character.footNames,
     renderer: debugInfo ? gl.getParameter(debugInfo.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER),
