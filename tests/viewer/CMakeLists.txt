@@ -43,6 +43,15 @@ add_test(NAME Viewer.BrowserPlansAndStepsInThePage
 set_tests_properties(Viewer.BrowserPlansAndStepsInThePage PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
                      RESOURCE_LOCK chromium LABELS third_party_reader)
 
+# Obstacles in the interactive page: placed with the mouse, carried by the page's plan requests,
+# kept clear of (the plan equal to holostep plan --request's), and a refusal shown in the panel.
+add_test(NAME Viewer.BrowserPlansAmongPlacedObstacles
+         COMMAND /usr/bin/python3 ${VIEWER_TESTS}/preview_obstacles_test.py
+                 --holostep $<TARGET_FILE:holostep> --viewer ${VIEWER_STAGE}
+                 --module ${PROJECT_BINARY_DIR}/share/holostep/wasm --out ${VIEWER_SHOTS})
+set_tests_properties(Viewer.BrowserPlansAmongPlacedObstacles PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 180 RESOURCE_LOCK chromium LABELS third_party_reader)
+
 # The preview's take-motion reader under mutation (scripts/fuzz_readers.py --preview): a named
 # error, never a crash; in both lanes.
 add_test(NAME Robustness.MutatedPreviewInputsNeverCrash

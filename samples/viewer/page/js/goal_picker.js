@@ -1,6 +1,7 @@
 // Picking a goal on the ground (interactive mode): press the left button where the pelvis should
 // go and, to set its heading, drag towards where it should face; release to plan. A click without
-// a drag keeps the current heading. The camera then orbits with the right button.
+// a drag keeps the current heading. The camera then orbits with the right button. While the
+// panel places obstacles, a press places one (or with shift or alt removes one) instead.
 import * as THREE from 'three';
 import { placeOnGround } from './ground_frame.js';
 
@@ -8,8 +9,9 @@ import { placeOnGround } from './ground_frame.js';
 const kDragThreshold_px = 8;
 
 // `stage`: main.js's (camera, renderer, controls); `marker`: markers.js goalMarker();
-// `currentHeading()`: the heading a click keeps (degrees); `onGoal({x_m, y_m, heading_deg})`.
-export function makeGoalPicker(stage, marker, currentHeading, onGoal) {
+// `currentHeading()`: the heading a click keeps (degrees); `onGoal({x_m, y_m, heading_deg})`;
+// `placing()`: whether a press places obstacles; `onPlace({x_m, y_m}, remove)`.
+export function makeGoalPicker(stage, marker, currentHeading, onGoal, placing = () => false, onPlace = () => {}) {
   const canvas = stage.renderer.domElement;
   stage.controls.mouseButtons = { LEFT: null, MIDDLE: THREE.MOUSE.DOLLY, RIGHT: THREE.MOUSE.ROTATE };
   const ray = new THREE.Raycaster();
@@ -37,6 +39,10 @@ export function makeGoalPicker(stage, marker, currentHeading, onGoal) {
     if (event.button !== 0) return;
     const at = groundAt(event);
     if (!at) return;
+    if (placing()) {
+      onPlace(at, event.shiftKey || event.altKey);
+      return;
+    }
     press = { ...at, px: event.clientX, py: event.clientY };
     placeOnGround(marker, { ...at, heading_deg: currentHeading() });
     marker.visible = true;

@@ -1,7 +1,7 @@
 // HoloStep preview: loads preview.json's item (an animated glTF, its holostep.plan/1 and
 // optionally a holostep.take/1 with the person's motion), draws the plan and the capture on the
 // ground, plays the character, and, with the WebAssembly module, plans goals picked on the ground
-// in the page. Exposes `window.holostep` for tests (docs/viewer.md).
+// in the page, clear of the file's obstacles and those the user places. Exposes `window.holostep` for tests (docs/viewer.md).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { makeCameraView } from './camera_view.js';
@@ -10,14 +10,15 @@ import { loadCharacter } from './character.js';
 import { makeDrivenCharacter } from './driven_character.js';
 import { InputError, installGlobalHandlers, reportError } from './errors.js';
 import { makeGoalPicker } from './goal_picker.js';
-import { groundToWorld } from './ground_frame.js';
+import { groundToWorld, placeOnGround } from './ground_frame.js';
 import {
   fetchJson, fetchText, footJointCandidates, readManifest, readManifestModule, readPlan, readTake,
   readTakeMotion,
 } from './inputs.js';
 import { makeInteractivePanel } from './interactive_panel.js';
 import { capturedStances, goalMarker } from './markers.js';
-import { addObstacleLegend, obstacleGroup, readObstacles } from './obstacles.js';
+import { makeObstacleSet } from './obstacle_set.js';
+import { addObstacleLegend, readObstacles } from './obstacles.js';
 import { fillPanel } from './panel.js';
 import { makePlanScene } from './plan_scene.js';
 import { planRequest } from './request.js';
@@ -142,11 +143,8 @@ async function boot() {
       person.group.visible = e.target.checked;
     });
   }
-  const drawnObstacles = obstacleGroup(obstacles, filePlan.bodyHeightM);
-  stage.scene.add(drawnObstacles);
-  if (obstacles.length > 0) {
-    addObstacleLegend();
-  }
+  const obstacleSet = makeObstacleSet(stage.scene, obstacles, filePlan.bodyHeightM);
+  if (obstacles.length > 0 || driven) addObstacleLegend();
 
   const clipNotes = [];
   if (!character.namedClip) clipNotes.push(`no animation named "holostep": playing "${character.clipName}"`);
@@ -176,7 +174,7 @@ async function boot() {
       box.expandByPoint(groundToWorld(p.x_m, p.y_m));
     }
     if (captured) box.union(new THREE.Box3().setFromObject(captured));
-    if (obstacles.length > 0) box.union(new THREE.Box3().setFromObject(drawnObstacles));
+    if (obstacleSet.count > 0) box.union(new THREE.Box3().setFromObject(obstacleSet.group));
     const t = timeline.time;
     for (const at of [0, state.plan.durationS]) {
       poseAt(at);
@@ -224,7 +222,13 @@ async function boot() {
   // Interactive mode: a goal picked on the ground is planned from where the shown plan ends.
   const panel = makeInteractivePanel();
   let lastGoal = null;
+  let pickGoal = null;
+  const placedNote = () => `${obstacleSet.placedCount} obstacle${obstacleSet.placedCount === 1 ? '' : 's'} ` +
+    'placed: the next goal is planned clear of them.';
   // `source` names the plan in errors; `note` goes to the panel.
+  // The panel's words for a plan the planner refused: no way clear of the obstacles, or its message.
+  const refusal = (message) => (message.startsWith('no_clear_plan')
+    ? `No way clear of the obstacles to this goal: ${message}` : `Not planned: ${message}`);
   const showModulePlan = (text, source, note) => {
     let json;
     try {
@@ -244,23 +248,58 @@ async function boot() {
     panel.show();
     const marker = goalMarker(filePlan.bodyHeightM);
     stage.scene.add(marker);
-    makeGoalPicker(stage, marker, () => state.plan.final.pelvis.heading_deg, (goal) => {
-      const request = planRequest(state.plan.final, goal, panel.options(), state.plan.bodyHeightM);
+    // A goal (picked on the ground, or pickGoal()) planned from where the shown plan ends, among
+    // every obstacle shown. A refusal (no way clear of them, say) is the panel's message.
+    pickGoal = (goal) => {
+      placeOnGround(marker, goal);
+      const request = planRequest(state.plan.final, goal, panel.options(), state.plan.bodyHeightM,
+        obstacleSet.json());
       const t0 = performance.now();
       let text;
       try {
         text = runtime.plan(request);
       } catch (e) {
         lastGoal = { goal, request, error: e.message };
-        panel.status(`Not planned: ${e.message}`, true);
-        return;
+        panel.status(refusal(e.message), true);
+        return lastGoal;
       }
       const ms = performance.now() - t0;
       marker.visible = false;
       const plan = showModulePlan(text, 'the picked goal\'s plan', `planned in the page in ${ms.toFixed(2)} ms`);
       lastGoal = { goal, request, plan: text, plan_ms: ms };
+      const n = obstacleSet.count;
+      const among = n > 0 ? `, clear of ${n} obstacle${n > 1 ? 's' : ''}` : '';
       panel.status(`Planned in ${ms.toFixed(2)} ms: ${plan.stepCount} steps, ${plan.startingFoot} ` +
-        `foot first, ${plan.strategy.replace(/_/g, ' ')}.`);
+        `foot first, ${plan.strategy.replace(/_/g, ' ')}${among}.`);
+      return lastGoal;
+    };
+    // A press while placing: a circle of the panel's radius there, or (remove) the placed one there.
+    const placeOrRemove = (at, remove) => {
+      if (remove) {
+        panel.status(obstacleSet.removeAt(at) ? placedNote() : 'No placed obstacle there.');
+        render();
+        return;
+      }
+      const radius_m = panel.radius_m();
+      if (!Number.isFinite(radius_m) || radius_m < 0) {
+        panel.status('Not placed: the radius is not a number of metres ≥ 0.', true);
+        return;
+      }
+      try {
+        obstacleSet.placeCircle(at, radius_m);
+      } catch (e) {
+        panel.status(`Not placed: ${e.message}`, true);
+        return;
+      }
+      panel.status(placedNote());
+      render();
+    };
+    makeGoalPicker(stage, marker, () => state.plan.final.pelvis.heading_deg, pickGoal, panel.placing,
+      placeOrRemove);
+    panel.onClearObstacles(() => {
+      obstacleSet.clearPlaced();
+      panel.status(placedNote());
+      render();
     });
     panel.onBack(() => {
       show(filePlan, 'clip');
@@ -283,7 +322,26 @@ async function boot() {
     get starting_foot() { return state.plan.startingFoot; },
     get strategy() { return state.plan.strategy; },
     get duration_s() { return state.plan.durationS; },
-    obstacles: drawnObstacles.children.length,
+    // Obstacles drawn (the file's and the placed ones); the shown ones as holostep.obstacles/1
+    // items (what every plan request of the page carries, the file's first); the placed ones.
+    get obstacles() { return obstacleSet.count; },
+    get shown_obstacles() { return obstacleSet.json(); },
+    get placed_obstacles() { return obstacleSet.placedJson(); },
+    // Replaces the placed obstacles by holostep.obstacles/1 items (checked; at most 16 with the
+    // file's), renders, returns the number drawn; throws naming a bad field.
+    setObstacles(list) {
+      obstacleSet.setPlaced(list, 'setObstacles()');
+      render();
+      return obstacleSet.count;
+    },
+    // Plans a goal ({x_m, y_m, heading_deg}, world ground frame) as a press and release on the
+    // ground there would; returns last_goal.
+    pickGoal(goal) {
+      if (!pickGoal) throw new Error(`no interactive mode: ${offReason}`);
+      const picked = pickGoal({ x_m: Number(goal.x_m), y_m: Number(goal.y_m), heading_deg: Number(goal.heading_deg) });
+      render();
+      return picked;
+    },
     clip: { name: character.clipName, duration_s: character.clip.duration },
     foot_joints: character.footNames,
     renderer: debugInfo ? gl.getParameter(debugInfo.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER),

@@ -27,7 +27,14 @@ export function readObstacles(json, file) {
     throw new InputError(file, 'is not holostep.obstacles/1 (obstacles on the ground)');
   }
   if (!Array.isArray(json.obstacles)) throw new InputError(file, 'has no obstacles list');
-  return json.obstacles.map((o, i) => {
+  return readObstacleItems(json.obstacles, file);
+}
+
+// A list of obstacles as holostep.obstacles/1's `obstacles[]` holds them (a file's, or a test's
+// through window.holostep.setObstacles); `file` names the source in errors.
+export function readObstacleItems(items, file) {
+  if (!Array.isArray(items)) throw new InputError(file, 'is not a list of obstacles');
+  return items.map((o, i) => {
     const where = `obstacles[${i}]`;
     if (o?.shape === 'circle') {
       if (!Number.isFinite(o.radius_m) || o.radius_m < 0) {
@@ -43,6 +50,33 @@ export function readObstacles(json, file) {
     }
     throw new InputError(file, `${where}.shape is neither circle nor polygon`);
   });
+}
+
+// An obstacle as holostep.obstacles/1 (and a plan request's `obstacles`) writes it.
+export function obstacleJson(o) {
+  if (o.shape === 'circle') return { shape: 'circle', centre_m: [o.centre.x_m, o.centre.y_m], radius_m: o.radius_m };
+  return { shape: 'polygon', vertices_m: o.vertices.map((v) => [v.x_m, v.y_m]) };
+}
+
+// The distance (m) from a ground point to an obstacle: 0 inside it.
+export function distanceToObstacle(o, p) {
+  if (o.shape === 'circle') {
+    return Math.max(0, Math.hypot(p.x_m - o.centre.x_m, p.y_m - o.centre.y_m) - o.radius_m);
+  }
+  let inside = false;
+  let nearest = Infinity;
+  const n = o.vertices.length;
+  for (let i = 0, j = n - 1; i < n; j = i++) {
+    const a = o.vertices[j];
+    const b = o.vertices[i];
+    if ((b.y_m > p.y_m) !== (a.y_m > p.y_m) &&
+        p.x_m < ((a.x_m - b.x_m) * (p.y_m - b.y_m)) / (a.y_m - b.y_m) + b.x_m) inside = !inside;
+    const dx = b.x_m - a.x_m;
+    const dy = b.y_m - a.y_m;
+    const t = Math.min(1, Math.max(0, ((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / (dx * dx + dy * dy || 1)));
+    nearest = Math.min(nearest, Math.hypot(p.x_m - (a.x_m + t * dx), p.y_m - (a.y_m + t * dy)));
+  }
+  return inside ? 0 : nearest;
 }
 
 // The outline of an obstacle grown by `grow_m` (0: the obstacle itself), as ground points: a
