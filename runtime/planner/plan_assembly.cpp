@@ -12,6 +12,8 @@
 namespace holostep::runtime::detail {
 namespace {
 
+// Heel and toe moves closer than this (metres) are a tie (classify_move).
+constexpr float kPivotEndTie_m = 1e-5f;
 
 // The last knot is the goal as the caller gave it (composing the local goal back into the world
 // would round it).
@@ -35,7 +37,11 @@ StepKind classify_move(const PlannerSettings& settings, float body_height_m, flo
     const glm::vec2 heel1 = to.position - half * facing(to.heading_rad);
     const glm::vec2 toe0 = from.position + half * facing(from.heading_rad);
     const glm::vec2 toe1 = to.position + half * facing(to.heading_rad);
-    pivot = glm::length(heel1 - heel0) <= glm::length(toe1 - toe0) ? Pivot::kHeel : Pivot::kToe;
+    // A foot turned about its middle moves both ends alike: within kPivotEndTie_m it is the
+    // heel, so the choice never hangs on the C library's last bit (glibc natively, musl in the
+    // WebAssembly module: docs/viewer.md, "Same request, same plan").
+    pivot = glm::length(heel1 - heel0) <= glm::length(toe1 - toe0) + kPivotEndTie_m ? Pivot::kHeel
+                                                                                    : Pivot::kToe;
     return StepKind::kPivot;
   }
   if (std::abs(d.y) >= std::abs(d.x)) return d.y >= 0.0f ? StepKind::kForward : StepKind::kBack;

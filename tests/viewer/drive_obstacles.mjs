@@ -8,7 +8,7 @@
 //      at spec.place (the obstacle placed), a shift-click there (removed), a click again;
 //   2. pickGoal(spec.goal): the page's request and plan (last_goal) among the file's and the
 //      placed obstacles, and the panel's status;
-//   3. setObstacles(spec.blocking) and pickGoal(spec.goal) again: the refusal in last_goal and
+//   3. back to the file's plan, setObstacles(spec.blocking), pickGoal(spec.goal): the refusal in last_goal and
 //      the panel, and setObstacles of a bad list (the error it throws);
 // and every console error, page exception and failed request, with a screenshot in OUT_DIR.
 import { chromium } from 'playwright-core';
@@ -33,6 +33,8 @@ const panelState = () => ({
   drawn: window.holostep.obstacles,
   status: document.getElementById('interactive-status').textContent,
   status_is_error: document.getElementById('interactive-status').classList.contains('error'),
+  // The page itself never scrolls (the panel does): the canvas stays where the clicks aim.
+  page_scroll: [document.scrollingElement.scrollLeft, document.scrollingElement.scrollTop],
 });
 
 let context;
@@ -63,6 +65,11 @@ try {
   const [px, py] = await page.evaluate(([x, y]) => window.holostep.groundToScreen(x, y), spec.place);
   await page.mouse.click(px, py);
   out.placed = await page.evaluate(panelState);
+  out.placed.aimed_px = [px, py];
+  out.placed.at_px = await page.evaluate(() => {
+    const [x, y] = window.holostep.placed_obstacles[0]?.centre_m ?? [0, 0];
+    return window.holostep.groundToScreen(x, y);
+  });
   await page.keyboard.down('Shift');
   await page.mouse.click(px, py);
   await page.keyboard.up('Shift');
@@ -81,7 +88,9 @@ try {
   await page.evaluate(() => window.holostep.setTime(window.holostep.duration_s));
   await page.screenshot({ path: join(outDir, 'obstacles_placed.png') });
 
-  // 3. An obstacle on the goal: no clear plan, a message in the panel; a bad list refused.
+  // 3. Back on the file's plan, an obstacle on the goal: no clear plan, a message in the panel;
+  // a bad list refused.
+  await page.click('#file-plan');
   out.blocked = await page.evaluate(({ blocking, goal }) => {
     const h = window.holostep;
     const drawn = h.setObstacles(blocking);

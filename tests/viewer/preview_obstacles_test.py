@@ -12,7 +12,7 @@
                each (computed here; the obstacle-free plan comes nearer, so it was in the way) and
                equals `holostep plan --request` of the same request (plan_compare.py: same
                choices, positions within 0.1 mm);
-  refusing     an obstacle on the goal (setObstacles): no_clear_plan in last_goal and as the
+  refusing     back on the file's plan, an obstacle on the goal (setObstacles): no_clear_plan in last_goal and as the
                panel's message, the shown plan kept; a bad list refused naming its field;
   no console error, page exception or failed request throughout.
 
@@ -36,7 +36,7 @@ FIXTURE = os.path.join(vh.HERE, "fixtures", "turn135_left_5_steps.plan.json")
 FOOTPRINT_CLEARANCE_BH = 0.075  # docs/planner.md, "Obstacles"
 GOAL_AHEAD_M = 0.8              # the goal: straight ahead of where the file's plan ends
 PLACED_RADIUS_M = 0.05
-PLACE_MISS_M = 0.02             # where the click placed it vs where it was aimed (pixel rounding)
+PLACE_MISS_M = 0.005            # where the click placed it vs where it was aimed (float32 picking)
 FILE_OBSTACLES = [{"shape": "circle", "centre_m": [0.45, 0.35], "radius_m": 0.12}]
 
 
@@ -104,13 +104,16 @@ def body(args, work):
     assert len(placed) == 1 and placed[0]["shape"] == "circle" and placed[0]["radius_m"] == PLACED_RADIUS_M, \
         f"a click did not place one circle of {PLACED_RADIUS_M} m: {result['placed']}"
     miss = math.hypot(placed[0]["centre_m"][0] - spec["place"][0], placed[0]["centre_m"][1] - spec["place"][1])
-    assert miss < PLACE_MISS_M, f"the obstacle landed {miss:.3f} m from where the click aimed"
+    assert miss < PLACE_MISS_M, \
+        f"the obstacle landed {miss:.3f} m from where the click aimed ({result['placed']['at_px']} px vs {result['placed']['aimed_px']})"
     assert result["placed"]["drawn"] == 2 and not result["placed"]["status_is_error"], result["placed"]
+    assert result["placed"]["page_scroll"] == [0, 0], f"the page scrolled: {result['placed']['page_scroll']}"
     assert result["removed"]["placed"] == [] and result["removed"]["drawn"] == 1, result["removed"]
     assert len(result["placed_again"]["placed"]) == 1, result["placed_again"]
     obstacle = result["placed_again"]["placed"][0]
-    print(f"placed with the mouse: a circle of {PLACED_RADIUS_M} m within {miss * 1000:.1f} mm of the aimed "
-          f"footprint of the obstacle-free plan; shift-click removed it; placed again")
+    print(f"placed with the mouse: a circle of {PLACED_RADIUS_M} m within {miss * 1000:.2f} mm of the aimed "
+          f"footprint of the obstacle-free plan (at {result['placed']['at_px']} px, aimed "
+          f"{result['placed']['aimed_px']}); shift-click removed it; placed again")
 
     # The plan among them: requested with both, clear of both, and the native plan of that request.
     last = result["goal"]["last_goal"]
@@ -140,7 +143,7 @@ def body(args, work):
     blocked = result["blocked"]
     assert blocked["drawn"] == 2 and blocked["panel"]["placed"] == blocking, blocked
     assert blocked["last_goal"].get("error", "").startswith("no_clear_plan"), blocked["last_goal"]
-    assert "plan" not in blocked["last_goal"] and blocked["driver"] == "module", blocked
+    assert "plan" not in blocked["last_goal"] and blocked["driver"] == "clip", blocked
     native_refusal = plan_natively(args.holostep, json.loads(blocked["last_goal"]["request"]), work, "blocked")
     assert blocked["last_goal"]["error"] in native_refusal, (blocked["last_goal"]["error"], native_refusal)
     status = blocked["panel"]
