@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 #include "analysis/model/candidate_selection.h"
 #include "analysis/model/cv_folds.h"
@@ -354,7 +355,11 @@ bool evaluate(const std::vector<EpisodeSample>& samples, const EvaluationSetting
     report.protocol = std::to_string(settings.folds) + "-fold nested cross-validation, " +
                       std::to_string(draws.size()) + (draws.size() == 1 ? " draw" : " draws");
   }
-  report = EvaluationReport{report.protocol};
+  {
+    EvaluationReport fresh;
+    fresh.protocol = std::move(report.protocol);
+    report = std::move(fresh);
+  }
   report.predicted_foot.assign(n, -1);
   report.predicted_count.assign(n, -1);
   Tapes tapes;

@@ -52,7 +52,7 @@ struct Candidate {
   int smoother = -1;  // kGrid: index into the smoother specs
   double reg = 0.0;   // QDA
   double m = 0.0;     // kQdaShrunk
-  TermSet terms;      // kLogistic
+  TermSet terms{};    // kLogistic
   double penalty = 0.0;
   bool storable = true;
 };

@@ -28,7 +28,7 @@ struct Candidate {
   CountPredictor kind = CountPredictor::kPrior;
   bool median = false;  // kPerBin: the lower median as a sure count (the baseline)
   int smoother = -1;    // kGrid
-  TermSet terms;        // kMultinomial
+  TermSet terms{};      // kMultinomial
   double penalty = 0.0;
   bool storable = true;
 };

@@ -16,9 +16,9 @@
 #include "runtime/model/model_error.h"
 #include "runtime/model/model_queries.h"
 #include "runtime/model/model_terms.h"
-#include "runtime/model/target_grid.h"
 #include "runtime/model/placement_model.h"
 #include "runtime/model/support_limits.h"
+#include "runtime/model/target_grid.h"
 #include "runtime/model/timing_model.h"
 
 namespace holostep::runtime {

@@ -12,7 +12,6 @@
 namespace holostep::runtime::detail {
 namespace {
 
-
 // The last knot is the goal as the caller gave it (composing the local goal back into the world
 // would round it).
 void end_at_goal(const GroundPose& goal_world, Plan& plan) {

@@ -1,9 +1,10 @@
 // `holostep preview --plan P.json --glb A.glb [--take T.take.json] [--obstacles OBS.json] --out
 // DIR [--serve]`: a self-contained web page folder that plays the planned repositioning on the
 // animated character, with the planned footprints and, given a take, the captured stances and the
-// person's motion, given obstacles, those the plan kept clear of (docs/viewer.md); with the WebAssembly module staged, the page also plans goals clicked on the
-// ground. Every input is checked first; a missing or mismatched file is named, exits 2 and
-// writes nothing. `--serve` then serves the folder on 127.0.0.1 (alone: an existing folder).
+// person's motion, given obstacles, those the plan kept clear of (docs/viewer.md); with the
+// WebAssembly module staged, the page also plans goals clicked on the ground. Every input is
+// checked first; a missing or mismatched file is named, exits 2 and writes nothing. `--serve` then
+// serves the folder on 127.0.0.1 (alone: an existing folder).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,10 +15,10 @@
 #include <sstream>
 #include <string>
 
-#include "samples/cli/character_source.h"
 #include "runtime/planner/obstacle_clearance.h"
 #include "runtime/planner/obstacle_json.h"
 #include "runtime/planner/plan_json.h"
+#include "samples/cli/character_source.h"
 #include "samples/cli/commands.h"
 #include "samples/cli/obstacles_file.h"
 #include "samples/cli/preview_folder.h"

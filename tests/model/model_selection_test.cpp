@@ -42,13 +42,19 @@ void expect_head_not_below_baseline(const std::vector<CandidateScore>& cv,
   const CandidateScore* c = find(cv, chosen);
   ASSERT_NE(c, nullptr) << what << ": chose '" << chosen << "', which is no candidate";
   EXPECT_TRUE(c->storable) << what << ": " << chosen;
-  if (c != &base) EXPECT_TRUE(c->admissible) << what << ": " << chosen;
+  if (c != &base) {
+    EXPECT_TRUE(c->admissible) << what << ": " << chosen;
+  }
   EXPECT_GE(c->accuracy, base.accuracy - 1e-12) << what << ": " << chosen;
-  if (counts) EXPECT_LE(c->mae, base.mae + 1e-12) << what << ": " << chosen;
+  if (counts) {
+    EXPECT_LE(c->mae, base.mae + 1e-12) << what << ": " << chosen;
+  }
   EXPECT_LE(c->loss, base.loss + 1e-12) << what << ": " << chosen;
   // Admissible means it beats the baseline's hit rate by more than one corrected standard error
   // (or predicts exactly as the baseline): its paired difference is then not negative.
-  if (c != &base) EXPECT_GE(c->accuracy_vs_baseline.mean, -1e-12) << what << ": " << chosen;
+  if (c != &base) {
+    EXPECT_GE(c->accuracy_vs_baseline.mean, -1e-12) << what << ": " << chosen;
+  }
 }
 
 void expect_not_below_baseline(const SubModelFit& m, const std::string& what) {
@@ -192,9 +198,13 @@ TEST(ModelSelection, DeveloperTrialsNestedAndHeldOutFiguresBesideTheBaselines) {
                   model.hit, model.hit_vs_baseline.mean, model.hit_vs_baseline.low,
                   model.hit_vs_baseline.high, model.loss_vs_baseline.mean);
       EXPECT_GE(model.hit_vs_baseline.high, 0.0) << what;
-      if (h == 1) EXPECT_LE(model.mae_vs_baseline.low, 0.0) << what;
+      if (h == 1) {
+        EXPECT_LE(model.mae_vs_baseline.low, 0.0) << what;
+      }
       EXPECT_LT(model.loss_vs_baseline.mean, 0.0) << what;
-      if (h == 0) EXPECT_GT(model.hit_vs_baseline.mean, 0.0) << what;
+      if (h == 0) {
+        EXPECT_GT(model.hit_vs_baseline.mean, 0.0) << what;
+      }
       // Every family was scored on the same episodes.
       for (const FamilyFigures& f : r.heads[h]) EXPECT_EQ(f.n, model.n) << what << " " << f.family;
     }
