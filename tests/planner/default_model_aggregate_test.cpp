@@ -118,8 +118,20 @@ TEST(DefaultModelAggregate, ItsShapeDoesNotGrowWithTheTrials) {
   EXPECT_LT(x["provenance"]["episodes"].get<int>() * 2, y["provenance"]["episodes"].get<int>());
   // The fitted choices may differ (another penalty, another predictor); the sections that hold
   // the people's limits, footprints and timing are the same size.
-  for (const char* section : {"limits", "timing", "step_statistics", "coverage"}) {
+  for (const char* section : {"limits", "timing", "step_statistics"}) {
     EXPECT_EQ(shape(x["population"][section]), shape(y["population"][section])) << section;
+  }
+  // The coverage's rings end at the reach its data covers (a third of the trials may reach one
+  // ring less far), never more than 8 of them, each the same grid of bins and sectors.
+  for (const json* m : {&x, &y}) {
+    const json& c = (*m)["population"]["coverage"];
+    const std::size_t rings = c["ring_outer_bh"].size();
+    EXPECT_LE(rings, 8u);
+    ASSERT_FALSE(c["counts"].empty());
+    for (const json& bin : c["counts"]) {
+      ASSERT_EQ(bin.size(), rings);
+      for (const json& ring : bin) EXPECT_EQ(ring.size(), c["sectors"].get<std::size_t>());
+    }
   }
   // The placement holds one entry per (step count, move) that enough episodes show (a count
   // seen in fewer than 20 is left to the rules), each entry the same size however many

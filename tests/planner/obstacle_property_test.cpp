@@ -116,7 +116,9 @@ TEST(ObstacleProperty, NoClearanceOrLimitIsEverBroken) {
       const std::string clear = check_clearances(plan, job.request, job.limits.foot_length_bh);
       ASSERT_EQ(clear, "") << "model " << m << " seed " << seed;
       ASSERT_EQ(check_limits(plan, job.limits), "") << "model " << m << " seed " << seed;
-      ASSERT_EQ(check_goal(plan, compose(job.request.start.pelvis, job.request.goal)), "")
+      // The built-in model varies the final stance of a plan drawn at variability > 0.
+      const bool varied = m == 1 && job.request.options.variability > 0.0f;
+      ASSERT_EQ(check_goal(plan, compose(job.request.start.pelvis, job.request.goal), !varied), "")
           << "model " << m << " seed " << seed;
       // The planner's own check agrees.
       EXPECT_TRUE(

@@ -152,8 +152,12 @@ inline std::string check_limits(const Plan& plan, const HumanLimits& lim) {
 }
 
 // The plan ends at rest at the goal: the pelvis curve's end within 1 mm and 0.1 degree of it,
-// the last two footprints each foot's start offset carried to it, side by side.
-inline std::string check_goal(const Plan& plan, const GroundPose& goal_world) {
+// the last two footprints each foot's start offset carried to it, side by side. A plan drawn at
+// variability > 0 from a model with a final-stance spread ends in a varied stance (people do not
+// end exactly in their start relation: docs/planner.md): `feet_at_start_offset` false then checks
+// the pelvis only (check_limits bounds that stance).
+inline std::string check_goal(const Plan& plan, const GroundPose& goal_world,
+                              bool feet_at_start_offset = true) {
   const P2 g = p2(goal_world);
   const runtime::PelvisSample end = runtime::evaluate_pelvis(plan.pelvis, plan.duration_s + 1.0f);
   const P2 e = p2(end.pose);
@@ -163,6 +167,7 @@ inline std::string check_goal(const Plan& plan, const GroundPose& goal_world) {
   if (std::hypot(f.x - g.x, f.y - g.y) > 1e-3 || std::abs(deg(wrap(f.h - g.h))) > 0.1) {
     return "final pose pelvis is not the goal";
   }
+  if (!feet_at_start_offset) return "";
   const P2 p0 = p2(plan.start.pelvis);
   const P2 start[2] = {p2(plan.start.left), p2(plan.start.right)};
   for (int i = 0; i < 2; ++i) {
