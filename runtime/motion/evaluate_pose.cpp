@@ -27,6 +27,9 @@ float smooth_min(float a, float b, float k) {
   return std::min(a, b) - 0.25f * h * h * k;
 }
 
+// A rest local's scale as to_model() reads it.
+float rest_scale(const JointTransform& rest) { return to_model(rest).scale; }
+
 glm::quat frame_rotation(const glm::vec3& a, const glm::vec3& b) {
   const glm::vec3 e1 = glm::normalize(a);
   const glm::vec3 e2 = glm::normalize(b - glm::dot(b, e1) * e1);
@@ -154,6 +157,18 @@ bool EvaluatePoseJob::Run() const {
   const YawLead lead = sample_yaw_lead(*a.plan, t, pm.trajectory.heading_rad, settings);
   const bool layered = c.layer_frame_count > 0;
   const glm::vec3 up(0.0f, 1.0f, 0.0f);
+  // The arms' counter-swing: the right arm's is the left's negated (arm_swing_rad is odd in the
+  // feet's offset, tanh is odd), so one evaluation serves both.
+  float swing[2] = {0.0f, 0.0f};
+  if (c.arms[0].posed || c.arms[1].posed) {
+    swing[0] = arm_swing_rad(0, feet[0].ankle.translation, feet[1].ankle.translation,
+                             pm.trajectory.heading_rad, settings, bh);
+    swing[1] = swing[0] == 0.0f ? 0.0f : -swing[0];
+  }
+  // The twist joints share a few yaws (the spine joints the trunk's share, the neck and head the
+  // head's): each distinct yaw's rotation is built once.
+  float last_yaw = 0.0f;
+  glm::quat last_turn(1.0f, 0.0f, 0.0f, 0.0f);
 
   for (const std::int16_t j16 : c.eval_order) {
     const auto j = static_cast<std::size_t>(j16);
@@ -187,8 +202,12 @@ bool EvaluatePoseJob::Run() const {
           // frame, conj(F) Y F.
           const float yaw = c.trunk_yaw_share[j] * lead.trunk_rad +
                             c.head_yaw_share[j] * (lead.head_rad - lead.trunk_rad);
-          l.rotation = glm::normalize(glm::conjugate(frame.rotation) * glm::angleAxis(yaw, up) *
-                                      frame.rotation * l.rotation);
+          if (yaw != last_yaw) {
+            last_yaw = yaw;
+            last_turn = glm::angleAxis(yaw, up);
+          }
+          l.rotation = glm::normalize(glm::conjugate(frame.rotation) * last_turn * frame.rotation *
+                                      l.rotation);
         } else if (role == JointRole::kUpperArm || role == JointRole::kLowerArm) {
           const int side = j16 == c.arms[0].joints.upper || j16 == c.arms[0].joints.lower ? 0 : 1;
           const auto u = static_cast<std::size_t>(side);
@@ -201,8 +220,7 @@ bool EvaluatePoseJob::Run() const {
             f.upper_base = layered ? l.rotation : a.arm_hang[u].upper_local;
             f.lower_base =
                 layered ? layer_rotation(c, arm.joints.lower, t) : a.arm_hang[u].lower_local;
-            f.swing_rad = arm_swing_rad(side, feet[0].ankle.translation, feet[1].ankle.translation,
-                                        pm.trajectory.heading_rad, settings, bh);
+            f.swing_rad = swing[u];
             f.hip = hip_at[side];
             f.knee = knee_at[side];
             f.clearance_m = (settings.thigh_radius_bh + settings.hand_radius_bh) * bh;
@@ -223,28 +241,27 @@ bool EvaluatePoseJob::Run() const {
       case JointRole::kHip: {
         const int side = c.leg_of[j];
         const LegRig& rig = c.legs[static_cast<std::size_t>(side)];
-        const ModelTransform fk = compose(frame, to_model(rest));
         model = {frame_rotation(knee_at[side] - hip_at[side], hinge_at[side]) *
                      glm::conjugate(rig.thigh_frame),
-                 fk.translation, fk.scale};
+                 apply(frame, rest.translation), frame.scale * rest_scale(rest)};
         break;
       }
       case JointRole::kKnee: {
         const int side = c.leg_of[j];
         const LegRig& rig = c.legs[static_cast<std::size_t>(side)];
-        const ModelTransform fk = compose(frame, to_model(rest));
         model = {frame_rotation(ankle_at[side] - knee_at[side], hinge_at[side]) *
                      glm::conjugate(rig.shin_frame),
-                 fk.translation, fk.scale};
+                 apply(frame, rest.translation), frame.scale * rest_scale(rest)};
         break;
       }
       case JointRole::kAnkle: {
         const int side = c.leg_of[j];
-        const ModelTransform fk = compose(frame, to_model(rest));
         // Below the shin: where the chain puts it (the target, when reached). Hung elsewhere
         // (IK-style rigs): at the chain's end.
         const bool chained = c.legs[static_cast<std::size_t>(side)].ankle_below_knee;
-        model = {feet[side].ankle.rotation, chained ? fk.translation : ankle_at[side], fk.scale};
+        model = {feet[side].ankle.rotation,
+                 chained ? apply(frame, rest.translation) : ankle_at[side],
+                 frame.scale * rest_scale(rest)};
         break;
       }
     }
