@@ -45,7 +45,8 @@ void advance(MotionAgent& a) {
   if (a.time_s > a.timeline.duration_s) a.time_s -= a.timeline.duration_s;
 }
 
-void character_frame(benchmark::State& state, const gltf::CharacterFile* file) {
+void character_frame(benchmark::State& state, const gltf::CharacterFile* file,
+                     const MotionSettings& settings = MotionSettings{}) {
   if (file == nullptr) {
     state.SkipWithError("character not available (shared data missing?)");
     return;
@@ -53,7 +54,7 @@ void character_frame(benchmark::State& state, const gltf::CharacterFile* file) {
   const Character& c = file->character;
   const std::vector<Plan> plans = plans_for(c);
   MotionAgent agent;
-  start_plan(c, plans[8], MotionSettings{}, &agent);  // the 180 degree turn: every phase
+  start_plan(c, plans[8], settings, &agent);  // the 180 degree turn: every phase
   std::vector<JointTransform> locals(static_cast<std::size_t>(c.joint_count()));
   std::vector<ModelTransform> models(static_cast<std::size_t>(c.joint_count()));
   EvaluatePoseJob job;
@@ -75,6 +76,47 @@ void BM_CharacterFrame_Mannequin(benchmark::State& state) {
   character_frame(state, file.get());
 }
 BENCHMARK(BM_CharacterFrame_Mannequin)->Name("CharacterFrame/mannequin");
+
+// The profile by variants (docs/performance.md): the same frame without the parts that the
+// stepping pose added after the ozz comparison of issue 20 (each variant drops one more).
+MotionSettings without_clearance() {
+  MotionSettings s;
+  s.thigh_radius_bh = 0.0f;  // no hand-to-thigh clearance (the arms still hang, swing, limit)
+  s.hand_radius_bh = 0.0f;
+  return s;
+}
+MotionSettings without_arm_motion() {
+  MotionSettings s = without_clearance();
+  s.arm_swing_max_deg = 0.0f;         // no counter-swing
+  s.arm_max_from_hanging_deg = 0.0f;  // no limit from hanging
+  return s;
+}
+MotionSettings without_lead() {
+  MotionSettings s = without_arm_motion();
+  s.trunk_yaw_lead_s = 0.0f;  // trunk and head turn with the pelvis
+  s.head_yaw_lead_s = 0.0f;
+  return s;
+}
+
+void BM_CharacterFrame_MannequinNoClearance(benchmark::State& state) {
+  static const auto file = mannequin();
+  character_frame(state, file.get(), without_clearance());
+}
+BENCHMARK(BM_CharacterFrame_MannequinNoClearance)->Name("CharacterFrame/mannequin/no_clearance");
+
+void BM_CharacterFrame_MannequinNoArmMotion(benchmark::State& state) {
+  static const auto file = mannequin();
+  character_frame(state, file.get(), without_arm_motion());
+}
+BENCHMARK(BM_CharacterFrame_MannequinNoArmMotion)
+    ->Name("CharacterFrame/mannequin/no_clearance_swing_limit");
+
+void BM_CharacterFrame_MannequinNoLead(benchmark::State& state) {
+  static const auto file = mannequin();
+  character_frame(state, file.get(), without_lead());
+}
+BENCHMARK(BM_CharacterFrame_MannequinNoLead)
+    ->Name("CharacterFrame/mannequin/no_clearance_swing_limit_lead");
 
 void BM_CharacterFrame_RiggedFigure(benchmark::State& state) {
   static const auto file = rigged_figure();
