@@ -107,12 +107,17 @@ bool EvaluatePoseJob::Run() const {
   // schedule keeps clear of by one blend width, so they change nothing unless it cannot).
   float height = rest_height + pm.height_offset_m;
   if (a.height.count > 0) height = smooth_min(height, schedule_at(a.height, t), blend);
+  // Each hip's offset from the pelvis joint (the pelvis's height does not change it): for the
+  // height limit and for the hip itself.
+  glm::vec3 hip_offset[2];
   for (int side = 0; side < 2; ++side) {
-    height = smooth_min(
-        height,
-        pelvis_height_limit(pelvis, c.legs[static_cast<std::size_t>(side)],
-                            feet[side].ankle.translation, settings.stance_reach_fraction),
-        blend);
+    const LegRig& rig = c.legs[static_cast<std::size_t>(side)];
+    hip_offset[side] = pelvis.scale * (pelvis.rotation * rig.hip_in_pelvis);
+    height =
+        smooth_min(height,
+                   pelvis_height_limit(pelvis, hip_offset[side], rig, feet[side].ankle.translation,
+                                       settings.stance_reach_fraction),
+                   blend);
   }
   pelvis.translation.y = std::max(height, settings.min_pelvis_height_fraction * rest_height);
 
@@ -126,7 +131,7 @@ bool EvaluatePoseJob::Run() const {
     const auto u = static_cast<std::size_t>(side);
     const LegRig& rig = c.legs[u];
     const float yaw = feet[side].yaw_rad;
-    hip_at[side] = apply(pelvis, rig.hip_in_pelvis);
+    hip_at[side] = pelvis.translation + hip_offset[side];  // apply(pelvis, rig.hip_in_pelvis)
     TwoBoneIkJob ik;
     ik.hip = hip_at[side];
     ik.target = feet[side].ankle.translation;

@@ -13,7 +13,12 @@ constexpr float kPi = 3.14159265358979323846f;
 
 float pelvis_height_limit(const ModelTransform& pelvis, const LegRig& rig,
                           const glm::vec3& ankle_target, float reach) {
-  const glm::vec3 o = pelvis.scale * (pelvis.rotation * rig.hip_in_pelvis);
+  return pelvis_height_limit(pelvis, pelvis.scale * (pelvis.rotation * rig.hip_in_pelvis), rig,
+                             ankle_target, reach);
+}
+
+float pelvis_height_limit(const ModelTransform& pelvis, const glm::vec3& o, const LegRig& rig,
+                          const glm::vec3& ankle_target, float reach) {
   const float dx = pelvis.translation.x + o.x - ankle_target.x;
   const float dz = pelvis.translation.z + o.z - ankle_target.z;
   const float r = reach * (rig.thigh_length_m + rig.shin_length_m);

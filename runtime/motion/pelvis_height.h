@@ -29,6 +29,10 @@ struct HeightSchedule {
 // hip at the target's height when even that cannot.
 float pelvis_height_limit(const ModelTransform& pelvis, const LegRig& rig,
                           const glm::vec3& ankle_target, float reach);
+// The same with the hip's offset from the pelvis joint in model space given (scale * (rotation *
+// hip_in_pelvis)), for a caller that needs the offset itself too (evaluate_pose.cpp).
+float pelvis_height_limit(const ModelTransform& pelvis, const glm::vec3& hip_offset,
+                          const LegRig& rig, const glm::vec3& ankle_target, float reach);
 
 // Samples both legs' limits along the plan (feet from the timeline, pelvis from the plan's curve
 // and the sway) and smooths them as above. No allocation.
