@@ -111,6 +111,7 @@ set_tests_properties(PlannerValidation.AggregateModelAgainstPeople
 include(${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf_checks.cmake)
 # The body's figures: captured trials and the demo's animations (tests/motion/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/motion/body_figures.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/motion/retarget_checks.cmake)
 
 # The C ABI (plugin/): header, exports, install + consumers, clients, fuzzing.
 add_subdirectory(plugin)

@@ -96,6 +96,22 @@ struct OverrideNote {
 };
 inline constexpr int kMaxOverrides = 4;
 
+// A plan executed in parts (docs/planner.md, "Re-targeting and chaining"): each re-target or
+// queued goal starts a segment at `start_s`, planned from the support state there (both feet
+// down, the pelvis at `start_pelvis` moving at `start_velocity_mps` / `start_yaw_rate_radps`;
+// `at_rest` when the previous part had settled). Its moves are the footprints from
+// `first_footprint` on; it ends at `goal`. A plan planned in one go has no segments.
+struct PlanSegment {
+  float start_s = 0.0f;
+  int first_footprint = 0;
+  bool at_rest = true;
+  GroundPose start_pelvis;
+  glm::vec2 start_velocity_mps{0.0f, 0.0f};
+  float start_yaw_rate_radps = 0.0f;
+  GroundPose goal;
+};
+inline constexpr int kMaxPlanSegments = 8;
+
 struct Plan {
   float body_height_m = 1.75f;
 
@@ -126,6 +142,10 @@ struct Plan {
 
   int override_count = 0;
   std::array<OverrideNote, kMaxOverrides> overrides{};
+
+  // 0 for a plan planned in one go; else the parts it was executed in (the first from `start`).
+  int segment_count = 0;
+  std::array<PlanSegment, kMaxPlanSegments> segments{};
 
   // Echo of the request's randomness, so a plan says how it was drawn.
   std::uint64_t seed = 0;

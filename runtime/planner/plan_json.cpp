@@ -181,6 +181,28 @@ std::string plan_to_json(const Plan& plan) {
   w.close(']');
   w.integer("seed", plan.seed);
   w.number("variability", plan.variability);
+  // Optional (a plan executed in parts, docs/formats.md): absent for a plan planned in one go.
+  const int segs = plan.segment_count < 0 ? 0 : std::min(plan.segment_count, kMaxPlanSegments);
+  if (segs > 0) {
+    w.key("segments");
+    w.open('[');
+    for (int i = 0; i < segs; ++i) {
+      const PlanSegment& g = plan.segments[i];
+      w.element();
+      w.open('{');
+      w.number("start_s", g.start_s);
+      w.integer("first_footprint",
+                static_cast<std::uint64_t>(g.first_footprint < 0 ? 0 : g.first_footprint));
+      w.text("start_state", g.at_rest ? "rest" : "moving");
+      w.pose("start_pelvis", g.start_pelvis);
+      w.number("start_vx_mps", g.start_velocity_mps.x);
+      w.number("start_vy_mps", g.start_velocity_mps.y);
+      w.degrees("start_yaw_rate_degps", g.start_yaw_rate_radps);
+      w.pose("goal", g.goal);
+      w.close('}');
+    }
+    w.close(']');
+  }
   w.close('}');
   w.out += '\n';
   return w.out;
@@ -331,6 +353,42 @@ constexpr const char* kOverrides[] = {"step_count_raised", "starting_foot_change
 // A detour's shift in millimetres is at most the goal's distance bound many times over.
 constexpr std::uint64_t kMaxDetourMm = 100000;
 
+// The optional "segments" of a plan executed in parts (absent: planned in one go).
+bool parse_segments(const json& doc, Parse& p, Plan& plan) {
+  plan.segment_count = 0;
+  if (!doc.contains("segments")) return true;
+  const json* segs = p.array(doc, "segments", kMaxPlanSegments);
+  if (segs == nullptr) return false;
+  static constexpr const char* kStartStates[] = {"rest", "moving"};
+  std::uint64_t u = 0;
+  int v = 0;
+  for (std::size_t i = 0; i < segs->size(); ++i) {
+    const std::string path = "segments[" + std::to_string(i) + "]";
+    const json& j = (*segs)[i];
+    PlanSegment& g = plan.segments[i];
+    if (!p.number(j, path, "start_s", g.start_s)) return false;
+    if (!(g.start_s >= 0.0f)) return p.fail(path + ".start_s", "negative");
+    if (i > 0 && !(g.start_s >= plan.segments[i - 1].start_s)) {
+      return p.fail(path + ".start_s", "earlier than the previous segment's");
+    }
+    if (!p.integer(j, path, "first_footprint", u, static_cast<std::uint64_t>(plan.step_count))) {
+      return false;
+    }
+    g.first_footprint = static_cast<int>(u);
+    if (!p.choice(j, path, "start_state", kStartStates, v)) return false;
+    g.at_rest = v == 0;
+    if (!p.pose(j, path, "start_pelvis", g.start_pelvis) ||
+        !p.number(j, path, "start_vx_mps", g.start_velocity_mps.x) ||
+        !p.number(j, path, "start_vy_mps", g.start_velocity_mps.y) ||
+        !p.angle(j, path, "start_yaw_rate_degps", g.start_yaw_rate_radps) ||
+        !p.pose(j, path, "goal", g.goal)) {
+      return false;
+    }
+  }
+  plan.segment_count = static_cast<int>(segs->size());
+  return true;
+}
+
 bool parse_into(const json& doc, Parse& p, Plan& plan) {
   if (!doc.is_object()) return p.fail("plan", "expected a JSON object");
   const json* schema = p.member(doc, "", "schema");
@@ -472,7 +530,7 @@ bool parse_into(const json& doc, Parse& p, Plan& plan) {
   }
   if (!p.integer(doc, "", "seed", plan.seed, UINT64_MAX)) return false;
   if (!p.number(doc, "", "variability", plan.variability)) return false;
-  return true;
+  return parse_segments(doc, p, plan);
 }
 
 }  // namespace

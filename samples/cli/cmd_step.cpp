@@ -1,9 +1,13 @@
-// `holostep step --to DX,DY,GAMMA_DEG [the plan options] [--character F.glb] --out OUT.glb
-// [--plan-out PLAN.json]`: plans the repositioning (the planner of `holostep plan`, with the
-// character's own rest height as the body height unless --body-height) and animates it on the
-// character in one go (docs/motion.md). Exit status 2 on a bad request, character or plan
-// (nothing written), 1 when an output cannot be written.
+// `holostep step --to DX,DY,GAMMA_DEG [--then [T:]DX,DY,GAMMA_DEG ...] [the plan options]
+// [--character F.glb] --out OUT.glb [--plan-out PLAN.json]`: plans the repositioning (the planner
+// of `holostep plan`, with the character's own rest height as the body height unless
+// --body-height) and animates it on the character in one go (docs/motion.md). Each --then is a
+// new goal (start pelvis frame) given at T seconds from the start (a re-target), or without T
+// queued after the previous goal's last touch-down (docs/planner.md, "Re-targeting and
+// chaining"); the plan written is the one executed. Exit status 2 on a bad request, character
+// or plan (nothing written), 1 when an output cannot be written.
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -22,6 +26,7 @@
 #include "runtime/model/model_loader.h"
 #include "runtime/planner/plan_json.h"
 #include "runtime/planner/plan_service.h"
+#include "runtime/planner/retarget_plan.h"
 #define HOLOSTEP_HAVE_PLANNER 1
 #endif
 
@@ -41,8 +46,16 @@ struct StepArgs {
   std::string subject;
   std::uint64_t seed = 0;
   double variability = 0.0;
-  std::string obstacles;  // holostep.obstacles/1 file
+  std::string obstacles;          // holostep.obstacles/1 file
+  std::vector<std::string> then;  // "[T:]DX,DY,GAMMA_DEG", in order
   AnimateOutputArgs output;
+};
+
+// One --then: a goal in the start pelvis frame, given at `at_s` or queued.
+struct ThenGoal {
+  bool queued = true;
+  double at_s = 0.0;
+  double to[3] = {0.0, 0.0, 0.0};
 };
 
 // "DX,DY,GAMMA" -> three numbers, or false.
@@ -61,11 +74,45 @@ bool parse_triple(const std::string& text, double out[3]) {
   return k == 3;
 }
 
+// "T:DX,DY,GAMMA" or "DX,DY,GAMMA" -> a goal, or the reason it is not one (naming --then[i]).
+std::string parse_then(const std::string& text, int i, double previous_s, ThenGoal& out) {
+  const std::string name = "--then[" + std::to_string(i) + "] '" + text + "'";
+  std::string goal = text;
+  const std::size_t colon = text.find(':');
+  if (colon != std::string::npos) {
+    const std::string t = text.substr(0, colon);
+    errno = 0;
+    char* end = nullptr;
+    out.at_s = std::strtod(t.c_str(), &end);
+    if (t.empty() || errno != 0 || end != t.c_str() + t.size() || !std::isfinite(out.at_s) ||
+        out.at_s < 0.0) {
+      return name + ": the time T is not a number of seconds >= 0";
+    }
+    if (out.at_s < previous_s) {
+      return name + ": the time T is earlier than the previous --then's";
+    }
+    out.queued = false;
+    goal = text.substr(colon + 1);
+  }
+  if (!parse_triple(goal, out.to)) return name + ": the goal is not DX_M,DY_M,GAMMA_DEG";
+  return "";
+}
+
 int run_step(const StepArgs& args) {
   double to[3];
   if (!parse_triple(args.to, to)) {
     std::cerr << "holostep step: --to '" << args.to << "' is not DX_M,DY_M,GAMMA_DEG\n";
     return 2;
+  }
+  std::vector<ThenGoal> thens(args.then.size());
+  double previous_s = 0.0;
+  for (std::size_t i = 0; i < args.then.size(); ++i) {
+    const std::string bad = parse_then(args.then[i], static_cast<int>(i), previous_s, thens[i]);
+    if (!bad.empty()) {
+      std::cerr << "holostep step: " << bad << "\n";
+      return 2;
+    }
+    if (!thens[i].queued) previous_s = thens[i].at_s;
   }
   runtime::gltf::LoadResult loaded;
   const std::string err = load_for_animation(args.output, &loaded);
@@ -127,8 +174,48 @@ int run_step(const StepArgs& args) {
     std::cerr << "holostep step: the planner's plan does not read back: " << parsed.error << "\n";
     return 2;
   }
+  std::string plan_json = planned.json;
+  if (!thens.empty()) {
+    // The options of every part: the request as given (its start and goal are the job's).
+    runtime::PlanRequestSpec spec;
+    const runtime::RequestParseResult again = runtime::parse_plan_request_json(
+        req.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), spec);
+    if (!again.ok) {
+      std::cerr << "holostep step: request: " << again.error << "\n";
+      return 2;
+    }
+    auto next = std::make_unique<runtime::Plan>();
+    for (std::size_t i = 0; i < thens.size(); ++i) {
+      const ThenGoal& g = thens[i];
+      runtime::RetargetPlanJob job;
+      job.executed = plan.get();
+      job.queued = g.queued;
+      job.now_s = static_cast<float>(g.at_s);
+      job.goal = runtime::compose(
+          plan->start.pelvis,
+          runtime::GroundPose{{static_cast<float>(g.to[0]), static_cast<float>(g.to[1])},
+                              static_cast<float>(g.to[2] * 3.14159265358979323846 / 180.0)});
+      job.request = spec;
+      job.model = model.get();
+      job.output = next.get();
+      std::string error;
+      if (!job.Run(error).ok()) {
+        std::cerr << "holostep step: --then[" << i << "] '" << args.then[i] << "': " << error
+                  << "\n";
+        return 2;
+      }
+      std::swap(plan, next);
+    }
+    plan_json = runtime::plan_to_json(*plan);
+    // What is animated is what is written: the plan as its JSON reads back.
+    const runtime::PlanParseResult reread = runtime::parse_plan_json(plan_json, *plan);
+    if (!reread.ok) {
+      std::cerr << "holostep step: the chained plan does not read back: " << reread.error << "\n";
+      return 2;
+    }
+  }
   if (!args.plan_out.empty()) {
-    auto written = io::write_atomically(args.plan_out, planned.json);
+    auto written = io::write_atomically(args.plan_out, plan_json);
     if (!written) {
       std::cerr << "holostep step: " << written.error().message() << "\n";
       return 1;
@@ -163,6 +250,10 @@ void register_step(CLI::App& app, int& exit_code) {
                   "0 (default): most likely choices; 1: drawn from the model's distributions");
   cmd->add_option("--obstacles", a->obstacles,
                   "Obstacles on the ground (holostep.obstacles/1): the plan keeps clear of them");
+  cmd->add_option("--then", a->then,
+                  "Next goal [T:]DX_M,DY_M,GAMMA_DEG (start pelvis frame): given at T s from the "
+                  "start, or without T queued after the previous one's last touch-down")
+      ->allow_extra_args(false);
   add_animate_output_options(cmd, a->output);
   cmd->callback([a, &exit_code] { exit_code = run_step(*a); });
 }
