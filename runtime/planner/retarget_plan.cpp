@@ -129,9 +129,13 @@ PlanResult RetargetPlanJob::Run(std::string& error) const {
   // The new part's clock: from rest it keeps the planner's timing (its first lift after the
   // reaction the model gives); in motion its first lift follows the switch after the double
   // support the planner would leave between two moves (no stop in between).
+  // Before the executed plan's first lift the character was already preparing to lift then:
+  // the new part lifts no earlier (the motion's weight shift toward it has begun as it was).
   float shift = cut;
   if (!at_rest && part_moves > 0) {
-    shift = cut + settings.prior_double_support_s - part.footprints[0].lift_s;
+    float first_lift = cut + settings.prior_double_support_s;
+    if (kept == 0 && old_moves > 0) first_lift = std::max(first_lift, old.footprints[0].lift_s);
+    shift = first_lift - part.footprints[0].lift_s;
   }
 
   Plan out = old;

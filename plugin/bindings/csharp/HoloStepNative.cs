@@ -150,6 +150,24 @@ public static class NativeMethods {
                                                      UIntPtr capacity, out UIntPtr written);
   [DllImport(Library)]
   public static extern int holostep_agent_destroy(IntPtr agent);
+  // Re-targeting and chaining (docs/c-api.md): `request` may be IntPtr.Zero (the defaults).
+  [DllImport(Library)]
+  public static extern int holostep_agent_retarget(IntPtr agent, IntPtr model, IntPtr request,
+                                                   GroundPose goal, float now_s,
+                                                   out IntPtr output);
+  [DllImport(Library)]
+  public static extern int holostep_agent_retarget(IntPtr agent, IntPtr model,
+                                                   ref PlanRequest request, GroundPose goal,
+                                                   float now_s, out IntPtr output);
+  [DllImport(Library)]
+  public static extern int holostep_agent_queue_goal(IntPtr agent, IntPtr model, IntPtr request,
+                                                     GroundPose goal, out IntPtr output);
+  [DllImport(Library)]
+  public static extern int holostep_agent_queue_goal(IntPtr agent, IntPtr model,
+                                                     ref PlanRequest request, GroundPose goal,
+                                                     out IntPtr output);
+  [DllImport(Library)]
+  public static extern int holostep_agent_plan(IntPtr agent, out IntPtr plan);
   [DllImport(Library)]
   public static extern int holostep_agents_evaluate(IntPtr[] agents, UIntPtr agent_count,
                                                     ref float times_s, ref JointTransform locals,

@@ -472,6 +472,34 @@ HOLOSTEP_API int holostep_agent_footprints(const holostep_agent* agent, holostep
                                            size_t capacity, size_t* written) HOLOSTEP_NOEXCEPT;
 HOLOSTEP_API int holostep_agent_destroy(holostep_agent* agent) HOLOSTEP_NOEXCEPT;
 
+/* Re-targeting and chaining (docs/c-api.md, docs/planner.md "Re-targeting and chaining"): a new
+ * agent following `agent`'s plan up to the switch and then a new part to `goal` (the pelvis at
+ * the end, in the plan's ground frame). The switch is at now_s, or, when a foot is in the air at
+ * now_s, when it lands at its planned footprint (or a later touch-down of the plan when that
+ * stance cannot start a plan); the new part starts from that support state with the pelvis's
+ * velocity. The new agent has the same character and settings and the same clock: evaluate it
+ * at the times the old one would have been (up to the switch they give the same pose). `request`
+ * gives the options, body height and subject (its start, goal and goal_frame are ignored); NULL:
+ * the defaults at the plan's body height. `model` may be NULL (the rules alone). A goal the
+ * planner refuses gives its HOLOSTEP_PLAN_* status, the message naming the field;
+ * HOLOSTEP_PLAN_NO_FEASIBLE_PLAN naming "goal_queue" when the chain would exceed a plan's
+ * HOLOSTEP_MAX_FOOTPRINTS moves. `agent` is unchanged (destroy it when done). Thread safety: any
+ * thread. */
+HOLOSTEP_API int holostep_agent_retarget(const holostep_agent* agent, const holostep_model* model,
+                                         const holostep_plan_request* request,
+                                         holostep_ground_pose goal, float now_s,
+                                         holostep_agent** out) HOLOSTEP_NOEXCEPT;
+/* The same for the next goal of a queue: its part starts at the plan's last touch-down (no
+ * settling, no rest in between). */
+HOLOSTEP_API int holostep_agent_queue_goal(const holostep_agent* agent,
+                                           const holostep_model* model,
+                                           const holostep_plan_request* request,
+                                           holostep_ground_pose goal,
+                                           holostep_agent** out) HOLOSTEP_NOEXCEPT;
+/* The plan an agent follows (a copy: its JSON has the "segments" of a chained plan). */
+HOLOSTEP_API int holostep_agent_plan(const holostep_agent* agent,
+                                     holostep_plan** out) HOLOSTEP_NOEXCEPT;
+
 /* Many agents of one character at once: agent i at times_s[i] writes joints
  * [i * joint_count, (i + 1) * joint_count) of `locals` and/or `models` (either may be NULL, not
  * both; joint_capacity = transforms each array holds, >= agent_count * joint_count).
