@@ -422,6 +422,28 @@ TEST_F(BadInput, AgentFunctions) {
   EXPECT_STATUS(holostep_agent_footprints(agent, fp, 0, &written), HOLOSTEP_ERROR_BUFFER_TOO_SMALL,
                 "capacity 0");
 
+  // Re-targeting and chaining: a new agent, or a named refusal.
+  holostep_agent* next = nullptr;
+  const holostep_ground_pose goal{0.0f, 0.3f, 0.0f};
+  EXPECT_STATUS(holostep_agent_retarget(nullptr, nullptr, nullptr, goal, 0.5f, &next), kNull,
+                "agent: NULL");
+  EXPECT_STATUS(holostep_agent_retarget(dead_agent, nullptr, nullptr, goal, 0.5f, &next), kHandle,
+                "destroyed");
+  EXPECT_STATUS(holostep_agent_retarget(agent, nullptr, nullptr, goal, kNaN, &next), kFinite,
+                "now_s");
+  EXPECT_STATUS(holostep_agent_retarget(agent, nullptr, nullptr, {0.0f, kInf, 0.0f}, 0.5f, &next),
+                kFinite, "goal.y_m");
+  EXPECT_STATUS(holostep_agent_retarget(agent, nullptr, nullptr, goal, 0.5f, nullptr), kNull,
+                "out: NULL");
+  EXPECT_STATUS(holostep_agent_queue_goal(agent, plan_as_model(), nullptr, goal, &next), kHandle,
+                "holostep_plan");
+  EXPECT_STATUS(holostep_agent_queue_goal(agent, nullptr, nullptr, goal, nullptr), kNull,
+                "out: NULL");
+  EXPECT_EQ(next, nullptr);
+  holostep_plan* agent_plan = nullptr;
+  EXPECT_STATUS(holostep_agent_plan(dead_agent, &agent_plan), kHandle, "destroyed");
+  EXPECT_STATUS(holostep_agent_plan(agent, nullptr), kNull, "out: NULL");
+
   EXPECT_STATUS(holostep_agent_destroy(nullptr), kNull, "agent: NULL");
   EXPECT_STATUS(holostep_agent_destroy(dead_agent), kHandle, "destroyed");
   EXPECT_STATUS(holostep_agent_destroy(character_as_agent()), kHandle, "holostep_character");
