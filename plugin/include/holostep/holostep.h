@@ -491,8 +491,7 @@ HOLOSTEP_API int holostep_agent_retarget(const holostep_agent* agent, const holo
                                          holostep_agent** out) HOLOSTEP_NOEXCEPT;
 /* The same for the next goal of a queue: its part starts at the plan's last touch-down (no
  * settling, no rest in between). */
-HOLOSTEP_API int holostep_agent_queue_goal(const holostep_agent* agent,
-                                           const holostep_model* model,
+HOLOSTEP_API int holostep_agent_queue_goal(const holostep_agent* agent, const holostep_model* model,
                                            const holostep_plan_request* request,
                                            holostep_ground_pose goal,
                                            holostep_agent** out) HOLOSTEP_NOEXCEPT;
