@@ -15,7 +15,7 @@ nothing, records past its declared parameter blocks and no Y_SCREEN, a TRC with 
 in OpenSim's layouts), so it needs no data; --data adds real takes from ../shared/data (absent: exit 77,
 or 1 when HOLOSTEP_REQUIRE_SHARED_DATA=1). CTest runs both (Robustness.MutatedCapturesNeverCrash).
 --plans adds the planner's readers: plan files (holostep.plan/1 JSON lines, read back by
-`holostep plan --check-plan`), plan requests (JSON, `holostep plan --request`, some with
+`holostep plan --check-plan`; one of them a chained plan with "segments"), plan requests (JSON, `holostep plan --request`, some with
 obstacles), obstacle files (holostep.obstacles/1, `holostep plan --obstacles`: exit status 2 for a
 bad file, 1 for a goal no plan reaches clear) and request CSVs (`holostep plan --requests`), seeded
 with plans and requests made here.
@@ -478,7 +478,12 @@ def plan_seeds(holostep, work):
     plans = os.path.join(work, "seed-plans.plan.jsonl")
     subprocess.run([holostep, "plan", "--requests", csv, "--out", plans], check=True,
                    capture_output=True)
-    return seeds + [csv, plans]
+    # A re-targeted and chained plan: its optional "segments" (docs/formats.md) are read too.
+    chained = os.path.join(work, "seed-chained.plan.jsonl")
+    subprocess.run([holostep, "step", "--to", "0.3,0.6,90", "--then", "1.3:-0.4,0.5,-45",
+                    "--then", "0.2,0.3,0", "--out", os.path.join(work, "seed-chained.glb"),
+                    "--plan-out", chained], check=True, capture_output=True)
+    return seeds + [csv, plans, chained]
 
 
 def preview_seeds(holostep, work):
