@@ -54,7 +54,7 @@ TEST_F(RetargetApi, TheNewAgentPosesAsTheOldUpToTheSwitchAndEndsAtTheNewGoal) {
   EXPECT_NEAR(end.y_m, goal.y_m, 1e-5f);
   EXPECT_NEAR(std::remainder(end.heading_rad - goal.heading_rad, 6.2831853f), 0.0f, 1e-5f);
   // Its JSON says what it was: two segments, the second starting in motion.
-  std::vector<char> json(64 * 1024);
+  std::vector<char> json(static_cast<std::size_t>(64) * 1024);
   std::size_t written = 0;
   ASSERT_OK(holostep_plan_to_json(executed, json.data(), json.size(), &written));
   const std::string text(json.data(), written);
