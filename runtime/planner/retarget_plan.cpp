@@ -96,10 +96,16 @@ PlanResult RetargetPlanJob::Run(std::string& error) const {
     spec.has_start = true;
     spec.request.goal = goal;
     spec.request.goal_frame = GoalFrame::kWorld;
-    // In motion, the foot that has stood longest steps next (the other just landed).
-    if (!at_rest && kept > 0 && spec.request.options.starting_foot == FootOption::kAuto) {
-      spec.request.options.starting_foot =
-          old.footprints[kept - 1].foot == Foot::kLeft ? FootOption::kRight : FootOption::kLeft;
+    // In motion, the foot that has stood longest steps next (the other just landed); in the
+    // lead-in, the foot the weight is already shifting off.
+    if (!at_rest && spec.request.options.starting_foot == FootOption::kAuto) {
+      if (kept > 0) {
+        spec.request.options.starting_foot =
+            old.footprints[kept - 1].foot == Foot::kLeft ? FootOption::kRight : FootOption::kLeft;
+      } else if (old_moves > 0) {
+        spec.request.options.starting_foot =
+            old.footprints[0].foot == Foot::kLeft ? FootOption::kLeft : FootOption::kRight;
+      }
     }
     const PlanResult planned = plan_from_spec(spec, model, settings, part, error);
     if (planned.ok()) break;

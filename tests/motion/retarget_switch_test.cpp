@@ -121,6 +121,7 @@ TEST_F(Retarget, AnAgentSwitchedBeforeTheSwingPeakKeepsItsJointsAndAfterItJumpsL
   const GroundPose goal{{-0.4f, 0.5f}, -45.0f * kDeg};
   float worst_before_peak_m = 0.0f;
   float worst_m = 0.0f;
+  float worst_lead_in_m = 0.0f;
   int before_peak = 0;
   for (float now = 0.05f; now < first_.duration_s; now += 0.11f) {
     Plan chained;
@@ -138,6 +139,7 @@ TEST_F(Retarget, AnAgentSwitchedBeforeTheSwingPeakKeepsItsJointsAndAfterItJumpsL
       const Footprint& f = first_.footprints[k];
       in_first_half |= f.lift_s < now && now < 0.5f * (f.lift_s + f.land_s);
     }
+    if (now < first_.footprints[0].lift_s) worst_lead_in_m = std::max(worst_lead_in_m, here);
     if (in_first_half) {
       worst_before_peak_m = std::max(worst_before_peak_m, here);
       ++before_peak;
@@ -148,8 +150,10 @@ TEST_F(Retarget, AnAgentSwitchedBeforeTheSwingPeakKeepsItsJointsAndAfterItJumpsL
   EXPECT_LT(worst_m, 20e-3f) << worst_m * 1e3f << " mm";
   RecordProperty("worst_jump_before_peak_mm", std::to_string(worst_before_peak_m * 1e3f));
   RecordProperty("worst_jump_mm", std::to_string(worst_m * 1e3f));
-  std::printf("switch jump: before the swing peak <= %.2f mm (%d goals), any time <= %.2f mm\n",
-              worst_before_peak_m * 1e3f, before_peak, worst_m * 1e3f);
+  std::printf(
+      "switch jump: before the swing peak <= %.2f mm (%d goals), in the lead-in <= %.2f mm, any "
+      "time <= %.2f mm\n",
+      worst_before_peak_m * 1e3f, before_peak, worst_lead_in_m * 1e3f, worst_m * 1e3f);
 }
 
 TEST_F(Retarget, AQueuedGoalLiftsRightAfterTheLastTouchDown) {
