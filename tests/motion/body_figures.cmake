@@ -1,7 +1,7 @@
 # The body figures of issue 17 (docs/validation.md, "The body: pelvis, arms, trunk and head,
 # ..."): people's, from the seed trials' markers (the independent numpy C3D reader), and
-# HoloStep's on the demo's animations (the
-# independent numpy GLB reader; the glTF test grid's are in Gltf.MotionMeasuredFromTheFiles).
+# HoloStep's on the demo's animations (the independent numpy GLB reader; the glTF test grid's
+# are in Gltf.MotionMeasuredFromTheFiles).
 # Both only read files with numpy and SciPy: label third_party_reader (the sanitizer lane leaves
 # them out).
 add_test(NAME Motion.CapturedTrialsBodyFigures
