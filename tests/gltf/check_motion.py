@@ -404,9 +404,9 @@ class DemoItem(BodyChecks):
     """One animation of a `holostep demo` folder: the body figures only (check_demo.py checks
     the feet)."""
 
-    def __init__(self, name, glb_path, plan_path, rig, body_height_m):
+    def __init__(self, name, glb_path, plan_path, rig, body_height_m, metres_per_world_unit=1.0):
         self.name = name
-        self.glb = Glb(glb_path)
+        self.glb = Glb(glb_path, metres_per_world_unit)
         self.anim = self.glb.animation("holostep")
         plan = json.load(open(plan_path))
         pose = lambda p: [p["x_m"], p["y_m"], math.radians(p["heading_deg"])]  # noqa: E731
@@ -430,31 +430,36 @@ class DemoItem(BodyChecks):
 
 
 def character_rig(holostep, character=None, metres_per_unit=None):
-    """The rig (node indices) and rest height `holostep character --json` reads from a file (the
-    built-in mannequin without one)."""
+    """The rig (node indices), rest height and metres per world unit of the written file, as
+    `holostep character --json` reads a character file (the built-in mannequin without one). The
+    unit is read as the fixture grid's is (write_motion_fixtures.cpp `metres_per_world_unit`):
+    a file left in the character's own units (no `holostep_metres` scale node) is measured in
+    metres by its `metres_per_unit`; one with the scale node is in metres already."""
     cmd = [holostep, "character", "--json"]
     if character:
         cmd.insert(2, character)
     if metres_per_unit:
         cmd += ["--metres-per-unit", str(metres_per_unit)]
     cj = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
-    return rig_from_character_json(cj), cj["rest_height_m"]
+    unit = cj.get("metres_per_unit", 1.0) if cj.get("scale_node") is None else 1.0
+    return rig_from_character_json(cj), cj["rest_height_m"], unit
 
 
 def check_demo(folder, holostep, json_out):
     demo = json.load(open(os.path.join(folder, "demo.json")))
     character = demo.get("character", "")
-    rig, _ = character_rig(holostep, character if os.path.isfile(str(character)) else None)
+    rig, _, unit = character_rig(holostep, character if os.path.isfile(str(character)) else None)
     results = [DemoItem(item["name"], os.path.join(folder, item["glb"]),
-                        os.path.join(folder, item["plan"]), rig, demo["character_height_m"]).run()
+                        os.path.join(folder, item["plan"]), rig, demo["character_height_m"],
+                        unit).run()
                for item in demo["items"]]
     return report_items(results, json_out, "demo animations")
 
 
 def check_animations(pairs, holostep, character, metres_per_unit, json_out):
     """`holostep animate` / `step` outputs: GLB and its plan, on one character."""
-    rig, height = character_rig(holostep, character, metres_per_unit)
-    results = [DemoItem(os.path.basename(g), g, p, rig, height).run() for g, p in pairs]
+    rig, height, unit = character_rig(holostep, character, metres_per_unit)
+    results = [DemoItem(os.path.basename(g), g, p, rig, height, unit).run() for g, p in pairs]
     return report_items(results, json_out, "animations")
 
 

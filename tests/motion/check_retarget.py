@@ -66,9 +66,9 @@ def compose(frame, local):
 class Animation(cm.Case):
     """check_motion's per-case checks on a `holostep step` output and its plan."""
 
-    def __init__(self, name, glb_path, plan_json, rig, body_height_m, fps):
+    def __init__(self, name, glb_path, plan_json, rig, body_height_m, fps, metres_per_world_unit):
         self.name = name
-        self.glb = Glb(glb_path)
+        self.glb = Glb(glb_path, metres_per_world_unit)
         self.anim = self.glb.animation("holostep")
         fp = [{"foot": f["foot"], "pose": pose(f), "lift_s": f["lift_s"], "land_s": f["land_s"]}
               for f in plan_json["footprints"]]
@@ -113,7 +113,7 @@ def run(cmd):
     return subprocess.run(cmd, capture_output=True, text=True)
 
 
-def check_scenario(holostep, work, character, rig, height, name, to, thens, failures):
+def check_scenario(holostep, work, character, rig, height, unit, name, to, thens, failures):
     out = os.path.join(work, name + ".glb")
     plan_path = os.path.join(work, name + ".json")
     cmd = [holostep, "step", "--to", to, "--out", out, "--plan-out", plan_path]
@@ -167,7 +167,7 @@ def check_scenario(holostep, work, character, rig, height, name, to, thens, fail
             gap = plan["footprints"][k]["lift_s"] - plan["footprints"][k - 1]["land_s"]
             if gap > MAX_GAP_S:
                 bad.append(f"queued goal {i} lifts {gap:.2f} s after the previous touch-down")
-    a = Animation(name, out, plan, rig, height, 60.0)
+    a = Animation(name, out, plan, rig, height, 60.0, unit)
     m = a.run()
     if m["max_joint_turn_degps"] > MAX_TURN_DEGPS:
         bad.append(f"a joint turns at {m['max_joint_turn_degps']:.0f} deg/s")
@@ -223,12 +223,12 @@ def main(argv=None):
               + (" (HOLOSTEP_REQUIRE_SHARED_DATA=1: failing)" if required else " (skipped)"))
         return 1 if required else 77
     os.makedirs(args.work, exist_ok=True)
-    rig, height = cm.character_rig(args.holostep, args.character)
+    rig, height, unit = cm.character_rig(args.holostep, args.character)
     failures = []
     plan_path = None
     for name, to, thens in SCENARIOS:
-        p = check_scenario(args.holostep, args.work, args.character, rig, height, name, to, thens,
-                           failures)
+        p = check_scenario(args.holostep, args.work, args.character, rig, height, unit, name, to,
+                           thens, failures)
         plan_path = plan_path or p
     if not args.character:
         check_bad_input(args.holostep, args.work, plan_path, failures)

@@ -5,7 +5,11 @@
 # planned and animated by `holostep step` and measured from the written files by check_motion.py:
 #
 #   bash tests/motion/corpus_body_figures.sh [build/bin/holostep] [../shared/data] [OUT_DIR]
-set -euo pipefail
+#
+# A character that fails (a goal that cannot be written, or a figure out of bounds) does not
+# stop the others: every character's figures are printed, the failed ones are listed at the end
+# and the exit status is 1 if any failed.
+set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 holostep="${1:-$here/../../build/bin/holostep}"
 data="${2:-$here/../../../shared/data}"
@@ -27,22 +31,38 @@ goals=(  # name|dx_bh|dy_bh|gamma_deg|foot|strategy, as in demo_goals.cpp
   "07-turn180-left-foot|0|0|180|left|auto"
   "12-far-behind-turn180-shortest-path|0|-0.46|180|auto|shortest_path"
 )
+failed=()
 for c in "${characters[@]}"; do
   IFS='|' read -r name file mpu <<<"$c"
+  echo "== $name ($file)"
   unit=()
   [ -n "$mpu" ] && unit=(--metres-per-unit "$mpu")
-  height=$("$holostep" character "$file" "${unit[@]}" --json |
-    /usr/bin/python3 -c 'import json, sys; print(json.load(sys.stdin)["rest_height_m"])')
+  if ! height=$("$holostep" character "$file" "${unit[@]}" --json |
+    /usr/bin/python3 -c 'import json, sys; print(json.load(sys.stdin)["rest_height_m"])'); then
+    echo "$name: cannot read the character" >&2
+    failed+=("$name")
+    continue
+  fi
   pairs=()
   for g in "${goals[@]}"; do
     IFS='|' read -r goal dx dy gamma foot strategy <<<"$g"
     to=$(/usr/bin/python3 -c "print(f'{$dx * $height},{$dy * $height},$gamma')")
-    "$holostep" step --character "$file" "${unit[@]}" --to "$to" --foot "$foot" \
+    if "$holostep" step --character "$file" "${unit[@]}" --to "$to" --foot "$foot" \
       --strategy "$strategy" --out "$out/${name}__$goal.glb" \
-      --plan-out "$out/${name}__$goal.plan.json" >/dev/null
-    pairs+=(--animation "$out/${name}__$goal.glb" "$out/${name}__$goal.plan.json")
+      --plan-out "$out/${name}__$goal.plan.json" >/dev/null; then
+      pairs+=(--animation "$out/${name}__$goal.glb" "$out/${name}__$goal.plan.json")
+    else
+      echo "$name: $goal: holostep step failed" >&2
+      failed+=("$name/$goal")
+    fi
   done
-  echo "== $name ($file)"
-  /usr/bin/python3 "$here/../gltf/check_motion.py" "${pairs[@]}" --holostep "$holostep" \
-    --character "$file" "${unit[@]}" --json "$out/$name.body.json"
+  if [ ${#pairs[@]} -gt 0 ] && ! /usr/bin/python3 "$here/../gltf/check_motion.py" "${pairs[@]}" \
+    --holostep "$holostep" --character "$file" "${unit[@]}" --json "$out/$name.body.json"; then
+    failed+=("$name")
+  fi
 done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "FAILED: ${failed[*]}"
+  exit 1
+fi
+echo "all ${#characters[@]} characters within the bounds"
