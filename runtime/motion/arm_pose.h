@@ -6,6 +6,8 @@
 //  * build_arm_rig (Character build): the settings-free geometry of one arm.
 //  * hang_arm (start_plan): the hanging locals for the agent's MotionSettings.
 //  * pose_upper_arm (per frame): the upper arm's local with the swing and the thigh clearance.
+//  * pose_lower_arm (per frame): the forearm's local, turned off the thigh where the upper arm's
+//    limit from hanging left the hand in it.
 #pragma once
 
 #include <string>
@@ -41,7 +43,13 @@ struct ArmFrame {
   glm::vec3 knee{0.0f};
   float clearance_m = 0.0f;  // thigh radius + hand radius: the least hand-to-thigh-axis distance
   float max_from_hanging_rad = 0.0f;  // arm_max_from_hanging_deg (0: no limit)
+  // The hand's turn about the wrist from its rest, in the forearm joint's frame (a layered
+  // clip's wrist: hand_turn_in_lower; identity otherwise).
+  glm::quat hand_turn{1.0f, 0.0f, 0.0f, 0.0f};
 };
+
+// The hand's turn (forearm joint frame) when its joint's local rotation is `hand_local`.
+glm::quat hand_turn_in_lower(const ArmRig& rig, const glm::quat& hand_local);
 
 // The upper arm's local rotation for this frame: the base turned by the swing about the body's
 // lateral axis; then about the shoulder just enough to keep the hand `clearance_m` from the
@@ -50,6 +58,22 @@ struct ArmFrame {
 // limit brought the hand back to the thigh, about the vertical through the shoulder (which keeps
 // the angle from hanging).
 glm::quat pose_upper_arm(const ArmRig& rig, const ArmFrame& f, const JointTransform& upper_rest);
+
+// What one frame's forearm pose depends on beyond the rig.
+struct ForearmFrame {
+  ModelTransform frame;  // the forearm's parent frame now (the posed upper arm's model, offset)
+  glm::quat lower_base;  // the forearm's local: the hang, or the layer's
+  glm::vec3 hip{0.0f};   // the thigh of the same side now (model space)
+  glm::vec3 knee{0.0f};
+  float clearance_m = 0.0f;  // as ArmFrame's
+  glm::quat hand_turn{1.0f, 0.0f, 0.0f, 0.0f};  // as ArmFrame's
+};
+
+// The forearm's local rotation for this frame: the base, turned about the elbow just enough to
+// keep the hand `clearance_m` from the thigh's axis where the upper arm could not (its limit
+// from hanging held it: a layered clip whose elbow bends the hand in toward the thigh, as the
+// Mixamo Soldier's Idle does). A smooth function of the pose, like pose_upper_arm.
+glm::quat pose_lower_arm(const ArmRig& rig, const ForearmFrame& f, const JointTransform& lower_rest);
 
 // The counter-swing angle (radians, + = hand forward) of the arm on `side` from where the feet
 // are: proportional to how far the other foot is ahead of this side's foot along the pelvis's

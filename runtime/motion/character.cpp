@@ -411,7 +411,7 @@ std::string build_character(const RawCharacter& raw, Character* out) {
       continue;
     }
     c.roles[static_cast<std::size_t>(arm.joints.upper)] = JointRole::kUpperArm;
-    if (!layered) c.roles[static_cast<std::size_t>(arm.joints.lower)] = JointRole::kLowerArm;
+    c.roles[static_cast<std::size_t>(arm.joints.lower)] = JointRole::kLowerArm;
   }
   if (c.root_motion >= 0) c.roles[static_cast<std::size_t>(c.root_motion)] = JointRole::kRootMotion;
   c.roles[static_cast<std::size_t>(c.pelvis)] = JointRole::kPelvis;

@@ -94,7 +94,7 @@ enum class JointRole : std::uint8_t {
   kAnkle = 6,
   kTwist = 7,     // spine, neck, head: the rest or layer local turned by its share of the lead
   kUpperArm = 8,  // the hang (or the layer), the counter-swing and the thigh clearance
-  kLowerArm = 9,  // the hang's bent elbow (a layer's forearm stays kLayered)
+  kLowerArm = 9,  // the hang's bent elbow or the layer's forearm, off the thigh
 };
 
 // One leg, precomputed.
@@ -156,6 +156,11 @@ struct ArmRig {
   glm::vec3 thumb_in_lower{0.0f};
   glm::vec3 edge_in_lower{0.0f};
   float hand_reach_in_lower = 0.0f;  // farthest of the three from the wrist (forearm frame)
+  // The hand joint's parent frame in the forearm joint's frame (rigid between) and its rest
+  // local rotation: a layered clip's wrist turns the three points about the wrist.
+  glm::quat hand_frame_in_lower{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::quat hand_rest_local{1.0f, 0.0f, 0.0f, 0.0f};
+  bool hand_found = false;  // joints.hand is below the forearm (else the hand never turns)
   float upper_scale = 1.0f;          // rest model scales (the motion never scales)
   float lower_scale = 1.0f;
 };

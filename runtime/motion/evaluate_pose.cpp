@@ -217,8 +217,19 @@ bool EvaluatePoseJob::Run() const {
           const int side = j16 == c.arms[0].joints.upper || j16 == c.arms[0].joints.lower ? 0 : 1;
           const auto u = static_cast<std::size_t>(side);
           const ArmRig& arm = c.arms[u];
+          const glm::quat hand_turn =
+              layered && arm.joints.hand >= 0
+                  ? hand_turn_in_lower(arm, layer_rotation(c, arm.joints.hand, t))
+                  : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
           if (role == JointRole::kLowerArm) {
-            l.rotation = a.arm_hang[u].lower_local;
+            ForearmFrame g;
+            g.frame = frame;
+            g.lower_base = layered ? l.rotation : a.arm_hang[u].lower_local;
+            g.hip = hip_at[side];
+            g.knee = knee_at[side];
+            g.clearance_m = (settings.thigh_radius_bh + settings.hand_radius_bh) * bh;
+            g.hand_turn = hand_turn;
+            l.rotation = pose_lower_arm(arm, g, rest);
           } else {
             ArmFrame f;
             f.frame = frame;
@@ -230,6 +241,7 @@ bool EvaluatePoseJob::Run() const {
             f.knee = knee_at[side];
             f.clearance_m = (settings.thigh_radius_bh + settings.hand_radius_bh) * bh;
             f.max_from_hanging_rad = settings.arm_max_from_hanging_deg * kDegToRad;
+            f.hand_turn = hand_turn;
             l.rotation = pose_upper_arm(arm, f, rest);
           }
         }
