@@ -2,7 +2,10 @@
 // joint's frame, local and model computed in full, joint by joint in eval order. Kept verbatim as
 // the independent reference the optimised EvaluatePoseJob must match (pose_reference_test.cpp),
 // so that a speed-up cannot silently change the motion; the arms' per-frame pose
-// (runtime/motion/arm_pose.cpp as it was) is copied too. Test code only.
+// (runtime/motion/arm_pose.cpp as it was) is copied too. Test code only. Changed on purpose
+// with the arm algorithm (issue 17, the Soldier's layered Idle): the forearm's thigh clearance
+// (ref_pose_lower_arm, also for a layered forearm), the layered wrist's turn of the hand model,
+// the Newton gain, and no turn about the vertical, as in arm_pose.cpp.
 #pragma once
 
 #include <algorithm>
@@ -32,6 +35,8 @@ inline constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
 // Most a thigh may push the arm aside: a hand that would need more is left where it is (a plan
 // whose thigh reaches that far is not one a person stands in).
 inline constexpr float kMaxAbductionRad = 35.0f * kDegToRad;
+// Most the forearm turns about the elbow to take the hand off the thigh (the same reasoning).
+inline constexpr float kMaxForearmTurnRad = 35.0f * kDegToRad;
 
 // Closest points of segments [p0, p1] and [q0, q1] (Ericson, Real-Time Collision Detection 5.1.9).
 inline void closest_points(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& q0,
@@ -76,51 +81,58 @@ inline float soft_positive(float x, float w) {
   return (x + w) * (x + w) / (4.0f * w);
 }
 
+// The hand's nearest point to the thigh's axis hip -> knee (on its three segments from the
+// wrist) with the forearm's model `lower`, the gap between them, and their distance. Far from
+// the thigh (most frames) the hand's bounding sphere about the wrist settles it without the
+// three segment tests (every hand point is within the reach of the wrist): the bound is
+// returned, on_hand and gap untouched.
+inline float hand_nearest(const ArmRig& r, const ModelTransform& lower, const glm::quat& hand_turn,
+                   const glm::vec3& hip, const glm::vec3& knee, float clearance_m,
+                   glm::vec3* on_hand, glm::vec3* gap) {
+  const glm::vec3 wrist = apply(lower, r.wrist_in_lower);
+  const glm::vec3 thigh = knee - hip;
+  const float thigh2 = glm::dot(thigh, thigh);
+  const float u =
+      thigh2 > 0.0f ? std::clamp(glm::dot(wrist - hip, thigh) / thigh2, 0.0f, 1.0f) : 0.0f;
+  const float bound =
+      glm::length(wrist - (hip + u * thigh)) - r.hand_reach_in_lower * r.lower_scale;
+  if (bound > 1.25f * clearance_m) return bound;
+  float best = 1e30f;
+  for (const glm::vec3& end : {r.tip_in_lower, r.thumb_in_lower, r.edge_in_lower}) {
+    glm::vec3 p;
+    glm::vec3 q;
+    const glm::vec3 point = r.wrist_in_lower + hand_turn * (end - r.wrist_in_lower);
+    closest_points(wrist, apply(lower, point), hip, knee, &p, &q);
+    const float d = glm::length(p - q);
+    if (d < best) {
+      best = d;
+      *on_hand = p;
+      *gap = p - q;
+    }
+  }
+  return best;
+}
+
 // The hand of one arm against the same side's thigh, for one frame.
 struct HandAgainstThigh {
   const ArmRig& r;
   const ArmFrame& f;
   glm::vec3 shoulder;
 
-  // The hand's nearest point to the thigh's axis (on its three segments from the wrist) with
-  // the upper arm's local `upper_local`, and the gap between them.
+  // hand_nearest with the upper arm's local `upper_local` (the forearm's local f.lower_base).
   float nearest(const glm::quat& upper_local, glm::vec3* on_hand, glm::vec3* gap) const {
     const ModelTransform upper{f.frame.rotation * upper_local, shoulder, r.upper_scale};
     const glm::vec3 elbow = apply(upper, r.elbow_in_upper);
     const ModelTransform lower{upper.rotation * r.lower_frame_in_upper * f.lower_base, elbow,
                                r.lower_scale};
-    const glm::vec3 wrist = apply(lower, r.wrist_in_lower);
-    // Far from the thigh (most frames): the hand's bounding sphere about the wrist settles it
-    // without the three segment tests (every hand point is within the reach of the wrist).
-    const glm::vec3 thigh = f.knee - f.hip;
-    const float thigh2 = glm::dot(thigh, thigh);
-    const float u =
-        thigh2 > 0.0f ? std::clamp(glm::dot(wrist - f.hip, thigh) / thigh2, 0.0f, 1.0f) : 0.0f;
-    const float bound =
-        glm::length(wrist - (f.hip + u * thigh)) - r.hand_reach_in_lower * r.lower_scale;
-    if (bound > 1.25f * f.clearance_m) return bound;
-    float best = 1e30f;
-    for (const glm::vec3& end : {r.tip_in_lower, r.thumb_in_lower, r.edge_in_lower}) {
-      glm::vec3 p;
-      glm::vec3 q;
-      closest_points(wrist, apply(lower, end), f.hip, f.knee, &p, &q);
-      const float d = glm::length(p - q);
-      if (d < best) {
-        best = d;
-        *on_hand = p;
-        *gap = p - q;
-      }
-    }
-    return best;
+    return hand_nearest(r, lower, f.hand_turn, f.hip, f.knee, f.clearance_m, on_hand, gap);
   }
 
   // `upper_local` turned about the shoulder by the least angle that keeps the hand the
-  // clearance from the thigh, times `share`: about `fixed_axis` (model space) when it is not
-  // zero, else about lever x away (the hand's nearest point moving straight away from the
-  // thigh). Continuous in the pose: no axis or sign is switched, the angle is regularised where
-  // the axis cannot move the hand away.
-  glm::quat clear(const glm::quat& upper_local, const glm::vec3& fixed_axis, float share) const {
-    if (!(share > 0.0f)) return upper_local;
+  // clearance from the thigh: about lever x away (the hand's nearest point moving straight away
+  // from the thigh). Continuous in the pose: no axis or sign is switched, the angle is
+  // regularised where the axis cannot move the hand away.
+  glm::quat clear(const glm::quat& upper_local) const {
     glm::vec3 on_hand(0.0f);
     glm::vec3 gap(0.0f);
     const float distance = nearest(upper_local, &on_hand, &gap);
@@ -144,19 +156,13 @@ struct HandAgainstThigh {
     const float lever_length = glm::length(lever);
     if (!(away_length > 1e-9f) || !(lever_length > 1e-9f)) return upper_local;
     const glm::vec3 dir = away / away_length;
-    glm::vec3 axis = fixed_axis;
-    float floor = 0.0f;  // below this rate the axis is no help: the angle fades out
-    if (glm::dot(axis, axis) > 0.0f) {
-      floor = 0.2f * glm::length(lever - glm::dot(lever, axis) * axis);
-    } else {
-      // lever x away, tilted toward plain abduction by a fifth of the lever (so it stays
-      // defined when the gap runs along the arm).
-      axis = glm::cross(lever, dir) + 0.2f * lever_length * out_axis;
-      const float length = glm::length(axis);
-      if (!(length > 1e-9f)) return upper_local;
-      axis /= length;
-      floor = 0.05f * lever_length;
-    }
+    // lever x away, tilted toward plain abduction by a fifth of the lever (so it stays defined
+    // when the gap runs along the arm); below `floor` the axis is no help: the angle fades out.
+    glm::vec3 axis = glm::cross(lever, dir) + 0.2f * lever_length * out_axis;
+    const float length = glm::length(axis);
+    if (!(length > 1e-9f)) return upper_local;
+    axis /= length;
+    const float floor = 0.05f * lever_length;
     // The hand's nearest point moves at `rate` (m per radian, signed) along `dir`; the angle
     // that closes the deficit is deficit / rate, regularised by the floor.
     const float rate = glm::dot(glm::cross(axis, lever), dir);
@@ -164,14 +170,18 @@ struct HandAgainstThigh {
     const glm::vec3 axis_local = glm::conjugate(f.frame.rotation) * axis;
     float angle = deficit * inverse_rate;
     // Two Newton steps on what the linearisation left (the hand moves on an arc, and its
-    // nearest point slides along the thigh), about the same axis.
+    // nearest point slides along the thigh), about the same axis, with a gain that fades with
+    // the axis's conditioning (rate^2 / (rate^2 + floor^2)): where the rate is near the floor,
+    // the regularised 1 / rate turned each millimetre left into a large angle, and the steps ran
+    // the arm far past the thigh and back from one frame to the next.
+    const float gain = rate * inverse_rate;
     for (int k = 0; k < 2; ++k) {
       glm::vec3 p;
       glm::vec3 g;
       const float d = nearest(glm::angleAxis(angle, axis_local) * upper_local, &p, &g);
-      angle += std::max(f.clearance_m - d, 0.0f) * inverse_rate;
+      angle += std::max(f.clearance_m - d, 0.0f) * gain * inverse_rate;
     }
-    angle = share * std::clamp(angle, -kMaxAbductionRad, kMaxAbductionRad);
+    angle = std::clamp(angle, -kMaxAbductionRad, kMaxAbductionRad);
     return glm::normalize(glm::angleAxis(angle, axis_local) * upper_local);
   }
 };
@@ -180,7 +190,7 @@ struct HandAgainstThigh {
 // straight down (smooth minimum of its angle and the cap, 4 degrees wide: untouched below
 // cap - 4 degrees, never above it, no corner). `*turned_back`: by how much (radians).
 inline glm::quat limit_angle(const ArmRig& r, const glm::quat& frame_rotation,
-                             const glm::quat& upper_local, float cap, float* turned_back) {
+                      const glm::quat& upper_local, float cap, float* turned_back) {
   *turned_back = 0.0f;
   if (!(cap > 0.0f)) return upper_local;
   const glm::vec3 dir = glm::normalize(frame_rotation * upper_local * r.elbow_in_upper);
@@ -197,8 +207,7 @@ inline glm::quat limit_angle(const ArmRig& r, const glm::quat& frame_rotation,
   return glm::normalize(glm::angleAxis(angle - limited, axis_local) * upper_local);
 }
 
-inline glm::quat ref_pose_upper_arm(const ArmRig& r, const ArmFrame& f,
-                                    const JointTransform& upper_rest) {
+inline glm::quat ref_pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransform& upper_rest) {
   const glm::quat swung =
       glm::normalize(glm::angleAxis(f.swing_rad, r.swing_axis_local) * f.upper_base);
   float turned_back = 0.0f;
@@ -206,14 +215,72 @@ inline glm::quat ref_pose_upper_arm(const ArmRig& r, const ArmFrame& f,
     return limit_angle(r, f.frame.rotation, swung, f.max_from_hanging_rad, &turned_back);
   }
   const HandAgainstThigh hand{r, f, apply(f.frame, upper_rest.translation)};
-  // Away from the thigh by the shortest turn; back within the limit from hanging; then, as far
-  // as the limit acted (eased in over its first 2 degrees), about the vertical through the
-  // shoulder (forward or back around the body), which leaves the angle from hanging as it is.
-  const glm::quat cleared = hand.clear(swung, glm::vec3(0.0f), 1.0f);
-  const glm::quat limited =
-      limit_angle(r, f.frame.rotation, cleared, f.max_from_hanging_rad, &turned_back);
-  const float u = std::min(turned_back / (2.0f * kDegToRad), 1.0f);
-  return hand.clear(limited, glm::vec3(0.0f, 1.0f, 0.0f), u * u * (3.0f - 2.0f * u));
+  // Away from the thigh by the shortest turn, then back within the limit from hanging. Where
+  // the limit brings the hand back to the thigh, the forearm takes it off (pose_lower_arm): a
+  // turn about the vertical through the shoulder, which kept the angle from hanging, could not
+  // move a hand hanging beside the thigh outward, and its direction (around in front or behind)
+  // flipped within a few frames there (3182 deg/s on the Mixamo Soldier's Idle).
+  const glm::quat cleared = hand.clear(swung);
+  return limit_angle(r, f.frame.rotation, cleared, f.max_from_hanging_rad, &turned_back);
+}
+
+inline glm::quat ref_hand_turn_in_lower(const ArmRig& r, const glm::quat& hand_local) {
+  if (!r.hand_found) return {1.0f, 0.0f, 0.0f, 0.0f};
+  return glm::normalize(r.hand_frame_in_lower * hand_local * glm::conjugate(r.hand_rest_local) *
+                        glm::conjugate(r.hand_frame_in_lower));
+}
+
+inline glm::quat ref_pose_lower_arm(const ArmRig& r, const ForearmFrame& f, const JointTransform& lower_rest) {
+  if (!(f.clearance_m > 0.0f)) return f.lower_base;
+  const glm::vec3 elbow = apply(f.frame, lower_rest.translation);
+  const auto lower_at = [&](const glm::quat& local) {
+    return ModelTransform{f.frame.rotation * local, elbow, r.lower_scale};
+  };
+  glm::vec3 on_hand(0.0f);
+  glm::vec3 gap(0.0f);
+  const float distance =
+      hand_nearest(r, lower_at(f.lower_base), f.hand_turn, f.hip, f.knee, f.clearance_m,
+                   &on_hand, &gap);
+  // Rounded as the upper arm's push is, so the forearm starts to move before contact.
+  const float deficit = soft_positive(f.clearance_m - distance, 0.25f * f.clearance_m);
+  if (!(deficit > 0.0f)) return f.lower_base;
+  // Away from the thigh: the gap's direction, leaning (by half the clearance) from the thigh's
+  // axis toward the elbow across it, which stays defined when the hand reaches the axis (the
+  // elbow never does: the upper arm hangs beside the body).
+  const glm::vec3 thigh = f.knee - f.hip;
+  const float thigh2 = glm::dot(thigh, thigh);
+  glm::vec3 across = elbow - f.hip;
+  if (thigh2 > 1e-12f) across -= (glm::dot(across, thigh) / thigh2) * thigh;
+  const float across_length = glm::length(across);
+  const glm::vec3 away =
+      gap + (across_length > 1e-9f ? 0.5f * f.clearance_m / across_length : 0.0f) * across;
+  const glm::vec3 lever = on_hand - elbow;
+  const float away_length = glm::length(away);
+  const float lever_length = glm::length(lever);
+  if (!(away_length > 1e-9f) || !(lever_length > 1e-9f)) return f.lower_base;
+  const glm::vec3 dir = away / away_length;
+  // About lever x away: the hand's nearest point moves straight away, at `rate` m per radian
+  // (|lever| sin, >= 0); where the gap runs along the forearm the rate, and with it the angle,
+  // fades to 0 (floor), so the axis's direction there does not matter.
+  glm::vec3 axis = glm::cross(lever, dir);
+  const float axis_length = glm::length(axis);
+  if (!(axis_length > 1e-9f)) return f.lower_base;
+  axis /= axis_length;
+  const float floor = 0.05f * lever_length;
+  const float rate = glm::dot(glm::cross(axis, lever), dir);
+  const float inverse_rate = rate / (rate * rate + floor * floor);
+  const float gain = rate * inverse_rate;
+  const glm::vec3 axis_local = glm::conjugate(f.frame.rotation) * axis;
+  float angle = deficit * inverse_rate;
+  for (int k = 0; k < 2; ++k) {  // two Newton steps, as for the upper arm
+    glm::vec3 p;
+    glm::vec3 g;
+    const float d = hand_nearest(r, lower_at(glm::angleAxis(angle, axis_local) * f.lower_base),
+                                 f.hand_turn, f.hip, f.knee, f.clearance_m, &p, &g);
+    angle += std::max(f.clearance_m - d, 0.0f) * gain * inverse_rate;
+  }
+  angle = std::clamp(angle, -kMaxForearmTurnRad, kMaxForearmTurnRad);
+  return glm::normalize(glm::angleAxis(angle, axis_local) * f.lower_base);
 }
 
 inline float ref_arm_swing_rad(int side, const glm::vec3& left_ankle, const glm::vec3& right_ankle,
@@ -377,8 +444,19 @@ inline bool reference_pose(const Character& c, const MotionAgent& a,
           const int side = j16 == c.arms[0].joints.upper || j16 == c.arms[0].joints.lower ? 0 : 1;
           const auto u = static_cast<std::size_t>(side);
           const ArmRig& arm = c.arms[u];
+          const glm::quat hand_turn =
+              layered && arm.joints.hand >= 0
+                  ? ref_hand_turn_in_lower(arm, layer_rotation(c, arm.joints.hand, t))
+                  : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
           if (role == JointRole::kLowerArm) {
-            l.rotation = a.arm_hang[u].lower_local;
+            ForearmFrame g;
+            g.frame = frame;
+            g.lower_base = layered ? l.rotation : a.arm_hang[u].lower_local;
+            g.hip = hip_at[side];
+            g.knee = knee_at[side];
+            g.clearance_m = (settings.thigh_radius_bh + settings.hand_radius_bh) * bh;
+            g.hand_turn = hand_turn;
+            l.rotation = ref_pose_lower_arm(arm, g, rest);
           } else {
             ArmFrame f;
             f.frame = frame;
@@ -392,6 +470,7 @@ inline bool reference_pose(const Character& c, const MotionAgent& a,
             f.knee = knee_at[side];
             f.clearance_m = (settings.thigh_radius_bh + settings.hand_radius_bh) * bh;
             f.max_from_hanging_rad = settings.arm_max_from_hanging_deg * kDegToRad;
+            f.hand_turn = hand_turn;
             l.rotation = ref_pose_upper_arm(arm, f, rest);
           }
         }
