@@ -122,6 +122,7 @@ void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig
   // and the farthest on the other side. The hand is the three segments from the wrist.
   glm::vec3 thumb = tip;
   glm::vec3 edge = tip;
+  int thumb_joint_found = -1;
   if (hand) {
     float far = 0.0f;
     for (int j = 0; j < n; ++j) {
@@ -130,6 +131,7 @@ void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig
       if (d > far) {
         far = d;
         tip = model(j).translation;
+        r.tip_joint = j;
       }
     }
     const glm::vec3 along = tip - r.wrist_rest;
@@ -146,6 +148,7 @@ void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig
       thumb = model(j).translation;
       thumb_joint = j;
     }
+    thumb_joint_found = thumb_joint;
     // And the other edge of the palm: the farthest off the line on the far side from the thumb
     // (a flat hand's little finger).
     off = 0.0f;
@@ -156,6 +159,7 @@ void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig
       if (d > off) {
         off = d;
         edge = model(j).translation;
+        r.edge_joint = j;
       }
     }
   }
@@ -180,6 +184,7 @@ void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig
   r.wrist_in_lower = apply(to_lower, r.wrist_rest);
   r.tip_in_lower = apply(to_lower, tip);
   r.tip_rest = tip;
+  r.thumb_joint = thumb_joint_found;
   r.thumb_in_lower = apply(to_lower, thumb);
   r.thumb_rest = thumb;
   r.edge_in_lower = apply(to_lower, edge);
@@ -198,6 +203,45 @@ void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig
   r.knee_rest = model(leg.knee).translation;
   r.posed = true;
   *rig = r;
+}
+
+void curl_hand_from_layer(const Character& c, ArmRig* rig) {
+  ArmRig& r = *rig;
+  const int frames = c.layer_frame_count;
+  if (!r.posed || !r.hand_found || frames <= 0) return;
+  const auto n = static_cast<std::size_t>(c.joint_count());
+  const ModelTransform to_lower = inverse(c.rest_models[static_cast<std::size_t>(r.joints.lower)]);
+  // Where joint `j` is with the joints between the hand and it at the layer's frame `k` (the
+  // hand itself and everything above it at rest), in the forearm joint's frame.
+  const auto curled = [&](int j, int k) {
+    int chain[32];
+    int count = 0;
+    for (int i = j; i >= 0 && i != r.joints.hand && count < 32;
+         i = c.parents[static_cast<std::size_t>(i)]) {
+      chain[count++] = i;
+    }
+    ModelTransform m = c.rest_models[static_cast<std::size_t>(r.joints.hand)];
+    for (int q = count - 1; q >= 0; --q) {
+      const auto u = static_cast<std::size_t>(chain[q]);
+      JointTransform l = c.rest_locals[u];
+      l.rotation = c.layer_rotations[static_cast<std::size_t>(k) * n + u];
+      m = compose(compose(m, c.parent_offsets[u]), to_model(l));
+    }
+    return apply(to_lower, m.translation);
+  };
+  // The clip's mean over its frames (an idle's fingers barely move).
+  const auto mean = [&](int j, const glm::vec3& rest) {
+    if (j < 0) return rest;
+    glm::vec3 sum(0.0f);
+    for (int k = 0; k < frames; ++k) sum += curled(j, k);
+    return sum / static_cast<float>(frames);
+  };
+  r.tip_in_lower = mean(r.tip_joint, r.tip_in_lower);
+  r.thumb_in_lower = mean(r.thumb_joint, r.thumb_in_lower);
+  r.edge_in_lower = mean(r.edge_joint, r.edge_in_lower);
+  r.hand_reach_in_lower = std::max({glm::length(r.tip_in_lower - r.wrist_in_lower),
+                                    glm::length(r.thumb_in_lower - r.wrist_in_lower),
+                                    glm::length(r.edge_in_lower - r.wrist_in_lower)});
 }
 
 namespace {

@@ -28,6 +28,12 @@ struct ArmHang {
 // arm, is left unposed (rig.posed false: its joints keep the rest pose or the layer).
 void build_arm_rig(const Character& c, int side, const ArmJoints& joints, ArmRig* rig);
 
+// With a layered clip: the hand's three points (the end of the hand, its two edges) as the
+// clip's fingers hold them (their mean over its frames; the hand joint itself at rest, its turn
+// comes per frame from ArmFrame::hand_turn). A curled finger of a palm that faces the thigh
+// reaches 3 cm nearer it than a flat hand's (the Mixamo Soldier's Idle).
+void curl_hand_from_layer(const Character& c, ArmRig* rig);
+
 // The locals that make arm `rig` hang as `settings` say, from its rest pose: out by
 // arm_abduction_deg, or further where the standing hand would come within 1.25 times the thigh
 // clearance of the rest thigh's axis.

@@ -374,6 +374,7 @@ std::string build_character(const RawCharacter& raw, Character* out) {
     c.layer_frame_count =
         static_cast<int>(raw.layer_rotations.size() / static_cast<std::size_t>(n));
     c.layer_name = raw.layer_name;
+    for (ArmRig& arm : c.arms) curl_hand_from_layer(c, &arm);
   }
   for (int j = 0; j < n; ++j) {
     if (!layered || !descends_from(c.parents, j, c.pelvis)) continue;

@@ -161,6 +161,10 @@ struct ArmRig {
   glm::quat hand_frame_in_lower{1.0f, 0.0f, 0.0f, 0.0f};
   glm::quat hand_rest_local{1.0f, 0.0f, 0.0f, 0.0f};
   bool hand_found = false;  // joints.hand is below the forearm (else the hand never turns)
+  // The joints the end of the hand and its two edges are at (-1: estimated, no joint).
+  int tip_joint = -1;
+  int thumb_joint = -1;
+  int edge_joint = -1;
   float upper_scale = 1.0f;          // rest model scales (the motion never scales)
   float lower_scale = 1.0f;
 };
