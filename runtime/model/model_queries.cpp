@@ -14,18 +14,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 
-double sigmoid(double z) {
-  if (z >= 0.0) return 1.0 / (1.0 + std::exp(-z));
-  const double e = std::exp(z);
-  return e / (1.0 + e);
-}
-
 double distance_bh(const ModelTarget& t) {
   return std::sqrt(t.dx_bh * t.dx_bh + t.dy_bh * t.dy_bh);
-}
-
-TermValues terms_of(const ModelTarget& t) {
-  return compute_terms(t.dx_bh, t.dy_bh, t.gamma_deg * kDegToRad);
 }
 
 bool finite_target(const ModelTarget& t) {
@@ -81,7 +71,7 @@ double predict_p_left(const SteppingModel& model, int subject, const ModelTarget
   if (!finite_target(target)) return 0.5;
   const StartingFootModel& f = model.sub_model(subject).starting_foot;
   if (f.predictor == FootPredictor::kPrior || !covers(model, subject, target)) {
-    return sigmoid(prior_logit_left(target));
+    return logistic(prior_logit_left(target));
   }
   return starting_foot_p_left(f, target);
 }
@@ -124,7 +114,7 @@ StrategyFeatures predict_strategy_features(const SteppingModel& model, int subje
   StrategyFeatures out = prior_strategy_features(t);
   if (!finite_target(target) || !covers(model, subject, target)) return out;
   const StrategyFeatureModels& f = model.sub_model(subject).strategy_features;
-  const TermValues v = terms_of(t);
+  const TermValues v = target_terms(t);
   const int bin = gamma_bin(t.gamma_deg);
   // Each feature's range as the analysis measures it (docs/model-format.md).
   const std::array<std::array<double, 2>, kStrategyFeatureCount> range = {

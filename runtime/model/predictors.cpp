@@ -11,16 +11,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 
-double sigmoid(double z) {
-  if (z >= 0.0) return 1.0 / (1.0 + std::exp(-z));
-  const double e = std::exp(z);
-  return e / (1.0 + e);
-}
-
-TermValues terms_of(const ModelTarget& t) {
-  return compute_terms(t.dx_bh, t.dy_bh, t.gamma_deg * kDegToRad);
-}
-
 // Softmax of in into out (same size).
 void softmax(std::span<const double> in, std::span<double> out) {
   double top = in[0];
@@ -47,6 +37,16 @@ void normalised_grid(const TargetGrid& g, const ModelTarget& t, std::span<double
 }
 
 }  // namespace
+
+double logistic(double z) {
+  if (z >= 0.0) return 1.0 / (1.0 + std::exp(-z));
+  const double e = std::exp(z);
+  return e / (1.0 + e);
+}
+
+TermValues target_terms(const ModelTarget& t) {
+  return compute_terms(t.dx_bh, t.dy_bh, t.gamma_deg * kDegToRad);
+}
 
 Foot same_side_foot(const ModelTarget& t) {
   if (t.dx_bh > 1e-9) return Foot::kRight;
@@ -103,9 +103,9 @@ double starting_foot_p_left(const StartingFootModel& f, const ModelTarget& targe
   const double prior = prior_logit_left(target);
   switch (f.predictor) {
     case FootPredictor::kPrior:
-      return sigmoid(prior);
+      return logistic(prior);
     case FootPredictor::kLogistic:
-      return sigmoid(f.logit(terms_of(target)));
+      return logistic(f.logit(target_terms(target)));
     case FootPredictor::kSameSide:
       return same_side_foot(target) == Foot::kLeft ? f.p_same : 1.0 - f.p_same;
     case FootPredictor::kGrid: {
@@ -118,11 +118,11 @@ double starting_foot_p_left(const StartingFootModel& f, const ModelTarget& targe
       break;
   }
   const QdaBin& bin = f.qda[gamma_bin(target.gamma_deg)];
-  if (!bin.fitted) return sigmoid(prior);
+  if (!bin.fitted) return logistic(prior);
   const double qda = qda_logit_left(bin, target.dx_bh, target.dy_bh);
-  if (f.predictor == FootPredictor::kQda) return sigmoid(qda);
+  if (f.predictor == FootPredictor::kQda) return logistic(qda);
   const double w = f.prior_episodes / (bin.count + f.prior_episodes);
-  return sigmoid((1.0 - w) * qda + w * prior);
+  return logistic((1.0 - w) * qda + w * prior);
 }
 
 void step_count_probabilities(const StepCountModel& s, const ModelTarget& target,
@@ -162,7 +162,7 @@ void step_count_probabilities(const StepCountModel& s, const ModelTarget& target
       return;
     }
     case CountPredictor::kMultinomial: {
-      const TermValues v = terms_of(target);
+      const TermValues v = target_terms(target);
       std::array<double, kMaxStepCount + 1> score{};
       for (int i = 0; i < s.class_count; ++i) score[i] = s.class_score[i](v);
       std::array<double, kMaxStepCount + 1> prob{};
@@ -187,7 +187,7 @@ StrategyDistribution strategy_probabilities(const StrategyModel& s, const ModelT
     case StrategyPredictor::kPerBin:
       return s.per_bin[gamma_bin(target.gamma_deg)];
     case StrategyPredictor::kSoftmax: {
-      const TermValues v = terms_of(target);
+      const TermValues v = target_terms(target);
       std::array<double, kStrategyCount> score{};
       for (int i = 0; i < kStrategyCount; ++i) score[i] = s.score[i](v);
       std::array<double, kStrategyCount> p{};

@@ -13,6 +13,12 @@
 
 namespace holostep::runtime {
 
+// 1 / (1 + e^-z) without overflow for either sign: a logit to a probability.
+double logistic(double z);
+
+// The model's terms (model_terms.h) at a target given in degrees.
+TermValues target_terms(const ModelTarget& t);
+
 // The trivial rule of the seed: the foot on the target's side (dx > 0: right, dx < 0: left),
 // for a target straight ahead or behind the foot on the turn's side (gamma >= 0: left).
 Foot same_side_foot(const ModelTarget& t);
