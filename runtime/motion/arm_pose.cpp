@@ -1,6 +1,7 @@
 #include "runtime/motion/arm_pose.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -213,27 +214,35 @@ void curl_hand_from_layer(const Character& c, ArmRig* rig) {
   const ModelTransform to_lower = inverse(c.rest_models[static_cast<std::size_t>(r.joints.lower)]);
   // Where joint `j` is with the joints between the hand and it at the layer's frame `k` (the
   // hand itself and everything above it at rest), in the forearm joint's frame.
-  const auto curled = [&](int j, int k) {
-    int chain[32];
+  constexpr int kMaxChain = 32;  // joints from the hand to a finger's end (5 on Mixamo hands)
+  const auto curled = [&](int j, int k, glm::vec3* at) {
+    std::array<int, kMaxChain> chain{};
     int count = 0;
-    for (int i = j; i >= 0 && i != r.joints.hand && count < 32;
+    int i = j;
+    for (; i >= 0 && i != r.joints.hand && count < kMaxChain;
          i = c.parents[static_cast<std::size_t>(i)]) {
-      chain[count++] = i;
+      chain[static_cast<std::size_t>(count++)] = i;
     }
+    if (i != r.joints.hand) return false;  // a longer chain: left at rest
     ModelTransform m = c.rest_models[static_cast<std::size_t>(r.joints.hand)];
     for (int q = count - 1; q >= 0; --q) {
-      const auto u = static_cast<std::size_t>(chain[q]);
+      const auto u = static_cast<std::size_t>(chain[static_cast<std::size_t>(q)]);
       JointTransform l = c.rest_locals[u];
       l.rotation = c.layer_rotations[static_cast<std::size_t>(k) * n + u];
       m = compose(compose(m, c.parent_offsets[u]), to_model(l));
     }
-    return apply(to_lower, m.translation);
+    *at = apply(to_lower, m.translation);
+    return true;
   };
   // The clip's mean over its frames (an idle's fingers barely move).
   const auto mean = [&](int j, const glm::vec3& rest) {
     if (j < 0) return rest;
     glm::vec3 sum(0.0f);
-    for (int k = 0; k < frames; ++k) sum += curled(j, k);
+    for (int k = 0; k < frames; ++k) {
+      glm::vec3 at;
+      if (!curled(j, k, &at)) return rest;
+      sum += at;
+    }
     return sum / static_cast<float>(frames);
   };
   r.tip_in_lower = mean(r.tip_joint, r.tip_in_lower);
@@ -479,9 +488,8 @@ glm::quat pose_lower_arm(const ArmRig& r, const ForearmFrame& f, const JointTran
   };
   glm::vec3 on_hand(0.0f);
   glm::vec3 gap(0.0f);
-  const float distance =
-      hand_nearest(r, lower_at(f.lower_base), f.hand_turn, f.hip, f.knee, f.clearance_m,
-                   &on_hand, &gap);
+  const float distance = hand_nearest(r, lower_at(f.lower_base), f.hand_turn, f.hip, f.knee,
+                                      f.clearance_m, &on_hand, &gap);
   // Rounded as the upper arm's push is, so the forearm starts to move before contact.
   const float deficit = soft_positive(f.clearance_m - distance, 0.25f * f.clearance_m);
   if (!(deficit > 0.0f)) return f.lower_base;

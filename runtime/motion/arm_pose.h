@@ -71,7 +71,7 @@ struct ForearmFrame {
   glm::quat lower_base;  // the forearm's local: the hang, or the layer's
   glm::vec3 hip{0.0f};   // the thigh of the same side now (model space)
   glm::vec3 knee{0.0f};
-  float clearance_m = 0.0f;  // as ArmFrame's
+  float clearance_m = 0.0f;                     // as ArmFrame's
   glm::quat hand_turn{1.0f, 0.0f, 0.0f, 0.0f};  // as ArmFrame's
 };
 
@@ -79,7 +79,8 @@ struct ForearmFrame {
 // keep the hand `clearance_m` from the thigh's axis where the upper arm could not (its limit
 // from hanging held it: a layered clip whose elbow bends the hand in toward the thigh, as the
 // Mixamo Soldier's Idle does). A smooth function of the pose, like pose_upper_arm.
-glm::quat pose_lower_arm(const ArmRig& rig, const ForearmFrame& f, const JointTransform& lower_rest);
+glm::quat pose_lower_arm(const ArmRig& rig, const ForearmFrame& f,
+                         const JointTransform& lower_rest);
 
 // The counter-swing angle (radians, + = hand forward) of the arm on `side` from where the feet
 // are: proportional to how far the other foot is ahead of this side's foot along the pelvis's

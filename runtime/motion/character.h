@@ -165,7 +165,7 @@ struct ArmRig {
   int tip_joint = -1;
   int thumb_joint = -1;
   int edge_joint = -1;
-  float upper_scale = 1.0f;          // rest model scales (the motion never scales)
+  float upper_scale = 1.0f;  // rest model scales (the motion never scales)
   float lower_scale = 1.0f;
 };
 

@@ -87,8 +87,8 @@ inline float soft_positive(float x, float w) {
 // three segment tests (every hand point is within the reach of the wrist): the bound is
 // returned, on_hand and gap untouched.
 inline float hand_nearest(const ArmRig& r, const ModelTransform& lower, const glm::quat& hand_turn,
-                   const glm::vec3& hip, const glm::vec3& knee, float clearance_m,
-                   glm::vec3* on_hand, glm::vec3* gap) {
+                          const glm::vec3& hip, const glm::vec3& knee, float clearance_m,
+                          glm::vec3* on_hand, glm::vec3* gap) {
   const glm::vec3 wrist = apply(lower, r.wrist_in_lower);
   const glm::vec3 thigh = knee - hip;
   const float thigh2 = glm::dot(thigh, thigh);
@@ -190,7 +190,7 @@ struct HandAgainstThigh {
 // straight down (smooth minimum of its angle and the cap, 4 degrees wide: untouched below
 // cap - 4 degrees, never above it, no corner). `*turned_back`: by how much (radians).
 inline glm::quat limit_angle(const ArmRig& r, const glm::quat& frame_rotation,
-                      const glm::quat& upper_local, float cap, float* turned_back) {
+                             const glm::quat& upper_local, float cap, float* turned_back) {
   *turned_back = 0.0f;
   if (!(cap > 0.0f)) return upper_local;
   const glm::vec3 dir = glm::normalize(frame_rotation * upper_local * r.elbow_in_upper);
@@ -207,7 +207,8 @@ inline glm::quat limit_angle(const ArmRig& r, const glm::quat& frame_rotation,
   return glm::normalize(glm::angleAxis(angle - limited, axis_local) * upper_local);
 }
 
-inline glm::quat ref_pose_upper_arm(const ArmRig& r, const ArmFrame& f, const JointTransform& upper_rest) {
+inline glm::quat ref_pose_upper_arm(const ArmRig& r, const ArmFrame& f,
+                                    const JointTransform& upper_rest) {
   const glm::quat swung =
       glm::normalize(glm::angleAxis(f.swing_rad, r.swing_axis_local) * f.upper_base);
   float turned_back = 0.0f;
@@ -230,7 +231,8 @@ inline glm::quat ref_hand_turn_in_lower(const ArmRig& r, const glm::quat& hand_l
                         glm::conjugate(r.hand_frame_in_lower));
 }
 
-inline glm::quat ref_pose_lower_arm(const ArmRig& r, const ForearmFrame& f, const JointTransform& lower_rest) {
+inline glm::quat ref_pose_lower_arm(const ArmRig& r, const ForearmFrame& f,
+                                    const JointTransform& lower_rest) {
   if (!(f.clearance_m > 0.0f)) return f.lower_base;
   const glm::vec3 elbow = apply(f.frame, lower_rest.translation);
   const auto lower_at = [&](const glm::quat& local) {
@@ -238,9 +240,8 @@ inline glm::quat ref_pose_lower_arm(const ArmRig& r, const ForearmFrame& f, cons
   };
   glm::vec3 on_hand(0.0f);
   glm::vec3 gap(0.0f);
-  const float distance =
-      hand_nearest(r, lower_at(f.lower_base), f.hand_turn, f.hip, f.knee, f.clearance_m,
-                   &on_hand, &gap);
+  const float distance = hand_nearest(r, lower_at(f.lower_base), f.hand_turn, f.hip, f.knee,
+                                      f.clearance_m, &on_hand, &gap);
   // Rounded as the upper arm's push is, so the forearm starts to move before contact.
   const float deficit = soft_positive(f.clearance_m - distance, 0.25f * f.clearance_m);
   if (!(deficit > 0.0f)) return f.lower_base;
