@@ -60,9 +60,8 @@ glm::quat hand_turn_in_lower(const ArmRig& rig, const glm::quat& hand_local);
 // The upper arm's local rotation for this frame: the base turned by the swing about the body's
 // lateral axis; then about the shoulder just enough to keep the hand `clearance_m` from the
 // thigh's axis (a smooth function of the pose: no corner where the clearance starts to act);
-// then back within `max_from_hanging_rad` of straight down (a smooth limit); then, where that
-// limit brought the hand back to the thigh, about the vertical through the shoulder (which keeps
-// the angle from hanging).
+// then back within `max_from_hanging_rad` of straight down (a smooth limit). Where that limit
+// brings the hand back to the thigh, pose_lower_arm takes it off.
 glm::quat pose_upper_arm(const ArmRig& rig, const ArmFrame& f, const JointTransform& upper_rest);
 
 // What one frame's forearm pose depends on beyond the rig.
