@@ -8,6 +8,7 @@
 #include "plugin/src/c_conversions.h"
 #include "plugin/src/plan_codes.h"
 #include "plugin/src/request_from_c.h"
+#include "runtime/motion/motion_layer.h"
 #include "runtime/planner/retarget_plan.h"
 
 using namespace holostep::plugin;
@@ -42,11 +43,17 @@ void retarget(const holostep_agent* agent, const holostep_model* model,
   std::string error;
   const rt::PlanResult r = job.Run(error);
   if (!r.ok()) fail(plan_status_code(r.status), error);
-  const std::string bad =
-      rt::start_plan(object->character->character, object->plan, a->agent.settings, &object->agent);
+  const rt::Character& character = object->character->character;
+  std::string bad = rt::start_plan(character, object->plan, a->agent.settings, &object->agent);
   if (!bad.empty()) {
     fail(HOLOSTEP_ERROR_CANNOT_ANIMATE,
          "goal: the chained plan cannot drive " + object->character->source + ": " + bad);
+  }
+  // A re-targeted agent takes over at now_s, keeping the old agent's pose and velocity there
+  // (runtime/motion/motion_handover.h). A queued goal has no swap time: no handover.
+  if (!queued) {
+    bad = rt::hand_over(character, a->agent, now_s, &object->agent);
+    if (!bad.empty()) fail(HOLOSTEP_ERROR_CANNOT_ANIMATE, "now_s: " + bad);
   }
   issue<holostep_agent>(std::move(object), out);
 }

@@ -8,6 +8,7 @@
 
 #include "runtime/motion/arm_pose.h"
 #include "runtime/motion/foot_motion.h"
+#include "runtime/motion/motion_layer.h"
 #include "runtime/motion/pelvis_height.h"
 #include "runtime/motion/pelvis_motion.h"
 #include "runtime/motion/trunk_lead.h"
@@ -99,14 +100,15 @@ bool EvaluatePoseJob::Run() const {
     feet[side] = sample_foot(c.legs[static_cast<std::size_t>(side)],
                              a.timeline.feet[static_cast<std::size_t>(side)], t, settings, bh);
   }
-  const PelvisMotion pm = sample_pelvis(*a.plan, a.timeline, t, settings, bh);
+  const MotionLayer layer = sample_motion_layer(c, a, t);
+  const PelvisMotion& pm = layer.pelvis;
   ModelTransform pelvis = compose(ground_placement(pm.swayed), c.pelvis_in_placement);
   const float rest_height = c.pelvis_in_placement.translation.y;
   const float blend = settings.reach_blend_bh * bh;
-  // The nominal height under the plan's smooth schedule, then the exact limits (which the
-  // schedule keeps clear of by one blend width, so they change nothing unless it cannot).
-  float height = rest_height + pm.height_offset_m;
-  if (a.height.count > 0) height = smooth_min(height, schedule_at(a.height, t), blend);
+  // The nominal height under the plan's smooth schedule (motion_layer.cpp), then the exact limits
+  // (which the schedule keeps clear of by one blend width, so they change nothing unless it
+  // cannot).
+  float height = layer.nominal_height_m;
   // Each hip's offset from the pelvis joint (the pelvis's height does not change it): for the
   // height limit and for the hip itself.
   glm::vec3 hip_offset[2];
@@ -159,7 +161,7 @@ bool EvaluatePoseJob::Run() const {
       report->knee_flexion_deg[u] = std::acos(std::clamp(cosine, -1.0f, 1.0f)) * kRadToDeg;
     }
   }
-  const YawLead lead = sample_yaw_lead(*a.plan, t, pm.trajectory.heading_rad, settings);
+  const YawLead& lead = layer.lead;
   const bool layered = c.layer_frame_count > 0;
   const glm::vec3 up(0.0f, 1.0f, 0.0f);
   // The arms' counter-swing: the right arm's is the left's negated (arm_swing_rad is odd in the

@@ -27,6 +27,10 @@ struct MotionSettings {
   // and rises out of it, where the exact limit would lift the pelvis by centimetres within a
   // tenth of a second when a rear foot leaves the ground.
   float height_window_s = 0.25f;
+  // A re-targeted character's switch (motion_handover.h): the old agent's sway, height and yaw
+  // leads at the swap ease into the new plan's over this long (C1; 0.5 s keeps the 14 mm largest
+  // difference's acceleration under 0.4 m/s^2).
+  float handover_blend_s = 0.5f;
 
   // Arms (arm_pose.h): from any rest pose each upper arm hangs straight down turned out by
   // arm_abduction_deg and forward by arm_forward_deg, the elbow bent by elbow_flexion_deg (a

@@ -12,11 +12,15 @@
 
 #include <glm/geometric.hpp>
 
+#include "runtime/gltf/gltf_character.h"
+#include "runtime/gltf/mannequin.h"
 #include "runtime/model/model_loader.h"
+#include "runtime/motion/motion_layer.h"
 #include "runtime/motion/evaluate_pose.h"
 #include "runtime/planner/pelvis_curve.h"
 #include "runtime/planner/plan_service.h"
 #include "tests/motion/test_rig.h"
+#include "tests/support/shared_data.h"
 
 namespace holostep::runtime {
 namespace {
@@ -154,6 +158,136 @@ TEST_F(Retarget, AnAgentSwitchedBeforeTheSwingPeakKeepsItsJointsAndAfterItJumpsL
       "switch jump: before the swing peak <= %.2f mm (%d goals), in the lead-in <= %.2f mm, any "
       "time <= %.2f mm\n",
       worst_before_peak_m * 1e3f, before_peak, worst_lead_in_m * 1e3f, worst_m * 1e3f);
+}
+
+// What an engine does at a re-target: at `now` it moves the character from the old agent onto the
+// new one (hand_over, motion_layer.h). Over 23 goal times spread over the whole plan (lead-in,
+// each swing before and after its peak, double supports, after the rest), the largest joint jump
+// at the swap, and the largest change of joint velocity across it (finite differences at 60 Hz:
+// the old agent's last frame step against the new one's first) next to the largest such change
+// between any two frames of the unswitched plan. Without the handover the same swaps jump by
+// millimetres (the test's sensitivity).
+struct SwapFigures {
+  float jump_m = 0.0f;           // with the handover
+  float plain_jump_m = 0.0f;     // the new agent started bare (no handover)
+  float velocity_step_mps = 0.0f;
+  float own_velocity_step_mps = 0.0f;  // the plan's own frame-to-frame bound
+  // The new agent's first frame step against the old agent's own next one (what the swap adds).
+  float velocity_gap_mps = 0.0f;
+};
+
+void pose_into(const Character& c, const MotionAgent& agent, float t,
+               std::vector<ModelTransform>* out) {
+  MotionAgent at = agent;
+  at.time_s = t;
+  std::vector<JointTransform> locals(out->size());
+  EvaluatePoseJob job;
+  job.character = &c;
+  job.agent = &at;
+  job.locals = locals;
+  job.models = *out;
+  ASSERT_TRUE(job.Run());
+}
+
+float largest_gap(const std::vector<ModelTransform>& a, const std::vector<ModelTransform>& b) {
+  float m = 0.0f;
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    m = std::max(m, glm::length(a[j].translation - b[j].translation));
+  }
+  return m;
+}
+
+// Largest |v_after - v_before| over joints, each v a 60 Hz finite difference (m/s).
+float largest_velocity_step(const std::vector<ModelTransform>& p0,
+                            const std::vector<ModelTransform>& p1,
+                            const std::vector<ModelTransform>& q1,
+                            const std::vector<ModelTransform>& q2, float dt) {
+  float m = 0.0f;
+  for (std::size_t j = 0; j < p0.size(); ++j) {
+    const glm::vec3 before = (p1[j].translation - p0[j].translation) / dt;
+    const glm::vec3 after = (q2[j].translation - q1[j].translation) / dt;
+    m = std::max(m, glm::length(after - before));
+  }
+  return m;
+}
+
+class RetargetSwap : public Retarget {
+ protected:
+  SwapFigures measure(const Character& c) {
+    constexpr float kFrameS = 1.0f / 60.0f;
+    constexpr int kGoalTimes = 23;
+    const std::size_t n = static_cast<std::size_t>(c.joint_count());
+    std::vector<ModelTransform> p0(n), p1(n), p2(n), q1(n), q2(n), bare(n);
+    MotionAgent old_agent;
+    EXPECT_EQ(start_plan(c, first_, MotionSettings{}, &old_agent), "");
+    SwapFigures f;
+    for (float t = kFrameS; t + kFrameS <= first_.duration_s; t += kFrameS) {
+      pose_into(c, old_agent, t - kFrameS, &p0);
+      pose_into(c, old_agent, t, &p1);
+      pose_into(c, old_agent, t + kFrameS, &q2);
+      f.own_velocity_step_mps =
+          std::max(f.own_velocity_step_mps, largest_velocity_step(p0, p1, p1, q2, kFrameS));
+    }
+    const GroundPose goal{{-0.4f, 0.5f}, -45.0f * kDeg};
+    const float span = first_.duration_s + 0.3f;
+    for (int i = 0; i < kGoalTimes; ++i) {
+      const float now = 0.05f + span * static_cast<float>(i) / static_cast<float>(kGoalTimes);
+      Plan chained;
+      std::string error;
+      EXPECT_TRUE(retarget(now, false, goal, chained, error).ok()) << now << ": " << error;
+      MotionAgent fresh;
+      EXPECT_EQ(start_plan(c, chained, MotionSettings{}, &fresh), "");
+      MotionAgent taken = fresh;
+      EXPECT_EQ(hand_over(c, old_agent, now, &taken), "");
+      EXPECT_FLOAT_EQ(taken.time_s, now);
+      pose_into(c, old_agent, now - kFrameS, &p0);
+      pose_into(c, old_agent, now, &p1);
+      pose_into(c, old_agent, now + kFrameS, &p2);
+      pose_into(c, taken, now, &q1);
+      pose_into(c, taken, now + kFrameS, &q2);
+      pose_into(c, fresh, now, &bare);
+      const float jump = largest_gap(p1, q1);
+      const float step = largest_velocity_step(p0, p1, q1, q2, kFrameS);
+      EXPECT_LE(jump, 1e-4f) << "goal at " << now << " s: " << jump * 1e3f << " mm";
+      f.jump_m = std::max(f.jump_m, jump);
+      f.plain_jump_m = std::max(f.plain_jump_m, largest_gap(p1, bare));
+      f.velocity_step_mps = std::max(f.velocity_step_mps, step);
+      f.velocity_gap_mps = std::max(f.velocity_gap_mps, largest_gap(p2, q2) / kFrameS);
+      // After the blend the new agent is the new plan's own motion.
+      const float settled = now + MotionSettings{}.handover_blend_s;
+      if (settled < chained.duration_s) {
+        pose_into(c, taken, settled, &q1);
+        pose_into(c, fresh, settled, &bare);
+        EXPECT_LT(largest_gap(q1, bare), 1e-5f) << now;
+      }
+    }
+    EXPECT_LE(f.jump_m, 1e-4f);
+    EXPECT_LE(f.velocity_step_mps, f.own_velocity_step_mps);
+    EXPECT_GT(f.plain_jump_m, 1e-3f) << "without the handover the swaps should jump (sensitivity)";
+    return f;
+  }
+  void report(const char* rig, const SwapFigures& f) {
+    RecordProperty(std::string(rig) + "_jump_mm", std::to_string(f.jump_m * 1e3f));
+    std::printf(
+        "%s: swap jump <= %.4f mm (without the handover %.2f mm); velocity change across the swap "
+        "<= %.4f m/s, the plan's own frame-to-frame <= %.4f m/s; first frame against the old "
+        "agent's own <= %.4f m/s\n",
+        rig, f.jump_m * 1e3f, f.plain_jump_m * 1e3f, f.velocity_step_mps, f.own_velocity_step_mps,
+        f.velocity_gap_mps);
+  }
+};
+
+TEST_F(RetargetSwap, TheMannequinTakesOverWithoutAJointJumpOrAVelocityStep) {
+  gltf::LoadResult r = gltf::load_character_model(gltf::make_mannequin(), "mannequin", {});
+  ASSERT_TRUE(r.file != nullptr) << r.error;
+  report("mannequin", measure(r.file->character));
+}
+
+TEST_F(RetargetSwap, RiggedFigureTakesOverWithoutAJointJumpOrAVelocityStep) {
+  HOLOSTEP_SHARED_FILE(path, "gltf-rigged-figure/RiggedFigure.glb");
+  gltf::LoadResult r = gltf::load_character_file(path, {});
+  ASSERT_TRUE(r.file != nullptr) << r.error;
+  report("RiggedFigure", measure(r.file->character));
 }
 
 TEST_F(Retarget, AQueuedGoalLiftsRightAfterTheLastTouchDown) {
