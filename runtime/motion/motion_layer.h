@@ -12,8 +12,8 @@
 namespace holostep::runtime {
 
 struct MotionLayer {
-  PelvisMotion pelvis;          // `swayed` carries the handover's sway offset
-  float nominal_height_m = 0;   // pelvis model y before the legs' exact reach limits
+  PelvisMotion pelvis;         // `swayed` carries the handover's sway offset
+  float nominal_height_m = 0;  // pelvis model y before the legs' exact reach limits
   YawLead lead;
 };
 

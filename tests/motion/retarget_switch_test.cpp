@@ -15,8 +15,8 @@
 #include "runtime/gltf/gltf_character.h"
 #include "runtime/gltf/mannequin.h"
 #include "runtime/model/model_loader.h"
-#include "runtime/motion/motion_layer.h"
 #include "runtime/motion/evaluate_pose.h"
+#include "runtime/motion/motion_layer.h"
 #include "runtime/planner/pelvis_curve.h"
 #include "runtime/planner/plan_service.h"
 #include "tests/motion/test_rig.h"
@@ -168,11 +168,12 @@ TEST_F(Retarget, AnAgentSwitchedBeforeTheSwingPeakKeepsItsJointsAndAfterItJumpsL
 // between any two frames of the unswitched plan. Without the handover the same swaps jump by
 // millimetres (the test's sensitivity).
 struct SwapFigures {
-  float jump_m = 0.0f;           // with the handover
-  float plain_jump_m = 0.0f;     // the new agent started bare (no handover)
+  float jump_m = 0.0f;        // with the handover
+  float plain_jump_m = 0.0f;  // the new agent started bare (no handover)
   float velocity_step_mps = 0.0f;
   float own_velocity_step_mps = 0.0f;  // the plan's own frame-to-frame bound
-  // The new agent's first frame step against the old agent's own next one (what the swap adds).
+  // The two agents' velocities at the swap: how far they are apart 1/960 s after it, over that
+  // time (the plans part quadratically after it when the velocities agree).
   float velocity_gap_mps = 0.0f;
 };
 
@@ -218,6 +219,7 @@ class RetargetSwap : public Retarget {
     constexpr int kGoalTimes = 23;
     const std::size_t n = static_cast<std::size_t>(c.joint_count());
     std::vector<ModelTransform> p0(n), p1(n), p2(n), q1(n), q2(n), bare(n);
+    constexpr float kShortS = kFrameS / 16.0f;
     MotionAgent old_agent;
     EXPECT_EQ(start_plan(c, first_, MotionSettings{}, &old_agent), "");
     SwapFigures f;
@@ -242,7 +244,9 @@ class RetargetSwap : public Retarget {
       EXPECT_FLOAT_EQ(taken.time_s, now);
       pose_into(c, old_agent, now - kFrameS, &p0);
       pose_into(c, old_agent, now, &p1);
-      pose_into(c, old_agent, now + kFrameS, &p2);
+      pose_into(c, old_agent, now + kShortS, &p2);
+      pose_into(c, taken, now + kShortS, &q2);
+      f.velocity_gap_mps = std::max(f.velocity_gap_mps, largest_gap(p2, q2) / kShortS);
       pose_into(c, taken, now, &q1);
       pose_into(c, taken, now + kFrameS, &q2);
       pose_into(c, fresh, now, &bare);
@@ -252,7 +256,6 @@ class RetargetSwap : public Retarget {
       f.jump_m = std::max(f.jump_m, jump);
       f.plain_jump_m = std::max(f.plain_jump_m, largest_gap(p1, bare));
       f.velocity_step_mps = std::max(f.velocity_step_mps, step);
-      f.velocity_gap_mps = std::max(f.velocity_gap_mps, largest_gap(p2, q2) / kFrameS);
       // After the blend the new agent is the new plan's own motion.
       const float settled = now + MotionSettings{}.handover_blend_s;
       if (settled < chained.duration_s) {
@@ -263,6 +266,7 @@ class RetargetSwap : public Retarget {
     }
     EXPECT_LE(f.jump_m, 1e-4f);
     EXPECT_LE(f.velocity_step_mps, f.own_velocity_step_mps);
+    EXPECT_LE(f.velocity_gap_mps, 0.01f);
     EXPECT_GT(f.plain_jump_m, 1e-3f) << "without the handover the swaps should jump (sensitivity)";
     return f;
   }
@@ -270,8 +274,8 @@ class RetargetSwap : public Retarget {
     RecordProperty(std::string(rig) + "_jump_mm", std::to_string(f.jump_m * 1e3f));
     std::printf(
         "%s: swap jump <= %.4f mm (without the handover %.2f mm); velocity change across the swap "
-        "<= %.4f m/s, the plan's own frame-to-frame <= %.4f m/s; first frame against the old "
-        "agent's own <= %.4f m/s\n",
+        "<= %.4f m/s, the plan's own frame-to-frame <= %.4f m/s; velocities apart at the swap "
+        "<= %.4f m/s\n",
         rig, f.jump_m * 1e3f, f.plain_jump_m * 1e3f, f.velocity_step_mps, f.own_velocity_step_mps,
         f.velocity_gap_mps);
   }
