@@ -44,6 +44,9 @@ TEST_F(RetargetApi, TheNewAgentPosesAsTheOldUpToTheSwitchAndEndsAtTheNewGoal) {
   for (float t = 0.0f; t <= now; t += 0.05f) {
     EXPECT_LT(apart(pose(agent, t), pose(next, t)), 5e-3f) << t;
   }
+  // At the swap itself the new agent has taken over the old one's motion (hand_over): no joint
+  // moves (without it, up to 14 mm: motion_tests RetargetSwap.*).
+  EXPECT_LT(apart(pose(agent, now), pose(next, now)), 1e-4f);
   float chained = 0.0f;
   ASSERT_OK(holostep_agent_duration(next, &chained));
   holostep_plan* executed = nullptr;
