@@ -51,10 +51,12 @@ struct MotionSettings {
   // hanging straight down (a smooth limit).
   float arm_max_from_hanging_deg = 24.0f;
   // Trunk and head (trunk_lead.h): each takes the pelvis heading the plan reaches this much
-  // later (the seed trials' medians, captured_body_figures.py), each lead limited smoothly to
-  // max_head_yaw_lead_deg (the neck's range).
+  // later, each lead limited smoothly to max_head_yaw_lead_deg (the neck's range). The trunk's
+  // is the seed trials' median (captured_body_figures.py); the head's is set so that the written
+  // head's fitted lead, which the ease-in from rest and the smooth limit shorten, is the people's
+  // (median 0.51 s, IQR 0.45..0.63 s; the demo's heads lead by 0.44..0.55 s).
   float trunk_yaw_lead_s = 0.01f;
-  float head_yaw_lead_s = 0.5f;
+  float head_yaw_lead_s = 0.58f;
   float max_head_yaw_lead_deg = 80.0f;
 
   // Legs: the IK's soft reach limit. Beyond `soften_start_fraction` of the leg's length the

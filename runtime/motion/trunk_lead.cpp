@@ -13,7 +13,9 @@ constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
 
 float lead_of(const Plan& plan, float t_s, float heading_now, float lead_s, float limit_rad) {
   if (!(lead_s > 0.0f)) return 0.0f;
-  const float advance = lead_s * smooth_ramp(t_s, 0.0f, 2.0f * lead_s);
+  // Eased in over one lead from the plan's start (at rest nothing is turned yet); people turn
+  // the head before the first lift-off, so the ease is over by then.
+  const float advance = lead_s * smooth_ramp(t_s, 0.0f, lead_s);
   const float ahead = evaluate_pelvis(plan.pelvis, t_s + advance).pose.heading_rad - heading_now;
   if (!(limit_rad > 0.0f)) return ahead;
   // x / (1 + (x / c)^4)^(1/4): the identity within a few percent up to half the limit, never
