@@ -278,8 +278,10 @@ bool read_halves(const std::string& path, std::map<std::string, int>& halves, st
     const std::string& v = half_col >= 0 ? f[half_col] : f[index_col];
     const long x = std::strtol(v.c_str(), &end, 10);
     if (v.empty() || *end != '\0' || x < 0 || (half_col >= 0 && x > 1)) {
-      error = path + ": line " + std::to_string(row) + ": '" + v + "' is not a " +
-              (half_col >= 0 ? "half (0 or 1)" : "target index");
+      error = path;
+      error += ": line " + std::to_string(row) + ": '";
+      error += v;
+      error += half_col >= 0 ? "' is not a half (0 or 1)" : "' is not a target index";
       return false;
     }
     halves[take] =
